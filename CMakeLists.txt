@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(Ascent VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Calculator and plotter for rocket flight dynamics")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ASCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASCENT_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+
+if(ASCENT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Charts Svg PrintSupport Xml Test LinguistTools)
+qt_standard_project_setup()
+
+include(CTest)
+
+add_subdirectory(model)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

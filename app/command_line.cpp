@@ -1,0 +1,185 @@
+#include "command_line.hpp"
+
+#include <ascent/model/textbook.hpp>
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+#include <cstring>
+
+namespace ascent::app {
+
+bool CommandLine::needsWidgets(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (!std::strncmp(argv[i], "--export-charts", 15) || !std::strncmp(argv[i], "--screenshot", 12))
+            return true; // charts are widgets, even offscreen
+    return wantsWindow(argc, argv);
+}
+
+bool CommandLine::wantsWindow(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const char* a = argv[i];
+        if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
+            !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--list-examples", 15) ||
+            !std::strcmp(a, "--help") || !std::strcmp(a, "-h") || !std::strcmp(a, "--version") ||
+            !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
+            return false;
+    }
+    return true;
+}
+
+QString CommandLine::languageArgument(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--language") && i + 1 < argc)
+            return QString::fromLocal8Bit(argv[i + 1]);
+        if (!std::strncmp(argv[i], "--language=", 11))
+            return QString::fromLocal8Bit(argv[i] + 11);
+    }
+    return {};
+}
+
+ParseOutcome CommandLine::parse(const QStringList& arguments) {
+    QCommandLineParser p;
+    p.setApplicationDescription(tr("Ascent: a calculator and plotter for the dynamics of rocket flight "
+                                   "(chapter 4 of the textbook). Without options it opens the window."));
+    const QCommandLineOption help = p.addHelpOption();
+    const QCommandLineOption version = p.addVersionOption();
+    const QCommandLineOption list(QStringList{QStringLiteral("list-examples")},
+                                  tr("List the built-in textbook examples."));
+    const QCommandLineOption example(
+        QStringList{QStringLiteral("example")},
+        tr("Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts)."), tr("ID"));
+    const QCommandLineOption scenario(QStringList{QStringLiteral("scenario")},
+                                      tr("Use the scenario file FILE (JSON)."), tr("FILE"));
+    const QCommandLineOption report(QStringList{QStringLiteral("report")},
+                                    tr("Print the report as json or text, then exit."), tr("FORMAT"));
+    const QCommandLineOption exportCharts(QStringList{QStringLiteral("export-charts")},
+                                          tr("Write every chart into DIR without a window, then exit."),
+                                          tr("DIR"));
+    const QCommandLineOption size(QStringList{QStringLiteral("size")},
+                                  tr("Size of exported charts in pixels (default 1200x800)."), tr("WxH"));
+    const QCommandLineOption format(QStringList{QStringLiteral("format")},
+                                    tr("Format of exported charts: png, svg or csv (default png)."),
+                                    tr("FORMAT"));
+    const QCommandLineOption language(QStringList{QStringLiteral("language")},
+                                      tr("Language of the window, reports and charts: cs or en."),
+                                      tr("LANG"));
+    const QCommandLineOption screenshot(
+        QStringList{QStringLiteral("screenshot")},
+        tr("Render the whole window offscreen into the PNG file FILE, then exit."), tr("FILE"));
+    p.addOptions({list, example, scenario, report, exportCharts, screenshot, size, format, language});
+    p.addPositionalArgument(QStringLiteral("file"), tr("A scenario file to open."), tr("[file]"));
+
+    ParseOutcome out;
+    if (!p.parse(arguments)) {
+        out.error = p.errorText();
+        return out;
+    }
+    if (p.isSet(help)) {
+        out.output = p.helpText();
+        out.job = Job{Job::Kind::Help};
+        return out;
+    }
+    if (p.isSet(version)) {
+        out.output =
+            QCoreApplication::applicationName() + u' ' + QCoreApplication::applicationVersion() + u'\n';
+        out.job = Job{Job::Kind::Version};
+        return out;
+    }
+    Job job;
+    if (p.isSet(language)) {
+        job.language = p.value(language);
+        if (job.language != u"cs" && job.language != u"en") {
+            out.error = tr("--language: must be cs or en, not '%1'").arg(job.language);
+            return out;
+        }
+    }
+    if (p.isSet(list)) {
+        job.kind = Job::Kind::ListExamples;
+        out.job = job;
+        return out;
+    }
+    const QStringList positional = p.positionalArguments();
+    if (positional.size() > 1) {
+        out.error = tr("only one scenario file can be given, not %1").arg(positional.size());
+        return out;
+    }
+    if (p.isSet(example) && (p.isSet(scenario) || !positional.isEmpty())) {
+        out.error = tr("--example and a scenario file exclude each other");
+        return out;
+    }
+    if (p.isSet(scenario) && !positional.isEmpty()) {
+        out.error = tr("--scenario and a positional file exclude each other");
+        return out;
+    }
+    job.scenarioPath = p.isSet(scenario) ? p.value(scenario) : positional.value(0);
+    if (p.isSet(example)) {
+        job.exampleId = p.value(example);
+        const bool all = job.exampleId == u"all";
+        if (!all && !model::textbookExample(job.exampleId.toStdString())) {
+            out.error =
+                tr("--example: unknown example '%1'; the examples are 4.1, 4.2 and 4.3").arg(job.exampleId);
+            return out;
+        }
+        if (all && !p.isSet(exportCharts)) {
+            out.error = tr("--example all goes only with --export-charts");
+            return out;
+        }
+    }
+    if (p.isSet(size)) {
+        static const QRegularExpression wxh(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+        const auto m = wxh.match(p.value(size));
+        const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
+        const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
+        if (w < 16 || h < 16 || w > 10000 || h > 10000) {
+            out.error = tr("--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'")
+                            .arg(p.value(size));
+            return out;
+        }
+        job.size = QSize(w, h);
+    }
+    if (p.isSet(format)) {
+        job.format = p.value(format);
+        if (job.format != u"png" && job.format != u"svg" && job.format != u"csv") {
+            out.error = tr("--format: must be png, svg or csv, not '%1'").arg(job.format);
+            return out;
+        }
+    }
+    if (p.isSet(report)) {
+        job.reportFormat = p.value(report);
+        if (job.reportFormat != u"json" && job.reportFormat != u"text") {
+            out.error = tr("--report: must be json or text, not '%1'").arg(job.reportFormat);
+            return out;
+        }
+    }
+    const bool hasInput = !job.exampleId.isEmpty() || !job.scenarioPath.isEmpty();
+    if (p.isSet(screenshot)) {
+        job.screenshotPath = p.value(screenshot);
+        job.kind = Job::Kind::Screenshot;
+        if (!p.isSet(size))
+            job.size = QSize(1400, 900);
+        out.job = job;
+        return out;
+    }
+    if (p.isSet(exportCharts)) {
+        job.exportDir = p.value(exportCharts);
+        if (!hasInput) {
+            out.error = tr("--export-charts needs --example or --scenario");
+            return out;
+        }
+        job.kind = Job::Kind::ExportCharts;
+    } else if (p.isSet(report)) {
+        if (!hasInput) {
+            out.error = tr("--report needs --example or --scenario");
+            return out;
+        }
+        job.kind = Job::Kind::Report;
+    } else if ((p.isSet(size) || p.isSet(format))) {
+        out.error = tr("--size and --format go only with --export-charts or --screenshot");
+        return out;
+    }
+    out.job = job;
+    return out;
+}
+
+} // namespace ascent::app

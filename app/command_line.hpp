@@ -1,0 +1,42 @@
+#pragma once
+// The command line of `ascent`: what to do, parsed and checked before anything runs.
+#include <QCoreApplication>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace ascent::app {
+
+struct Job {
+    enum class Kind { Window, ListExamples, Report, ExportCharts, Screenshot, Help, Version };
+    Kind kind = Kind::Window;
+    QString exampleId;                      ///< "4.1", "4.2", "4.3" or "all"
+    QString scenarioPath;                   ///< --scenario FILE, or the positional file
+    QString reportFormat;                   ///< "json" | "text" (empty: no report)
+    QString exportDir;                      ///< --export-charts DIR
+    QString screenshotPath;                 ///< --screenshot FILE (PNG of the whole window, offscreen)
+    QSize size{1200, 800};                  ///< --size WxH
+    QString format = QStringLiteral("png"); ///< --format png|svg|csv
+    QString language;                       ///< --language cs|en (empty: the system's)
+};
+
+struct ParseOutcome {
+    std::optional<Job> job;
+    QString error;  ///< one translated line; exit status 2
+    QString output; ///< --help / --version text
+};
+
+class CommandLine {
+    Q_DECLARE_TR_FUNCTIONS(CommandLine)
+public:
+    static ParseOutcome parse(const QStringList& arguments);
+    /// Peeks at raw arguments before any QCoreApplication exists: does this run need widgets?
+    static bool needsWidgets(int argc, char** argv);
+    static QString languageArgument(int argc, char** argv);
+    /// Peeks at raw arguments: does this run open the window (no headless option given)?
+    static bool wantsWindow(int argc, char** argv);
+};
+
+} // namespace ascent::app

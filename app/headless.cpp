@@ -1,0 +1,133 @@
+#include "headless.hpp"
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/messages.hpp>
+#include <ascent/ui/report.hpp>
+#include <ascent/ui/scenario_file.hpp>
+
+#include <QDir>
+#include <QImage>
+#include <QJsonDocument>
+#include <QPixmap>
+#include <QTextStream>
+#include <QWidget>
+
+#include <cstdio>
+
+namespace ascent::app {
+
+namespace {
+
+class Headless {
+    Q_DECLARE_TR_FUNCTIONS(Headless)
+public:
+    static int fail(const QString& message) {
+        QTextStream(stderr) << "ascent: " << message << '\n';
+        return 2;
+    }
+};
+
+struct Loaded {
+    model::Scenario scenario;
+    std::optional<std::string> exampleId;
+    QStringList warnings;
+};
+
+/// The scenario of the job, or an error line.
+std::optional<Loaded> load(const Job& job, const QString& exampleId, QString& error) {
+    Loaded l;
+    if (!exampleId.isEmpty()) {
+        const auto e = model::textbookExample(exampleId.toStdString());
+        l.scenario = e->scenario;
+        l.exampleId = e->id;
+        return l;
+    }
+    ui::ScenarioReadResult r = ui::ScenarioFile::read(job.scenarioPath);
+    if (!r.scenario) {
+        error = r.error;
+        return std::nullopt;
+    }
+    l.scenario = *r.scenario;
+    l.warnings = r.warnings;
+    return l;
+}
+
+int listExamples() {
+    QTextStream out(stdout);
+    for (const model::TextbookExample& e : model::textbookExamples())
+        out << QString::fromStdString(e.id) << '\t' << ui::Report::exampleTitle(e.id) << '\n';
+    return 0;
+}
+
+} // namespace
+
+int saveScreenshot(QWidget& window, const Job& job) {
+    window.setAttribute(Qt::WA_DontShowOnScreen, true);
+    window.resize(job.size);
+    window.show();
+    QCoreApplication::processEvents();
+    const QImage image = window.grab().toImage();
+    if (image.isNull() || !image.save(job.screenshotPath, "PNG"))
+        return Headless::fail(Headless::tr("%1: cannot be written").arg(job.screenshotPath));
+    return 0;
+}
+
+int runHeadless(const Job& job) {
+    if (job.kind == Job::Kind::ListExamples)
+        return listExamples();
+
+    QStringList ids;
+    if (job.exampleId == u"all")
+        for (const model::TextbookExample& e : model::textbookExamples())
+            ids << QString::fromStdString(e.id);
+    else
+        ids << job.exampleId; // empty for a scenario file
+
+    if (job.kind == Job::Kind::ExportCharts) {
+        QString error;
+        if (!ui::prepareOutputFolder(job.exportDir, &error))
+            return Headless::fail(error);
+    }
+
+    // Solve everything first: an invalid input prints nothing on stdout and writes no file.
+    struct Solved {
+        Loaded loaded;
+        model::Solution solution;
+    };
+    std::vector<Solved> solved;
+    for (const QString& id : ids) {
+        QString error;
+        auto loaded = load(job, id, error);
+        if (!loaded)
+            return Headless::fail(error);
+        model::Solution solution = model::solve(loaded->scenario);
+        if (!solution.ok())
+            return Headless::fail(ui::Messages::describe(solution.errors.front()));
+        for (const QString& w : loaded->warnings)
+            QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
+        solved.push_back({std::move(*loaded), std::move(solution)});
+    }
+
+    for (const Solved& s : solved) {
+        const ui::ReportInput input{s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings};
+        if (job.kind == Job::Kind::ExportCharts) {
+            QString dir = job.exportDir;
+            if (job.exampleId == u"all")
+                dir = QDir(job.exportDir).filePath(QString::fromStdString(*s.loaded.exampleId));
+            QString error;
+            ui::ExportOptions options{job.size, job.format};
+            if (!ui::exportAll(input, dir, options, &error))
+                return Headless::fail(error);
+        }
+        if (job.reportFormat == u"json") {
+            QTextStream(stdout) << QJsonDocument(ui::Report::json(input)).toJson(QJsonDocument::Indented);
+        } else if (job.reportFormat == u"text") {
+            QTextStream(stdout) << ui::Report::text(input);
+        }
+    }
+    return 0;
+}
+
+} // namespace ascent::app

@@ -1,0 +1,75 @@
+// ascent: the window, or a headless job (report, chart export) chosen on the command line.
+#include "command_line.hpp"
+#include "headless.hpp"
+
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/main_window.hpp>
+
+#include <QApplication>
+#include <QSettings>
+#include <QTextStream>
+
+#include <memory>
+
+namespace {
+/// Headless runs keep stderr for their own one-line messages: Qt's diagnostics (a missing runtime folder,
+/// font set-up) are dropped unless ASCENT_DEBUG is set.
+void quietMessages(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (type == QtFatalMsg || qEnvironmentVariableIsSet("ASCENT_DEBUG"))
+        QTextStream(stderr) << qFormatLogMessage(type, context, message) << '\n';
+}
+
+bool hasDisplay() {
+    return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
+           qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace ascent;
+    const bool widgets = app::CommandLine::needsWidgets(argc, argv);
+    const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);
+    if (!opensWindow) {
+        qInstallMessageHandler(quietMessages);
+        if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen"); // exports draw without a display
+    } else if (!hasDisplay()) {
+        QTextStream(stderr) << "ascent: no display found; --report and --export-charts work without one\n";
+        return 2;
+    }
+    std::unique_ptr<QCoreApplication> application =
+        widgets ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("Ascent"));
+    QCoreApplication::setApplicationName(QStringLiteral("ascent"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ASCENT_VERSION));
+
+    // The language first, so that even --help and errors speak it.
+    QString language = app::CommandLine::languageArgument(argc, argv);
+    if (language.isEmpty())
+        language = QSettings().value(QStringLiteral("language"), ui::Language::systemDefault()).toString();
+    ui::Language::apply(language);
+
+    const app::ParseOutcome parsed = app::CommandLine::parse(QCoreApplication::arguments());
+    if (!parsed.job) {
+        QTextStream(stderr) << "ascent: " << parsed.error << '\n';
+        return 2;
+    }
+    const app::Job& job = *parsed.job;
+    if (!parsed.output.isEmpty()) {
+        QTextStream(stdout) << parsed.output;
+        return 0;
+    }
+    if (job.kind != app::Job::Kind::Window && job.kind != app::Job::Kind::Screenshot)
+        return app::runHeadless(job);
+
+    QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
+    ui::MainWindow window;
+    if (!job.scenarioPath.isEmpty())
+        window.openFile(job.scenarioPath);
+    else if (!job.exampleId.isEmpty())
+        window.openExample(job.exampleId);
+    if (job.kind == app::Job::Kind::Screenshot)
+        return app::saveScreenshot(window, job);
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,84 @@
+#pragma once
+// A scenario as a person gives it: every key of the scenario file, in SI units, nothing derived.
+#include "ascent/model/units.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ascent::model {
+
+enum class GravityModel { None, Constant, InverseSquare };
+enum class AtmosphereModel { None, Us1976 };
+
+/// One row of a drag table: C_D at a Mach number.
+struct MachDrag {
+    double mach = 0.0;
+    double dragCoefficient = 0.0;
+    bool operator==(const MachDrag&) const = default;
+};
+
+/// One stage as entered: its mass either as (empty, propellant) or as (stage mass, ε); its propulsion as
+/// Isp in m/s, Isp in seconds, or thrust (which needs the mass flow). Unset keys stay empty.
+struct StageInput {
+    std::optional<double> emptyMass;       ///< mE [kg]  "empty_mass"
+    std::optional<double> propellantMass;  ///< mP [kg]  "propellant_mass"
+    std::optional<double> stageMass;       ///< m_i = mE + mP [kg]  "stage_mass"
+    std::optional<double> structuralRatio; ///< ε [1]  "structural_ratio"
+    std::optional<double> isp;             ///< Isp = W_ef [m/s]  "isp"
+    std::optional<double> ispSeconds;      ///< Isp [s]  "isp_seconds"
+    std::optional<double> thrust;          ///< F [N]  "thrust"
+    std::optional<double> massFlow;        ///< ṁP [kg/s]  "mass_flow"
+    std::optional<double> dragCoefficient; ///< C_D [1]  "drag_coefficient" (a number)
+    std::vector<MachDrag> dragTable;       ///< C_D(M)  "drag_coefficient" (a table)
+    std::optional<double> referenceArea;   ///< S [m²]  "reference_area"
+    std::optional<double> nozzleExitArea;  ///< Se [m²]  "nozzle_exit_area"
+    bool operator==(const StageInput&) const = default;
+};
+
+/// Gravity turn: vertical until `time`, then the flight-path angle is set and follows (4.56).
+struct PitchOver {
+    double time = 0.0;
+    double flightPathAngleDeg = 90.0;
+    bool operator==(const PitchOver&) const = default;
+};
+
+struct Scenario {
+    std::string title;
+    GravityModel gravity = GravityModel::Constant;
+    double g0 = standardGravity;
+    double earthRadius = earthMeanRadius;
+    AtmosphereModel atmosphere = AtmosphereModel::None;
+    double payloadMass = 0.0;         ///< mPL [kg]
+    std::optional<double> launchMass; ///< m0 [kg], only with one stage given by ε (Example 4.1)
+    std::vector<StageInput> stages;   ///< from the first (lowest) stage up
+    std::optional<PitchOver> pitchOver;
+    int samples = 1000; ///< points per sampled curve
+    bool operator==(const Scenario&) const = default;
+};
+
+/// One stage resolved to the numbers the physics needs.
+struct Stage {
+    double emptyMass = 0.0;         ///< mE [kg]
+    double propellantMass = 0.0;    ///< mP [kg]
+    double isp = 0.0;               ///< Isp = W_ef [m/s]
+    std::optional<double> massFlow; ///< ṁP [kg/s]; without it nothing time-dependent is defined
+    std::optional<double> dragCoefficient;
+    std::vector<MachDrag> dragTable;
+    std::optional<double> referenceArea;
+    std::optional<double> nozzleExitArea;
+    double stageMass() const { return emptyMass + propellantMass; }
+    /// F = Isp · ṁP (4.21, 4.65), where the mass flow is known.
+    std::optional<double> thrust() const {
+        return massFlow ? std::optional<double>(isp * *massFlow) : std::nullopt;
+    }
+    bool operator==(const Stage&) const = default;
+};
+
+struct Vehicle {
+    double payloadMass = 0.0;
+    std::vector<Stage> stages;
+    bool operator==(const Vehicle&) const = default;
+};
+
+} // namespace ascent::model

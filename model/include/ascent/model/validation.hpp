@@ -1,0 +1,48 @@
+#pragma once
+// Rules the physics imposes on a scenario. The model reports a broken rule as a code with the field it
+// concerns; ui/ and app/ turn it into translated words.
+#include <string>
+#include <vector>
+
+namespace ascent::model {
+
+enum class Rule {
+    Finite,                     ///< the value is a finite number (not NaN, not inf)
+    Positive,                   ///< the value is > 0
+    NonNegative,                ///< the value is >= 0
+    AtMost,                     ///< the value is <= limit (a documented maximum)
+    OpenUnitInterval,           ///< 0 < value < 1 (ε)
+    PropellantBelowStageMass,   ///< propellant mass < stage mass (empty mass > 0)
+    PayloadBelowLaunchMass,     ///< payload mass < launch mass
+    MassFlowRequired,           ///< thrust needs a mass flow to give Isp
+    LiftOff,                    ///< thrust >= weight at lift-off (value = thrust, limit = weight)
+    AtLeastOneStage,            ///< the vehicle has a stage
+    TooManyStages,              ///< more stages than maxStages
+    MassMissing,                ///< a stage needs (empty, propellant) or (stage mass, ε)
+    MassConflict,               ///< both forms of the stage mass were given
+    PropulsionMissing,          ///< a stage needs isp, isp_seconds or thrust
+    PropulsionConflict,         ///< more than one of isp, isp_seconds, thrust
+    LaunchMassNeedsSingleStage, ///< launch_mass only with one stage given by ε
+    Increasing,                 ///< table rows in increasing order (value after limit)
+};
+
+/// One broken rule: the field path (JSON-style, e.g. "stages[1].structural_ratio"), the rule, the offending
+/// value and the limit it broke where there is one.
+struct Issue {
+    std::string field;
+    Rule rule = Rule::Finite;
+    double value = 0.0;
+    double limit = 0.0;
+    bool operator==(const Issue&) const = default;
+};
+
+using Issues = std::vector<Issue>;
+
+/// The documented maximum number of stages.
+inline constexpr int maxStages = 8;
+/// The documented maximum of any mass [kg] and of Isp [m/s]; larger numbers are typing errors.
+inline constexpr double maxMass = 1e9;
+inline constexpr double maxExhaustVelocity = 1e5;
+inline constexpr double maxThrust = 1e10;
+
+} // namespace ascent::model

@@ -1,0 +1,49 @@
+#pragma once
+// Vertical ascent in closed form, constant g (the book's model) or no gravity, (4.96–4.110).
+
+namespace ascent::model {
+
+/// State at the start of a burn.
+struct AscentState {
+    double time = 0.0;
+    double velocity = 0.0;
+    double altitude = 0.0;
+};
+
+/// One burn: a rocket of launch mass m0 burning at ṁP with Isp, under gravity g (0 for none).
+struct Burn {
+    double launchMass = 0.0;
+    double massFlow = 0.0;
+    double isp = 0.0;
+    double gravity = 0.0;
+};
+
+/// V(τ) = V0 + Isp ln(m0 / (m0 − ṁP τ)) − g τ, τ the time since ignition, (4.96, 4.97).
+double burnVelocity(const Burn& burn, const AscentState& start, double tau);
+
+/// h(τ) = h0 + V0 τ + (Isp/ṁP)[m ln(m/m0) + ṁP τ] − ½ g τ², m = m0 − ṁP τ, (4.102, 4.103).
+/// The V0 τ term is the height gained from the velocity the burn starts with (the book omits it in
+/// Example 4.2 l; see the erratum).
+double burnAltitude(const Burn& burn, const AscentState& start, double tau);
+
+/// Burnout velocity of one stage from rest, (4.100): V_f = Isp ln μ − g (mf/ṁP)(μ − 1).
+double burnoutVelocity(double isp, double massRatio, double burnoutMass, double massFlow, double gravity);
+
+/// Burnout altitude of one stage from rest, (4.104).
+double burnoutAltitude(double isp, double massRatio, double burnoutMass, double massFlow, double gravity);
+
+/// Apogee of one stage from rest, closed form (4.109):
+/// h_max = Isp (mf/ṁP)(μ − 1 − μ ln μ) + (Isp ln μ)² / (2 g).
+double apogeeAltitude(double isp, double massRatio, double burnoutMass, double massFlow, double gravity);
+
+/// Time of apogee of one stage from rest, (4.108): t_max = (Isp / g) ln μ.
+double apogeeTime(double isp, double massRatio, double gravity);
+
+/// Coasting flight after burnout, (4.105–4.107).
+double coastVelocity(const AscentState& burnout, double gravity, double sinceBurnout);
+double coastAltitude(const AscentState& burnout, double gravity, double sinceBurnout);
+
+/// Apogee by the energy method, (4.110): h_max = V_f² / (2 g) + h_f.
+double apogeeByEnergy(const AscentState& burnout, double gravity);
+
+} // namespace ascent::model

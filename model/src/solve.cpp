@@ -1,0 +1,374 @@
+#include "ascent/model/solution.hpp"
+
+#include "ascent/model/rocket_equation.hpp"
+#include "ascent/model/vertical_ascent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace ascent::model {
+
+namespace {
+
+std::string stageField(std::size_t i, const char* key) {
+    return "stages[" + std::to_string(i) + "]." + key;
+}
+
+/// Checks an optional number: finite, in range. Returns whether it is usable.
+bool checkNumber(Issues& issues, const std::string& field, const std::optional<double>& value, Rule rule,
+                 double maximum) {
+    if (!value)
+        return true;
+    const double x = *value;
+    if (!std::isfinite(x)) {
+        issues.push_back({field, Rule::Finite, 0.0, 0.0});
+        return false;
+    }
+    const bool ok = rule == Rule::Positive           ? x > 0.0
+                    : rule == Rule::NonNegative      ? x >= 0.0
+                    : rule == Rule::OpenUnitInterval ? (x > 0.0 && x < 1.0)
+                                                     : true;
+    if (!ok) {
+        issues.push_back({field, rule, x, 0.0});
+        return false;
+    }
+    if (x > maximum) {
+        issues.push_back({field, Rule::AtMost, x, maximum});
+        return false;
+    }
+    return true;
+}
+
+bool checkNumber(Issues& issues, const std::string& field, double value, Rule rule, double maximum) {
+    return checkNumber(issues, field, std::optional<double>(value), rule, maximum);
+}
+
+/// The masses of stage i, from whichever form was given.
+bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+    const StageInput& in = sc.stages[i];
+    bool ok = checkNumber(issues, stageField(i, "empty_mass"), in.emptyMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, stageField(i, "propellant_mass"), in.propellantMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, stageField(i, "stage_mass"), in.stageMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, stageField(i, "structural_ratio"), in.structuralRatio, Rule::OpenUnitInterval,
+                      1.0);
+    if (!ok)
+        return false;
+
+    if (sc.launchMass) {
+        const bool single = sc.stages.size() == 1 && in.structuralRatio && !in.stageMass && !in.emptyMass &&
+                            !in.propellantMass;
+        if (!single) {
+            issues.push_back({"launch_mass", Rule::LaunchMassNeedsSingleStage, *sc.launchMass, 0.0});
+            return false;
+        }
+        if (!(*sc.launchMass > sc.payloadMass)) {
+            issues.push_back({"launch_mass", Rule::PayloadBelowLaunchMass, *sc.launchMass, sc.payloadMass});
+            return false;
+        }
+        const double stage = *sc.launchMass - sc.payloadMass;
+        out.emptyMass = *in.structuralRatio * stage; // (4.82)
+        out.propellantMass = stage - out.emptyMass;  // (4.73); Example 4.1 a)
+        return true;
+    }
+    if (in.emptyMass && in.propellantMass) {
+        if (in.stageMass || in.structuralRatio) {
+            issues.push_back({stageField(i, in.stageMass ? "stage_mass" : "structural_ratio"),
+                              Rule::MassConflict, 0.0, 0.0});
+            return false;
+        }
+        out.emptyMass = *in.emptyMass;
+        out.propellantMass = *in.propellantMass;
+        return true;
+    }
+    if (in.stageMass && in.structuralRatio && !in.emptyMass && !in.propellantMass) {
+        out.emptyMass = *in.structuralRatio * *in.stageMass; // (4.82)
+        out.propellantMass = *in.stageMass - out.emptyMass;
+        return true;
+    }
+    if (in.stageMass && in.propellantMass && !in.emptyMass && !in.structuralRatio) {
+        if (!(*in.propellantMass < *in.stageMass)) {
+            issues.push_back({stageField(i, "propellant_mass"), Rule::PropellantBelowStageMass,
+                              *in.propellantMass, *in.stageMass});
+            return false;
+        }
+        out.propellantMass = *in.propellantMass;
+        out.emptyMass = *in.stageMass - *in.propellantMass;
+        return true;
+    }
+    const bool any = in.emptyMass || in.propellantMass || in.stageMass || in.structuralRatio;
+    const char* missing = !any                                                  ? "stage_mass"
+                          : in.emptyMass && !in.propellantMass                  ? "propellant_mass"
+                          : in.propellantMass && !in.emptyMass && !in.stageMass ? "empty_mass"
+                          : in.stageMass && !in.structuralRatio                 ? "structural_ratio"
+                                                                                : "stage_mass";
+    issues.push_back({stageField(i, missing),
+                      (in.emptyMass && in.stageMass) ? Rule::MassConflict : Rule::MassMissing, 0.0, 0.0});
+    return false;
+}
+
+/// Isp and mass flow of stage i: Isp in m/s, in seconds (× g0), or thrust / mass flow (4.65).
+bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+    const StageInput& in = sc.stages[i];
+    bool ok = checkNumber(issues, stageField(i, "isp"), in.isp, Rule::Positive, maxExhaustVelocity);
+    ok &= checkNumber(issues, stageField(i, "isp_seconds"), in.ispSeconds, Rule::Positive,
+                      maxExhaustVelocity / standardGravity);
+    ok &= checkNumber(issues, stageField(i, "thrust"), in.thrust, Rule::Positive, maxThrust);
+    ok &= checkNumber(issues, stageField(i, "mass_flow"), in.massFlow, Rule::Positive, maxMass);
+    if (!ok)
+        return false;
+    const int given = int(in.isp.has_value()) + int(in.ispSeconds.has_value()) + int(in.thrust.has_value());
+    if (given == 0) {
+        issues.push_back({stageField(i, "isp"), Rule::PropulsionMissing, 0.0, 0.0});
+        return false;
+    }
+    if (given > 1) {
+        issues.push_back({stageField(i, in.isp ? (in.ispSeconds ? "isp_seconds" : "thrust") : "thrust"),
+                          Rule::PropulsionConflict, 0.0, 0.0});
+        return false;
+    }
+    out.massFlow = in.massFlow;
+    if (in.isp) {
+        out.isp = *in.isp;
+    } else if (in.ispSeconds) {
+        out.isp = *in.ispSeconds * standardGravity; // Isp[m/s] = Isp[s] · g0
+    } else {
+        if (!in.massFlow) {
+            issues.push_back({stageField(i, "mass_flow"), Rule::MassFlowRequired, 0.0, 0.0});
+            return false;
+        }
+        out.isp = *in.thrust / *in.massFlow; // (4.65)
+        if (!checkNumber(issues, stageField(i, "thrust"), out.isp, Rule::Positive, maxExhaustVelocity))
+            return false;
+    }
+    return true;
+}
+
+bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+    const StageInput& in = sc.stages[i];
+    bool ok =
+        checkNumber(issues, stageField(i, "drag_coefficient"), in.dragCoefficient, Rule::NonNegative, 100.0);
+    ok &= checkNumber(issues, stageField(i, "reference_area"), in.referenceArea, Rule::Positive, 1e4);
+    ok &= checkNumber(issues, stageField(i, "nozzle_exit_area"), in.nozzleExitArea, Rule::Positive, 1e4);
+    for (std::size_t k = 0; k < in.dragTable.size(); ++k) {
+        const std::string row = stageField(i, "drag_coefficient") + "[" + std::to_string(k) + "]";
+        ok &= checkNumber(issues, row + "[0]", in.dragTable[k].mach, Rule::NonNegative, 100.0);
+        ok &= checkNumber(issues, row + "[1]", in.dragTable[k].dragCoefficient, Rule::NonNegative, 100.0);
+        if (k > 0 && !(in.dragTable[k].mach > in.dragTable[k - 1].mach)) {
+            issues.push_back({row + "[0]", Rule::Increasing, in.dragTable[k].mach, in.dragTable[k - 1].mach});
+            ok = false;
+        }
+    }
+    out.dragCoefficient = in.dragCoefficient;
+    out.dragTable = in.dragTable;
+    out.referenceArea = in.referenceArea;
+    out.nozzleExitArea = in.nozzleExitArea;
+    return ok;
+}
+
+double gravityOf(const Scenario& sc) {
+    return sc.gravity == GravityModel::None ? 0.0 : sc.g0;
+}
+
+/// Closed-form vertical flight: burnout states per stage, then the curves with the exact events.
+void flyClosedForm(const Scenario& sc, Solution& s) {
+    const double g = gravityOf(sc);
+    const std::size_t n = s.stages.size();
+    AscentState state;
+    for (std::size_t i = 0; i < n; ++i) {
+        StageResult& st = s.stages[i];
+        const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
+        st.ignitionTime = state.time;
+        const double tau = *st.burnTime;
+        AscentState next{state.time + tau, burnVelocity(burn, state, tau), burnAltitude(burn, state, tau)};
+        st.burnoutTime = next.time;
+        st.burnoutVelocity = next.velocity;
+        st.burnoutAltitude = next.altitude;
+        s.curves.events.push_back(
+            {FlightEventKind::Burnout, int(i), next.time, next.velocity, next.altitude});
+        state = next;
+    }
+    s.burnoutTime = state.time;
+    s.burnoutVelocity = state.velocity;
+    s.burnoutAltitude = state.altitude;
+    s.losses = Losses{s.idealVelocity - state.velocity, 0.0, 0.0}; // (4.70, 4.72) with sin γ = 1
+
+    double end = state.time;
+    if (g > 0.0 && state.velocity > 0.0) {
+        s.apogeeTime = state.time + state.velocity / g; // (4.105) at V = 0
+        s.apogeeAltitude = apogeeByEnergy(state, g);    // (4.110)
+        end = *s.apogeeTime;
+        s.curves.events.push_back({FlightEventKind::Apogee, -1, end, 0.0, *s.apogeeAltitude});
+        if (n == 1)
+            s.apogeeAltitudeClosedForm =
+                apogeeAltitude(s.stages[0].isp, s.stages[0].ratios.massRatio, s.stages[0].ratios.burnoutMass,
+                               *s.stages[0].massFlow, g); // (4.109)
+    } else if (g == 0.0) {
+        end = state.time * 1.25; // no apogee without gravity: show a stretch of coasting
+    }
+
+    const int samples = std::clamp(sc.samples, 2, 1'000'000);
+    std::vector<double> times;
+    times.reserve(std::size_t(samples) + n + 1);
+    for (int k = 0; k < samples; ++k)
+        times.push_back(end * k / (samples - 1));
+    for (const FlightEvent& e : s.curves.events)
+        times.push_back(e.time);
+    std::sort(times.begin(), times.end());
+    times.erase(
+        std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a <= 1e-12 * end; }),
+        times.end());
+
+    auto& c = s.curves;
+    c.time.reserve(times.size());
+    c.velocity.reserve(times.size());
+    c.altitude.reserve(times.size());
+    c.phase.reserve(times.size());
+    AscentState start;
+    std::size_t stage = 0;
+    for (double t : times) {
+        while (stage < n && t > *s.stages[stage].burnoutTime + 1e-12 * end) {
+            start = {*s.stages[stage].burnoutTime, *s.stages[stage].burnoutVelocity,
+                     *s.stages[stage].burnoutAltitude};
+            ++stage;
+        }
+        double v, h;
+        if (stage < n) {
+            const StageResult& st = s.stages[stage];
+            const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
+            const double tau = std::clamp(t - start.time, 0.0, *st.burnTime);
+            v = burnVelocity(burn, start, tau);
+            h = burnAltitude(burn, start, tau);
+        } else {
+            v = coastVelocity(start, g, t - start.time);
+            h = coastAltitude(start, g, t - start.time);
+        }
+        c.time.push_back(t);
+        c.velocity.push_back(v);
+        c.altitude.push_back(h);
+        c.phase.push_back(stage < n ? int(stage) : -1);
+    }
+}
+
+bool finite(const std::optional<double>& x) {
+    return !x || std::isfinite(*x);
+}
+
+bool allFinite(const Solution& s) {
+    bool ok = std::isfinite(s.idealVelocity) && std::isfinite(s.launchMass) && finite(s.burnoutVelocity) &&
+              finite(s.burnoutAltitude) && finite(s.apogeeAltitude) && finite(s.apogeeTime) &&
+              finite(s.apogeeAltitudeClosedForm) && finite(s.singleStageIdealVelocity);
+    for (const StageResult& r : s.stages)
+        ok = ok && std::isfinite(r.idealVelocity) && std::isfinite(r.ratios.massRatio) &&
+             finite(r.burnTime) && finite(r.burnoutVelocity) && finite(r.burnoutAltitude) &&
+             finite(r.thrustToWeight);
+    for (double x : s.curves.velocity)
+        ok = ok && std::isfinite(x);
+    for (double x : s.curves.altitude)
+        ok = ok && std::isfinite(x);
+    for (const StagingPoint& p : s.stagingCurve)
+        ok = ok && std::isfinite(p.idealVelocity);
+    if (s.optimalStaging)
+        ok = ok && std::isfinite(s.optimalStaging->idealVelocity);
+    return ok;
+}
+
+} // namespace
+
+Vehicle resolve(const Scenario& sc, Issues& issues) {
+    Vehicle v;
+    checkNumber(issues, "payload_mass", sc.payloadMass, Rule::NonNegative, maxMass);
+    checkNumber(issues, "launch_mass", sc.launchMass, Rule::Positive, maxMass);
+    if (sc.gravity != GravityModel::None)
+        checkNumber(issues, "g0", sc.g0, Rule::Positive, 1e3);
+    if (sc.gravity == GravityModel::InverseSquare)
+        checkNumber(issues, "earth_radius", sc.earthRadius, Rule::Positive, 1e9);
+    if (sc.pitchOver) {
+        checkNumber(issues, "pitch_over.time", sc.pitchOver->time, Rule::NonNegative, 1e7);
+        checkNumber(issues, "pitch_over.flight_path_angle_deg", sc.pitchOver->flightPathAngleDeg,
+                    Rule::Positive, 90.0);
+    }
+    if (sc.stages.empty())
+        issues.push_back({"stages", Rule::AtLeastOneStage, 0.0, 1.0});
+    if (sc.stages.size() > std::size_t(maxStages))
+        issues.push_back({"stages", Rule::TooManyStages, double(sc.stages.size()), double(maxStages)});
+    if (!issues.empty())
+        return v;
+    v.payloadMass = sc.payloadMass;
+    for (std::size_t i = 0; i < sc.stages.size(); ++i) {
+        Stage stage;
+        bool ok = resolveMasses(sc, i, stage, issues);
+        ok &= resolvePropulsion(sc, i, stage, issues);
+        ok &= resolveAerodynamics(sc, i, stage, issues);
+        if (ok)
+            v.stages.push_back(stage);
+    }
+    // A vehicle of nothing but propellant never burns out: mf = 0 makes μ infinite.
+    if (issues.empty() && v.payloadMass + v.stages.back().emptyMass <= 0.0)
+        issues.push_back({"payload_mass", Rule::Positive, 0.0, 0.0});
+    return v;
+}
+
+Solution solve(const Scenario& sc) {
+    Solution s;
+    s.gravity = sc.gravity;
+    s.g0 = sc.g0;
+    s.vehicle = resolve(sc, s.errors);
+    if (!s.ok())
+        return s;
+    const Vehicle& v = s.vehicle;
+    const std::size_t n = v.stages.size();
+    const auto m0 = subRocketLaunchMasses(v);
+
+    s.timed = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Stage& stage = v.stages[i];
+        StageResult r;
+        r.budget = {stage.emptyMass, stage.propellantMass, m0[i] - stage.stageMass()}; // (4.88)
+        r.ratios = ratiosOf(r.budget);
+        r.isp = stage.isp;
+        r.idealVelocity = idealVelocity(stage.isp, r.ratios.launchMass, r.ratios.burnoutMass); // (4.8)
+        r.massFlow = stage.massFlow;
+        r.thrust = stage.thrust();
+        if (stage.massFlow) {
+            r.burnTime = stage.propellantMass / *stage.massFlow; // (4.99)
+            r.thrustToWeight = *r.thrust / (r.ratios.launchMass * sc.g0);
+        } else {
+            s.timed = false;
+        }
+        s.idealVelocity += r.idealVelocity; // (4.13)
+        s.stages.push_back(r);
+    }
+    s.launchMass = m0.front();
+    s.finalMass = s.stages.back().ratios.burnoutMass;
+
+    if (sc.gravity != GravityModel::None && s.stages.front().thrust) {
+        const double weight = s.launchMass * sc.g0;
+        if (*s.stages.front().thrust < weight) {
+            const bool byThrust = sc.stages.front().thrust.has_value();
+            s.errors.push_back({byThrust ? "stages[0].thrust" : "stages[0].mass_flow", Rule::LiftOff,
+                                *s.stages.front().thrust, weight});
+            return s;
+        }
+    }
+
+    if (auto one = singleStageEquivalent(v))
+        s.singleStageIdealVelocity = idealVelocity(*one);
+    if (n >= 2) {
+        s.optimalStaging = optimalStaging(v);
+        s.stagingCurve = stagingSweep(v, std::clamp(sc.samples, 2, 100'000));
+    }
+
+    if (s.timed) {
+        flyClosedForm(sc, s);
+    } else if (sc.gravity == GravityModel::None) {
+        s.burnoutVelocity = s.idealVelocity; // no losses without gravity and drag (4.70)
+        s.losses = Losses{};
+    }
+    if (!allFinite(s)) // a safety net: extreme but valid inputs must still never show NaN or inf
+        s.errors.push_back({"stages", Rule::Finite, 0.0, 0.0});
+    return s;
+}
+
+} // namespace ascent::model

@@ -1,0 +1,17 @@
+# ascent_add_test(<name> <source> LIBS <libs...>) registers one QtTest executable with ctest,
+# run offscreen so that widget tests need no display.
+function(ascent_add_test name source)
+  cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} Qt6::Test Qt6::Xml)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ASCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASCENT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8")
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(ui)
+add_subdirectory(app)
+# add_subdirectory(i18n)  (enabled once the .ts files are complete)

@@ -1,0 +1,236 @@
+// The `ascent` executable end to end: reports, exit codes, the one stderr line, headless export.
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run ascent(const QStringList& arguments) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir::tempPath() + QStringLiteral("/ascent-test-config"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(ASCENT_EXECUTABLE), arguments);
+    if (!p.waitForFinished(60000))
+        return {};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(bytes);
+    return path;
+}
+} // namespace
+
+class TestCommandLine : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void listExamples();
+    void jsonReport_data();
+    void jsonReport();
+    void textbookRowsInReport();
+    void timeQuantitiesOmittedWithoutMassFlow();
+    void textReport();
+    void scenarioFileEqualsExample();
+    void invalidInput_data();
+    void invalidInput();
+    void helpAndVersion();
+    void exportCharts();
+    void exportAllExamples();
+
+private:
+    QTemporaryDir m_dir;
+};
+
+void TestCommandLine::listExamples() {
+    const Run r = ascent({"--list-examples"});
+    QCOMPARE(r.exitCode, 0);
+    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 3);
+    QVERIFY(lines[0].startsWith("4.1\t"));
+    QVERIFY(lines[2].startsWith("4.3\t"));
+}
+
+void TestCommandLine::jsonReport_data() {
+    QTest::addColumn<QString>("example");
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<double>("expected");
+    QTest::addRow("4.1 burnout velocity") << "4.1"
+                                          << "burnout_velocity" << 1052.0345792;
+    QTest::addRow("4.1 burnout altitude") << "4.1"
+                                          << "burnout_altitude" << 23795.19856;
+    QTest::addRow("4.1 apogee") << "4.1"
+                                << "apogee_altitude" << 80225.10866;
+    QTest::addRow("4.1 apogee time") << "4.1"
+                                     << "apogee_time" << 185.2776717;
+    QTest::addRow("4.2 burnout velocity") << "4.2"
+                                          << "burnout_velocity" << 5373.3433825;
+    QTest::addRow("4.2 burnout altitude (erratum corrected)") << "4.2"
+                                                              << "burnout_altitude" << 130786.84823;
+    QTest::addRow("4.3 ideal velocity") << "4.3"
+                                        << "ideal_velocity" << 6412.6651;
+}
+
+void TestCommandLine::jsonReport() {
+    QFETCH(QString, example);
+    QFETCH(QString, key);
+    QFETCH(double, expected);
+    const Run r = ascent({"--example", example, "--report", "json"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.err.isEmpty());
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QVERIFY2(o.contains(key), qPrintable(key));
+    QVERIFY(std::abs(o.value(key).toDouble() - expected) <= 1e-7 * expected);
+    for (const char* k : {"ideal_velocity", "stages", "optimal_staging", "textbook"})
+        if (std::string(k) != "optimal_staging" || example != "4.1")
+            QVERIFY2(o.contains(k), k);
+    const QJsonObject stage = o.value("stages").toArray().first().toObject();
+    for (const char* k : {"launch_mass", "burnout_mass", "empty_mass", "propellant_mass", "isp", "mass_ratio",
+                          "payload_ratio", "structural_ratio", "ideal_velocity"})
+        QVERIFY2(stage.contains(k), k);
+}
+
+void TestCommandLine::textbookRowsInReport() {
+    const Run r = ascent({"--example", "4.1", "--report", "json"});
+    const QJsonArray rows = QJsonDocument::fromJson(r.out).object().value("textbook").toArray();
+    QCOMPARE(rows.size(), 8);
+    int disagreeing = 0;
+    for (const QJsonValue& v : rows) {
+        const QJsonObject row = v.toObject();
+        for (const char* k : {"quantity", "equation", "printed", "computed", "agrees"})
+            QVERIFY2(row.contains(k), k);
+        if (!row.value("agrees").toBool()) {
+            ++disagreeing;
+            QCOMPARE(row.value("printed").toDouble(), 80255.0);
+            QCOMPARE(row.value("erratum").toString(), QStringLiteral("transposed_digit"));
+        }
+    }
+    QCOMPARE(disagreeing, 1);
+}
+
+void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow() {
+    const Run r = ascent({"--example", "4.3", "--report", "json"});
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(!o.contains("burnout_altitude"));
+    QVERIFY(!o.contains("apogee_time"));
+    QVERIFY(o.contains("burnout_velocity")); // no gravity: V_f = ideal velocity without time
+    const QJsonObject stage = o.value("stages").toArray().first().toObject();
+    QVERIFY(!stage.contains("burn_time"));
+    QVERIFY(!stage.contains("thrust"));
+    QVERIFY(std::abs(o.value("single_stage_equivalent").toObject().value("ideal_velocity").toDouble() -
+                     4597.4306) < 1e-3);
+    const QJsonArray masses = o.value("optimal_staging").toObject().value("stage_masses").toArray();
+    QVERIFY(std::abs(masses[1].toDouble() - 1214.2136) < 1e-3);
+}
+
+void TestCommandLine::textReport() {
+    const Run r = ascent({"--example", "4.2", "--report", "text", "--language", "en"});
+    QCOMPARE(r.exitCode, 0);
+    const QString text = QString::fromUtf8(r.out);
+    QVERIFY(text.contains("Erratum"));
+    QVERIFY(text.contains("m/s"));
+    QVERIFY(text.contains("130,786.848") || text.contains("130786.848"));
+}
+
+void TestCommandLine::scenarioFileEqualsExample() {
+    const QString path = QStringLiteral(ASCENT_SOURCE_DIR) + "/examples/example-4.1.json";
+    const Run file = ascent({"--scenario", path, "--report", "json"});
+    const Run example = ascent({"--example", "4.1", "--report", "json"});
+    QCOMPARE(file.exitCode, 0);
+    const QJsonObject a = QJsonDocument::fromJson(file.out).object();
+    const QJsonObject b = QJsonDocument::fromJson(example.out).object();
+    for (const char* k : {"burnout_velocity", "burnout_altitude", "apogee_altitude", "ideal_velocity"})
+        QCOMPARE(a.value(k).toDouble(), b.value(k).toDouble());
+}
+
+void TestCommandLine::invalidInput_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QByteArray>("file");
+    QTest::addColumn<QString>("mustSay");
+    auto row = [](const char* name, QStringList args, QByteArray file, const char* say) {
+        QTest::addRow("%s", name) << args << file << QString::fromUtf8(say);
+    };
+    const QByteArray good = R"({"payload_mass": 100, "launch_mass": 4000,
+        "stages": [{"structural_ratio": 0.2, "isp": 1200, "mass_flow": 40}]})";
+    row("ε out of range", {}, QByteArray(good).replace("0.2", "1.2"), "stages[0].structural_ratio");
+    row("does not lift off", {}, QByteArray(good).replace("\"mass_flow\": 40", "\"mass_flow\": 30"),
+        "does not lift off: thrust 36");
+    row("syntax error with line and column", {}, "{\n  \"payload_mass\": 100,\n  \"stages\": [ }",
+        "line 3, column");
+    row("wrong type", {}, QByteArray(good).replace("1200", "\"fast\""), "stages[0].isp");
+    row("missing stages", {}, R"({"payload_mass": 1})", "stages");
+    row("not UTF-8", {}, "{\"title\": \"\xff\xfe\"}", "UTF-8");
+    row("truncated", {}, QByteArray(good).left(40), "line 1, column 41");
+    row("unknown example", {"--example", "9.9", "--report", "json"}, {}, "unknown example '9.9'");
+    row("unknown report format", {"--example", "4.1", "--report", "xml"}, {}, "--report");
+    row("missing file", {"--scenario", "/nonexistent/scenario.json", "--report", "json"}, {}, "no such file");
+    row("size 0x0", {"--example", "4.1", "--export-charts", "out", "--size", "0x0"}, {}, "--size");
+    row("format gif", {"--example", "4.1", "--export-charts", "out", "--format", "gif"}, {}, "--format");
+}
+
+void TestCommandLine::invalidInput() {
+    QFETCH(QStringList, arguments);
+    QFETCH(QByteArray, file);
+    QFETCH(QString, mustSay);
+    if (!file.isEmpty())
+        arguments = {"--scenario", writeFile(m_dir, "bad.json", file), "--report", "json"};
+    const Run r = ascent(arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    const QString err = QString::fromUtf8(r.err);
+    QCOMPARE(err.count(u'\n'), 1);
+    QVERIFY2(err.contains(mustSay), qPrintable(err));
+}
+
+void TestCommandLine::helpAndVersion() {
+    const Run help = ascent({"--help"});
+    QCOMPARE(help.exitCode, 0);
+    for (const char* option : {"--list-examples", "--example", "--scenario", "--report", "--export-charts",
+                               "--size", "--format", "--language"})
+        QVERIFY2(help.out.contains(option), option);
+    const Run version = ascent({"--version"});
+    QCOMPARE(version.exitCode, 0);
+    QVERIFY(version.out.startsWith("ascent "));
+}
+
+void TestCommandLine::exportCharts() {
+    const QString out = m_dir.filePath("charts");
+    const Run r = ascent({"--example", "4.2", "--export-charts", out, "--size", "800x600"});
+    QCOMPARE(r.exitCode, 0);
+    for (const char* name : {"velocity-altitude", "payload-ratio-map", "staging", "mass-budget"}) {
+        const QImage image(QDir(out).filePath(QString::fromLatin1(name) + ".png"));
+        QCOMPARE(image.size(), QSize(800, 600));
+    }
+    QVERIFY(QFile::exists(QDir(out).filePath("report.json")));
+    // An output path that is a file, not a folder.
+    const Run bad = ascent({"--example", "4.2", "--export-charts", QDir(out).filePath("report.json")});
+    QCOMPARE(bad.exitCode, 2);
+}
+
+void TestCommandLine::exportAllExamples() {
+    const QString out = m_dir.filePath("all");
+    const Run r = ascent({"--example", "all", "--export-charts", out, "--format", "csv"});
+    QCOMPARE(r.exitCode, 0);
+    for (const char* id : {"4.1", "4.2", "4.3"})
+        QVERIFY(QFile::exists(QDir(out).filePath(QString::fromLatin1(id) + "/velocity-altitude.csv")));
+}
+
+QTEST_GUILESS_MAIN(TestCommandLine)
+#include "tst_command_line.moc"

@@ -1,0 +1,167 @@
+// Every rule the physics implies, each an error naming the field; and nothing non-finite ever leaves solve().
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace ascent::model;
+
+Q_DECLARE_METATYPE(ascent::model::Scenario)
+Q_DECLARE_METATYPE(ascent::model::Rule)
+
+class TestValidation : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void rules_data();
+    void rules();
+    void examplesAreValid();
+    void randomScenariosStayFinite();
+};
+
+namespace {
+Scenario ex(const char* id) {
+    return textbookExample(id)->scenario;
+}
+} // namespace
+
+void TestValidation::rules_data() {
+    QTest::addColumn<Scenario>("scenario");
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<Rule>("rule");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    Scenario s;
+
+    s = ex("4.1"), s.stages[0].structuralRatio = 1.2;
+    QTest::addRow("ε above 1") << s << "stages[0].structural_ratio" << Rule::OpenUnitInterval;
+    s = ex("4.1"), s.stages[0].structuralRatio = 0.0;
+    QTest::addRow("ε zero") << s << "stages[0].structural_ratio" << Rule::OpenUnitInterval;
+    s = ex("4.1"), s.stages[0].structuralRatio = nan;
+    QTest::addRow("ε NaN") << s << "stages[0].structural_ratio" << Rule::Finite;
+    s = ex("4.1"), s.payloadMass = -5;
+    QTest::addRow("negative payload") << s << "payload_mass" << Rule::NonNegative;
+    s = ex("4.1"), s.payloadMass = inf;
+    QTest::addRow("infinite payload") << s << "payload_mass" << Rule::Finite;
+    s = ex("4.1"), s.launchMass = 1e12;
+    QTest::addRow("huge launch mass") << s << "launch_mass" << Rule::AtMost;
+    s = ex("4.1"), s.launchMass = 50;
+    QTest::addRow("payload above launch mass") << s << "launch_mass" << Rule::PayloadBelowLaunchMass;
+    s = ex("4.1"), s.stages[0].massFlow = 0;
+    QTest::addRow("zero mass flow") << s << "stages[0].mass_flow" << Rule::Positive;
+    s = ex("4.1"), s.stages[0].massFlow = 30;
+    QTest::addRow("does not lift off") << s << "stages[0].mass_flow" << Rule::LiftOff;
+    s = ex("4.2"), s.stages[0].thrust = 90'000;
+    QTest::addRow("does not lift off, by thrust") << s << "stages[0].thrust" << Rule::LiftOff;
+    s = ex("4.2"), s.stages[1].massFlow.reset();
+    QTest::addRow("thrust without mass flow") << s << "stages[1].mass_flow" << Rule::MassFlowRequired;
+    s = ex("4.2"), s.stages.clear();
+    QTest::addRow("no stages") << s << "stages" << Rule::AtLeastOneStage;
+    s = ex("4.3"), s.stages.resize(9, s.stages[0]);
+    QTest::addRow("too many stages") << s << "stages" << Rule::TooManyStages;
+    s = ex("4.2"), s.stages[0].emptyMass.reset(), s.stages[0].stageMass = 7840,
+    s.stages[0].propellantMass = 7840;
+    QTest::addRow("propellant not below stage mass")
+        << s << "stages[0].propellant_mass" << Rule::PropellantBelowStageMass;
+    s = ex("4.2"), s.stages[1].emptyMass = -1;
+    QTest::addRow("negative empty mass") << s << "stages[1].empty_mass" << Rule::Positive;
+    s = ex("4.2"), s.stages[1].propellantMass.reset();
+    QTest::addRow("propellant mass missing") << s << "stages[1].propellant_mass" << Rule::MassMissing;
+    s = ex("4.2"), s.stages[1].structuralRatio = 0.2;
+    QTest::addRow("both mass forms") << s << "stages[1].structural_ratio" << Rule::MassConflict;
+    s = ex("4.3"), s.stages[0].isp.reset();
+    QTest::addRow("no propulsion") << s << "stages[0].isp" << Rule::PropulsionMissing;
+    s = ex("4.3"), s.stages[0].ispSeconds = 300;
+    QTest::addRow("two propulsion keys") << s << "stages[0].isp_seconds" << Rule::PropulsionConflict;
+    s = ex("4.3"), s.stages[0].isp = -3000;
+    QTest::addRow("negative isp") << s << "stages[0].isp" << Rule::Positive;
+    s = ex("4.3"), s.launchMass = 12000;
+    QTest::addRow("launch mass with two stages") << s << "launch_mass" << Rule::LaunchMassNeedsSingleStage;
+    s = ex("4.1"), s.g0 = 0;
+    QTest::addRow("zero g0") << s << "g0" << Rule::Positive;
+    s = ex("4.1"), s.stages[0].referenceArea = -1;
+    QTest::addRow("negative reference area") << s << "stages[0].reference_area" << Rule::Positive;
+    s = ex("4.1"), s.stages[0].dragTable = {{1.0, 0.3}, {0.5, 0.4}};
+    QTest::addRow("drag table not increasing") << s << "stages[0].drag_coefficient[1][0]" << Rule::Increasing;
+    s = ex("4.1"), s.pitchOver = PitchOver{10, 120};
+    QTest::addRow("pitch-over angle above 90°") << s << "pitch_over.flight_path_angle_deg" << Rule::AtMost;
+}
+
+void TestValidation::rules() {
+    QFETCH(Scenario, scenario);
+    QFETCH(QString, field);
+    QFETCH(Rule, rule);
+    const Solution s = solve(scenario);
+    QVERIFY(!s.ok());
+    QCOMPARE(QString::fromStdString(s.errors.front().field), field);
+    QCOMPARE(int(s.errors.front().rule), int(rule));
+}
+
+void TestValidation::examplesAreValid() {
+    for (const TextbookExample& e : textbookExamples())
+        QVERIFY2(solve(e.scenario).ok(), e.id.c_str());
+}
+
+void TestValidation::randomScenariosStayFinite() {
+    std::mt19937_64 random(42);
+    const double specials[] = {0.0,
+                               -1.0,
+                               1e-300,
+                               1e300,
+                               std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::infinity(),
+                               1e-9,
+                               0.5,
+                               1.0,
+                               1e9};
+    auto value = [&]() -> std::optional<double> {
+        switch (random() % 4) {
+        case 0:
+            return std::nullopt;
+        case 1:
+            return specials[random() % std::size(specials)];
+        default:
+            return std::exp(std::uniform_real_distribution<double>(-5, 12)(random));
+        }
+    };
+    int valid = 0;
+    for (int n = 0; n < 20000; ++n) {
+        Scenario s;
+        s.samples = 50;
+        s.gravity = GravityModel(random() % 2);
+        s.payloadMass = value().value_or(0.0);
+        if (random() % 5 == 0)
+            s.launchMass = value();
+        const int stages = int(random() % 4);
+        for (int i = 0; i < stages; ++i) {
+            StageInput st;
+            st.emptyMass = value();
+            st.propellantMass = value();
+            st.stageMass = random() % 2 ? value() : std::nullopt;
+            st.structuralRatio =
+                random() % 2 ? std::optional<double>(std::uniform_real_distribution<>(-0.1, 1.1)(random))
+                             : std::nullopt;
+            st.isp = value();
+            st.massFlow = value();
+            s.stages.push_back(st);
+        }
+        const Solution sol = solve(s);
+        if (!sol.ok())
+            continue;
+        ++valid;
+        auto finite = [](const std::optional<double>& x) { return !x || std::isfinite(*x); };
+        QVERIFY(std::isfinite(sol.idealVelocity));
+        QVERIFY(finite(sol.burnoutVelocity) && finite(sol.burnoutAltitude) && finite(sol.apogeeAltitude));
+        for (double x : sol.curves.altitude)
+            QVERIFY(std::isfinite(x));
+        for (double x : sol.curves.velocity)
+            QVERIFY(std::isfinite(x));
+    }
+    QVERIFY(valid > 100);
+}
+
+QTEST_APPLESS_MAIN(TestValidation)
+#include "tst_validation.moc"

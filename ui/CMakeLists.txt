@@ -1,0 +1,7 @@
+# Everything a person sees: file format, reports, words for the model's codes, the window and its charts.
+file(GLOB ascent_ui_sources CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp include/ascent/ui/*.hpp include/ascent/ui/*/*.hpp)
+add_library(ascent_ui STATIC ${ascent_ui_sources})
+target_include_directories(ascent_ui PUBLIC include)
+target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::PrintSupport)
+target_compile_options(ascent_ui PRIVATE -Wall -Wextra)
+target_compile_definitions(ascent_ui PUBLIC QT_NO_KEYWORDS ASCENT_VERSION="${PROJECT_VERSION}")

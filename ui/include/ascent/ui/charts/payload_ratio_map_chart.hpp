@@ -1,0 +1,48 @@
+#pragma once
+// V_f / I_sp over the payload ratio λ for a family of structural ratios ε (4.87, Fig. 4-11), with the design
+// point of every stage marked by a cross.
+#include "ascent/ui/charts/solution_chart.hpp"
+
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+namespace ascent::ui {
+
+class Annotations;
+
+class PayloadRatioMapChart : public SolutionChart {
+    Q_OBJECT
+public:
+    explicit PayloadRatioMapChart(QWidget* parent = nullptr);
+    ChartKind kind() const override { return ChartKind::PayloadRatioMap; }
+    ChartTable table() const override;
+    void retranslate() override;
+
+protected:
+    void showSolution(const model::Solution& solution) override;
+
+    /// The ε of the family and the largest λ shown; the book's figure uses 0.05…0.3 and 0…0.5.
+    void setFamily(std::vector<double> structuralRatios, double maxPayloadRatio);
+    const std::vector<double>& family() const { return m_family; }
+    double maxPayloadRatio() const { return m_maxPayloadRatio; }
+    const std::vector<QLineSeries*>& familySeries() const { return m_curves; }
+    QScatterSeries* designPoints() const { return m_design; }
+
+private:
+    void rebuildFamily();
+    void redraw();
+
+    model::Solution m_solution;
+    std::vector<double> m_family{0.05, 0.1, 0.15, 0.2, 0.25, 0.3};
+    double m_maxPayloadRatio = 0.5;
+    int m_samples = 400;
+    QValueAxis* m_lambdaAxis;
+    QValueAxis* m_ratioAxis;
+    std::vector<QLineSeries*> m_curves;
+    std::vector<QLineSeries*> m_stageCurves; ///< the curve through each design point
+    QScatterSeries* m_design;
+    Annotations* m_annotations;
+};
+
+} // namespace ascent::ui

@@ -1,0 +1,61 @@
+#pragma once
+// A chart that shows one aspect of a Solution. Every chart of the window and of the headless export is one
+// of these, so both draw with the same code.
+#include <ascent/model/solution.hpp>
+
+#include <QChartView>
+#include <QString>
+#include <QStringList>
+#include <QVector>
+
+#include <memory>
+#include <vector>
+
+namespace ascent::ui {
+
+enum class ChartKind { VelocityAltitude, PayloadRatioMap, Staging, MassBudget };
+
+/// All kinds, in the order of the window's tabs.
+const std::vector<ChartKind>& allChartKinds();
+/// File name without extension, e.g. "velocity-altitude".
+QString chartFileName(ChartKind kind);
+/// Translated title, e.g. "Velocity and altitude".
+QString chartTitle(ChartKind kind);
+
+/// A table of the chart's data for CSV: one column per header; rows of equal length.
+struct ChartTable {
+    QStringList headers;
+    std::vector<std::vector<double>> columns;
+};
+
+class SolutionChart : public QChartView {
+    Q_OBJECT
+public:
+    explicit SolutionChart(QWidget* parent = nullptr);
+    /// Shows the solution. An invalid one keeps the last valid picture, marked as stale.
+    void setSolution(const model::Solution& solution);
+    virtual ChartKind kind() const = 0;
+    /// The data drawn, for CSV export.
+    virtual ChartTable table() const = 0;
+    /// Re-translates titles, axes and legends (after a language change).
+    virtual void retranslate() = 0;
+    bool isStale() const { return m_stale; }
+    /// Resets zoom and pan to show all data.
+    virtual void resetZoom();
+
+protected:
+    /// Draws a valid solution.
+    virtual void showSolution(const model::Solution& solution) = 0;
+    void changeEvent(QEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+private:
+    bool m_stale = false;
+};
+
+/// A new chart of the given kind.
+std::unique_ptr<SolutionChart> makeChart(ChartKind kind, QWidget* parent = nullptr);
+
+} // namespace ascent::ui

@@ -1,0 +1,18 @@
+#pragma once
+// The language of the user interface: Ascent's own messages and Qt's dialogs, and the number format.
+#include <QString>
+#include <QStringList>
+
+namespace ascent::ui {
+
+class Language {
+public:
+    /// "cs" or "en"; anything else falls back to English.
+    static void apply(const QString& code);
+    static QString current();
+    static QStringList available();
+    /// The system's language if it is one of ours, otherwise English.
+    static QString systemDefault();
+};
+
+} // namespace ascent::ui

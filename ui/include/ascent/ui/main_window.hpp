@@ -1,0 +1,89 @@
+#pragma once
+// The window: the scenario editor beside the charts and the worked solution, the menus, the settings.
+#include <QMainWindow>
+#include <QPointer>
+
+#include <vector>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+class QSplitter;
+class QTabWidget;
+
+namespace ascent::ui {
+
+class ScenarioDocument;
+class ScenarioEditor;
+class SolutionChart;
+class WorkedSolutionView;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ScenarioDocument* document() const { return m_document; }
+    ScenarioEditor* editor() const { return m_editor; }
+    const std::vector<SolutionChart*>& charts() const { return m_charts; }
+    QTabWidget* tabs() const { return m_tabs; }
+    WorkedSolutionView* workedSolution() const { return m_worked; }
+
+    /// Opens a scenario file (asks about unsaved changes first); false with a message on failure.
+    bool openFile(const QString& path);
+    bool openExample(const QString& id);
+    /// The chart shown in the current tab, or nullptr when the tab is not a chart.
+    SolutionChart* currentChart() const;
+
+    // Actions, for tests and shortcuts.
+    QAction* action(const char* name) const;
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void changeEvent(QEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void retranslateUi();
+    void restoreSettings();
+    void saveSettings() const;
+    void updateTitle();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    void showSolution();
+
+    bool maybeSave();
+    void newScenario();
+    void open();
+    bool save();
+    bool saveAs();
+    void exportChart();
+    void exportAll();
+    void setLanguage(const QString& code);
+    void showEquations();
+    void about();
+
+    ScenarioDocument* m_document;
+    ScenarioEditor* m_editor;
+    WorkedSolutionView* m_worked;
+    QSplitter* m_splitter;
+    QTabWidget* m_tabs;
+    std::vector<SolutionChart*> m_charts;
+    QLabel* m_statusSolution;
+
+    QMenu* m_fileMenu = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_editMenu = nullptr;
+    QMenu* m_examplesMenu = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    QMenu* m_languageMenu = nullptr;
+    QMenu* m_helpMenu = nullptr;
+    QActionGroup* m_languageGroup = nullptr;
+};
+
+} // namespace ascent::ui

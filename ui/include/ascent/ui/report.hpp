@@ -1,0 +1,38 @@
+#pragma once
+// The report of a solved scenario: JSON for scripts (SI units, '.' decimals, keys in the README) and text for
+// a person (translated, the language's number format, units).
+#include <ascent/model/scenario.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+
+#include <QCoreApplication>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace ascent::ui {
+
+struct ReportInput {
+    const model::Scenario& scenario;
+    const model::Solution& solution;
+    std::optional<std::string> exampleId; ///< "4.1" … when the scenario is one of the book's
+    QStringList warnings;                 ///< from reading the file
+};
+
+class Report {
+    Q_DECLARE_TR_FUNCTIONS(Report)
+public:
+    static QJsonObject json(const ReportInput& input);
+    static QString text(const ReportInput& input);
+
+    /// Words for a textbook quantity key ("burnout_velocity" → "burnout velocity").
+    static QString quantityName(const std::string& key);
+    /// One sentence on why the book's printed value is wrong.
+    static QString erratumText(model::Erratum erratum);
+    /// The example's title in the current language.
+    static QString exampleTitle(const std::string& id);
+};
+
+} // namespace ascent::ui

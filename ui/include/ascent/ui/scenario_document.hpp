@@ -1,0 +1,88 @@
+#pragma once
+// The one open scenario: its value, the undo stack, the file it came from and whether it changed since.
+// Every change re-solves and tells the views; the editor, the charts and the worked solution all hang on this.
+#include <ascent/model/scenario.hpp>
+#include <ascent/model/solution.hpp>
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+class QUndoStack;
+
+namespace ascent::ui {
+
+class ScenarioDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ScenarioDocument(QObject* parent = nullptr);
+    ~ScenarioDocument() override;
+
+    /// What File ▸ New starts from: one stage, valid, with Example 4.1's numbers as masses.
+    static model::Scenario defaultScenario();
+
+    const model::Scenario& scenario() const { return m_scenario; }
+    /// The solution of scenario(); it may carry errors.
+    const model::Solution& solution() const { return m_solution; }
+    /// The latest solution without errors, for views that show it as stale while the current one has errors.
+    const model::Solution& lastValidSolution() const { return m_lastValid; }
+    bool hasValidSolution() const { return m_hasValid; }
+
+    QUndoStack* undoStack() const { return m_undo; }
+    /// Empty for a scenario never saved or opened from a file.
+    QString filePath() const { return m_filePath; }
+    bool isDirty() const;
+    /// The book's example ("4.1" …) while the scenario is exactly that example's; nullopt otherwise.
+    std::optional<std::string> exampleId() const { return m_exampleId; }
+    /// Translated warnings from reading the current file (unknown keys …); empty otherwise.
+    QStringList readWarnings() const { return m_readWarnings; }
+
+    /// Replaces the scenario as one undo step that never merges (stage added, form switched, …).
+    void setScenario(const model::Scenario& scenario, const QString& undoText);
+    /// Changes one field, identified by its path ("payload_mass", "stages[0].isp"). Consecutive edits of the
+    /// same field merge into one undo step, so that typing a number is undone at once.
+    void editField(const QString& field, const std::function<void(model::Scenario&)>& change,
+                   const QString& undoText);
+    /// Ends the current run of merging edits: the next edit of the same field is a new undo step.
+    void closeEditRun();
+
+    /// Starts over with defaultScenario(): no file, an empty undo stack, clean.
+    void newScenario();
+    /// Opens one of the book's examples; false for an unknown id.
+    bool openExample(const QString& id);
+    /// Reads a scenario file. On failure the current scenario stays and `error` gets one translated line.
+    bool open(const QString& path, QString* error = nullptr);
+    /// Writes to filePath(); fails (with a reason) when there is none yet.
+    bool save(QString* error = nullptr);
+    /// Writes to `path` and makes it the document's file.
+    bool saveAs(const QString& path, QString* error = nullptr);
+
+Q_SIGNALS:
+    void scenarioChanged(const ascent::model::Scenario& scenario);
+    void solutionChanged(const ascent::model::Solution& solution);
+    void dirtyChanged(bool dirty);
+    void filePathChanged(const QString& path);
+
+private:
+    friend class ScenarioCommand;
+    void apply(const model::Scenario& scenario);
+    void reset(const model::Scenario& scenario, const QString& path, const QStringList& warnings);
+    void setFilePath(const QString& path);
+
+    model::Scenario m_scenario;
+    model::Solution m_solution;
+    model::Solution m_lastValid;
+    bool m_hasValid = false;
+    std::optional<std::string> m_exampleId;
+    QString m_filePath;
+    QStringList m_readWarnings;
+    QUndoStack* m_undo = nullptr;
+    int m_editRun = 0; ///< edits merge only within one run
+    bool m_pushing = false;
+};
+
+} // namespace ascent::ui

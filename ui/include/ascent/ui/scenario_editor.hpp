@@ -1,0 +1,164 @@
+#pragma once
+// The form a person types the scenario into, bound to the ScenarioDocument: every keystroke edits the
+// document (one merged undo step per field), and the derived numbers beside the inputs come from the
+// document's Solution. The editor computes no physics; it only converts what a person types into a Scenario.
+#include <ascent/model/scenario.hpp>
+#include <ascent/model/solution.hpp>
+
+#include <QHash>
+#include <QPointer>
+#include <QString>
+#include <QWidget>
+
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace ascent::ui {
+
+class ScenarioDocument;
+
+class ScenarioEditor : public QWidget {
+    Q_OBJECT
+public:
+    /// How a stage's mass is entered; the scenario keys each form uses.
+    enum class MassForm { EmptyAndPropellant, StageMassAndRatio, StageMassAndPropellant };
+    /// How a stage's propulsion is entered: I_sp in m/s, I_sp in s (the unit toggle), or thrust.
+    enum class Propulsion { IspMetresPerSecond, IspSeconds, Thrust };
+
+    explicit ScenarioEditor(ScenarioDocument* document, QWidget* parent = nullptr);
+    ~ScenarioEditor() override;
+
+    ScenarioDocument* document() const { return m_document; }
+
+    /// λ, ε and I_sp only, one stage (Fig. 4-11).
+    bool isDimensionless() const { return m_dimensionless; }
+
+    /// The widget that edits a field path of the scenario ("payload_mass", "stages[1].isp"), or the closest
+    /// control for a key the current form does not show; nullptr where there is none.
+    QWidget* fieldWidget(const QString& field) const;
+    /// fieldWidget() where it is a line edit.
+    QLineEdit* fieldEdit(const QString& field) const;
+    /// Whether the widget is marked as holding an invalid value.
+    static bool isMarkedInvalid(const QWidget* widget);
+    /// The messages shown under the form, one per line.
+    QString messageText() const;
+    QTableWidget* stageTable() const { return m_stageTable; }
+    QTableWidget* derivedTable() const { return m_derivedTable; }
+    QComboBox* massFormBox(int stage) const;
+    QComboBox* propulsionBox(int stage) const;
+    QCheckBox* dimensionlessBox() const { return m_dimensionlessBox; }
+
+public Q_SLOTS:
+    void setDimensionless(bool on);
+    void addStage();
+    /// Removes the selected stage (the last where none is selected).
+    void removeStage();
+    void moveStageUp();
+    void moveStageDown();
+    /// Sets every text of the editor in the current language and number format.
+    void retranslateUi();
+
+Q_SIGNALS:
+    /// The first message about the input, for the status bar; empty when all is valid.
+    void statusMessage(const QString& message);
+    void dimensionlessChanged(bool on);
+
+protected:
+    void changeEvent(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    struct StageRow {
+        QComboBox* massForm = nullptr;
+        QLineEdit* firstMass = nullptr;
+        QLineEdit* secondMass = nullptr;
+        QComboBox* propulsion = nullptr;
+        QLineEdit* propulsionValue = nullptr;
+        QLineEdit* massFlow = nullptr;
+        MassForm form = MassForm::EmptyAndPropellant;
+        Propulsion propulsionKind = Propulsion::IspMetresPerSecond;
+    };
+    enum class Slot { FirstMass, SecondMass, PropulsionValue, MassFlow };
+
+    void buildUi();
+    QLineEdit* makeNumberEdit(QWidget* parent);
+    void connectTopField(QLineEdit* edit, const QString& field);
+    void ensureRowCount(int count);
+    void createRow(int row);
+    void updateRow(int row, bool force);
+    void updateTabOrder();
+    void refresh(bool force = false);
+    void updateDerived();
+    void updateMessages();
+    void setFieldText(QLineEdit* edit, const std::optional<double>& value, bool force, int significant = 0);
+
+    void topFieldEdited(QLineEdit* edit, const QString& field, const QString& text);
+    void stageFieldEdited(int row, Slot slot, const QString& text);
+    void dimensionlessFieldEdited(const QString& field, const QString& text);
+    void massFormChosen(int row, int index);
+    void propulsionChosen(int row, int index);
+    void gravityChosen(int index);
+    void selectStage(int row);
+    int selectedStage() const;
+
+    QString stageKey(int row, Slot slot) const;
+    QString tooltipForKey(const QString& key) const;
+    QString accessibleNameForKey(const QString& key, int stage) const;
+    QString headerForKey(const QString& key) const;
+    bool fitsDimensionless(const model::Scenario& scenario) const;
+    void setParseError(QWidget* widget, const QString& field, bool bad);
+    void markInvalid(QWidget* widget, const QString& message);
+
+    ScenarioDocument* m_document;
+    bool m_updating = false;
+    bool m_dimensionless = false;
+
+    QGroupBox* m_vehicleGroup = nullptr;
+    QLabel* m_titleLabel = nullptr;
+    QLineEdit* m_title = nullptr;
+    QLabel* m_payloadLabel = nullptr;
+    QLineEdit* m_payload = nullptr;
+    QLabel* m_launchLabel = nullptr;
+    QLineEdit* m_launch = nullptr;
+    QLabel* m_gravityLabel = nullptr;
+    QComboBox* m_gravity = nullptr;
+    QLabel* m_g0Label = nullptr;
+    QLineEdit* m_g0 = nullptr;
+    QLabel* m_radiusLabel = nullptr;
+    QLineEdit* m_radius = nullptr;
+
+    QCheckBox* m_dimensionlessBox = nullptr;
+    QGroupBox* m_dimensionlessGroup = nullptr;
+    QLabel* m_lambdaLabel = nullptr;
+    QLineEdit* m_lambda = nullptr;
+    QLabel* m_epsilonLabel = nullptr;
+    QLineEdit* m_epsilon = nullptr;
+    QLabel* m_ispLabel = nullptr;
+    QLineEdit* m_isp = nullptr;
+
+    QGroupBox* m_stageGroup = nullptr;
+    QTableWidget* m_stageTable = nullptr;
+    std::vector<StageRow> m_rows;
+    QPushButton* m_add = nullptr;
+    QPushButton* m_remove = nullptr;
+    QPushButton* m_up = nullptr;
+    QPushButton* m_down = nullptr;
+
+    QGroupBox* m_derivedGroup = nullptr;
+    QLabel* m_staleLabel = nullptr;
+    QTableWidget* m_derivedTable = nullptr;
+    QLabel* m_messages = nullptr;
+
+    QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
+    std::vector<QPointer<QWidget>> m_marked;
+    QHash<QWidget*, QString> m_baseToolTips;
+};
+
+} // namespace ascent::ui

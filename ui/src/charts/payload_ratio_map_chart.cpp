@@ -1,0 +1,198 @@
+#include "ascent/ui/charts/payload_ratio_map_chart.hpp"
+
+#include "ascent/ui/number_format.hpp"
+#include "chart_support.hpp"
+
+#include <ascent/model/rocket_equation.hpp>
+
+#include <QChart>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPen>
+
+#include <algorithm>
+
+namespace ascent::ui {
+
+using namespace ascent::model;
+
+namespace {
+/// A cross as the marker image of a scatter series (Qt Charts has no cross shape).
+QImage crossImage(QColor color, int size)
+{
+    QImage image(size, size, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(color, size / 6.0, Qt::SolidLine, Qt::RoundCap));
+    const double m = size * 0.15;
+    p.drawLine(QPointF(m, m), QPointF(size - m, size - m));
+    p.drawLine(QPointF(m, size - m), QPointF(size - m, m));
+    return image;
+}
+
+QList<QPointF> sampleCurve(double eps, double maxLambda, int samples)
+{
+    QList<QPointF> points;
+    points.reserve(samples);
+    for (int k = 0; k < samples; ++k) {
+        const double lambda = maxLambda * k / (samples - 1);
+        points.append({lambda, finalVelocityPerIsp(lambda, eps)}); // (4.87)
+    }
+    return points;
+}
+} // namespace
+
+PayloadRatioMapChart::PayloadRatioMapChart(QWidget* parent)
+    : SolutionChart(parent)
+{
+    auto* c = new QChart;
+    setChart(c);
+    c->setLocalizeNumbers(true);
+    m_lambdaAxis = new QValueAxis;
+    m_ratioAxis = new QValueAxis;
+    c->addAxis(m_lambdaAxis, Qt::AlignBottom);
+    c->addAxis(m_ratioAxis, Qt::AlignLeft);
+    m_design = new QScatterSeries;
+    m_design->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+    m_design->setMarkerSize(16);
+    m_design->setBrush(crossImage(Qt::black, 16));
+    m_design->setPen(Qt::NoPen);
+    m_annotations = new Annotations(c);
+    c->legend()->setAlignment(Qt::AlignRight);
+    rebuildFamily();
+}
+
+void PayloadRatioMapChart::setFamily(std::vector<double> eps, double maxLambda)
+{
+    eps.erase(std::remove_if(eps.begin(), eps.end(), [](double e) { return !(e > 0.0 && e < 1.0); }),
+              eps.end());
+    std::sort(eps.begin(), eps.end());
+    eps.erase(std::unique(eps.begin(), eps.end()), eps.end());
+    m_family = std::move(eps);
+    m_maxPayloadRatio = std::clamp(std::isfinite(maxLambda) ? maxLambda : 0.5, 0.01, 100.0);
+    rebuildFamily();
+}
+
+void PayloadRatioMapChart::rebuildFamily()
+{
+    // The family depends only on ε and the λ range, not on the solution: computed here once per change.
+    for (QLineSeries* s : m_curves)
+        chart()->removeSeries(s), delete s;
+    m_curves.clear();
+    if (chart()->series().contains(m_design))
+        chart()->removeSeries(m_design);
+    for (std::size_t k = 0; k < m_family.size(); ++k) {
+        auto* s = new QLineSeries;
+        s->replace(sampleCurve(m_family[k], m_maxPayloadRatio, m_samples));
+        QPen pen(
+            QColor::fromHsv(int(220 - 200.0 * k / std::max<std::size_t>(1, m_family.size() - 1)), 200, 190));
+        pen.setWidthF(2.0);
+        s->setPen(pen);
+        chart()->addSeries(s);
+        s->attachAxis(m_lambdaAxis);
+        s->attachAxis(m_ratioAxis);
+        const double eps = m_family[k];
+        attachTooltip(s, [eps](QPointF p) {
+            return SolutionChart::tr("ε = %1, λ = %2: V_f / I_sp = %3")
+                .arg(formatNumber(eps, 3), formatNumber(p.x(), 4), formatNumber(p.y(), 4));
+        });
+        m_curves.push_back(s);
+    }
+    chart()->addSeries(m_design);
+    m_design->attachAxis(m_lambdaAxis);
+    m_design->attachAxis(m_ratioAxis);
+    retranslate();
+}
+
+void PayloadRatioMapChart::showSolution(const Solution& solution)
+{
+    m_solution = solution;
+    redraw();
+}
+
+void PayloadRatioMapChart::redraw()
+{
+    const Solution& s = m_solution;
+    for (QLineSeries* c : m_stageCurves)
+        chart()->removeSeries(c), delete c;
+    m_stageCurves.clear();
+    m_annotations->clear();
+    QList<QPointF> points;
+    double maxLambda = m_maxPayloadRatio, maxY = 0.0;
+    for (const QLineSeries* c : m_curves)
+        for (const QPointF& p : c->points())
+            maxY = std::max(maxY, std::min(p.y(), 6.0));
+    for (std::size_t i = 0; i < s.stages.size(); ++i) {
+        const MassRatios& r = s.stages[i].ratios;
+        const QPointF point(r.payloadRatio, finalVelocityPerIsp(r.payloadRatio, r.structuralRatio));
+        points.append(point);
+        maxLambda = std::max(maxLambda, std::min(r.payloadRatio * 1.1, 100.0));
+        maxY = std::max(maxY, point.y());
+        if (std::none_of(m_family.begin(), m_family.end(),
+                         [&](double e) { return std::abs(e - r.structuralRatio) < 1e-9; })) {
+            auto* curve = new QLineSeries;
+            curve->replace(
+                sampleCurve(r.structuralRatio, std::max(m_maxPayloadRatio, r.payloadRatio * 1.1), m_samples));
+            QPen pen(Qt::black);
+            pen.setStyle(Qt::DashLine);
+            pen.setWidthF(1.6);
+            curve->setPen(pen);
+            curve->setName(tr("ε = %1 (stage %2)").arg(formatNumber(r.structuralRatio, 3)).arg(i + 1));
+            chart()->addSeries(curve);
+            curve->attachAxis(m_lambdaAxis);
+            curve->attachAxis(m_ratioAxis);
+            m_stageCurves.push_back(curve);
+        }
+    }
+    m_design->replace(points);
+    for (std::size_t i = 0; i < s.stages.size(); ++i) {
+        const StageResult& st = s.stages[i];
+        const QString who = s.stages.size() > 1 ? tr("stage %1: ").arg(i + 1) : QString();
+        m_annotations->add(points[qsizetype(i)], m_design,
+                           tr("%1λ = %2, ε = %3, V_f = %4 m/s")
+                               .arg(who, formatNumber(st.ratios.payloadRatio, 4),
+                                    formatNumber(st.ratios.structuralRatio, 3),
+                                    formatNumber(st.idealVelocity, 1)));
+    }
+    fitAxis(m_lambdaAxis, 0.0, maxLambda, true);
+    fitAxis(m_ratioAxis, 0.0, maxY, true);
+    m_annotations->reposition();
+}
+
+ChartTable PayloadRatioMapChart::table() const
+{
+    ChartTable t;
+    t.headers << QStringLiteral("lambda");
+    std::vector<double> lambda;
+    if (!m_curves.empty())
+        for (const QPointF& p : m_curves.front()->points())
+            lambda.push_back(p.x());
+    t.columns.push_back(lambda);
+    for (std::size_t k = 0; k < m_curves.size(); ++k) {
+        t.headers << QStringLiteral("Vf/Isp eps=%1").arg(m_family[k]);
+        std::vector<double> y;
+        for (const QPointF& p : m_curves[k]->points())
+            y.push_back(p.y());
+        t.columns.push_back(y);
+    }
+    return t;
+}
+
+void PayloadRatioMapChart::retranslate()
+{
+    chart()->setLocale(QLocale());
+    QString title = tr("Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)");
+    if (isStale())
+        title += tr(" — stale: the input has an error");
+    chart()->setTitle(title);
+    m_lambdaAxis->setTitleText(tr("payload ratio λ = m_PL / (m_E + m_P) [1]"));
+    m_ratioAxis->setTitleText(tr("V_f / I_sp [1]"));
+    for (std::size_t k = 0; k < m_curves.size(); ++k)
+        m_curves[k]->setName(tr("ε = %1").arg(formatNumber(m_family[k], 3)));
+    m_design->setName(tr("design point"));
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+} // namespace ascent::ui

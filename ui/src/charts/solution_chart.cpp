@@ -1,0 +1,148 @@
+#include "ascent/ui/charts/solution_chart.hpp"
+
+#include "ascent/ui/charts/mass_budget_chart.hpp"
+#include "ascent/ui/charts/payload_ratio_map_chart.hpp"
+#include "ascent/ui/charts/staging_chart.hpp"
+#include "ascent/ui/charts/velocity_altitude_chart.hpp"
+
+#include <QCoreApplication>
+#include <QEvent>
+#include <QKeyEvent>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace ascent::ui {
+
+const std::vector<ChartKind>& allChartKinds()
+{
+    static const std::vector<ChartKind> kinds{ChartKind::VelocityAltitude, ChartKind::PayloadRatioMap,
+                                              ChartKind::Staging, ChartKind::MassBudget};
+    return kinds;
+}
+
+QString chartFileName(ChartKind kind)
+{
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return QStringLiteral("velocity-altitude");
+    case ChartKind::PayloadRatioMap:
+        return QStringLiteral("payload-ratio-map");
+    case ChartKind::Staging:
+        return QStringLiteral("staging");
+    case ChartKind::MassBudget:
+        return QStringLiteral("mass-budget");
+    }
+    return {};
+}
+
+QString chartTitle(ChartKind kind)
+{
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return SolutionChart::tr("Velocity and altitude");
+    case ChartKind::PayloadRatioMap:
+        return SolutionChart::tr("V_f / I_sp versus λ (Fig. 4-11)");
+    case ChartKind::Staging:
+        return SolutionChart::tr("Staging");
+    case ChartKind::MassBudget:
+        return SolutionChart::tr("Mass budget");
+    }
+    return {};
+}
+
+SolutionChart::SolutionChart(QWidget* parent)
+    : QChartView(parent)
+{
+    setRenderHint(QPainter::Antialiasing);
+    setRubberBand(QChartView::RectangleRubberBand);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+}
+
+void SolutionChart::resetZoom()
+{
+    chart()->zoomReset();
+}
+
+void SolutionChart::setSolution(const model::Solution& solution)
+{
+    const bool wasStale = m_stale;
+    m_stale = !solution.ok();
+    // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
+    chart()->setOpacity(m_stale ? 0.35 : 1.0);
+    if (!m_stale)
+        showSolution(solution);
+    if (m_stale != wasStale)
+        retranslate(); // the title says whether the picture is stale
+}
+
+void SolutionChart::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QChartView::changeEvent(event);
+}
+
+void SolutionChart::wheelEvent(QWheelEvent* event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0.0)
+        chart()->zoom(std::pow(1.15, steps));
+    event->accept();
+}
+
+void SolutionChart::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        chart()->zoomIn();
+        break;
+    case Qt::Key_Minus:
+        chart()->zoomOut();
+        break;
+    case Qt::Key_Left:
+        chart()->scroll(-20, 0);
+        break;
+    case Qt::Key_Right:
+        chart()->scroll(20, 0);
+        break;
+    case Qt::Key_Up:
+        chart()->scroll(0, 20);
+        break;
+    case Qt::Key_Down:
+        chart()->scroll(0, -20);
+        break;
+    case Qt::Key_0:
+    case Qt::Key_Home:
+        resetZoom();
+        break;
+    default:
+        QChartView::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+void SolutionChart::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    resetZoom();
+    QChartView::mouseDoubleClickEvent(event);
+}
+
+std::unique_ptr<SolutionChart> makeChart(ChartKind kind, QWidget* parent)
+{
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return std::make_unique<VelocityAltitudeChart>(parent);
+    case ChartKind::PayloadRatioMap:
+        return std::make_unique<PayloadRatioMapChart>(parent);
+    case ChartKind::Staging:
+        return std::make_unique<StagingChart>(parent);
+    case ChartKind::MassBudget:
+        return std::make_unique<MassBudgetChart>(parent);
+    }
+    return nullptr;
+}
+
+} // namespace ascent::ui

@@ -1,0 +1,131 @@
+#include "ascent/ui/messages.hpp"
+
+#include "ascent/ui/number_format.hpp"
+
+#include <QRegularExpression>
+
+namespace ascent::ui {
+
+using model::Rule;
+
+namespace {
+QString keyName(const QString& key) {
+    if (key == u"payload_mass")
+        return Messages::tr("payload mass m_PL");
+    if (key == u"launch_mass")
+        return Messages::tr("launch mass m_0");
+    if (key == u"g0")
+        return Messages::tr("standard gravity g_0");
+    if (key == u"earth_radius")
+        return Messages::tr("Earth radius r_z");
+    if (key == u"gravity")
+        return Messages::tr("gravity model");
+    if (key == u"atmosphere")
+        return Messages::tr("atmosphere model");
+    if (key == u"title")
+        return Messages::tr("title");
+    if (key == u"stages")
+        return Messages::tr("stages");
+    if (key == u"format_version")
+        return Messages::tr("format version");
+    if (key == u"samples")
+        return Messages::tr("samples per curve");
+    if (key == u"pitch_over")
+        return Messages::tr("pitch-over");
+    if (key == u"time")
+        return Messages::tr("time t");
+    if (key == u"flight_path_angle_deg")
+        return Messages::tr("flight-path angle γ");
+    if (key == u"empty_mass")
+        return Messages::tr("empty mass m_E");
+    if (key == u"propellant_mass")
+        return Messages::tr("propellant mass m_P");
+    if (key == u"stage_mass")
+        return Messages::tr("stage mass m_i");
+    if (key == u"structural_ratio")
+        return Messages::tr("structural ratio ε");
+    if (key == u"isp")
+        return Messages::tr("specific impulse I_sp");
+    if (key == u"isp_seconds")
+        return Messages::tr("specific impulse I_sp in seconds");
+    if (key == u"thrust")
+        return Messages::tr("thrust F");
+    if (key == u"mass_flow")
+        return Messages::tr("propellant mass flow ṁ_P");
+    if (key == u"drag_coefficient")
+        return Messages::tr("drag coefficient C_D");
+    if (key == u"reference_area")
+        return Messages::tr("reference area S");
+    if (key == u"nozzle_exit_area")
+        return Messages::tr("nozzle exit area S_e");
+    return key;
+}
+
+QString number(double x) {
+    return formatSignificant(x, 6);
+}
+} // namespace
+
+QString Messages::fieldName(const QString& field) {
+    static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\]\.?([a-z_0-9]*)(.*)$)"));
+    const auto m = stagePath.match(field);
+    if (m.hasMatch()) {
+        const int stage = m.captured(1).toInt() + 1;
+        if (m.captured(2).isEmpty())
+            return tr("stage %1").arg(stage);
+        return tr("%1 of stage %2").arg(keyName(m.captured(2))).arg(stage);
+    }
+    const int dot = field.lastIndexOf(QLatin1Char('.'));
+    return keyName(dot >= 0 ? field.mid(dot + 1) : field);
+}
+
+QString Messages::rule(const model::Issue& i) {
+    switch (i.rule) {
+    case Rule::Finite:
+        return tr("must be a finite number");
+    case Rule::Positive:
+        return tr("must be greater than zero (got %1)").arg(number(i.value));
+    case Rule::NonNegative:
+        return tr("must not be negative (got %1)").arg(number(i.value));
+    case Rule::AtMost:
+        return tr("must be at most %1 (got %2)").arg(number(i.limit), number(i.value));
+    case Rule::OpenUnitInterval:
+        return tr("must lie strictly between 0 and 1 (got %1)").arg(number(i.value));
+    case Rule::PropellantBelowStageMass:
+        return tr("must be less than the stage mass %1 kg (got %2 kg)").arg(number(i.limit), number(i.value));
+    case Rule::PayloadBelowLaunchMass:
+        return tr("must be greater than the payload mass %1 kg (got %2 kg)")
+            .arg(number(i.limit), number(i.value));
+    case Rule::MassFlowRequired:
+        return tr("is needed when the stage is given by its thrust");
+    case Rule::LiftOff:
+        return tr("does not lift off: thrust %1 N < weight %2 N").arg(number(i.value), number(i.limit));
+    case Rule::AtLeastOneStage:
+        return tr("the vehicle needs at least one stage");
+    case Rule::TooManyStages:
+        return tr("at most %n stage(s) are supported", nullptr, int(i.limit));
+    case Rule::MassMissing:
+        return tr(
+            "is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio");
+    case Rule::MassConflict:
+        return tr(
+            "conflicts with the other mass keys: give either empty and propellant mass, or stage mass and "
+            "structural ratio");
+    case Rule::PropulsionMissing:
+        return tr("is missing: give one of isp, isp_seconds or thrust");
+    case Rule::PropulsionConflict:
+        return tr("conflicts: give only one of isp, isp_seconds or thrust");
+    case Rule::LaunchMassNeedsSingleStage:
+        return tr("goes only with a single stage given by its structural ratio");
+    case Rule::Increasing:
+        return tr("must increase from row to row (got %1 after %2)").arg(number(i.value), number(i.limit));
+    }
+    return {};
+}
+
+QString Messages::describe(const model::Issue& i) {
+    const QString field = QString::fromStdString(i.field);
+    return tr("%1 (%2): %3").arg(field, fieldName(field), rule(i));
+}
+
+} // namespace ascent::ui

@@ -1,0 +1,312 @@
+#include "ascent/ui/report.hpp"
+
+#include "ascent/ui/messages.hpp"
+#include "ascent/ui/number_format.hpp"
+
+#include <QJsonArray>
+#include <QTextStream>
+
+namespace ascent::ui {
+
+using namespace ascent::model;
+
+namespace {
+
+void put(QJsonObject& o, const char* key, const std::optional<double>& x) {
+    if (x)
+        o.insert(QLatin1String(key), *x);
+}
+
+QJsonArray array(const std::vector<double>& xs) {
+    QJsonArray a;
+    for (double x : xs)
+        a.append(x);
+    return a;
+}
+
+QString gravityKey(GravityModel g) {
+    return g == GravityModel::None       ? QStringLiteral("none")
+           : g == GravityModel::Constant ? QStringLiteral("constant")
+                                         : QStringLiteral("inverse_square");
+}
+
+QJsonObject stageJson(const StageResult& r) {
+    QJsonObject o;
+    o.insert(QLatin1String("launch_mass"), r.ratios.launchMass);
+    o.insert(QLatin1String("burnout_mass"), r.ratios.burnoutMass);
+    o.insert(QLatin1String("stage_mass"), r.ratios.stageMass);
+    o.insert(QLatin1String("empty_mass"), r.budget.emptyMass);
+    o.insert(QLatin1String("propellant_mass"), r.budget.propellantMass);
+    o.insert(QLatin1String("payload_mass"), r.budget.payloadMass);
+    o.insert(QLatin1String("empty_fraction"), r.ratios.emptyFraction);
+    o.insert(QLatin1String("propellant_fraction"), r.ratios.propellantFraction);
+    o.insert(QLatin1String("payload_fraction"), r.ratios.payloadFraction);
+    o.insert(QLatin1String("isp"), r.isp);
+    o.insert(QLatin1String("isp_seconds"), r.isp / standardGravity);
+    put(o, "thrust", r.thrust);
+    put(o, "mass_flow", r.massFlow);
+    put(o, "burn_time", r.burnTime);
+    put(o, "ignition_time", r.ignitionTime);
+    put(o, "burnout_time", r.burnoutTime);
+    put(o, "thrust_to_weight", r.thrustToWeight);
+    o.insert(QLatin1String("mass_ratio"), r.ratios.massRatio);
+    o.insert(QLatin1String("payload_ratio"), r.ratios.payloadRatio);
+    o.insert(QLatin1String("structural_ratio"), r.ratios.structuralRatio);
+    o.insert(QLatin1String("ideal_velocity"), r.idealVelocity);
+    put(o, "burnout_velocity", r.burnoutVelocity);
+    put(o, "burnout_altitude", r.burnoutAltitude);
+    return o;
+}
+
+QString erratumKey(Erratum e) {
+    switch (e) {
+    case Erratum::None:
+        return {};
+    case Erratum::TransposedDigit:
+        return QStringLiteral("transposed_digit");
+    case Erratum::MissingInitialVelocityTerm:
+        return QStringLiteral("missing_initial_velocity_term");
+    }
+    return {};
+}
+
+/// Decimals to show a computed value beside a printed one: one more than printed.
+int decimalsOf(const std::string& printed) {
+    const auto dot = printed.find('.');
+    return dot == std::string::npos ? 0 : int(printed.size() - dot - 1);
+}
+
+} // namespace
+
+QString Report::exampleTitle(const std::string& id) {
+    if (id == "4.1")
+        return tr("Example 4.1: single-stage sounding rocket, vertical ascent");
+    if (id == "4.2")
+        return tr("Example 4.2: two-stage sounding rocket, vertical ascent");
+    if (id == "4.3")
+        return tr("Example 4.3: one stage versus two stages");
+    return QString::fromStdString(id);
+}
+
+QString Report::quantityName(const std::string& key) {
+    static const std::pair<const char*, const char*> names[] = {
+        {"propellant_mass", QT_TR_NOOP("propellant mass")},
+        {"burn_time", QT_TR_NOOP("burn time")},
+        {"burnout_velocity", QT_TR_NOOP("burnout velocity")},
+        {"burnout_mass", QT_TR_NOOP("burnout mass")},
+        {"mass_ratio", QT_TR_NOOP("mass ratio")},
+        {"burnout_altitude", QT_TR_NOOP("burnout altitude")},
+        {"apogee_altitude", QT_TR_NOOP("apogee (absolute ceiling)")},
+        {"apogee_altitude_energy", QT_TR_NOOP("apogee by the energy method")},
+        {"apogee_time", QT_TR_NOOP("time of apogee")},
+        {"stage_isp", QT_TR_NOOP("specific impulse of the stage")},
+        {"stage_burn_time", QT_TR_NOOP("burn time of the stage")},
+        {"stage_payload_mass", QT_TR_NOOP("payload of the sub-rocket")},
+        {"stage_launch_mass", QT_TR_NOOP("launch mass of the sub-rocket")},
+        {"stage_burnout_velocity", QT_TR_NOOP("burnout velocity of the stage")},
+        {"stage_burnout_altitude", QT_TR_NOOP("burnout altitude of the stage")},
+        {"single_stage_ideal_velocity", QT_TR_NOOP("burnout velocity of the single stage")},
+        {"launch_mass", QT_TR_NOOP("launch mass")},
+        {"empty_mass", QT_TR_NOOP("empty mass")},
+        {"empty_fraction", QT_TR_NOOP("dimensionless empty mass")},
+        {"propellant_fraction", QT_TR_NOOP("dimensionless propellant mass")},
+        {"existence_sum", QT_TR_NOOP("existence equation")},
+        {"payload_ratio", QT_TR_NOOP("payload ratio")},
+        {"stage_mass", QT_TR_NOOP("stage mass")},
+        {"stage_empty_mass", QT_TR_NOOP("empty mass of the stage")},
+        {"stage_propellant_mass", QT_TR_NOOP("propellant mass of the stage")},
+        {"stage_mass_ratio", QT_TR_NOOP("mass ratio of the stage")},
+        {"stage_payload_ratio", QT_TR_NOOP("payload ratio of the stage")},
+        {"ideal_velocity", QT_TR_NOOP("ideal velocity of the two stages")},
+        {"staging_gain", QT_TR_NOOP("gain of two stages over one")},
+        {"optimal_stage_mass", QT_TR_NOOP("optimal mass of the second stage")},
+        {"optimal_ideal_velocity", QT_TR_NOOP("ideal velocity of the optimal split")},
+    };
+    for (const auto& [k, name] : names)
+        if (key == k)
+            return tr(name);
+    return QString::fromStdString(key);
+}
+
+QString Report::erratumText(Erratum e) {
+    switch (e) {
+    case Erratum::None:
+        return {};
+    case Erratum::TransposedDigit:
+        return tr(
+            "Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the "
+            "80225 m of (4.109).");
+    case Erratum::MissingInitialVelocityTerm:
+        return tr(
+            "Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from "
+            "the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed "
+            "formula gives.");
+    }
+    return {};
+}
+
+QJsonObject Report::json(const ReportInput& in) {
+    const Solution& s = in.solution;
+    QJsonObject o;
+    o.insert(QLatin1String("title"), QString::fromStdString(in.scenario.title));
+    if (in.exampleId)
+        o.insert(QLatin1String("example"), QString::fromStdString(*in.exampleId));
+    o.insert(QLatin1String("gravity"), gravityKey(s.gravity));
+    o.insert(QLatin1String("g0"), s.g0);
+    o.insert(QLatin1String("payload_mass"), s.vehicle.payloadMass);
+    o.insert(QLatin1String("launch_mass"), s.launchMass);
+    o.insert(QLatin1String("final_mass"), s.finalMass);
+    o.insert(QLatin1String("ideal_velocity"), s.idealVelocity);
+    put(o, "burnout_velocity", s.burnoutVelocity);
+    put(o, "burnout_altitude", s.burnoutAltitude);
+    put(o, "burnout_time", s.burnoutTime);
+    put(o, "apogee_altitude", s.apogeeAltitude);
+    put(o, "apogee_time", s.apogeeTime);
+    put(o, "apogee_altitude_closed_form", s.apogeeAltitudeClosedForm);
+    QJsonArray stages;
+    for (const StageResult& r : s.stages)
+        stages.append(stageJson(r));
+    o.insert(QLatin1String("stages"), stages);
+    if (s.losses)
+        o.insert(QLatin1String("losses"), QJsonObject{{QStringLiteral("gravity"), s.losses->gravity},
+                                                      {QStringLiteral("drag"), s.losses->drag},
+                                                      {QStringLiteral("steering"), s.losses->steering}});
+    if (s.singleStageIdealVelocity)
+        o.insert(QLatin1String("single_stage_equivalent"),
+                 QJsonObject{{QStringLiteral("ideal_velocity"), *s.singleStageIdealVelocity}});
+    if (s.optimalStaging)
+        o.insert(QLatin1String("optimal_staging"),
+                 QJsonObject{{QStringLiteral("ideal_velocity"), s.optimalStaging->idealVelocity},
+                             {QStringLiteral("stage_masses"), array(s.optimalStaging->stageMasses)},
+                             {QStringLiteral("mass_ratios"), array(s.optimalStaging->massRatios)},
+                             {QStringLiteral("payload_ratios"), array(s.optimalStaging->payloadRatios)}});
+    if (in.exampleId) {
+        const TextbookCheck check = checkTextbook(*in.exampleId, s);
+        QJsonArray printed;
+        for (const PrintedValue& p : check.printed) {
+            QJsonObject row{{QStringLiteral("quantity"), QString::fromStdString(p.quantity)},
+                            {QStringLiteral("symbol"), QString::fromStdString(p.symbol)},
+                            {QStringLiteral("equation"), QString::fromStdString(p.equation)},
+                            {QStringLiteral("step"), QString::fromStdString(p.step)},
+                            {QStringLiteral("unit"), QString::fromStdString(p.unit)},
+                            {QStringLiteral("printed"), QString::fromStdString(p.printed).toDouble()},
+                            {QStringLiteral("printed_text"), QString::fromStdString(p.printed)},
+                            {QStringLiteral("computed"), p.computed},
+                            {QStringLiteral("agrees"), p.agrees}};
+            if (p.erratum != Erratum::None)
+                row.insert(QLatin1String("erratum"), erratumKey(p.erratum));
+            printed.append(row);
+        }
+        o.insert(QLatin1String("textbook"), printed);
+        QJsonArray completed;
+        for (const CompletedValue& c : check.completed)
+            completed.append(QJsonObject{{QStringLiteral("quantity"), QString::fromStdString(c.quantity)},
+                                         {QStringLiteral("symbol"), QString::fromStdString(c.symbol)},
+                                         {QStringLiteral("equation"), QString::fromStdString(c.equation)},
+                                         {QStringLiteral("unit"), QString::fromStdString(c.unit)},
+                                         {QStringLiteral("computed"), c.computed}});
+        if (!completed.isEmpty())
+            o.insert(QLatin1String("textbook_completion"), completed);
+    }
+    if (!in.warnings.isEmpty())
+        o.insert(QLatin1String("warnings"), QJsonArray::fromStringList(in.warnings));
+    return o;
+}
+
+QString Report::text(const ReportInput& in) {
+    const Solution& s = in.solution;
+    QString out;
+    QTextStream t(&out);
+    auto line = [&](const QString& label, double value, int decimals, const QString& unit) {
+        t << "  " << label << ": " << formatNumber(value, decimals)
+          << (unit.isEmpty() ? QString() : u' ' + unit) << '\n';
+    };
+    auto optLine = [&](const QString& label, const std::optional<double>& value, int decimals,
+                       const QString& unit) {
+        if (value)
+            line(label, *value, decimals, unit);
+    };
+    const QString title =
+        in.exampleId ? exampleTitle(*in.exampleId) : QString::fromStdString(in.scenario.title);
+    t << (title.isEmpty() ? tr("Ascent report") : title) << '\n';
+    t << tr("Gravity: %1")
+             .arg(s.gravity == GravityModel::None ? tr("none")
+                  : s.gravity == GravityModel::Constant
+                      ? tr("constant, g0 = %1 m/s²").arg(formatNumber(s.g0, 5))
+                      : tr("inverse square"))
+      << "\n\n";
+    t << tr("Vehicle") << '\n';
+    line(tr("launch mass m_0"), s.launchMass, 1, QStringLiteral("kg"));
+    line(tr("payload mass m_PL"), s.vehicle.payloadMass, 1, QStringLiteral("kg"));
+    line(tr("final mass"), s.finalMass, 1, QStringLiteral("kg"));
+    line(tr("ideal velocity ΔV (4.13)"), s.idealVelocity, 3, QStringLiteral("m/s"));
+    optLine(tr("burnout time t_f"), s.burnoutTime, 4, QStringLiteral("s"));
+    optLine(tr("burnout velocity V_f"), s.burnoutVelocity, 3, QStringLiteral("m/s"));
+    optLine(tr("burnout altitude h_f"), s.burnoutAltitude, 2, QStringLiteral("m"));
+    optLine(tr("apogee h_max, closed form (4.109)"), s.apogeeAltitudeClosedForm, 2, QStringLiteral("m"));
+    optLine(tr("apogee h_max, energy method (4.110)"), s.apogeeAltitude, 2, QStringLiteral("m"));
+    optLine(tr("time of apogee t_max"), s.apogeeTime, 3, QStringLiteral("s"));
+    if (s.losses) {
+        line(tr("gravity loss ΔV_G (4.72)"), s.losses->gravity, 3, QStringLiteral("m/s"));
+        line(tr("drag loss ΔV_D (4.71)"), s.losses->drag, 3, QStringLiteral("m/s"));
+    }
+    for (std::size_t i = 0; i < s.stages.size(); ++i) {
+        const StageResult& r = s.stages[i];
+        t << '\n' << tr("Stage %1").arg(i + 1) << '\n';
+        line(tr("launch mass of the sub-rocket m_0%1").arg(i + 1), r.ratios.launchMass, 1,
+             QStringLiteral("kg"));
+        line(tr("empty mass m_E"), r.budget.emptyMass, 1, QStringLiteral("kg"));
+        line(tr("propellant mass m_P"), r.budget.propellantMass, 1, QStringLiteral("kg"));
+        line(tr("payload of the sub-rocket m_PL (4.88)"), r.budget.payloadMass, 1, QStringLiteral("kg"));
+        line(tr("burnout mass m_f"), r.ratios.burnoutMass, 1, QStringLiteral("kg"));
+        line(tr("mass ratio μ (4.76)"), r.ratios.massRatio, 5, {});
+        line(tr("payload ratio λ (4.78)"), r.ratios.payloadRatio, 5, {});
+        line(tr("structural ratio ε (4.82)"), r.ratios.structuralRatio, 5, {});
+        line(tr("specific impulse I_sp"), r.isp, 1, QStringLiteral("m/s"));
+        line(tr("specific impulse I_sp"), r.isp / standardGravity, 2, QStringLiteral("s"));
+        optLine(tr("thrust F"), r.thrust, 0, QStringLiteral("N"));
+        optLine(tr("mass flow ṁ_P"), r.massFlow, 3, QStringLiteral("kg/s"));
+        optLine(tr("burn time t_f (4.99)"), r.burnTime, 4, QStringLiteral("s"));
+        optLine(tr("thrust-to-weight at ignition"), r.thrustToWeight, 3, {});
+        line(tr("ideal velocity (4.8)"), r.idealVelocity, 3, QStringLiteral("m/s"));
+        optLine(tr("burnout velocity"), r.burnoutVelocity, 3, QStringLiteral("m/s"));
+        optLine(tr("burnout altitude"), r.burnoutAltitude, 2, QStringLiteral("m"));
+    }
+    if (s.stages.size() > 1 && (s.singleStageIdealVelocity || s.optimalStaging)) {
+        t << '\n' << tr("Staging") << '\n';
+        optLine(tr("the same masses as one stage"), s.singleStageIdealVelocity, 3, QStringLiteral("m/s"));
+        if (s.optimalStaging) {
+            line(tr("optimal split"), s.optimalStaging->idealVelocity, 3, QStringLiteral("m/s"));
+            for (std::size_t i = 0; i < s.optimalStaging->stageMasses.size(); ++i)
+                line(tr("optimal mass of stage %1").arg(i + 1), s.optimalStaging->stageMasses[i], 2,
+                     QStringLiteral("kg"));
+        }
+    }
+    if (in.exampleId) {
+        const TextbookCheck check = checkTextbook(*in.exampleId, s);
+        t << '\n' << tr("Textbook check (printed / computed)") << '\n';
+        for (const PrintedValue& p : check.printed) {
+            double printedValue = 0.0;
+            parseNumber(QString::fromStdString(p.printed), printedValue, QLocale::c());
+            const int decimals = decimalsOf(p.printed);
+            t << "  " << QString::fromStdString(p.step) << ") " << QString::fromStdString(p.symbol) << " ("
+              << QString::fromStdString(p.equation) << ") " << quantityName(p.quantity) << ": "
+              << formatNumber(printedValue, decimals) << " / " << formatNumber(p.computed, decimals + 3)
+              << ' ' << QString::fromStdString(p.unit) << "  " << (p.agrees ? tr("agrees") : tr("DISAGREES"))
+              << '\n';
+            if (p.erratum != Erratum::None)
+                t << "    " << erratumText(p.erratum) << '\n';
+        }
+        if (!check.completed.empty()) {
+            t << '\n' << tr("Not printed in the book, computed here") << '\n';
+            for (const CompletedValue& c : check.completed)
+                t << "  " << QString::fromStdString(c.symbol) << ' ' << quantityName(c.quantity) << ": "
+                  << formatSignificant(c.computed, 8) << ' ' << QString::fromStdString(c.unit) << '\n';
+        }
+    }
+    for (const QString& w : in.warnings)
+        t << '\n' << tr("Warning: %1").arg(w);
+    return out;
+}
+
+} // namespace ascent::ui

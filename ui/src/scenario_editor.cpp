@@ -1,0 +1,1278 @@
+#include "ascent/ui/scenario_editor.hpp"
+
+#include "ascent/ui/messages.hpp"
+#include "ascent/ui/number_format.hpp"
+#include "ascent/ui/scenario_document.hpp"
+
+#include <ascent/model/units.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace ascent::ui {
+
+using model::Scenario;
+using model::StageInput;
+
+namespace {
+
+constexpr char rowProperty[] = "ascentStageRow";
+constexpr char invalidProperty[] = "ascentInvalid";
+
+/// The dimensionless mode's launch mass. Any scale gives the same λ, ε, μ and V_f/I_sp (4.86, 4.87).
+constexpr double dimensionlessLaunchMass = 1000.0;
+
+/// λ = m_PL / m_1 (4.78) with m_PL + m_1 = m0: m_PL = λ/(1 + λ)·m0 and m_1 = m0 − m_PL. This maps λ and ε to
+/// masses exactly, so the solution's λ_1 and ε_1 are the numbers typed.
+void setPayloadRatio(Scenario& s, double payloadRatio)
+{
+    s.payloadMass = payloadRatio / (1.0 + payloadRatio) * dimensionlessLaunchMass;
+    s.stages[0].stageMass = dimensionlessLaunchMass - s.payloadMass;
+}
+
+enum StageColumn { MassFormColumn, FirstMassColumn, SecondMassColumn, PropulsionColumn, ValueColumn, FlowColumn };
+constexpr int stageColumns = 6;
+
+enum DerivedRow {
+    LaunchMassRow,
+    BurnoutMassRow,
+    PayloadMassRow,
+    MassRatioRow,
+    PayloadRatioRow,
+    StructuralRatioRow,
+    EmptyFractionRow,
+    PropellantFractionRow,
+    PayloadFractionRow,
+    ExistenceRow,
+    IspRow,
+    IspSecondsRow,
+    ThrustRow,
+    BurnTimeRow,
+    ThrustToWeightRow,
+    IdealVelocityRow,
+    BurnoutVelocityRow,
+    BurnoutAltitudeRow,
+    ApogeeRow,
+    ApogeeTimeRow,
+    derivedRows
+};
+
+std::optional<double> StageInput::*stageMember(const QString& key)
+{
+    if (key == u"empty_mass")
+        return &StageInput::emptyMass;
+    if (key == u"propellant_mass")
+        return &StageInput::propellantMass;
+    if (key == u"stage_mass")
+        return &StageInput::stageMass;
+    if (key == u"structural_ratio")
+        return &StageInput::structuralRatio;
+    if (key == u"isp")
+        return &StageInput::isp;
+    if (key == u"isp_seconds")
+        return &StageInput::ispSeconds;
+    if (key == u"thrust")
+        return &StageInput::thrust;
+    if (key == u"mass_flow")
+        return &StageInput::massFlow;
+    return nullptr;
+}
+
+bool isMassKey(const QString& key)
+{
+    return key == u"empty_mass" || key == u"propellant_mass" || key == u"stage_mass" || key == u"structural_ratio";
+}
+
+bool isPropulsionKey(const QString& key)
+{
+    return key == u"isp" || key == u"isp_seconds" || key == u"thrust";
+}
+
+using MassForm = ScenarioEditor::MassForm;
+using Propulsion = ScenarioEditor::Propulsion;
+
+std::pair<const char*, const char*> massKeys(MassForm form)
+{
+    switch (form) {
+    case MassForm::EmptyAndPropellant:
+        return {"empty_mass", "propellant_mass"};
+    case MassForm::StageMassAndRatio:
+        return {"stage_mass", "structural_ratio"};
+    case MassForm::StageMassAndPropellant:
+        return {"stage_mass", "propellant_mass"};
+    }
+    return {"empty_mass", "propellant_mass"};
+}
+
+const char* propulsionKey(Propulsion p)
+{
+    switch (p) {
+    case Propulsion::IspMetresPerSecond:
+        return "isp";
+    case Propulsion::IspSeconds:
+        return "isp_seconds";
+    case Propulsion::Thrust:
+        return "thrust";
+    }
+    return "isp";
+}
+
+bool formUses(MassForm form, const char* key)
+{
+    const auto keys = massKeys(form);
+    return qstrcmp(keys.first, key) == 0 || qstrcmp(keys.second, key) == 0;
+}
+
+/// The form the stage's keys say, or `fallback` where they leave it open (a field just cleared).
+MassForm massFormOf(const StageInput& in, MassForm fallback)
+{
+    if (in.structuralRatio)
+        return MassForm::StageMassAndRatio;
+    if (in.emptyMass)
+        return MassForm::EmptyAndPropellant;
+    if (in.stageMass && in.propellantMass)
+        return MassForm::StageMassAndPropellant;
+    if (in.stageMass)
+        return formUses(fallback, "stage_mass") ? fallback : MassForm::StageMassAndRatio;
+    if (in.propellantMass)
+        return formUses(fallback, "propellant_mass") ? fallback : MassForm::EmptyAndPropellant;
+    return fallback;
+}
+
+Propulsion propulsionOf(const StageInput& in, Propulsion fallback)
+{
+    if (in.isp)
+        return Propulsion::IspMetresPerSecond;
+    if (in.ispSeconds)
+        return Propulsion::IspSeconds;
+    if (in.thrust)
+        return Propulsion::Thrust;
+    return fallback;
+}
+
+/// Rounds a converted value to `significant` digits so that a unit or form switch shows a readable number
+/// (the change, below 1e-9 relative, is far under any printed digit).
+double rounded(double value, int significant = 10)
+{
+    if (!std::isfinite(value) || value == 0.0)
+        return value;
+    return QString::number(value, 'g', significant).toDouble();
+}
+
+QLocale inputLocale()
+{
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale;
+}
+
+/// The text an input shows for a value: every digit that matters, the language's separator, no grouping.
+QString inputText(double value, int significant)
+{
+    if (significant > 0)
+        value = rounded(value, significant);
+    if (value == 0.0)
+        value = 0.0;
+    return inputLocale().toString(value, 'f', QLocale::FloatingPointShortest);
+}
+
+QString fieldPath(int stage, const QString& key)
+{
+    return QStringLiteral("stages[%1].%2").arg(stage).arg(key);
+}
+
+void setBlockedIndex(QComboBox* box, int index)
+{
+    const QSignalBlocker blocker(box);
+    box->setCurrentIndex(index);
+}
+
+} // namespace
+
+ScenarioEditor::ScenarioEditor(ScenarioDocument* document, QWidget* parent)
+    : QWidget(parent)
+    , m_document(document)
+{
+    buildUi();
+    connect(m_document, &ScenarioDocument::scenarioChanged, this, [this] { refresh(); });
+    connect(m_document, &ScenarioDocument::solutionChanged, this, [this] {
+        updateDerived();
+        updateMessages();
+    });
+    retranslateUi();
+    refresh(true);
+    updateDerived();
+    updateMessages();
+}
+
+ScenarioEditor::~ScenarioEditor() = default;
+
+// ---------------------------------------------------------------------------------------------------------
+// Building
+
+QLineEdit* ScenarioEditor::makeNumberEdit(QWidget* parent)
+{
+    auto* edit = new QLineEdit(parent);
+    edit->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    edit->setClearButtonEnabled(false);
+    edit->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000000000")));
+    return edit;
+}
+
+void ScenarioEditor::connectTopField(QLineEdit* edit, const QString& field)
+{
+    connect(edit, &QLineEdit::textEdited, this,
+            [this, edit, field](const QString& text) { topFieldEdited(edit, field, text); });
+    connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+}
+
+void ScenarioEditor::buildUi()
+{
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    outer->addWidget(scroll);
+    auto* content = new QWidget(scroll);
+    scroll->setWidget(content);
+    auto* layout = new QVBoxLayout(content);
+
+    // The vehicle as a whole.
+    m_vehicleGroup = new QGroupBox(content);
+    auto* form = new QFormLayout(m_vehicleGroup);
+    form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+    m_titleLabel = new QLabel(m_vehicleGroup);
+    m_title = new QLineEdit(m_vehicleGroup);
+    form->addRow(m_titleLabel, m_title);
+    connect(m_title, &QLineEdit::textEdited, this, [this](const QString& text) {
+        m_document->editField(QStringLiteral("title"), [&](Scenario& s) { s.title = text.toStdString(); },
+                              tr("Edit title"));
+    });
+    connect(m_title, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+
+    m_payloadLabel = new QLabel(m_vehicleGroup);
+    m_payload = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_payloadLabel, m_payload);
+    connectTopField(m_payload, QStringLiteral("payload_mass"));
+
+    m_launchLabel = new QLabel(m_vehicleGroup);
+    m_launch = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_launchLabel, m_launch);
+    connectTopField(m_launch, QStringLiteral("launch_mass"));
+
+    m_gravityLabel = new QLabel(m_vehicleGroup);
+    m_gravity = new QComboBox(m_vehicleGroup);
+    m_gravity->addItems({QString(), QString(), QString()});
+    form->addRow(m_gravityLabel, m_gravity);
+    connect(m_gravity, &QComboBox::currentIndexChanged, this, &ScenarioEditor::gravityChosen);
+
+    m_g0Label = new QLabel(m_vehicleGroup);
+    m_g0 = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_g0Label, m_g0);
+    connectTopField(m_g0, QStringLiteral("g0"));
+
+    m_radiusLabel = new QLabel(m_vehicleGroup);
+    m_radius = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_radiusLabel, m_radius);
+    connectTopField(m_radius, QStringLiteral("earth_radius"));
+    layout->addWidget(m_vehicleGroup);
+
+    // Fig. 4-11: λ, ε and I_sp only.
+    m_dimensionlessBox = new QCheckBox(content);
+    connect(m_dimensionlessBox, &QCheckBox::toggled, this, [this](bool on) {
+        if (!m_updating)
+            setDimensionless(on);
+    });
+    layout->addWidget(m_dimensionlessBox);
+    m_dimensionlessGroup = new QGroupBox(content);
+    auto* dform = new QFormLayout(m_dimensionlessGroup);
+    m_lambdaLabel = new QLabel(m_dimensionlessGroup);
+    m_lambda = makeNumberEdit(m_dimensionlessGroup);
+    dform->addRow(m_lambdaLabel, m_lambda);
+    m_epsilonLabel = new QLabel(m_dimensionlessGroup);
+    m_epsilon = makeNumberEdit(m_dimensionlessGroup);
+    dform->addRow(m_epsilonLabel, m_epsilon);
+    m_ispLabel = new QLabel(m_dimensionlessGroup);
+    m_isp = makeNumberEdit(m_dimensionlessGroup);
+    dform->addRow(m_ispLabel, m_isp);
+    const std::pair<QLineEdit*, QString> dimensionlessFields[] = {
+        {m_lambda, QStringLiteral("payload_ratio")},
+        {m_epsilon, QStringLiteral("stages[0].structural_ratio")},
+        {m_isp, QStringLiteral("stages[0].isp")}};
+    for (const auto& [edit, field] : dimensionlessFields) {
+        connect(edit, &QLineEdit::textEdited, this,
+                [this, field](const QString& text) { dimensionlessFieldEdited(field, text); });
+        connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+    }
+    m_dimensionlessGroup->setVisible(false);
+    layout->addWidget(m_dimensionlessGroup);
+
+    // The stages, lowest first.
+    m_stageGroup = new QGroupBox(content);
+    auto* stageLayout = new QVBoxLayout(m_stageGroup);
+    m_stageTable = new QTableWidget(0, stageColumns, m_stageGroup);
+    m_stageTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_stageTable->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_stageTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // The cells are widgets: Tab goes from one to the next (updateTabOrder), not from index to index.
+    m_stageTable->setTabKeyNavigation(false);
+    m_stageTable->setFocusPolicy(Qt::NoFocus);
+    m_stageTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_stageTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_stageTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_stageTable->horizontalHeader()->setStretchLastSection(true);
+    m_stageTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    stageLayout->addWidget(m_stageTable);
+    auto* buttons = new QHBoxLayout;
+    m_add = new QPushButton(m_stageGroup);
+    m_remove = new QPushButton(m_stageGroup);
+    m_up = new QPushButton(m_stageGroup);
+    m_down = new QPushButton(m_stageGroup);
+    for (QPushButton* b : {m_add, m_remove, m_up, m_down})
+        buttons->addWidget(b);
+    buttons->addStretch();
+    stageLayout->addLayout(buttons);
+    connect(m_add, &QPushButton::clicked, this, &ScenarioEditor::addStage);
+    connect(m_remove, &QPushButton::clicked, this, &ScenarioEditor::removeStage);
+    connect(m_up, &QPushButton::clicked, this, &ScenarioEditor::moveStageUp);
+    connect(m_down, &QPushButton::clicked, this, &ScenarioEditor::moveStageDown);
+    connect(m_stageTable, &QTableWidget::itemSelectionChanged, this, [this] {
+        const int row = selectedStage();
+        const int n = int(m_rows.size());
+        m_up->setEnabled(row > 0);
+        m_down->setEnabled(row >= 0 && row + 1 < n);
+    });
+    layout->addWidget(m_stageGroup);
+
+    // What follows from the input, read-only.
+    m_derivedGroup = new QGroupBox(content);
+    auto* derivedLayout = new QVBoxLayout(m_derivedGroup);
+    m_staleLabel = new QLabel(m_derivedGroup);
+    m_staleLabel->setWordWrap(true);
+    m_staleLabel->setStyleSheet(QStringLiteral("QLabel { color: #8a6d00; font-style: italic; }"));
+    m_staleLabel->setVisible(false);
+    derivedLayout->addWidget(m_staleLabel);
+    m_derivedTable = new QTableWidget(derivedRows, 1, m_derivedGroup);
+    m_derivedTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_derivedTable->setSelectionMode(QAbstractItemView::NoSelection);
+    m_derivedTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_derivedTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_derivedTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_derivedTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_derivedTable->setWordWrap(false);
+    derivedLayout->addWidget(m_derivedTable);
+    layout->addWidget(m_derivedGroup);
+
+    m_messages = new QLabel(content);
+    m_messages->setWordWrap(true);
+    m_messages->setTextFormat(Qt::PlainText);
+    m_messages->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    m_messages->setStyleSheet(QStringLiteral("QLabel { color: #b71c1c; }"));
+    layout->addWidget(m_messages);
+    layout->addStretch();
+}
+
+void ScenarioEditor::createRow(int row)
+{
+    StageRow r;
+    r.massForm = new QComboBox;
+    r.massForm->addItems({QString(), QString(), QString()});
+    r.firstMass = makeNumberEdit(nullptr);
+    r.secondMass = makeNumberEdit(nullptr);
+    r.propulsion = new QComboBox;
+    r.propulsion->addItems({QString(), QString(), QString()});
+    r.propulsionValue = makeNumberEdit(nullptr);
+    r.massFlow = makeNumberEdit(nullptr);
+    const std::pair<QWidget*, int> cells[] = {{r.massForm, MassFormColumn},   {r.firstMass, FirstMassColumn},
+                                              {r.secondMass, SecondMassColumn}, {r.propulsion, PropulsionColumn},
+                                              {r.propulsionValue, ValueColumn}, {r.massFlow, FlowColumn}};
+    for (const auto& [widget, column] : cells) {
+        widget->setProperty(rowProperty, row);
+        widget->installEventFilter(this);
+        m_stageTable->setCellWidget(row, column, widget);
+    }
+    const std::pair<QLineEdit*, Slot> edits[] = {{r.firstMass, Slot::FirstMass},
+                                                 {r.secondMass, Slot::SecondMass},
+                                                 {r.propulsionValue, Slot::PropulsionValue},
+                                                 {r.massFlow, Slot::MassFlow}};
+    for (const auto& [edit, slot] : edits) {
+        connect(edit, &QLineEdit::textEdited, this,
+                [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
+        connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+    }
+    connect(r.massForm, &QComboBox::currentIndexChanged, this, [this, row](int i) { massFormChosen(row, i); });
+    connect(r.propulsion, &QComboBox::currentIndexChanged, this, [this, row](int i) { propulsionChosen(row, i); });
+    if (row > 0) {
+        r.form = m_rows[row - 1].form;
+        r.propulsionKind = m_rows[row - 1].propulsionKind;
+    }
+    m_rows[row] = r;
+}
+
+void ScenarioEditor::ensureRowCount(int count)
+{
+    const int old = int(m_rows.size());
+    if (count == old)
+        return;
+    if (count < old) {
+        for (int row = count; row < old; ++row) {
+            for (int c = 0; c < stageColumns; ++c)
+                if (QWidget* w = m_stageTable->cellWidget(row, c)) {
+                    m_parseErrors.remove(w);
+                    m_baseToolTips.remove(w);
+                }
+        }
+        m_rows.resize(std::size_t(count));
+        m_stageTable->setRowCount(count);
+    } else {
+        m_stageTable->setRowCount(count);
+        m_rows.resize(std::size_t(count));
+        for (int row = old; row < count; ++row)
+            createRow(row);
+    }
+    retranslateUi();
+    updateTabOrder();
+}
+
+void ScenarioEditor::updateTabOrder()
+{
+    std::vector<QWidget*> chain{m_title, m_payload, m_launch, m_gravity, m_g0, m_radius, m_dimensionlessBox,
+                                m_lambda, m_epsilon, m_isp};
+    for (const StageRow& r : m_rows)
+        chain.insert(chain.end(),
+                     {r.massForm, r.firstMass, r.secondMass, r.propulsion, r.propulsionValue, r.massFlow});
+    chain.insert(chain.end(), {m_add, m_remove, m_up, m_down, m_derivedTable});
+    for (std::size_t i = 1; i < chain.size(); ++i)
+        setTabOrder(chain[i - 1], chain[i]);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// From the document to the widgets
+
+void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& value, bool force, int significant)
+{
+    // A text that already says the value stays as typed: no jump of the cursor, no rewriting of "0,50".
+    double typed = 0.0;
+    const bool parses = parseNumber(edit->text(), typed);
+    if (!force) {
+        if (!value && edit->text().trimmed().isEmpty())
+            return;
+        if (value && parses && (typed == *value || (significant > 0 && rounded(typed, significant) ==
+                                                                            rounded(*value, significant))))
+            return;
+    }
+    const QString text = value ? inputText(*value, significant) : QString();
+    if (edit->text() != text)
+        edit->setText(text);
+    m_parseErrors.remove(edit);
+}
+
+bool ScenarioEditor::fitsDimensionless(const Scenario& s) const
+{
+    if (s.stages.size() != 1 || s.launchMass || s.gravity != model::GravityModel::None)
+        return false;
+    const StageInput& in = s.stages[0];
+    if (!in.stageMass || !in.structuralRatio || !in.isp || in.emptyMass || in.propellantMass || in.ispSeconds ||
+        in.thrust || in.massFlow)
+        return false;
+    return std::abs(s.payloadMass + *in.stageMass - dimensionlessLaunchMass) <= 1e-9 * dimensionlessLaunchMass;
+}
+
+void ScenarioEditor::refresh(bool force)
+{
+    const Scenario& s = m_document->scenario();
+    m_updating = true;
+    if (m_dimensionless && !fitsDimensionless(s)) {
+        // Undo past the switch, or a file opened: the scenario is no longer the dimensionless one.
+        m_dimensionless = false;
+        m_dimensionlessBox->setChecked(false);
+        Q_EMIT dimensionlessChanged(false);
+    }
+    m_dimensionlessBox->setChecked(m_dimensionless);
+    m_dimensionlessGroup->setVisible(m_dimensionless);
+    m_vehicleGroup->setVisible(!m_dimensionless);
+    m_stageGroup->setVisible(!m_dimensionless);
+
+    if (force || m_title->text() != QString::fromStdString(s.title))
+        m_title->setText(QString::fromStdString(s.title));
+    setFieldText(m_payload, s.payloadMass, force);
+    setFieldText(m_launch, s.launchMass, force);
+    setFieldText(m_g0, s.g0, force);
+    setFieldText(m_radius, s.earthRadius, force);
+    setBlockedIndex(m_gravity, int(s.gravity));
+    m_radius->setEnabled(s.gravity == model::GravityModel::InverseSquare);
+    m_g0->setEnabled(s.gravity != model::GravityModel::None);
+
+    if (m_dimensionless) {
+        const StageInput& in = s.stages[0];
+        const std::optional<double> payloadRatio =
+            *in.stageMass != 0.0 ? std::optional<double>(s.payloadMass / *in.stageMass) : std::nullopt;
+        setFieldText(m_lambda, payloadRatio, force, 12);
+        setFieldText(m_epsilon, in.structuralRatio, force);
+        setFieldText(m_isp, in.isp, force);
+    }
+
+    ensureRowCount(int(s.stages.size()));
+    for (int row = 0; row < int(m_rows.size()); ++row)
+        updateRow(row, force);
+    m_remove->setEnabled(!s.stages.empty());
+    const int selected = selectedStage();
+    m_up->setEnabled(selected > 0);
+    m_down->setEnabled(selected >= 0 && selected + 1 < int(s.stages.size()));
+    m_add->setEnabled(int(s.stages.size()) < model::maxStages);
+    m_updating = false;
+}
+
+void ScenarioEditor::updateRow(int row, bool force)
+{
+    StageRow& r = m_rows[std::size_t(row)];
+    const StageInput& in = m_document->scenario().stages[std::size_t(row)];
+    const MassForm form = massFormOf(in, r.form);
+    const Propulsion propulsion = propulsionOf(in, r.propulsionKind);
+    const bool changed = force || form != r.form || propulsion != r.propulsionKind;
+    r.form = form;
+    r.propulsionKind = propulsion;
+    setBlockedIndex(r.massForm, int(form));
+    setBlockedIndex(r.propulsion, int(propulsion));
+    const auto keys = massKeys(form);
+    setFieldText(r.firstMass, in.*stageMember(QLatin1String(keys.first)), changed);
+    setFieldText(r.secondMass, in.*stageMember(QLatin1String(keys.second)), changed);
+    setFieldText(r.propulsionValue, in.*stageMember(QLatin1String(propulsionKey(propulsion))), changed);
+    setFieldText(r.massFlow, in.massFlow, force);
+    if (changed) {
+        const QString keyList[] = {QLatin1String(keys.first), QLatin1String(keys.second),
+                                   QLatin1String(propulsionKey(propulsion)), QStringLiteral("mass_flow")};
+        QLineEdit* editList[] = {r.firstMass, r.secondMass, r.propulsionValue, r.massFlow};
+        for (int k = 0; k < 4; ++k) {
+            m_baseToolTips[editList[k]] = tooltipForKey(keyList[k]);
+            editList[k]->setToolTip(tooltipForKey(keyList[k]));
+            editList[k]->setAccessibleName(accessibleNameForKey(keyList[k], row + 1));
+            editList[k]->setPlaceholderText(k == 3 ? tr("optional") : headerForKey(keyList[k]));
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// From the widgets to the document
+
+void ScenarioEditor::setParseError(QWidget* widget, const QString& field, bool bad)
+{
+    const bool had = m_parseErrors.contains(widget);
+    if (bad)
+        m_parseErrors.insert(widget, field);
+    else
+        m_parseErrors.remove(widget);
+    if (had != bad)
+        updateMessages();
+}
+
+void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const QString& text)
+{
+    const bool optional = field == u"launch_mass";
+    double value = 0.0;
+    const bool empty = text.trimmed().isEmpty();
+    if (empty ? !optional : !parseNumber(text, value)) {
+        setParseError(edit, field, true);
+        return;
+    }
+    setParseError(edit, field, false);
+    const std::optional<double> v = empty ? std::nullopt : std::optional<double>(value);
+    m_document->editField(
+        field,
+        [&](Scenario& s) {
+            if (field == u"payload_mass")
+                s.payloadMass = *v;
+            else if (field == u"launch_mass")
+                s.launchMass = v;
+            else if (field == u"g0")
+                s.g0 = *v;
+            else if (field == u"earth_radius")
+                s.earthRadius = *v;
+        },
+        tr("Edit %1").arg(Messages::fieldName(field)));
+}
+
+QString ScenarioEditor::stageKey(int row, Slot slot) const
+{
+    const StageRow& r = m_rows[std::size_t(row)];
+    switch (slot) {
+    case Slot::FirstMass:
+        return QLatin1String(massKeys(r.form).first);
+    case Slot::SecondMass:
+        return QLatin1String(massKeys(r.form).second);
+    case Slot::PropulsionValue:
+        return QLatin1String(propulsionKey(r.propulsionKind));
+    case Slot::MassFlow:
+        return QStringLiteral("mass_flow");
+    }
+    return {};
+}
+
+void ScenarioEditor::stageFieldEdited(int row, Slot slot, const QString& text)
+{
+    if (row >= int(m_rows.size()) || row >= int(m_document->scenario().stages.size()))
+        return;
+    const StageRow& r = m_rows[std::size_t(row)];
+    QLineEdit* edit = slot == Slot::FirstMass         ? r.firstMass
+                      : slot == Slot::SecondMass      ? r.secondMass
+                      : slot == Slot::PropulsionValue ? r.propulsionValue
+                                                      : r.massFlow;
+    const QString key = stageKey(row, slot);
+    const QString field = fieldPath(row, key);
+    double value = 0.0;
+    const bool empty = text.trimmed().isEmpty();
+    if (!empty && !parseNumber(text, value)) {
+        setParseError(edit, field, true);
+        return;
+    }
+    setParseError(edit, field, false);
+    const std::optional<double> v = empty ? std::nullopt : std::optional<double>(value);
+    const auto member = stageMember(key);
+    m_document->editField(
+        field, [&](Scenario& s) { s.stages[std::size_t(row)].*member = v; },
+        tr("Edit %1").arg(Messages::fieldName(field)));
+}
+
+void ScenarioEditor::dimensionlessFieldEdited(const QString& field, const QString& text)
+{
+    QLineEdit* edit = field == u"payload_ratio" ? m_lambda : field.endsWith(u"isp") ? m_isp : m_epsilon;
+    double value = 0.0;
+    if (!parseNumber(text, value)) {
+        setParseError(edit, field, true);
+        return;
+    }
+    setParseError(edit, field, false);
+    if (m_document->scenario().stages.size() != 1)
+        return;
+    const QString what = field == u"payload_ratio" ? tr("payload ratio λ") : Messages::fieldName(field);
+    m_document->editField(
+        field,
+        [&](Scenario& s) {
+            if (field == u"payload_ratio")
+                setPayloadRatio(s, value);
+            else if (field.endsWith(u"isp"))
+                s.stages[0].isp = value;
+            else
+                s.stages[0].structuralRatio = value;
+        },
+        tr("Edit %1").arg(what));
+}
+
+void ScenarioEditor::massFormChosen(int row, int index)
+{
+    if (m_updating || row >= int(m_document->scenario().stages.size()))
+        return;
+    const auto form = MassForm(index);
+    m_rows[std::size_t(row)].form = form;
+    Scenario s = m_document->scenario();
+    StageInput& in = s.stages[std::size_t(row)];
+    const StageInput old = in;
+    in.emptyMass = in.propellantMass = in.stageMass = in.structuralRatio = std::nullopt;
+    if (form != MassForm::StageMassAndRatio)
+        s.launchMass.reset(); // m0 goes only with a stage given by ε
+    // The same stage in the new form, from the solved budget where there is one; otherwise keep what fits.
+    const model::Solution& solution = m_document->solution();
+    const bool known = solution.ok() && row < int(solution.stages.size());
+    const auto keys = massKeys(form);
+    for (const char* key : {keys.first, keys.second}) {
+        const auto member = stageMember(QLatin1String(key));
+        if (!known) {
+            in.*member = old.*member;
+            continue;
+        }
+        const model::StageResult& r = solution.stages[std::size_t(row)];
+        const QLatin1String k(key);
+        const double value = k == u"empty_mass"        ? r.budget.emptyMass
+                             : k == u"propellant_mass" ? r.budget.propellantMass
+                             : k == u"stage_mass"      ? r.ratios.stageMass
+                                                       : r.ratios.structuralRatio;
+        in.*member = rounded(value, 12);
+    }
+    m_document->setScenario(s, tr("Change how stage %1's mass is given").arg(row + 1));
+    refresh();
+}
+
+void ScenarioEditor::propulsionChosen(int row, int index)
+{
+    if (m_updating || row >= int(m_document->scenario().stages.size()))
+        return;
+    const auto kind = Propulsion(index);
+    m_rows[std::size_t(row)].propulsionKind = kind;
+    Scenario s = m_document->scenario();
+    StageInput& in = s.stages[std::size_t(row)];
+    const model::Solution& solution = m_document->solution();
+    const bool known = solution.ok() && row < int(solution.stages.size());
+    std::optional<double> isp;
+    std::optional<double> thrust;
+    if (known) {
+        isp = solution.stages[std::size_t(row)].isp;
+        thrust = solution.stages[std::size_t(row)].thrust;
+    } else if (in.isp) {
+        isp = in.isp;
+    } else if (in.ispSeconds) {
+        isp = *in.ispSeconds * model::standardGravity; // a change of unit only, as the model does
+    }
+    in.isp = in.ispSeconds = in.thrust = std::nullopt;
+    switch (kind) {
+    case Propulsion::IspMetresPerSecond:
+        if (isp)
+            in.isp = rounded(*isp);
+        break;
+    case Propulsion::IspSeconds:
+        if (isp)
+            in.ispSeconds = rounded(*isp / model::standardGravity);
+        break;
+    case Propulsion::Thrust:
+        if (thrust)
+            in.thrust = rounded(*thrust);
+        break;
+    }
+    m_document->setScenario(s, tr("Change how stage %1's propulsion is given").arg(row + 1));
+    refresh();
+}
+
+void ScenarioEditor::gravityChosen(int index)
+{
+    if (m_updating)
+        return;
+    Scenario s = m_document->scenario();
+    s.gravity = model::GravityModel(index);
+    m_document->setScenario(s, tr("Change gravity model"));
+}
+
+void ScenarioEditor::setDimensionless(bool on)
+{
+    if (on == m_dimensionless) {
+        const QSignalBlocker blocker(m_dimensionlessBox);
+        m_dimensionlessBox->setChecked(on);
+        return;
+    }
+    m_dimensionless = on;
+    if (on && !fitsDimensionless(m_document->scenario())) {
+        // Start from the first stage's numbers, or from the point the book marks in Fig. 4-11.
+        double payloadRatio = 0.05, structuralRatio = 0.1, isp = 3000.0;
+        const model::Solution& solution = m_document->solution();
+        if (solution.ok() && !solution.stages.empty()) {
+            payloadRatio = rounded(solution.stages[0].ratios.payloadRatio, 6);
+            structuralRatio = rounded(solution.stages[0].ratios.structuralRatio, 6);
+            isp = rounded(solution.stages[0].isp, 6);
+        }
+        Scenario s = m_document->scenario();
+        // Fig. 4-11 shows the ideal velocity: no gravity, no mass flow, one stage.
+        s.gravity = model::GravityModel::None;
+        s.launchMass.reset();
+        s.pitchOver.reset();
+        StageInput stage;
+        stage.structuralRatio = structuralRatio;
+        stage.isp = isp;
+        s.stages = {stage};
+        setPayloadRatio(s, payloadRatio);
+        m_document->setScenario(s, tr("Dimensionless mode"));
+    }
+    refresh(true);
+    Q_EMIT dimensionlessChanged(on);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Stages
+
+int ScenarioEditor::selectedStage() const
+{
+    const auto rows = m_stageTable->selectionModel()->selectedRows();
+    return rows.isEmpty() ? -1 : rows.front().row();
+}
+
+void ScenarioEditor::selectStage(int row)
+{
+    if (row >= 0 && row < m_stageTable->rowCount())
+        m_stageTable->selectRow(row);
+    else
+        m_stageTable->clearSelection();
+}
+
+void ScenarioEditor::addStage()
+{
+    Scenario s = m_document->scenario();
+    if (int(s.stages.size()) >= model::maxStages)
+        return;
+    const model::Solution& solution = m_document->solution();
+    if (s.launchMass && s.stages.size() == 1) {
+        // m0 goes only with one stage; the first stage keeps its solved mass instead.
+        if (solution.ok() && !solution.stages.empty())
+            s.stages[0].stageMass = rounded(solution.stages[0].ratios.stageMass, 12);
+        s.launchMass.reset();
+    }
+    const StageInput stage = s.stages.empty() ? ScenarioDocument::defaultScenario().stages.front() : s.stages.back();
+    s.stages.push_back(stage);
+    m_document->setScenario(s, tr("Add stage"));
+    selectStage(int(s.stages.size()) - 1);
+}
+
+void ScenarioEditor::removeStage()
+{
+    Scenario s = m_document->scenario();
+    if (s.stages.empty())
+        return;
+    int row = selectedStage();
+    if (row < 0 || row >= int(s.stages.size()))
+        row = int(s.stages.size()) - 1;
+    s.stages.erase(s.stages.begin() + row);
+    // The row widgets stay where they are; the forms chosen for the stages above move down with them.
+    for (int i = row; i + 1 < int(m_rows.size()); ++i) {
+        m_rows[std::size_t(i)].form = m_rows[std::size_t(i + 1)].form;
+        m_rows[std::size_t(i)].propulsionKind = m_rows[std::size_t(i + 1)].propulsionKind;
+    }
+    m_document->setScenario(s, tr("Remove stage %1").arg(row + 1));
+    selectStage(std::min(row, int(s.stages.size()) - 1));
+}
+
+void ScenarioEditor::moveStageUp()
+{
+    Scenario s = m_document->scenario();
+    const int row = selectedStage();
+    if (row <= 0 || row >= int(s.stages.size()))
+        return;
+    std::swap(s.stages[std::size_t(row)], s.stages[std::size_t(row - 1)]);
+    std::swap(m_rows[std::size_t(row)].form, m_rows[std::size_t(row - 1)].form);
+    std::swap(m_rows[std::size_t(row)].propulsionKind, m_rows[std::size_t(row - 1)].propulsionKind);
+    m_document->setScenario(s, tr("Move stage %1 down the stack").arg(row + 1));
+    selectStage(row - 1);
+}
+
+void ScenarioEditor::moveStageDown()
+{
+    Scenario s = m_document->scenario();
+    const int row = selectedStage();
+    if (row < 0 || row + 1 >= int(s.stages.size()))
+        return;
+    std::swap(s.stages[std::size_t(row)], s.stages[std::size_t(row + 1)]);
+    std::swap(m_rows[std::size_t(row)].form, m_rows[std::size_t(row + 1)].form);
+    std::swap(m_rows[std::size_t(row)].propulsionKind, m_rows[std::size_t(row + 1)].propulsionKind);
+    m_document->setScenario(s, tr("Move stage %1 up the stack").arg(row + 1));
+    selectStage(row + 1);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Derived numbers and messages
+
+void ScenarioEditor::updateDerived()
+{
+    const model::Solution& current = m_document->solution();
+    const bool stale = !current.ok();
+    const model::Solution* shown = stale ? (m_document->hasValidSolution() ? &m_document->lastValidSolution() : nullptr)
+                                         : &current;
+    m_staleLabel->setVisible(stale);
+    m_staleLabel->setText(shown ? tr("The input has errors: these numbers belong to the last valid input.")
+                                : tr("The input has errors: nothing to show yet."));
+    const int columns = 1 + (shown ? int(shown->stages.size()) : 0);
+    m_derivedTable->setColumnCount(columns);
+    QStringList headers{tr("Vehicle")};
+    for (int i = 1; i < columns; ++i)
+        headers << tr("Stage %1").arg(i);
+    m_derivedTable->setHorizontalHeaderLabels(headers);
+
+    auto put = [&](int row, int column, const std::optional<double>& value, int decimals) {
+        auto* item = m_derivedTable->item(row, column);
+        if (!item) {
+            item = new QTableWidgetItem;
+            item->setFlags(Qt::ItemIsEnabled);
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            m_derivedTable->setItem(row, column, item);
+        }
+        item->setText(value ? formatNumber(*value, decimals) : QString());
+        QFont font = item->font();
+        font.setItalic(stale);
+        item->setFont(font);
+        item->setForeground(stale ? palette().brush(QPalette::Disabled, QPalette::Text)
+                                  : palette().brush(QPalette::Active, QPalette::Text));
+    };
+    using std::nullopt;
+    for (int row = 0; row < derivedRows; ++row)
+        for (int c = 0; c < columns; ++c)
+            put(row, c, nullopt, 0);
+    if (!shown)
+        return;
+    const model::Solution& s = *shown;
+    put(LaunchMassRow, 0, s.launchMass, 1);
+    put(BurnoutMassRow, 0, s.finalMass, 1);
+    put(PayloadMassRow, 0, s.vehicle.payloadMass, 1);
+    put(BurnTimeRow, 0, s.burnoutTime, 3);
+    put(IdealVelocityRow, 0, s.idealVelocity, 2);
+    put(BurnoutVelocityRow, 0, s.burnoutVelocity, 2);
+    put(BurnoutAltitudeRow, 0, s.burnoutAltitude, 1);
+    put(ApogeeRow, 0, s.apogeeAltitude, 1);
+    put(ApogeeTimeRow, 0, s.apogeeTime, 2);
+    for (int i = 0; i < int(s.stages.size()); ++i) {
+        const model::StageResult& r = s.stages[std::size_t(i)];
+        const int c = i + 1;
+        put(LaunchMassRow, c, r.ratios.launchMass, 1);
+        put(BurnoutMassRow, c, r.ratios.burnoutMass, 1);
+        put(PayloadMassRow, c, r.budget.payloadMass, 1);
+        put(MassRatioRow, c, r.ratios.massRatio, 5);
+        put(PayloadRatioRow, c, r.ratios.payloadRatio, 5);
+        put(StructuralRatioRow, c, r.ratios.structuralRatio, 5);
+        put(EmptyFractionRow, c, r.ratios.emptyFraction, 5);
+        put(PropellantFractionRow, c, r.ratios.propellantFraction, 5);
+        put(PayloadFractionRow, c, r.ratios.payloadFraction, 5);
+        // The check of (4.74) is shown, not relied on: the three fractions the model gives, added up.
+        put(ExistenceRow, c, r.ratios.emptyFraction + r.ratios.propellantFraction + r.ratios.payloadFraction, 6);
+        put(IspRow, c, r.isp, 1);
+        put(IspSecondsRow, c, r.isp / model::standardGravity, 2);
+        put(ThrustRow, c, r.thrust, 0);
+        put(BurnTimeRow, c, r.burnTime, 3);
+        put(ThrustToWeightRow, c, r.thrustToWeight, 3);
+        put(IdealVelocityRow, c, r.idealVelocity, 2);
+        put(BurnoutVelocityRow, c, r.burnoutVelocity, 2);
+        put(BurnoutAltitudeRow, c, r.burnoutAltitude, 1);
+    }
+}
+
+void ScenarioEditor::markInvalid(QWidget* widget, const QString& message)
+{
+    if (!widget)
+        return;
+    if (!widget->property(invalidProperty).toBool()) {
+        widget->setProperty(invalidProperty, true);
+        const char* type = qobject_cast<QComboBox*>(widget) ? "QComboBox" : "QLineEdit";
+        widget->setStyleSheet(
+            QStringLiteral("%1 { border: 2px solid #c62828; background-color: #fdecea; color: #000000; }")
+                .arg(QLatin1String(type)));
+        m_marked.emplace_back(widget);
+    }
+    const QString base = m_baseToolTips.value(widget, widget->toolTip());
+    widget->setToolTip(base.isEmpty() ? message : base + QStringLiteral("\n\n") + message);
+    widget->setAccessibleDescription(message);
+}
+
+void ScenarioEditor::updateMessages()
+{
+    for (const QPointer<QWidget>& w : m_marked) {
+        if (!w)
+            continue;
+        w->setProperty(invalidProperty, false);
+        w->setStyleSheet(QString());
+        w->setToolTip(m_baseToolTips.value(w.data()));
+        w->setAccessibleDescription(QString());
+    }
+    m_marked.clear();
+
+    QStringList lines;
+    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
+        const QString field = it.value();
+        const QString name = field == u"payload_ratio" ? tr("payload ratio λ") : Messages::fieldName(field);
+        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
+        const QString message = edit && edit->text().trimmed().isEmpty()
+                                    ? tr("%1 (%2): needs a number").arg(field, name)
+                                    : tr("%1 (%2): is not a number").arg(field, name);
+        lines << message;
+        markInvalid(it.key(), message);
+    }
+    const model::Solution& s = m_document->solution();
+    for (const model::Issue& issue : s.errors) {
+        const QString message = Messages::describe(issue);
+        lines << message;
+        markInvalid(fieldWidget(QString::fromStdString(issue.field)), message);
+    }
+    QStringList warnings;
+    for (const model::Issue& issue : s.warnings)
+        warnings << Messages::describe(issue);
+    m_messages->setText((lines + warnings).join(QLatin1Char('\n')));
+    m_messages->setVisible(!lines.isEmpty() || !warnings.isEmpty());
+    m_messages->setAccessibleName(tr("Messages about the input"));
+    Q_EMIT statusMessage(lines.isEmpty() ? QString() : lines.front());
+}
+
+QString ScenarioEditor::messageText() const
+{
+    return m_messages->text();
+}
+
+bool ScenarioEditor::isMarkedInvalid(const QWidget* widget)
+{
+    return widget && widget->property(invalidProperty).toBool();
+}
+
+QComboBox* ScenarioEditor::massFormBox(int stage) const
+{
+    return stage >= 0 && stage < int(m_rows.size()) ? m_rows[std::size_t(stage)].massForm : nullptr;
+}
+
+QComboBox* ScenarioEditor::propulsionBox(int stage) const
+{
+    return stage >= 0 && stage < int(m_rows.size()) ? m_rows[std::size_t(stage)].propulsion : nullptr;
+}
+
+QWidget* ScenarioEditor::fieldWidget(const QString& field) const
+{
+    if (m_dimensionless) {
+        if (field == u"payload_ratio" || field == u"payload_mass" || field == u"launch_mass" ||
+            field == u"stages[0].stage_mass")
+            return m_lambda;
+        if (field == u"stages[0].structural_ratio")
+            return m_epsilon;
+        if (field == u"stages[0].isp")
+            return m_isp;
+        return nullptr;
+    }
+    if (field == u"title")
+        return m_title;
+    if (field == u"payload_mass")
+        return m_payload;
+    if (field == u"launch_mass")
+        return m_launch;
+    if (field == u"gravity")
+        return m_gravity;
+    if (field == u"g0")
+        return m_g0;
+    if (field == u"earth_radius")
+        return m_radius;
+    static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\](?:\.([a-z_0-9]+))?)"));
+    const auto m = stagePath.match(field);
+    if (!m.hasMatch())
+        return nullptr;
+    const int row = m.captured(1).toInt();
+    if (row >= int(m_rows.size()))
+        return nullptr;
+    const StageRow& r = m_rows[std::size_t(row)];
+    const QString key = m.captured(2);
+    const auto keys = massKeys(r.form);
+    if (key == QLatin1String(keys.first))
+        return r.firstMass;
+    if (key == QLatin1String(keys.second))
+        return r.secondMass;
+    if (key == QLatin1String(propulsionKey(r.propulsionKind)))
+        return r.propulsionValue;
+    if (key == u"mass_flow")
+        return r.massFlow;
+    if (isPropulsionKey(key))
+        return r.propulsion;
+    if (key.isEmpty() || isMassKey(key))
+        return r.massForm;
+    return nullptr;
+}
+
+QLineEdit* ScenarioEditor::fieldEdit(const QString& field) const
+{
+    return qobject_cast<QLineEdit*>(fieldWidget(field));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Words
+
+QString ScenarioEditor::headerForKey(const QString& key) const
+{
+    if (key == u"empty_mass")
+        return tr("m_E (kg)");
+    if (key == u"propellant_mass")
+        return tr("m_P (kg)");
+    if (key == u"stage_mass")
+        return tr("m_i (kg)");
+    if (key == u"structural_ratio")
+        return tr("ε");
+    if (key == u"isp")
+        return tr("I_sp (m/s)");
+    if (key == u"isp_seconds")
+        return tr("I_sp (s)");
+    if (key == u"thrust")
+        return tr("F (N)");
+    if (key == u"mass_flow")
+        return tr("ṁ_P (kg/s)");
+    return key;
+}
+
+QString ScenarioEditor::tooltipForKey(const QString& key) const
+{
+    if (key == u"empty_mass")
+        return tr("Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)");
+    if (key == u"propellant_mass")
+        return tr("Propellant mass m_P of the stage in kg, (4.73)");
+    if (key == u"stage_mass")
+        return tr("Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)");
+    if (key == u"structural_ratio")
+        return tr("Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)");
+    if (key == u"isp")
+        return tr("Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)");
+    if (key == u"isp_seconds")
+        return tr("Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0");
+    if (key == u"thrust")
+        return tr("Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)");
+    if (key == u"mass_flow")
+        return tr("Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
+                  "empty for the ideal velocity only.");
+    return {};
+}
+
+QString ScenarioEditor::accessibleNameForKey(const QString& key, int stage) const
+{
+    QString name;
+    if (key == u"empty_mass")
+        name = tr("empty mass m_E in kilograms");
+    else if (key == u"propellant_mass")
+        name = tr("propellant mass m_P in kilograms");
+    else if (key == u"stage_mass")
+        name = tr("stage mass m_i in kilograms");
+    else if (key == u"structural_ratio")
+        name = tr("structural ratio ε");
+    else if (key == u"isp")
+        name = tr("specific impulse I_sp in metres per second");
+    else if (key == u"isp_seconds")
+        name = tr("specific impulse I_sp in seconds");
+    else if (key == u"thrust")
+        name = tr("thrust F in newtons");
+    else if (key == u"mass_flow")
+        name = tr("propellant mass flow ṁ_P in kilograms per second");
+    return tr("Stage %1: %2").arg(stage).arg(name);
+}
+
+void ScenarioEditor::retranslateUi()
+{
+    auto describe = [this](QWidget* w, const QString& accessible, const QString& tip) {
+        w->setAccessibleName(accessible);
+        w->setToolTip(tip);
+        m_baseToolTips[w] = tip;
+    };
+    m_vehicleGroup->setTitle(tr("Vehicle"));
+    m_titleLabel->setText(tr("&Title"));
+    describe(m_title, tr("Title"), tr("Title of the scenario, shown in reports"));
+    m_payloadLabel->setText(tr("&Payload mass m_PL (kg)"));
+    describe(m_payload, tr("Payload mass m_PL in kilograms"),
+             tr("Payload mass m_PL in kg: what the last stage carries, (4.73)"));
+    m_launchLabel->setText(tr("&Launch mass m_0 (kg)"));
+    describe(m_launch, tr("Launch mass m_0 in kilograms, optional"),
+             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural "
+                "ratio ε (as in Example 4.1); leave it empty otherwise."));
+    m_launch->setPlaceholderText(tr("optional"));
+    m_gravityLabel->setText(tr("&Gravity"));
+    describe(m_gravity, tr("Gravity model"),
+             tr("Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical "
+                "ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²"));
+    m_gravity->setItemText(0, tr("none"));
+    m_gravity->setItemText(1, tr("constant g_0"));
+    m_gravity->setItemText(2, tr("inverse square"));
+    m_g0Label->setText(tr("Standard gravity g_&0 (m/s²)"));
+    describe(m_g0, tr("Standard gravity g_0 in metres per second squared"),
+             tr("Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)"));
+    m_radiusLabel->setText(tr("Earth &radius r_z (m)"));
+    describe(m_radius, tr("Earth radius r_z in metres"),
+             tr("Earth radius r_z in m, used by inverse-square gravity, (4.57)"));
+
+    m_dimensionlessBox->setText(tr("&Dimensionless: λ, ε and I_sp only (Fig. 4-11)"));
+    describe(m_dimensionlessBox, tr("Dimensionless mode"),
+             tr("One stage given by its payload ratio λ, structural ratio ε and specific impulse I_sp, as in "
+                "Fig. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)"));
+    m_dimensionlessGroup->setTitle(tr("Dimensionless rocket"));
+    m_lambdaLabel->setText(tr("Payload ratio &λ"));
+    describe(m_lambda, tr("Payload ratio λ"), tr("Payload ratio λ = m_PL / (m_E + m_P), (4.78)"));
+    m_epsilonLabel->setText(tr("Structural ratio &ε"));
+    describe(m_epsilon, tr("Structural ratio ε"), tooltipForKey(QStringLiteral("structural_ratio")));
+    m_ispLabel->setText(tr("Specific impulse &I_sp (m/s)"));
+    describe(m_isp, tr("Specific impulse I_sp in metres per second"), tooltipForKey(QStringLiteral("isp")));
+
+    m_stageGroup->setTitle(tr("Stages, from the first (lowest) up"));
+    m_stageTable->setHorizontalHeaderLabels({tr("Mass given as"), tr("m_E or m_i (kg)"), tr("m_P (kg) or ε"),
+                                             tr("Propulsion"), tr("I_sp or F"), tr("ṁ_P (kg/s)")});
+    m_stageTable->setAccessibleName(tr("Stages"));
+    QStringList rowNames;
+    for (int row = 0; row < int(m_rows.size()); ++row) {
+        rowNames << QString::number(row + 1);
+        const StageRow& r = m_rows[std::size_t(row)];
+        r.massForm->setItemText(int(MassForm::EmptyAndPropellant), tr("m_E and m_P"));
+        r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i and ε"));
+        r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i and m_P"));
+        describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1),
+                 tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural "
+                    "ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass"));
+        r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp in m/s"));
+        r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp in s"));
+        r.propulsion->setItemText(int(Propulsion::Thrust), tr("thrust F in N"));
+        describe(r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1),
+                 tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
+                    "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)"));
+    }
+    m_stageTable->setVerticalHeaderLabels(rowNames);
+    m_add->setText(tr("&Add stage"));
+    describe(m_add, tr("Add stage"), tr("Adds a stage on top, a copy of the highest one"));
+    m_remove->setText(tr("Re&move stage"));
+    describe(m_remove, tr("Remove stage"), tr("Removes the selected stage (the highest where none is selected)"));
+    m_up->setText(tr("Move &down the stack"));
+    describe(m_up, tr("Move stage down the stack"),
+             tr("Moves the selected stage one place lower: it fires one stage earlier"));
+    m_down->setText(tr("Move u&p the stack"));
+    describe(m_down, tr("Move stage up the stack"),
+             tr("Moves the selected stage one place higher: it fires one stage later"));
+
+    m_derivedGroup->setTitle(tr("Derived from the input"));
+    m_derivedTable->setAccessibleName(tr("Numbers derived from the input"));
+    m_derivedTable->setToolTip(tr("Computed by the model from the input; read-only"));
+    const std::pair<DerivedRow, QString> rows[] = {
+        {LaunchMassRow, tr("launch mass m_0 (kg), (4.73)")},
+        {BurnoutMassRow, tr("burnout mass m_f (kg)")},
+        {PayloadMassRow, tr("payload m_PL (kg), (4.88)")},
+        {MassRatioRow, tr("mass ratio μ = m_0 / m_f, (4.76)")},
+        {PayloadRatioRow, tr("payload ratio λ, (4.78)")},
+        {StructuralRatioRow, tr("structural ratio ε, (4.82)")},
+        {EmptyFractionRow, tr("m̂_E = m_E / m_0, (4.75)")},
+        {PropellantFractionRow, tr("m̂_P = m_P / m_0, (4.75)")},
+        {PayloadFractionRow, tr("m̂_PL = m_PL / m_0, (4.75)")},
+        {ExistenceRow, tr("check m̂_E + m̂_P + m̂_PL = 1, (4.74)")},
+        {IspRow, tr("specific impulse I_sp (m/s)")},
+        {IspSecondsRow, tr("specific impulse I_sp (s)")},
+        {ThrustRow, tr("thrust F (N), (4.65)")},
+        {BurnTimeRow, tr("burn time t_f (s), (4.99)")},
+        {ThrustToWeightRow, tr("thrust-to-weight F / (m_0 g_0)")},
+        {IdealVelocityRow, tr("ideal velocity ΔV (m/s), (4.8, 4.13)")},
+        {BurnoutVelocityRow, tr("burnout velocity V_f (m/s)")},
+        {BurnoutAltitudeRow, tr("burnout altitude h_f (m)")},
+        {ApogeeRow, tr("apogee h_max (m), (4.110)")},
+        {ApogeeTimeRow, tr("time of apogee t_max (s)")},
+    };
+    QStringList derivedNames;
+    for (const auto& [row, name] : rows)
+        derivedNames << name;
+    m_derivedTable->setVerticalHeaderLabels(derivedNames);
+
+    for (int row = 0; row < int(m_rows.size()); ++row)
+        updateRow(row, true);
+}
+
+void ScenarioEditor::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        const bool wasUpdating = m_updating;
+        m_updating = true;
+        refresh(true); // numbers in the new language's format
+        m_updating = wasUpdating;
+        updateDerived();
+        updateMessages();
+    }
+    QWidget::changeEvent(event);
+}
+
+bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::FocusIn) {
+        const QVariant row = watched->property(rowProperty);
+        if (row.isValid())
+            selectStage(row.toInt());
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace ascent::ui
