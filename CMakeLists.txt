@@ -28,3 +28,13 @@ add_subdirectory(app)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Translations: lupdate reads every source of ui/ and app/; the .qm files are embedded in ascent_ui under
+# :/i18n. `cmake --build build --target update_translations` refreshes the .ts files.
+file(GLOB_RECURSE ascent_translatable_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.hpp
+     ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp)
+qt_add_translations(ascent_ui
+  TS_FILES translations/ascent_cs.ts translations/ascent_en.ts
+  SOURCES ${ascent_translatable_sources}
+  LUPDATE_OPTIONS -locations none -no-obsolete)

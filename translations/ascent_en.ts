@@ -1,0 +1,2173 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>ChartExport</name>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1: cannot be written: %2</translation>
+    </message>
+    <message>
+        <source>%1: exists and is not a folder</source>
+        <translation>%1: exists and is not a folder</translation>
+    </message>
+    <message>
+        <source>%1: the folder cannot be created</source>
+        <translation>%1: the folder cannot be created</translation>
+    </message>
+    <message>
+        <source>%1: the folder is not writable</source>
+        <translation>%1: the folder is not writable</translation>
+    </message>
+    <message>
+        <source>%1: the image cannot be encoded</source>
+        <translation>%1: the image cannot be encoded</translation>
+    </message>
+</context>
+<context>
+    <name>CommandLine</name>
+    <message>
+        <source>Ascent: a calculator and plotter for the dynamics of rocket flight (chapter 4 of the textbook). Without options it opens the window.</source>
+        <translation>Ascent: a calculator and plotter for the dynamics of rocket flight (chapter 4 of the textbook). Without options it opens the window.</translation>
+    </message>
+    <message>
+        <source>List the built-in textbook examples.</source>
+        <translation>List the built-in textbook examples.</translation>
+    </message>
+    <message>
+        <source>Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts).</source>
+        <translation>Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts).</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Use the scenario file FILE (JSON).</source>
+        <translation>Use the scenario file FILE (JSON).</translation>
+    </message>
+    <message>
+        <source>FILE</source>
+        <translation>FILE</translation>
+    </message>
+    <message>
+        <source>Print the report as json or text, then exit.</source>
+        <translation>Print the report as json or text, then exit.</translation>
+    </message>
+    <message>
+        <source>FORMAT</source>
+        <translation>FORMAT</translation>
+    </message>
+    <message>
+        <source>Write every chart into DIR without a window, then exit.</source>
+        <translation>Write every chart into DIR without a window, then exit.</translation>
+    </message>
+    <message>
+        <source>DIR</source>
+        <translation>DIR</translation>
+    </message>
+    <message>
+        <source>Size of exported charts in pixels (default 1200x800).</source>
+        <translation>Size of exported charts in pixels (default 1200x800).</translation>
+    </message>
+    <message>
+        <source>WxH</source>
+        <translation>WxH</translation>
+    </message>
+    <message>
+        <source>Format of exported charts: png, svg or csv (default png).</source>
+        <translation>Format of exported charts: png, svg or csv (default png).</translation>
+    </message>
+    <message>
+        <source>Language of the window, reports and charts: cs or en.</source>
+        <translation>Language of the window, reports and charts: cs or en.</translation>
+    </message>
+    <message>
+        <source>LANG</source>
+        <translation>LANG</translation>
+    </message>
+    <message>
+        <source>Render the whole window offscreen into the PNG file FILE, then exit.</source>
+        <translation>Render the whole window offscreen into the PNG file FILE, then exit.</translation>
+    </message>
+    <message>
+        <source>A scenario file to open.</source>
+        <translation>A scenario file to open.</translation>
+    </message>
+    <message>
+        <source>[file]</source>
+        <translation>[file]</translation>
+    </message>
+    <message>
+        <source>--language: must be cs or en, not '%1'</source>
+        <translation>--language: must be cs or en, not '%1'</translation>
+    </message>
+    <message>
+        <source>only one scenario file can be given, not %1</source>
+        <translation>only one scenario file can be given, not %1</translation>
+    </message>
+    <message>
+        <source>--example and a scenario file exclude each other</source>
+        <translation>--example and a scenario file exclude each other</translation>
+    </message>
+    <message>
+        <source>--scenario and a positional file exclude each other</source>
+        <translation>--scenario and a positional file exclude each other</translation>
+    </message>
+    <message>
+        <source>--example: unknown example '%1'; the examples are 4.1, 4.2 and 4.3</source>
+        <translation>--example: unknown example '%1'; the examples are 4.1, 4.2 and 4.3</translation>
+    </message>
+    <message>
+        <source>--example all goes only with --export-charts</source>
+        <translation>--example all goes only with --export-charts</translation>
+    </message>
+    <message>
+        <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</source>
+        <translation>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</translation>
+    </message>
+    <message>
+        <source>--format: must be png, svg or csv, not '%1'</source>
+        <translation>--format: must be png, svg or csv, not '%1'</translation>
+    </message>
+    <message>
+        <source>--report: must be json or text, not '%1'</source>
+        <translation>--report: must be json or text, not '%1'</translation>
+    </message>
+    <message>
+        <source>--export-charts needs --example or --scenario</source>
+        <translation>--export-charts needs --example or --scenario</translation>
+    </message>
+    <message>
+        <source>--report needs --example or --scenario</source>
+        <translation>--report needs --example or --scenario</translation>
+    </message>
+    <message>
+        <source>--size and --format go only with --export-charts or --screenshot</source>
+        <translation>--size and --format go only with --export-charts or --screenshot</translation>
+    </message>
+</context>
+<context>
+    <name>Headless</name>
+    <message>
+        <source>%1: cannot be written</source>
+        <translation>%1: cannot be written</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>warning: %1</translation>
+    </message>
+</context>
+<context>
+    <name>Messages</name>
+    <message>
+        <source>payload mass m_PL</source>
+        <translation>payload mass m_PL</translation>
+    </message>
+    <message>
+        <source>launch mass m_0</source>
+        <translation>launch mass m_0</translation>
+    </message>
+    <message>
+        <source>standard gravity g_0</source>
+        <translation>standard gravity g_0</translation>
+    </message>
+    <message>
+        <source>Earth radius r_z</source>
+        <translation>Earth radius r_z</translation>
+    </message>
+    <message>
+        <source>gravity model</source>
+        <translation>gravity model</translation>
+    </message>
+    <message>
+        <source>atmosphere model</source>
+        <translation>atmosphere model</translation>
+    </message>
+    <message>
+        <source>title</source>
+        <translation>title</translation>
+    </message>
+    <message>
+        <source>stages</source>
+        <translation>stages</translation>
+    </message>
+    <message>
+        <source>format version</source>
+        <translation>format version</translation>
+    </message>
+    <message>
+        <source>samples per curve</source>
+        <translation>samples per curve</translation>
+    </message>
+    <message>
+        <source>pitch-over</source>
+        <translation>pitch-over</translation>
+    </message>
+    <message>
+        <source>time t</source>
+        <translation>time t</translation>
+    </message>
+    <message>
+        <source>flight-path angle γ</source>
+        <translation>flight-path angle γ</translation>
+    </message>
+    <message>
+        <source>empty mass m_E</source>
+        <translation>empty mass m_E</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P</source>
+        <translation>propellant mass m_P</translation>
+    </message>
+    <message>
+        <source>stage mass m_i</source>
+        <translation>stage mass m_i</translation>
+    </message>
+    <message>
+        <source>structural ratio ε</source>
+        <translation>structural ratio ε</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp</source>
+        <translation>specific impulse I_sp</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in seconds</source>
+        <translation>specific impulse I_sp in seconds</translation>
+    </message>
+    <message>
+        <source>thrust F</source>
+        <translation>thrust F</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P</source>
+        <translation>propellant mass flow ṁ_P</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>drag coefficient C_D</translation>
+    </message>
+    <message>
+        <source>reference area S</source>
+        <translation>reference area S</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e</source>
+        <translation>nozzle exit area S_e</translation>
+    </message>
+    <message>
+        <source>stage %1</source>
+        <translation>stage %1</translation>
+    </message>
+    <message>
+        <source>%1 of stage %2</source>
+        <translation>%1 of stage %2</translation>
+    </message>
+    <message>
+        <source>must be a finite number</source>
+        <translation>must be a finite number</translation>
+    </message>
+    <message>
+        <source>must be greater than zero (got %1)</source>
+        <translation>must be greater than zero (got %1)</translation>
+    </message>
+    <message>
+        <source>must not be negative (got %1)</source>
+        <translation>must not be negative (got %1)</translation>
+    </message>
+    <message>
+        <source>must be at most %1 (got %2)</source>
+        <translation>must be at most %1 (got %2)</translation>
+    </message>
+    <message>
+        <source>must lie strictly between 0 and 1 (got %1)</source>
+        <translation>must lie strictly between 0 and 1 (got %1)</translation>
+    </message>
+    <message>
+        <source>must be less than the stage mass %1 kg (got %2 kg)</source>
+        <translation>must be less than the stage mass %1 kg (got %2 kg)</translation>
+    </message>
+    <message>
+        <source>must be greater than the payload mass %1 kg (got %2 kg)</source>
+        <translation>must be greater than the payload mass %1 kg (got %2 kg)</translation>
+    </message>
+    <message>
+        <source>is needed when the stage is given by its thrust</source>
+        <translation>is needed when the stage is given by its thrust</translation>
+    </message>
+    <message>
+        <source>does not lift off: thrust %1 N &lt; weight %2 N</source>
+        <translation>does not lift off: thrust %1 N &lt; weight %2 N</translation>
+    </message>
+    <message>
+        <source>the vehicle needs at least one stage</source>
+        <translation>the vehicle needs at least one stage</translation>
+    </message>
+    <message numerus="yes">
+        <source>at most %n stage(s) are supported</source>
+        <translation>
+            <numerusform>at most %n stage(s) are supported</numerusform><numerusform>at most %n stage(s) are supported</numerusform></translation>
+    </message>
+    <message>
+        <source>is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio</source>
+        <translation>is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio</translation>
+    </message>
+    <message>
+        <source>conflicts with the other mass keys: give either empty and propellant mass, or stage mass and structural ratio</source>
+        <translation>conflicts with the other mass keys: give either empty and propellant mass, or stage mass and structural ratio</translation>
+    </message>
+    <message>
+        <source>is missing: give one of isp, isp_seconds or thrust</source>
+        <translation>is missing: give one of isp, isp_seconds or thrust</translation>
+    </message>
+    <message>
+        <source>conflicts: give only one of isp, isp_seconds or thrust</source>
+        <translation>conflicts: give only one of isp, isp_seconds or thrust</translation>
+    </message>
+    <message>
+        <source>goes only with a single stage given by its structural ratio</source>
+        <translation>goes only with a single stage given by its structural ratio</translation>
+    </message>
+    <message>
+        <source>must increase from row to row (got %1 after %2)</source>
+        <translation>must increase from row to row (got %1 after %2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): %3</source>
+        <translation>%1 (%2): %3</translation>
+    </message>
+</context>
+<context>
+    <name>QuickReference</name>
+    <message>
+        <source>Motion of a body of variable mass</source>
+        <translation>Motion of a body of variable mass</translation>
+    </message>
+    <message>
+        <source>Meshchersky's equation</source>
+        <translation>Meshchersky's equation</translation>
+    </message>
+    <message>
+        <source>Tsiolkovsky's equation, ideal velocity of one stage</source>
+        <translation>Tsiolkovsky's equation, ideal velocity of one stage</translation>
+    </message>
+    <message>
+        <source>ideal velocity of n stages</source>
+        <translation>ideal velocity of n stages</translation>
+    </message>
+    <message>
+        <source>Thrust and impulse</source>
+        <translation>Thrust and impulse</translation>
+    </message>
+    <message>
+        <source>thrust</source>
+        <translation>thrust</translation>
+    </message>
+    <message>
+        <source>effective exhaust velocity</source>
+        <translation>effective exhaust velocity</translation>
+    </message>
+    <message>
+        <source>thrust with altitude</source>
+        <translation>thrust with altitude</translation>
+    </message>
+    <message>
+        <source>specific impulse</source>
+        <translation>specific impulse</translation>
+    </message>
+    <message>
+        <source>burn time</source>
+        <translation>burn time</translation>
+    </message>
+    <message>
+        <source>Aerodynamics</source>
+        <translation>Aerodynamics</translation>
+    </message>
+    <message>
+        <source>aerodynamic forces</source>
+        <translation>aerodynamic forces</translation>
+    </message>
+    <message>
+        <source>Mach number</source>
+        <translation>Mach number</translation>
+    </message>
+    <message>
+        <source>Reynolds number</source>
+        <translation>Reynolds number</translation>
+    </message>
+    <message>
+        <source>Knudsen number</source>
+        <translation>Knudsen number</translation>
+    </message>
+    <message>
+        <source>drag polar</source>
+        <translation>drag polar</translation>
+    </message>
+    <message>
+        <source>lift coefficient of the best glide</source>
+        <translation>lift coefficient of the best glide</translation>
+    </message>
+    <message>
+        <source>maximum lift-to-drag ratio</source>
+        <translation>maximum lift-to-drag ratio</translation>
+    </message>
+    <message>
+        <source>Equations of motion</source>
+        <translation>Equations of motion</translation>
+    </message>
+    <message>
+        <source>along the flight path</source>
+        <translation>along the flight path</translation>
+    </message>
+    <message>
+        <source>across the flight path</source>
+        <translation>across the flight path</translation>
+    </message>
+    <message>
+        <source>velocity with drag and gravity losses</source>
+        <translation>velocity with drag and gravity losses</translation>
+    </message>
+    <message>
+        <source>drag and gravity losses</source>
+        <translation>drag and gravity losses</translation>
+    </message>
+    <message>
+        <source>Mass structure</source>
+        <translation>Mass structure</translation>
+    </message>
+    <message>
+        <source>launch mass</source>
+        <translation>launch mass</translation>
+    </message>
+    <message>
+        <source>existence equation</source>
+        <translation>existence equation</translation>
+    </message>
+    <message>
+        <source>mass ratio</source>
+        <translation>mass ratio</translation>
+    </message>
+    <message>
+        <source>payload ratio</source>
+        <translation>payload ratio</translation>
+    </message>
+    <message>
+        <source>structural ratio</source>
+        <translation>structural ratio</translation>
+    </message>
+    <message>
+        <source>mass ratio from λ and ε</source>
+        <translation>mass ratio from λ and ε</translation>
+    </message>
+    <message>
+        <source>Fig. 4-11</source>
+        <translation>Fig. 4-11</translation>
+    </message>
+    <message>
+        <source>payload of a sub-rocket</source>
+        <translation>payload of a sub-rocket</translation>
+    </message>
+    <message>
+        <source>Vertical ascent, constant g</source>
+        <translation>Vertical ascent, constant g</translation>
+    </message>
+    <message>
+        <source>velocity</source>
+        <translation>velocity</translation>
+    </message>
+    <message>
+        <source>burnout velocity</source>
+        <translation>burnout velocity</translation>
+    </message>
+    <message>
+        <source>altitude</source>
+        <translation>altitude</translation>
+    </message>
+    <message>
+        <source>burnout altitude</source>
+        <translation>burnout altitude</translation>
+    </message>
+    <message>
+        <source>coasting flight</source>
+        <translation>coasting flight</translation>
+    </message>
+    <message>
+        <source>time of apogee</source>
+        <translation>time of apogee</translation>
+    </message>
+    <message>
+        <source>apogee (absolute ceiling)</source>
+        <translation>apogee (absolute ceiling)</translation>
+    </message>
+    <message>
+        <source>apogee by the energy method</source>
+        <translation>apogee by the energy method</translation>
+    </message>
+    <message>
+        <source>Equations of chapter 4</source>
+        <translation>Equations of chapter 4</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>Example 4.1: single-stage sounding rocket, vertical ascent</source>
+        <translation>Example 4.1: single-stage sounding rocket, vertical ascent</translation>
+    </message>
+    <message>
+        <source>Example 4.2: two-stage sounding rocket, vertical ascent</source>
+        <translation>Example 4.2: two-stage sounding rocket, vertical ascent</translation>
+    </message>
+    <message>
+        <source>Example 4.3: one stage versus two stages</source>
+        <translation>Example 4.3: one stage versus two stages</translation>
+    </message>
+    <message>
+        <source>propellant mass</source>
+        <translation>propellant mass</translation>
+    </message>
+    <message>
+        <source>burn time</source>
+        <translation>burn time</translation>
+    </message>
+    <message>
+        <source>burnout velocity</source>
+        <translation>burnout velocity</translation>
+    </message>
+    <message>
+        <source>burnout mass</source>
+        <translation>burnout mass</translation>
+    </message>
+    <message>
+        <source>mass ratio</source>
+        <translation>mass ratio</translation>
+    </message>
+    <message>
+        <source>burnout altitude</source>
+        <translation>burnout altitude</translation>
+    </message>
+    <message>
+        <source>apogee (absolute ceiling)</source>
+        <translation>apogee (absolute ceiling)</translation>
+    </message>
+    <message>
+        <source>apogee by the energy method</source>
+        <translation>apogee by the energy method</translation>
+    </message>
+    <message>
+        <source>time of apogee</source>
+        <translation>time of apogee</translation>
+    </message>
+    <message>
+        <source>specific impulse of the stage</source>
+        <translation>specific impulse of the stage</translation>
+    </message>
+    <message>
+        <source>burn time of the stage</source>
+        <translation>burn time of the stage</translation>
+    </message>
+    <message>
+        <source>payload of the sub-rocket</source>
+        <translation>payload of the sub-rocket</translation>
+    </message>
+    <message>
+        <source>launch mass of the sub-rocket</source>
+        <translation>launch mass of the sub-rocket</translation>
+    </message>
+    <message>
+        <source>burnout velocity of the stage</source>
+        <translation>burnout velocity of the stage</translation>
+    </message>
+    <message>
+        <source>burnout altitude of the stage</source>
+        <translation>burnout altitude of the stage</translation>
+    </message>
+    <message>
+        <source>burnout velocity of the single stage</source>
+        <translation>burnout velocity of the single stage</translation>
+    </message>
+    <message>
+        <source>launch mass</source>
+        <translation>launch mass</translation>
+    </message>
+    <message>
+        <source>empty mass</source>
+        <translation>empty mass</translation>
+    </message>
+    <message>
+        <source>dimensionless empty mass</source>
+        <translation>dimensionless empty mass</translation>
+    </message>
+    <message>
+        <source>dimensionless propellant mass</source>
+        <translation>dimensionless propellant mass</translation>
+    </message>
+    <message>
+        <source>existence equation</source>
+        <translation>existence equation</translation>
+    </message>
+    <message>
+        <source>payload ratio</source>
+        <translation>payload ratio</translation>
+    </message>
+    <message>
+        <source>stage mass</source>
+        <translation>stage mass</translation>
+    </message>
+    <message>
+        <source>empty mass of the stage</source>
+        <translation>empty mass of the stage</translation>
+    </message>
+    <message>
+        <source>propellant mass of the stage</source>
+        <translation>propellant mass of the stage</translation>
+    </message>
+    <message>
+        <source>mass ratio of the stage</source>
+        <translation>mass ratio of the stage</translation>
+    </message>
+    <message>
+        <source>payload ratio of the stage</source>
+        <translation>payload ratio of the stage</translation>
+    </message>
+    <message>
+        <source>ideal velocity of the two stages</source>
+        <translation>ideal velocity of the two stages</translation>
+    </message>
+    <message>
+        <source>gain of two stages over one</source>
+        <translation>gain of two stages over one</translation>
+    </message>
+    <message>
+        <source>optimal mass of the second stage</source>
+        <translation>optimal mass of the second stage</translation>
+    </message>
+    <message>
+        <source>ideal velocity of the optimal split</source>
+        <translation>ideal velocity of the optimal split</translation>
+    </message>
+    <message>
+        <source>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</source>
+        <translation>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</translation>
+    </message>
+    <message>
+        <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
+        <translation>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</translation>
+    </message>
+    <message>
+        <source>Ascent report</source>
+        <translation>Ascent report</translation>
+    </message>
+    <message>
+        <source>Gravity: %1</source>
+        <translation>Gravity: %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>constant, g0 = %1 m/s²</source>
+        <translation>constant, g0 = %1 m/s²</translation>
+    </message>
+    <message>
+        <source>inverse square</source>
+        <translation>inverse square</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Vehicle</translation>
+    </message>
+    <message>
+        <source>launch mass m_0</source>
+        <translation>launch mass m_0</translation>
+    </message>
+    <message>
+        <source>payload mass m_PL</source>
+        <translation>payload mass m_PL</translation>
+    </message>
+    <message>
+        <source>final mass</source>
+        <translation>final mass</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (4.13)</source>
+        <translation>ideal velocity ΔV (4.13)</translation>
+    </message>
+    <message>
+        <source>burnout time t_f</source>
+        <translation>burnout time t_f</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>burnout velocity V_f</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f</source>
+        <translation>burnout altitude h_f</translation>
+    </message>
+    <message>
+        <source>apogee h_max, closed form (4.109)</source>
+        <translation>apogee h_max, closed form (4.109)</translation>
+    </message>
+    <message>
+        <source>apogee h_max, energy method (4.110)</source>
+        <translation>apogee h_max, energy method (4.110)</translation>
+    </message>
+    <message>
+        <source>time of apogee t_max</source>
+        <translation>time of apogee t_max</translation>
+    </message>
+    <message>
+        <source>gravity loss ΔV_G (4.72)</source>
+        <translation>gravity loss ΔV_G (4.72)</translation>
+    </message>
+    <message>
+        <source>drag loss ΔV_D (4.71)</source>
+        <translation>drag loss ΔV_D (4.71)</translation>
+    </message>
+    <message>
+        <source>Stage %1</source>
+        <translation>Stage %1</translation>
+    </message>
+    <message>
+        <source>launch mass of the sub-rocket m_0%1</source>
+        <translation>launch mass of the sub-rocket m_0%1</translation>
+    </message>
+    <message>
+        <source>empty mass m_E</source>
+        <translation>empty mass m_E</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P</source>
+        <translation>propellant mass m_P</translation>
+    </message>
+    <message>
+        <source>payload of the sub-rocket m_PL (4.88)</source>
+        <translation>payload of the sub-rocket m_PL (4.88)</translation>
+    </message>
+    <message>
+        <source>burnout mass m_f</source>
+        <translation>burnout mass m_f</translation>
+    </message>
+    <message>
+        <source>mass ratio μ (4.76)</source>
+        <translation>mass ratio μ (4.76)</translation>
+    </message>
+    <message>
+        <source>payload ratio λ (4.78)</source>
+        <translation>payload ratio λ (4.78)</translation>
+    </message>
+    <message>
+        <source>structural ratio ε (4.82)</source>
+        <translation>structural ratio ε (4.82)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp</source>
+        <translation>specific impulse I_sp</translation>
+    </message>
+    <message>
+        <source>thrust F</source>
+        <translation>thrust F</translation>
+    </message>
+    <message>
+        <source>mass flow ṁ_P</source>
+        <translation>mass flow ṁ_P</translation>
+    </message>
+    <message>
+        <source>burn time t_f (4.99)</source>
+        <translation>burn time t_f (4.99)</translation>
+    </message>
+    <message>
+        <source>thrust-to-weight at ignition</source>
+        <translation>thrust-to-weight at ignition</translation>
+    </message>
+    <message>
+        <source>ideal velocity (4.8)</source>
+        <translation>ideal velocity (4.8)</translation>
+    </message>
+    <message>
+        <source>Staging</source>
+        <translation>Staging</translation>
+    </message>
+    <message>
+        <source>the same masses as one stage</source>
+        <translation>the same masses as one stage</translation>
+    </message>
+    <message>
+        <source>optimal split</source>
+        <translation>optimal split</translation>
+    </message>
+    <message>
+        <source>optimal mass of stage %1</source>
+        <translation>optimal mass of stage %1</translation>
+    </message>
+    <message>
+        <source>Textbook check (printed / computed)</source>
+        <translation>Textbook check (printed / computed)</translation>
+    </message>
+    <message>
+        <source>agrees</source>
+        <translation>agrees</translation>
+    </message>
+    <message>
+        <source>DISAGREES</source>
+        <translation>DISAGREES</translation>
+    </message>
+    <message>
+        <source>Not printed in the book, computed here</source>
+        <translation>Not printed in the book, computed here</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warning: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ScenarioFile</name>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>a boolean</source>
+        <translation>a boolean</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>a number</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>a string</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>an array</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>an object</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nothing</translation>
+    </message>
+    <message>
+        <source>must be a number, not %1</source>
+        <translation>must be a number, not %1</translation>
+    </message>
+    <message>
+        <source>must be a string, not %1</source>
+        <translation>must be a string, not %1</translation>
+    </message>
+    <message>
+        <source>%1: unknown key, ignored</source>
+        <translation>%1: unknown key, ignored</translation>
+    </message>
+    <message>
+        <source>must be an object, not %1</source>
+        <translation>must be an object, not %1</translation>
+    </message>
+    <message>
+        <source>must be a pair [Mach, C_D]</source>
+        <translation>must be a pair [Mach, C_D]</translation>
+    </message>
+    <message>
+        <source>must have at least one row</source>
+        <translation>must have at least one row</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 1</source>
+        <translation>must be a whole number from 1</translation>
+    </message>
+    <message>
+        <source>is %1, newer than this version of Ascent reads (%2)</source>
+        <translation>is %1, newer than this version of Ascent reads (%2)</translation>
+    </message>
+    <message>
+        <source>must be "constant", "none" or "inverse_square", not "%1"</source>
+        <translation>must be "constant", "none" or "inverse_square", not "%1"</translation>
+    </message>
+    <message>
+        <source>must be "us1976" or "none", not "%1"</source>
+        <translation>must be "us1976" or "none", not "%1"</translation>
+    </message>
+    <message>
+        <source>is missing</source>
+        <translation>is missing</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 2 to 100000</source>
+        <translation>must be a whole number from 2 to 100000</translation>
+    </message>
+    <message>
+        <source>must be an array, not %1</source>
+        <translation>must be an array, not %1</translation>
+    </message>
+    <message>
+        <source>the file is larger than %1 KiB</source>
+        <translation>the file is larger than %1 KiB</translation>
+    </message>
+    <message>
+        <source>the file is not UTF-8 text</source>
+        <translation>the file is not UTF-8 text</translation>
+    </message>
+    <message>
+        <source>line %1, column %2: invalid JSON: %3</source>
+        <translation>line %1, column %2: invalid JSON: %3</translation>
+    </message>
+    <message>
+        <source>the file must hold one JSON object</source>
+        <translation>the file must hold one JSON object</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: no such file</translation>
+    </message>
+    <message>
+        <source>%1: is a folder, not a scenario file</source>
+        <translation>%1: is a folder, not a scenario file</translation>
+    </message>
+    <message>
+        <source>%1: the file is larger than %2 KiB</source>
+        <translation>%1: the file is larger than %2 KiB</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read: %2</source>
+        <translation>%1: cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be saved: %2</source>
+        <translation>%1: cannot be saved: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::MainWindow</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Open &amp;Recent</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Edit</translation>
+    </message>
+    <message>
+        <source>E&amp;xamples</source>
+        <translation>E&amp;xamples</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;View</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Language</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;New</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Open…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Save</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Save &amp;As…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Chart…</source>
+        <translation>&amp;Export Chart…</translation>
+    </message>
+    <message>
+        <source>Export A&amp;ll…</source>
+        <translation>Export A&amp;ll…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Undo</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Redo</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Zoom</source>
+        <translation>&amp;Reset Zoom</translation>
+    </message>
+    <message>
+        <source>&amp;Equations of the Chapter</source>
+        <translation>&amp;Equations of the Chapter</translation>
+    </message>
+    <message>
+        <source>&amp;About Ascent</source>
+        <translation>&amp;About Ascent</translation>
+    </message>
+    <message>
+        <source>Worked solution</source>
+        <translation>Worked solution</translation>
+    </message>
+    <message>
+        <source>ΔV = %1 m/s</source>
+        <translation>ΔV = %1 m/s</translation>
+    </message>
+    <message>
+        <source>, h_max = %1 km</source>
+        <translation>, h_max = %1 km</translation>
+    </message>
+    <message>
+        <source>input has an error</source>
+        <translation>input has an error</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Untitled</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Unsaved changes</translation>
+    </message>
+    <message>
+        <source>The scenario has changed. Save the changes?</source>
+        <translation>The scenario has changed. Save the changes?</translation>
+    </message>
+    <message>
+        <source>Open Scenario</source>
+        <translation>Open Scenario</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json);;All files (*)</source>
+        <translation>Ascent scenarios (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open the scenario</source>
+        <translation>Cannot open the scenario</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Opened %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the scenario</source>
+        <translation>Cannot save the scenario</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <source>Save Scenario</source>
+        <translation>Save Scenario</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json)</source>
+        <translation>Ascent scenarios (*.json)</translation>
+    </message>
+    <message>
+        <source>Export Size</source>
+        <translation>Export Size</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Width in pixels</source>
+        <translation>Width in pixels</translation>
+    </message>
+    <message>
+        <source>Height in pixels</source>
+        <translation>Height in pixels</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>&amp;Width:</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>&amp;Height:</translation>
+    </message>
+    <message>
+        <source>Export Worked Solution</source>
+        <translation>Export Worked Solution</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export failed</translation>
+    </message>
+    <message>
+        <source>Export Chart</source>
+        <translation>Export Chart</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</source>
+        <translation>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exported %1</translation>
+    </message>
+    <message>
+        <source>Export All into Folder</source>
+        <translation>Export All into Folder</translation>
+    </message>
+    <message>
+        <source>The input has an error; correct it first.</source>
+        <translation>The input has an error; correct it first.</translation>
+    </message>
+    <message>
+        <source>Exported every chart and the report into %1</source>
+        <translation>Exported every chart and the report into %1</translation>
+    </message>
+    <message>
+        <source>Equations of the chapter</source>
+        <translation>Equations of the chapter</translation>
+    </message>
+    <message>
+        <source>About Ascent</source>
+        <translation>About Ascent</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::MassBudgetChart</name>
+    <message>
+        <source>%1: %2 kg</source>
+        <translation>%1: %2 kg</translation>
+    </message>
+    <message>
+        <source>Mass budget of the sub-rockets: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)</source>
+        <translation>Mass budget of the sub-rockets: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — stale: the input has an error</translation>
+    </message>
+    <message>
+        <source>empty mass m_E</source>
+        <translation>empty mass m_E</translation>
+    </message>
+    <message>
+        <source>propellant m_P</source>
+        <translation>propellant m_P</translation>
+    </message>
+    <message>
+        <source>payload m_PL (all above the stage)</source>
+        <translation>payload m_PL (all above the stage)</translation>
+    </message>
+    <message>
+        <source>mass [kg]</source>
+        <translation>mass [kg]</translation>
+    </message>
+    <message>
+        <source>sub-rocket</source>
+        <translation>sub-rocket</translation>
+    </message>
+    <message>
+        <source>stage %1</source>
+        <translation>stage %1</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::PayloadRatioMapChart</name>
+    <message>
+        <source>ε = %1 (stage %2)</source>
+        <translation>ε = %1 (stage %2)</translation>
+    </message>
+    <message>
+        <source>stage %1: </source>
+        <translation>stage %1: </translation>
+    </message>
+    <message>
+        <source>%1λ = %2, ε = %3, V_f = %4 m/s</source>
+        <translation>%1λ = %2, ε = %3, V_f = %4 m/s</translation>
+    </message>
+    <message>
+        <source>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</source>
+        <translation>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — stale: the input has an error</translation>
+    </message>
+    <message>
+        <source>payload ratio λ = m_PL / (m_E + m_P) [1]</source>
+        <translation>payload ratio λ = m_PL / (m_E + m_P) [1]</translation>
+    </message>
+    <message>
+        <source>V_f / I_sp [1]</source>
+        <translation>V_f / I_sp [1]</translation>
+    </message>
+    <message>
+        <source>ε = %1</source>
+        <translation>ε = %1</translation>
+    </message>
+    <message>
+        <source>design point</source>
+        <translation>design point</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::ScenarioDocument</name>
+    <message>
+        <source>The scenario has no file yet; choose one with Save As.</source>
+        <translation>The scenario has no file yet; choose one with Save As.</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::ScenarioEditor</name>
+    <message>
+        <source>Edit title</source>
+        <translation>Edit title</translation>
+    </message>
+    <message>
+        <source>optional</source>
+        <translation>optional</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>Edit %1</translation>
+    </message>
+    <message>
+        <source>payload ratio λ</source>
+        <translation>payload ratio λ</translation>
+    </message>
+    <message>
+        <source>Change how stage %1's mass is given</source>
+        <translation>Change how stage %1's mass is given</translation>
+    </message>
+    <message>
+        <source>Change how stage %1's propulsion is given</source>
+        <translation>Change how stage %1's propulsion is given</translation>
+    </message>
+    <message>
+        <source>Change gravity model</source>
+        <translation>Change gravity model</translation>
+    </message>
+    <message>
+        <source>Dimensionless mode</source>
+        <translation>Dimensionless mode</translation>
+    </message>
+    <message>
+        <source>Add stage</source>
+        <translation>Add stage</translation>
+    </message>
+    <message>
+        <source>Remove stage %1</source>
+        <translation>Remove stage %1</translation>
+    </message>
+    <message>
+        <source>Move stage %1 down the stack</source>
+        <translation>Move stage %1 down the stack</translation>
+    </message>
+    <message>
+        <source>Move stage %1 up the stack</source>
+        <translation>Move stage %1 up the stack</translation>
+    </message>
+    <message>
+        <source>The input has errors: these numbers belong to the last valid input.</source>
+        <translation>The input has errors: these numbers belong to the last valid input.</translation>
+    </message>
+    <message>
+        <source>The input has errors: nothing to show yet.</source>
+        <translation>The input has errors: nothing to show yet.</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Vehicle</translation>
+    </message>
+    <message>
+        <source>Stage %1</source>
+        <translation>Stage %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2): needs a number</source>
+        <translation>%1 (%2): needs a number</translation>
+    </message>
+    <message>
+        <source>%1 (%2): is not a number</source>
+        <translation>%1 (%2): is not a number</translation>
+    </message>
+    <message>
+        <source>Messages about the input</source>
+        <translation>Messages about the input</translation>
+    </message>
+    <message>
+        <source>m_E (kg)</source>
+        <translation>m_E (kg)</translation>
+    </message>
+    <message>
+        <source>m_P (kg)</source>
+        <translation>m_P (kg)</translation>
+    </message>
+    <message>
+        <source>m_i (kg)</source>
+        <translation>m_i (kg)</translation>
+    </message>
+    <message>
+        <source>ε</source>
+        <translation>ε</translation>
+    </message>
+    <message>
+        <source>I_sp (m/s)</source>
+        <translation>I_sp (m/s)</translation>
+    </message>
+    <message>
+        <source>I_sp (s)</source>
+        <translation>I_sp (s)</translation>
+    </message>
+    <message>
+        <source>F (N)</source>
+        <translation>F (N)</translation>
+    </message>
+    <message>
+        <source>ṁ_P (kg/s)</source>
+        <translation>ṁ_P (kg/s)</translation>
+    </message>
+    <message>
+        <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
+        <translation>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</translation>
+    </message>
+    <message>
+        <source>Propellant mass m_P of the stage in kg, (4.73)</source>
+        <translation>Propellant mass m_P of the stage in kg, (4.73)</translation>
+    </message>
+    <message>
+        <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
+        <translation>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
+        <translation>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
+        <translation>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
+        <translation>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</translation>
+    </message>
+    <message>
+        <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
+        <translation>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</translation>
+    </message>
+    <message>
+        <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
+        <translation>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</translation>
+    </message>
+    <message>
+        <source>empty mass m_E in kilograms</source>
+        <translation>empty mass m_E in kilograms</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P in kilograms</source>
+        <translation>propellant mass m_P in kilograms</translation>
+    </message>
+    <message>
+        <source>stage mass m_i in kilograms</source>
+        <translation>stage mass m_i in kilograms</translation>
+    </message>
+    <message>
+        <source>structural ratio ε</source>
+        <translation>structural ratio ε</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in metres per second</source>
+        <translation>specific impulse I_sp in metres per second</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in seconds</source>
+        <translation>specific impulse I_sp in seconds</translation>
+    </message>
+    <message>
+        <source>thrust F in newtons</source>
+        <translation>thrust F in newtons</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P in kilograms per second</source>
+        <translation>propellant mass flow ṁ_P in kilograms per second</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2</source>
+        <translation>Stage %1: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Title</source>
+        <translation>&amp;Title</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Title</translation>
+    </message>
+    <message>
+        <source>Title of the scenario, shown in reports</source>
+        <translation>Title of the scenario, shown in reports</translation>
+    </message>
+    <message>
+        <source>&amp;Payload mass m_PL (kg)</source>
+        <translation>&amp;Payload mass m_PL (kg)</translation>
+    </message>
+    <message>
+        <source>Payload mass m_PL in kilograms</source>
+        <translation>Payload mass m_PL in kilograms</translation>
+    </message>
+    <message>
+        <source>Payload mass m_PL in kg: what the last stage carries, (4.73)</source>
+        <translation>Payload mass m_PL in kg: what the last stage carries, (4.73)</translation>
+    </message>
+    <message>
+        <source>&amp;Launch mass m_0 (kg)</source>
+        <translation>&amp;Launch mass m_0 (kg)</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 in kilograms, optional</source>
+        <translation>Launch mass m_0 in kilograms, optional</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</source>
+        <translation>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</translation>
+    </message>
+    <message>
+        <source>&amp;Gravity</source>
+        <translation>&amp;Gravity</translation>
+    </message>
+    <message>
+        <source>Gravity model</source>
+        <translation>Gravity model</translation>
+    </message>
+    <message>
+        <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
+        <translation>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>constant g_0</source>
+        <translation>constant g_0</translation>
+    </message>
+    <message>
+        <source>inverse square</source>
+        <translation>inverse square</translation>
+    </message>
+    <message>
+        <source>Standard gravity g_&amp;0 (m/s²)</source>
+        <translation>Standard gravity g_&amp;0 (m/s²)</translation>
+    </message>
+    <message>
+        <source>Standard gravity g_0 in metres per second squared</source>
+        <translation>Standard gravity g_0 in metres per second squared</translation>
+    </message>
+    <message>
+        <source>Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)</source>
+        <translation>Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)</translation>
+    </message>
+    <message>
+        <source>Earth &amp;radius r_z (m)</source>
+        <translation>Earth &amp;radius r_z (m)</translation>
+    </message>
+    <message>
+        <source>Earth radius r_z in metres</source>
+        <translation>Earth radius r_z in metres</translation>
+    </message>
+    <message>
+        <source>Earth radius r_z in m, used by inverse-square gravity, (4.57)</source>
+        <translation>Earth radius r_z in m, used by inverse-square gravity, (4.57)</translation>
+    </message>
+    <message>
+        <source>&amp;Dimensionless: λ, ε and I_sp only (Fig. 4-11)</source>
+        <translation>&amp;Dimensionless: λ, ε and I_sp only (Fig. 4-11)</translation>
+    </message>
+    <message>
+        <source>One stage given by its payload ratio λ, structural ratio ε and specific impulse I_sp, as in Fig. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)</source>
+        <translation>One stage given by its payload ratio λ, structural ratio ε and specific impulse I_sp, as in Fig. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)</translation>
+    </message>
+    <message>
+        <source>Dimensionless rocket</source>
+        <translation>Dimensionless rocket</translation>
+    </message>
+    <message>
+        <source>Payload ratio &amp;λ</source>
+        <translation>Payload ratio &amp;λ</translation>
+    </message>
+    <message>
+        <source>Payload ratio λ</source>
+        <translation>Payload ratio λ</translation>
+    </message>
+    <message>
+        <source>Payload ratio λ = m_PL / (m_E + m_P), (4.78)</source>
+        <translation>Payload ratio λ = m_PL / (m_E + m_P), (4.78)</translation>
+    </message>
+    <message>
+        <source>Structural ratio &amp;ε</source>
+        <translation>Structural ratio &amp;ε</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε</source>
+        <translation>Structural ratio ε</translation>
+    </message>
+    <message>
+        <source>Specific impulse &amp;I_sp (m/s)</source>
+        <translation>Specific impulse &amp;I_sp (m/s)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp in metres per second</source>
+        <translation>Specific impulse I_sp in metres per second</translation>
+    </message>
+    <message>
+        <source>Stages, from the first (lowest) up</source>
+        <translation>Stages, from the first (lowest) up</translation>
+    </message>
+    <message>
+        <source>Mass given as</source>
+        <translation>Mass given as</translation>
+    </message>
+    <message>
+        <source>m_E or m_i (kg)</source>
+        <translation>m_E or m_i (kg)</translation>
+    </message>
+    <message>
+        <source>m_P (kg) or ε</source>
+        <translation>m_P (kg) or ε</translation>
+    </message>
+    <message>
+        <source>Propulsion</source>
+        <translation>Propulsion</translation>
+    </message>
+    <message>
+        <source>I_sp or F</source>
+        <translation>I_sp or F</translation>
+    </message>
+    <message>
+        <source>Stages</source>
+        <translation>Stages</translation>
+    </message>
+    <message>
+        <source>m_E and m_P</source>
+        <translation>m_E and m_P</translation>
+    </message>
+    <message>
+        <source>m_i and ε</source>
+        <translation>m_i and ε</translation>
+    </message>
+    <message>
+        <source>m_i and m_P</source>
+        <translation>m_i and m_P</translation>
+    </message>
+    <message>
+        <source>Stage %1: how the mass is given</source>
+        <translation>Stage %1: how the mass is given</translation>
+    </message>
+    <message>
+        <source>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
+        <translation>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</translation>
+    </message>
+    <message>
+        <source>I_sp in m/s</source>
+        <translation>I_sp in m/s</translation>
+    </message>
+    <message>
+        <source>I_sp in s</source>
+        <translation>I_sp in s</translation>
+    </message>
+    <message>
+        <source>thrust F in N</source>
+        <translation>thrust F in N</translation>
+    </message>
+    <message>
+        <source>Stage %1: how the propulsion is given</source>
+        <translation>Stage %1: how the propulsion is given</translation>
+    </message>
+    <message>
+        <source>How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)</source>
+        <translation>How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)</translation>
+    </message>
+    <message>
+        <source>&amp;Add stage</source>
+        <translation>&amp;Add stage</translation>
+    </message>
+    <message>
+        <source>Adds a stage on top, a copy of the highest one</source>
+        <translation>Adds a stage on top, a copy of the highest one</translation>
+    </message>
+    <message>
+        <source>Re&amp;move stage</source>
+        <translation>Re&amp;move stage</translation>
+    </message>
+    <message>
+        <source>Remove stage</source>
+        <translation>Remove stage</translation>
+    </message>
+    <message>
+        <source>Removes the selected stage (the highest where none is selected)</source>
+        <translation>Removes the selected stage (the highest where none is selected)</translation>
+    </message>
+    <message>
+        <source>Move &amp;down the stack</source>
+        <translation>Move &amp;down the stack</translation>
+    </message>
+    <message>
+        <source>Move stage down the stack</source>
+        <translation>Move stage down the stack</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place lower: it fires one stage earlier</source>
+        <translation>Moves the selected stage one place lower: it fires one stage earlier</translation>
+    </message>
+    <message>
+        <source>Move u&amp;p the stack</source>
+        <translation>Move u&amp;p the stack</translation>
+    </message>
+    <message>
+        <source>Move stage up the stack</source>
+        <translation>Move stage up the stack</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place higher: it fires one stage later</source>
+        <translation>Moves the selected stage one place higher: it fires one stage later</translation>
+    </message>
+    <message>
+        <source>Derived from the input</source>
+        <translation>Derived from the input</translation>
+    </message>
+    <message>
+        <source>Numbers derived from the input</source>
+        <translation>Numbers derived from the input</translation>
+    </message>
+    <message>
+        <source>Computed by the model from the input; read-only</source>
+        <translation>Computed by the model from the input; read-only</translation>
+    </message>
+    <message>
+        <source>launch mass m_0 (kg), (4.73)</source>
+        <translation>launch mass m_0 (kg), (4.73)</translation>
+    </message>
+    <message>
+        <source>burnout mass m_f (kg)</source>
+        <translation>burnout mass m_f (kg)</translation>
+    </message>
+    <message>
+        <source>payload m_PL (kg), (4.88)</source>
+        <translation>payload m_PL (kg), (4.88)</translation>
+    </message>
+    <message>
+        <source>mass ratio μ = m_0 / m_f, (4.76)</source>
+        <translation>mass ratio μ = m_0 / m_f, (4.76)</translation>
+    </message>
+    <message>
+        <source>payload ratio λ, (4.78)</source>
+        <translation>payload ratio λ, (4.78)</translation>
+    </message>
+    <message>
+        <source>structural ratio ε, (4.82)</source>
+        <translation>structural ratio ε, (4.82)</translation>
+    </message>
+    <message>
+        <source>m̂_E = m_E / m_0, (4.75)</source>
+        <translation>m̂_E = m_E / m_0, (4.75)</translation>
+    </message>
+    <message>
+        <source>m̂_P = m_P / m_0, (4.75)</source>
+        <translation>m̂_P = m_P / m_0, (4.75)</translation>
+    </message>
+    <message>
+        <source>m̂_PL = m_PL / m_0, (4.75)</source>
+        <translation>m̂_PL = m_PL / m_0, (4.75)</translation>
+    </message>
+    <message>
+        <source>check m̂_E + m̂_P + m̂_PL = 1, (4.74)</source>
+        <translation>check m̂_E + m̂_P + m̂_PL = 1, (4.74)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp (m/s)</source>
+        <translation>specific impulse I_sp (m/s)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp (s)</source>
+        <translation>specific impulse I_sp (s)</translation>
+    </message>
+    <message>
+        <source>thrust F (N), (4.65)</source>
+        <translation>thrust F (N), (4.65)</translation>
+    </message>
+    <message>
+        <source>burn time t_f (s), (4.99)</source>
+        <translation>burn time t_f (s), (4.99)</translation>
+    </message>
+    <message>
+        <source>thrust-to-weight F / (m_0 g_0)</source>
+        <translation>thrust-to-weight F / (m_0 g_0)</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (m/s), (4.8, 4.13)</source>
+        <translation>ideal velocity ΔV (m/s), (4.8, 4.13)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f (m/s)</source>
+        <translation>burnout velocity V_f (m/s)</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f (m)</source>
+        <translation>burnout altitude h_f (m)</translation>
+    </message>
+    <message>
+        <source>apogee h_max (m), (4.110)</source>
+        <translation>apogee h_max (m), (4.110)</translation>
+    </message>
+    <message>
+        <source>time of apogee t_max (s)</source>
+        <translation>time of apogee t_max (s)</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::SolutionChart</name>
+    <message>
+        <source>ε = %1, λ = %2: V_f / I_sp = %3</source>
+        <translation>ε = %1, λ = %2: V_f / I_sp = %3</translation>
+    </message>
+    <message>
+        <source>Velocity and altitude</source>
+        <translation>Velocity and altitude</translation>
+    </message>
+    <message>
+        <source>V_f / I_sp versus λ (Fig. 4-11)</source>
+        <translation>V_f / I_sp versus λ (Fig. 4-11)</translation>
+    </message>
+    <message>
+        <source>Staging</source>
+        <translation>Staging</translation>
+    </message>
+    <message>
+        <source>Mass budget</source>
+        <translation>Mass budget</translation>
+    </message>
+    <message>
+        <source>m_2 = %1 kg: V_f = %2 m/s</source>
+        <translation>m_2 = %1 kg: V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>t = %1 s, %2 %3</source>
+        <translation>t = %1 s, %2 %3</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::StagingChart</name>
+    <message>
+        <source>given: m_2 = %1 kg, V_f = %2 m/s</source>
+        <translation>given: m_2 = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>optimum: m_2 = %1 kg, V_f = %2 m/s</source>
+        <translation>optimum: m_2 = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>one stage: V_f = %1 m/s</source>
+        <translation>one stage: V_f = %1 m/s</translation>
+    </message>
+    <message>
+        <source>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</source>
+        <translation>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</translation>
+    </message>
+    <message>
+        <source>Staging needs two or more stages</source>
+        <translation>Staging needs two or more stages</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — stale: the input has an error</translation>
+    </message>
+    <message>
+        <source>mass of the stages above the first [kg]</source>
+        <translation>mass of the stages above the first [kg]</translation>
+    </message>
+    <message>
+        <source>mass of the second stage m_2 [kg]</source>
+        <translation>mass of the second stage m_2 [kg]</translation>
+    </message>
+    <message>
+        <source>ideal velocity V_f [m/s]</source>
+        <translation>ideal velocity V_f [m/s]</translation>
+    </message>
+    <message>
+        <source>V_f of the split (4.13)</source>
+        <translation>V_f of the split (4.13)</translation>
+    </message>
+    <message>
+        <source>one stage of the same masses</source>
+        <translation>one stage of the same masses</translation>
+    </message>
+    <message>
+        <source>given split</source>
+        <translation>given split</translation>
+    </message>
+    <message>
+        <source>optimal split</source>
+        <translation>optimal split</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::VelocityAltitudeChart</name>
+    <message>
+        <source>t_f%1 = %2 s, V_f%1 = %3 m/s</source>
+        <translation>t_f%1 = %2 s, V_f%1 = %3 m/s</translation>
+    </message>
+    <message>
+        <source>h_f%1 = %2 km</source>
+        <translation>h_f%1 = %2 km</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at t = %2 s</source>
+        <translation>h_max = %1 km at t = %2 s</translation>
+    </message>
+    <message>
+        <source>stage (0 = coasting)</source>
+        <translation>stage (0 = coasting)</translation>
+    </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t), vertical ascent</source>
+        <translation>Velocity V(t) and altitude h(t), vertical ascent</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — stale: the input has an error</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>time t [s]</translation>
+    </message>
+    <message>
+        <source>velocity V [m/s]</source>
+        <translation>velocity V [m/s]</translation>
+    </message>
+    <message>
+        <source>altitude h [km]</source>
+        <translation>altitude h [km]</translation>
+    </message>
+    <message>
+        <source>coasting</source>
+        <translation>coasting</translation>
+    </message>
+    <message>
+        <source>stage %1</source>
+        <translation>stage %1</translation>
+    </message>
+    <message>
+        <source>powered</source>
+        <translation>powered</translation>
+    </message>
+    <message>
+        <source>V, %1</source>
+        <translation>V, %1</translation>
+    </message>
+    <message>
+        <source>h, %1</source>
+        <translation>h, %1</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>burnout</translation>
+    </message>
+    <message>
+        <source>burnout altitude</source>
+        <translation>burnout altitude</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::WorkedSolutionView</name>
+    <message>
+        <source>Given</source>
+        <translation>Given</translation>
+    </message>
+    <message>
+        <source>no gravity (g = 0): the ideal velocity only</source>
+        <translation>no gravity (g = 0): the ideal velocity only</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stage</translation>
+    </message>
+    <message>
+        <source>Solution</source>
+        <translation>Solution</translation>
+    </message>
+    <message>
+        <source>Propellant mass</source>
+        <translation>Propellant mass</translation>
+    </message>
+    <message>
+        <source>Burn time</source>
+        <translation>Burn time</translation>
+    </message>
+    <message>
+        <source>Burnout velocity</source>
+        <translation>Burnout velocity</translation>
+    </message>
+    <message>
+        <source>Ideal velocity (no losses)</source>
+        <translation>Ideal velocity (no losses)</translation>
+    </message>
+    <message>
+        <source>Burnout mass</source>
+        <translation>Burnout mass</translation>
+    </message>
+    <message>
+        <source>Mass ratio</source>
+        <translation>Mass ratio</translation>
+    </message>
+    <message>
+        <source>Burnout altitude</source>
+        <translation>Burnout altitude</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn, 0 ≤ t ≤ t_f</source>
+        <translation>Velocity during the burn, 0 ≤ t ≤ t_f</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn, 0 ≤ t ≤ t_f</source>
+        <translation>Altitude during the burn, 0 ≤ t ≤ t_f</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>V [m/s]</source>
+        <translation>V [m/s]</translation>
+    </message>
+    <message>
+        <source>h [m]</source>
+        <translation>h [m]</translation>
+    </message>
+    <message>
+        <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
+        <translation>Without gravity the rocket keeps its burnout velocity: there is no apogee.</translation>
+    </message>
+    <message>
+        <source>Velocity while coasting, t &gt; t_f</source>
+        <translation>Velocity while coasting, t &gt; t_f</translation>
+    </message>
+    <message>
+        <source>Altitude while coasting, t &gt; t_f</source>
+        <translation>Altitude while coasting, t &gt; t_f</translation>
+    </message>
+    <message>
+        <source>check by the energy method (4.110):</source>
+        <translation>check by the energy method (4.110):</translation>
+    </message>
+    <message>
+        <source>Apogee (absolute ceiling)</source>
+        <translation>Apogee (absolute ceiling)</translation>
+    </message>
+    <message>
+        <source>Time of apogee</source>
+        <translation>Time of apogee</translation>
+    </message>
+    <message>
+        <source>Payload of each sub-rocket: everything above its stage</source>
+        <translation>Payload of each sub-rocket: everything above its stage</translation>
+    </message>
+    <message>
+        <source>Launch and burnout mass of each sub-rocket</source>
+        <translation>Launch and burnout mass of each sub-rocket</translation>
+    </message>
+    <message>
+        <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
+        <translation>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
+    </message>
+    <message>
+        <source>Mass ratio, payload ratio and structural ratio of each sub-rocket</source>
+        <translation>Mass ratio, payload ratio and structural ratio of each sub-rocket</translation>
+    </message>
+    <message>
+        <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
+        <translation>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the stages together (no gravity, no drag)</source>
+        <translation>Ideal velocity of the stages together (no gravity, no drag)</translation>
+    </message>
+    <message>
+        <source>The same masses as a single stage</source>
+        <translation>The same masses as a single stage</translation>
+    </message>
+    <message>
+        <source>the stages give %1 % more</source>
+        <translation>the stages give %1 % more</translation>
+    </message>
+    <message>
+        <source>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</source>
+        <translation>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</translation>
+    </message>
+    <message>
+        <source>Optimal split between the stages</source>
+        <translation>Optimal split between the stages</translation>
+    </message>
+    <message>
+        <source>Empty and propellant mass of each stage</source>
+        <translation>Empty and propellant mass of each stage</translation>
+    </message>
+    <message>
+        <source>Specific impulse of each stage</source>
+        <translation>Specific impulse of each stage</translation>
+    </message>
+    <message>
+        <source>Burn time of each stage</source>
+        <translation>Burn time of each stage</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn of stage %1</source>
+        <translation>Velocity during the burn of stage %1</translation>
+    </message>
+    <message>
+        <source>Burnout velocity of stage %1</source>
+        <translation>Burnout velocity of stage %1</translation>
+    </message>
+    <message>
+        <source>Velocity during the powered flight</source>
+        <translation>Velocity during the powered flight</translation>
+    </message>
+    <message>
+        <source>from the formulas above:</source>
+        <translation>from the formulas above:</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn of stage %1</source>
+        <translation>Altitude during the burn of stage %1</translation>
+    </message>
+    <message>
+        <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
+        <translation>The term %1 is the height the stage gains from the velocity it starts with.</translation>
+    </message>
+    <message>
+        <source>Burnout altitude of stage %1</source>
+        <translation>Burnout altitude of stage %1</translation>
+    </message>
+    <message>
+        <source>Altitude during the powered flight</source>
+        <translation>Altitude during the powered flight</translation>
+    </message>
+    <message>
+        <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
+        <translation>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</translation>
+    </message>
+    <message>
+        <source>Coasting to the apogee</source>
+        <translation>Coasting to the apogee</translation>
+    </message>
+    <message>
+        <source>Textbook check</source>
+        <translation>Textbook check</translation>
+    </message>
+    <message>
+        <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
+        <translation>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>step</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>quantity</translation>
+    </message>
+    <message>
+        <source>symbol</source>
+        <translation>symbol</translation>
+    </message>
+    <message>
+        <source>equation</source>
+        <translation>equation</translation>
+    </message>
+    <message>
+        <source>printed</source>
+        <translation>printed</translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation>computed</translation>
+    </message>
+    <message>
+        <source>agrees</source>
+        <translation>agrees</translation>
+    </message>
+    <message>
+        <source>✓ yes</source>
+        <translation>✓ yes</translation>
+    </message>
+    <message>
+        <source>✗ no</source>
+        <translation>✗ no</translation>
+    </message>
+    <message>
+        <source>Erratum.</source>
+        <translation>Erratum.</translation>
+    </message>
+    <message>
+        <source>Not printed in the book, computed here</source>
+        <translation>Not printed in the book, computed here</translation>
+    </message>
+    <message>
+        <source>Worked solution</source>
+        <translation>Worked solution</translation>
+    </message>
+    <message>
+        <source>Stale.</source>
+        <translation>Stale.</translation>
+    </message>
+    <message>
+        <source>The input has errors; below is the solution of the last valid input.</source>
+        <translation>The input has errors; below is the solution of the last valid input.</translation>
+    </message>
+    <message>
+        <source>The input has errors; there is nothing to solve yet.</source>
+        <translation>The input has errors; there is nothing to solve yet.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnings</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Cannot write %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot write %1 as PDF.</source>
+        <translation>Cannot write %1 as PDF.</translation>
+    </message>
+</context>
+</TS>
