@@ -17,12 +17,12 @@ public:
     ChartTable table() const override;
     void retranslate() override;
 
-protected:
-    void showSolution(const model::Solution& solution) override;
-
     QBarSet* emptySet() const { return m_empty; }
     QBarSet* propellantSet() const { return m_propellant; }
     QBarSet* payloadSet() const { return m_payload; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
 
 private:
     model::Solution m_solution;

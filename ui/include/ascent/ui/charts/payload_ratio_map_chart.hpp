@@ -19,15 +19,15 @@ public:
     ChartTable table() const override;
     void retranslate() override;
 
-protected:
-    void showSolution(const model::Solution& solution) override;
-
     /// The ε of the family and the largest λ shown; the book's figure uses 0.05…0.3 and 0…0.5.
     void setFamily(std::vector<double> structuralRatios, double maxPayloadRatio);
     const std::vector<double>& family() const { return m_family; }
     double maxPayloadRatio() const { return m_maxPayloadRatio; }
     const std::vector<QLineSeries*>& familySeries() const { return m_curves; }
     QScatterSeries* designPoints() const { return m_design; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
 
 private:
     void rebuildFamily();

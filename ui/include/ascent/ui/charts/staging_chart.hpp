@@ -19,13 +19,13 @@ public:
     ChartTable table() const override;
     void retranslate() override;
 
-protected:
-    void showSolution(const model::Solution& solution) override;
-
     QLineSeries* sweep() const { return m_sweep; }
     QScatterSeries* givenSplit() const { return m_given; }
     QScatterSeries* optimum() const { return m_optimum; }
     QLineSeries* singleStage() const { return m_single; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
 
 private:
     void redraw();

@@ -18,14 +18,14 @@ public:
     ChartTable table() const override;
     void retranslate() override;
 
-protected:
-    void showSolution(const model::Solution& solution) override;
-
     /// The velocity series of each phase: stage 0…n−1, then coasting (for tests and CSV).
     const std::vector<QLineSeries*>& velocitySeries() const { return m_velocity; }
     const std::vector<QLineSeries*>& altitudeSeries() const { return m_altitude; }
     QScatterSeries* burnoutMarkers() const { return m_burnouts; }
     QScatterSeries* apogeeMarker() const { return m_apogee; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
 
 private:
     void ensurePhases(std::size_t stages);

@@ -1,0 +1,194 @@
+// The real window driven as a person would: menu actions, typing into fields, undo, language; checks what
+// is drawn (series points, titles, messages).
+#include "tolerance.hpp"
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/charts/payload_ratio_map_chart.hpp>
+#include <ascent/ui/charts/staging_chart.hpp>
+#include <ascent/ui/charts/velocity_altitude_chart.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/main_window.hpp>
+#include <ascent/ui/scenario_document.hpp>
+#include <ascent/ui/scenario_editor.hpp>
+
+#include <QAction>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <QValueAxis>
+
+using namespace ascent;
+
+namespace {
+ui::VelocityAltitudeChart* velocityChart(ui::MainWindow& w)
+{
+    return qobject_cast<ui::VelocityAltitudeChart*>(w.charts().at(0));
+}
+
+QPointF burnoutPoint(ui::MainWindow& w)
+{
+    return velocityChart(w)->burnoutMarkers()->points().value(0);
+}
+
+void typeInto(QLineEdit* edit, const QString& text)
+{
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+}
+
+bool allSeriesFinite(ui::MainWindow& w)
+{
+    for (ui::SolutionChart* c : w.charts())
+        for (QAbstractSeries* s : c->chart()->series())
+            if (auto* xy = qobject_cast<QXYSeries*>(s))
+                for (const QPointF& p : xy->points())
+                    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+                        return false;
+    return true;
+}
+
+QString menuTitles(ui::MainWindow& w)
+{
+    QStringList titles;
+    for (QAction* a : w.menuBar()->actions())
+        titles << a->text();
+    return titles.join(u'|');
+}
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void opensExample41();
+    void payloadEditMovesBurnout();
+    void invalidStructuralRatioKeepsChartsFinite();
+    void undoRestoresValueAndChart();
+    void example43ShowsOptimum();
+    void czechNumberInput();
+    void figure411MarksDesignPoint();
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+void TestMainWindow::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("AscentTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
+}
+
+void TestMainWindow::init()
+{
+    QSettings().clear();
+    ui::Language::apply(QStringLiteral("en"));
+    m_window = std::make_unique<ui::MainWindow>();
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    m_window->action("example41")->trigger();
+}
+
+void TestMainWindow::opensExample41()
+{
+    QCOMPARE(QString::fromStdString(m_window->document()->exampleId().value_or("")), QStringLiteral("4.1"));
+    const QPointF p = burnoutPoint(*m_window);
+    ASCENT_COMPARE_NEAR(p.x(), 78.0, 1e-12);
+    ASCENT_COMPARE_NEAR(p.y(), 1052.0345792, 1e-9);
+}
+
+void TestMainWindow::payloadEditMovesBurnout()
+{
+    QLineEdit* payload = m_window->editor()->fieldEdit(QStringLiteral("payload_mass"));
+    QVERIFY(payload);
+    typeInto(payload, QStringLiteral("250"));
+    model::Scenario edited = model::textbookExample("4.1")->scenario;
+    edited.payloadMass = 250.0;
+    const model::Solution expected = model::solve(edited);
+    QVERIFY(expected.ok());
+    const QPointF p = burnoutPoint(*m_window);
+    ASCENT_COMPARE_NEAR(p.x(), *expected.burnoutTime, 1e-12);
+    ASCENT_COMPARE_NEAR(p.y(), *expected.burnoutVelocity, 1e-12);
+    QVERIFY(p.y() != 1052.0345792);
+    QVERIFY(m_window->isWindowModified());
+}
+
+void TestMainWindow::invalidStructuralRatioKeepsChartsFinite()
+{
+    QLineEdit* eps = m_window->editor()->fieldEdit(QStringLiteral("stages[0].structural_ratio"));
+    QVERIFY(eps);
+    const QPointF before = burnoutPoint(*m_window);
+    typeInto(eps, QStringLiteral("1.5"));
+    QVERIFY(!m_window->document()->solution().ok());
+    QVERIFY(ui::ScenarioEditor::isMarkedInvalid(eps));
+    QVERIFY2(m_window->editor()->messageText().contains(QStringLiteral("structural_ratio")),
+             qPrintable(m_window->editor()->messageText()));
+    QVERIFY(velocityChart(*m_window)->isStale());
+    QVERIFY(velocityChart(*m_window)->chart()->title().contains(QStringLiteral("stale")));
+    QCOMPARE(burnoutPoint(*m_window), before); // the last valid picture stays
+    QVERIFY(allSeriesFinite(*m_window));
+}
+
+void TestMainWindow::undoRestoresValueAndChart()
+{
+    QLineEdit* payload = m_window->editor()->fieldEdit(QStringLiteral("payload_mass"));
+    typeInto(payload, QStringLiteral("300"));
+    QVERIFY(burnoutPoint(*m_window).y() < 1000.0);
+    m_window->action("undo")->trigger();
+    ASCENT_COMPARE_NEAR(m_window->document()->scenario().payloadMass, 100.0, 1e-15);
+    ASCENT_COMPARE_NEAR(burnoutPoint(*m_window).y(), 1052.0345792, 1e-9);
+    QCOMPARE(payload->text(), QStringLiteral("100"));
+    m_window->action("redo")->trigger();
+    ASCENT_COMPARE_NEAR(m_window->document()->scenario().payloadMass, 300.0, 1e-15);
+}
+
+void TestMainWindow::example43ShowsOptimum()
+{
+    m_window->action("example43")->trigger();
+    auto* staging = qobject_cast<ui::StagingChart*>(m_window->charts().at(2));
+    QVERIFY(staging);
+    m_window->tabs()->setCurrentWidget(staging);
+    QCOMPARE(staging->optimum()->count(), 1);
+    const QPointF opt = staging->optimum()->at(0);
+    ASCENT_COMPARE_NEAR(opt.x(), 1214.2135623730956, 1e-9);
+    ASCENT_COMPARE_NEAR(opt.y(), 6966.6853, 1e-8);
+    ASCENT_COMPARE_NEAR(staging->givenSplit()->at(0).x(), 3300.0, 1e-12);
+    ASCENT_COMPARE_NEAR(staging->singleStage()->at(0).y(), 4597.4306, 1e-8);
+    QVERIFY(staging->sweep()->count() >= 1000);
+}
+
+void TestMainWindow::czechNumberInput()
+{
+    m_window->action("languageCs")->trigger();
+    QCoreApplication::processEvents();
+    QLineEdit* eps = m_window->editor()->fieldEdit(QStringLiteral("stages[0].structural_ratio"));
+    QCOMPARE(eps->text(), QStringLiteral("0,2"));
+    typeInto(eps, QStringLiteral("0,25"));
+    ASCENT_COMPARE_NEAR(*m_window->document()->scenario().stages[0].structuralRatio, 0.25, 1e-15);
+    m_window->action("languageEn")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(eps->text(), QStringLiteral("0.25"));
+}
+
+void TestMainWindow::figure411MarksDesignPoint()
+{
+    auto* map = qobject_cast<ui::PayloadRatioMapChart*>(m_window->charts().at(1));
+    QVERIFY(map);
+    QCOMPARE(map->designPoints()->count(), 1);
+    const QPointF p = map->designPoints()->at(0);
+    ASCENT_COMPARE_NEAR(p.x(), 100.0 / 3900.0, 1e-12);           // λ = m_PL / m_1
+    ASCENT_COMPARE_NEAR(p.y(), std::log(4000.0 / 880.0), 1e-12); // V_f / I_sp = ln μ
+    QCOMPARE(int(map->familySeries().size()), 6);
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_main_window.moc"
