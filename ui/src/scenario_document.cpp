@@ -16,8 +16,8 @@ class ScenarioCommand : public QUndoCommand {
 public:
     static constexpr int fieldEditId = 0x41534345; // any constant other than -1
 
-    ScenarioCommand(ScenarioDocument* document, model::Scenario before, model::Scenario after, const QString& text,
-                    QString field = {}, int run = 0)
+    ScenarioCommand(ScenarioDocument* document, model::Scenario before, model::Scenario after,
+                    const QString& text, QString field = {}, int run = 0)
         : QUndoCommand(text)
         , m_document(document)
         , m_before(std::move(before))
@@ -143,7 +143,8 @@ void ScenarioDocument::setFilePath(const QString& path)
     Q_EMIT filePathChanged(m_filePath);
 }
 
-void ScenarioDocument::reset(const model::Scenario& scenario, const QString& path, const QStringList& warnings)
+void ScenarioDocument::reset(const model::Scenario& scenario, const QString& path,
+                             const QStringList& warnings)
 {
     m_undo->clear();
     ++m_editRun;

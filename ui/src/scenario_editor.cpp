@@ -19,6 +19,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -32,6 +33,7 @@ using model::StageInput;
 namespace {
 
 constexpr char rowProperty[] = "ascentStageRow";
+constexpr char columnProperty[] = "ascentStageColumn";
 constexpr char invalidProperty[] = "ascentInvalid";
 
 /// The dimensionless mode's launch mass. Any scale gives the same λ, ε, μ and V_f/I_sp (4.86, 4.87).
@@ -45,7 +47,14 @@ void setPayloadRatio(Scenario& s, double payloadRatio)
     s.stages[0].stageMass = dimensionlessLaunchMass - s.payloadMass;
 }
 
-enum StageColumn { MassFormColumn, FirstMassColumn, SecondMassColumn, PropulsionColumn, ValueColumn, FlowColumn };
+enum StageColumn {
+    MassFormColumn,
+    FirstMassColumn,
+    SecondMassColumn,
+    PropulsionColumn,
+    ValueColumn,
+    FlowColumn
+};
 constexpr int stageColumns = 6;
 
 enum DerivedRow {
@@ -95,7 +104,8 @@ std::optional<double> StageInput::*stageMember(const QString& key)
 
 bool isMassKey(const QString& key)
 {
-    return key == u"empty_mass" || key == u"propellant_mass" || key == u"stage_mass" || key == u"structural_ratio";
+    return key == u"empty_mass" || key == u"propellant_mass" || key == u"stage_mass" ||
+           key == u"structural_ratio";
 }
 
 bool isPropulsionKey(const QString& key)
@@ -196,6 +206,17 @@ QString fieldPath(int stage, const QString& key)
     return QStringLiteral("stages[%1].%2").arg(stage).arg(key);
 }
 
+/// Makes a table exactly as tall as its rows: the form scrolls as a whole, not table by table.
+void fitHeight(QTableWidget* table)
+{
+    table->verticalHeader()->resizeSections(QHeaderView::ResizeToContents);
+    int height = 2 * table->frameWidth() + table->horizontalHeader()->sizeHint().height() +
+                 table->verticalHeader()->length();
+    if (table->horizontalScrollBar()->isVisible())
+        height += table->horizontalScrollBar()->sizeHint().height();
+    table->setFixedHeight(height);
+}
+
 void setBlockedIndex(QComboBox* box, int index)
 {
     const QSignalBlocker blocker(box);
@@ -260,36 +281,42 @@ void ScenarioEditor::buildUi()
     m_titleLabel = new QLabel(m_vehicleGroup);
     m_title = new QLineEdit(m_vehicleGroup);
     form->addRow(m_titleLabel, m_title);
+    m_titleLabel->setBuddy(m_title);
     connect(m_title, &QLineEdit::textEdited, this, [this](const QString& text) {
-        m_document->editField(QStringLiteral("title"), [&](Scenario& s) { s.title = text.toStdString(); },
-                              tr("Edit title"));
+        m_document->editField(
+            QStringLiteral("title"), [&](Scenario& s) { s.title = text.toStdString(); }, tr("Edit title"));
     });
     connect(m_title, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
 
     m_payloadLabel = new QLabel(m_vehicleGroup);
     m_payload = makeNumberEdit(m_vehicleGroup);
     form->addRow(m_payloadLabel, m_payload);
+    m_payloadLabel->setBuddy(m_payload);
     connectTopField(m_payload, QStringLiteral("payload_mass"));
 
     m_launchLabel = new QLabel(m_vehicleGroup);
     m_launch = makeNumberEdit(m_vehicleGroup);
     form->addRow(m_launchLabel, m_launch);
+    m_launchLabel->setBuddy(m_launch);
     connectTopField(m_launch, QStringLiteral("launch_mass"));
 
     m_gravityLabel = new QLabel(m_vehicleGroup);
     m_gravity = new QComboBox(m_vehicleGroup);
     m_gravity->addItems({QString(), QString(), QString()});
     form->addRow(m_gravityLabel, m_gravity);
+    m_gravityLabel->setBuddy(m_gravity);
     connect(m_gravity, &QComboBox::currentIndexChanged, this, &ScenarioEditor::gravityChosen);
 
     m_g0Label = new QLabel(m_vehicleGroup);
     m_g0 = makeNumberEdit(m_vehicleGroup);
     form->addRow(m_g0Label, m_g0);
+    m_g0Label->setBuddy(m_g0);
     connectTopField(m_g0, QStringLiteral("g0"));
 
     m_radiusLabel = new QLabel(m_vehicleGroup);
     m_radius = makeNumberEdit(m_vehicleGroup);
     form->addRow(m_radiusLabel, m_radius);
+    m_radiusLabel->setBuddy(m_radius);
     connectTopField(m_radius, QStringLiteral("earth_radius"));
     layout->addWidget(m_vehicleGroup);
 
@@ -305,12 +332,15 @@ void ScenarioEditor::buildUi()
     m_lambdaLabel = new QLabel(m_dimensionlessGroup);
     m_lambda = makeNumberEdit(m_dimensionlessGroup);
     dform->addRow(m_lambdaLabel, m_lambda);
+    m_lambdaLabel->setBuddy(m_lambda);
     m_epsilonLabel = new QLabel(m_dimensionlessGroup);
     m_epsilon = makeNumberEdit(m_dimensionlessGroup);
     dform->addRow(m_epsilonLabel, m_epsilon);
+    m_epsilonLabel->setBuddy(m_epsilon);
     m_ispLabel = new QLabel(m_dimensionlessGroup);
     m_isp = makeNumberEdit(m_dimensionlessGroup);
     dform->addRow(m_ispLabel, m_isp);
+    m_ispLabel->setBuddy(m_isp);
     const std::pair<QLineEdit*, QString> dimensionlessFields[] = {
         {m_lambda, QStringLiteral("payload_ratio")},
         {m_epsilon, QStringLiteral("stages[0].structural_ratio")},
@@ -334,6 +364,7 @@ void ScenarioEditor::buildUi()
     m_stageTable->setTabKeyNavigation(false);
     m_stageTable->setFocusPolicy(Qt::NoFocus);
     m_stageTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_stageTable->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     m_stageTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_stageTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_stageTable->horizontalHeader()->setStretchLastSection(true);
@@ -372,6 +403,7 @@ void ScenarioEditor::buildUi()
     m_derivedTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_derivedTable->setSelectionMode(QAbstractItemView::NoSelection);
     m_derivedTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_derivedTable->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     m_derivedTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_derivedTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_derivedTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -399,11 +431,12 @@ void ScenarioEditor::createRow(int row)
     r.propulsion->addItems({QString(), QString(), QString()});
     r.propulsionValue = makeNumberEdit(nullptr);
     r.massFlow = makeNumberEdit(nullptr);
-    const std::pair<QWidget*, int> cells[] = {{r.massForm, MassFormColumn},   {r.firstMass, FirstMassColumn},
-                                              {r.secondMass, SecondMassColumn}, {r.propulsion, PropulsionColumn},
-                                              {r.propulsionValue, ValueColumn}, {r.massFlow, FlowColumn}};
+    const std::pair<QWidget*, int> cells[] = {
+        {r.massForm, MassFormColumn},     {r.firstMass, FirstMassColumn},   {r.secondMass, SecondMassColumn},
+        {r.propulsion, PropulsionColumn}, {r.propulsionValue, ValueColumn}, {r.massFlow, FlowColumn}};
     for (const auto& [widget, column] : cells) {
         widget->setProperty(rowProperty, row);
+        widget->setProperty(columnProperty, column);
         widget->installEventFilter(this);
         m_stageTable->setCellWidget(row, column, widget);
     }
@@ -416,8 +449,10 @@ void ScenarioEditor::createRow(int row)
                 [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
-    connect(r.massForm, &QComboBox::currentIndexChanged, this, [this, row](int i) { massFormChosen(row, i); });
-    connect(r.propulsion, &QComboBox::currentIndexChanged, this, [this, row](int i) { propulsionChosen(row, i); });
+    connect(r.massForm, &QComboBox::currentIndexChanged, this,
+            [this, row](int i) { massFormChosen(row, i); });
+    connect(r.propulsion, &QComboBox::currentIndexChanged, this,
+            [this, row](int i) { propulsionChosen(row, i); });
     if (row > 0) {
         r.form = m_rows[row - 1].form;
         r.propulsionKind = m_rows[row - 1].propulsionKind;
@@ -452,8 +487,8 @@ void ScenarioEditor::ensureRowCount(int count)
 
 void ScenarioEditor::updateTabOrder()
 {
-    std::vector<QWidget*> chain{m_title, m_payload, m_launch, m_gravity, m_g0, m_radius, m_dimensionlessBox,
-                                m_lambda, m_epsilon, m_isp};
+    std::vector<QWidget*> chain{m_title,  m_payload,          m_launch, m_gravity, m_g0,
+                                m_radius, m_dimensionlessBox, m_lambda, m_epsilon, m_isp};
     for (const StageRow& r : m_rows)
         chain.insert(chain.end(),
                      {r.massForm, r.firstMass, r.secondMass, r.propulsion, r.propulsionValue, r.massFlow});
@@ -465,7 +500,8 @@ void ScenarioEditor::updateTabOrder()
 // ---------------------------------------------------------------------------------------------------------
 // From the document to the widgets
 
-void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& value, bool force, int significant)
+void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& value, bool force,
+                                  int significant)
 {
     // A text that already says the value stays as typed: no jump of the cursor, no rewriting of "0,50".
     double typed = 0.0;
@@ -473,8 +509,9 @@ void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& 
     if (!force) {
         if (!value && edit->text().trimmed().isEmpty())
             return;
-        if (value && parses && (typed == *value || (significant > 0 && rounded(typed, significant) ==
-                                                                            rounded(*value, significant))))
+        if (value && parses &&
+            (typed == *value ||
+             (significant > 0 && rounded(typed, significant) == rounded(*value, significant))))
             return;
     }
     const QString text = value ? inputText(*value, significant) : QString();
@@ -488,10 +525,11 @@ bool ScenarioEditor::fitsDimensionless(const Scenario& s) const
     if (s.stages.size() != 1 || s.launchMass || s.gravity != model::GravityModel::None)
         return false;
     const StageInput& in = s.stages[0];
-    if (!in.stageMass || !in.structuralRatio || !in.isp || in.emptyMass || in.propellantMass || in.ispSeconds ||
-        in.thrust || in.massFlow)
+    if (!in.stageMass || !in.structuralRatio || !in.isp || in.emptyMass || in.propellantMass ||
+        in.ispSeconds || in.thrust || in.massFlow)
         return false;
-    return std::abs(s.payloadMass + *in.stageMass - dimensionlessLaunchMass) <= 1e-9 * dimensionlessLaunchMass;
+    return std::abs(s.payloadMass + *in.stageMass - dimensionlessLaunchMass) <=
+           1e-9 * dimensionlessLaunchMass;
 }
 
 void ScenarioEditor::refresh(bool force)
@@ -536,6 +574,7 @@ void ScenarioEditor::refresh(bool force)
     m_up->setEnabled(selected > 0);
     m_down->setEnabled(selected >= 0 && selected + 1 < int(s.stages.size()));
     m_add->setEnabled(int(s.stages.size()) < model::maxStages);
+    fitHeight(m_stageTable);
     m_updating = false;
 }
 
@@ -545,9 +584,11 @@ void ScenarioEditor::updateRow(int row, bool force)
     const StageInput& in = m_document->scenario().stages[std::size_t(row)];
     const MassForm form = massFormOf(in, r.form);
     const Propulsion propulsion = propulsionOf(in, r.propulsionKind);
-    const bool changed = force || form != r.form || propulsion != r.propulsionKind;
+    const bool changed = force || int(form) != r.shownForm || int(propulsion) != r.shownPropulsion;
     r.form = form;
     r.propulsionKind = propulsion;
+    r.shownForm = int(form);
+    r.shownPropulsion = int(propulsion);
     setBlockedIndex(r.massForm, int(form));
     setBlockedIndex(r.propulsion, int(propulsion));
     const auto keys = massKeys(form);
@@ -800,8 +841,12 @@ int ScenarioEditor::selectedStage() const
 
 void ScenarioEditor::selectStage(int row)
 {
+    // Not selectRow(): making a cell current gives its widget the focus, which would take it from the
+    // button just pressed.
     if (row >= 0 && row < m_stageTable->rowCount())
-        m_stageTable->selectRow(row);
+        m_stageTable->selectionModel()->select(m_stageTable->model()->index(row, 0),
+                                               QItemSelectionModel::ClearAndSelect |
+                                                   QItemSelectionModel::Rows);
     else
         m_stageTable->clearSelection();
 }
@@ -818,7 +863,8 @@ void ScenarioEditor::addStage()
             s.stages[0].stageMass = rounded(solution.stages[0].ratios.stageMass, 12);
         s.launchMass.reset();
     }
-    const StageInput stage = s.stages.empty() ? ScenarioDocument::defaultScenario().stages.front() : s.stages.back();
+    const StageInput stage =
+        s.stages.empty() ? ScenarioDocument::defaultScenario().stages.front() : s.stages.back();
     s.stages.push_back(stage);
     m_document->setScenario(s, tr("Add stage"));
     selectStage(int(s.stages.size()) - 1);
@@ -875,8 +921,8 @@ void ScenarioEditor::updateDerived()
 {
     const model::Solution& current = m_document->solution();
     const bool stale = !current.ok();
-    const model::Solution* shown = stale ? (m_document->hasValidSolution() ? &m_document->lastValidSolution() : nullptr)
-                                         : &current;
+    const model::Solution* shown =
+        stale ? (m_document->hasValidSolution() ? &m_document->lastValidSolution() : nullptr) : &current;
     m_staleLabel->setVisible(stale);
     m_staleLabel->setText(shown ? tr("The input has errors: these numbers belong to the last valid input.")
                                 : tr("The input has errors: nothing to show yet."));
@@ -906,6 +952,7 @@ void ScenarioEditor::updateDerived()
     for (int row = 0; row < derivedRows; ++row)
         for (int c = 0; c < columns; ++c)
             put(row, c, nullopt, 0);
+    fitHeight(m_derivedTable);
     if (!shown)
         return;
     const model::Solution& s = *shown;
@@ -931,7 +978,8 @@ void ScenarioEditor::updateDerived()
         put(PropellantFractionRow, c, r.ratios.propellantFraction, 5);
         put(PayloadFractionRow, c, r.ratios.payloadFraction, 5);
         // The check of (4.74) is shown, not relied on: the three fractions the model gives, added up.
-        put(ExistenceRow, c, r.ratios.emptyFraction + r.ratios.propellantFraction + r.ratios.payloadFraction, 6);
+        put(ExistenceRow, c, r.ratios.emptyFraction + r.ratios.propellantFraction + r.ratios.payloadFraction,
+            6);
         put(IspRow, c, r.isp, 1);
         put(IspSecondsRow, c, r.isp / model::standardGravity, 2);
         put(ThrustRow, c, r.thrust, 0);
@@ -1113,8 +1161,9 @@ QString ScenarioEditor::tooltipForKey(const QString& key) const
     if (key == u"thrust")
         return tr("Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)");
     if (key == u"mass_flow")
-        return tr("Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
-                  "empty for the ideal velocity only.");
+        return tr(
+            "Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
+            "empty for the ideal velocity only.");
     return {};
 }
 
@@ -1155,17 +1204,19 @@ void ScenarioEditor::retranslateUi()
              tr("Payload mass m_PL in kg: what the last stage carries, (4.73)"));
     m_launchLabel->setText(tr("&Launch mass m_0 (kg)"));
     describe(m_launch, tr("Launch mass m_0 in kilograms, optional"),
-             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural "
+             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its "
+                "structural "
                 "ratio ε (as in Example 4.1); leave it empty otherwise."));
     m_launch->setPlaceholderText(tr("optional"));
     m_gravityLabel->setText(tr("&Gravity"));
     describe(m_gravity, tr("Gravity model"),
-             tr("Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical "
+             tr("Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's "
+                "vertical "
                 "ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²"));
     m_gravity->setItemText(0, tr("none"));
     m_gravity->setItemText(1, tr("constant g_0"));
     m_gravity->setItemText(2, tr("inverse square"));
-    m_g0Label->setText(tr("Standard gravity g_&0 (m/s²)"));
+    m_g0Label->setText(tr("&Standard gravity g_0 (m/s²)"));
     describe(m_g0, tr("Standard gravity g_0 in metres per second squared"),
              tr("Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)"));
     m_radiusLabel->setText(tr("Earth &radius r_z (m)"));
@@ -1196,24 +1247,27 @@ void ScenarioEditor::retranslateUi()
         r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i and ε"));
         r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i and m_P"));
         describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1),
-                 tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural "
+                 tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and "
+                    "structural "
                     "ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass"));
         r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp in m/s"));
         r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp in s"));
         r.propulsion->setItemText(int(Propulsion::Thrust), tr("thrust F in N"));
-        describe(r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1),
-                 tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
-                    "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)"));
+        describe(
+            r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1),
+            tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
+               "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)"));
     }
     m_stageTable->setVerticalHeaderLabels(rowNames);
     m_add->setText(tr("&Add stage"));
     describe(m_add, tr("Add stage"), tr("Adds a stage on top, a copy of the highest one"));
     m_remove->setText(tr("Re&move stage"));
-    describe(m_remove, tr("Remove stage"), tr("Removes the selected stage (the highest where none is selected)"));
-    m_up->setText(tr("Move &down the stack"));
+    describe(m_remove, tr("Remove stage"),
+             tr("Removes the selected stage (the highest where none is selected)"));
+    m_up->setText(tr("Move do&wn the stack"));
     describe(m_up, tr("Move stage down the stack"),
              tr("Moves the selected stage one place lower: it fires one stage earlier"));
-    m_down->setText(tr("Move u&p the stack"));
+    m_down->setText(tr("Move &up the stack"));
     describe(m_down, tr("Move stage up the stack"),
              tr("Moves the selected stage one place higher: it fires one stage later"));
 
@@ -1227,10 +1281,10 @@ void ScenarioEditor::retranslateUi()
         {MassRatioRow, tr("mass ratio μ = m_0 / m_f, (4.76)")},
         {PayloadRatioRow, tr("payload ratio λ, (4.78)")},
         {StructuralRatioRow, tr("structural ratio ε, (4.82)")},
-        {EmptyFractionRow, tr("m̂_E = m_E / m_0, (4.75)")},
-        {PropellantFractionRow, tr("m̂_P = m_P / m_0, (4.75)")},
-        {PayloadFractionRow, tr("m̂_PL = m_PL / m_0, (4.75)")},
-        {ExistenceRow, tr("check m̂_E + m̂_P + m̂_PL = 1, (4.74)")},
+        {EmptyFractionRow, tr("dimensionless empty mass m_E / m_0, (4.75)")},
+        {PropellantFractionRow, tr("dimensionless propellant mass m_P / m_0")},
+        {PayloadFractionRow, tr("dimensionless payload m_PL / m_0")},
+        {ExistenceRow, tr("existence check: their sum is 1, (4.74)")},
         {IspRow, tr("specific impulse I_sp (m/s)")},
         {IspSecondsRow, tr("specific impulse I_sp (s)")},
         {ThrustRow, tr("thrust F (N), (4.65)")},
@@ -1268,9 +1322,11 @@ void ScenarioEditor::changeEvent(QEvent* event)
 bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
 {
     if (event->type() == QEvent::FocusIn) {
+        // The cell whose widget has the focus becomes current, and its row the selected stage.
         const QVariant row = watched->property(rowProperty);
-        if (row.isValid())
-            selectStage(row.toInt());
+        const QVariant column = watched->property(columnProperty);
+        if (row.isValid() && column.isValid() && row.toInt() < m_stageTable->rowCount())
+            m_stageTable->setCurrentCell(row.toInt(), column.toInt());
     }
     return QWidget::eventFilter(watched, event);
 }

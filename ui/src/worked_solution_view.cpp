@@ -13,6 +13,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QPrinter>
+#include <QRegularExpression>
 #include <QSaveFile>
 #include <QScrollBar>
 #include <QTextDocument>
@@ -63,7 +64,11 @@ QString sym(const char* base, const char* subscript)
 /// the subscript.
 QString symbolHtml(const std::string& symbol)
 {
-    const QString s = QString::fromStdString(symbol);
+    // m̂_X is m_X / m_0 (4.75); written out, since a combining circumflex over a subscripted letter renders
+    // badly in rich text.
+    QString s = QString::fromStdString(symbol);
+    static const QRegularExpression hat(QStringLiteral("m\u0302_(\\w+)"));
+    s.replace(hat, QStringLiteral("m_\\1 / m_0"));
     QString out;
     bool inSub = false;
     for (const QChar c : s) {
@@ -105,7 +110,9 @@ public:
     {
         const QChar letter = QChar(u'a' + std::min(m_step, 25));
         ++m_step;
-        m_html += QStringLiteral("<p style=\"margin-top:12px; margin-bottom:2px;\"><b>%1)</b> %2").arg(letter).arg(title);
+        m_html += QStringLiteral("<p style=\"margin-top:12px; margin-bottom:2px;\"><b>%1)</b> %2")
+                      .arg(letter)
+                      .arg(title);
         if (!equations.isEmpty())
             m_html += QStringLiteral(" <span style=\"color:#555555;\">(%1)</span>").arg(equations);
         m_html += QStringLiteral("</p>\n<p style=\"margin-left:28px; margin-top:2px;\">");
@@ -114,7 +121,8 @@ public:
     }
 
     /// A table with a header row.
-    void table(const QStringList& headers, const std::vector<QStringList>& rows)
+    /// A table with a header row; the first `textColumns` columns are words (left), the others numbers.
+    void table(const QStringList& headers, const std::vector<QStringList>& rows, int textColumns = 0)
     {
         m_html += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" "
                                  "style=\"margin-left:28px; border-color:#999999;\">\n<tr>");
@@ -123,8 +131,10 @@ public:
         m_html += QStringLiteral("</tr>\n");
         for (const QStringList& row : rows) {
             m_html += QStringLiteral("<tr>");
-            for (const QString& cell : row)
-                m_html += QStringLiteral("<td align=\"right\">") + cell + QStringLiteral("</td>");
+            for (int c = 0; c < int(row.size()); ++c)
+                m_html +=
+                    (c < textColumns ? QStringLiteral("<td>") : QStringLiteral("<td align=\"right\">")) +
+                    row[c] + QStringLiteral("</td>");
             m_html += QStringLiteral("</tr>\n");
         }
         m_html += QStringLiteral("</table>\n");
@@ -169,17 +179,22 @@ void givenData(Page& page, const Solution& s)
     else
         items << sym("g", "0") + QStringLiteral(" = ") + qty(g, "m/s²", 6);
     page.paragraph(items.join(QStringLiteral(", ")));
-    QStringList headers{WorkedSolutionView::tr("stage"), sym("m", "E") + QStringLiteral(" [kg]"), sym("m", "P") + QStringLiteral(" [kg]"),
-                        QStringLiteral("ε"), sym("I", "sp") + QStringLiteral(" [m/s]"),
-                        sym("I", "sp") + QStringLiteral(" [s]")};
-    const bool flow = std::any_of(s.stages.begin(), s.stages.end(), [](const StageResult& r) { return r.massFlow; });
+    QStringList headers{WorkedSolutionView::tr("stage"),           sym("m", "E") + QStringLiteral(" [kg]"),
+                        sym("m", "P") + QStringLiteral(" [kg]"),   QStringLiteral("ε"),
+                        sym("I", "sp") + QStringLiteral(" [m/s]"), sym("I", "sp") + QStringLiteral(" [s]")};
+    const bool flow =
+        std::any_of(s.stages.begin(), s.stages.end(), [](const StageResult& r) { return r.massFlow; });
     if (flow)
         headers << QStringLiteral("F [N]") << sym("ṁ", "P") + QStringLiteral(" [kg/s]");
     std::vector<QStringList> rows;
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const StageResult& r = s.stages[i];
-        QStringList row{QString::number(i + 1), num(r.budget.emptyMass), num(r.budget.propellantMass),
-                        num(r.ratios.structuralRatio, 6), num(r.isp), num(r.isp / model::standardGravity, 6)};
+        QStringList row{QString::number(i + 1),
+                        num(r.budget.emptyMass),
+                        num(r.budget.propellantMass),
+                        num(r.ratios.structuralRatio, 6),
+                        num(r.isp),
+                        num(r.isp / model::standardGravity, 6)};
         if (flow)
             row << (r.thrust ? num(*r.thrust) : QStringLiteral("—"))
                 << (r.massFlow ? num(*r.massFlow) : QStringLiteral("—"));
@@ -204,20 +219,23 @@ void singleStage(Page& page, const Solution& s)
     page.heading(WorkedSolutionView::tr("Solution"));
     page.step(WorkedSolutionView::tr("Propellant mass"), QStringLiteral("4.73, 4.82"),
               {mP + QStringLiteral(" = (1 − ε)(") + m0s + minus + mPL + QStringLiteral(")"),
-               QStringLiteral("= (1 − %1)(%2 − %3)").arg(num(eps, 6), qty(m0, "kg"), qty(r.budget.payloadMass, "kg")),
+               QStringLiteral("= (1 − %1)(%2 − %3)")
+                   .arg(num(eps, 6), qty(m0, "kg"), qty(r.budget.payloadMass, "kg")),
                QStringLiteral("= <b>%1</b>").arg(qty(r.budget.propellantMass, "kg"))});
     const bool timed = s.timed && r.massFlow && r.burnTime;
     if (timed)
-        page.step(WorkedSolutionView::tr("Burn time"), QStringLiteral("4.99"),
-                  {tf + QStringLiteral(" = ") + mP + QStringLiteral(" / ") + mdot,
-                   QStringLiteral("= %1 / %2").arg(qty(r.budget.propellantMass, "kg"), qty(*r.massFlow, "kg/s")),
-                   QStringLiteral("= <b>%1</b>").arg(qty(*r.burnTime, "s"))});
+        page.step(
+            WorkedSolutionView::tr("Burn time"), QStringLiteral("4.99"),
+            {tf + QStringLiteral(" = ") + mP + QStringLiteral(" / ") + mdot,
+             QStringLiteral("= %1 / %2").arg(qty(r.budget.propellantMass, "kg"), qty(*r.massFlow, "kg/s")),
+             QStringLiteral("= <b>%1</b>").arg(qty(*r.burnTime, "s"))});
     if (timed && s.burnoutVelocity) {
         page.step(WorkedSolutionView::tr("Burnout velocity"), QStringLiteral("4.100"),
-                  {Vf + QStringLiteral(" = ") + Isp + QStringLiteral(" ln μ − ") + g0 + QStringLiteral(" (") + mfs +
-                       QStringLiteral(" / ") + mdot + QStringLiteral(")(μ − 1)"),
+                  {Vf + QStringLiteral(" = ") + Isp + QStringLiteral(" ln μ − ") + g0 + QStringLiteral(" (") +
+                       mfs + QStringLiteral(" / ") + mdot + QStringLiteral(")(μ − 1)"),
                    QStringLiteral("= %1 · ln %2 − %3 · (%4 / %5)(%2 − 1)")
-                       .arg(qty(r.isp, "m/s"), num(mu, 6), qty(g, "m/s²", 6), qty(mf, "kg"), qty(*r.massFlow, "kg/s")),
+                       .arg(qty(r.isp, "m/s"), num(mu, 6), qty(g, "m/s²", 6), qty(mf, "kg"),
+                            qty(*r.massFlow, "kg/s")),
                    QStringLiteral("= <b>%1</b>").arg(qty(*s.burnoutVelocity, "m/s"))});
     } else {
         page.step(WorkedSolutionView::tr("Ideal velocity (no losses)"), QStringLiteral("4.8"),
@@ -233,70 +251,89 @@ void singleStage(Page& page, const Solution& s)
     page.step(WorkedSolutionView::tr("Mass ratio"), QStringLiteral("4.76, 4.86"),
               {QStringLiteral("μ = ") + m0s + QStringLiteral(" / ") + mfs +
                    QStringLiteral(" = %1 / %2 = <b>%3</b>").arg(qty(m0, "kg"), qty(mf, "kg"), num(mu, 6)),
-               QStringLiteral("λ = ") + mPL + QStringLiteral(" / (") + sym("m", "E") + QStringLiteral(" + ") + mP +
-                   QStringLiteral(") = %1, ε = %2").arg(num(lambda, 6), num(eps, 6)),
+               QStringLiteral("λ = ") + mPL + QStringLiteral(" / (") + sym("m", "E") + QStringLiteral(" + ") +
+                   mP + QStringLiteral(") = %1, ε = %2").arg(num(lambda, 6), num(eps, 6)),
                QStringLiteral("μ = (1 + λ) / (ε + λ) = (1 + %1) / (%2 + %1) = %3")
                    .arg(num(lambda, 6), num(eps, 6), num(mu, 6))});
     if (!timed || !s.burnoutAltitude)
         return;
 
-    page.step(WorkedSolutionView::tr("Burnout altitude"), QStringLiteral("4.104"),
-              {hf + QStringLiteral(" = ") + Isp + QStringLiteral(" (") + mfs + QStringLiteral(" / ") + mdot +
-                   QStringLiteral(")(μ − 1 − ln μ) − ½ ") + g0 + QStringLiteral(" (") + mfs + QStringLiteral(" / ") +
-                   mdot + QStringLiteral(")<sup>2</sup> (μ − 1)<sup>2</sup>"),
-               QStringLiteral("= %1 · (%2 / %3)(%4 − 1 − ln %4) − ½ · %5 · (%2 / %3)<sup>2</sup> (%4 − 1)<sup>2</sup>")
-                   .arg(qty(r.isp, "m/s"), qty(mf, "kg"), qty(*r.massFlow, "kg/s"), num(mu, 6), qty(g, "m/s²", 6)),
-               QStringLiteral("= <b>%1</b>").arg(qty(*s.burnoutAltitude, "m"))});
-    page.step(WorkedSolutionView::tr("Velocity during the burn, 0 ≤ t ≤ t_f"), QStringLiteral("4.96, 4.97"),
-              {QStringLiteral("V(t) = ") + Isp + QStringLiteral(" ln [") + m0s + QStringLiteral(" / (") + m0s + minus +
-                   mdot + QStringLiteral(" t)] − ") + g0 + QStringLiteral(" t"),
+    page.step(
+        WorkedSolutionView::tr("Burnout altitude"), QStringLiteral("4.104"),
+        {hf + QStringLiteral(" = ") + Isp + QStringLiteral(" (") + mfs + QStringLiteral(" / ") + mdot +
+             QStringLiteral(")(μ − 1 − ln μ) − ½ ") + g0 + QStringLiteral(" (") + mfs +
+             QStringLiteral(" / ") + mdot + QStringLiteral(")<sup>2</sup> (μ − 1)<sup>2</sup>"),
+         QStringLiteral(
+             "= %1 · (%2 / %3)(%4 − 1 − ln %4) − ½ · %5 · (%2 / %3)<sup>2</sup> (%4 − 1)<sup>2</sup>")
+             .arg(qty(r.isp, "m/s"), qty(mf, "kg"), qty(*r.massFlow, "kg/s"), num(mu, 6), qty(g, "m/s²", 6)),
+         QStringLiteral("= <b>%1</b>").arg(qty(*s.burnoutAltitude, "m"))});
+    page.step(WorkedSolutionView::tr("Velocity during the burn, 0 ≤ t ≤ t<sub>f</sub>"),
+              QStringLiteral("4.96, 4.97"),
+              {QStringLiteral("V(t) = ") + Isp + QStringLiteral(" ln [") + m0s + QStringLiteral(" / (") +
+                   m0s + minus + mdot + QStringLiteral(" t)] − ") + g0 + QStringLiteral(" t"),
                QStringLiteral("= %1 · ln [%2 / (%2 − %3 · t)] − %4 · t")
                    .arg(qty(r.isp, "m/s"), qty(m0, "kg"), qty(*r.massFlow, "kg/s"), qty(g, "m/s²", 6))});
-    page.step(WorkedSolutionView::tr("Altitude during the burn, 0 ≤ t ≤ t_f"), QStringLiteral("4.103"),
-              {QStringLiteral("h(t) = (") + Isp + QStringLiteral(" / ") + mdot + QStringLiteral(") [(") + m0s + minus +
-                   mdot + QStringLiteral(" t) ln ((") + m0s + minus + mdot + QStringLiteral(" t) / ") + m0s +
-                   QStringLiteral(") + ") + mdot + QStringLiteral(" t] − ½ ") + g0 + QStringLiteral(" t<sup>2</sup>"),
-               QStringLiteral("= (%1 / %2) [(%3 − %2 · t) ln ((%3 − %2 · t) / %3) + %2 · t] − ½ · %4 · t<sup>2</sup>")
+    page.step(WorkedSolutionView::tr("Altitude during the burn, 0 ≤ t ≤ t<sub>f</sub>"),
+              QStringLiteral("4.103"),
+              {QStringLiteral("h(t) = (") + Isp + QStringLiteral(" / ") + mdot + QStringLiteral(") [(") +
+                   m0s + minus + mdot + QStringLiteral(" t) ln ((") + m0s + minus + mdot +
+                   QStringLiteral(" t) / ") + m0s + QStringLiteral(") + ") + mdot +
+                   QStringLiteral(" t] − ½ ") + g0 + QStringLiteral(" t<sup>2</sup>"),
+               QStringLiteral(
+                   "= (%1 / %2) [(%3 − %2 · t) ln ((%3 − %2 · t) / %3) + %2 · t] − ½ · %4 · t<sup>2</sup>")
                    .arg(qty(r.isp, "m/s"), qty(*r.massFlow, "kg/s"), qty(m0, "kg"), qty(g, "m/s²", 6))});
     std::vector<QStringList> rows;
     for (std::size_t k : samplesOf(s.curves, 0, 7))
-        rows.push_back({num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
-    page.table({WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")}, rows);
+        rows.push_back(
+            {num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
+    page.table(
+        {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")},
+        rows);
 
     if (g <= 0.0 || !s.apogeeAltitude || !s.apogeeTime) {
-        page.paragraph(WorkedSolutionView::tr("Without gravity the rocket keeps its burnout velocity: there is no apogee."));
+        page.paragraph(WorkedSolutionView::tr(
+            "Without gravity the rocket keeps its burnout velocity: there is no apogee."));
         return;
     }
     const double vf = *s.burnoutVelocity, hfv = *s.burnoutAltitude, tfv = *r.burnTime;
-    page.step(WorkedSolutionView::tr("Velocity while coasting, t > t_f"), QStringLiteral("4.105"),
-              {QStringLiteral("V(t) = ") + Vf + minus + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")"),
-               QStringLiteral("= %1 − %2 · (t − %3)").arg(qty(vf, "m/s"), qty(g, "m/s²", 6), qty(tfv, "s"))});
-    page.step(WorkedSolutionView::tr("Altitude while coasting, t > t_f"), QStringLiteral("4.106"),
-              {QStringLiteral("h(t) = ") + hf + QStringLiteral(" + ") + Vf + QStringLiteral(" (t − ") + tf +
-                   QStringLiteral(") − ½ ") + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")<sup>2</sup>"),
-               QStringLiteral("= %1 + %2 · (t − %3) − ½ · %4 · (t − %3)<sup>2</sup>")
-                   .arg(qty(hfv, "m"), qty(vf, "m/s"), qty(tfv, "s"), qty(g, "m/s²", 6))});
+    page.step(
+        WorkedSolutionView::tr("Velocity while coasting, t &gt; t<sub>f</sub>"), QStringLiteral("4.105"),
+        {QStringLiteral("V(t) = ") + Vf + minus + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")"),
+         QStringLiteral("= %1 − %2 · (t − %3)").arg(qty(vf, "m/s"), qty(g, "m/s²", 6), qty(tfv, "s"))});
+    page.step(
+        WorkedSolutionView::tr("Altitude while coasting, t &gt; t<sub>f</sub>"), QStringLiteral("4.106"),
+        {QStringLiteral("h(t) = ") + hf + QStringLiteral(" + ") + Vf + QStringLiteral(" (t − ") + tf +
+             QStringLiteral(") − ½ ") + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")<sup>2</sup>"),
+         QStringLiteral("= %1 + %2 · (t − %3) − ½ · %4 · (t − %3)<sup>2</sup>")
+             .arg(qty(hfv, "m"), qty(vf, "m/s"), qty(tfv, "s"), qty(g, "m/s²", 6))});
     rows.clear();
     for (std::size_t k : samplesOf(s.curves, -1, 7))
-        rows.push_back({num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
-    page.table({WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")}, rows);
+        rows.push_back(
+            {num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
+    page.table(
+        {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")},
+        rows);
 
     QStringList apogee;
     if (s.apogeeAltitudeClosedForm)
-        apogee << hmax + QStringLiteral(" = ") + Isp + QStringLiteral(" (") + mfs + QStringLiteral(" / ") + mdot +
-                      QStringLiteral(")(μ − 1 − μ ln μ) + (") + Isp + QStringLiteral(" ln μ)<sup>2</sup> / (2 ") + g0 +
-                      QStringLiteral(")")
-               << QStringLiteral("= %1 · (%2 / %3)(%4 − 1 − %4 · ln %4) + (%1 · ln %4)<sup>2</sup> / (2 · %5)")
-                      .arg(qty(r.isp, "m/s"), qty(mf, "kg"), qty(*r.massFlow, "kg/s"), num(mu, 6), qty(g, "m/s²", 6))
+        apogee << hmax + QStringLiteral(" = ") + Isp + QStringLiteral(" (") + mfs + QStringLiteral(" / ") +
+                      mdot + QStringLiteral(")(μ − 1 − μ ln μ) + (") + Isp +
+                      QStringLiteral(" ln μ)<sup>2</sup> / (2 ") + g0 + QStringLiteral(")")
+               << QStringLiteral(
+                      "= %1 · (%2 / %3)(%4 − 1 − %4 · ln %4) + (%1 · ln %4)<sup>2</sup> / (2 · %5)")
+                      .arg(qty(r.isp, "m/s"), qty(mf, "kg"), qty(*r.massFlow, "kg/s"), num(mu, 6),
+                           qty(g, "m/s²", 6))
                << QStringLiteral("= <b>%1</b>").arg(qty(*s.apogeeAltitudeClosedForm, "m"));
     apogee << WorkedSolutionView::tr("check by the energy method (4.110):")
-           << hmax + QStringLiteral(" = ") + Vf + QStringLiteral("<sup>2</sup> / (2 ") + g0 + QStringLiteral(") + ") + hf
-           << QStringLiteral("= (%1)<sup>2</sup> / (2 · %2) + %3").arg(qty(vf, "m/s"), qty(g, "m/s²", 6), qty(hfv, "m"))
+           << hmax + QStringLiteral(" = ") + Vf + QStringLiteral("<sup>2</sup> / (2 ") + g0 +
+                  QStringLiteral(") + ") + hf
+           << QStringLiteral("= (%1)<sup>2</sup> / (2 · %2) + %3")
+                  .arg(qty(vf, "m/s"), qty(g, "m/s²", 6), qty(hfv, "m"))
            << QStringLiteral("= <b>%1</b>").arg(qty(*s.apogeeAltitude, "m"));
     page.step(WorkedSolutionView::tr("Apogee (absolute ceiling)"), QStringLiteral("4.109, 4.110"), apogee);
     page.step(WorkedSolutionView::tr("Time of apogee"), QStringLiteral("4.108"),
-              {tmax + QStringLiteral(" = (") + Isp + QStringLiteral(" / ") + g0 + QStringLiteral(") ln μ = ") + tf +
-                   QStringLiteral(" + ") + Vf + QStringLiteral(" / ") + g0,
+              {tmax + QStringLiteral(" = (") + Isp + QStringLiteral(" / ") + g0 +
+                   QStringLiteral(") ln μ = ") + tf + QStringLiteral(" + ") + Vf + QStringLiteral(" / ") + g0,
                QStringLiteral("= (%1 / %2) · ln %3").arg(qty(r.isp, "m/s"), qty(g, "m/s²", 6), num(mu, 6)),
                QStringLiteral("= <b>%1</b>").arg(qty(*s.apogeeTime, "s"))});
 }
@@ -316,10 +353,12 @@ void subRocketMasses(Page& page, const Solution& s)
             line += QStringLiteral(" + ") + indexed("m", "", k);
             numbers += QStringLiteral(" + ") + qty(s.stages[std::size_t(k - 1)].ratios.stageMass, "kg");
         }
-        line += QStringLiteral(" = ") + numbers + QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.payloadMass, "kg"));
+        line += QStringLiteral(" = ") + numbers +
+                QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.payloadMass, "kg"));
         payload << line;
     }
-    page.step(WorkedSolutionView::tr("Payload of each sub-rocket: everything above its stage"), QStringLiteral("4.88"), payload);
+    page.step(WorkedSolutionView::tr("Payload of each sub-rocket: everything above its stage"),
+              QStringLiteral("4.88"), payload);
 
     QStringList launch;
     for (int i = 1; i <= n; ++i) {
@@ -329,28 +368,31 @@ void subRocketMasses(Page& page, const Solution& s)
                       QStringLiteral(" = %1 + %2 = <b>%3</b>")
                           .arg(qty(r.ratios.stageMass, "kg"), qty(r.budget.payloadMass, "kg"),
                                qty(r.ratios.launchMass, "kg"));
-        launch << indexed("m", "f", i) + QStringLiteral(" = ") + indexed("m", "E", i) + QStringLiteral(" + ") +
-                      indexed("m", "PL", i) +
+        launch << indexed("m", "f", i) + QStringLiteral(" = ") + indexed("m", "E", i) +
+                      QStringLiteral(" + ") + indexed("m", "PL", i) +
                       QStringLiteral(" = %1 + %2 = <b>%3</b>")
                           .arg(qty(r.budget.emptyMass, "kg"), qty(r.budget.payloadMass, "kg"),
                                qty(r.ratios.burnoutMass, "kg"));
     }
-    page.step(WorkedSolutionView::tr("Launch and burnout mass of each sub-rocket"), QStringLiteral("4.73, 4.88"), launch);
-
-    QStringList ratios;
+    // μ_i, λ_i and ε_i go with the masses, so that the letters of the later steps are the book's.
+    QStringList& ratios = launch;
     for (int i = 1; i <= n; ++i) {
         const StageResult& r = s.stages[std::size_t(i - 1)];
         ratios << indexed("μ", "", i) + QStringLiteral(" = ") + indexed("m", "0", i) + QStringLiteral(" / ") +
                       indexed("m", "f", i) +
                       QStringLiteral(" = <b>%1</b>, ").arg(num(r.ratios.massRatio, 6)) + indexed("λ", "", i) +
-                      QStringLiteral(" = ") + indexed("m", "PL", i) + QStringLiteral(" / ") + indexed("m", "", i) +
-                      QStringLiteral(" = %1, ").arg(num(r.ratios.payloadRatio, 6)) + indexed("ε", "", i) +
-                      QStringLiteral(" = ") + indexed("m", "E", i) + QStringLiteral(" / ") + indexed("m", "", i) +
+                      QStringLiteral(" = ") + indexed("m", "PL", i) + QStringLiteral(" / ") +
+                      indexed("m", "", i) + QStringLiteral(" = %1, ").arg(num(r.ratios.payloadRatio, 6)) +
+                      indexed("ε", "", i) + QStringLiteral(" = ") + indexed("m", "E", i) +
+                      QStringLiteral(" / ") + indexed("m", "", i) +
                       QStringLiteral(" = %1").arg(num(r.ratios.structuralRatio, 6));
     }
-    ratios << WorkedSolutionView::tr("check: μ<sub>i</sub> = (1 + λ<sub>i</sub>) / (ε<sub>i</sub> + λ<sub>i</sub>) (4.95)");
-    page.step(WorkedSolutionView::tr("Mass ratio, payload ratio and structural ratio of each sub-rocket"),
-              QStringLiteral("4.89–4.94"), ratios);
+    ratios << WorkedSolutionView::tr(
+        "check: μ<sub>i</sub> = (1 + λ<sub>i</sub>) / (ε<sub>i</sub> + λ<sub>i</sub>) (4.95)");
+    page.step(
+        WorkedSolutionView::tr("Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio "
+                               "and structural ratio"),
+        QStringLiteral("4.73, 4.88–4.94"), launch);
 }
 
 void idealVelocityAndStaging(Page& page, const Solution& s)
@@ -368,22 +410,24 @@ void idealVelocityAndStaging(Page& page, const Solution& s)
     }
     QStringList lines{QStringLiteral("ΔV = ") + sum, QStringLiteral("= ") + numbers,
                       QStringLiteral("= <b>%1</b>").arg(qty(s.idealVelocity, "m/s"))};
-    if (s.burnoutVelocity && s.gravity != model::GravityModel::None)
+    if (s.losses && s.burnoutVelocity && s.gravity != model::GravityModel::None)
         lines << WorkedSolutionView::tr("the gravity loss is ΔV − V<sub>f</sub> = %1 (4.72)")
-                     .arg(qty(s.idealVelocity - *s.burnoutVelocity, "m/s"));
-    page.step(WorkedSolutionView::tr("Ideal velocity of the stages together (no gravity, no drag)"), QStringLiteral("4.13"), lines);
+                     .arg(qty(s.losses->gravity, "m/s"));
+    page.step(WorkedSolutionView::tr("Ideal velocity of the stages together (no gravity, no drag)"),
+              QStringLiteral("4.13"), lines);
 
     if (s.singleStageIdealVelocity) {
         page.step(WorkedSolutionView::tr("The same masses as a single stage"), QStringLiteral("4.87"),
-                  {sym("V", "f,1") + QStringLiteral(" = −") + sym("I", "sp") + QStringLiteral(" ln [ε + (1 − ε) ") +
-                       sym("m̂", "PL") + QStringLiteral("]"),
-                   QStringLiteral("= <b>%1</b>").arg(qty(*s.singleStageIdealVelocity, "m/s")),
-                   WorkedSolutionView::tr("the stages give %1 % more").arg(num((s.idealVelocity / *s.singleStageIdealVelocity - 1) * 100, 3))});
+                  {sym("V", "f,1") + QStringLiteral(" = −") + sym("I", "sp") +
+                       QStringLiteral(" ln [ε + (1 − ε) ") + sym("m", "PL") + QStringLiteral(" / ") +
+                       sym("m", "0") + QStringLiteral("]"),
+                   QStringLiteral("= <b>%1</b>").arg(qty(*s.singleStageIdealVelocity, "m/s"))});
     }
     if (s.optimalStaging) {
         const model::StagingOptimum& o = *s.optimalStaging;
         QStringList lines;
-        lines << WorkedSolutionView::tr("the split of the same stage mass that maximises ΔV (Lagrange multipliers):");
+        lines << WorkedSolutionView::tr(
+            "the split of the same stage mass that maximises ΔV (Lagrange multipliers):");
         for (std::size_t i = 0; i < o.stageMasses.size(); ++i) {
             QString line = indexed("m", "", int(i) + 1) + QStringLiteral(" = ") + qty(o.stageMasses[i], "kg");
             if (i < o.massRatios.size())
@@ -405,22 +449,25 @@ void multiStage(Page& page, const Solution& s)
     const double g = gravityOf(s);
     const QString g0 = sym("g", "0");
     page.heading(WorkedSolutionView::tr("Solution"));
-    const bool timed = s.timed && std::all_of(s.stages.begin(), s.stages.end(), [](const StageResult& r) {
-                           return r.massFlow && r.burnTime && r.burnoutVelocity && r.burnoutAltitude && r.thrust;
-                       });
+    const bool timed =
+        s.timed && std::all_of(s.stages.begin(), s.stages.end(), [](const StageResult& r) {
+            return r.massFlow && r.burnTime && r.burnoutVelocity && r.burnoutAltitude && r.thrust;
+        });
     if (!timed) {
         QStringList empty;
         for (int i = 1; i <= n; ++i) {
             const StageResult& r = s.stages[std::size_t(i - 1)];
-            empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) + QStringLiteral(" ") +
-                         indexed("m", "", i) +
+            empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) +
+                         QStringLiteral(" ") + indexed("m", "", i) +
                          QStringLiteral(" = %1 · %2 = <b>%3</b>, ")
                              .arg(num(r.ratios.structuralRatio, 6), qty(r.ratios.stageMass, "kg"),
                                   qty(r.budget.emptyMass, "kg")) +
                          indexed("m", "P", i) + QStringLiteral(" = ") + indexed("m", "", i) + minus +
-                         indexed("m", "E", i) + QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.propellantMass, "kg"));
+                         indexed("m", "E", i) +
+                         QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.propellantMass, "kg"));
         }
-        page.step(WorkedSolutionView::tr("Empty and propellant mass of each stage"), QStringLiteral("4.82, 4.73"), empty);
+        page.step(WorkedSolutionView::tr("Empty and propellant mass of each stage"),
+                  QStringLiteral("4.82, 4.73"), empty);
         subRocketMasses(page, s);
         idealVelocityAndStaging(page, s);
         return;
@@ -436,7 +483,8 @@ void multiStage(Page& page, const Solution& s)
         burn << indexed("t", "f", i) + QStringLiteral(" = ") + indexed("m", "P", i) + QStringLiteral(" / ") +
                     indexed("ṁ", "P", i) +
                     QStringLiteral(" = %1 / %2 = <b>%3</b>")
-                        .arg(qty(r.budget.propellantMass, "kg"), qty(*r.massFlow, "kg/s"), qty(*r.burnTime, "s"));
+                        .arg(qty(r.budget.propellantMass, "kg"), qty(*r.massFlow, "kg/s"),
+                             qty(*r.burnTime, "s"));
     }
     if (s.burnoutTime)
         burn << sym("t", "f") + QStringLiteral(" = Σ ") + sym("t", "fi") +
@@ -455,17 +503,20 @@ void multiStage(Page& page, const Solution& s)
         const QString tauNum = i > 1 ? QStringLiteral("(t − %1)").arg(qty(start, "s")) : QStringLiteral("t");
         const QString v0s = i > 1 ? indexed("V", "f", i - 1) + QStringLiteral(" + ") : QString();
         const QString v0n = i > 1 ? qty(v0, "m/s") + QStringLiteral(" + ") : QString();
-        page.step(WorkedSolutionView::tr("Velocity during the burn of stage %1").arg(i), QStringLiteral("4.96, 4.97"),
-                  {indexed("V", "", i) + QStringLiteral("(t) = ") + v0s + indexed("I", "sp", i) + QStringLiteral(" ln [") +
-                       indexed("m", "0", i) + QStringLiteral(" / (") + indexed("m", "0", i) + minus +
-                       indexed("ṁ", "P", i) + QStringLiteral(" ") + tau + QStringLiteral(")] − ") + g0 +
-                       QStringLiteral(" ") + tau,
+        page.step(WorkedSolutionView::tr("Velocity during the burn of stage %1").arg(i),
+                  QStringLiteral("4.96, 4.97"),
+                  {indexed("V", "", i) + QStringLiteral("(t) = ") + v0s + indexed("I", "sp", i) +
+                       QStringLiteral(" ln [") + indexed("m", "0", i) + QStringLiteral(" / (") +
+                       indexed("m", "0", i) + minus + indexed("ṁ", "P", i) + QStringLiteral(" ") + tau +
+                       QStringLiteral(")] − ") + g0 + QStringLiteral(" ") + tau,
                    QStringLiteral("= %1%2 · ln [%3 / (%3 − %4 · %5)] − %6 · %5")
-                       .arg(v0n, qty(r.isp, "m/s"), qty(r.ratios.launchMass, "kg"), qty(*r.massFlow, "kg/s"), tauNum,
-                            qty(g, "m/s²", 6))});
-        page.step(WorkedSolutionView::tr("Burnout velocity of stage %1").arg(i), QStringLiteral("4.96, 4.100"),
-                  {indexed("V", "f", i) + QStringLiteral(" = ") + v0s + indexed("I", "sp", i) + QStringLiteral(" ln ") +
-                       indexed("μ", "", i) + minus + g0 + QStringLiteral(" ") + indexed("t", "f", i),
+                       .arg(v0n, qty(r.isp, "m/s"), qty(r.ratios.launchMass, "kg"), qty(*r.massFlow, "kg/s"),
+                            tauNum, qty(g, "m/s²", 6))});
+        page.step(WorkedSolutionView::tr("Burnout velocity of stage %1").arg(i),
+                  QStringLiteral("4.96, 4.100"),
+                  {indexed("V", "f", i) + QStringLiteral(" = ") + v0s + indexed("I", "sp", i) +
+                       QStringLiteral(" ln ") + indexed("μ", "", i) + minus + g0 + QStringLiteral(" ") +
+                       indexed("t", "f", i),
                    QStringLiteral("= %1%2 · ln %3 − %4 · %5")
                        .arg(v0n, qty(r.isp, "m/s"), num(r.ratios.massRatio, 6), qty(g, "m/s²", 6),
                             qty(*r.burnTime, "s")),
@@ -475,8 +526,11 @@ void multiStage(Page& page, const Solution& s)
     for (int i = 0; i < n; ++i)
         for (std::size_t k : samplesOf(s.curves, i, 4))
             rows.push_back({num(s.curves.time[k], 6), QString::number(i + 1), num(s.curves.velocity[k], 7)});
-    page.step(WorkedSolutionView::tr("Velocity during the powered flight"), QString(), {WorkedSolutionView::tr("from the formulas above:")});
-    page.table({WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("stage"), WorkedSolutionView::tr("V [m/s]")}, rows);
+    page.step(WorkedSolutionView::tr("Velocity during the powered flight"), QString(),
+              {WorkedSolutionView::tr("from the formulas above:")});
+    page.table(
+        {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("stage"), WorkedSolutionView::tr("V [m/s]")},
+        rows);
 
     // h_i(t) and h_fi: the start altitude, the height from the start velocity, and the burn's own gain.
     for (int i = 1; i <= n; ++i) {
@@ -488,66 +542,79 @@ void multiStage(Page& page, const Solution& s)
         QString h0s, h0n, h0f, h0fn;
         if (i > 1) {
             const StageResult& below = s.stages[std::size_t(i - 2)];
-            h0s = indexed("h", "f", i - 1) + QStringLiteral(" + ") + indexed("V", "f", i - 1) + QStringLiteral(" ") +
-                  tau + QStringLiteral(" + ");
-            h0n = qty(*below.burnoutAltitude, "m") + QStringLiteral(" + ") + qty(*below.burnoutVelocity, "m/s") +
-                  QStringLiteral(" · ") + tauNum + QStringLiteral(" + ");
-            h0f = indexed("h", "f", i - 1) + QStringLiteral(" + ") + indexed("V", "f", i - 1) + QStringLiteral(" ") +
-                  indexed("t", "f", i) + QStringLiteral(" + ");
-            h0fn = qty(*below.burnoutAltitude, "m") + QStringLiteral(" + ") + qty(*below.burnoutVelocity, "m/s") +
-                   QStringLiteral(" · ") + qty(*r.burnTime, "s") + QStringLiteral(" + ");
+            h0s = indexed("h", "f", i - 1) + QStringLiteral(" + ") + indexed("V", "f", i - 1) +
+                  QStringLiteral(" ") + tau + QStringLiteral(" + ");
+            h0n = qty(*below.burnoutAltitude, "m") + QStringLiteral(" + ") +
+                  qty(*below.burnoutVelocity, "m/s") + QStringLiteral(" · ") + tauNum + QStringLiteral(" + ");
+            h0f = indexed("h", "f", i - 1) + QStringLiteral(" + ") + indexed("V", "f", i - 1) +
+                  QStringLiteral(" ") + indexed("t", "f", i) + QStringLiteral(" + ");
+            h0fn = qty(*below.burnoutAltitude, "m") + QStringLiteral(" + ") +
+                   qty(*below.burnoutVelocity, "m/s") + QStringLiteral(" · ") + qty(*r.burnTime, "s") +
+                   QStringLiteral(" + ");
         }
         const QString m0 = indexed("m", "0", i), md = indexed("ṁ", "P", i), I = indexed("I", "sp", i);
-        const QString m = QStringLiteral("(") + m0 + minus + md + QStringLiteral(" ") + tau + QStringLiteral(")");
-        page.step(WorkedSolutionView::tr("Altitude during the burn of stage %1").arg(i), QStringLiteral("4.103"),
-                  {indexed("h", "", i) + QStringLiteral("(t) = ") + h0s + QStringLiteral("(") + I + QStringLiteral(" / ") +
-                       md + QStringLiteral(") [") + m + QStringLiteral(" ln (") + m + QStringLiteral(" / ") + m0 +
-                       QStringLiteral(") + ") + md + QStringLiteral(" ") + tau + QStringLiteral("] − ½ ") + g0 +
-                       QStringLiteral(" ") + tau + QStringLiteral("<sup>2</sup>"),
-                   QStringLiteral("= %1(%2 / %3) [(%4 − %3 · %5) ln ((%4 − %3 · %5) / %4) + %3 · %5] − ½ · %6 · "
-                                  "%5<sup>2</sup>")
-                       .arg(h0n, qty(r.isp, "m/s"), qty(*r.massFlow, "kg/s"), qty(r.ratios.launchMass, "kg"), tauNum,
-                            qty(g, "m/s²", 6))});
+        const QString m =
+            QStringLiteral("(") + m0 + minus + md + QStringLiteral(" ") + tau + QStringLiteral(")");
+        page.step(
+            WorkedSolutionView::tr("Altitude during the burn of stage %1").arg(i), QStringLiteral("4.103"),
+            {indexed("h", "", i) + QStringLiteral("(t) = ") + h0s + QStringLiteral("(") + I +
+                 QStringLiteral(" / ") + md + QStringLiteral(") [") + m + QStringLiteral(" ln (") + m +
+                 QStringLiteral(" / ") + m0 + QStringLiteral(") + ") + md + QStringLiteral(" ") + tau +
+                 QStringLiteral("] − ½ ") + g0 + QStringLiteral(" ") + tau + QStringLiteral("<sup>2</sup>"),
+             QStringLiteral("= %1(%2 / %3) [(%4 − %3 · %5) ln ((%4 − %3 · %5) / %4) + %3 · %5] − ½ · %6 · "
+                            "%5<sup>2</sup>")
+                 .arg(h0n, qty(r.isp, "m/s"), qty(*r.massFlow, "kg/s"), qty(r.ratios.launchMass, "kg"),
+                      tauNum, qty(g, "m/s²", 6))});
         QStringList burnout{
-            indexed("h", "f", i) + QStringLiteral(" = ") + h0f + QStringLiteral("(") + I + QStringLiteral(" / ") + md +
-                QStringLiteral(") [") + indexed("m", "f", i) + QStringLiteral(" ln (") + indexed("m", "f", i) +
-                QStringLiteral(" / ") + m0 + QStringLiteral(") + ") + m0 + minus + indexed("m", "f", i) +
-                QStringLiteral("] − ½ ") + g0 + QStringLiteral(" ") + indexed("t", "f", i) + QStringLiteral("<sup>2</sup>"),
+            indexed("h", "f", i) + QStringLiteral(" = ") + h0f + QStringLiteral("(") + I +
+                QStringLiteral(" / ") + md + QStringLiteral(") [") + indexed("m", "f", i) +
+                QStringLiteral(" ln (") + indexed("m", "f", i) + QStringLiteral(" / ") + m0 +
+                QStringLiteral(") + ") + m0 + minus + indexed("m", "f", i) + QStringLiteral("] − ½ ") + g0 +
+                QStringLiteral(" ") + indexed("t", "f", i) + QStringLiteral("<sup>2</sup>"),
             QStringLiteral("= %1(%2 / %3) [%4 · ln (%4 / %5) + %5 − %4] − ½ · %6 · (%7)<sup>2</sup>")
                 .arg(h0fn, qty(r.isp, "m/s"), qty(*r.massFlow, "kg/s"), qty(r.ratios.burnoutMass, "kg"),
                      qty(r.ratios.launchMass, "kg"), qty(g, "m/s²", 6), qty(*r.burnTime, "s")),
             QStringLiteral("= <b>%1</b>").arg(qty(*r.burnoutAltitude, "m"))};
         if (i > 1)
-            burnout << WorkedSolutionView::tr("The term %1 is the height the stage gains from the velocity it starts with.")
+            burnout << WorkedSolutionView::tr(
+                           "The term %1 is the height the stage gains from the velocity it starts with.")
                            .arg(indexed("V", "f", i - 1) + QStringLiteral(" ") + indexed("t", "f", i));
-        page.step(WorkedSolutionView::tr("Burnout altitude of stage %1").arg(i), QStringLiteral("4.103"), burnout);
+        page.step(WorkedSolutionView::tr("Burnout altitude of stage %1").arg(i), QStringLiteral("4.103"),
+                  burnout);
     }
     rows.clear();
     for (int i = 0; i < n; ++i)
         for (std::size_t k : samplesOf(s.curves, i, 4))
             rows.push_back({num(s.curves.time[k], 6), QString::number(i + 1), num(s.curves.altitude[k], 7)});
-    page.step(WorkedSolutionView::tr("Altitude during the powered flight"), QString(), {WorkedSolutionView::tr("from the formulas above:")});
-    page.table({WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("stage"), WorkedSolutionView::tr("h [m]")}, rows);
+    page.step(WorkedSolutionView::tr("Altitude during the powered flight"), QString(),
+              {WorkedSolutionView::tr("from the formulas above:")});
+    page.table(
+        {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("stage"), WorkedSolutionView::tr("h [m]")},
+        rows);
 
-    if (g > 0.0 && s.apogeeAltitude && s.apogeeTime && s.burnoutVelocity && s.burnoutAltitude && s.burnoutTime) {
+    if (g > 0.0 && s.apogeeAltitude && s.apogeeTime && s.burnoutVelocity && s.burnoutAltitude &&
+        s.burnoutTime) {
         const QString Vf = sym("V", "f"), hf = sym("h", "f"), tf = sym("t", "f");
-        QStringList lines{
-            QStringLiteral("V(t) = ") + Vf + minus + g0 + QStringLiteral(" (t − ") + tf +
-                QStringLiteral("), h(t) = ") + hf + QStringLiteral(" + ") + Vf + QStringLiteral(" (t − ") + tf +
-                QStringLiteral(") − ½ ") + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")<sup>2</sup>"),
-            sym("t", "max") + QStringLiteral(" = ") + tf + QStringLiteral(" + ") + Vf + QStringLiteral(" / ") + g0 +
-                QStringLiteral(" = %1 + %2 / %3 = <b>%4</b>")
-                    .arg(qty(*s.burnoutTime, "s"), qty(*s.burnoutVelocity, "m/s"), qty(g, "m/s²", 6),
-                         qty(*s.apogeeTime, "s")),
-            sym("h", "max") + QStringLiteral(" = ") + Vf + QStringLiteral("<sup>2</sup> / (2 ") + g0 +
-                QStringLiteral(") + ") + hf +
-                QStringLiteral(" = (%1)<sup>2</sup> / (2 · %2) + %3 = <b>%4</b>")
-                    .arg(qty(*s.burnoutVelocity, "m/s"), qty(g, "m/s²", 6), qty(*s.burnoutAltitude, "m"),
-                         qty(*s.apogeeAltitude, "m"))};
+        QStringList lines{QStringLiteral("V(t) = ") + Vf + minus + g0 + QStringLiteral(" (t − ") + tf +
+                              QStringLiteral("), h(t) = ") + hf + QStringLiteral(" + ") + Vf +
+                              QStringLiteral(" (t − ") + tf + QStringLiteral(") − ½ ") + g0 +
+                              QStringLiteral(" (t − ") + tf + QStringLiteral(")<sup>2</sup>"),
+                          sym("t", "max") + QStringLiteral(" = ") + tf + QStringLiteral(" + ") + Vf +
+                              QStringLiteral(" / ") + g0 +
+                              QStringLiteral(" = %1 + %2 / %3 = <b>%4</b>")
+                                  .arg(qty(*s.burnoutTime, "s"), qty(*s.burnoutVelocity, "m/s"),
+                                       qty(g, "m/s²", 6), qty(*s.apogeeTime, "s")),
+                          sym("h", "max") + QStringLiteral(" = ") + Vf +
+                              QStringLiteral("<sup>2</sup> / (2 ") + g0 + QStringLiteral(") + ") + hf +
+                              QStringLiteral(" = (%1)<sup>2</sup> / (2 · %2) + %3 = <b>%4</b>")
+                                  .arg(qty(*s.burnoutVelocity, "m/s"), qty(g, "m/s²", 6),
+                                       qty(*s.burnoutAltitude, "m"), qty(*s.apogeeAltitude, "m"))};
         if (s.gravity == model::GravityModel::Constant && *s.apogeeAltitude > 0.05 * model::earthMeanRadius)
-            lines << WorkedSolutionView::tr("At this height gravity is well below g<sub>0</sub>; inverse-square gravity gives a more "
-                        "realistic apogee.");
-        page.step(WorkedSolutionView::tr("Coasting to the apogee"), QStringLiteral("4.105, 4.106, 4.110"), lines);
+            lines << WorkedSolutionView::tr(
+                "At this height gravity is well below g<sub>0</sub>; inverse-square gravity gives a more "
+                "realistic apogee.");
+        page.step(WorkedSolutionView::tr("Coasting to the apogee"), QStringLiteral("4.105, 4.106, 4.110"),
+                  lines);
     }
     idealVelocityAndStaging(page, s);
 }
@@ -578,31 +645,37 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
     if (check.printed.empty() && check.completed.empty())
         return;
     page.heading(WorkedSolutionView::tr("Textbook check"));
-    page.paragraph(WorkedSolutionView::tr("Every value the book prints, against the value computed here. A printed value agrees when "
-                      "it is within one unit of its last digit."));
-    page.raw(QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" style=\"border-color:#999999;\">"
-                            "\n<tr>"));
-    const QString headers[] = {WorkedSolutionView::tr("step"),     WorkedSolutionView::tr("quantity"), WorkedSolutionView::tr("symbol"), WorkedSolutionView::tr("equation"),
-                               WorkedSolutionView::tr("printed"), WorkedSolutionView::tr("computed"), WorkedSolutionView::tr("agrees")};
+    page.paragraph(WorkedSolutionView::tr(
+        "Every value the book prints, against the value computed here. A printed value agrees when "
+        "it is within one unit of its last digit."));
+    page.raw(QStringLiteral(
+        "<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" style=\"border-color:#999999;\">"
+        "\n<tr>"));
+    const QString headers[] = {WorkedSolutionView::tr("step"),    WorkedSolutionView::tr("quantity"),
+                               WorkedSolutionView::tr("symbol"),  WorkedSolutionView::tr("equation"),
+                               WorkedSolutionView::tr("printed"), WorkedSolutionView::tr("computed"),
+                               WorkedSolutionView::tr("agrees")};
     for (const QString& h : headers)
         page.raw(QStringLiteral("<th bgcolor=\"#eeeeee\">%1</th>").arg(h));
     page.raw(QStringLiteral("</tr>\n"));
     for (const model::PrintedValue& p : check.printed) {
         const bool erratum = p.erratum != model::Erratum::None;
-        const QString bg = erratum ? QStringLiteral(" bgcolor=\"#fff3cd\"")
+        const QString bg = erratum    ? QStringLiteral(" bgcolor=\"#fff3cd\"")
                            : p.agrees ? QString()
                                       : QStringLiteral(" bgcolor=\"#fdecea\"");
-        const QString unit = p.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(p.unit);
-        page.raw(QStringLiteral("<tr%1><td>%2)</td><td>%3</td><td>%4</td><td>(%5)</td><td align=\"right\">%6</td>"
-                                "<td align=\"right\">%7</td><td>%8</td></tr>\n")
-                     .arg(bg, QString::fromStdString(p.step).toHtmlEscaped(),
-                          Report::quantityName(p.quantity).toHtmlEscaped(), symbolHtml(p.symbol),
-                          QString::fromStdString(p.equation).toHtmlEscaped(), printedInLocale(p.printed) + unit,
-                          formatNumber(p.computed, decimalsOf(p.printed) + 3) + unit,
-                          p.agrees ? WorkedSolutionView::tr("✓ yes") : WorkedSolutionView::tr("✗ no")));
+        const QString unit =
+            p.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(p.unit);
+        page.raw(
+            QStringLiteral("<tr%1><td>%2)</td><td>%3</td><td>%4</td><td>(%5)</td><td align=\"right\">%6</td>"
+                           "<td align=\"right\">%7</td><td>%8</td></tr>\n")
+                .arg(bg, QString::fromStdString(p.step).toHtmlEscaped(),
+                     Report::quantityName(p.quantity).toHtmlEscaped(), symbolHtml(p.symbol),
+                     QString::fromStdString(p.equation).toHtmlEscaped(), printedInLocale(p.printed) + unit,
+                     formatNumber(p.computed, decimalsOf(p.printed) + 3) + unit,
+                     p.agrees ? WorkedSolutionView::tr("✓ yes") : WorkedSolutionView::tr("✗ no")));
         if (erratum)
-            page.raw(QStringLiteral("<tr%1><td colspan=\"7\"><b>%2</b> %3</td></tr>\n")
-                         .arg(bg, WorkedSolutionView::tr("Erratum."), Report::erratumText(p.erratum).toHtmlEscaped()));
+            page.raw(QStringLiteral("<tr%1><td colspan=\"7\">%2</td></tr>\n")
+                         .arg(bg, Report::erratumText(p.erratum).toHtmlEscaped()));
     }
     page.raw(QStringLiteral("</table>\n"));
     if (check.completed.empty())
@@ -610,12 +683,16 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
     page.heading(WorkedSolutionView::tr("Not printed in the book, computed here"), 4);
     std::vector<QStringList> rows;
     for (const model::CompletedValue& c : check.completed) {
-        const QString unit = c.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(c.unit);
-        rows.push_back({Report::quantityName(c.quantity).toHtmlEscaped(), symbolHtml(c.symbol),
-                        c.equation.empty() ? QString() : QStringLiteral("(%1)").arg(QString::fromStdString(c.equation)),
-                        formatSignificant(c.computed, 8) + unit});
+        const QString unit =
+            c.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(c.unit);
+        rows.push_back(
+            {Report::quantityName(c.quantity).toHtmlEscaped(), symbolHtml(c.symbol),
+             c.equation.empty() ? QString() : QStringLiteral("(%1)").arg(QString::fromStdString(c.equation)),
+             num(c.computed, 8) + unit});
     }
-    page.table({WorkedSolutionView::tr("quantity"), WorkedSolutionView::tr("symbol"), WorkedSolutionView::tr("equation"), WorkedSolutionView::tr("computed")}, rows);
+    page.table({WorkedSolutionView::tr("quantity"), WorkedSolutionView::tr("symbol"),
+                WorkedSolutionView::tr("equation"), WorkedSolutionView::tr("computed")},
+               rows, 3);
 }
 
 void solutionBody(Page& page, const Solution& s, const std::optional<std::string>& exampleId)
@@ -649,15 +726,16 @@ WorkedSolutionView::~WorkedSolutionView() = default;
 QString WorkedSolutionView::html(const WorkedSolutionInput& in)
 {
     Page page;
-    const QString title = in.exampleId ? Report::exampleTitle(*in.exampleId)
+    const QString title = in.exampleId         ? Report::exampleTitle(*in.exampleId)
                           : in.title.isEmpty() ? tr("Worked solution")
                                                : in.title;
     page.heading(title.toHtmlEscaped(), 2);
     const Solution* shown = &in.solution;
     if (!in.solution.ok()) {
         shown = in.lastValid && in.lastValid->ok() ? in.lastValid : nullptr;
-        QString banner = QStringLiteral("<table width=\"100%\" cellpadding=\"8\" bgcolor=\"#fdecea\" "
-                                        "style=\"border-color:#c62828;\" border=\"1\" cellspacing=\"0\"><tr><td>");
+        QString banner =
+            QStringLiteral("<table width=\"100%\" cellpadding=\"8\" bgcolor=\"#fdecea\" "
+                           "style=\"border-color:#c62828;\" border=\"1\" cellspacing=\"0\"><tr><td>");
         banner += QStringLiteral("<b>%1</b> ").arg(tr("Stale."));
         banner += shown ? tr("The input has errors; below is the solution of the last valid input.")
                         : tr("The input has errors; there is nothing to solve yet.");
@@ -677,7 +755,8 @@ QString WorkedSolutionView::html(const WorkedSolutionInput& in)
             page.raw(list + QStringLiteral("</ul>\n"));
         }
     }
-    return QStringLiteral("<html><head><meta charset=\"utf-8\"/><title>%1</title></head><body>\n%2</body></html>\n")
+    return QStringLiteral(
+               "<html><head><meta charset=\"utf-8\"/><title>%1</title></head><body>\n%2</body></html>\n")
         .arg(title.toHtmlEscaped(), page.html());
 }
 
@@ -694,8 +773,9 @@ void WorkedSolutionView::rerender()
 {
     if (m_document) {
         m_solution = m_document->solution();
-        m_lastValid = m_document->hasValidSolution() ? std::optional<Solution>(m_document->lastValidSolution())
-                                                     : std::nullopt;
+        m_lastValid = m_document->hasValidSolution()
+                          ? std::optional<Solution>(m_document->lastValidSolution())
+                          : std::nullopt;
         m_exampleId = m_document->exampleId();
         m_title = QString::fromStdString(m_document->scenario().title);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The one open scenario: its value, the undo stack, the file it came from and whether it changed since.
-// Every change re-solves and tells the views; the editor, the charts and the worked solution all hang on this.
+// Every change re-solves and tells the views; the editor, the charts and the worked solution all hang on
+// this.
 #include <ascent/model/scenario.hpp>
 #include <ascent/model/solution.hpp>
 

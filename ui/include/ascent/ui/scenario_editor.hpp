@@ -84,6 +84,8 @@ private:
         QLineEdit* massFlow = nullptr;
         MassForm form = MassForm::EmptyAndPropellant;
         Propulsion propulsionKind = Propulsion::IspMetresPerSecond;
+        int shownForm = -1;       ///< the form the cells' words describe
+        int shownPropulsion = -1; ///< the propulsion the value cell's words describe
     };
     enum class Slot { FirstMass, SecondMass, PropulsionValue, MassFlow };
 

@@ -1,0 +1,235 @@
+// WorkedSolutionView: the book's steps with equation numbers and the numbers in the reader's format, the
+// textbook check with its errata, the stale banner, live re-rendering and the HTML and PDF export.
+#include "tolerance.hpp"
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/messages.hpp>
+#include <ascent/ui/number_format.hpp>
+#include <ascent/ui/report.hpp>
+#include <ascent/ui/scenario_document.hpp>
+#include <ascent/ui/worked_solution_view.hpp>
+
+#include <QApplication>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace ascent;
+using ascent::ui::ScenarioDocument;
+using ascent::ui::WorkedSolutionView;
+
+namespace {
+
+/// What a reader sees, with the locale's non-breaking group separators as plain spaces.
+QString seen(const WorkedSolutionView& view)
+{
+    QString text = view.toPlainText();
+    text.replace(QChar(0x00A0), QLatin1Char(' ')).replace(QChar(0x202F), QLatin1Char(' '));
+    return text;
+}
+
+QString plain(QString text)
+{
+    return text.replace(QChar(0x00A0), QLatin1Char(' ')).replace(QChar(0x202F), QLatin1Char(' '));
+}
+
+void setStructuralRatio(ScenarioDocument& doc, double value)
+{
+    doc.editField(
+        QStringLiteral("stages[0].structural_ratio"),
+        [value](model::Scenario& s) { s.stages[0].structuralRatio = value; }, QStringLiteral("Edit ε"));
+}
+
+} // namespace
+
+class TestWorkedSolution : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void init() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
+    void cleanup() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
+
+    void example41Steps_data()
+    {
+        QTest::addColumn<QLocale>("locale");
+        QTest::addColumn<QString>("burnoutVelocity");
+        QTest::addRow("english") << QLocale(QLocale::English) << QStringLiteral("1,052.035");
+        QTest::addRow("czech") << QLocale(QLocale::Czech) << QStringLiteral("1 052,035");
+    }
+
+    void example41Steps()
+    {
+        QFETCH(QLocale, locale);
+        QFETCH(QString, burnoutVelocity);
+        QLocale::setDefault(locale);
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        const model::Solution& s = doc.solution();
+        QCOMPARE(plain(ui::formatNumber(*s.burnoutVelocity, 3)), burnoutVelocity);
+        QVERIFY2(text.contains(burnoutVelocity + QStringLiteral(" m/s")), qPrintable(text));
+        for (const char* equation :
+             {"(4.73, 4.82)", "(4.99)", "(4.100)", "(4.76, 4.86)", "(4.104)", "(4.96, 4.97)", "(4.103)",
+              "(4.105)", "(4.106)", "(4.109, 4.110)", "(4.108)"})
+            QVERIFY2(text.contains(QLatin1String(equation)), equation);
+        QVERIFY(text.contains(plain(ui::formatNumber(3120, 0)) + QStringLiteral(" kg")));
+        QVERIFY(text.contains(plain(ui::formatNumber(23795.2, 1)) + QStringLiteral(" m")));
+        QVERIFY(text.contains(plain(ui::formatNumber(185.2777, 4)) + QStringLiteral(" s")));
+        // The book's step letters: c) the burnout velocity, k) the apogee.
+        QVERIFY(text.contains(QStringLiteral("c) Burnout velocity")));
+        QVERIFY(text.contains(QStringLiteral("k) Apogee")));
+        // Rich text: the equation with real subscripts, not underscores.
+        QVERIFY(view.toHtml().contains(QStringLiteral("m<")));
+        QVERIFY(!text.contains(QStringLiteral("m_P =")));
+        QVERIFY(!view.isStale());
+    }
+
+    void example41TextbookCheck()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        QVERIFY(text.contains(QStringLiteral("Textbook check")));
+        QVERIFY(text.contains(ui::Report::erratumText(model::Erratum::TransposedDigit)));
+        QVERIFY(text.contains(QStringLiteral("80,255 m")));     // printed, wrong
+        QVERIFY(text.contains(QStringLiteral("80,225.109 m"))); // computed
+        QVERIFY(text.contains(QStringLiteral("Not printed in the book")));
+        QVERIFY(view.toHtml().contains(QStringLiteral("#fff3cd"),
+                                       Qt::CaseInsensitive)); // the erratum highlighted
+    }
+
+    void example42ErratumAndCorrectedAltitude()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.2"));
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        const double h2 = *doc.solution().stages[1].burnoutAltitude;
+        ASCENT_COMPARE_NEAR(h2, 130786.84823, 1e-9);
+        QVERIFY(text.contains(ui::Report::erratumText(model::Erratum::MissingInitialVelocityTerm)));
+        QVERIFY2(text.contains(QStringLiteral("= 130,786.8 m")), qPrintable(text)); // the step's result
+        QVERIFY(text.contains(QStringLiteral("130,786.848 m"))); // the check's computed column
+        QVERIFY(text.contains(QStringLiteral("61,465 m")));      // what the book prints
+        // The book's letters: m) the second stage's burnout altitude, with the initial-velocity term.
+        QVERIFY(text.contains(QStringLiteral("m) Burnout altitude of stage 2")));
+        QVERIFY(text.contains(QStringLiteral("h) Burnout velocity of stage 2")));
+        QVERIFY(text.contains(QStringLiteral("+ 2,652.603 m/s · 26.13333 s")));
+        QVERIFY(text.contains(QStringLiteral("(4.65)")));
+        QVERIFY(text.contains(QStringLiteral("(4.88)")));
+        QVERIFY(text.contains(QStringLiteral("1,602,891 m"))); // the apogee (4.110)
+    }
+
+    void example43Staging()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.3"));
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        QVERIFY(text.contains(QStringLiteral("(4.13)")));
+        QVERIFY(text.contains(QStringLiteral("6,412.665 m/s")));
+        QVERIFY(text.contains(QStringLiteral("4,597.431 m/s")));
+        QVERIFY2(text.contains(QStringLiteral("6,966.685 m/s")), qPrintable(text)); // the optimum
+        QVERIFY(text.contains(QStringLiteral("1,214.214 kg")));
+        QVERIFY(!text.contains(QStringLiteral("Erratum")));
+    }
+
+    void invalidInputShowsTheStaleBanner()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        WorkedSolutionView view(&doc);
+        setStructuralRatio(doc, 1.5);
+        QVERIFY(view.isStale());
+        const QString text = seen(view);
+        QVERIFY(text.contains(QStringLiteral("Stale.")));
+        QVERIFY(text.contains(plain(ui::Messages::describe(doc.solution().errors.front()))));
+        QVERIFY(text.contains(QStringLiteral("1,052.035 m/s"))); // the last valid solution, still there
+        QVERIFY(!text.contains(QStringLiteral("Textbook check")));
+
+        doc.undoStack()->undo();
+        QVERIFY(!view.isStale());
+        QVERIFY(!seen(view).contains(QStringLiteral("Stale.")));
+        QVERIFY(seen(view).contains(QStringLiteral("Textbook check")));
+    }
+
+    void nothingValidYet()
+    {
+        model::Solution broken = model::solve(model::Scenario{});
+        QVERIFY(!broken.ok());
+        WorkedSolutionView view;
+        view.setInput({broken, nullptr, std::nullopt, QStringLiteral("Empty")});
+        QVERIFY(view.isStale());
+        QVERIFY(seen(view).contains(QStringLiteral("Stale.")));
+        QVERIFY(seen(view).contains(QStringLiteral("stages")));
+    }
+
+    void rendersLive()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        WorkedSolutionView view(&doc);
+        setStructuralRatio(doc, 0.25);
+        const double vf = *doc.solution().burnoutVelocity;
+        QVERIFY(seen(view).contains(plain(ui::formatSignificant(vf, 7)) + QStringLiteral(" m/s")));
+        QVERIFY(!seen(view).contains(QStringLiteral("Textbook check"))); // no longer the book's example
+    }
+
+    void languageChangeRerenders()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        WorkedSolutionView view(&doc);
+        QVERIFY(seen(view).contains(QStringLiteral("1,052.035")));
+        QLocale::setDefault(QLocale(QLocale::Czech));
+        QEvent change(QEvent::LanguageChange);
+        QApplication::sendEvent(&view, &change);
+        QVERIFY(seen(view).contains(QStringLiteral("1 052,035")));
+    }
+
+    void exportsHtmlAndPdf()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.2"));
+        WorkedSolutionView view(&doc);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QString error;
+        const QString html = dir.filePath(QStringLiteral("worked.html"));
+        QVERIFY2(view.exportHtml(html, &error), qPrintable(error));
+        QFile h(html);
+        QVERIFY(h.open(QIODevice::ReadOnly));
+        const QString written = QString::fromUtf8(h.readAll());
+        QVERIFY(written.contains(QStringLiteral("(4.103)")));
+        QVERIFY(written.contains(QStringLiteral("utf-8"), Qt::CaseInsensitive));
+        QVERIFY(written.contains(
+            ui::Report::erratumText(model::Erratum::MissingInitialVelocityTerm).toHtmlEscaped()));
+
+        const QString pdf = dir.filePath(QStringLiteral("worked.pdf"));
+        QVERIFY2(view.exportPdf(pdf, &error), qPrintable(error));
+        QFile p(pdf);
+        QVERIFY(p.open(QIODevice::ReadOnly));
+        QVERIFY(p.read(5) == "%PDF-");
+        QVERIFY(p.size() > 10000);
+
+        QVERIFY(!view.exportHtml(dir.filePath(QStringLiteral("no/such/dir/w.html")), &error));
+        QVERIFY(!error.isEmpty());
+        error.clear();
+        QVERIFY(!view.exportPdf(dir.filePath(QStringLiteral("no/such/dir/w.pdf")), &error));
+        QVERIFY(!error.isEmpty());
+    }
+
+    void headlessHtmlIsTheSamePage()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.1"));
+        const QString html = WorkedSolutionView::html({doc.solution(), nullptr, doc.exampleId(), QString()});
+        QVERIFY(html.contains(QStringLiteral("(4.100)")));
+        QVERIFY(html.contains(ui::Report::exampleTitle("4.1").toHtmlEscaped()));
+    }
+};
+
+QTEST_MAIN(TestWorkedSolution)
+#include "tst_worked_solution.moc"
