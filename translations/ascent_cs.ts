@@ -5,2172 +5,2292 @@
     <name>ChartExport</name>
     <message>
         <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nelze zapsat: %2</translation>
     </message>
     <message>
         <source>%1: exists and is not a folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: existuje a není to složka</translation>
     </message>
     <message>
         <source>%1: the folder cannot be created</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: složku nelze vytvořit</translation>
     </message>
     <message>
         <source>%1: the folder is not writable</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: do složky nelze zapisovat</translation>
     </message>
     <message>
         <source>%1: the image cannot be encoded</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: obrázek nelze zakódovat</translation>
     </message>
 </context>
 <context>
     <name>CommandLine</name>
     <message>
         <source>Ascent: a calculator and plotter for the dynamics of rocket flight (chapter 4 of the textbook). Without options it opens the window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ascent: výpočet a grafy dynamiky letu rakety (4. kapitola učebnice). Bez voleb otevře okno.</translation>
     </message>
     <message>
         <source>List the built-in textbook examples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vypsat vestavěné příklady z učebnice.</translation>
     </message>
     <message>
         <source>Use the textbook example ID (4.1, 4.2, 4.3; &apos;all&apos; with --export-charts).</source>
-        <translation type="unfinished"></translation>
+        <translation>Použít příklad z učebnice s označením ID (4.1, 4.2, 4.3; &apos;all&apos; s --export-charts).</translation>
     </message>
     <message>
         <source>ID</source>
-        <translation type="unfinished"></translation>
+        <translation>ID</translation>
     </message>
     <message>
         <source>Use the scenario file FILE (JSON).</source>
-        <translation type="unfinished"></translation>
+        <translation>Použít soubor scénáře SOUBOR (JSON).</translation>
     </message>
     <message>
         <source>FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>SOUBOR</translation>
     </message>
     <message>
         <source>Print the report as json or text, then exit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vypsat protokol jako json nebo text a skončit.</translation>
     </message>
     <message>
         <source>FORMAT</source>
-        <translation type="unfinished"></translation>
+        <translation>FORMÁT</translation>
     </message>
     <message>
         <source>Write every chart into DIR without a window, then exit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapsat všechny grafy do složky SLOŽKA bez otevření okna a skončit.</translation>
     </message>
     <message>
         <source>DIR</source>
-        <translation type="unfinished"></translation>
+        <translation>SLOŽKA</translation>
     </message>
     <message>
         <source>Size of exported charts in pixels (default 1200x800).</source>
-        <translation type="unfinished"></translation>
+        <translation>Velikost exportovaných grafů v pixelech (výchozí 1200x800).</translation>
     </message>
     <message>
         <source>WxH</source>
-        <translation type="unfinished"></translation>
+        <translation>ŠxV</translation>
     </message>
     <message>
         <source>Format of exported charts: png, svg or csv (default png).</source>
-        <translation type="unfinished"></translation>
+        <translation>Formát exportovaných grafů: png, svg nebo csv (výchozí png).</translation>
     </message>
     <message>
         <source>Language of the window, reports and charts: cs or en.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jazyk okna, protokolů a grafů: cs nebo en.</translation>
     </message>
     <message>
         <source>LANG</source>
-        <translation type="unfinished"></translation>
+        <translation>JAZYK</translation>
     </message>
     <message>
         <source>Render the whole window offscreen into the PNG file FILE, then exit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vykreslit celé okno mimo obrazovku do souboru PNG SOUBOR a skončit.</translation>
     </message>
     <message>
         <source>A scenario file to open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Soubor scénáře, který se má otevřít.</translation>
     </message>
     <message>
         <source>[file]</source>
-        <translation type="unfinished"></translation>
+        <translation>[soubor]</translation>
     </message>
     <message>
         <source>--language: must be cs or en, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--language: musí být cs nebo en, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>only one scenario file can be given, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>lze zadat jen jeden soubor scénáře, ne %1</translation>
     </message>
     <message>
         <source>--example and a scenario file exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--example a soubor scénáře se navzájem vylučují</translation>
     </message>
     <message>
         <source>--scenario and a positional file exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--scenario a soubor zadaný jako poziční argument se navzájem vylučují</translation>
     </message>
     <message>
         <source>--example: unknown example &apos;%1&apos;; the examples are 4.1, 4.2 and 4.3</source>
-        <translation type="unfinished"></translation>
+        <translation>--example: neznámý příklad &apos;%1&apos;; k dispozici jsou příklady 4.1, 4.2 a 4.3</translation>
     </message>
     <message>
         <source>--example all goes only with --export-charts</source>
-        <translation type="unfinished"></translation>
+        <translation>--example all lze použít jen s --export-charts</translation>
     </message>
     <message>
         <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--format: must be png, svg or csv, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--format: musí být png, svg nebo csv, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--report: must be json or text, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--report: musí být json nebo text, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--export-charts needs --example or --scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>--export-charts vyžaduje --example nebo --scenario</translation>
     </message>
     <message>
         <source>--report needs --example or --scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>--report vyžaduje --example nebo --scenario</translation>
     </message>
     <message>
         <source>--size and --format go only with --export-charts or --screenshot</source>
-        <translation type="unfinished"></translation>
+        <translation>--size a --format lze použít jen s --export-charts nebo --screenshot</translation>
     </message>
 </context>
 <context>
     <name>Headless</name>
     <message>
         <source>%1: cannot be written</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nelze zapsat</translation>
     </message>
     <message>
         <source>warning: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>varování: %1</translation>
     </message>
 </context>
 <context>
     <name>Messages</name>
     <message>
         <source>payload mass m_PL</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení m_PL</translation>
     </message>
     <message>
         <source>launch mass m_0</source>
-        <translation type="unfinished"></translation>
+        <translation>vzletová hmotnost m_0</translation>
     </message>
     <message>
         <source>standard gravity g_0</source>
-        <translation type="unfinished"></translation>
+        <translation>tíhové zrychlení g_0</translation>
     </message>
     <message>
         <source>Earth radius r_z</source>
-        <translation type="unfinished"></translation>
+        <translation>poloměr Země r_z</translation>
     </message>
     <message>
         <source>gravity model</source>
-        <translation type="unfinished"></translation>
+        <translation>model gravitace</translation>
     </message>
     <message>
         <source>atmosphere model</source>
-        <translation type="unfinished"></translation>
+        <translation>model atmosféry</translation>
     </message>
     <message>
         <source>title</source>
-        <translation type="unfinished"></translation>
+        <translation>název</translation>
     </message>
     <message>
         <source>stages</source>
-        <translation type="unfinished"></translation>
+        <translation>stupně</translation>
     </message>
     <message>
         <source>format version</source>
-        <translation type="unfinished"></translation>
+        <translation>verze formátu</translation>
     </message>
     <message>
         <source>samples per curve</source>
-        <translation type="unfinished"></translation>
+        <translation>počet bodů křivky</translation>
     </message>
     <message>
         <source>pitch-over</source>
-        <translation type="unfinished"></translation>
+        <translation>manévr náklonu</translation>
     </message>
     <message>
         <source>time t</source>
-        <translation type="unfinished"></translation>
+        <translation>čas t</translation>
     </message>
     <message>
         <source>flight-path angle γ</source>
-        <translation type="unfinished"></translation>
+        <translation>sklon dráhy letu γ</translation>
     </message>
     <message>
         <source>empty mass m_E</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost m_E</translation>
     </message>
     <message>
         <source>propellant mass m_P</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost pohonných látek m_P</translation>
     </message>
     <message>
         <source>stage mass m_i</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost stupně m_i</translation>
     </message>
     <message>
         <source>structural ratio ε</source>
-        <translation type="unfinished"></translation>
+        <translation>konstrukční číslo ε</translation>
     </message>
     <message>
         <source>specific impulse I_sp</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp</translation>
     </message>
     <message>
         <source>specific impulse I_sp in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp v sekundách</translation>
     </message>
     <message>
         <source>thrust F</source>
-        <translation type="unfinished"></translation>
+        <translation>tah F</translation>
     </message>
     <message>
         <source>propellant mass flow ṁ_P</source>
-        <translation type="unfinished"></translation>
+        <translation>spotřeba pohonných látek ṁ_P</translation>
     </message>
     <message>
         <source>drag coefficient C_D</source>
-        <translation type="unfinished"></translation>
+        <translation>součinitel odporu C_D</translation>
     </message>
     <message>
         <source>reference area S</source>
-        <translation type="unfinished"></translation>
+        <translation>vztažná plocha S</translation>
     </message>
     <message>
         <source>nozzle exit area S_e</source>
-        <translation type="unfinished"></translation>
+        <translation>plocha ústí trysky S_e</translation>
     </message>
     <message>
         <source>stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň</translation>
     </message>
     <message>
         <source>%1 of stage %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2. stupně</translation>
     </message>
     <message>
         <source>must be a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být konečné číslo</translation>
     </message>
     <message>
         <source>must be greater than zero (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být větší než nula (zadáno %1)</translation>
     </message>
     <message>
         <source>must not be negative (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nesmí být záporné (zadáno %1)</translation>
     </message>
     <message>
         <source>must be at most %1 (got %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>smí být nejvýše %1 (zadáno %2)</translation>
     </message>
     <message>
         <source>must lie strictly between 0 and 1 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>musí ležet ostře mezi 0 a 1 (zadáno %1)</translation>
     </message>
     <message>
         <source>must be less than the stage mass %1 kg (got %2 kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být menší než hmotnost stupně %1 kg (zadáno %2 kg)</translation>
     </message>
     <message>
         <source>must be greater than the payload mass %1 kg (got %2 kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být větší než užitečné zatížení %1 kg (zadáno %2 kg)</translation>
     </message>
     <message>
         <source>is needed when the stage is given by its thrust</source>
-        <translation type="unfinished"></translation>
+        <translation>je třeba zadat, je-li stupeň zadán tahem</translation>
     </message>
     <message>
         <source>does not lift off: thrust %1 N &lt; weight %2 N</source>
-        <translation type="unfinished"></translation>
+        <translation>raketa nevzlétne: tah %1 N &lt; tíha %2 N</translation>
     </message>
     <message>
         <source>the vehicle needs at least one stage</source>
-        <translation type="unfinished"></translation>
+        <translation>raketa musí mít alespoň jeden stupeň</translation>
     </message>
     <message numerus="yes">
         <source>at most %n stage(s) are supported</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>lze zadat nejvýše %n stupeň</numerusform>
+            <numerusform>lze zadat nejvýše %n stupně</numerusform>
+            <numerusform>lze zadat nejvýše %n stupňů</numerusform>
         </translation>
     </message>
     <message>
         <source>is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>chybí: zadejte stupeň prázdnou hmotností a hmotností pohonných látek, nebo hmotností stupně a konstrukčním číslem</translation>
     </message>
     <message>
         <source>conflicts with the other mass keys: give either empty and propellant mass, or stage mass and structural ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>je v rozporu s ostatními klíči hmotnosti: zadejte buď prázdnou hmotnost a hmotnost pohonných látek, nebo hmotnost stupně a konstrukční číslo</translation>
     </message>
     <message>
         <source>is missing: give one of isp, isp_seconds or thrust</source>
-        <translation type="unfinished"></translation>
+        <translation>chybí: zadejte jeden z klíčů isp, isp_seconds nebo thrust</translation>
     </message>
     <message>
         <source>conflicts: give only one of isp, isp_seconds or thrust</source>
-        <translation type="unfinished"></translation>
+        <translation>je v rozporu: zadejte jen jeden z klíčů isp, isp_seconds nebo thrust</translation>
     </message>
     <message>
         <source>goes only with a single stage given by its structural ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>lze použít jen s jediným stupněm zadaným konstrukčním číslem</translation>
     </message>
     <message>
         <source>must increase from row to row (got %1 after %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>musí od řádku k řádku růst (zadáno %1 po %2)</translation>
     </message>
     <message>
         <source>%1 (%2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2): %3</translation>
     </message>
 </context>
 <context>
     <name>QuickReference</name>
     <message>
         <source>Motion of a body of variable mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohyb tělesa s proměnlivou hmotností</translation>
     </message>
     <message>
         <source>Meshchersky&apos;s equation</source>
-        <translation type="unfinished"></translation>
+        <translation>Meščerského rovnice</translation>
     </message>
     <message>
         <source>Tsiolkovsky&apos;s equation, ideal velocity of one stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Ciolkovského rovnice, ideální charakteristická rychlost jednoho stupně</translation>
     </message>
     <message>
         <source>ideal velocity of n stages</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost n stupňů</translation>
     </message>
     <message>
         <source>Thrust and impulse</source>
-        <translation type="unfinished"></translation>
+        <translation>Tah a impuls</translation>
     </message>
     <message>
         <source>thrust</source>
-        <translation type="unfinished"></translation>
+        <translation>tah</translation>
     </message>
     <message>
         <source>effective exhaust velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>efektivní výtoková rychlost</translation>
     </message>
     <message>
         <source>thrust with altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>tah v závislosti na výšce</translation>
     </message>
     <message>
         <source>specific impulse</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls</translation>
     </message>
     <message>
         <source>burn time</source>
-        <translation type="unfinished"></translation>
+        <translation>doba hoření</translation>
     </message>
     <message>
         <source>Aerodynamics</source>
-        <translation type="unfinished"></translation>
+        <translation>Aerodynamika</translation>
     </message>
     <message>
         <source>aerodynamic forces</source>
-        <translation type="unfinished"></translation>
+        <translation>aerodynamické síly</translation>
     </message>
     <message>
         <source>Mach number</source>
-        <translation type="unfinished"></translation>
+        <translation>Machovo číslo</translation>
     </message>
     <message>
         <source>Reynolds number</source>
-        <translation type="unfinished"></translation>
+        <translation>Reynoldsovo číslo</translation>
     </message>
     <message>
         <source>Knudsen number</source>
-        <translation type="unfinished"></translation>
+        <translation>Knudsenovo číslo</translation>
     </message>
     <message>
         <source>drag polar</source>
-        <translation type="unfinished"></translation>
+        <translation>aerodynamická polára</translation>
     </message>
     <message>
         <source>lift coefficient of the best glide</source>
-        <translation type="unfinished"></translation>
+        <translation>součinitel vztlaku při maximální klouzavosti</translation>
     </message>
     <message>
         <source>maximum lift-to-drag ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>maximální aerodynamická jemnost</translation>
     </message>
     <message>
         <source>Equations of motion</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohybové rovnice</translation>
     </message>
     <message>
         <source>along the flight path</source>
-        <translation type="unfinished"></translation>
+        <translation>ve směru dráhy letu</translation>
     </message>
     <message>
         <source>across the flight path</source>
-        <translation type="unfinished"></translation>
+        <translation>kolmo k dráze letu</translation>
     </message>
     <message>
         <source>velocity with drag and gravity losses</source>
-        <translation type="unfinished"></translation>
+        <translation>rychlost s aerodynamickými a gravitačními ztrátami</translation>
     </message>
     <message>
         <source>drag and gravity losses</source>
-        <translation type="unfinished"></translation>
+        <translation>aerodynamické a gravitační ztráty</translation>
     </message>
     <message>
         <source>Mass structure</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnostní struktura</translation>
     </message>
     <message>
         <source>launch mass</source>
-        <translation type="unfinished"></translation>
+        <translation>vzletová hmotnost</translation>
     </message>
     <message>
         <source>existence equation</source>
-        <translation type="unfinished"></translation>
+        <translation>rovnice existence</translation>
     </message>
     <message>
         <source>mass ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo</translation>
     </message>
     <message>
         <source>payload ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo</translation>
     </message>
     <message>
         <source>structural ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>konstrukční číslo</translation>
     </message>
     <message>
         <source>mass ratio from λ and ε</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo z λ a ε</translation>
     </message>
     <message>
         <source>Fig. 4-11</source>
-        <translation type="unfinished"></translation>
+        <translation>obr. 4-11</translation>
     </message>
     <message>
         <source>payload of a sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení subrakety</translation>
     </message>
     <message>
         <source>Vertical ascent, constant g</source>
-        <translation type="unfinished"></translation>
+        <translation>Vertikální vzlet, konstantní g</translation>
     </message>
     <message>
         <source>velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>rychlost</translation>
     </message>
     <message>
         <source>burnout velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost</translation>
     </message>
     <message>
         <source>altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>výška</translation>
     </message>
     <message>
         <source>burnout altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>finální výška</translation>
     </message>
     <message>
         <source>coasting flight</source>
-        <translation type="unfinished"></translation>
+        <translation>pasivní část letu</translation>
     </message>
     <message>
         <source>time of apogee</source>
-        <translation type="unfinished"></translation>
+        <translation>čas dosažení dostupu</translation>
     </message>
     <message>
         <source>apogee (absolute ceiling)</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup</translation>
     </message>
     <message>
         <source>apogee by the energy method</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup energetickou metodou</translation>
     </message>
     <message>
         <source>Equations of chapter 4</source>
-        <translation type="unfinished"></translation>
+        <translation>Rovnice 4. kapitoly</translation>
     </message>
 </context>
 <context>
     <name>Report</name>
     <message>
         <source>Example 4.1: single-stage sounding rocket, vertical ascent</source>
-        <translation type="unfinished"></translation>
+        <translation>Příklad 4.1: jednostupňová sondážní raketa, vertikální vzlet</translation>
     </message>
     <message>
         <source>Example 4.2: two-stage sounding rocket, vertical ascent</source>
-        <translation type="unfinished"></translation>
+        <translation>Příklad 4.2: dvoustupňová sondážní raketa, vertikální vzlet</translation>
     </message>
     <message>
         <source>Example 4.3: one stage versus two stages</source>
-        <translation type="unfinished"></translation>
+        <translation>Příklad 4.3: jednostupňová a dvoustupňová raketa</translation>
     </message>
     <message>
         <source>propellant mass</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost pohonných látek</translation>
     </message>
     <message>
         <source>burn time</source>
-        <translation type="unfinished"></translation>
+        <translation>doba hoření</translation>
     </message>
     <message>
         <source>burnout velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost</translation>
     </message>
     <message>
         <source>burnout mass</source>
-        <translation type="unfinished"></translation>
+        <translation>finální hmotnost</translation>
     </message>
     <message>
         <source>mass ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo</translation>
     </message>
     <message>
         <source>burnout altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>finální výška</translation>
     </message>
     <message>
         <source>apogee (absolute ceiling)</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup</translation>
     </message>
     <message>
         <source>apogee by the energy method</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup energetickou metodou</translation>
     </message>
     <message>
         <source>time of apogee</source>
-        <translation type="unfinished"></translation>
+        <translation>čas dosažení dostupu</translation>
     </message>
     <message>
         <source>specific impulse of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls stupně</translation>
     </message>
     <message>
         <source>burn time of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>doba hoření stupně</translation>
     </message>
     <message>
         <source>payload of the sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení subrakety</translation>
     </message>
     <message>
         <source>launch mass of the sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>počáteční hmotnost subrakety</translation>
     </message>
     <message>
         <source>burnout velocity of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost stupně</translation>
     </message>
     <message>
         <source>burnout altitude of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>finální výška stupně</translation>
     </message>
     <message>
         <source>burnout velocity of the single stage</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost jednostupňové rakety</translation>
     </message>
     <message>
         <source>launch mass</source>
-        <translation type="unfinished"></translation>
+        <translation>vzletová hmotnost</translation>
     </message>
     <message>
         <source>empty mass</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost</translation>
     </message>
     <message>
         <source>dimensionless empty mass</source>
-        <translation type="unfinished"></translation>
+        <translation>bezrozměrová prázdná hmotnost</translation>
     </message>
     <message>
         <source>dimensionless propellant mass</source>
-        <translation type="unfinished"></translation>
+        <translation>bezrozměrová hmotnost pohonných látek</translation>
     </message>
     <message>
         <source>existence equation</source>
-        <translation type="unfinished"></translation>
+        <translation>rovnice existence</translation>
     </message>
     <message>
         <source>payload ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo</translation>
     </message>
     <message>
         <source>stage mass</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost stupně</translation>
     </message>
     <message>
         <source>empty mass of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost stupně</translation>
     </message>
     <message>
         <source>propellant mass of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost pohonných látek stupně</translation>
     </message>
     <message>
         <source>mass ratio of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo stupně</translation>
     </message>
     <message>
         <source>payload ratio of the stage</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo stupně</translation>
     </message>
     <message>
         <source>ideal velocity of the two stages</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost dvoustupňové rakety</translation>
     </message>
     <message>
         <source>gain of two stages over one</source>
-        <translation type="unfinished"></translation>
+        <translation>zisk dvou stupňů oproti jednomu</translation>
     </message>
     <message>
         <source>optimal mass of the second stage</source>
-        <translation type="unfinished"></translation>
+        <translation>optimální hmotnost druhého stupně</translation>
     </message>
     <message>
         <source>ideal velocity of the optimal split</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost při optimálním rozdělení</translation>
     </message>
     <message>
         <source>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</source>
-        <translation type="unfinished"></translation>
+        <translation>Chyba v učebnici: místo 80225 m je vytištěno 80255 m (chybná číslice); energetická metoda dává přesně týchž 80225 m jako vztah (4.109).</translation>
     </message>
     <message>
         <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; 61465 m dává právě tento chybný vztah.</translation>
     </message>
     <message>
         <source>Ascent report</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokol Ascent</translation>
     </message>
     <message>
         <source>Gravity: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gravitace: %1</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>žádná</translation>
     </message>
     <message>
         <source>constant, g0 = %1 m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation>konstantní, g0 = %1 m/s²</translation>
     </message>
     <message>
         <source>inverse square</source>
-        <translation type="unfinished"></translation>
+        <translation>úměrná 1/r²</translation>
     </message>
     <message>
         <source>Vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>Raketa</translation>
     </message>
     <message>
         <source>launch mass m_0</source>
-        <translation type="unfinished"></translation>
+        <translation>vzletová hmotnost m_0</translation>
     </message>
     <message>
         <source>payload mass m_PL</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení m_PL</translation>
     </message>
     <message>
         <source>final mass</source>
-        <translation type="unfinished"></translation>
+        <translation>finální hmotnost</translation>
     </message>
     <message>
         <source>ideal velocity ΔV (4.13)</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost ΔV (4.13)</translation>
     </message>
     <message>
         <source>burnout time t_f</source>
-        <translation type="unfinished"></translation>
+        <translation>čas dohoření t_f</translation>
     </message>
     <message>
         <source>burnout velocity V_f</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost V_f</translation>
     </message>
     <message>
         <source>burnout altitude h_f</source>
-        <translation type="unfinished"></translation>
+        <translation>finální výška h_f</translation>
     </message>
     <message>
         <source>apogee h_max, closed form (4.109)</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup h_max, analyticky (4.109)</translation>
     </message>
     <message>
         <source>apogee h_max, energy method (4.110)</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup h_max, energetickou metodou (4.110)</translation>
     </message>
     <message>
         <source>time of apogee t_max</source>
-        <translation type="unfinished"></translation>
+        <translation>čas dosažení dostupu t_max</translation>
     </message>
     <message>
         <source>gravity loss ΔV_G (4.72)</source>
-        <translation type="unfinished"></translation>
+        <translation>gravitační ztráty ΔV_G (4.72)</translation>
     </message>
     <message>
         <source>drag loss ΔV_D (4.71)</source>
-        <translation type="unfinished"></translation>
+        <translation>aerodynamické ztráty ΔV_D (4.71)</translation>
     </message>
     <message>
         <source>Stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň</translation>
     </message>
     <message>
         <source>launch mass of the sub-rocket m_0%1</source>
-        <translation type="unfinished"></translation>
+        <translation>počáteční hmotnost subrakety m_0%1</translation>
     </message>
     <message>
         <source>empty mass m_E</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost m_E</translation>
     </message>
     <message>
         <source>propellant mass m_P</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost pohonných látek m_P</translation>
     </message>
     <message>
         <source>payload of the sub-rocket m_PL (4.88)</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení subrakety m_PL (4.88)</translation>
     </message>
     <message>
         <source>burnout mass m_f</source>
-        <translation type="unfinished"></translation>
+        <translation>finální hmotnost m_f</translation>
     </message>
     <message>
         <source>mass ratio μ (4.76)</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo μ (4.76)</translation>
     </message>
     <message>
         <source>payload ratio λ (4.78)</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo λ (4.78)</translation>
     </message>
     <message>
         <source>structural ratio ε (4.82)</source>
-        <translation type="unfinished"></translation>
+        <translation>konstrukční číslo ε (4.82)</translation>
     </message>
     <message>
         <source>specific impulse I_sp</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp</translation>
     </message>
     <message>
         <source>thrust F</source>
-        <translation type="unfinished"></translation>
+        <translation>tah F</translation>
     </message>
     <message>
         <source>mass flow ṁ_P</source>
-        <translation type="unfinished"></translation>
+        <translation>spotřeba pohonných látek ṁ_P</translation>
     </message>
     <message>
         <source>burn time t_f (4.99)</source>
-        <translation type="unfinished"></translation>
+        <translation>doba hoření t_f (4.99)</translation>
     </message>
     <message>
         <source>thrust-to-weight at ignition</source>
-        <translation type="unfinished"></translation>
+        <translation>poměr tahu a tíhy při zapálení</translation>
     </message>
     <message>
         <source>ideal velocity (4.8)</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost (4.8)</translation>
     </message>
     <message>
         <source>Staging</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozdělení na stupně</translation>
     </message>
     <message>
         <source>the same masses as one stage</source>
-        <translation type="unfinished"></translation>
+        <translation>jednostupňová raketa týchž hmotností</translation>
     </message>
     <message>
         <source>optimal split</source>
-        <translation type="unfinished"></translation>
+        <translation>při optimálním rozdělení</translation>
     </message>
     <message>
         <source>optimal mass of stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>optimální hmotnost %1. stupně</translation>
     </message>
     <message>
         <source>Textbook check (printed / computed)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kontrola s učebnicí (učebnice / výpočet)</translation>
     </message>
     <message>
         <source>agrees</source>
-        <translation type="unfinished"></translation>
+        <translation>souhlasí</translation>
     </message>
     <message>
         <source>DISAGREES</source>
-        <translation type="unfinished"></translation>
+        <translation>NESOUHLASÍ</translation>
     </message>
     <message>
         <source>Not printed in the book, computed here</source>
-        <translation type="unfinished"></translation>
+        <translation>V učebnici neuvedeno, vypočteno zde</translation>
     </message>
     <message>
         <source>Warning: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Varování: %1</translation>
+    </message>
+    <message>
+        <source>Atmosphere: %1</source>
+        <translation>Atmosféra: %1</translation>
+    </message>
+    <message>
+        <source>US Standard Atmosphere 1976</source>
+        <translation>standardní atmosféra USA 1976</translation>
+    </message>
+    <message>
+        <source>drag</source>
+        <translation>aerodynamický odpor</translation>
+    </message>
+    <message>
+        <source>inverse-square gravity</source>
+        <translation>gravitace úměrná 1/r²</translation>
+    </message>
+    <message>
+        <source>thrust with altitude</source>
+        <translation>tah v závislosti na výšce</translation>
+    </message>
+    <message>
+        <source>gravity turn</source>
+        <translation>gravitační obrat</translation>
+    </message>
+    <message>
+        <source>Values from the numerical trajectory (%1)</source>
+        <translation>Hodnoty z numerického výpočtu trajektorie (%1)</translation>
+    </message>
+    <message>
+        <source>Values from the closed form: vertical flight, constant g, no air</source>
+        <translation>Hodnoty z analytického řešení: vertikální let, konstantní g, bez atmosféry</translation>
+    </message>
+    <message>
+        <source>apogee h_max, numerical</source>
+        <translation>absolutní dostup h_max, numericky</translation>
+    </message>
+    <message>
+        <source>steering loss ΔV_C</source>
+        <translation>ztráty řízením ΔV_C</translation>
+    </message>
+    <message>
+        <source>Trajectory (numerical)</source>
+        <translation>Trajektorie (numerický výpočet)</translation>
+    </message>
+    <message>
+        <source>max dynamic pressure q_max</source>
+        <translation>maximální dynamický tlak q_max</translation>
+    </message>
+    <message>
+        <source>time of max dynamic pressure</source>
+        <translation>čas maximálního dynamického tlaku</translation>
+    </message>
+    <message>
+        <source>altitude of max dynamic pressure</source>
+        <translation>výška maximálního dynamického tlaku</translation>
+    </message>
+    <message>
+        <source>max acceleration (F − D)/m</source>
+        <translation>maximální zrychlení (F − D)/m</translation>
+    </message>
+    <message>
+        <source>max acceleration in multiples of g0</source>
+        <translation>maximální zrychlení v násobcích g0</translation>
+    </message>
+    <message>
+        <source>burnout downrange</source>
+        <translation>vodorovná vzdálenost při dohoření</translation>
+    </message>
+    <message>
+        <source>burnout flight-path angle γ_f</source>
+        <translation>sklon dráhy letu při dohoření γ_f</translation>
+    </message>
+    <message>
+        <source>apogee downrange</source>
+        <translation>vodorovná vzdálenost v dostupu</translation>
+    </message>
+    <message>
+        <source>impact time</source>
+        <translation>čas dopadu</translation>
+    </message>
+    <message>
+        <source>impact downrange</source>
+        <translation>vodorovná vzdálenost dopadu</translation>
+    </message>
+    <message>
+        <source>no impact: the rocket escapes</source>
+        <translation>bez dopadu: raketa unikne z gravitačního pole</translation>
+    </message>
+    <message>
+        <source>no impact: without gravity nothing brings it back</source>
+        <translation>bez dopadu: bez gravitace ji nic nevrátí zpět</translation>
+    </message>
+    <message>
+        <source>no impact within a day of coasting</source>
+        <translation>bez dopadu během jednoho dne pasivního letu</translation>
+    </message>
+    <message>
+        <source>the integration stopped early</source>
+        <translation>integrace skončila předčasně</translation>
+    </message>
+    <message>
+        <source>velocity gained from the thrust at altitude (4.25)</source>
+        <translation>rychlost získaná barometrickým přírůstkem tahu (4.25)</translation>
+    </message>
+    <message>
+        <source>Closed form / numerical</source>
+        <translation>Analyticky / numericky</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>absolutní dostup h_max</translation>
+    </message>
+    <message>
+        <source>burnout velocity, closed form</source>
+        <translation>finální rychlost, analyticky</translation>
+    </message>
+    <message>
+        <source>burnout altitude, closed form</source>
+        <translation>finální výška, analyticky</translation>
+    </message>
+    <message>
+        <source>burnout velocity, numerical</source>
+        <translation>finální rychlost, numericky</translation>
+    </message>
+    <message>
+        <source>burnout altitude, numerical</source>
+        <translation>finální výška, numericky</translation>
+    </message>
+    <message>
+        <source>burnout flight-path angle, numerical</source>
+        <translation>sklon dráhy letu při dohoření, numericky</translation>
     </message>
 </context>
 <context>
     <name>ScenarioFile</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>a boolean</source>
-        <translation type="unfinished"></translation>
+        <translation>logická hodnota</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>číslo</translation>
     </message>
     <message>
         <source>a string</source>
-        <translation type="unfinished"></translation>
+        <translation>řetězec</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>pole</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>objekt</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nic</translation>
     </message>
     <message>
         <source>must be a number, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být číslo, ne %1</translation>
     </message>
     <message>
         <source>must be a string, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být řetězec, ne %1</translation>
     </message>
     <message>
         <source>%1: unknown key, ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: neznámý klíč, přeskočen</translation>
     </message>
     <message>
         <source>must be an object, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být objekt, ne %1</translation>
     </message>
     <message>
         <source>must be a pair [Mach, C_D]</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být dvojice [Mach, C_D]</translation>
     </message>
     <message>
         <source>must have at least one row</source>
-        <translation type="unfinished"></translation>
+        <translation>musí mít alespoň jeden řádek</translation>
     </message>
     <message>
         <source>must be a whole number from 1</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být celé číslo od 1</translation>
     </message>
     <message>
         <source>is %1, newer than this version of Ascent reads (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>je %1, tedy novější, než umí číst tato verze programu Ascent (%2)</translation>
     </message>
     <message>
         <source>must be &quot;constant&quot;, &quot;none&quot; or &quot;inverse_square&quot;, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být &quot;constant&quot;, &quot;none&quot; nebo &quot;inverse_square&quot;, ne &quot;%1&quot;</translation>
     </message>
     <message>
         <source>must be &quot;us1976&quot; or &quot;none&quot;, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být &quot;us1976&quot; nebo &quot;none&quot;, ne &quot;%1&quot;</translation>
     </message>
     <message>
         <source>is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>chybí</translation>
     </message>
     <message>
         <source>must be a whole number from 2 to 100000</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být celé číslo od 2 do 100000</translation>
     </message>
     <message>
         <source>must be an array, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>musí být pole, ne %1</translation>
     </message>
     <message>
         <source>the file is larger than %1 KiB</source>
-        <translation type="unfinished"></translation>
+        <translation>soubor je větší než %1 KiB</translation>
     </message>
     <message>
         <source>the file is not UTF-8 text</source>
-        <translation type="unfinished"></translation>
+        <translation>soubor není text v kódování UTF-8</translation>
     </message>
     <message>
         <source>line %1, column %2: invalid JSON: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>řádek %1, sloupec %2: neplatný JSON: %3</translation>
     </message>
     <message>
         <source>the file must hold one JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>soubor musí obsahovat jeden objekt JSON</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: soubor neexistuje</translation>
     </message>
     <message>
         <source>%1: is a folder, not a scenario file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: je to složka, ne soubor scénáře</translation>
     </message>
     <message>
         <source>%1: the file is larger than %2 KiB</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: soubor je větší než %2 KiB</translation>
     </message>
     <message>
         <source>%1: cannot be read: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nelze přečíst: %2</translation>
     </message>
     <message>
         <source>%1: cannot be saved: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nelze uložit: %2</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::MainWindow</name>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Soubor</translation>
     </message>
     <message>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>Otevřít ne&amp;dávné</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>Úp&amp;ravy</translation>
     </message>
     <message>
         <source>E&amp;xamples</source>
-        <translation type="unfinished"></translation>
+        <translation>Pří&amp;klady</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zobrazení</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jazyk</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nápověda</translation>
     </message>
     <message>
         <source>&amp;New</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nový</translation>
     </message>
     <message>
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Otevřít…</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Uložit</translation>
     </message>
     <message>
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
         <source>&amp;Export Chart…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Exportovat graf…</translation>
     </message>
     <message>
         <source>Export A&amp;ll…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat &amp;vše…</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>U&amp;končit</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zpět</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Z&amp;novu</translation>
     </message>
     <message>
         <source>&amp;Reset Zoom</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Původní zvětšení</translation>
     </message>
     <message>
         <source>&amp;Equations of the Chapter</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rovnice kapitoly</translation>
     </message>
     <message>
         <source>&amp;About Ascent</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;O aplikaci Ascent</translation>
     </message>
     <message>
         <source>Worked solution</source>
-        <translation type="unfinished"></translation>
+        <translation>Postup řešení</translation>
     </message>
     <message>
         <source>ΔV = %1 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>ΔV = %1 m/s</translation>
     </message>
     <message>
         <source>, h_max = %1 km</source>
-        <translation type="unfinished"></translation>
+        <translation>, h_max = %1 km</translation>
     </message>
     <message>
         <source>input has an error</source>
-        <translation type="unfinished"></translation>
+        <translation>vstup obsahuje chybu</translation>
     </message>
     <message>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>Bez názvu</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuložené změny</translation>
     </message>
     <message>
         <source>The scenario has changed. Save the changes?</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénář byl změněn. Uložit změny?</translation>
     </message>
     <message>
         <source>Open Scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>Otevřít scénář</translation>
     </message>
     <message>
         <source>Ascent scenarios (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénáře Ascent (*.json);;Všechny soubory (*)</translation>
     </message>
     <message>
         <source>Cannot open the scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénář nelze otevřít</translation>
     </message>
     <message>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Otevřeno: %1</translation>
     </message>
     <message>
         <source>Cannot save the scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénář nelze uložit</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Uloženo: %1</translation>
     </message>
     <message>
         <source>Save Scenario</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit scénář</translation>
     </message>
     <message>
         <source>Ascent scenarios (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénáře Ascent (*.json)</translation>
     </message>
     <message>
         <source>Export Size</source>
-        <translation type="unfinished"></translation>
+        <translation>Velikost exportu</translation>
     </message>
     <message>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <source>Width in pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>Šířka v pixelech</translation>
     </message>
     <message>
         <source>Height in pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>Výška v pixelech</translation>
     </message>
     <message>
         <source>&amp;Width:</source>
-        <translation type="unfinished"></translation>
+        <translation>Šíř&amp;ka:</translation>
     </message>
     <message>
         <source>&amp;Height:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Výška:</translation>
     </message>
     <message>
         <source>Export Worked Solution</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat postup řešení</translation>
     </message>
     <message>
         <source>PDF (*.pdf);;HTML (*.html)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Export se nezdařil</translation>
     </message>
     <message>
         <source>Export Chart</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat graf</translation>
     </message>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Obrázek PNG (*.png);;Kresba SVG (*.svg);;Data CSV (*.csv)</translation>
     </message>
     <message>
         <source>Exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportováno: %1</translation>
     </message>
     <message>
         <source>Export All into Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat vše do složky</translation>
     </message>
     <message>
         <source>The input has an error; correct it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vstup obsahuje chybu; nejprve ji opravte.</translation>
     </message>
     <message>
         <source>Exported every chart and the report into %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Všechny grafy a protokol byly exportovány do %1</translation>
     </message>
     <message>
         <source>Equations of the chapter</source>
-        <translation type="unfinished"></translation>
+        <translation>Rovnice kapitoly</translation>
     </message>
     <message>
         <source>About Ascent</source>
-        <translation type="unfinished"></translation>
+        <translation>O aplikaci Ascent</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky&apos;s equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, &quot;Active motion of space bodies. Dynamics of rocket motion&quot;, and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;Výpočty a grafy dynamiky letu rakety: hmotnostní struktura, Ciolkovského rovnice, vertikální vzlet, vícestupňové rakety.&lt;/p&gt;&lt;p&gt;Doprovází 4. kapitolu české vysokoškolské učebnice mechaniky kosmického letu „Aktivní pohyb kosmických těles. Dynamika pohybu rakety“ a používá její symboly a čísla rovnic.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
     <message>
         <source>%1: %2 kg</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 kg</translation>
     </message>
     <message>
         <source>Mass budget of the sub-rockets: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnostní struktura subraket: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)</translation>
     </message>
     <message>
         <source> — stale: the input has an error</source>
-        <translation type="unfinished"></translation>
+        <translation> — neaktuální: vstup obsahuje chybu</translation>
     </message>
     <message>
         <source>empty mass m_E</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost m_E</translation>
     </message>
     <message>
         <source>propellant m_P</source>
-        <translation type="unfinished"></translation>
+        <translation>pohonné látky m_P</translation>
     </message>
     <message>
         <source>payload m_PL (all above the stage)</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení m_PL (vše nad stupněm)</translation>
     </message>
     <message>
         <source>mass [kg]</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost [kg]</translation>
     </message>
     <message>
         <source>sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>subraketa</translation>
     </message>
     <message>
         <source>stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::PayloadRatioMapChart</name>
     <message>
         <source>ε = %1 (stage %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>ε = %1 (%2. stupeň)</translation>
     </message>
     <message>
         <source>stage %1: </source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň: </translation>
     </message>
     <message>
         <source>%1λ = %2, ε = %3, V_f = %4 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1λ = %2, ε = %3, V_f = %4 m/s</translation>
     </message>
     <message>
         <source>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální rychlost na jednotku specifického impulsu V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</translation>
     </message>
     <message>
         <source> — stale: the input has an error</source>
-        <translation type="unfinished"></translation>
+        <translation> — neaktuální: vstup obsahuje chybu</translation>
     </message>
     <message>
         <source>payload ratio λ = m_PL / (m_E + m_P) [1]</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo λ = m_PL / (m_E + m_P) [1]</translation>
     </message>
     <message>
         <source>V_f / I_sp [1]</source>
-        <translation type="unfinished"></translation>
+        <translation>V_f / I_sp [1]</translation>
     </message>
     <message>
         <source>ε = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ε = %1</translation>
     </message>
     <message>
         <source>design point</source>
-        <translation type="unfinished"></translation>
+        <translation>návrhový bod</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::ScenarioDocument</name>
     <message>
         <source>The scenario has no file yet; choose one with Save As.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scénář zatím nemá soubor; zvolte jej příkazem Uložit jako.</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::ScenarioEditor</name>
     <message>
         <source>Edit title</source>
-        <translation type="unfinished"></translation>
+        <translation>Upravit název</translation>
     </message>
     <message>
         <source>optional</source>
-        <translation type="unfinished"></translation>
+        <translation>nepovinné</translation>
     </message>
     <message>
         <source>Edit %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Upravit hodnotu: %1</translation>
     </message>
     <message>
         <source>payload ratio λ</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo λ</translation>
     </message>
     <message>
         <source>Change how stage %1&apos;s mass is given</source>
-        <translation type="unfinished"></translation>
+        <translation>Změnit zadání hmotnosti %1. stupně</translation>
     </message>
     <message>
         <source>Change how stage %1&apos;s propulsion is given</source>
-        <translation type="unfinished"></translation>
+        <translation>Změnit zadání pohonu %1. stupně</translation>
     </message>
     <message>
         <source>Change gravity model</source>
-        <translation type="unfinished"></translation>
+        <translation>Změnit model gravitace</translation>
     </message>
     <message>
         <source>Dimensionless mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezrozměrový režim</translation>
     </message>
     <message>
         <source>Add stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Přidat stupeň</translation>
     </message>
     <message>
         <source>Remove stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Odebrat %1. stupeň</translation>
     </message>
     <message>
         <source>Move stage %1 down the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Posunout %1. stupeň níž</translation>
     </message>
     <message>
         <source>Move stage %1 up the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Posunout %1. stupeň výš</translation>
     </message>
     <message>
         <source>The input has errors: these numbers belong to the last valid input.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vstup obsahuje chyby: tyto hodnoty patří k poslednímu platnému vstupu.</translation>
     </message>
     <message>
         <source>The input has errors: nothing to show yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vstup obsahuje chyby: zatím není co zobrazit.</translation>
     </message>
     <message>
         <source>Vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>Raketa</translation>
     </message>
     <message>
         <source>Stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň</translation>
     </message>
     <message>
         <source>%1 (%2): needs a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2): je třeba zadat číslo</translation>
     </message>
     <message>
         <source>%1 (%2): is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2): není číslo</translation>
     </message>
     <message>
         <source>Messages about the input</source>
-        <translation type="unfinished"></translation>
+        <translation>Zprávy o vstupu</translation>
     </message>
     <message>
         <source>m_E (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>m_E (kg)</translation>
     </message>
     <message>
         <source>m_P (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>m_P (kg)</translation>
     </message>
     <message>
         <source>m_i (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>m_i (kg)</translation>
     </message>
     <message>
         <source>ε</source>
-        <translation type="unfinished"></translation>
+        <translation>ε</translation>
     </message>
     <message>
         <source>I_sp (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>I_sp (m/s)</translation>
     </message>
     <message>
         <source>I_sp (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>I_sp (s)</translation>
     </message>
     <message>
         <source>F (N)</source>
-        <translation type="unfinished"></translation>
+        <translation>F (N)</translation>
     </message>
     <message>
         <source>ṁ_P (kg/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>ṁ_P (kg/s)</translation>
     </message>
     <message>
         <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
-        <translation type="unfinished"></translation>
+        <translation>Prázdná hmotnost stupně m_E v kg: konstrukce, nádrže a motory, (4.73)</translation>
     </message>
     <message>
         <source>Propellant mass m_P of the stage in kg, (4.73)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnost pohonných látek stupně m_P v kg, (4.73)</translation>
     </message>
     <message>
         <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnost stupně m_i = m_E + m_P v kg, bez toho, co stupeň nese, (4.88)</translation>
     </message>
     <message>
         <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstrukční číslo ε = m_E / (m_E + m_P), mezi 0 a 1, (4.82)</translation>
     </message>
     <message>
         <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
-        <translation type="unfinished"></translation>
+        <translation>Specifický impuls I_sp = W_ef v m/s, tj. efektivní výtoková rychlost, (4.66)</translation>
     </message>
     <message>
         <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
-        <translation type="unfinished"></translation>
+        <translation>Specifický impuls I_sp v sekundách: I_sp [s] = I_sp [m/s] / g_0</translation>
     </message>
     <message>
         <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tah F v N; spolu se spotřebou pohonných látek dává I_sp = F / ṁ_P, (4.65)</translation>
     </message>
     <message>
         <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Spotřeba pohonných látek ṁ_P v kg/s; určuje dobu hoření t_f = m_P / ṁ_P, (4.99). Chcete-li jen ideální charakteristickou rychlost, ponechte pole prázdné.</translation>
     </message>
     <message>
         <source>empty mass m_E in kilograms</source>
-        <translation type="unfinished"></translation>
+        <translation>prázdná hmotnost m_E v kilogramech</translation>
     </message>
     <message>
         <source>propellant mass m_P in kilograms</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost pohonných látek m_P v kilogramech</translation>
     </message>
     <message>
         <source>stage mass m_i in kilograms</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost stupně m_i v kilogramech</translation>
     </message>
     <message>
         <source>structural ratio ε</source>
-        <translation type="unfinished"></translation>
+        <translation>konstrukční číslo ε</translation>
     </message>
     <message>
         <source>specific impulse I_sp in metres per second</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp v metrech za sekundu</translation>
     </message>
     <message>
         <source>specific impulse I_sp in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp v sekundách</translation>
     </message>
     <message>
         <source>thrust F in newtons</source>
-        <translation type="unfinished"></translation>
+        <translation>tah F v newtonech</translation>
     </message>
     <message>
         <source>propellant mass flow ṁ_P in kilograms per second</source>
-        <translation type="unfinished"></translation>
+        <translation>spotřeba pohonných látek ṁ_P v kilogramech za sekundu</translation>
     </message>
     <message>
         <source>Stage %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň: %2</translation>
     </message>
     <message>
         <source>&amp;Title</source>
-        <translation type="unfinished"></translation>
+        <translation>Náz&amp;ev</translation>
     </message>
     <message>
         <source>Title</source>
-        <translation type="unfinished"></translation>
+        <translation>Název</translation>
     </message>
     <message>
         <source>Title of the scenario, shown in reports</source>
-        <translation type="unfinished"></translation>
+        <translation>Název scénáře, uvádí se v protokolech</translation>
     </message>
     <message>
         <source>&amp;Payload mass m_PL (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Užitečné zatížení m_PL (kg)</translation>
     </message>
     <message>
         <source>Payload mass m_PL in kilograms</source>
-        <translation type="unfinished"></translation>
+        <translation>Užitečné zatížení m_PL v kilogramech</translation>
     </message>
     <message>
         <source>Payload mass m_PL in kg: what the last stage carries, (4.73)</source>
-        <translation type="unfinished"></translation>
+        <translation>Užitečné zatížení m_PL v kg: to, co nese poslední stupeň, (4.73)</translation>
     </message>
     <message>
         <source>&amp;Launch mass m_0 (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vzletová &amp;hmotnost m_0 (kg)</translation>
     </message>
     <message>
         <source>Launch mass m_0 in kilograms, optional</source>
-        <translation type="unfinished"></translation>
+        <translation>Vzletová hmotnost m_0 v kilogramech, nepovinná</translation>
     </message>
     <message>
         <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vzletová hmotnost m_0 = m_E + m_P + m_PL v kg, (4.73). Jen pro jediný stupeň zadaný konstrukčním číslem ε (jako v příkladu 4.1); jinak ponechte pole prázdné.</translation>
     </message>
     <message>
         <source>&amp;Gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Gravitace</translation>
     </message>
     <message>
         <source>Gravity model</source>
-        <translation type="unfinished"></translation>
+        <translation>Model gravitace</translation>
     </message>
     <message>
         <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book&apos;s vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
-        <translation type="unfinished"></translation>
+        <translation>Model gravitace: žádná (jen ideální charakteristická rychlost, jako v příkladu 4.3), konstantní g = g_0 (vertikální vzlet podle učebnice, 4.96), nebo úměrná 1/r²: g = g_0 (r_z / (r_z + h))²</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>žádná</translation>
     </message>
     <message>
         <source>constant g_0</source>
-        <translation type="unfinished"></translation>
+        <translation>konstantní g_0</translation>
     </message>
     <message>
         <source>inverse square</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Standard gravity g_&amp;0 (m/s²)</source>
-        <translation type="unfinished"></translation>
+        <translation>úměrná 1/r²</translation>
     </message>
     <message>
         <source>Standard gravity g_0 in metres per second squared</source>
-        <translation type="unfinished"></translation>
+        <translation>Tíhové zrychlení g_0 v metrech za sekundu na druhou</translation>
     </message>
     <message>
         <source>Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tíhové zrychlení g_0 v m/s², na hladině moře 9.80665 m/s², (4.96)</translation>
     </message>
     <message>
         <source>Earth &amp;radius r_z (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Poloměr Země r_z (m)</translation>
     </message>
     <message>
         <source>Earth radius r_z in metres</source>
-        <translation type="unfinished"></translation>
+        <translation>Poloměr Země r_z v metrech</translation>
     </message>
     <message>
         <source>Earth radius r_z in m, used by inverse-square gravity, (4.57)</source>
-        <translation type="unfinished"></translation>
+        <translation>Poloměr Země r_z v m pro gravitaci úměrnou 1/r², (4.57)</translation>
     </message>
     <message>
         <source>&amp;Dimensionless: λ, ε and I_sp only (Fig. 4-11)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bezrozměrově: jen λ, ε a I_sp (obr. 4-11)</translation>
     </message>
     <message>
         <source>One stage given by its payload ratio λ, structural ratio ε and specific impulse I_sp, as in Fig. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeden stupeň zadaný dopravním číslem λ, konstrukčním číslem ε a specifickým impulsem I_sp jako na obr. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)</translation>
     </message>
     <message>
         <source>Dimensionless rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezrozměrová raketa</translation>
     </message>
     <message>
         <source>Payload ratio &amp;λ</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopravní číslo &amp;λ</translation>
     </message>
     <message>
         <source>Payload ratio λ</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopravní číslo λ</translation>
     </message>
     <message>
         <source>Payload ratio λ = m_PL / (m_E + m_P), (4.78)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopravní číslo λ = m_PL / (m_E + m_P), (4.78)</translation>
     </message>
     <message>
         <source>Structural ratio &amp;ε</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstrukční číslo &amp;ε</translation>
     </message>
     <message>
         <source>Structural ratio ε</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstrukční číslo ε</translation>
     </message>
     <message>
         <source>Specific impulse &amp;I_sp (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Specifický impuls &amp;I_sp (m/s)</translation>
     </message>
     <message>
         <source>Specific impulse I_sp in metres per second</source>
-        <translation type="unfinished"></translation>
+        <translation>Specifický impuls I_sp v metrech za sekundu</translation>
     </message>
     <message>
         <source>Stages, from the first (lowest) up</source>
-        <translation type="unfinished"></translation>
+        <translation>Stupně od prvního (nejnižšího) nahoru</translation>
     </message>
     <message>
         <source>Mass given as</source>
-        <translation type="unfinished"></translation>
+        <translation>Zadání hmotnosti</translation>
     </message>
     <message>
         <source>m_E or m_i (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>m_E nebo m_i (kg)</translation>
     </message>
     <message>
         <source>m_P (kg) or ε</source>
-        <translation type="unfinished"></translation>
+        <translation>m_P (kg) nebo ε</translation>
     </message>
     <message>
         <source>Propulsion</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohon</translation>
     </message>
     <message>
         <source>I_sp or F</source>
-        <translation type="unfinished"></translation>
+        <translation>I_sp nebo F</translation>
     </message>
     <message>
         <source>Stages</source>
-        <translation type="unfinished"></translation>
+        <translation>Stupně</translation>
     </message>
     <message>
         <source>m_E and m_P</source>
-        <translation type="unfinished"></translation>
+        <translation>m_E a m_P</translation>
     </message>
     <message>
         <source>m_i and ε</source>
-        <translation type="unfinished"></translation>
+        <translation>m_i a ε</translation>
     </message>
     <message>
         <source>m_i and m_P</source>
-        <translation type="unfinished"></translation>
+        <translation>m_i a m_P</translation>
     </message>
     <message>
         <source>Stage %1: how the mass is given</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň: zadání hmotnosti</translation>
     </message>
     <message>
         <source>How the stage&apos;s mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Jak je zadána hmotnost stupně: prázdnou hmotností a hmotností pohonných látek (m_E, m_P), hmotností stupně a konstrukčním číslem (m_i, ε = m_E / m_i, 4.82), nebo hmotností stupně a hmotností pohonných látek</translation>
     </message>
     <message>
         <source>I_sp in m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>I_sp v m/s</translation>
     </message>
     <message>
         <source>I_sp in s</source>
-        <translation type="unfinished"></translation>
+        <translation>I_sp v s</translation>
     </message>
     <message>
         <source>thrust F in N</source>
-        <translation type="unfinished"></translation>
+        <translation>tah F v N</translation>
     </message>
     <message>
         <source>Stage %1: how the propulsion is given</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň: zadání pohonu</translation>
     </message>
     <message>
         <source>How the stage&apos;s propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)</source>
-        <translation type="unfinished"></translation>
+        <translation>Jak je zadán pohon stupně: specifickým impulsem I_sp v m/s (= W_ef, 4.66), v sekundách (I_sp / g_0), nebo tahem F, který vyžaduje spotřebu pohonných látek (I_sp = F / ṁ_P, 4.65)</translation>
     </message>
     <message>
         <source>&amp;Add stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Přid&amp;at stupeň</translation>
     </message>
     <message>
         <source>Adds a stage on top, a copy of the highest one</source>
-        <translation type="unfinished"></translation>
+        <translation>Přidá navrch nový stupeň jako kopii nejvyššího</translation>
     </message>
     <message>
         <source>Re&amp;move stage</source>
-        <translation type="unfinished"></translation>
+        <translation>O&amp;debrat stupeň</translation>
     </message>
     <message>
         <source>Remove stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Odebrat stupeň</translation>
     </message>
     <message>
         <source>Removes the selected stage (the highest where none is selected)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Move &amp;down the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Odebere vybraný stupeň (není-li žádný vybrán, pak nejvyšší)</translation>
     </message>
     <message>
         <source>Move stage down the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Posunout stupeň níž</translation>
     </message>
     <message>
         <source>Moves the selected stage one place lower: it fires one stage earlier</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Move u&amp;p the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Posune vybraný stupeň o jedno místo níž: zapálí se o jeden stupeň dříve</translation>
     </message>
     <message>
         <source>Move stage up the stack</source>
-        <translation type="unfinished"></translation>
+        <translation>Posunout stupeň výš</translation>
     </message>
     <message>
         <source>Moves the selected stage one place higher: it fires one stage later</source>
-        <translation type="unfinished"></translation>
+        <translation>Posune vybraný stupeň o jedno místo výš: zapálí se o jeden stupeň později</translation>
     </message>
     <message>
         <source>Derived from the input</source>
-        <translation type="unfinished"></translation>
+        <translation>Odvozeno ze vstupu</translation>
     </message>
     <message>
         <source>Numbers derived from the input</source>
-        <translation type="unfinished"></translation>
+        <translation>Hodnoty odvozené ze vstupu</translation>
     </message>
     <message>
         <source>Computed by the model from the input; read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>Vypočteno modelem ze vstupu; jen pro čtení</translation>
     </message>
     <message>
         <source>launch mass m_0 (kg), (4.73)</source>
-        <translation type="unfinished"></translation>
+        <translation>vzletová hmotnost m_0 (kg), (4.73)</translation>
     </message>
     <message>
         <source>burnout mass m_f (kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>finální hmotnost m_f (kg)</translation>
     </message>
     <message>
         <source>payload m_PL (kg), (4.88)</source>
-        <translation type="unfinished"></translation>
+        <translation>užitečné zatížení m_PL (kg), (4.88)</translation>
     </message>
     <message>
         <source>mass ratio μ = m_0 / m_f, (4.76)</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnostní číslo μ = m_0 / m_f, (4.76)</translation>
     </message>
     <message>
         <source>payload ratio λ, (4.78)</source>
-        <translation type="unfinished"></translation>
+        <translation>dopravní číslo λ, (4.78)</translation>
     </message>
     <message>
         <source>structural ratio ε, (4.82)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>m̂_E = m_E / m_0, (4.75)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>m̂_P = m_P / m_0, (4.75)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>m̂_PL = m_PL / m_0, (4.75)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>check m̂_E + m̂_P + m̂_PL = 1, (4.74)</source>
-        <translation type="unfinished"></translation>
+        <translation>konstrukční číslo ε, (4.82)</translation>
     </message>
     <message>
         <source>specific impulse I_sp (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp (m/s)</translation>
     </message>
     <message>
         <source>specific impulse I_sp (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>specifický impuls I_sp (s)</translation>
     </message>
     <message>
         <source>thrust F (N), (4.65)</source>
-        <translation type="unfinished"></translation>
+        <translation>tah F (N), (4.65)</translation>
     </message>
     <message>
         <source>burn time t_f (s), (4.99)</source>
-        <translation type="unfinished"></translation>
+        <translation>doba hoření t_f (s), (4.99)</translation>
     </message>
     <message>
         <source>thrust-to-weight F / (m_0 g_0)</source>
-        <translation type="unfinished"></translation>
+        <translation>poměr tahu a tíhy F / (m_0 g_0)</translation>
     </message>
     <message>
         <source>ideal velocity ΔV (m/s), (4.8, 4.13)</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální rychlost ΔV (m/s), (4.8, 4.13)</translation>
     </message>
     <message>
         <source>burnout velocity V_f (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>finální rychlost V_f (m/s)</translation>
     </message>
     <message>
         <source>burnout altitude h_f (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>finální výška h_f (m)</translation>
     </message>
     <message>
         <source>apogee h_max (m), (4.110)</source>
-        <translation type="unfinished"></translation>
+        <translation>absolutní dostup h_max (m), (4.110)</translation>
     </message>
     <message>
         <source>time of apogee t_max (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>čas dosažení dostupu t_max (s)</translation>
+    </message>
+    <message>
+        <source>&amp;Standard gravity g_0 (m/s²)</source>
+        <translation>&amp;Tíhové zrychlení g_0 (m/s²)</translation>
+    </message>
+    <message>
+        <source>Move do&amp;wn the stack</source>
+        <translation>P&amp;osunout níž</translation>
+    </message>
+    <message>
+        <source>Move &amp;up the stack</source>
+        <translation>Posunout &amp;výš</translation>
+    </message>
+    <message>
+        <source>dimensionless empty mass m_E / m_0, (4.75)</source>
+        <translation>podíl prázdné hmotnosti m_E / m_0, (4.75)</translation>
+    </message>
+    <message>
+        <source>dimensionless propellant mass m_P / m_0</source>
+        <translation>podíl pohonných látek m_P / m_0</translation>
+    </message>
+    <message>
+        <source>dimensionless payload m_PL / m_0</source>
+        <translation>podíl užitečného zatížení m_PL / m_0</translation>
+    </message>
+    <message>
+        <source>existence check: their sum is 1, (4.74)</source>
+        <translation>rovnice existence: součet je 1, (4.74)</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>
     <message>
         <source>ε = %1, λ = %2: V_f / I_sp = %3</source>
-        <translation type="unfinished"></translation>
+        <translation>ε = %1, λ = %2: V_f / I_sp = %3</translation>
     </message>
     <message>
         <source>Velocity and altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>Rychlost a výška</translation>
     </message>
     <message>
         <source>V_f / I_sp versus λ (Fig. 4-11)</source>
-        <translation type="unfinished"></translation>
+        <translation>V_f / I_sp v závislosti na λ (obr. 4-11)</translation>
     </message>
     <message>
         <source>Staging</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozdělení na stupně</translation>
     </message>
     <message>
         <source>Mass budget</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnostní struktura</translation>
     </message>
     <message>
         <source>m_2 = %1 kg: V_f = %2 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m_2 = %1 kg: V_f = %2 m/s</translation>
     </message>
     <message>
         <source>t = %1 s, %2 %3</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s, %2 %3</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
     <message>
         <source>given: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>zadáno: m_2 = %1 kg, V_f = %2 m/s</translation>
     </message>
     <message>
         <source>optimum: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>optimum: m_2 = %1 kg, V_f = %2 m/s</translation>
     </message>
     <message>
         <source>one stage: V_f = %1 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>jeden stupeň: V_f = %1 m/s</translation>
     </message>
     <message>
         <source>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ideální charakteristická rychlost v závislosti na rozdělení mezi stupně (stejné m_0, ε a I_sp)</translation>
     </message>
     <message>
         <source>Staging needs two or more stages</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozdělení na stupně vyžaduje alespoň dva stupně</translation>
     </message>
     <message>
         <source> — stale: the input has an error</source>
-        <translation type="unfinished"></translation>
+        <translation> — neaktuální: vstup obsahuje chybu</translation>
     </message>
     <message>
         <source>mass of the stages above the first [kg]</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost stupňů nad prvním [kg]</translation>
     </message>
     <message>
         <source>mass of the second stage m_2 [kg]</source>
-        <translation type="unfinished"></translation>
+        <translation>hmotnost druhého stupně m_2 [kg]</translation>
     </message>
     <message>
         <source>ideal velocity V_f [m/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>ideální charakteristická rychlost V_f [m/s]</translation>
     </message>
     <message>
         <source>V_f of the split (4.13)</source>
-        <translation type="unfinished"></translation>
+        <translation>V_f daného rozdělení (4.13)</translation>
     </message>
     <message>
         <source>one stage of the same masses</source>
-        <translation type="unfinished"></translation>
+        <translation>jeden stupeň týchž hmotností</translation>
     </message>
     <message>
         <source>given split</source>
-        <translation type="unfinished"></translation>
+        <translation>zadané rozdělení</translation>
     </message>
     <message>
         <source>optimal split</source>
-        <translation type="unfinished"></translation>
+        <translation>optimální rozdělení</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::VelocityAltitudeChart</name>
     <message>
         <source>t_f%1 = %2 s, V_f%1 = %3 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>t_f%1 = %2 s, V_f%1 = %3 m/s</translation>
     </message>
     <message>
         <source>h_f%1 = %2 km</source>
-        <translation type="unfinished"></translation>
+        <translation>h_f%1 = %2 km</translation>
     </message>
     <message>
         <source>h_max = %1 km at t = %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>h_max = %1 km při t = %2 s</translation>
     </message>
     <message>
         <source>stage (0 = coasting)</source>
-        <translation type="unfinished"></translation>
+        <translation>stupeň (0 = pasivní let)</translation>
     </message>
     <message>
         <source>Velocity V(t) and altitude h(t), vertical ascent</source>
-        <translation type="unfinished"></translation>
+        <translation>Rychlost V(t) a výška h(t), vertikální vzlet</translation>
     </message>
     <message>
         <source> — stale: the input has an error</source>
-        <translation type="unfinished"></translation>
+        <translation> — neaktuální: vstup obsahuje chybu</translation>
     </message>
     <message>
         <source>time t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>čas t [s]</translation>
     </message>
     <message>
         <source>velocity V [m/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>rychlost V [m/s]</translation>
     </message>
     <message>
         <source>altitude h [km]</source>
-        <translation type="unfinished"></translation>
+        <translation>výška h [km]</translation>
     </message>
     <message>
         <source>coasting</source>
-        <translation type="unfinished"></translation>
+        <translation>pasivní</translation>
     </message>
     <message>
         <source>stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. stupeň</translation>
     </message>
     <message>
         <source>powered</source>
-        <translation type="unfinished"></translation>
+        <translation>aktivní</translation>
     </message>
     <message>
         <source>V, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>V, %1</translation>
     </message>
     <message>
         <source>h, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>h, %1</translation>
     </message>
     <message>
         <source>burnout</source>
-        <translation type="unfinished"></translation>
+        <translation>dohoření</translation>
     </message>
     <message>
         <source>burnout altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>výška h_f</translation>
     </message>
     <message>
         <source>apogee h_max</source>
-        <translation type="unfinished"></translation>
+        <translation>dostup h_max</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>
     <message>
         <source>Given</source>
-        <translation type="unfinished"></translation>
+        <translation>Zadání</translation>
     </message>
     <message>
         <source>no gravity (g = 0): the ideal velocity only</source>
-        <translation type="unfinished"></translation>
+        <translation>bez gravitace (g = 0): jen ideální charakteristická rychlost</translation>
     </message>
     <message>
         <source>stage</source>
-        <translation type="unfinished"></translation>
+        <translation>stupeň</translation>
     </message>
     <message>
         <source>Solution</source>
-        <translation type="unfinished"></translation>
+        <translation>Řešení</translation>
     </message>
     <message>
         <source>Propellant mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnost pohonných látek</translation>
     </message>
     <message>
         <source>Burn time</source>
-        <translation type="unfinished"></translation>
+        <translation>Doba hoření</translation>
     </message>
     <message>
         <source>Burnout velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální rychlost</translation>
     </message>
     <message>
         <source>Ideal velocity (no losses)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ideální charakteristická rychlost (bez ztrát)</translation>
     </message>
     <message>
         <source>Burnout mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální hmotnost</translation>
     </message>
     <message>
         <source>Mass ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Hmotnostní číslo</translation>
     </message>
     <message>
         <source>Burnout altitude</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Velocity during the burn, 0 ≤ t ≤ t_f</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Altitude during the burn, 0 ≤ t ≤ t_f</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální výška</translation>
     </message>
     <message>
         <source>t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>t [s]</translation>
     </message>
     <message>
         <source>V [m/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>V [m/s]</translation>
     </message>
     <message>
         <source>h [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>h [m]</translation>
     </message>
     <message>
         <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Velocity while coasting, t &gt; t_f</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Altitude while coasting, t &gt; t_f</source>
-        <translation type="unfinished"></translation>
+        <translation>Bez gravitace si raketa udrží finální rychlost, takže žádného dostupu nedosáhne.</translation>
     </message>
     <message>
         <source>check by the energy method (4.110):</source>
-        <translation type="unfinished"></translation>
+        <translation>kontrola energetickou metodou (4.110):</translation>
     </message>
     <message>
         <source>Apogee (absolute ceiling)</source>
-        <translation type="unfinished"></translation>
+        <translation>Absolutní dostup</translation>
     </message>
     <message>
         <source>Time of apogee</source>
-        <translation type="unfinished"></translation>
+        <translation>Čas dosažení dostupu</translation>
     </message>
     <message>
         <source>Payload of each sub-rocket: everything above its stage</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Launch and burnout mass of each sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>Užitečné zatížení jednotlivých subraket: vše nad daným stupněm</translation>
     </message>
     <message>
         <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mass ratio, payload ratio and structural ratio of each sub-rocket</source>
-        <translation type="unfinished"></translation>
+        <translation>kontrola: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
     </message>
     <message>
         <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
-        <translation type="unfinished"></translation>
+        <translation>gravitační ztráty jsou ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
     </message>
     <message>
         <source>Ideal velocity of the stages together (no gravity, no drag)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ideální charakteristická rychlost všech stupňů dohromady (bez gravitace a odporu)</translation>
     </message>
     <message>
         <source>The same masses as a single stage</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the stages give %1 % more</source>
-        <translation type="unfinished"></translation>
+        <translation>Jednostupňová raketa týchž hmotností</translation>
     </message>
     <message>
         <source>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</source>
-        <translation type="unfinished"></translation>
+        <translation>rozdělení téže hmotnosti stupňů, které maximalizuje ΔV (Lagrangeovy multiplikátory):</translation>
     </message>
     <message>
         <source>Optimal split between the stages</source>
-        <translation type="unfinished"></translation>
+        <translation>Optimální rozdělení mezi stupně</translation>
     </message>
     <message>
         <source>Empty and propellant mass of each stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Prázdná hmotnost a hmotnost pohonných látek jednotlivých stupňů</translation>
     </message>
     <message>
         <source>Specific impulse of each stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Specifický impuls jednotlivých stupňů</translation>
     </message>
     <message>
         <source>Burn time of each stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Doba hoření jednotlivých stupňů</translation>
     </message>
     <message>
         <source>Velocity during the burn of stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rychlost během hoření %1. stupně</translation>
     </message>
     <message>
         <source>Burnout velocity of stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální rychlost %1. stupně</translation>
     </message>
     <message>
         <source>Velocity during the powered flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Rychlost v aktivní části letu</translation>
     </message>
     <message>
         <source>from the formulas above:</source>
-        <translation type="unfinished"></translation>
+        <translation>podle výše uvedených vztahů:</translation>
     </message>
     <message>
         <source>Altitude during the burn of stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Výška během hoření %1. stupně</translation>
     </message>
     <message>
         <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
-        <translation type="unfinished"></translation>
+        <translation>Člen %1 je výška, kterou stupeň získá díky své počáteční rychlosti.</translation>
     </message>
     <message>
         <source>Burnout altitude of stage %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Finální výška %1. stupně</translation>
     </message>
     <message>
         <source>Altitude during the powered flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Výška v aktivní části letu</translation>
     </message>
     <message>
         <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
-        <translation type="unfinished"></translation>
+        <translation>V této výšce je tíhové zrychlení výrazně menší než g&lt;sub&gt;0&lt;/sub&gt;; gravitace úměrná 1/r² dává realističtější dostup.</translation>
     </message>
     <message>
         <source>Coasting to the apogee</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasivní let k dostupu</translation>
     </message>
     <message>
         <source>Textbook check</source>
-        <translation type="unfinished"></translation>
+        <translation>Kontrola s učebnicí</translation>
     </message>
     <message>
         <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Všechny hodnoty uvedené v učebnici v porovnání s hodnotami vypočtenými zde. Uvedená hodnota souhlasí, liší-li se nejvýše o jednotku v posledním uvedeném místě.</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>krok</translation>
     </message>
     <message>
         <source>quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>veličina</translation>
     </message>
     <message>
         <source>symbol</source>
-        <translation type="unfinished"></translation>
+        <translation>symbol</translation>
     </message>
     <message>
         <source>equation</source>
-        <translation type="unfinished"></translation>
+        <translation>rovnice</translation>
     </message>
     <message>
         <source>printed</source>
-        <translation type="unfinished"></translation>
+        <translation>v učebnici</translation>
     </message>
     <message>
         <source>computed</source>
-        <translation type="unfinished"></translation>
+        <translation>vypočteno</translation>
     </message>
     <message>
         <source>agrees</source>
-        <translation type="unfinished"></translation>
+        <translation>souhlasí</translation>
     </message>
     <message>
         <source>✓ yes</source>
-        <translation type="unfinished"></translation>
+        <translation>✓ ano</translation>
     </message>
     <message>
         <source>✗ no</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Erratum.</source>
-        <translation type="unfinished"></translation>
+        <translation>✗ ne</translation>
     </message>
     <message>
         <source>Not printed in the book, computed here</source>
-        <translation type="unfinished"></translation>
+        <translation>V učebnici neuvedeno, vypočteno zde</translation>
     </message>
     <message>
         <source>Worked solution</source>
-        <translation type="unfinished"></translation>
+        <translation>Postup řešení</translation>
     </message>
     <message>
         <source>Stale.</source>
-        <translation type="unfinished"></translation>
+        <translation>Neaktuální.</translation>
     </message>
     <message>
         <source>The input has errors; below is the solution of the last valid input.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vstup obsahuje chyby; níže je řešení posledního platného vstupu.</translation>
     </message>
     <message>
         <source>The input has errors; there is nothing to solve yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vstup obsahuje chyby; zatím není co řešit.</translation>
     </message>
     <message>
         <source>Warnings</source>
-        <translation type="unfinished"></translation>
+        <translation>Varování</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Nelze zapsat %1: %2</translation>
     </message>
     <message>
         <source>Cannot write %1 as PDF.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 nelze zapsat jako PDF.</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Rychlost v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Výška v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Rychlost v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Výška v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
+        <translation>Počáteční a finální hmotnost jednotlivých subraket, jejich hmotnostní, dopravní a konstrukční číslo</translation>
     </message>
 </context>
 </TS>

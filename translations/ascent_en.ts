@@ -307,7 +307,9 @@
     <message numerus="yes">
         <source>at most %n stage(s) are supported</source>
         <translation>
-            <numerusform>at most %n stage(s) are supported</numerusform><numerusform>at most %n stage(s) are supported</numerusform></translation>
+            <numerusform>at most %n stage(s) are supported</numerusform>
+            <numerusform>at most %n stage(s) are supported</numerusform>
+        </translation>
     </message>
     <message>
         <source>is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio</source>
@@ -822,6 +824,138 @@
     <message>
         <source>Warning: %1</source>
         <translation>Warning: %1</translation>
+    </message>
+    <message>
+        <source>Atmosphere: %1</source>
+        <translation>Atmosphere: %1</translation>
+    </message>
+    <message>
+        <source>US Standard Atmosphere 1976</source>
+        <translation>US Standard Atmosphere 1976</translation>
+    </message>
+    <message>
+        <source>drag</source>
+        <translation>drag</translation>
+    </message>
+    <message>
+        <source>inverse-square gravity</source>
+        <translation>inverse-square gravity</translation>
+    </message>
+    <message>
+        <source>thrust with altitude</source>
+        <translation>thrust with altitude</translation>
+    </message>
+    <message>
+        <source>gravity turn</source>
+        <translation>gravity turn</translation>
+    </message>
+    <message>
+        <source>Values from the numerical trajectory (%1)</source>
+        <translation>Values from the numerical trajectory (%1)</translation>
+    </message>
+    <message>
+        <source>Values from the closed form: vertical flight, constant g, no air</source>
+        <translation>Values from the closed form: vertical flight, constant g, no air</translation>
+    </message>
+    <message>
+        <source>apogee h_max, numerical</source>
+        <translation>apogee h_max, numerical</translation>
+    </message>
+    <message>
+        <source>steering loss ΔV_C</source>
+        <translation>steering loss ΔV_C</translation>
+    </message>
+    <message>
+        <source>Trajectory (numerical)</source>
+        <translation>Trajectory (numerical)</translation>
+    </message>
+    <message>
+        <source>max dynamic pressure q_max</source>
+        <translation>max dynamic pressure q_max</translation>
+    </message>
+    <message>
+        <source>time of max dynamic pressure</source>
+        <translation>time of max dynamic pressure</translation>
+    </message>
+    <message>
+        <source>altitude of max dynamic pressure</source>
+        <translation>altitude of max dynamic pressure</translation>
+    </message>
+    <message>
+        <source>max acceleration (F − D)/m</source>
+        <translation>max acceleration (F − D)/m</translation>
+    </message>
+    <message>
+        <source>max acceleration in multiples of g0</source>
+        <translation>max acceleration in multiples of g0</translation>
+    </message>
+    <message>
+        <source>burnout downrange</source>
+        <translation>burnout downrange</translation>
+    </message>
+    <message>
+        <source>burnout flight-path angle γ_f</source>
+        <translation>burnout flight-path angle γ_f</translation>
+    </message>
+    <message>
+        <source>apogee downrange</source>
+        <translation>apogee downrange</translation>
+    </message>
+    <message>
+        <source>impact time</source>
+        <translation>impact time</translation>
+    </message>
+    <message>
+        <source>impact downrange</source>
+        <translation>impact downrange</translation>
+    </message>
+    <message>
+        <source>no impact: the rocket escapes</source>
+        <translation>no impact: the rocket escapes</translation>
+    </message>
+    <message>
+        <source>no impact: without gravity nothing brings it back</source>
+        <translation>no impact: without gravity nothing brings it back</translation>
+    </message>
+    <message>
+        <source>no impact within a day of coasting</source>
+        <translation>no impact within a day of coasting</translation>
+    </message>
+    <message>
+        <source>the integration stopped early</source>
+        <translation>the integration stopped early</translation>
+    </message>
+    <message>
+        <source>velocity gained from the thrust at altitude (4.25)</source>
+        <translation>velocity gained from the thrust at altitude (4.25)</translation>
+    </message>
+    <message>
+        <source>Closed form / numerical</source>
+        <translation>Closed form / numerical</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+    <message>
+        <source>burnout velocity, closed form</source>
+        <translation>burnout velocity, closed form</translation>
+    </message>
+    <message>
+        <source>burnout altitude, closed form</source>
+        <translation>burnout altitude, closed form</translation>
+    </message>
+    <message>
+        <source>burnout velocity, numerical</source>
+        <translation>burnout velocity, numerical</translation>
+    </message>
+    <message>
+        <source>burnout altitude, numerical</source>
+        <translation>burnout altitude, numerical</translation>
+    </message>
+    <message>
+        <source>burnout flight-path angle, numerical</source>
+        <translation>burnout flight-path angle, numerical</translation>
     </message>
 </context>
 <context>
@@ -1482,10 +1616,6 @@
         <translation>inverse square</translation>
     </message>
     <message>
-        <source>Standard gravity g_&amp;0 (m/s²)</source>
-        <translation>Standard gravity g_&amp;0 (m/s²)</translation>
-    </message>
-    <message>
         <source>Standard gravity g_0 in metres per second squared</source>
         <translation>Standard gravity g_0 in metres per second squared</translation>
     </message>
@@ -1634,20 +1764,12 @@
         <translation>Removes the selected stage (the highest where none is selected)</translation>
     </message>
     <message>
-        <source>Move &amp;down the stack</source>
-        <translation>Move &amp;down the stack</translation>
-    </message>
-    <message>
         <source>Move stage down the stack</source>
         <translation>Move stage down the stack</translation>
     </message>
     <message>
         <source>Moves the selected stage one place lower: it fires one stage earlier</source>
         <translation>Moves the selected stage one place lower: it fires one stage earlier</translation>
-    </message>
-    <message>
-        <source>Move u&amp;p the stack</source>
-        <translation>Move u&amp;p the stack</translation>
     </message>
     <message>
         <source>Move stage up the stack</source>
@@ -1694,22 +1816,6 @@
         <translation>structural ratio ε, (4.82)</translation>
     </message>
     <message>
-        <source>m̂_E = m_E / m_0, (4.75)</source>
-        <translation>m̂_E = m_E / m_0, (4.75)</translation>
-    </message>
-    <message>
-        <source>m̂_P = m_P / m_0, (4.75)</source>
-        <translation>m̂_P = m_P / m_0, (4.75)</translation>
-    </message>
-    <message>
-        <source>m̂_PL = m_PL / m_0, (4.75)</source>
-        <translation>m̂_PL = m_PL / m_0, (4.75)</translation>
-    </message>
-    <message>
-        <source>check m̂_E + m̂_P + m̂_PL = 1, (4.74)</source>
-        <translation>check m̂_E + m̂_P + m̂_PL = 1, (4.74)</translation>
-    </message>
-    <message>
         <source>specific impulse I_sp (m/s)</source>
         <translation>specific impulse I_sp (m/s)</translation>
     </message>
@@ -1748,6 +1854,34 @@
     <message>
         <source>time of apogee t_max (s)</source>
         <translation>time of apogee t_max (s)</translation>
+    </message>
+    <message>
+        <source>&amp;Standard gravity g_0 (m/s²)</source>
+        <translation>&amp;Standard gravity g_0 (m/s²)</translation>
+    </message>
+    <message>
+        <source>Move do&amp;wn the stack</source>
+        <translation>Move do&amp;wn the stack</translation>
+    </message>
+    <message>
+        <source>Move &amp;up the stack</source>
+        <translation>Move &amp;up the stack</translation>
+    </message>
+    <message>
+        <source>dimensionless empty mass m_E / m_0, (4.75)</source>
+        <translation>dimensionless empty mass m_E / m_0, (4.75)</translation>
+    </message>
+    <message>
+        <source>dimensionless propellant mass m_P / m_0</source>
+        <translation>dimensionless propellant mass m_P / m_0</translation>
+    </message>
+    <message>
+        <source>dimensionless payload m_PL / m_0</source>
+        <translation>dimensionless payload m_PL / m_0</translation>
+    </message>
+    <message>
+        <source>existence check: their sum is 1, (4.74)</source>
+        <translation>existence check: their sum is 1, (4.74)</translation>
     </message>
 </context>
 <context>
@@ -1954,14 +2088,6 @@
         <translation>Burnout altitude</translation>
     </message>
     <message>
-        <source>Velocity during the burn, 0 ≤ t ≤ t_f</source>
-        <translation>Velocity during the burn, 0 ≤ t ≤ t_f</translation>
-    </message>
-    <message>
-        <source>Altitude during the burn, 0 ≤ t ≤ t_f</source>
-        <translation>Altitude during the burn, 0 ≤ t ≤ t_f</translation>
-    </message>
-    <message>
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
@@ -1976,14 +2102,6 @@
     <message>
         <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
         <translation>Without gravity the rocket keeps its burnout velocity: there is no apogee.</translation>
-    </message>
-    <message>
-        <source>Velocity while coasting, t &gt; t_f</source>
-        <translation>Velocity while coasting, t &gt; t_f</translation>
-    </message>
-    <message>
-        <source>Altitude while coasting, t &gt; t_f</source>
-        <translation>Altitude while coasting, t &gt; t_f</translation>
     </message>
     <message>
         <source>check by the energy method (4.110):</source>
@@ -2002,16 +2120,8 @@
         <translation>Payload of each sub-rocket: everything above its stage</translation>
     </message>
     <message>
-        <source>Launch and burnout mass of each sub-rocket</source>
-        <translation>Launch and burnout mass of each sub-rocket</translation>
-    </message>
-    <message>
         <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
         <translation>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
-    </message>
-    <message>
-        <source>Mass ratio, payload ratio and structural ratio of each sub-rocket</source>
-        <translation>Mass ratio, payload ratio and structural ratio of each sub-rocket</translation>
     </message>
     <message>
         <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
@@ -2024,10 +2134,6 @@
     <message>
         <source>The same masses as a single stage</source>
         <translation>The same masses as a single stage</translation>
-    </message>
-    <message>
-        <source>the stages give %1 % more</source>
-        <translation>the stages give %1 % more</translation>
     </message>
     <message>
         <source>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</source>
@@ -2134,10 +2240,6 @@
         <translation>✗ no</translation>
     </message>
     <message>
-        <source>Erratum.</source>
-        <translation>Erratum.</translation>
-    </message>
-    <message>
         <source>Not printed in the book, computed here</source>
         <translation>Not printed in the book, computed here</translation>
     </message>
@@ -2168,6 +2270,26 @@
     <message>
         <source>Cannot write %1 as PDF.</source>
         <translation>Cannot write %1 as PDF.</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
+        <translation>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</translation>
     </message>
 </context>
 </TS>
