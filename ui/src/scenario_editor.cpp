@@ -347,7 +347,7 @@ void ScenarioEditor::buildUi()
         {m_isp, QStringLiteral("stages[0].isp")}};
     for (const auto& [edit, field] : dimensionlessFields) {
         connect(edit, &QLineEdit::textEdited, this,
-                [this, field](const QString& text) { dimensionlessFieldEdited(field, text); });
+                [this, field = field](const QString& text) { dimensionlessFieldEdited(field, text); });
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
     m_dimensionlessGroup->setVisible(false);
@@ -405,8 +405,10 @@ void ScenarioEditor::buildUi()
     m_derivedTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     m_derivedTable->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     m_derivedTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    m_derivedTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_derivedTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Sized once per update (updateDerived), not per cell: ResizeToContents re-measures every row on each
+    // setText and made a keystroke cost 150 ms (callgrind, ascent-bench live_edit).
+    m_derivedTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+    m_derivedTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     m_derivedTable->setWordWrap(false);
     derivedLayout->addWidget(m_derivedTable);
     layout->addWidget(m_derivedGroup);
@@ -933,28 +935,48 @@ void ScenarioEditor::updateDerived()
         headers << tr("Stage %1").arg(i);
     m_derivedTable->setHorizontalHeaderLabels(headers);
 
+    // The texts are collected first and written only where they changed, then the table is sized once.
+    std::vector<QString> texts(std::size_t(derivedRows * columns));
     auto put = [&](int row, int column, const std::optional<double>& value, int decimals) {
-        auto* item = m_derivedTable->item(row, column);
-        if (!item) {
-            item = new QTableWidgetItem;
-            item->setFlags(Qt::ItemIsEnabled);
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            m_derivedTable->setItem(row, column, item);
-        }
-        item->setText(value ? formatNumber(*value, decimals) : QString());
-        QFont font = item->font();
-        font.setItalic(stale);
-        item->setFont(font);
-        item->setForeground(stale ? palette().brush(QPalette::Disabled, QPalette::Text)
-                                  : palette().brush(QPalette::Active, QPalette::Text));
+        texts[std::size_t(row * columns + column)] = value ? formatNumber(*value, decimals) : QString();
     };
-    using std::nullopt;
-    for (int row = 0; row < derivedRows; ++row)
-        for (int c = 0; c < columns; ++c)
-            put(row, c, nullopt, 0);
-    fitHeight(m_derivedTable);
-    if (!shown)
+    bool changed = false;
+    auto apply = [&] {
+        const QBrush brush = stale ? palette().brush(QPalette::Disabled, QPalette::Text)
+                                   : palette().brush(QPalette::Active, QPalette::Text);
+        for (int row = 0; row < derivedRows; ++row)
+            for (int column = 0; column < columns; ++column) {
+                auto* item = m_derivedTable->item(row, column);
+                if (!item) {
+                    item = new QTableWidgetItem;
+                    item->setFlags(Qt::ItemIsEnabled);
+                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                    m_derivedTable->setItem(row, column, item);
+                    changed = true;
+                }
+                const QString& text = texts[std::size_t(row * columns + column)];
+                if (item->text() != text) {
+                    item->setText(text);
+                    changed = true;
+                }
+                if (item->font().italic() != stale) {
+                    QFont font = item->font();
+                    font.setItalic(stale);
+                    item->setFont(font);
+                    item->setForeground(brush);
+                    changed = true;
+                }
+            }
+        if (changed || m_derivedTable->property("ascentSized").isNull()) {
+            m_derivedTable->resizeColumnsToContents();
+            m_derivedTable->setProperty("ascentSized", true);
+            fitHeight(m_derivedTable);
+        }
+    };
+    if (!shown) {
+        apply();
         return;
+    }
     const model::Solution& s = *shown;
     put(LaunchMassRow, 0, s.launchMass, 1);
     put(BurnoutMassRow, 0, s.finalMass, 1);
@@ -989,6 +1011,7 @@ void ScenarioEditor::updateDerived()
         put(BurnoutVelocityRow, c, r.burnoutVelocity, 2);
         put(BurnoutAltitudeRow, c, r.burnoutAltitude, 1);
     }
+    apply();
 }
 
 void ScenarioEditor::markInvalid(QWidget* widget, const QString& message)

@@ -44,6 +44,7 @@ MassBudgetChart::MassBudgetChart(QWidget* parent)
             QToolTip::hideText();
     });
     retranslate();
+    applyPalette();
 }
 
 void MassBudgetChart::showSolution(const Solution& solution)

@@ -61,6 +61,7 @@ PayloadRatioMapChart::PayloadRatioMapChart(QWidget* parent)
     m_annotations = new Annotations(c);
     c->legend()->setAlignment(Qt::AlignRight);
     rebuildFamily();
+    applyPalette();
 }
 
 void PayloadRatioMapChart::setFamily(std::vector<double> eps, double maxLambda)

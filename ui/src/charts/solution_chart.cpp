@@ -5,9 +5,11 @@
 #include "ascent/ui/charts/staging_chart.hpp"
 #include "ascent/ui/charts/velocity_altitude_chart.hpp"
 
+#include <QAbstractAxis>
 #include <QCoreApplication>
 #include <QEvent>
 #include <QKeyEvent>
+#include <QLegend>
 #include <QWheelEvent>
 #include <cmath>
 
@@ -76,8 +78,33 @@ void SolutionChart::setSolution(const model::Solution& solution)
         retranslate(); // the title says whether the picture is stale
 }
 
+void SolutionChart::applyPalette()
+{
+    QChart* c = chart();
+    if (!c)
+        return;
+    const QPalette p = palette();
+    const QColor text = p.color(QPalette::WindowText);
+    QColor grid = p.color(QPalette::Mid);
+    grid.setAlpha(110);
+    c->setBackgroundBrush(p.brush(QPalette::Base));
+    c->setBackgroundPen(Qt::NoPen);
+    c->setTitleBrush(text);
+    c->legend()->setLabelColor(text);
+    for (QAbstractAxis* axis : c->axes()) {
+        axis->setTitleBrush(text);
+        if (axis->property("ascentOwnColour").toBool())
+            continue; // an axis coloured like its series
+        axis->setLabelsColor(text);
+        axis->setLinePenColor(p.color(QPalette::Dark));
+        axis->setGridLineColor(grid);
+    }
+}
+
 void SolutionChart::changeEvent(QEvent* event)
 {
+    if (event->type() == QEvent::PaletteChange)
+        applyPalette();
     if (event->type() == QEvent::LanguageChange)
         retranslate();
     QChartView::changeEvent(event);

@@ -49,6 +49,7 @@ StagingChart::StagingChart(QWidget* parent)
     c->legend()->setAlignment(Qt::AlignBottom);
     m_annotations = new Annotations(c);
     retranslate();
+    applyPalette();
 }
 
 void StagingChart::showSolution(const Solution& solution)

@@ -32,6 +32,8 @@ VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     c->addAxis(m_timeAxis, Qt::AlignBottom);
     c->addAxis(m_velocityAxis, Qt::AlignLeft);
     c->addAxis(m_altitudeAxis, Qt::AlignRight);
+    m_velocityAxis->setProperty("ascentOwnColour", true);
+    m_altitudeAxis->setProperty("ascentOwnColour", true);
     m_velocityAxis->setLinePenColor(velocityColors[0]);
     m_velocityAxis->setLabelsColor(velocityColors[0]);
     m_altitudeAxis->setLinePenColor(altitudeColors[0]);
@@ -54,6 +56,7 @@ VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     c->legend()->setAlignment(Qt::AlignBottom);
     m_annotations = new Annotations(c);
     retranslate();
+    applyPalette();
 }
 
 void VelocityAltitudeChart::ensurePhases(std::size_t stages)

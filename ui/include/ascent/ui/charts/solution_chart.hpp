@@ -42,6 +42,9 @@ public:
     bool isStale() const { return m_stale; }
     /// Resets zoom and pan to show all data.
     virtual void resetZoom();
+    /// Colours the background, titles, axes and legend from the widget's palette, so that the chart follows
+    /// the system's light or dark theme. The series keep their own colours.
+    void applyPalette();
 
 protected:
     /// Draws a valid solution.

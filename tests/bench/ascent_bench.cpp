@@ -1,0 +1,163 @@
+// ascent-bench: measures what the user feels. Prints one line per figure:
+//   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted
+//   startup_ms=…                      `ascent --screenshot` from exec to the PNG of the first painted window
+//   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
+//   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves
+// Medians of repeated runs; the machine is shared and noisy, so compare figures measured side by side.
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/main_window.hpp>
+#include <ascent/ui/scenario_document.hpp>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QPainter>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTextStream>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+using namespace ascent;
+
+namespace {
+
+double percentile(std::vector<double> v, double p)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const double index = p * double(v.size() - 1);
+    const auto lo = std::size_t(index);
+    const auto hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (index - double(lo));
+}
+
+model::Scenario threeStages()
+{
+    model::Scenario s;
+    s.title = "three stages";
+    s.payloadMass = 500;
+    auto stage = [](double empty, double propellant, double isp, double flow) {
+        model::StageInput st;
+        st.emptyMass = empty;
+        st.propellantMass = propellant;
+        st.isp = isp;
+        st.massFlow = flow;
+        return st;
+    };
+    s.stages = {stage(4000, 36000, 2700, 300), stage(1200, 9800, 3000, 80), stage(400, 2600, 3300, 20)};
+    return s;
+}
+
+void liveEdit(int iterations)
+{
+    ui::MainWindow window;
+    window.setAttribute(Qt::WA_DontShowOnScreen);
+    window.resize(1400, 900);
+    window.show();
+    window.openExample(QStringLiteral("4.2"));
+    QCoreApplication::processEvents();
+    QImage frame(window.size(), QImage::Format_ARGB32_Premultiplied);
+    ui::ScenarioDocument* doc = window.document();
+    std::vector<double> ms;
+    ms.reserve(std::size_t(iterations));
+    for (int k = 0; k < iterations; ++k) {
+        const double payload = 200.0 + (k % 50); // a student dragging a spin box
+        QElapsedTimer t;
+        t.start();
+        doc->editField(
+            QStringLiteral("payload_mass"), [payload](model::Scenario& s) { s.payloadMass = payload; },
+            QStringLiteral("bench"));
+        const double edited = double(t.nsecsElapsed()) / 1e6;
+        QPainter painter(&frame);
+        window.render(&painter);
+        painter.end();
+        ms.push_back(double(t.nsecsElapsed()) / 1e6);
+        if (qEnvironmentVariableIsSet("ASCENT_BENCH_DETAIL"))
+            std::printf("# edit %.2f ms, paint %.2f ms\n", edited, ms.back() - edited);
+    }
+    std::printf("live_edit median_ms=%.3f p99_ms=%.3f\n", percentile(ms, 0.5), percentile(ms, 0.99));
+}
+
+/// Runs `ascent` with arguments; returns wall milliseconds and the child's peak RSS in MiB.
+std::pair<double, double> runChild(const QStringList& arguments)
+{
+    QElapsedTimer t;
+    t.start();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<QByteArray> storage{QByteArray(ASCENT_EXECUTABLE)};
+        for (const QString& a : arguments)
+            storage.push_back(a.toLocal8Bit());
+        std::vector<char*> argv;
+        for (QByteArray& b : storage)
+            argv.push_back(b.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    return {double(t.nsecsElapsed()) / 1e6, double(usage.ru_maxrss) / 1024.0};
+}
+
+void startupAndMemory(int iterations)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("window.png"));
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::vector<double> ms, rss;
+    for (int k = 0; k < std::max(3, iterations / 10); ++k) {
+        const auto [wall, peak] = runChild({"--example", "4.2", "--screenshot", png});
+        ms.push_back(wall);
+        rss.push_back(peak);
+    }
+    std::printf("startup_ms=%.1f\n", percentile(ms, 0.5));
+    std::printf("peak_rss_mb=%.1f\n", percentile(rss, 0.5));
+}
+
+void closedForm(int iterations)
+{
+    const model::Scenario s = threeStages();
+    std::vector<double> us;
+    double sink = 0;
+    for (int k = 0; k < iterations * 5; ++k) {
+        QElapsedTimer t;
+        t.start();
+        const model::Solution solution = model::solve(s);
+        us.push_back(double(t.nsecsElapsed()) / 1e3);
+        sink += solution.curves.altitude.back();
+    }
+    std::printf("closed_form_us=%.1f\n", percentile(us, 0.5));
+    if (sink == 0)
+        std::printf("# (unexpected zero)\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
+    QApplication app(argc, argv);
+    ui::Language::apply(QStringLiteral("en"));
+    int iterations = 200;
+    const QStringList args = QCoreApplication::arguments();
+    const auto at = args.indexOf(QStringLiteral("--iterations"));
+    if (at > 0 && at + 1 < args.size())
+        iterations = std::max(1, args[at + 1].toInt());
+    liveEdit(iterations);
+    startupAndMemory(iterations);
+    closedForm(iterations);
+    return 0;
+}

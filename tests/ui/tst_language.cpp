@@ -1,0 +1,131 @@
+// The language switches while the app runs: menus, chart axes and validation messages change at once.
+#include <ascent/ui/charts/velocity_altitude_chart.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/main_window.hpp>
+#include <ascent/ui/number_format.hpp>
+#include <ascent/ui/report.hpp>
+#include <ascent/ui/scenario_document.hpp>
+#include <ascent/ui/scenario_editor.hpp>
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+
+#include <QAction>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+
+using namespace ascent;
+
+namespace {
+ui::VelocityAltitudeChart* velocityChart(ui::MainWindow& w)
+{
+    return qobject_cast<ui::VelocityAltitudeChart*>(w.charts().at(0));
+}
+
+void typeInto(QLineEdit* edit, const QString& text)
+{
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+}
+
+QString menuTitles(ui::MainWindow& w)
+{
+    QStringList titles;
+    for (QAction* a : w.menuBar()->actions())
+        titles << a->text();
+    return titles.join(u'|');
+}
+} // namespace
+
+class TestLanguage : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void languageSwitchesAtRunTime();
+    void czechTextReport();
+    void czechRoundTripOfNumbers();
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+void TestLanguage::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("AscentTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_language"));
+}
+
+void TestLanguage::init()
+{
+    QSettings().clear();
+    ui::Language::apply(QStringLiteral("en"));
+    m_window = std::make_unique<ui::MainWindow>();
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    m_window->action("example41")->trigger();
+}
+
+void TestLanguage::languageSwitchesAtRunTime()
+{
+    const QString english = menuTitles(*m_window);
+    QVERIFY(english.contains(QStringLiteral("&File")));
+    auto* vchart = velocityChart(*m_window);
+    const QString axisEnglish = vchart->chart()->axes(Qt::Horizontal).first()->titleText();
+    m_window->action("languageCs")->trigger();
+    QCoreApplication::processEvents();
+    const QString czech = menuTitles(*m_window);
+    QVERIFY2(czech != english && czech.contains(QStringLiteral("Soubor")), qPrintable(czech));
+    const QString axisCzech = vchart->chart()->axes(Qt::Horizontal).first()->titleText();
+    QVERIFY2(axisCzech != axisEnglish, qPrintable(axisCzech));
+    // A validation message in Czech.
+    typeInto(m_window->editor()->fieldEdit(QStringLiteral("stages[0].structural_ratio")),
+             QStringLiteral("1,5"));
+    const QString message = m_window->editor()->messageText();
+    QVERIFY2(message.contains(QStringLiteral("konstrukční")), qPrintable(message));
+    m_window->action("languageEn")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(menuTitles(*m_window), english);
+    QVERIFY(m_window->editor()->messageText().contains(QStringLiteral("structural ratio")));
+}
+
+void TestLanguage::czechTextReport()
+{
+    ui::Language::apply(QStringLiteral("cs"));
+    const auto e = model::textbookExample("4.1");
+    const model::Solution s = model::solve(e->scenario);
+    const QString text = ui::Report::text({e->scenario, s, e->id, {}});
+    ui::Language::apply(QStringLiteral("en"));
+    QVERIFY2(text.contains(QStringLiteral("1 052,035")) || text.contains(QStringLiteral("1\u00a0052,035")),
+             qPrintable(text.left(600)));
+    QVERIFY(text.contains(QStringLiteral("hmotnostní číslo")));
+    QVERIFY(text.contains(QStringLiteral("dostup")));
+    QVERIFY(!text.contains(QStringLiteral("burnout velocity")));
+}
+
+void TestLanguage::czechRoundTripOfNumbers()
+{
+    ui::Language::apply(QStringLiteral("cs"));
+    const QLocale cs;
+    for (double x : {0.2, 1052.0345792, 80225.10866, 1e-7, 123456789.25}) {
+        double back = 0;
+        QVERIFY(ui::parseNumber(ui::formatSignificant(x, 12), back));
+        QVERIFY2(std::abs(back - x) <= 1e-11 * std::abs(x), qPrintable(ui::formatSignificant(x, 12)));
+    }
+    double typed = 0;
+    QVERIFY(ui::parseNumber(QStringLiteral("0,25"), typed));
+    QCOMPARE(typed, 0.25);
+    QVERIFY(ui::parseNumber(QStringLiteral("0.25"), typed)); // a dot typed in Czech is accepted too
+    QCOMPARE(typed, 0.25);
+    ui::Language::apply(QStringLiteral("en"));
+}
+
+QTEST_MAIN(TestLanguage)
+#include "tst_language.moc"
