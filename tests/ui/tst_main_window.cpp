@@ -183,6 +183,7 @@ void TestMainWindow::figure411MarksDesignPoint()
 {
     auto* map = qobject_cast<ui::PayloadRatioMapChart*>(m_window->charts().at(1));
     QVERIFY(map);
+    m_window->tabs()->setCurrentWidget(map);
     QCOMPARE(map->designPoints()->count(), 1);
     const QPointF p = map->designPoints()->at(0);
     ASCENT_COMPARE_NEAR(p.x(), 100.0 / 3900.0, 1e-12);           // λ = m_PL / m_1

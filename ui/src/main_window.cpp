@@ -45,7 +45,8 @@ const char* const exampleIds[] = {"4.1", "4.2", "4.3"};
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
-    , m_document(new ScenarioDocument(this)) {
+    , m_document(new ScenarioDocument(this))
+{
     setObjectName(QStringLiteral("MainWindow"));
     setAcceptDrops(true);
     m_editor = new ScenarioEditor(m_document);
@@ -75,6 +76,10 @@ MainWindow::MainWindow(QWidget* parent)
     createActions();
     createMenus();
     connect(m_document, &ScenarioDocument::solutionChanged, this, &MainWindow::showSolution);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (SolutionChart* c = currentChart(); c && m_pendingCharts.count(c))
+            updateChart(c);
+    });
     connect(m_document, &ScenarioDocument::dirtyChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_editor, &ScenarioEditor::statusMessage, this, [this](const QString& m) {
@@ -90,15 +95,18 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
-QAction* MainWindow::action(const char* name) const {
+QAction* MainWindow::action(const char* name) const
+{
     return findChild<QAction*>(QString::fromLatin1(name));
 }
 
-SolutionChart* MainWindow::currentChart() const {
+SolutionChart* MainWindow::currentChart() const
+{
     return qobject_cast<SolutionChart*>(m_tabs->currentWidget());
 }
 
-void MainWindow::createActions() {
+void MainWindow::createActions()
+{
     auto make = [this](const char* name, QKeySequence shortcut, auto slot) {
         auto* a = new QAction(this);
         a->setObjectName(QString::fromLatin1(name));
@@ -142,7 +150,8 @@ void MainWindow::createActions() {
     make("about", {}, [this] { about(); });
 }
 
-void MainWindow::createMenus() {
+void MainWindow::createMenus()
+{
     m_fileMenu = menuBar()->addMenu(QString());
     m_fileMenu->addActions({action("new"), action("open")});
     m_recentMenu = m_fileMenu->addMenu(QString());
@@ -165,7 +174,8 @@ void MainWindow::createMenus() {
     m_helpMenu->addActions({action("equations"), action("about")});
 }
 
-void MainWindow::retranslateUi() {
+void MainWindow::retranslateUi()
+{
     m_fileMenu->setTitle(tr("&File"));
     m_recentMenu->setTitle(tr("Open &Recent"));
     m_editMenu->setTitle(tr("&Edit"));
@@ -200,23 +210,33 @@ void MainWindow::retranslateUi() {
     showSolution();
 }
 
-void MainWindow::changeEvent(QEvent* event) {
+void MainWindow::changeEvent(QEvent* event)
+{
     if (event->type() == QEvent::LanguageChange)
         retranslateUi();
     QMainWindow::changeEvent(event);
 }
 
-void MainWindow::showSolution() {
+void MainWindow::updateChart(SolutionChart* c)
+{
     const model::Solution& s = m_document->solution();
-    const model::Solution& shown = s.ok() ? s : m_document->lastValidSolution();
+    if (!s.ok() && m_document->hasValidSolution() && m_pendingCharts.count(c))
+        c->setSolution(m_document->lastValidSolution()); // draw the last valid picture it missed …
+    c->setSolution(s);                                   // … and mark it stale, or draw the new one
+    m_pendingCharts.erase(c);
+}
+
+void MainWindow::showSolution()
+{
+    // Only the chart in view is redrawn at once; the others when their tab is shown (the live-edit budget
+    // is one frame, and a hidden chart costs as much as a visible one).
     for (SolutionChart* c : m_charts) {
-        if (!s.ok() && m_document->hasValidSolution()) {
-            c->setSolution(shown); // draw the last valid picture …
-            c->setSolution(s);     // … and mark it stale
-        } else {
-            c->setSolution(s);
-        }
+        if (c == currentChart() || !isVisible())
+            updateChart(c);
+        else
+            m_pendingCharts.insert(c);
     }
+    const model::Solution& s = m_document->solution();
     if (s.ok()) {
         QString text = tr("ΔV = %1 m/s").arg(QLocale().toString(s.idealVelocity, 'f', 1));
         if (s.apogeeAltitude)
@@ -227,7 +247,8 @@ void MainWindow::showSolution() {
     }
 }
 
-void MainWindow::updateTitle() {
+void MainWindow::updateTitle()
+{
     QString name;
     if (!m_document->filePath().isEmpty())
         name = QFileInfo(m_document->filePath()).fileName();
@@ -239,7 +260,8 @@ void MainWindow::updateTitle() {
     setWindowModified(m_document->isDirty());
 }
 
-void MainWindow::updateRecentMenu() {
+void MainWindow::updateRecentMenu()
+{
     m_recentMenu->clear();
     const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
     for (const QString& f : files) {
@@ -253,7 +275,8 @@ void MainWindow::updateRecentMenu() {
     m_recentMenu->setEnabled(!files.isEmpty());
 }
 
-void MainWindow::addRecentFile(const QString& path) {
+void MainWindow::addRecentFile(const QString& path)
+{
     QSettings settings;
     QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -265,7 +288,8 @@ void MainWindow::addRecentFile(const QString& path) {
     updateRecentMenu();
 }
 
-void MainWindow::restoreSettings() {
+void MainWindow::restoreSettings()
+{
     QSettings settings;
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
         resize(1400, 900);
@@ -279,7 +303,8 @@ void MainWindow::restoreSettings() {
     m_document->openExample(example.isEmpty() ? QStringLiteral("4.1") : example);
 }
 
-void MainWindow::saveSettings() const {
+void MainWindow::saveSettings() const
+{
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
@@ -291,7 +316,8 @@ void MainWindow::saveSettings() const {
     settings.setValue(QStringLiteral("language"), Language::current());
 }
 
-bool MainWindow::maybeSave() {
+bool MainWindow::maybeSave()
+{
     if (!m_document->isDirty())
         return true;
     const auto answer =
@@ -302,12 +328,14 @@ bool MainWindow::maybeSave() {
     return answer == QMessageBox::Discard;
 }
 
-void MainWindow::newScenario() {
+void MainWindow::newScenario()
+{
     if (maybeSave())
         m_document->newScenario();
 }
 
-void MainWindow::open() {
+void MainWindow::open()
+{
     if (!maybeSave())
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Scenario"), QString(),
@@ -316,7 +344,8 @@ void MainWindow::open() {
         openFile(path);
 }
 
-bool MainWindow::openFile(const QString& path) {
+bool MainWindow::openFile(const QString& path)
+{
     QString error;
     if (!m_document->open(path, &error)) {
         statusBar()->showMessage(error);
@@ -330,7 +359,8 @@ bool MainWindow::openFile(const QString& path) {
     return true;
 }
 
-bool MainWindow::openExample(const QString& id) {
+bool MainWindow::openExample(const QString& id)
+{
     if (!maybeSave())
         return false;
     if (!m_document->openExample(id))
@@ -339,7 +369,8 @@ bool MainWindow::openExample(const QString& id) {
     return true;
 }
 
-bool MainWindow::save() {
+bool MainWindow::save()
+{
     if (m_document->filePath().isEmpty())
         return saveAs();
     QString error;
@@ -351,7 +382,8 @@ bool MainWindow::save() {
     return true;
 }
 
-bool MainWindow::saveAs() {
+bool MainWindow::saveAs()
+{
     QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), m_document->filePath(),
                                                 tr("Ascent scenarios (*.json)"));
     if (path.isEmpty())
@@ -369,7 +401,8 @@ bool MainWindow::saveAs() {
 
 namespace {
 /// Asks for the export size; false when cancelled.
-bool askSize(QWidget* parent, QSize& size) {
+bool askSize(QWidget* parent, QSize& size)
+{
     QDialog dialog(parent);
     dialog.setWindowTitle(MainWindow::tr("Export Size"));
     auto* form = new QFormLayout(&dialog);
@@ -396,7 +429,8 @@ bool askSize(QWidget* parent, QSize& size) {
 }
 } // namespace
 
-void MainWindow::exportChart() {
+void MainWindow::exportChart()
+{
     SolutionChart* chart = currentChart();
     if (!chart) {
         // The worked solution tab exports as HTML or PDF.
@@ -438,7 +472,8 @@ void MainWindow::exportChart() {
         statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
 }
 
-void MainWindow::exportAll() {
+void MainWindow::exportAll()
+{
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export All into Folder"));
     if (dir.isEmpty())
         return;
@@ -459,12 +494,14 @@ void MainWindow::exportAll() {
         statusBar()->showMessage(tr("Exported every chart and the report into %1").arg(dir), 5000);
 }
 
-void MainWindow::setLanguage(const QString& code) {
+void MainWindow::setLanguage(const QString& code)
+{
     Language::apply(code); // installs the translators: every widget gets a LanguageChange event
     QSettings().setValue(QStringLiteral("language"), code);
 }
 
-void MainWindow::showEquations() {
+void MainWindow::showEquations()
+{
     auto* dialog = new QDialog(this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setWindowTitle(tr("Equations of the chapter"));
@@ -480,7 +517,8 @@ void MainWindow::showEquations() {
     dialog->show();
 }
 
-void MainWindow::about() {
+void MainWindow::about()
+{
     QMessageBox::about(
         this, tr("About Ascent"),
         tr("<h3>Ascent %1</h3><p>A calculator and plotter for the dynamics of rocket flight: mass "
@@ -491,7 +529,8 @@ void MainWindow::about() {
             .arg(QStringLiteral(ASCENT_VERSION)));
 }
 
-void MainWindow::closeEvent(QCloseEvent* event) {
+void MainWindow::closeEvent(QCloseEvent* event)
+{
     if (!maybeSave()) {
         event->ignore();
         return;
@@ -500,12 +539,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->accept();
 }
 
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
     if (event->mimeData()->hasUrls())
         event->acceptProposedAction();
 }
 
-void MainWindow::dropEvent(QDropEvent* event) {
+void MainWindow::dropEvent(QDropEvent* event)
+{
     const QList<QUrl> urls = event->mimeData()->urls();
     if (!urls.isEmpty() && urls.front().isLocalFile() && maybeSave())
         openFile(urls.front().toLocalFile());

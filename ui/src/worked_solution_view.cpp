@@ -785,6 +785,13 @@ void WorkedSolutionView::rerender()
 void WorkedSolutionView::render()
 {
     m_stale = !m_solution.ok();
+    if (window()->isVisible() && !isVisible()) {
+        // A hidden tab: laying out the page costs more than everything else of a keystroke together
+        // (callgrind, ascent-bench live_edit), so it waits until the tab is shown.
+        m_pending = true;
+        return;
+    }
+    m_pending = false;
     const WorkedSolutionInput input{m_solution, m_lastValid ? &*m_lastValid : nullptr, m_exampleId, m_title};
     // Re-rendering while a person types must not throw them back to the top of the page.
     const int position = verticalScrollBar()->value();
@@ -838,14 +845,26 @@ bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QStr
     return true;
 }
 
+QString WorkedSolutionView::currentHtml() const
+{
+    return html({m_solution, m_lastValid ? &*m_lastValid : nullptr, m_exampleId, m_title});
+}
+
 bool WorkedSolutionView::exportHtml(const QString& path, QString* error) const
 {
-    return writeHtml(toHtml(), path, error);
+    return writeHtml(currentHtml(), path, error);
 }
 
 bool WorkedSolutionView::exportPdf(const QString& path, QString* error) const
 {
-    return writePdf(toHtml(), path, error);
+    return writePdf(currentHtml(), path, error);
+}
+
+void WorkedSolutionView::showEvent(QShowEvent* event)
+{
+    QTextBrowser::showEvent(event);
+    if (m_pending)
+        render();
 }
 
 void WorkedSolutionView::changeEvent(QEvent* event)

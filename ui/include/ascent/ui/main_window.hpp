@@ -3,6 +3,7 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include <set>
 #include <vector>
 
 class QAction;
@@ -56,6 +57,7 @@ private:
     void updateRecentMenu();
     void addRecentFile(const QString& path);
     void showSolution();
+    void updateChart(SolutionChart* chart);
 
     bool maybeSave();
     void newScenario();
@@ -74,6 +76,7 @@ private:
     QSplitter* m_splitter;
     QTabWidget* m_tabs;
     std::vector<SolutionChart*> m_charts;
+    std::set<SolutionChart*> m_pendingCharts; ///< charts whose tab is hidden and whose picture is outdated
     QLabel* m_statusSolution;
 
     QMenu* m_fileMenu = nullptr;

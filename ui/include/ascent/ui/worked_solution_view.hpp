@@ -52,9 +52,12 @@ public Q_SLOTS:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void render();
+    /// The page of the current input, rendered afresh (the widget's own may wait for the tab to show).
+    QString currentHtml() const;
 
     ScenarioDocument* m_document = nullptr;
     model::Solution m_solution;
@@ -62,6 +65,7 @@ private:
     std::optional<std::string> m_exampleId;
     QString m_title;
     bool m_stale = false;
+    bool m_pending = false; ///< a render waits for the widget to be shown
 };
 
 } // namespace ascent::ui
