@@ -1,6 +1,7 @@
 #include "ascent/model/solution.hpp"
 
 #include "ascent/model/rocket_equation.hpp"
+#include "ascent/model/trajectory.hpp"
 #include "ascent/model/vertical_ascent.hpp"
 
 #include <algorithm>
@@ -251,6 +252,27 @@ void flyClosedForm(const Scenario& sc, Solution& s) {
     }
 }
 
+FlightSummary summaryOf(const Solution& s)
+{
+    return {s.burnoutTime, s.burnoutVelocity, s.burnoutAltitude, s.apogeeAltitude, s.apogeeTime, s.losses};
+}
+
+FlightSummary summaryOf(const NumericalFlight& f)
+{
+    FlightSummary out;
+    if (f.burnout) {
+        out.burnoutTime = f.burnout->time;
+        out.burnoutVelocity = f.burnout->velocity;
+        out.burnoutAltitude = f.burnout->altitude;
+    }
+    if (f.apogee) {
+        out.apogeeAltitude = f.apogee->altitude;
+        out.apogeeTime = f.apogee->time;
+    }
+    out.losses = f.losses;
+    return out;
+}
+
 bool finite(const std::optional<double>& x) {
     return !x || std::isfinite(*x);
 }
@@ -271,6 +293,17 @@ bool allFinite(const Solution& s) {
         ok = ok && std::isfinite(p.idealVelocity);
     if (s.optimalStaging)
         ok = ok && std::isfinite(s.optimalStaging->idealVelocity);
+    if (s.losses)
+        ok = ok && std::isfinite(s.losses->gravity) && std::isfinite(s.losses->drag);
+    if (s.numerical) {
+        const NumericalCurves& c = s.numerical->curves;
+        for (const auto* v :
+             {&c.time, &c.velocity, &c.altitude, &c.flightPathAngleDeg, &c.downrange, &c.mass, &c.thrust,
+              &c.drag, &c.dynamicPressure, &c.acceleration, &c.gravityLoss, &c.dragLoss})
+            ok = ok && std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); });
+        ok = ok && std::isfinite(s.numerical->maxDynamicPressure.value) &&
+             std::isfinite(s.numerical->maxAcceleration.value) && std::isfinite(s.numerical->idealVelocity);
+    }
     return ok;
 }
 
@@ -365,6 +398,22 @@ Solution solve(const Scenario& sc) {
     } else if (sc.gravity == GravityModel::None) {
         s.burnoutVelocity = s.idealVelocity; // no losses without gravity and drag (4.70)
         s.losses = Losses{};
+    }
+    if (s.burnoutVelocity)
+        s.closedForm = summaryOf(s);
+
+    s.features = modelFeatures(sc);
+    if (s.timed)
+        s.numerical = flyNumerically(sc, v);
+    if (s.numerical && s.features.any()) {
+        s.primaryModel = FlightModel::Numerical;
+        const FlightSummary numerical = summaryOf(*s.numerical);
+        s.burnoutTime = numerical.burnoutTime;
+        s.burnoutVelocity = numerical.burnoutVelocity;
+        s.burnoutAltitude = numerical.burnoutAltitude;
+        s.apogeeAltitude = numerical.apogeeAltitude;
+        s.apogeeTime = numerical.apogeeTime;
+        s.losses = numerical.losses;
     }
     if (!allFinite(s)) // a safety net: extreme but valid inputs must still never show NaN or inf
         s.errors.push_back({"stages", Rule::Finite, 0.0, 0.0});

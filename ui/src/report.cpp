@@ -30,6 +30,146 @@ QString gravityKey(GravityModel g) {
                                          : QStringLiteral("inverse_square");
 }
 
+QString modelKey(FlightModel m)
+{
+    return m == FlightModel::Numerical ? QStringLiteral("numerical") : QStringLiteral("closed_form");
+}
+
+QString endKey(FlightEnd e)
+{
+    switch (e) {
+    case FlightEnd::Impact:
+        return QStringLiteral("impact");
+    case FlightEnd::NoGravity:
+        return QStringLiteral("no_gravity");
+    case FlightEnd::Escape:
+        return QStringLiteral("escape");
+    case FlightEnd::TimeLimit:
+        return QStringLiteral("time_limit");
+    case FlightEnd::StepLimit:
+        return QStringLiteral("step_limit");
+    case FlightEnd::Failure:
+        return QStringLiteral("failure");
+    }
+    return {};
+}
+
+QString eventKey(TrajectoryEventKind k)
+{
+    switch (k) {
+    case TrajectoryEventKind::Burnout:
+        return QStringLiteral("burnout");
+    case TrajectoryEventKind::PitchOver:
+        return QStringLiteral("pitch_over");
+    case TrajectoryEventKind::Apogee:
+        return QStringLiteral("apogee");
+    case TrajectoryEventKind::KarmanLineUp:
+        return QStringLiteral("karman_line_up");
+    case TrajectoryEventKind::KarmanLineDown:
+        return QStringLiteral("karman_line_down");
+    case TrajectoryEventKind::Impact:
+        return QStringLiteral("impact");
+    case TrajectoryEventKind::End:
+        return QStringLiteral("end");
+    }
+    return {};
+}
+
+QJsonObject lossesJson(const Losses& l)
+{
+    return QJsonObject{{QStringLiteral("gravity"), l.gravity},
+                       {QStringLiteral("drag"), l.drag},
+                       {QStringLiteral("steering"), l.steering}};
+}
+
+QJsonObject peakJson(const FlightPeak& p)
+{
+    return QJsonObject{{QStringLiteral("value"), p.value},
+                       {QStringLiteral("time"), p.time},
+                       {QStringLiteral("altitude"), p.altitude}};
+}
+
+QJsonObject pointJson(const FlightPoint& p)
+{
+    return QJsonObject{{QStringLiteral("time"), p.time},
+                       {QStringLiteral("velocity"), p.velocity},
+                       {QStringLiteral("altitude"), p.altitude},
+                       {QStringLiteral("flight_path_angle_deg"), p.flightPathAngleDeg},
+                       {QStringLiteral("downrange"), p.downrange},
+                       {QStringLiteral("mass"), p.mass}};
+}
+
+/// The keys both models share, so that `closed_form` and `numerical` read side by side.
+QJsonObject summaryJson(const FlightSummary& f)
+{
+    QJsonObject o;
+    put(o, "burnout_time", f.burnoutTime);
+    put(o, "burnout_velocity", f.burnoutVelocity);
+    put(o, "burnout_altitude", f.burnoutAltitude);
+    put(o, "apogee_altitude", f.apogeeAltitude);
+    put(o, "apogee_time", f.apogeeTime);
+    if (f.losses)
+        o.insert(QLatin1String("losses"), lossesJson(*f.losses));
+    return o;
+}
+
+QJsonObject numericalJson(const NumericalFlight& f)
+{
+    FlightSummary summary;
+    if (f.burnout) {
+        summary.burnoutTime = f.burnout->time;
+        summary.burnoutVelocity = f.burnout->velocity;
+        summary.burnoutAltitude = f.burnout->altitude;
+    }
+    if (f.apogee) {
+        summary.apogeeAltitude = f.apogee->altitude;
+        summary.apogeeTime = f.apogee->time;
+    }
+    summary.losses = f.losses;
+    QJsonObject o = summaryJson(summary);
+    if (f.burnout) {
+        o.insert(QLatin1String("burnout_downrange"), f.burnout->downrange);
+        o.insert(QLatin1String("burnout_flight_path_angle_deg"), f.burnout->flightPathAngleDeg);
+    }
+    if (f.apogee)
+        o.insert(QLatin1String("apogee_downrange"), f.apogee->downrange);
+    if (f.impact) {
+        o.insert(QLatin1String("impact_time"), f.impact->time);
+        o.insert(QLatin1String("impact_downrange"), f.impact->downrange);
+        o.insert(QLatin1String("impact_velocity"), f.impact->velocity);
+    }
+    o.insert(QLatin1String("ideal_velocity"), f.idealVelocity);
+    o.insert(QLatin1String("pressure_thrust_gain"), f.pressureThrustGain);
+    if (f.pitchOverTime)
+        o.insert(QLatin1String("pitch_over_time"), *f.pitchOverTime);
+    o.insert(QLatin1String("max_dynamic_pressure"), peakJson(f.maxDynamicPressure));
+    o.insert(QLatin1String("max_acceleration"), peakJson(f.maxAcceleration));
+    o.insert(QLatin1String("descent_max_dynamic_pressure"), peakJson(f.descentMaxDynamicPressure));
+    o.insert(QLatin1String("descent_max_acceleration"), peakJson(f.descentMaxAcceleration));
+    o.insert(QLatin1String("end"), endKey(f.end));
+    o.insert(QLatin1String("end_time"), f.last.time);
+    o.insert(QLatin1String("steps"), f.steps);
+    QJsonArray stages;
+    for (const StageBurnout& b : f.stages) {
+        QJsonObject stage = pointJson(b.point);
+        stage.insert(QLatin1String("stage"), b.stage);
+        stage.insert(QLatin1String("ideal_velocity"), b.idealVelocity);
+        stage.insert(QLatin1String("losses"), lossesJson(b.losses));
+        stages.append(stage);
+    }
+    o.insert(QLatin1String("stages"), stages);
+    QJsonArray events;
+    for (const TrajectoryEvent& e : f.events) {
+        QJsonObject event = pointJson(e.point);
+        event.insert(QLatin1String("kind"), eventKey(e.kind));
+        if (e.stage >= 0)
+            event.insert(QLatin1String("stage"), e.stage);
+        events.append(event);
+    }
+    o.insert(QLatin1String("events"), events);
+    return o;
+}
+
 QJsonObject stageJson(const StageResult& r) {
     QJsonObject o;
     o.insert(QLatin1String("launch_mass"), r.ratios.launchMass);
@@ -168,9 +308,29 @@ QJsonObject Report::json(const ReportInput& in) {
         stages.append(stageJson(r));
     o.insert(QLatin1String("stages"), stages);
     if (s.losses)
-        o.insert(QLatin1String("losses"), QJsonObject{{QStringLiteral("gravity"), s.losses->gravity},
-                                                      {QStringLiteral("drag"), s.losses->drag},
-                                                      {QStringLiteral("steering"), s.losses->steering}});
+        o.insert(QLatin1String("losses"), lossesJson(*s.losses));
+    o.insert(QLatin1String("atmosphere"), in.scenario.atmosphere == AtmosphereModel::Us1976
+                                              ? QStringLiteral("us1976")
+                                              : QStringLiteral("none"));
+    o.insert(QLatin1String("primary_model"), modelKey(s.primaryModel));
+    if (s.numerical) {
+        // Only the numerical model has these; for a vertical flight in vacuum they are what the closed form
+        // implies (no downrange, 90°, no dynamic pressure).
+        const NumericalFlight& f = *s.numerical;
+        o.insert(QLatin1String("max_dynamic_pressure"), peakJson(f.maxDynamicPressure));
+        o.insert(QLatin1String("max_acceleration"), f.maxAcceleration.value);
+        if (f.burnout) {
+            o.insert(QLatin1String("burnout_downrange"), f.burnout->downrange);
+            o.insert(QLatin1String("burnout_flight_path_angle_deg"), f.burnout->flightPathAngleDeg);
+        }
+        if (f.apogee)
+            o.insert(QLatin1String("apogee_downrange"), f.apogee->downrange);
+        if (f.impact)
+            o.insert(QLatin1String("impact_time"), f.impact->time);
+        if (s.closedForm)
+            o.insert(QLatin1String("closed_form"), summaryJson(*s.closedForm));
+        o.insert(QLatin1String("numerical"), numericalJson(f));
+    }
     if (s.singleStageIdealVelocity)
         o.insert(QLatin1String("single_stage_equivalent"),
                  QJsonObject{{QStringLiteral("ideal_velocity"), *s.singleStageIdealVelocity}});
@@ -234,7 +394,27 @@ QString Report::text(const ReportInput& in) {
                   : s.gravity == GravityModel::Constant
                       ? tr("constant, g0 = %1 m/s²").arg(formatNumber(s.g0, 5))
                       : tr("inverse square"))
-      << "\n\n";
+      << '\n';
+    t << tr("Atmosphere: %1")
+             .arg(in.scenario.atmosphere == AtmosphereModel::Us1976 ? tr("US Standard Atmosphere 1976")
+                                                                    : tr("none"))
+      << '\n';
+    if (s.primaryModel == FlightModel::Numerical) {
+        QStringList why;
+        if (s.features.drag)
+            why << tr("drag");
+        if (s.features.inverseSquareGravity)
+            why << tr("inverse-square gravity");
+        if (s.features.altitudeThrust)
+            why << tr("thrust with altitude");
+        if (s.features.pitchOver)
+            why << tr("gravity turn");
+        t << tr("Values from the numerical trajectory (%1)").arg(why.join(QStringLiteral(", "))) << '\n';
+    } else if (s.timed) {
+        t << tr("Values from the closed form: vertical flight, constant g, no air") << '\n';
+    }
+    t << '\n';
+    const bool numericalFirst = s.primaryModel == FlightModel::Numerical;
     t << tr("Vehicle") << '\n';
     line(tr("launch mass m_0"), s.launchMass, 1, QStringLiteral("kg"));
     line(tr("payload mass m_PL"), s.vehicle.payloadMass, 1, QStringLiteral("kg"));
@@ -243,12 +423,78 @@ QString Report::text(const ReportInput& in) {
     optLine(tr("burnout time t_f"), s.burnoutTime, 4, QStringLiteral("s"));
     optLine(tr("burnout velocity V_f"), s.burnoutVelocity, 3, QStringLiteral("m/s"));
     optLine(tr("burnout altitude h_f"), s.burnoutAltitude, 2, QStringLiteral("m"));
-    optLine(tr("apogee h_max, closed form (4.109)"), s.apogeeAltitudeClosedForm, 2, QStringLiteral("m"));
-    optLine(tr("apogee h_max, energy method (4.110)"), s.apogeeAltitude, 2, QStringLiteral("m"));
+    if (numericalFirst) {
+        optLine(tr("apogee h_max, numerical"), s.apogeeAltitude, 2, QStringLiteral("m"));
+    } else {
+        optLine(tr("apogee h_max, closed form (4.109)"), s.apogeeAltitudeClosedForm, 2, QStringLiteral("m"));
+        optLine(tr("apogee h_max, energy method (4.110)"), s.apogeeAltitude, 2, QStringLiteral("m"));
+    }
     optLine(tr("time of apogee t_max"), s.apogeeTime, 3, QStringLiteral("s"));
     if (s.losses) {
         line(tr("gravity loss ΔV_G (4.72)"), s.losses->gravity, 3, QStringLiteral("m/s"));
         line(tr("drag loss ΔV_D (4.71)"), s.losses->drag, 3, QStringLiteral("m/s"));
+        line(tr("steering loss ΔV_C"), s.losses->steering, 3, QStringLiteral("m/s"));
+    }
+    if (s.numerical) {
+        const NumericalFlight& f = *s.numerical;
+        t << '\n' << tr("Trajectory (numerical)") << '\n';
+        line(tr("max dynamic pressure q_max"), f.maxDynamicPressure.value, 0, QStringLiteral("Pa"));
+        line(tr("time of max dynamic pressure"), f.maxDynamicPressure.time, 3, QStringLiteral("s"));
+        line(tr("altitude of max dynamic pressure"), f.maxDynamicPressure.altitude, 1, QStringLiteral("m"));
+        line(tr("max acceleration (F − D)/m"), f.maxAcceleration.value, 3, QStringLiteral("m/s²"));
+        line(tr("max acceleration in multiples of g0"), f.maxAcceleration.value / standardGravity, 2, {});
+        if (f.burnout) {
+            line(tr("burnout downrange"), f.burnout->downrange, 1, QStringLiteral("m"));
+            line(tr("burnout flight-path angle γ_f"), f.burnout->flightPathAngleDeg, 3, QStringLiteral("°"));
+        }
+        if (f.apogee)
+            line(tr("apogee downrange"), f.apogee->downrange, 1, QStringLiteral("m"));
+        if (f.impact) {
+            line(tr("impact time"), f.impact->time, 3, QStringLiteral("s"));
+            line(tr("impact downrange"), f.impact->downrange, 1, QStringLiteral("m"));
+        } else {
+            t << "  "
+              << (f.end == FlightEnd::Escape      ? tr("no impact: the rocket escapes")
+                  : f.end == FlightEnd::NoGravity ? tr("no impact: without gravity nothing brings it back")
+                  : f.end == FlightEnd::TimeLimit
+                      ? tr("no impact within %1 h of coasting")
+                            .arg(formatNumber(TrajectoryOptions{}.maxCoastTime / 3600.0, 0))
+                      : tr("the integration stopped early"))
+              << '\n';
+        }
+        if (f.pressureThrustGain != 0.0)
+            line(tr("velocity gained from the thrust at altitude (4.25)"), f.pressureThrustGain, 3,
+                 QStringLiteral("m/s"));
+        if (s.closedForm) {
+            const FlightSummary& c = *s.closedForm;
+            t << '\n' << tr("Closed form / numerical") << '\n';
+            auto both = [&](const QString& label, const std::optional<double>& closed,
+                            const std::optional<double>& numerical, int decimals, const QString& unit) {
+                if (!closed && !numerical)
+                    return;
+                auto value = [&](const std::optional<double>& x) {
+                    return x ? formatNumber(*x, decimals) : QStringLiteral("—");
+                };
+                t << "  " << label << ": " << value(closed) << " / " << value(numerical) << ' ' << unit
+                  << '\n';
+            };
+            auto of = [](const std::optional<FlightPoint>& p, double FlightPoint::*member) {
+                return p ? std::optional<double>((*p).*member) : std::nullopt;
+            };
+            both(tr("burnout velocity V_f"), c.burnoutVelocity, of(f.burnout, &FlightPoint::velocity), 3,
+                 QStringLiteral("m/s"));
+            both(tr("burnout altitude h_f"), c.burnoutAltitude, of(f.burnout, &FlightPoint::altitude), 2,
+                 QStringLiteral("m"));
+            both(tr("apogee h_max"), c.apogeeAltitude, of(f.apogee, &FlightPoint::altitude), 2,
+                 QStringLiteral("m"));
+            both(tr("time of apogee t_max"), c.apogeeTime, of(f.apogee, &FlightPoint::time), 3,
+                 QStringLiteral("s"));
+            if (c.losses && f.losses) {
+                both(tr("gravity loss ΔV_G (4.72)"), c.losses->gravity, f.losses->gravity, 3,
+                     QStringLiteral("m/s"));
+                both(tr("drag loss ΔV_D (4.71)"), c.losses->drag, f.losses->drag, 3, QStringLiteral("m/s"));
+            }
+        }
     }
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const StageResult& r = s.stages[i];
@@ -269,8 +515,20 @@ QString Report::text(const ReportInput& in) {
         optLine(tr("burn time t_f (4.99)"), r.burnTime, 4, QStringLiteral("s"));
         optLine(tr("thrust-to-weight at ignition"), r.thrustToWeight, 3, {});
         line(tr("ideal velocity (4.8)"), r.idealVelocity, 3, QStringLiteral("m/s"));
-        optLine(tr("burnout velocity"), r.burnoutVelocity, 3, QStringLiteral("m/s"));
-        optLine(tr("burnout altitude"), r.burnoutAltitude, 2, QStringLiteral("m"));
+        if (numericalFirst) {
+            optLine(tr("burnout velocity, closed form"), r.burnoutVelocity, 3, QStringLiteral("m/s"));
+            optLine(tr("burnout altitude, closed form"), r.burnoutAltitude, 2, QStringLiteral("m"));
+            if (i < s.numerical->stages.size()) {
+                const StageBurnout& b = s.numerical->stages[i];
+                line(tr("burnout velocity, numerical"), b.point.velocity, 3, QStringLiteral("m/s"));
+                line(tr("burnout altitude, numerical"), b.point.altitude, 2, QStringLiteral("m"));
+                line(tr("burnout flight-path angle, numerical"), b.point.flightPathAngleDeg, 3,
+                     QStringLiteral("°"));
+            }
+        } else {
+            optLine(tr("burnout velocity"), r.burnoutVelocity, 3, QStringLiteral("m/s"));
+            optLine(tr("burnout altitude"), r.burnoutAltitude, 2, QStringLiteral("m"));
+        }
     }
     if (s.stages.size() > 1 && (s.singleStageIdealVelocity || s.optimalStaging)) {
         t << '\n' << tr("Staging") << '\n';

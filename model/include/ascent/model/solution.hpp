@@ -3,6 +3,7 @@
 #include "ascent/model/mass_budget.hpp"
 #include "ascent/model/scenario.hpp"
 #include "ascent/model/staging.hpp"
+#include "ascent/model/trajectory.hpp"
 #include "ascent/model/validation.hpp"
 
 #include <optional>
@@ -49,12 +50,21 @@ struct FlightCurves {
     bool operator==(const FlightCurves&) const = default;
 };
 
-/// Velocity losses (4.70–4.72) [m/s]: ideal velocity − burnout velocity = gravity + drag + steering.
-struct Losses {
-    double gravity = 0.0;
-    double drag = 0.0;
-    double steering = 0.0;
-    bool operator==(const Losses&) const = default;
+/// The model the Solution's headline numbers come from.
+enum class FlightModel {
+    ClosedForm, ///< vertical, constant g, no air (4.96–4.110)
+    Numerical,  ///< the integrated flight (trajectory.hpp)
+};
+
+/// The headline numbers of one model of the flight.
+struct FlightSummary {
+    std::optional<double> burnoutTime;     ///< final burnout [s]
+    std::optional<double> burnoutVelocity; ///< [m/s]
+    std::optional<double> burnoutAltitude; ///< [m]
+    std::optional<double> apogeeAltitude;  ///< [m]
+    std::optional<double> apogeeTime;      ///< [s]
+    std::optional<Losses> losses;          ///< at the final burnout
+    bool operator==(const FlightSummary&) const = default;
 };
 
 struct Solution {
@@ -71,19 +81,32 @@ struct Solution {
     std::vector<StageResult> stages;
 
     bool timed = false; ///< every stage has a mass flow: times, altitudes and curves exist
+
+    /// What only the numerical model takes into account. The numerical model is the primary one when any
+    /// of it is present and the flight is timed; otherwise the closed form is (the two agree there).
+    ModelFeatures features;
+    FlightModel primaryModel = FlightModel::ClosedForm;
+
+    // The headline numbers, from the primary model: a copy of `closedForm` or of the numerical flight's.
     std::optional<double> burnoutTime;
     std::optional<double> burnoutVelocity;
     std::optional<double> burnoutAltitude;
-    std::optional<double> apogeeAltitude;           ///< energy method (4.110) from the final burnout
-    std::optional<double> apogeeTime;               ///< t_f + V_f / g (4.108 for one stage)
-    std::optional<double> apogeeAltitudeClosedForm; ///< (4.109), one stage only
+    std::optional<double> apogeeAltitude; ///< closed form: energy method (4.110) from the final burnout
+    std::optional<double> apogeeTime;     ///< closed form: t_f + V_f / g (4.108 for one stage)
+    std::optional<double> apogeeAltitudeClosedForm; ///< (4.109), one stage only, whatever the primary model
     std::optional<Losses> losses;
+
+    /// The closed form's numbers whichever model is primary: vertical, no air, constant g0 even where the
+    /// scenario asks for inverse-square gravity. Empty where there are none (no mass flow, with gravity).
+    std::optional<FlightSummary> closedForm;
+    /// The integrated flight, whenever every stage has a mass flow.
+    std::optional<NumericalFlight> numerical;
 
     std::optional<double> singleStageIdealVelocity; ///< the same masses as one stage (shared Isp and ε)
     std::optional<StagingOptimum> optimalStaging;   ///< two or more stages
     std::vector<StagingPoint> stagingCurve;         ///< two or more stages
 
-    FlightCurves curves; ///< closed form
+    FlightCurves curves; ///< closed form; stages[i] burnout values are closed form too (numerical->stages)
     bool operator==(const Solution&) const = default;
 };
 

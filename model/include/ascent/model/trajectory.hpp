@@ -1,0 +1,249 @@
+#pragma once
+// The general flight, integrated numerically: the flight-path equations (4.55, 4.56) with gravity, the US
+// 1976 atmosphere, drag (4.26–4.28), altitude thrust (4.22–4.25), staging and a gravity turn; the velocity
+// losses (4.70–4.72) integrated along the way; the events located on the integrator's dense output.
+#include "ascent/model/aerodynamics.hpp"
+#include "ascent/model/scenario.hpp"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace ascent::model {
+
+/// Velocity losses (4.70–4.72) [m/s]: ideal velocity − burnout velocity = gravity + drag + steering.
+struct Losses {
+    double gravity = 0.0;  ///< ΔV_G = ∫ g sin γ dt (4.72)
+    double drag = 0.0;     ///< ΔV_D = ∫ D/m dt (4.71)
+    double steering = 0.0; ///< ΔV_C = ∫ (F/m)(1 − cos α_F) dt; 0 here, the thrust is along the velocity
+    bool operator==(const Losses&) const = default;
+};
+
+/// The altitude whose crossing is an event: the customary edge of space [m].
+inline constexpr double karmanLineAltitude = 100'000.0;
+
+/// Which parts of the scenario only the numerical model can take into account. All false: the closed form
+/// (vertical, constant g, no air) is already the complete model.
+struct ModelFeatures {
+    bool drag = false;                 ///< atmosphere us1976 and a stage with a drag coefficient and an area
+    bool inverseSquareGravity = false; ///< "gravity": "inverse_square"
+    bool altitudeThrust = false; ///< atmosphere us1976 and a stage with a nozzle exit area (4.22–4.25)
+    bool pitchOver = false;      ///< a gravity turn
+    bool any() const { return drag || inverseSquareGravity || altitudeThrust || pitchOver; }
+    bool operator==(const ModelFeatures&) const = default;
+};
+
+ModelFeatures modelFeatures(const Scenario& scenario);
+
+/// Accuracy and limits of the integration.
+struct TrajectoryOptions {
+    /// Per step, of each state component (odeint's error checker); the global error of the burnout and
+    /// apogee comes out near the tolerance (Examples 4.1 and 4.2: 5e-12 at 1e-11).
+    double relativeTolerance = 1e-11;
+    double absoluteTolerance = 1e-11; ///< per step, in the component's SI unit
+    /// Coasting is followed to the ground, but at most this long after the final burnout [s]: a flight that
+    /// stays up (an orbit) ends there.
+    double maxCoastTime = 86'400.0;
+    int maxSteps = 20'000; ///< accepted steps over the whole flight; the flight ends where they run out
+    bool operator==(const TrajectoryOptions&) const = default;
+};
+
+/// The integrated state. γ is in radians; the downrange is measured along the ground.
+using FlightState = std::array<double, 8>;
+
+/// The components of a FlightState.
+namespace flight_state {
+enum : std::size_t {
+    Velocity,        ///< V [m/s] (4.55); negative when a vertical flight falls back
+    FlightPathAngle, ///< γ [rad] (4.56)
+    Altitude,        ///< h [m], dh/dt = V sin γ (4.50)
+    Downrange, ///< x [m]: dx/dt = V cos γ R/(R + h) = R dθ/dt (4.49) on a round earth, V cos γ on a flat one
+    Mass,      ///< m [kg], dm/dt = −ṁP while burning
+    IdealVelocity, ///< ∫ F/m dt [m/s], = Σ Isp ln μ with constant thrust (4.8)
+    GravityLoss,   ///< ∫ g sin γ dt [m/s] (4.72)
+    DragLoss,      ///< ∫ D/m dt [m/s] (4.71)
+};
+}
+
+/// One stretch of the flight with the same equations: which stage is the lowest, whether it burns, and
+/// whether the flight is held vertical (γ = 90°, dγ/dt = 0: before the pitch-over, or always without one).
+struct FlightPhase {
+    int stage = 0;
+    bool burning = true;
+    bool vertical = true;
+    bool operator==(const FlightPhase&) const = default;
+};
+
+/// The forces on the vehicle at one state, and the air they come from.
+struct FlightForces {
+    double thrust = 0.0; ///< F = F0 + ΔF (4.23) with a nozzle exit area and air, F0 = Isp ṁP otherwise [N]
+    double drag = 0.0;   ///< D = C_D(M) ½ ρ V |V| S (4.28), signed against V [N]
+    double gravity = 0.0;         ///< g: 0, g0, or g0 (R/(R + h))² [m/s²]
+    AtmosphereState air;          ///< zero density and pressure without an atmosphere model
+    double mach = 0.0;            ///< |V| / a (4.30); 0 without air
+    double dynamicPressure = 0.0; ///< q = ½ ρ V² [Pa]
+    double acceleration = 0.0;    ///< (F − D)/m, the non-gravitational (sensed) acceleration [m/s²]
+};
+
+/// The right-hand side of the flight equations for one phase, as odeint calls it: dx/dt = f(x).
+///
+/// (4.55) dV/dt = (F − D)/m − g sin γ (α_F = 0, the thrust along the velocity);
+/// (4.56) dγ/dt = −(g − V²/(R + h)) cos γ / V with L = 0. The term V²/(R + h), the curvature of a round
+/// earth, is kept only with inverse-square gravity, which is the round-earth model (with dx/dt = R dθ/dt).
+/// Constant or no gravity is the flat-earth model of the closed forms: no curvature term, dx/dt = V cos γ,
+/// and a gravity turn in vacuum is a parabola. A vertical flight (cos γ = 0) is the same in both and
+/// reproduces (4.96–4.110) with constant g.
+/// The turn rate divides by max(V, 1 mm/s), a guard only: after a pitch-over V ≥ V cos γ stays far above it.
+/// Keeps a pointer to the vehicle's drag table: the vehicle must outlive it.
+class EquationsOfMotion {
+public:
+    EquationsOfMotion(const Scenario& scenario, const Vehicle& vehicle, FlightPhase phase);
+    void operator()(const FlightState& x, FlightState& dxdt, double t) const;
+    FlightForces forces(const FlightState& x) const;
+    const FlightPhase& phase() const { return m_phase; }
+
+private:
+    FlightPhase m_phase;
+    GravityModel m_gravity = GravityModel::Constant;
+    double m_g0 = 0.0;
+    double m_earthRadius = 0.0;
+    bool m_air = false;
+    double m_seaLevelThrust = 0.0; ///< Isp ṁP while burning [N]
+    double m_massFlow = 0.0;       ///< while burning [kg/s]
+    double m_nozzleExitArea = 0.0; ///< 0 where the thrust does not depend on altitude [m²]
+    double m_minimumMass = 0.0;    ///< the phase's burnout mass: a floor against rounding [kg]
+    double m_referenceArea = 0.0;  ///< 0 where the stage has no drag [m²]
+    std::optional<double> m_dragCoefficient;
+    const std::vector<MachDrag>* m_dragTable = nullptr;
+};
+
+/// A state of the flight as it is reported.
+struct FlightPoint {
+    double time = 0.0;                ///< [s] since lift-off
+    double velocity = 0.0;            ///< [m/s]
+    double altitude = 0.0;            ///< [m]
+    double flightPathAngleDeg = 90.0; ///< γ [°]
+    double downrange = 0.0;           ///< [m] along the ground
+    double mass = 0.0;                ///< [kg]
+    bool operator==(const FlightPoint&) const = default;
+};
+
+enum class TrajectoryEventKind {
+    Burnout,        ///< of `stage`, the state just before separation
+    PitchOver,      ///< the state just after γ was set
+    Apogee,         ///< V sin γ turns negative
+    KarmanLineUp,   ///< climbing through karmanLineAltitude
+    KarmanLineDown, ///< falling through karmanLineAltitude
+    Impact,         ///< h = 0 after lift-off: the flight ends
+    End,            ///< the flight ends anywhere but on the ground (see FlightEnd)
+};
+
+struct TrajectoryEvent {
+    TrajectoryEventKind kind = TrajectoryEventKind::Burnout;
+    int stage = -1; ///< the stage that burns out; -1 otherwise
+    FlightPoint point;
+    bool operator==(const TrajectoryEvent&) const = default;
+};
+
+/// The largest value of a quantity along the flight and where it happens.
+struct FlightPeak {
+    double value = 0.0;
+    double time = 0.0;     ///< [s]
+    double altitude = 0.0; ///< [m]
+    bool operator==(const FlightPeak&) const = default;
+};
+
+/// Why the integration stopped.
+enum class FlightEnd {
+    Impact,    ///< back on the ground
+    NoGravity, ///< nothing brings it back: a quarter of the burn time of coast is shown, like the closed form
+    /// Inverse-square gravity, above the air, climbing with positive energy: shown until twice the burn time
+    Escape,
+    TimeLimit, ///< still flying TrajectoryOptions::maxCoastTime after the final burnout (an orbit)
+    StepLimit, ///< TrajectoryOptions::maxSteps ran out
+    /// The integrator could not go on (a non-finite state, no progress in time); what came before is kept
+    Failure,
+};
+
+/// One stage's burnout with what the flight has lost by then.
+struct StageBurnout {
+    int stage = 0;
+    FlightPoint point;
+    Losses losses;              ///< since lift-off
+    double idealVelocity = 0.0; ///< ∫ F/m dt since lift-off [m/s]
+    bool operator==(const StageBurnout&) const = default;
+};
+
+/// The flight sampled for charts: `Scenario::samples` instants evenly from lift-off to the end plus every
+/// event instant; all vectors have the same length. The times increase, except that two events at one
+/// instant (a pitch-over at a burnout) give two samples there, as the state jumps: at a burnout the sample
+/// is the state just before separation, at a pitch-over the state just after the kick.
+/// The aerodynamic numbers are empty where they are not defined: without an atmosphere model, without a
+/// reference area (Re, Kn), in vacuum above 86 km (Re, Kn; the regime is then molecular) or at rest (Kn).
+struct NumericalCurves {
+    std::vector<double> time;               ///< [s]
+    std::vector<double> velocity;           ///< V [m/s]
+    std::vector<double> altitude;           ///< h [m]
+    std::vector<double> flightPathAngleDeg; ///< γ [°]
+    std::vector<double> downrange;          ///< [m]
+    std::vector<double> mass;               ///< [kg]
+    std::vector<double> thrust;             ///< [N]
+    std::vector<double> drag;               ///< [N]
+    std::vector<double> dynamicPressure;    ///< q = ½ ρ V² [Pa]
+    std::vector<double> acceleration; ///< (F − D)/m [m/s²], the axial load factor n_xa times g0 (4.58)
+    std::vector<double> gravityLoss;  ///< running ∫ g sin γ dt [m/s]
+    std::vector<double> dragLoss;     ///< running ∫ D/m dt [m/s]
+    std::vector<std::optional<double>> mach;                 ///< (4.30)
+    std::vector<std::optional<double>> reynolds;             ///< (4.31) on the diameter √(4S/π)
+    std::vector<std::optional<double>> knudsen;              ///< (4.33) on the diameter
+    std::vector<std::optional<double>> boundaryLayerKnudsen; ///< (4.34), δ = 5 l/√Re (Blasius, laminar)
+    std::vector<std::optional<FlowRegime>> flowRegime;       ///< by Kn_δ
+    std::vector<std::optional<SpeedBand>> speedBand;         ///< by M
+    std::vector<int> phase;                                  ///< the burning stage, −1 while coasting
+    bool operator==(const NumericalCurves&) const = default;
+};
+
+/// Everything the numerical model finds. A plain value; no member is NaN or inf.
+struct NumericalFlight {
+    std::vector<StageBurnout> stages;   ///< in the order they burn out; fewer if the flight ended first
+    std::optional<FlightPoint> burnout; ///< the final burnout
+    std::optional<Losses> losses;       ///< at the final burnout
+    /// The ideal velocity to the final burnout, ∫ F/m dt [m/s]: Σ Isp ln μ (4.13) plus the pressure thrust
+    /// gain, so that idealVelocity − burnout velocity = gravity + drag + steering losses.
+    double idealVelocity = 0.0;
+    double pressureThrustGain = 0.0;     ///< ∫ ΔF/m dt, ΔF of (4.25) [m/s]; 0 without a nozzle exit area
+    std::optional<FlightPoint> apogee;   ///< the highest of the points where V sin γ turns negative
+    std::optional<FlightPoint> impact;   ///< where the flight returns to the ground
+    std::optional<double> pitchOverTime; ///< empty without a pitch-over or where it could not happen (V ≤ 0)
+    /// The peaks of the ascent, lift-off to the first apogee (the whole flight without one): q = ½ ρ V² [Pa]
+    /// and |F − D|/m [m/s²], the non-gravitational acceleration an accelerometer on board reads (the axial
+    /// load factor of (4.58) times g0).
+    FlightPeak maxDynamicPressure;
+    FlightPeak maxAcceleration;
+    /// The same after the first apogee, on the way down (re-entry); zero where there is no descent.
+    FlightPeak descentMaxDynamicPressure;
+    FlightPeak descentMaxAcceleration;
+    std::vector<TrajectoryEvent> events; ///< in time order, ending with Impact or End
+    FlightEnd end = FlightEnd::Impact;
+    FlightPoint last; ///< the state where the integration stopped
+    int steps = 0;    ///< accepted integration steps
+    NumericalCurves curves;
+    bool operator==(const NumericalFlight&) const = default;
+};
+
+/// Flies the vehicle from the pad: each burn integrated on its own so that the burnouts fall on step
+/// boundaries, then the coast; adaptive Dormand–Prince 5(4) (odeint's runge_kutta_dopri5 with its dense
+/// output), the events found by bisection on the dense output. Empty unless every stage has a mass flow.
+///
+/// Vertical launch (γ = 90° held, which also keeps V = 0 at lift-off harmless). With a pitch-over the flight
+/// is vertical until its time, then γ is set to its angle and follows (4.56); the kick turns the velocity
+/// without changing its magnitude, so it costs nothing and the losses still add up. It needs the rocket to be
+/// climbing (V > 0): at rest on the pad or falling back it does not happen. A kick to 90° stays vertical.
+/// The spent stage drops its empty mass at each burnout; after the last burnout its empty shell stays with
+/// the payload (the closed form's final mass) and gives the drag. Without an atmosphere model the thrust
+/// keeps its given value: the altitude thrust (4.22–4.25) needs the air's pressure. Never throws.
+std::optional<NumericalFlight> flyNumerically(const Scenario& scenario, const Vehicle& vehicle,
+                                              const TrajectoryOptions& options = {});
+
+} // namespace ascent::model
