@@ -2,11 +2,14 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
-    <name>ChartExport</name>
+    <name>AtomicFile</name>
     <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1: nelze zapsat: %2</translation>
+        <source>%1: cannot be saved: %2</source>
+        <translation>%1: nelze uložit: %2</translation>
     </message>
+</context>
+<context>
+    <name>ChartExport</name>
     <message>
         <source>%1: exists and is not a folder</source>
         <translation>%1: existuje a není to složka</translation>
@@ -651,10 +654,6 @@
         <translation>ideální charakteristická rychlost při optimálním rozdělení</translation>
     </message>
     <message>
-        <source>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</source>
-        <translation>Chyba v učebnici: místo 80225 m je vytištěno 80255 m (chybná číslice); energetická metoda dává přesně týchž 80225 m jako vztah (4.109).</translation>
-    </message>
-    <message>
         <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
         <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; 61465 m dává právě tento chybný vztah.</translation>
     </message>
@@ -919,10 +918,6 @@
         <translation>bez dopadu: bez gravitace ji nic nevrátí zpět</translation>
     </message>
     <message>
-        <source>no impact within a day of coasting</source>
-        <translation>bez dopadu během jednoho dne pasivního letu</translation>
-    </message>
-    <message>
         <source>the integration stopped early</source>
         <translation>integrace skončila předčasně</translation>
     </message>
@@ -957,6 +952,14 @@
     <message>
         <source>burnout flight-path angle, numerical</source>
         <translation>sklon dráhy letu při dohoření, numericky</translation>
+    </message>
+    <message>
+        <source>no impact within %1 h of coasting</source>
+        <translation>bez dopadu během %1 h pasivního letu</translation>
+    </message>
+    <message>
+        <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
+        <translation>Chyba v učebnici: uvedeno 80255 m s jednou chybnou číslicí; energetická metoda dává přesně 80225 m jako (4.109).</translation>
     </message>
 </context>
 <context>
@@ -1076,10 +1079,6 @@
     <message>
         <source>%1: cannot be read: %2</source>
         <translation>%1: nelze přečíst: %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot be saved: %2</source>
-        <translation>%1: nelze uložit: %2</translation>
     </message>
 </context>
 <context>

@@ -2,11 +2,14 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
-    <name>ChartExport</name>
+    <name>AtomicFile</name>
     <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1: cannot be written: %2</translation>
+        <source>%1: cannot be saved: %2</source>
+        <translation>%1: cannot be saved: %2</translation>
     </message>
+</context>
+<context>
+    <name>ChartExport</name>
     <message>
         <source>%1: exists and is not a folder</source>
         <translation>%1: exists and is not a folder</translation>
@@ -650,10 +653,6 @@
         <translation>ideal velocity of the optimal split</translation>
     </message>
     <message>
-        <source>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</source>
-        <translation>Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the 80225 m of (4.109).</translation>
-    </message>
-    <message>
         <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
         <translation>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</translation>
     </message>
@@ -918,10 +917,6 @@
         <translation>no impact: without gravity nothing brings it back</translation>
     </message>
     <message>
-        <source>no impact within a day of coasting</source>
-        <translation>no impact within a day of coasting</translation>
-    </message>
-    <message>
         <source>the integration stopped early</source>
         <translation>the integration stopped early</translation>
     </message>
@@ -956,6 +951,14 @@
     <message>
         <source>burnout flight-path angle, numerical</source>
         <translation>burnout flight-path angle, numerical</translation>
+    </message>
+    <message>
+        <source>no impact within %1 h of coasting</source>
+        <translation>no impact within %1 h of coasting</translation>
+    </message>
+    <message>
+        <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
+        <translation>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</translation>
     </message>
 </context>
 <context>
@@ -1075,10 +1078,6 @@
     <message>
         <source>%1: cannot be read: %2</source>
         <translation>%1: cannot be read: %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot be saved: %2</source>
-        <translation>%1: cannot be saved: %2</translation>
     </message>
 </context>
 <context>

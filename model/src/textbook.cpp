@@ -118,7 +118,7 @@ TextbookCheck checkTextbook(const std::string& id, const Solution& s) {
         out.push_back(printed("apogee_altitude", "h_max", "4.109", "k", "m", "80225",
                               s.apogeeAltitudeClosedForm.value_or(0.0)));
         out.push_back(printed("apogee_altitude_energy", "h_max", "4.110", "k", "m", "80255",
-                              s.apogeeAltitude.value_or(0.0), Erratum::TransposedDigit));
+                              s.apogeeAltitude.value_or(0.0), Erratum::WrongDigit));
         c.completed.push_back({"apogee_time", "t_max", "4.108", "s", s.apogeeTime.value_or(0.0)});
     } else if (id == "4.2" && st.size() == 2 && s.timed) {
         out.push_back(printed("stage_isp", "I_sp1", "4.65", "a", "m/s", "3000", st[0].isp));

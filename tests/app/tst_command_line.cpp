@@ -119,7 +119,7 @@ void TestCommandLine::textbookRowsInReport() {
         if (!row.value("agrees").toBool()) {
             ++disagreeing;
             QCOMPARE(row.value("printed").toDouble(), 80255.0);
-            QCOMPARE(row.value("erratum").toString(), QStringLiteral("transposed_digit"));
+            QCOMPARE(row.value("erratum").toString(), QStringLiteral("wrong_digit"));
         }
     }
     QCOMPARE(disagreeing, 1);

@@ -154,7 +154,7 @@ void TestTextbook::agreementRule_data() {
     QTest::addRow("rounded up last digit") << "4.54546" << 4.5454545 << true;
     QTest::addRow("decimals count") << "31.3600" << 31.3601 << true;
     QTest::addRow("decimals count, off") << "31.3600" << 31.3602 << false;
-    QTest::addRow("transposed digits") << "80255" << 80225.1 << false;
+    QTest::addRow("one digit wrong") << "80255" << 80225.1 << false;
 }
 
 void TestTextbook::agreementRule() {

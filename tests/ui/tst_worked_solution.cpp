@@ -93,7 +93,7 @@ private Q_SLOTS:
         WorkedSolutionView view(&doc);
         const QString text = seen(view);
         QVERIFY(text.contains(QStringLiteral("Textbook check")));
-        QVERIFY(text.contains(ui::Report::erratumText(model::Erratum::TransposedDigit)));
+        QVERIFY(text.contains(ui::Report::erratumText(model::Erratum::WrongDigit)));
         QVERIFY(text.contains(QStringLiteral("80,255 m")));     // printed, wrong
         QVERIFY(text.contains(QStringLiteral("80,225.109 m"))); // computed
         QVERIFY(text.contains(QStringLiteral("Not printed in the book")));

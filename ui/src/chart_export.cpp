@@ -1,12 +1,13 @@
 #include "ascent/ui/chart_export.hpp"
 
+#include "ascent/ui/atomic_file.hpp"
+
 #include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QTemporaryFile>
 #include <QTextStream>
@@ -15,14 +16,9 @@ namespace ascent::ui {
 
 namespace {
 
-bool saveBytes(const QString& path, const QByteArray& bytes, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        if (error)
-            *error = ChartExport::tr("%1: cannot be written: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+bool saveBytes(const QString& path, const QByteArray& bytes, QString* error)
+{
+    return AtomicFile::write(path, bytes, error);
 }
 
 /// Lays the chart out at the export size without showing it on a screen.

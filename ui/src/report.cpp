@@ -202,8 +202,8 @@ QString erratumKey(Erratum e) {
     switch (e) {
     case Erratum::None:
         return {};
-    case Erratum::TransposedDigit:
-        return QStringLiteral("transposed_digit");
+    case Erratum::WrongDigit:
+        return QStringLiteral("wrong_digit");
     case Erratum::MissingInitialVelocityTerm:
         return QStringLiteral("missing_initial_velocity_term");
     }
@@ -272,9 +272,9 @@ QString Report::erratumText(Erratum e) {
     switch (e) {
     case Erratum::None:
         return {};
-    case Erratum::TransposedDigit:
+    case Erratum::WrongDigit:
         return tr(
-            "Erratum: the book prints 80255 m, two digits transposed; the energy method gives exactly the "
+            "Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the "
             "80225 m of (4.109).");
     case Erratum::MissingInitialVelocityTerm:
         return tr(

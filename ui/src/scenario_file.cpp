@@ -1,12 +1,13 @@
 #include "ascent/ui/scenario_file.hpp"
 
+#include "ascent/ui/atomic_file.hpp"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
-#include <QSaveFile>
 #include <QSet>
 #include <QStringDecoder>
 
@@ -326,15 +327,9 @@ QByteArray ScenarioFile::serialize(const Scenario& s) {
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
-bool ScenarioFile::write(const QString& path, const Scenario& scenario, QString* error) {
-    QSaveFile file(path);
-    const QByteArray bytes = serialize(scenario);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        if (error)
-            *error = tr("%1: cannot be saved: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+bool ScenarioFile::write(const QString& path, const Scenario& scenario, QString* error)
+{
+    return AtomicFile::write(path, serialize(scenario), error);
 }
 
 } // namespace ascent::ui

@@ -1,5 +1,7 @@
 #include "ascent/ui/worked_solution_view.hpp"
 
+#include "ascent/ui/atomic_file.hpp"
+
 #include "ascent/ui/messages.hpp"
 #include "ascent/ui/number_format.hpp"
 #include "ascent/ui/report.hpp"
@@ -14,7 +16,6 @@
 #include <QFileInfo>
 #include <QPrinter>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QScrollBar>
 #include <QTextDocument>
 
@@ -803,19 +804,7 @@ bool WorkedSolutionView::writeHtml(const QString& html, const QString& path, QSt
 {
     QTextDocument document;
     document.setHtml(html);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return false;
-    }
-    file.write(document.toHtml().toUtf8());
-    if (!file.commit()) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return false;
-    }
-    return true;
+    return AtomicFile::write(path, document.toHtml().toUtf8(), error);
 }
 
 bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QString* error)

@@ -13,7 +13,7 @@ namespace ascent::model {
 /// Why a printed value is wrong, where it is.
 enum class Erratum {
     None,
-    TransposedDigit,            ///< Example 4.1 k): 80255 printed for 80225
+    WrongDigit,                 ///< Example 4.1 k): 80255 printed for 80225, one digit wrong
     MissingInitialVelocityTerm, ///< Example 4.2 l), m): h_2(t) lacks V_f1 (t − t_f1)
 };
 
