@@ -13,13 +13,15 @@ namespace ascent::model {
 
 namespace {
 
-std::string stageField(std::size_t i, const char* key) {
+std::string stageField(std::size_t i, const char* key)
+{
     return "stages[" + std::to_string(i) + "]." + key;
 }
 
 /// Checks an optional number: finite, in range. Returns whether it is usable.
 bool checkNumber(Issues& issues, const std::string& field, const std::optional<double>& value, Rule rule,
-                 double maximum) {
+                 double maximum)
+{
     if (!value)
         return true;
     const double x = *value;
@@ -42,12 +44,14 @@ bool checkNumber(Issues& issues, const std::string& field, const std::optional<d
     return true;
 }
 
-bool checkNumber(Issues& issues, const std::string& field, double value, Rule rule, double maximum) {
+bool checkNumber(Issues& issues, const std::string& field, double value, Rule rule, double maximum)
+{
     return checkNumber(issues, field, std::optional<double>(value), rule, maximum);
 }
 
 /// The masses of stage i, from whichever form was given.
-bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
+{
     const StageInput& in = sc.stages[i];
     bool ok = checkNumber(issues, stageField(i, "empty_mass"), in.emptyMass, Rule::Positive, maxMass);
     ok &= checkNumber(issues, stageField(i, "propellant_mass"), in.propellantMass, Rule::Positive, maxMass);
@@ -110,7 +114,8 @@ bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues
 }
 
 /// Isp and mass flow of stage i: Isp in m/s, in seconds (× g0), or thrust / mass flow (4.65).
-bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
+{
     const StageInput& in = sc.stages[i];
     bool ok = checkNumber(issues, stageField(i, "isp"), in.isp, Rule::Positive, maxExhaustVelocity);
     ok &= checkNumber(issues, stageField(i, "isp_seconds"), in.ispSeconds, Rule::Positive,
@@ -146,7 +151,8 @@ bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& is
     return true;
 }
 
-bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& issues) {
+bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
+{
     const StageInput& in = sc.stages[i];
     bool ok =
         checkNumber(issues, stageField(i, "drag_coefficient"), in.dragCoefficient, Rule::NonNegative, 100.0);
@@ -168,12 +174,14 @@ bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& 
     return ok;
 }
 
-double gravityOf(const Scenario& sc) {
+double gravityOf(const Scenario& sc)
+{
     return sc.gravity == GravityModel::None ? 0.0 : sc.g0;
 }
 
 /// Closed-form vertical flight: burnout states per stage, then the curves with the exact events.
-void flyClosedForm(const Scenario& sc, Solution& s) {
+void flyClosedForm(const Scenario& sc, Solution& s)
+{
     const double g = gravityOf(sc);
     const std::size_t n = s.stages.size();
     AscentState state;
@@ -273,11 +281,13 @@ FlightSummary summaryOf(const NumericalFlight& f)
     return out;
 }
 
-bool finite(const std::optional<double>& x) {
+bool finite(const std::optional<double>& x)
+{
     return !x || std::isfinite(*x);
 }
 
-bool allFinite(const Solution& s) {
+bool allFinite(const Solution& s)
+{
     bool ok = std::isfinite(s.idealVelocity) && std::isfinite(s.launchMass) && finite(s.burnoutVelocity) &&
               finite(s.burnoutAltitude) && finite(s.apogeeAltitude) && finite(s.apogeeTime) &&
               finite(s.apogeeAltitudeClosedForm) && finite(s.singleStageIdealVelocity);
@@ -309,7 +319,8 @@ bool allFinite(const Solution& s) {
 
 } // namespace
 
-Vehicle resolve(const Scenario& sc, Issues& issues) {
+Vehicle resolve(const Scenario& sc, Issues& issues)
+{
     Vehicle v;
     checkNumber(issues, "payload_mass", sc.payloadMass, Rule::NonNegative, maxMass);
     checkNumber(issues, "launch_mass", sc.launchMass, Rule::Positive, maxMass);
@@ -343,7 +354,8 @@ Vehicle resolve(const Scenario& sc, Issues& issues) {
     return v;
 }
 
-Solution solve(const Scenario& sc) {
+Solution solve(const Scenario& sc, const SolveOptions& options)
+{
     Solution s;
     s.gravity = sc.gravity;
     s.g0 = sc.g0;
@@ -403,7 +415,7 @@ Solution solve(const Scenario& sc) {
         s.closedForm = summaryOf(s);
 
     s.features = modelFeatures(sc);
-    if (s.timed)
+    if (s.timed && options.numerical)
         s.numerical = flyNumerically(sc, v);
     if (s.numerical && s.features.any()) {
         s.primaryModel = FlightModel::Numerical;

@@ -141,7 +141,8 @@ std::optional<StagingOptimum> optimalStaging(const Vehicle& v) {
     return opt;
 }
 
-std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples) {
+std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples)
+{
     std::vector<StagingPoint> out;
     const std::size_t n = v.stages.size();
     if (n < 2 || samples < 2)
@@ -150,14 +151,24 @@ std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples) {
     for (std::size_t i = 1; i < n; ++i)
         upper += v.stages[i].stageMass();
     const double total = upper + v.stages[0].stageMass();
+    std::vector<double> share(n), eps(n); // an upper stage's part of the upper mass; ε of each stage
+    for (std::size_t i = 0; i < n; ++i) {
+        share[i] = i == 0 ? 1.0 : v.stages[i].stageMass() / upper;
+        eps[i] = structuralRatioOf(v.stages[i]);
+    }
     out.reserve(static_cast<std::size_t>(samples));
-    std::vector<double> masses(n);
+    // The same sum as idealVelocity(withStageMasses(…)), (4.8) per sub-rocket, without building vehicles:
+    // this runs on every keystroke.
     for (int k = 0; k < samples; ++k) {
         const double x = total * (k + 0.5) / samples; // interior points: no stage of zero mass
-        masses[0] = total - x;
-        for (std::size_t i = 1; i < n; ++i)
-            masses[i] = x * v.stages[i].stageMass() / upper;
-        out.push_back({x, idealVelocity(withStageMasses(v, masses))});
+        double above = v.payloadMass, dv = 0.0;
+        for (std::size_t i = n; i-- > 0;) {
+            const double stage = i == 0 ? total - x : x * share[i];
+            const double launch = above + stage;
+            dv += v.stages[i].isp * std::log(launch / (launch - (1.0 - eps[i]) * stage));
+            above = launch;
+        }
+        out.push_back({x, dv});
     }
     return out;
 }

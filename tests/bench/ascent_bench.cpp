@@ -2,10 +2,13 @@
 //   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted
 //   startup_ms=…                      `ascent --screenshot` from exec to the PNG of the first painted window
 //   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
-//   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves
+//   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves, closed form
+//   only trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 rel.
+//   tolerance
 // Medians of repeated runs; the machine is shared and noisy, so compare figures measured side by side.
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
+#include <ascent/model/trajectory.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
 #include <ascent/ui/scenario_document.hpp>
@@ -135,11 +138,39 @@ void closedForm(int iterations)
     for (int k = 0; k < iterations * 5; ++k) {
         QElapsedTimer t;
         t.start();
-        const model::Solution solution = model::solve(s);
+        const model::Solution solution = model::solve(s, {.numerical = false});
         us.push_back(double(t.nsecsElapsed()) / 1e3);
         sink += solution.curves.altitude.back();
     }
     std::printf("closed_form_us=%.1f\n", percentile(us, 0.5));
+    if (sink == 0)
+        std::printf("# (unexpected zero)\n");
+}
+
+void trajectory(int iterations)
+{
+    // Example 4.2 in the US 1976 atmosphere with drag on both stages.
+    model::Scenario s = model::textbookExample("4.2")->scenario;
+    s.atmosphere = model::AtmosphereModel::Us1976;
+    s.stages[0].dragCoefficient = 0.3;
+    s.stages[0].referenceArea = 0.8;
+    s.stages[1].dragCoefficient = 0.25;
+    s.stages[1].referenceArea = 0.3;
+    model::Issues issues;
+    const model::Vehicle vehicle = model::resolve(s, issues);
+    model::TrajectoryOptions options;
+    options.relativeTolerance = 1e-10;
+    options.absoluteTolerance = 1e-10;
+    std::vector<double> ms;
+    double sink = 0;
+    for (int k = 0; k < iterations * 2; ++k) {
+        QElapsedTimer t;
+        t.start();
+        const auto flight = model::flyNumerically(s, vehicle, options);
+        ms.push_back(double(t.nsecsElapsed()) / 1e6);
+        sink += flight ? flight->apogee.value_or(model::FlightPoint{}).altitude : 0.0;
+    }
+    std::printf("trajectory_ms=%.3f\n", percentile(ms, 0.5));
     if (sink == 0)
         std::printf("# (unexpected zero)\n");
 }
@@ -159,5 +190,6 @@ int main(int argc, char** argv)
     liveEdit(iterations);
     startupAndMemory(iterations);
     closedForm(iterations);
+    trajectory(iterations);
     return 0;
 }

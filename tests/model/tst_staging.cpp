@@ -31,6 +31,7 @@ private Q_SLOTS:
     void massRatioFromRatios();
     void figure411Point();
     void sweepPeaksAtOptimum();
+    void sweepEqualsBuiltVehicles();
 };
 
 void TestStaging::example43Optimum() {
@@ -148,6 +149,19 @@ void TestStaging::sweepPeaksAtOptimum() {
                                  [](auto a, auto b) { return a.idealVelocity < b.idealVelocity; });
     QVERIFY(std::abs(best->upperStagesMass - s.optimalStaging->stageMasses[1]) < 9800.0 / 1000);
     QVERIFY(best->idealVelocity <= s.optimalStaging->idealVelocity);
+}
+
+void TestStaging::sweepEqualsBuiltVehicles()
+{
+    // The sweep's direct sum against vehicles built with those masses, for three different stages.
+    const Vehicle v{100.0, {stage(20000, 0.12, 2700), stage(5000, 0.1, 3200), stage(1500, 0.15, 4200)}};
+    const auto sweep = stagingSweep(v, 257);
+    QCOMPARE(int(sweep.size()), 257);
+    for (const StagingPoint& p : sweep) {
+        const double x = p.upperStagesMass;
+        const Vehicle built = withStageMasses(v, {26500 - x, x * 5000 / 6500, x * 1500 / 6500});
+        ASCENT_COMPARE_NEAR(p.idealVelocity, idealVelocity(built), 1e-12);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestStaging)

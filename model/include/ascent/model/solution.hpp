@@ -113,7 +113,14 @@ struct Solution {
 /// Resolves the scenario to a vehicle, checking every rule; errors go to `issues`.
 Vehicle resolve(const Scenario& scenario, Issues& issues);
 
+/// What solve() computes besides the closed forms.
+struct SolveOptions {
+    /// Integrate the numerical trajectory when the flight is timed. Off, `numerical` stays empty and the
+    /// closed form is the primary model whatever the scenario holds (for callers that need only it).
+    bool numerical = true;
+};
+
 /// The one way from a scenario to everything shown. Pure; never throws; no NaN or inf in the result.
-Solution solve(const Scenario& scenario);
+Solution solve(const Scenario& scenario, const SolveOptions& options = {});
 
 } // namespace ascent::model
