@@ -8,6 +8,7 @@
 #include <ascent/ui/scenario_file.hpp>
 
 #include <QDir>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
 #include <QPixmap>
@@ -69,7 +70,9 @@ int saveScreenshot(QWidget& window, const Job& job) {
     window.show();
     QCoreApplication::processEvents();
     const QImage image = window.grab().toImage();
-    if (image.isNull() || !image.save(job.screenshotPath, "PNG"))
+    // PNG unless the file name asks for another format Qt writes (ascent-bench uses BMP: no compression).
+    const QByteArray format = QFileInfo(job.screenshotPath).suffix().toLower() == u"bmp" ? "BMP" : "PNG";
+    if (image.isNull() || !image.save(job.screenshotPath, format.constData()))
         return Headless::fail(Headless::tr("%1: cannot be written").arg(job.screenshotPath));
     return 0;
 }

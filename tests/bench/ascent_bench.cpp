@@ -1,6 +1,7 @@
 // ascent-bench: measures what the user feels. Prints one line per figure:
 //   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted
-//   startup_ms=…                      `ascent --screenshot` from exec to the PNG of the first painted window
+//   startup_ms=…                      `ascent --screenshot x.bmp`, exec to exit: an upper bound of the time
+//                                     to the first painted window (it also writes the image and exits)
 //   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
 //   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves, closed form
 //   only trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 rel.
@@ -118,7 +119,8 @@ std::pair<double, double> runChild(const QStringList& arguments)
 void startupAndMemory(int iterations)
 {
     QTemporaryDir dir;
-    const QString png = dir.filePath(QStringLiteral("window.png"));
+    // BMP: the figure is the start-up, not the PNG encoder (about 70 ms for 1400×900 here).
+    const QString png = dir.filePath(QStringLiteral("window.bmp"));
     qputenv("QT_QPA_PLATFORM", "offscreen");
     std::vector<double> ms, rss;
     for (int k = 0; k < std::max(3, iterations / 10); ++k) {

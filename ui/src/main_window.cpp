@@ -231,7 +231,7 @@ void MainWindow::showSolution()
     // Only the chart in view is redrawn at once; the others when their tab is shown (the live-edit budget
     // is one frame, and a hidden chart costs as much as a visible one).
     for (SolutionChart* c : m_charts) {
-        if (c == currentChart() || !isVisible())
+        if (c == currentChart())
             updateChart(c);
         else
             m_pendingCharts.insert(c);

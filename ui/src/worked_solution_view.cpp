@@ -786,9 +786,9 @@ void WorkedSolutionView::rerender()
 void WorkedSolutionView::render()
 {
     m_stale = !m_solution.ok();
-    if (window()->isVisible() && !isVisible()) {
-        // A hidden tab: laying out the page costs more than everything else of a keystroke together
-        // (callgrind, ascent-bench live_edit), so it waits until the tab is shown.
+    if (parentWidget() && !isVisible()) {
+        // A hidden tab (or a window not shown yet): laying out the page costs more than everything else of a
+        // keystroke together (callgrind, ascent-bench live_edit), so it waits until the tab is shown.
         m_pending = true;
         return;
     }
