@@ -38,3 +38,7 @@ qt_add_translations(ascent_ui
   TS_FILES translations/ascent_cs.ts translations/ascent_en.ts
   SOURCES ${ascent_translatable_sources}
   LUPDATE_OPTIONS -locations none -no-obsolete)
+
+# Installation (bin, desktop integration, manual, examples, documents) and the .deb made by `cpack -G DEB`.
+include(cmake/Install.cmake)
+include(cmake/Package.cmake)
