@@ -9,14 +9,16 @@
 
 namespace ascent::app {
 
-bool CommandLine::needsWidgets(int argc, char** argv) {
+bool CommandLine::needsWidgets(int argc, char** argv)
+{
     for (int i = 1; i < argc; ++i)
         if (!std::strncmp(argv[i], "--export-charts", 15) || !std::strncmp(argv[i], "--screenshot", 12))
             return true; // charts are widgets, even offscreen
     return wantsWindow(argc, argv);
 }
 
-bool CommandLine::wantsWindow(int argc, char** argv) {
+bool CommandLine::wantsWindow(int argc, char** argv)
+{
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
         if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
@@ -28,7 +30,8 @@ bool CommandLine::wantsWindow(int argc, char** argv) {
     return true;
 }
 
-QString CommandLine::languageArgument(int argc, char** argv) {
+QString CommandLine::languageArgument(int argc, char** argv)
+{
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--language") && i + 1 < argc)
             return QString::fromLocal8Bit(argv[i + 1]);
@@ -38,7 +41,8 @@ QString CommandLine::languageArgument(int argc, char** argv) {
     return {};
 }
 
-ParseOutcome CommandLine::parse(const QStringList& arguments) {
+ParseOutcome CommandLine::parse(const QStringList& arguments)
+{
     QCommandLineParser p;
     p.setApplicationDescription(tr("Ascent: a calculator and plotter for the dynamics of rocket flight "
                                    "(chapter 4 of the textbook). Without options it opens the window."));

@@ -24,7 +24,8 @@ namespace {
 class Headless {
     Q_DECLARE_TR_FUNCTIONS(Headless)
 public:
-    static int fail(const QString& message) {
+    static int fail(const QString& message)
+    {
         QTextStream(stderr) << "ascent: " << message << '\n';
         return 2;
     }
@@ -37,7 +38,8 @@ struct Loaded {
 };
 
 /// The scenario of the job, or an error line.
-std::optional<Loaded> load(const Job& job, const QString& exampleId, QString& error) {
+std::optional<Loaded> load(const Job& job, const QString& exampleId, QString& error)
+{
     Loaded l;
     if (!exampleId.isEmpty()) {
         const auto e = model::textbookExample(exampleId.toStdString());
@@ -55,7 +57,8 @@ std::optional<Loaded> load(const Job& job, const QString& exampleId, QString& er
     return l;
 }
 
-int listExamples() {
+int listExamples()
+{
     QTextStream out(stdout);
     for (const model::TextbookExample& e : model::textbookExamples())
         out << QString::fromStdString(e.id) << '\t' << ui::Report::exampleTitle(e.id) << '\n';
@@ -64,7 +67,8 @@ int listExamples() {
 
 } // namespace
 
-int saveScreenshot(QWidget& window, const Job& job) {
+int saveScreenshot(QWidget& window, const Job& job)
+{
     window.setAttribute(Qt::WA_DontShowOnScreen, true);
     window.resize(job.size);
     window.show();
@@ -77,7 +81,8 @@ int saveScreenshot(QWidget& window, const Job& job) {
     return 0;
 }
 
-int runHeadless(const Job& job) {
+int runHeadless(const Job& job)
+{
     if (job.kind == Job::Kind::ListExamples)
         return listExamples();
 

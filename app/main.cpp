@@ -14,18 +14,21 @@
 namespace {
 /// Headless runs keep stderr for their own one-line messages: Qt's diagnostics (a missing runtime folder,
 /// font set-up) are dropped unless ASCENT_DEBUG is set.
-void quietMessages(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+void quietMessages(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
     if (type == QtFatalMsg || qEnvironmentVariableIsSet("ASCENT_DEBUG"))
         QTextStream(stderr) << qFormatLogMessage(type, context, message) << '\n';
 }
 
-bool hasDisplay() {
+bool hasDisplay()
+{
     return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
            qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
 }
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     using namespace ascent;
     const bool widgets = app::CommandLine::needsWidgets(argc, argv);
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);

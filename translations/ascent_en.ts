@@ -310,8 +310,8 @@
     <message numerus="yes">
         <source>at most %n stage(s) are supported</source>
         <translation>
-            <numerusform>at most %n stage(s) are supported</numerusform>
-            <numerusform>at most %n stage(s) are supported</numerusform>
+            <numerusform>at most %n stage is supported</numerusform>
+            <numerusform>at most %n stages are supported</numerusform>
         </translation>
     </message>
     <message>

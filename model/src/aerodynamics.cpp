@@ -13,51 +13,60 @@ constexpr double slipLimit = 1.0;              // Kn_δ up to which the gas slip
 constexpr double stronglyRarefiedLimit = 10.0; // Kn_δ beyond which molecular flow is strongly rarefied
 } // namespace
 
-double dynamicPressure(double density, double speed) {
+double dynamicPressure(double density, double speed)
+{
     return 0.5 * density * speed * speed;
 }
 
-double aerodynamicForce(double coefficient, double density, double speed, double referenceArea) {
+double aerodynamicForce(double coefficient, double density, double speed, double referenceArea)
+{
     return coefficient * dynamicPressure(density, speed) * referenceArea;
 }
 
 double aerodynamicMoment(double momentCoefficient, double density, double speed, double referenceArea,
-                         double referenceLength) {
+                         double referenceLength)
+{
     return momentCoefficient * dynamicPressure(density, speed) * referenceArea * referenceLength;
 }
 
-std::optional<double> machNumber(double speed, double speedOfSound) {
+std::optional<double> machNumber(double speed, double speedOfSound)
+{
     if (!(speedOfSound > 0.0))
         return std::nullopt;
     return std::abs(speed) / speedOfSound;
 }
 
-std::optional<double> reynoldsNumber(double speed, double referenceLength, double kinematicViscosity) {
+std::optional<double> reynoldsNumber(double speed, double referenceLength, double kinematicViscosity)
+{
     if (!(kinematicViscosity > 0.0))
         return std::nullopt;
     return std::abs(speed) * std::abs(referenceLength) / kinematicViscosity;
 }
 
-std::optional<double> knudsenNumber(double meanFreePath, double referenceLength) {
+std::optional<double> knudsenNumber(double meanFreePath, double referenceLength)
+{
     if (!(referenceLength > 0.0))
         return std::nullopt;
     return meanFreePath / referenceLength;
 }
 
-std::optional<double> knudsenNumberFromMachReynolds(double mach, double reynolds, double heatCapacityRatio) {
+std::optional<double> knudsenNumberFromMachReynolds(double mach, double reynolds, double heatCapacityRatio)
+{
     if (!(reynolds > 0.0))
         return std::nullopt;
     return std::sqrt(std::numbers::pi * std::max(heatCapacityRatio, 0.0) / 2.0) * mach / reynolds;
 }
 
 std::optional<double> boundaryLayerKnudsenNumber(double knudsen, double referenceLength,
-                                                 double boundaryLayerThickness) {
+                                                 double boundaryLayerThickness)
+{
     if (!(boundaryLayerThickness > 0.0))
         return std::nullopt;
     return knudsen * referenceLength / boundaryLayerThickness;
 }
 
-FlowRegime flowRegime(double boundaryLayerKnudsen) {
+FlowRegime flowRegime(double boundaryLayerKnudsen)
+{
     if (boundaryLayerKnudsen <= continuumLimit)
         return FlowRegime::Continuum;
     if (boundaryLayerKnudsen <= slipLimit)
@@ -65,15 +74,18 @@ FlowRegime flowRegime(double boundaryLayerKnudsen) {
     return FlowRegime::Molecular;
 }
 
-FlowRegime flowRegime(std::optional<double> boundaryLayerKnudsen) {
+FlowRegime flowRegime(std::optional<double> boundaryLayerKnudsen)
+{
     return boundaryLayerKnudsen ? flowRegime(*boundaryLayerKnudsen) : FlowRegime::Molecular;
 }
 
-bool isStronglyRarefied(std::optional<double> boundaryLayerKnudsen) {
+bool isStronglyRarefied(std::optional<double> boundaryLayerKnudsen)
+{
     return !boundaryLayerKnudsen || *boundaryLayerKnudsen > stronglyRarefiedLimit;
 }
 
-SpeedBand speedBand(double mach) {
+SpeedBand speedBand(double mach)
+{
     const double magnitude = std::abs(mach);
     if (magnitude < 0.5)
         return SpeedBand::Incompressible;
@@ -86,71 +98,82 @@ SpeedBand speedBand(double mach) {
     return SpeedBand::Hypersonic;
 }
 
-double polarDragCoefficient(double zeroLiftDragCoefficient, double inducedDragFactor,
-                            double liftCoefficient) {
+double polarDragCoefficient(double zeroLiftDragCoefficient, double inducedDragFactor, double liftCoefficient)
+{
     return zeroLiftDragCoefficient + inducedDragFactor * liftCoefficient * liftCoefficient;
 }
 
-std::optional<double> liftToDragRatio(double liftCoefficient, double dragCoefficient) {
+std::optional<double> liftToDragRatio(double liftCoefficient, double dragCoefficient)
+{
     if (!(dragCoefficient > 0.0))
         return std::nullopt;
     return liftCoefficient / dragCoefficient;
 }
 
-std::optional<double> optimalLiftCoefficient(double zeroLiftDragCoefficient, double inducedDragFactor) {
+std::optional<double> optimalLiftCoefficient(double zeroLiftDragCoefficient, double inducedDragFactor)
+{
     if (!(zeroLiftDragCoefficient >= 0.0) || !(inducedDragFactor > 0.0))
         return std::nullopt;
     return std::sqrt(zeroLiftDragCoefficient / inducedDragFactor);
 }
 
-std::optional<double> inducedDragFactorFromOptimum(double zeroLiftDragCoefficient, double optimalLift) {
+std::optional<double> inducedDragFactorFromOptimum(double zeroLiftDragCoefficient, double optimalLift)
+{
     if (optimalLift == 0.0 || !std::isfinite(optimalLift))
         return std::nullopt;
     return zeroLiftDragCoefficient / (optimalLift * optimalLift);
 }
 
 std::optional<double> polarDragCoefficientFromOptimum(double zeroLiftDragCoefficient, double optimalLift,
-                                                      double liftCoefficient) {
+                                                      double liftCoefficient)
+{
     if (optimalLift == 0.0 || !std::isfinite(optimalLift))
         return std::nullopt;
     const double relativeLift = liftCoefficient / optimalLift;
     return zeroLiftDragCoefficient * (1.0 + relativeLift * relativeLift);
 }
 
-double dragCoefficientAtOptimum(double zeroLiftDragCoefficient) {
+double dragCoefficientAtOptimum(double zeroLiftDragCoefficient)
+{
     return 2.0 * zeroLiftDragCoefficient;
 }
 
-std::optional<double> maxLiftToDragRatio(double zeroLiftDragCoefficient, double inducedDragFactor) {
+std::optional<double> maxLiftToDragRatio(double zeroLiftDragCoefficient, double inducedDragFactor)
+{
     if (!(zeroLiftDragCoefficient > 0.0) || !(inducedDragFactor > 0.0))
         return std::nullopt;
     return std::sqrt(zeroLiftDragCoefficient / inducedDragFactor) /
            dragCoefficientAtOptimum(zeroLiftDragCoefficient);
 }
 
-double hypersonicInducedDragExponent(double maxLiftToDrag) {
+double hypersonicInducedDragExponent(double maxLiftToDrag)
+{
     return std::max(0.0, 2.235 - 0.09567 * maxLiftToDrag);
 }
 
-double hypersonicInducedDragCoefficient(double inducedDragFactor, double liftCoefficient, double exponent) {
+double hypersonicInducedDragCoefficient(double inducedDragFactor, double liftCoefficient, double exponent)
+{
     const double magnitude = std::abs(liftCoefficient);
     if (magnitude == 0.0)
         return 0.0;
     return inducedDragFactor * std::pow(magnitude, std::max(exponent, 0.0));
 }
 
-double hypersonicLiftCoefficient(double liftConstant, double angleOfAttack) {
+double hypersonicLiftCoefficient(double liftConstant, double angleOfAttack)
+{
     const double sine = std::sin(angleOfAttack);
     const double cosine = std::cos(angleOfAttack);
     return liftConstant * sine * std::abs(sine) * cosine * cosine;
 }
 
-double hypersonicDragCoefficient(double zeroLiftDragCoefficient, double dragConstant, double angleOfAttack) {
+double hypersonicDragCoefficient(double zeroLiftDragCoefficient, double dragConstant, double angleOfAttack)
+{
     const double sine = std::abs(std::sin(angleOfAttack));
     return zeroLiftDragCoefficient + dragConstant * sine * sine * sine;
 }
 
-double dragCoefficientAt(const std::vector<MachDrag>& table, double mach) {
+double dragCoefficientAt(const std::vector<MachDrag>& table, double mach)
+{
     if (table.empty())
         return 0.0;
     if (!(mach > table.front().mach))
@@ -169,7 +192,8 @@ double dragCoefficientAt(const std::vector<MachDrag>& table, double mach) {
     return below.dragCoefficient + fraction * (upper->dragCoefficient - below.dragCoefficient);
 }
 
-PolarCurve samplePolar(double zeroLiftDrag, double inducedDragFactor, double maxLift, int samples) {
+PolarCurve samplePolar(double zeroLiftDrag, double inducedDragFactor, double maxLift, int samples)
+{
     PolarCurve curve;
     const auto optimum = optimalLiftCoefficient(zeroLiftDrag, inducedDragFactor);
     const auto best = maxLiftToDragRatio(zeroLiftDrag, inducedDragFactor);

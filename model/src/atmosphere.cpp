@@ -29,7 +29,8 @@ struct Layer {
 };
 
 // Pressure at geopotential altitude H within a layer, hydrostatic equilibrium with g0 throughout.
-double layerPressure(const Layer& layer, double altitude) {
+double layerPressure(const Layer& layer, double altitude)
+{
     const double rise = altitude - layer.baseAltitude;
     if (layer.lapseRate == 0.0)
         return layer.basePressure *
@@ -41,7 +42,8 @@ double layerPressure(const Layer& layer, double altitude) {
 
 // The base pressures follow from 101 325 Pa by carrying each layer's pressure to the next base, as the
 // standard does; computed once.
-const std::array<Layer, 7>& layers() {
+const std::array<Layer, 7>& layers()
+{
     static const std::array<Layer, 7> table = [] {
         constexpr std::array<double, 7> base{0.0, 11'000.0, 20'000.0, 32'000.0, 47'000.0, 51'000.0, 71'000.0};
         constexpr std::array<double, 7> lapse{-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3};
@@ -58,7 +60,8 @@ const std::array<Layer, 7>& layers() {
     return table;
 }
 
-double kineticToMolecularWeightRatio(double geometricAltitude) {
+double kineticToMolecularWeightRatio(double geometricAltitude)
+{
     if (geometricAltitude <= molecularWeightStart)
         return 1.0;
     const double position = (geometricAltitude - molecularWeightStart) / molecularWeightStep;
@@ -71,11 +74,13 @@ double kineticToMolecularWeightRatio(double geometricAltitude) {
            fraction * (molecularWeightRatio[index + 1] - molecularWeightRatio[index]);
 }
 
-double sutherlandViscosity(double temperature) {
+double sutherlandViscosity(double temperature)
+{
     return sutherlandConstant * temperature * std::sqrt(temperature) / (temperature + sutherlandTemperature);
 }
 
-AtmosphereState stateWithin(double geometricAltitude) {
+AtmosphereState stateWithin(double geometricAltitude)
+{
     const double altitude = geopotentialAltitude(geometricAltitude);
     const auto& table = layers();
     std::size_t index = 0;
@@ -98,12 +103,14 @@ AtmosphereState stateWithin(double geometricAltitude) {
 
 } // namespace
 
-double geopotentialAltitude(double geometricAltitude) {
+double geopotentialAltitude(double geometricAltitude)
+{
     const double altitude = geometricAltitude > 0.0 ? geometricAltitude : 0.0;
     return effectiveEarthRadius * altitude / (effectiveEarthRadius + altitude);
 }
 
-AtmosphereState us1976(double geometricAltitude) {
+AtmosphereState us1976(double geometricAltitude)
+{
     if (!(geometricAltitude > 0.0))
         return stateWithin(0.0);
     if (geometricAltitude <= us1976TopAltitude)

@@ -2,7 +2,8 @@
 
 namespace ascent::model {
 
-MassRatios ratiosOf(const MassBudget& b) {
+MassRatios ratiosOf(const MassBudget& b)
+{
     MassRatios r;
     r.stageMass = b.emptyMass + b.propellantMass;
     r.launchMass = r.stageMass + b.payloadMass;
@@ -16,15 +17,18 @@ MassRatios ratiosOf(const MassBudget& b) {
     return r;
 }
 
-double emptyMassFromPropellant(double propellantMass, double structuralRatio) {
+double emptyMassFromPropellant(double propellantMass, double structuralRatio)
+{
     return structuralRatio / (1.0 - structuralRatio) * propellantMass;
 }
 
-double payloadMassFromPropellant(double propellantMass, double payloadRatio, double structuralRatio) {
+double payloadMassFromPropellant(double propellantMass, double payloadRatio, double structuralRatio)
+{
     return payloadRatio / (1.0 - structuralRatio) * propellantMass;
 }
 
-double payloadRatioFromFraction(double payloadFraction) {
+double payloadRatioFromFraction(double payloadFraction)
+{
     return payloadFraction / (1.0 - payloadFraction);
 }
 

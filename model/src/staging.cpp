@@ -9,7 +9,8 @@
 
 namespace ascent::model {
 
-std::vector<double> subRocketLaunchMasses(const Vehicle& v) {
+std::vector<double> subRocketLaunchMasses(const Vehicle& v)
+{
     std::vector<double> m0(v.stages.size());
     double above = v.payloadMass;
     for (std::size_t i = v.stages.size(); i-- > 0;) {
@@ -19,7 +20,8 @@ std::vector<double> subRocketLaunchMasses(const Vehicle& v) {
     return m0;
 }
 
-double idealVelocity(const Vehicle& v) {
+double idealVelocity(const Vehicle& v)
+{
     const auto m0 = subRocketLaunchMasses(v);
     double sum = 0.0;
     for (std::size_t i = 0; i < v.stages.size(); ++i) {
@@ -30,15 +32,18 @@ double idealVelocity(const Vehicle& v) {
 }
 
 namespace {
-double structuralRatioOf(const Stage& s) {
+double structuralRatioOf(const Stage& s)
+{
     return s.emptyMass / s.stageMass();
 }
-bool same(double a, double b) {
+bool same(double a, double b)
+{
     return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
 } // namespace
 
-std::optional<Vehicle> singleStageEquivalent(const Vehicle& v) {
+std::optional<Vehicle> singleStageEquivalent(const Vehicle& v)
+{
     if (v.stages.empty())
         return std::nullopt;
     const double eps = structuralRatioOf(v.stages.front());
@@ -54,7 +59,8 @@ std::optional<Vehicle> singleStageEquivalent(const Vehicle& v) {
     return Vehicle{v.payloadMass, {one}};
 }
 
-Vehicle withStageMasses(const Vehicle& v, const std::vector<double>& masses) {
+Vehicle withStageMasses(const Vehicle& v, const std::vector<double>& masses)
+{
     Vehicle out = v;
     for (std::size_t i = 0; i < out.stages.size() && i < masses.size(); ++i) {
         const double eps = structuralRatioOf(v.stages[i]);
@@ -64,7 +70,8 @@ Vehicle withStageMasses(const Vehicle& v, const std::vector<double>& masses) {
     return out;
 }
 
-std::optional<StagingOptimum> optimalStaging(const Vehicle& v) {
+std::optional<StagingOptimum> optimalStaging(const Vehicle& v)
+{
     const std::size_t n = v.stages.size();
     if (n == 0 || !(v.payloadMass > 0.0))
         return std::nullopt;

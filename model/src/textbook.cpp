@@ -9,7 +9,8 @@ namespace ascent::model {
 
 namespace {
 
-Scenario example41() {
+Scenario example41()
+{
     Scenario s;
     s.title = "Example 4.1";
     s.gravity = GravityModel::Constant;
@@ -23,7 +24,8 @@ Scenario example41() {
     return s;
 }
 
-Scenario example42() {
+Scenario example42()
+{
     Scenario s;
     s.title = "Example 4.2";
     s.gravity = GravityModel::Constant;
@@ -42,7 +44,8 @@ Scenario example42() {
     return s;
 }
 
-Scenario example43() {
+Scenario example43()
+{
     // The book's two-stage split (step 2 a): m2 = 3300 kg of the 9800 kg, ε = 0.2 and Isp = 3000 m/s in both.
     Scenario s;
     s.title = "Example 4.3";
@@ -59,7 +62,8 @@ Scenario example43() {
 }
 
 PrintedValue printed(std::string quantity, std::string symbol, std::string equation, std::string step,
-                     std::string unit, std::string text, double computed, Erratum erratum = Erratum::None) {
+                     std::string unit, std::string text, double computed, Erratum erratum = Erratum::None)
+{
     PrintedValue p{std::move(quantity),
                    std::move(symbol),
                    std::move(equation),
@@ -75,20 +79,23 @@ PrintedValue printed(std::string quantity, std::string symbol, std::string equat
 
 } // namespace
 
-const std::vector<TextbookExample>& textbookExamples() {
+const std::vector<TextbookExample>& textbookExamples()
+{
     static const std::vector<TextbookExample> examples{
         {"4.1", example41()}, {"4.2", example42()}, {"4.3", example43()}};
     return examples;
 }
 
-std::optional<TextbookExample> textbookExample(const std::string& id) {
+std::optional<TextbookExample> textbookExample(const std::string& id)
+{
     for (const TextbookExample& e : textbookExamples())
         if (e.id == id)
             return e;
     return std::nullopt;
 }
 
-bool agreesWithPrinted(const std::string& text, double computed) {
+bool agreesWithPrinted(const std::string& text, double computed)
+{
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || !std::isfinite(computed))
@@ -99,7 +106,8 @@ bool agreesWithPrinted(const std::string& text, double computed) {
     return std::abs(computed - value) <= unit * (1.0 + 1e-9);
 }
 
-TextbookCheck checkTextbook(const std::string& id, const Solution& s) {
+TextbookCheck checkTextbook(const std::string& id, const Solution& s)
+{
     TextbookCheck c;
     if (!s.ok() || s.stages.empty())
         return c;

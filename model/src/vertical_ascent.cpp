@@ -4,44 +4,53 @@
 
 namespace ascent::model {
 
-double burnVelocity(const Burn& b, const AscentState& s, double tau) {
+double burnVelocity(const Burn& b, const AscentState& s, double tau)
+{
     const double mass = b.launchMass - b.massFlow * tau;
     return s.velocity + b.isp * std::log(b.launchMass / mass) - b.gravity * tau;
 }
 
-double burnAltitude(const Burn& b, const AscentState& s, double tau) {
+double burnAltitude(const Burn& b, const AscentState& s, double tau)
+{
     const double mass = b.launchMass - b.massFlow * tau;
     const double thrustTerm = b.isp / b.massFlow * (mass * std::log(mass / b.launchMass) + b.massFlow * tau);
     return s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau;
 }
 
-double burnoutVelocity(double isp, double mu, double burnoutMass, double massFlow, double g) {
+double burnoutVelocity(double isp, double mu, double burnoutMass, double massFlow, double g)
+{
     return isp * std::log(mu) - g * (burnoutMass / massFlow) * (mu - 1.0);
 }
 
-double burnoutAltitude(double isp, double mu, double burnoutMass, double massFlow, double g) {
+double burnoutAltitude(double isp, double mu, double burnoutMass, double massFlow, double g)
+{
     const double k = burnoutMass / massFlow;
     return isp * k * (mu - 1.0 - std::log(mu)) - 0.5 * g * k * k * (mu - 1.0) * (mu - 1.0);
 }
 
-double apogeeAltitude(double isp, double mu, double burnoutMass, double massFlow, double g) {
+double apogeeAltitude(double isp, double mu, double burnoutMass, double massFlow, double g)
+{
     const double lnMu = std::log(mu);
     return isp * (burnoutMass / massFlow) * (mu - 1.0 - mu * lnMu) + (isp * lnMu) * (isp * lnMu) / (2.0 * g);
 }
 
-double apogeeTime(double isp, double mu, double g) {
+double apogeeTime(double isp, double mu, double g)
+{
     return isp / g * std::log(mu);
 }
 
-double coastVelocity(const AscentState& b, double g, double dt) {
+double coastVelocity(const AscentState& b, double g, double dt)
+{
     return b.velocity - g * dt;
 }
 
-double coastAltitude(const AscentState& b, double g, double dt) {
+double coastAltitude(const AscentState& b, double g, double dt)
+{
     return b.altitude + b.velocity * dt - 0.5 * g * dt * dt;
 }
 
-double apogeeByEnergy(const AscentState& b, double g) {
+double apogeeByEnergy(const AscentState& b, double g)
+{
     return b.velocity * b.velocity / (2.0 * g) + b.altitude;
 }
 

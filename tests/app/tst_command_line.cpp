@@ -16,7 +16,8 @@ struct Run {
     QByteArray err;
 };
 
-Run ascent(const QStringList& arguments) {
+Run ascent(const QStringList& arguments)
+{
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
@@ -30,7 +31,8 @@ Run ascent(const QStringList& arguments) {
             p.readAllStandardError()};
 }
 
-QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes) {
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes)
+{
     const QString path = dir.filePath(name);
     QFile f(path);
     f.open(QIODevice::WriteOnly);
@@ -59,7 +61,8 @@ private:
     QTemporaryDir m_dir;
 };
 
-void TestCommandLine::listExamples() {
+void TestCommandLine::listExamples()
+{
     const Run r = ascent({"--list-examples"});
     QCOMPARE(r.exitCode, 0);
     const QList<QByteArray> lines = r.out.trimmed().split('\n');
@@ -68,7 +71,8 @@ void TestCommandLine::listExamples() {
     QVERIFY(lines[2].startsWith("4.3\t"));
 }
 
-void TestCommandLine::jsonReport_data() {
+void TestCommandLine::jsonReport_data()
+{
     QTest::addColumn<QString>("example");
     QTest::addColumn<QString>("key");
     QTest::addColumn<double>("expected");
@@ -88,7 +92,8 @@ void TestCommandLine::jsonReport_data() {
                                         << "ideal_velocity" << 6412.6651;
 }
 
-void TestCommandLine::jsonReport() {
+void TestCommandLine::jsonReport()
+{
     QFETCH(QString, example);
     QFETCH(QString, key);
     QFETCH(double, expected);
@@ -107,7 +112,8 @@ void TestCommandLine::jsonReport() {
         QVERIFY2(stage.contains(k), k);
 }
 
-void TestCommandLine::textbookRowsInReport() {
+void TestCommandLine::textbookRowsInReport()
+{
     const Run r = ascent({"--example", "4.1", "--report", "json"});
     const QJsonArray rows = QJsonDocument::fromJson(r.out).object().value("textbook").toArray();
     QCOMPARE(rows.size(), 8);
@@ -125,7 +131,8 @@ void TestCommandLine::textbookRowsInReport() {
     QCOMPARE(disagreeing, 1);
 }
 
-void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow() {
+void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow()
+{
     const Run r = ascent({"--example", "4.3", "--report", "json"});
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QVERIFY(!o.contains("burnout_altitude"));
@@ -140,7 +147,8 @@ void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow() {
     QVERIFY(std::abs(masses[1].toDouble() - 1214.2136) < 1e-3);
 }
 
-void TestCommandLine::textReport() {
+void TestCommandLine::textReport()
+{
     const Run r = ascent({"--example", "4.2", "--report", "text", "--language", "en"});
     QCOMPARE(r.exitCode, 0);
     const QString text = QString::fromUtf8(r.out);
@@ -149,7 +157,8 @@ void TestCommandLine::textReport() {
     QVERIFY(text.contains("130,786.848") || text.contains("130786.848"));
 }
 
-void TestCommandLine::scenarioFileEqualsExample() {
+void TestCommandLine::scenarioFileEqualsExample()
+{
     const QString path = QStringLiteral(ASCENT_SOURCE_DIR) + "/examples/example-4.1.json";
     const Run file = ascent({"--scenario", path, "--report", "json"});
     const Run example = ascent({"--example", "4.1", "--report", "json"});
@@ -160,7 +169,8 @@ void TestCommandLine::scenarioFileEqualsExample() {
         QCOMPARE(a.value(k).toDouble(), b.value(k).toDouble());
 }
 
-void TestCommandLine::invalidInput_data() {
+void TestCommandLine::invalidInput_data()
+{
     QTest::addColumn<QStringList>("arguments");
     QTest::addColumn<QByteArray>("file");
     QTest::addColumn<QString>("mustSay");
@@ -185,7 +195,8 @@ void TestCommandLine::invalidInput_data() {
     row("format gif", {"--example", "4.1", "--export-charts", "out", "--format", "gif"}, {}, "--format");
 }
 
-void TestCommandLine::invalidInput() {
+void TestCommandLine::invalidInput()
+{
     QFETCH(QStringList, arguments);
     QFETCH(QByteArray, file);
     QFETCH(QString, mustSay);
@@ -199,7 +210,8 @@ void TestCommandLine::invalidInput() {
     QVERIFY2(err.contains(mustSay), qPrintable(err));
 }
 
-void TestCommandLine::helpAndVersion() {
+void TestCommandLine::helpAndVersion()
+{
     const Run help = ascent({"--help"});
     QCOMPARE(help.exitCode, 0);
     for (const char* option : {"--list-examples", "--example", "--scenario", "--report", "--export-charts",
@@ -210,7 +222,8 @@ void TestCommandLine::helpAndVersion() {
     QVERIFY(version.out.startsWith("ascent "));
 }
 
-void TestCommandLine::exportCharts() {
+void TestCommandLine::exportCharts()
+{
     const QString out = m_dir.filePath("charts");
     const Run r = ascent({"--example", "4.2", "--export-charts", out, "--size", "800x600"});
     QCOMPARE(r.exitCode, 0);
@@ -224,7 +237,8 @@ void TestCommandLine::exportCharts() {
     QCOMPARE(bad.exitCode, 2);
 }
 
-void TestCommandLine::exportAllExamples() {
+void TestCommandLine::exportAllExamples()
+{
     const QString out = m_dir.filePath("all");
     const Run r = ascent({"--example", "all", "--export-charts", out, "--format", "csv"});
     QCOMPARE(r.exitCode, 0);

@@ -16,7 +16,8 @@ struct Messages {
     int plurals = 0;
 };
 
-Messages readTs(const QString& path) {
+Messages readTs(const QString& path)
+{
     Messages m;
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
@@ -67,13 +68,15 @@ private Q_SLOTS:
     void inStepWithSources();
 };
 
-void TestTranslations::complete_data() {
+void TestTranslations::complete_data()
+{
     QTest::addColumn<QString>("language");
     QTest::addRow("Czech") << "cs";
     QTest::addRow("English") << "en";
 }
 
-void TestTranslations::complete() {
+void TestTranslations::complete()
+{
     QFETCH(QString, language);
     const Messages m = readTs(QStringLiteral(ASCENT_SOURCE_DIR "/translations/ascent_%1.ts").arg(language));
     QVERIFY(m.keys.size() > 100);
@@ -82,7 +85,8 @@ void TestTranslations::complete() {
     QVERIFY(m.plurals > 0);
 }
 
-void TestTranslations::inStepWithSources() {
+void TestTranslations::inStepWithSources()
+{
     QFETCH(QString, language);
     const QString committed = QStringLiteral(ASCENT_SOURCE_DIR "/translations/ascent_%1.ts").arg(language);
     QTemporaryDir dir;
@@ -92,7 +96,8 @@ void TestTranslations::inStepWithSources() {
     // The same project description (sources, include paths) that CMake's update_translations uses.
     lupdate.start(QStringLiteral(ASCENT_LUPDATE),
                   {QStringLiteral("-silent"), QStringLiteral("-locations"), QStringLiteral("none"),
-                   QStringLiteral("-project"), QStringLiteral(ASCENT_LUPDATE_PROJECT), QStringLiteral("-ts"), copy});
+                   QStringLiteral("-project"), QStringLiteral(ASCENT_LUPDATE_PROJECT), QStringLiteral("-ts"),
+                   copy});
     QVERIFY(lupdate.waitForFinished(120000));
     QCOMPARE(lupdate.exitCode(), 0);
     const Messages before = readTs(committed);

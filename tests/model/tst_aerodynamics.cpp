@@ -26,7 +26,8 @@ constexpr double collisionDiameter = 3.65e-10;     // σ of air molecules in the
 constexpr double degree = std::numbers::pi / 180.0;
 
 // (C_L/C_D) of the polar written out, as a person checking the book would.
-double liftToDragOfPolar(double zeroLiftDrag, double inducedDragFactor, double lift) {
+double liftToDragOfPolar(double zeroLiftDrag, double inducedDragFactor, double lift)
+{
     return lift / (zeroLiftDrag + inducedDragFactor * lift * lift);
 }
 } // namespace
@@ -65,7 +66,8 @@ private slots:
     void sampledPolarOutsideDomain();
 };
 
-void TestAerodynamics::forces_data() {
+void TestAerodynamics::forces_data()
+{
     QTest::addColumn<double>("coefficient");
     QTest::addColumn<double>("density");
     QTest::addColumn<double>("speed");
@@ -81,7 +83,8 @@ void TestAerodynamics::forces_data() {
     QTest::addRow("negative moment coefficient") << -0.1 << 0.5 << 40.0 << 1.0 << 2.0 << -40.0 << -80.0;
 }
 
-void TestAerodynamics::forces() {
+void TestAerodynamics::forces()
+{
     QFETCH(double, coefficient);
     QFETCH(double, density);
     QFETCH(double, speed);
@@ -95,7 +98,8 @@ void TestAerodynamics::forces() {
     ASCENT_COMPARE_NEAR(dynamicPressure(density, speed) * coefficient * area, force, 1e-14);
 }
 
-void TestAerodynamics::machAndReynolds_data() {
+void TestAerodynamics::machAndReynolds_data()
+{
     QTest::addColumn<double>("speed");
     QTest::addColumn<double>("length");
     QTest::addColumn<double>("speedOfSound");
@@ -110,7 +114,8 @@ void TestAerodynamics::machAndReynolds_data() {
     QTest::addRow("at rest") << 0.0 << 1.0 << 340.29 << 1.4607e-5 << 0.0 << 0.0;
 }
 
-void TestAerodynamics::machAndReynolds() {
+void TestAerodynamics::machAndReynolds()
+{
     QFETCH(double, speed);
     QFETCH(double, length);
     QFETCH(double, speedOfSound);
@@ -125,7 +130,8 @@ void TestAerodynamics::machAndReynolds() {
     ASCENT_COMPARE_NEAR(*re, reynolds, 1e-7);
 }
 
-void TestAerodynamics::outsideDomainIsEmpty() {
+void TestAerodynamics::outsideDomainIsEmpty()
+{
     QVERIFY(!machNumber(100.0, 0.0));
     QVERIFY(!machNumber(100.0, -1.0));
     QVERIFY(!reynoldsNumber(100.0, 1.0, 0.0));
@@ -146,7 +152,8 @@ void TestAerodynamics::outsideDomainIsEmpty() {
     QVERIFY(!polarDragCoefficientFromOptimum(0.02, 0.0, 0.3));
 }
 
-void TestAerodynamics::knudsenFromKineticTheory_data() {
+void TestAerodynamics::knudsenFromKineticTheory_data()
+{
     QTest::addColumn<double>("altitude");
     QTest::addColumn<double>("speed");
     QTest::addColumn<double>("length");
@@ -158,7 +165,8 @@ void TestAerodynamics::knudsenFromKineticTheory_data() {
     QTest::addRow("79 km, 7000 m/s, 1e-3 m") << 79000.0 << 7000.0 << 1e-3;
 }
 
-void TestAerodynamics::knudsenFromKineticTheory() {
+void TestAerodynamics::knudsenFromKineticTheory()
+{
     QFETCH(double, altitude);
     QFETCH(double, speed);
     QFETCH(double, length);
@@ -177,7 +185,8 @@ void TestAerodynamics::knudsenFromKineticTheory() {
     ASCENT_COMPARE_NEAR(*fromSimilarity, *direct, 1e-12);
 }
 
-void TestAerodynamics::knudsenAgainstHardSpheres() {
+void TestAerodynamics::knudsenAgainstHardSpheres()
+{
     // The standard's own mean free path, λ = 1 / (√2 π σ² n) with n = p / (k T), comes from a collision
     // diameter rather than the viscosity; the two kinetic models agree to a few per cent at sea level.
     const AtmosphereState air = us1976(0.0);
@@ -192,7 +201,8 @@ void TestAerodynamics::knudsenAgainstHardSpheres() {
     ASCENT_COMPARE_NEAR(*kn * length, hardSpheres, 0.05);
 }
 
-void TestAerodynamics::boundaryLayerKnudsen_data() {
+void TestAerodynamics::boundaryLayerKnudsen_data()
+{
     QTest::addColumn<double>("knudsen");
     QTest::addColumn<double>("length");
     QTest::addColumn<double>("thickness");
@@ -203,7 +213,8 @@ void TestAerodynamics::boundaryLayerKnudsen_data() {
     QTest::addRow("zero Kn") << 0.0 << 5.0 << 0.2 << 0.0;
 }
 
-void TestAerodynamics::boundaryLayerKnudsen() {
+void TestAerodynamics::boundaryLayerKnudsen()
+{
     QFETCH(double, knudsen);
     QFETCH(double, length);
     QFETCH(double, thickness);
@@ -213,7 +224,8 @@ void TestAerodynamics::boundaryLayerKnudsen() {
     ASCENT_COMPARE_NEAR(*kn, expected, 1e-14);
 }
 
-void TestAerodynamics::flowRegimes_data() {
+void TestAerodynamics::flowRegimes_data()
+{
     QTest::addColumn<double>("knudsen");
     QTest::addColumn<FlowRegime>("regime");
     QTest::addColumn<bool>("stronglyRarefied");
@@ -230,7 +242,8 @@ void TestAerodynamics::flowRegimes_data() {
     QTest::addRow("1e6") << 1e6 << FlowRegime::Molecular << true;
 }
 
-void TestAerodynamics::flowRegimes() {
+void TestAerodynamics::flowRegimes()
+{
     QFETCH(double, knudsen);
     QFETCH(FlowRegime, regime);
     QFETCH(bool, stronglyRarefied);
@@ -239,7 +252,8 @@ void TestAerodynamics::flowRegimes() {
     QCOMPARE(isStronglyRarefied(knudsen), stronglyRarefied);
 }
 
-void TestAerodynamics::speedBands_data() {
+void TestAerodynamics::speedBands_data()
+{
     QTest::addColumn<double>("mach");
     QTest::addColumn<SpeedBand>("band");
 
@@ -257,13 +271,15 @@ void TestAerodynamics::speedBands_data() {
     QTest::addRow("-2 by magnitude") << -2.0 << SpeedBand::Supersonic;
 }
 
-void TestAerodynamics::speedBands() {
+void TestAerodynamics::speedBands()
+{
     QFETCH(double, mach);
     QFETCH(SpeedBand, band);
     QCOMPARE(speedBand(mach), band);
 }
 
-void TestAerodynamics::polarOptimumByGridSearch_data() {
+void TestAerodynamics::polarOptimumByGridSearch_data()
+{
     QTest::addColumn<double>("zeroLiftDrag");
     QTest::addColumn<double>("inducedDragFactor");
 
@@ -273,7 +289,8 @@ void TestAerodynamics::polarOptimumByGridSearch_data() {
     QTest::addRow("blunt, C_D0 0.9, k 2") << 0.9 << 2.0;
 }
 
-void TestAerodynamics::polarOptimumByGridSearch() {
+void TestAerodynamics::polarOptimumByGridSearch()
+{
     QFETCH(double, zeroLiftDrag);
     QFETCH(double, inducedDragFactor);
 
@@ -297,7 +314,8 @@ void TestAerodynamics::polarOptimumByGridSearch() {
     ASCENT_COMPARE_NEAR(*optimum, bestLift, 1e-5);
 }
 
-void TestAerodynamics::polarIdentities_data() {
+void TestAerodynamics::polarIdentities_data()
+{
     QTest::addColumn<double>("zeroLiftDrag");
     QTest::addColumn<double>("inducedDragFactor");
 
@@ -306,7 +324,8 @@ void TestAerodynamics::polarIdentities_data() {
     QTest::addRow("C_D0 0.9, k 2") << 0.9 << 2.0;
 }
 
-void TestAerodynamics::polarIdentities() {
+void TestAerodynamics::polarIdentities()
+{
     QFETCH(double, zeroLiftDrag);
     QFETCH(double, inducedDragFactor);
 
@@ -327,7 +346,8 @@ void TestAerodynamics::polarIdentities() {
     }
 }
 
-void TestAerodynamics::hypersonicExponent_data() {
+void TestAerodynamics::hypersonicExponent_data()
+{
     QTest::addColumn<double>("maxLiftToDrag");
     QTest::addColumn<double>("exponent");
 
@@ -338,13 +358,15 @@ void TestAerodynamics::hypersonicExponent_data() {
     QTest::addRow("beyond the fit, kept at 0") << 30.0 << 0.0;
 }
 
-void TestAerodynamics::hypersonicExponent() {
+void TestAerodynamics::hypersonicExponent()
+{
     QFETCH(double, maxLiftToDrag);
     QFETCH(double, exponent);
     ASCENT_COMPARE_NEAR(hypersonicInducedDragExponent(maxLiftToDrag), exponent, 1e-14);
 }
 
-void TestAerodynamics::hypersonicCoefficients_data() {
+void TestAerodynamics::hypersonicCoefficients_data()
+{
     QTest::addColumn<double>("angleDeg");
     QTest::addColumn<double>("lift");
     QTest::addColumn<double>("drag");
@@ -357,7 +379,8 @@ void TestAerodynamics::hypersonicCoefficients_data() {
     QTest::addRow("-30°, lift odd, drag even") << -30.0 << -0.375 << 0.3;
 }
 
-void TestAerodynamics::hypersonicCoefficients() {
+void TestAerodynamics::hypersonicCoefficients()
+{
     QFETCH(double, angleDeg);
     QFETCH(double, lift);
     QFETCH(double, drag);
@@ -368,7 +391,8 @@ void TestAerodynamics::hypersonicCoefficients() {
     ASCENT_COMPARE_NEAR(hypersonicInducedDragCoefficient(0.3, lift, 2.0), 0.3 * lift * lift, 1e-14);
 }
 
-void TestAerodynamics::dragTable_data() {
+void TestAerodynamics::dragTable_data()
+{
     QTest::addColumn<std::vector<MachDrag>>("table");
     QTest::addColumn<double>("mach");
     QTest::addColumn<double>("drag");
@@ -391,14 +415,16 @@ void TestAerodynamics::dragTable_data() {
     QTest::addRow("step: after") << step << 1.5 << 0.5;
 }
 
-void TestAerodynamics::dragTable() {
+void TestAerodynamics::dragTable()
+{
     QFETCH(std::vector<MachDrag>, table);
     QFETCH(double, mach);
     QFETCH(double, drag);
     ASCENT_COMPARE_NEAR(dragCoefficientAt(table, mach), drag, 1e-10);
 }
 
-void TestAerodynamics::sampledPolar_data() {
+void TestAerodynamics::sampledPolar_data()
+{
     QTest::addColumn<double>("zeroLiftDrag");
     QTest::addColumn<double>("inducedDragFactor");
     QTest::addColumn<double>("maxLift");
@@ -411,7 +437,8 @@ void TestAerodynamics::sampledPolar_data() {
     QTest::addRow("one sample asked, two given") << 0.02 << 0.25 << 1.0 << 1 << 2;
 }
 
-void TestAerodynamics::sampledPolar() {
+void TestAerodynamics::sampledPolar()
+{
     QFETCH(double, zeroLiftDrag);
     QFETCH(double, inducedDragFactor);
     QFETCH(double, maxLift);
@@ -445,7 +472,8 @@ void TestAerodynamics::sampledPolar() {
                         1e-14);
 }
 
-void TestAerodynamics::sampledPolarOutsideDomain_data() {
+void TestAerodynamics::sampledPolarOutsideDomain_data()
+{
     QTest::addColumn<double>("zeroLiftDrag");
     QTest::addColumn<double>("inducedDragFactor");
 
@@ -455,7 +483,8 @@ void TestAerodynamics::sampledPolarOutsideDomain_data() {
     QTest::addRow("NaN") << std::nan("") << 0.25;
 }
 
-void TestAerodynamics::sampledPolarOutsideDomain() {
+void TestAerodynamics::sampledPolarOutsideDomain()
+{
     QFETCH(double, zeroLiftDrag);
     QFETCH(double, inducedDragFactor);
     QCOMPARE(samplePolar(zeroLiftDrag, inducedDragFactor, 1.0, 100), PolarCurve{});

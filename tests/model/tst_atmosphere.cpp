@@ -19,19 +19,22 @@ constexpr double seaLevelMolarMass = 28.9644;    // M0 [kg/kmol]
 constexpr double earthRadius = 6'356'766.0;      // r0 [m]
 
 // Geometric altitude of a geopotential altitude: the inverse of H = r0 z / (r0 + z).
-double geometricOf(double geopotential) {
+double geometricOf(double geopotential)
+{
     return earthRadius * geopotential / (earthRadius - geopotential);
 }
 
 // Gravity falling off with the square of the distance from the centre, as the standard's geopotential
 // assumes.
-double gravityAt(double geometricAltitude) {
+double gravityAt(double geometricAltitude)
+{
     const double ratio = earthRadius / (earthRadius + geometricAltitude);
     return standardGravity * ratio * ratio;
 }
 
 // Whether `actual` rounds to the printed table value: within half a unit of its last printed digit.
-bool agreesWithTable(double actual, const QString& printed, QString& why) {
+bool agreesWithTable(double actual, const QString& printed, QString& why)
+{
     const qsizetype e = printed.indexOf(QLatin1Char('e'), 0, Qt::CaseInsensitive);
     const QString mantissa = e < 0 ? printed : printed.left(e);
     const int exponent = e < 0 ? 0 : printed.mid(e + 1).toInt();
@@ -74,7 +77,8 @@ private slots:
     void aboveTop();
 };
 
-void TestAtmosphere::geometricTable_data() {
+void TestAtmosphere::geometricTable_data()
+{
     // The standard's Table I (geometric altitude), digits as printed there.
     QTest::addColumn<double>("altitude");
     QTest::addColumn<QString>("temperature");
@@ -147,7 +151,8 @@ void TestAtmosphere::geometricTable_data() {
                            << "1.8007e0";
 }
 
-void TestAtmosphere::geometricTable() {
+void TestAtmosphere::geometricTable()
+{
     QFETCH(double, altitude);
     QFETCH(QString, temperature);
     QFETCH(QString, pressure);
@@ -165,7 +170,8 @@ void TestAtmosphere::geometricTable() {
     ASCENT_COMPARE_TABLE(state.kinematicViscosity, kinematicViscosity);
 }
 
-void TestAtmosphere::layerBases_data() {
+void TestAtmosphere::layerBases_data()
+{
     // The defining layer bases are geopotential altitudes; their widely printed values.
     QTest::addColumn<double>("geopotential");
     QTest::addColumn<QString>("temperature");
@@ -199,7 +205,8 @@ void TestAtmosphere::layerBases_data() {
                                    << "6.958e-6";
 }
 
-void TestAtmosphere::layerBases() {
+void TestAtmosphere::layerBases()
+{
     QFETCH(double, geopotential);
     QFETCH(QString, temperature);
     QFETCH(QString, pressure);
@@ -212,7 +219,8 @@ void TestAtmosphere::layerBases() {
     ASCENT_COMPARE_TABLE(state.density, density);
 }
 
-void TestAtmosphere::geopotentialAltitude_data() {
+void TestAtmosphere::geopotentialAltitude_data()
+{
     QTest::addColumn<double>("geometric");
     QTest::addColumn<double>("geopotential");
 
@@ -223,13 +231,15 @@ void TestAtmosphere::geopotentialAltitude_data() {
     QTest::addRow("negative taken as 0") << -500.0 << 0.0;
 }
 
-void TestAtmosphere::geopotentialAltitude() {
+void TestAtmosphere::geopotentialAltitude()
+{
     QFETCH(double, geometric);
     QFETCH(double, geopotential);
     ASCENT_COMPARE_NEAR(ascent::model::geopotentialAltitude(geometric), geopotential, 1e-9);
 }
 
-void TestAtmosphere::hydrostaticIntegration_data() {
+void TestAtmosphere::hydrostaticIntegration_data()
+{
     QTest::addColumn<double>("bottom");
     QTest::addColumn<double>("top");
 
@@ -244,7 +254,8 @@ void TestAtmosphere::hydrostaticIntegration_data() {
     QTest::addRow("whole range") << 0.0 << 86000.0;
 }
 
-void TestAtmosphere::hydrostaticIntegration() {
+void TestAtmosphere::hydrostaticIntegration()
+{
     QFETCH(double, bottom);
     QFETCH(double, top);
 
@@ -272,13 +283,15 @@ void TestAtmosphere::hydrostaticIntegration() {
     ASCENT_COMPARE_NEAR(us1976(top).pressure, p, 1e-9);
 }
 
-void TestAtmosphere::idealGasAndSound_data() {
+void TestAtmosphere::idealGasAndSound_data()
+{
     QTest::addColumn<double>("altitude");
     for (double km : {0.0, 3.3, 11.0, 25.0, 40.0, 49.0, 60.0, 75.0, 79.9})
         QTest::addRow("%g km", km) << km * 1000.0;
 }
 
-void TestAtmosphere::idealGasAndSound() {
+void TestAtmosphere::idealGasAndSound()
+{
     QFETCH(double, altitude);
     // Below 80 km the molecular weight is M0: ρ = p / (R T), a = √(κ R T), ν = μ / ρ, Sutherland's μ.
     const double gasConstant = universalGasConstant / seaLevelMolarMass;
@@ -290,7 +303,8 @@ void TestAtmosphere::idealGasAndSound() {
     ASCENT_COMPARE_NEAR(s.kinematicViscosity, s.dynamicViscosity / s.density, 1e-12);
 }
 
-void TestAtmosphere::monotoneAndContinuous() {
+void TestAtmosphere::monotoneAndContinuous()
+{
     AtmosphereState previous = us1976(0.0);
     for (int metres = 50; metres <= 86000; metres += 50) {
         const AtmosphereState s = us1976(metres);
@@ -309,7 +323,8 @@ void TestAtmosphere::monotoneAndContinuous() {
     }
 }
 
-void TestAtmosphere::belowSeaLevel_data() {
+void TestAtmosphere::belowSeaLevel_data()
+{
     QTest::addColumn<double>("altitude");
     QTest::addRow("-1 m") << -1.0;
     QTest::addRow("-5 km") << -5000.0;
@@ -317,12 +332,14 @@ void TestAtmosphere::belowSeaLevel_data() {
     QTest::addRow("NaN") << std::numeric_limits<double>::quiet_NaN();
 }
 
-void TestAtmosphere::belowSeaLevel() {
+void TestAtmosphere::belowSeaLevel()
+{
     QFETCH(double, altitude);
     QCOMPARE(us1976(altitude), us1976(0.0));
 }
 
-void TestAtmosphere::aboveTop_data() {
+void TestAtmosphere::aboveTop_data()
+{
     QTest::addColumn<double>("altitude");
     QTest::addRow("86.001 km") << 86001.0;
     QTest::addRow("100 km") << 100e3;
@@ -330,7 +347,8 @@ void TestAtmosphere::aboveTop_data() {
     QTest::addRow("+inf") << std::numeric_limits<double>::infinity();
 }
 
-void TestAtmosphere::aboveTop() {
+void TestAtmosphere::aboveTop()
+{
     QFETCH(double, altitude);
     const AtmosphereState top = us1976(us1976TopAltitude);
     const AtmosphereState s = us1976(altitude);

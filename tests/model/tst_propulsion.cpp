@@ -33,7 +33,8 @@ private slots:
     void outsideDomainIsEmpty();
 };
 
-void TestPropulsion::thrustForms_data() {
+void TestPropulsion::thrustForms_data()
+{
     QTest::addColumn<double>("exhaustVelocity");
     QTest::addColumn<double>("massFlow");
     QTest::addColumn<double>("exitPressure");
@@ -48,7 +49,8 @@ void TestPropulsion::thrustForms_data() {
     }
 }
 
-void TestPropulsion::thrustForms() {
+void TestPropulsion::thrustForms()
+{
     QFETCH(double, exhaustVelocity);
     QFETCH(double, massFlow);
     QFETCH(double, exitPressure);
@@ -77,7 +79,8 @@ void TestPropulsion::thrustForms() {
     ASCENT_COMPARE_NEAR(*effective, *specificImpulseFromThrust(atAltitude, massFlow), 1e-13);
 }
 
-void TestPropulsion::thrustAgainstAltitude() {
+void TestPropulsion::thrustAgainstAltitude()
+{
     // Climbing, the thrust grows by exactly Se Δp and reaches F0 + p0 Se in vacuum.
     const RocketEngine engine{2900.0, 250.0, 70'000.0, 0.9};
     const double padThrust = seaLevelThrust(engine);
@@ -93,7 +96,8 @@ void TestPropulsion::thrustAgainstAltitude() {
     QVERIFY(barometricThrustGain(engine.nozzleExitArea, 1.1 * standardSeaLevelPressure) < 0.0);
 }
 
-void TestPropulsion::matchedNozzle() {
+void TestPropulsion::matchedNozzle()
+{
     // With pe = pa the pressure term vanishes: W_ef = W (the remark after (4.67)).
     const RocketEngine engine{3100.0, 120.0, 26'000.0, 1.4};
     QCOMPARE(*effectiveExhaustVelocity(engine, 26'000.0), 3100.0);
@@ -102,7 +106,8 @@ void TestPropulsion::matchedNozzle() {
     QVERIFY(*effectiveExhaustVelocity(engine, standardSeaLevelPressure) < 3100.0);
 }
 
-void TestPropulsion::textbookSpecificImpulse_data() {
+void TestPropulsion::textbookSpecificImpulse_data()
+{
     QTest::addColumn<double>("thrust");
     QTest::addColumn<double>("massFlow");
     QTest::addColumn<double>("isp");
@@ -112,7 +117,8 @@ void TestPropulsion::textbookSpecificImpulse_data() {
     QTest::addRow("example 4.1: 1200 m/s at 40 kg/s") << 48'000.0 << 40.0 << 1200.0;
 }
 
-void TestPropulsion::textbookSpecificImpulse() {
+void TestPropulsion::textbookSpecificImpulse()
+{
     QFETCH(double, thrust);
     QFETCH(double, massFlow);
     QFETCH(double, isp);
@@ -124,7 +130,8 @@ void TestPropulsion::textbookSpecificImpulse() {
                         1e-15);
 }
 
-void TestPropulsion::burnTime_data() {
+void TestPropulsion::burnTime_data()
+{
     QTest::addColumn<double>("isp");
     QTest::addColumn<double>("massFlow");
     QTest::addColumn<double>("launchMass");
@@ -137,7 +144,8 @@ void TestPropulsion::burnTime_data() {
     QTest::addRow("example 4.2 stage 2") << 2300.0 << 60.0 << 2160.0 << 592.0 << 26.1333;
 }
 
-void TestPropulsion::burnTime() {
+void TestPropulsion::burnTime()
+{
     QFETCH(double, isp);
     QFETCH(double, massFlow);
     QFETCH(double, launchMass);
@@ -152,7 +160,8 @@ void TestPropulsion::burnTime() {
     QVERIFY(std::abs(*duration - printed) <= 1e-4);
 }
 
-void TestPropulsion::sampledImpulse_data() {
+void TestPropulsion::sampledImpulse_data()
+{
     QTest::addColumn<std::vector<double>>("time");
     QTest::addColumn<std::vector<double>>("thrust");
     QTest::addColumn<double>("impulse");
@@ -167,14 +176,16 @@ void TestPropulsion::sampledImpulse_data() {
                                  << std::vector<double>{0.0, 5'000.0, 35'000.0, 100'000.0} << 1'000'000.0;
 }
 
-void TestPropulsion::sampledImpulse() {
+void TestPropulsion::sampledImpulse()
+{
     QFETCH(std::vector<double>, time);
     QFETCH(std::vector<double>, thrust);
     QFETCH(double, impulse);
     ASCENT_COMPARE_NEAR(totalImpulse(time, thrust), impulse, 1e-14);
 }
 
-void TestPropulsion::impulseOfSmoothCurve() {
+void TestPropulsion::impulseOfSmoothCurve()
+{
     // F(t) = F_max sin(π t / T) over one burn: I = 2 F_max T / π; the trapezoid rule converges as 1/n².
     constexpr double peak = 500'000.0;
     constexpr double duration = 60.0;
@@ -188,7 +199,8 @@ void TestPropulsion::impulseOfSmoothCurve() {
     ASCENT_COMPARE_NEAR(totalImpulse(time, thrust), 2.0 * peak * duration / std::numbers::pi, 1e-8);
 }
 
-void TestPropulsion::impulseOfShortOrUnequalSpans() {
+void TestPropulsion::impulseOfShortOrUnequalSpans()
+{
     const std::vector<double> none;
     const std::vector<double> one{5.0};
     QCOMPARE(totalImpulse(none, none), 0.0);
@@ -199,7 +211,8 @@ void TestPropulsion::impulseOfShortOrUnequalSpans() {
     QCOMPARE(totalImpulse(time, thrust), 10.0);
 }
 
-void TestPropulsion::outsideDomainIsEmpty() {
+void TestPropulsion::outsideDomainIsEmpty()
+{
     const RocketEngine stopped{3000.0, 0.0, 50'000.0, 1.0};
     QVERIFY(!effectiveExhaustVelocity(stopped, 0.0));
     QVERIFY(!specificImpulseFromThrust(1000.0, 0.0));

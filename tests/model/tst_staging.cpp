@@ -12,7 +12,8 @@
 using namespace ascent::model;
 
 namespace {
-Stage stage(double mass, double eps, double isp) {
+Stage stage(double mass, double eps, double isp)
+{
     return Stage{eps * mass, (1 - eps) * mass, isp,         std::nullopt, std::nullopt,
                  {},         std::nullopt,     std::nullopt};
 }
@@ -34,7 +35,8 @@ private Q_SLOTS:
     void sweepEqualsBuiltVehicles();
 };
 
-void TestStaging::example43Optimum() {
+void TestStaging::example43Optimum()
+{
     const Solution s = solve(textbookExample("4.3")->scenario);
     QVERIFY(s.optimalStaging);
     ASCENT_COMPARE_NEAR(s.optimalStaging->stageMasses[1], 200 * (std::sqrt(50.0) - 1), 1e-12);
@@ -46,7 +48,8 @@ void TestStaging::example43Optimum() {
     ASCENT_COMPARE_NEAR(s.idealVelocity, 6412.6651, 1e-8);
 }
 
-void TestStaging::twoStageOptimumBeatsGrid_data() {
+void TestStaging::twoStageOptimumBeatsGrid_data()
+{
     QTest::addColumn<double>("eps1");
     QTest::addColumn<double>("isp1");
     QTest::addColumn<double>("eps2");
@@ -56,7 +59,8 @@ void TestStaging::twoStageOptimumBeatsGrid_data() {
     QTest::addRow("heavy first stage") << 0.3 << 2800.0 << 0.08 << 3100.0;
 }
 
-void TestStaging::twoStageOptimumBeatsGrid() {
+void TestStaging::twoStageOptimumBeatsGrid()
+{
     QFETCH(double, eps1);
     QFETCH(double, isp1);
     QFETCH(double, eps2);
@@ -78,7 +82,8 @@ void TestStaging::twoStageOptimumBeatsGrid() {
     QVERIFY(std::abs(opt->stageMasses[1] - bestM2) < 1.0);
 }
 
-void TestStaging::threeStageOptimumBeatsGrid() {
+void TestStaging::threeStageOptimumBeatsGrid()
+{
     const Vehicle v{100.0, {stage(20000, 0.12, 2700), stage(5000, 0.1, 3200), stage(1500, 0.15, 4200)}};
     const auto opt = optimalStaging(v);
     QVERIFY(opt);
@@ -96,7 +101,8 @@ void TestStaging::threeStageOptimumBeatsGrid() {
     ASCENT_COMPARE_NEAR(idealVelocity(withStageMasses(v, opt->stageMasses)), opt->idealVelocity, 1e-12);
 }
 
-void TestStaging::optimumDropsUselessStage() {
+void TestStaging::optimumDropsUselessStage()
+{
     // A second stage with a poor engine and a heavy structure does not pay for its mass.
     const Vehicle v{10.0, {stage(900, 0.1, 4000), stage(90, 0.6, 500)}};
     const auto opt = optimalStaging(v);
@@ -105,7 +111,8 @@ void TestStaging::optimumDropsUselessStage() {
     ASCENT_COMPARE_NEAR(opt->idealVelocity, idealVelocity(4000, 1000, 10 + 0.1 * 990), 1e-12);
 }
 
-void TestStaging::singleStageEquivalent() {
+void TestStaging::singleStageEquivalent()
+{
     const Solution s = solve(textbookExample("4.3")->scenario);
     ASCENT_COMPARE_NEAR(*s.singleStageIdealVelocity, -3000 * std::log(0.2 + 0.8 * 0.02), 1e-12); // step 1 c)
     Scenario different = textbookExample("4.3")->scenario;
@@ -113,7 +120,8 @@ void TestStaging::singleStageEquivalent() {
     QVERIFY(!solve(different).singleStageIdealVelocity);
 }
 
-void TestStaging::tsiolkovskyAgainstIntegration() {
+void TestStaging::tsiolkovskyAgainstIntegration()
+{
     // Meshchersky (4.5) without external forces: m dV/dt = W ṁ; integrate over the mass.
     const double w = 2800, m0 = 5000, mf = 1400;
     const int steps = 200000;
@@ -126,7 +134,8 @@ void TestStaging::tsiolkovskyAgainstIntegration() {
     ASCENT_COMPARE_NEAR(idealVelocity(w, m0, mf), v, 1e-9);
 }
 
-void TestStaging::massRatioFromRatios() {
+void TestStaging::massRatioFromRatios()
+{
     // (4.86) against the masses themselves.
     const MassRatios r = ratiosOf({300.0, 2700.0, 150.0});
     ASCENT_COMPARE_NEAR(ascent::model::massRatioFromRatios(r.payloadRatio, r.structuralRatio), r.massRatio,
@@ -138,11 +147,13 @@ void TestStaging::massRatioFromRatios() {
     ASCENT_COMPARE_NEAR(payloadRatioFromFraction(0.02), 0.02 / 0.98, 1e-14); // (4.81)
 }
 
-void TestStaging::figure411Point() {
+void TestStaging::figure411Point()
+{
     ASCENT_COMPARE_NEAR(3000 * finalVelocityPerIsp(0.05, 0.1), 5837.73, 1e-6);
 }
 
-void TestStaging::sweepPeaksAtOptimum() {
+void TestStaging::sweepPeaksAtOptimum()
+{
     const Solution s = solve(textbookExample("4.3")->scenario);
     QCOMPARE(int(s.stagingCurve.size()), 1000);
     auto best = std::max_element(s.stagingCurve.begin(), s.stagingCurve.end(),

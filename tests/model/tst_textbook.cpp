@@ -23,7 +23,8 @@ private Q_SLOTS:
 
 namespace {
 std::optional<PrintedValue> find(const std::string& id, const std::string& symbol,
-                                 const std::string& equation) {
+                                 const std::string& equation)
+{
     const auto example = textbookExample(id);
     const TextbookCheck check = checkTextbook(id, solve(example->scenario));
     for (const PrintedValue& p : check.printed)
@@ -33,7 +34,8 @@ std::optional<PrintedValue> find(const std::string& id, const std::string& symbo
 }
 } // namespace
 
-void TestTextbook::printedValues_data() {
+void TestTextbook::printedValues_data()
+{
     QTest::addColumn<QString>("example");
     QTest::addColumn<QString>("symbol");
     QTest::addColumn<QString>("equation");
@@ -75,7 +77,8 @@ void TestTextbook::printedValues_data() {
     row("4.3 1g) existence equation", "4.3", "m̂_E + m̂_P + m̂_PL", "4.74", "1", 1.0);
 }
 
-void TestTextbook::printedValues() {
+void TestTextbook::printedValues()
+{
     QFETCH(QString, example);
     QFETCH(QString, symbol);
     QFETCH(QString, equation);
@@ -91,7 +94,8 @@ void TestTextbook::printedValues() {
     ASCENT_COMPARE_NEAR(value->computed, independent, 1e-8);
 }
 
-void TestTextbook::completedValues_data() {
+void TestTextbook::completedValues_data()
+{
     QTest::addColumn<QString>("example");
     QTest::addColumn<QString>("symbol");
     QTest::addColumn<double>("independent");
@@ -119,7 +123,8 @@ void TestTextbook::completedValues_data() {
     row("4.3", "V_f,opt", 6966.6853);
 }
 
-void TestTextbook::completedValues() {
+void TestTextbook::completedValues()
+{
     QFETCH(QString, example);
     QFETCH(QString, symbol);
     QFETCH(double, independent);
@@ -133,7 +138,8 @@ void TestTextbook::completedValues() {
     QFAIL("no such completed value");
 }
 
-void TestTextbook::everyPrintedValueIsChecked() {
+void TestTextbook::everyPrintedValueIsChecked()
+{
     // 8 values in 4.1, 13 in 4.2, 7 in 4.3: the rows above cover every one of them.
     const int expected[] = {8, 13, 7};
     int k = 0;
@@ -144,7 +150,8 @@ void TestTextbook::everyPrintedValueIsChecked() {
     }
 }
 
-void TestTextbook::agreementRule_data() {
+void TestTextbook::agreementRule_data()
+{
     QTest::addColumn<QString>("printed");
     QTest::addColumn<double>("computed");
     QTest::addColumn<bool>("agrees");
@@ -157,7 +164,8 @@ void TestTextbook::agreementRule_data() {
     QTest::addRow("one digit wrong") << "80255" << 80225.1 << false;
 }
 
-void TestTextbook::agreementRule() {
+void TestTextbook::agreementRule()
+{
     QFETCH(QString, printed);
     QFETCH(double, computed);
     QFETCH(bool, agrees);

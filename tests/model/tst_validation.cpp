@@ -23,12 +23,14 @@ private Q_SLOTS:
 };
 
 namespace {
-Scenario ex(const char* id) {
+Scenario ex(const char* id)
+{
     return textbookExample(id)->scenario;
 }
 } // namespace
 
-void TestValidation::rules_data() {
+void TestValidation::rules_data()
+{
     QTest::addColumn<Scenario>("scenario");
     QTest::addColumn<QString>("field");
     QTest::addColumn<Rule>("rule");
@@ -90,7 +92,8 @@ void TestValidation::rules_data() {
     QTest::addRow("pitch-over angle above 90°") << s << "pitch_over.flight_path_angle_deg" << Rule::AtMost;
 }
 
-void TestValidation::rules() {
+void TestValidation::rules()
+{
     QFETCH(Scenario, scenario);
     QFETCH(QString, field);
     QFETCH(Rule, rule);
@@ -100,12 +103,14 @@ void TestValidation::rules() {
     QCOMPARE(int(s.errors.front().rule), int(rule));
 }
 
-void TestValidation::examplesAreValid() {
+void TestValidation::examplesAreValid()
+{
     for (const TextbookExample& e : textbookExamples())
         QVERIFY2(solve(e.scenario).ok(), e.id.c_str());
 }
 
-void TestValidation::randomScenariosStayFinite() {
+void TestValidation::randomScenariosStayFinite()
+{
     std::mt19937_64 random(42);
     const double specials[] = {0.0,
                                -1.0,

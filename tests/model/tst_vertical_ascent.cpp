@@ -20,7 +20,8 @@ struct Flown {
 
 /// Integrates one burn with RK4 in `steps` steps: state (h, V), mass m(t) = m0 − ṁ t.
 Flown integrateBurn(double m0, double mdot, double isp, double g, double duration, Flown start,
-                    int steps = 20000) {
+                    int steps = 20000)
+{
     auto rhs = [&](double t, const std::array<double, 2>& y) {
         const double m = m0 - mdot * t;
         return std::array<double, 2>{y[1], isp * mdot / m - g}; // dh/dt = V, dV/dt = F/m − g
@@ -39,7 +40,8 @@ Flown integrateBurn(double m0, double mdot, double isp, double g, double duratio
     return {y[1], y[0]};
 }
 
-Solution solveExample(const char* id) {
+Solution solveExample(const char* id)
+{
     return solve(textbookExample(id)->scenario);
 }
 
@@ -59,13 +61,15 @@ private Q_SLOTS:
     void lossesAddUp();
 };
 
-void TestVerticalAscent::burnoutMatchesIntegration_data() {
+void TestVerticalAscent::burnoutMatchesIntegration_data()
+{
     QTest::addColumn<QString>("example");
     QTest::addRow("example 4.1") << "4.1";
     QTest::addRow("example 4.2") << "4.2";
 }
 
-void TestVerticalAscent::burnoutMatchesIntegration() {
+void TestVerticalAscent::burnoutMatchesIntegration()
+{
     QFETCH(QString, example);
     const Solution s = solveExample(qPrintable(example));
     QVERIFY(s.ok());
@@ -82,7 +86,8 @@ void TestVerticalAscent::burnoutMatchesIntegration() {
     ASCENT_COMPARE_NEAR(*s.apogeeAltitude, top.altitude, 1e-10);
 }
 
-void TestVerticalAscent::curvesMatchIntegration() {
+void TestVerticalAscent::curvesMatchIntegration()
+{
     // Every sampled point of Example 4.2's powered flight against the integration up to that time.
     const Solution s = solveExample("4.2");
     const auto& c = s.curves;
@@ -103,7 +108,8 @@ void TestVerticalAscent::curvesMatchIntegration() {
     QVERIFY(checked > 3);
 }
 
-void TestVerticalAscent::apogeeEnergyMethodEqualsClosedForm() {
+void TestVerticalAscent::apogeeEnergyMethodEqualsClosedForm()
+{
     const Solution s = solveExample("4.1");
     ASCENT_COMPARE_NEAR(*s.apogeeAltitude, *s.apogeeAltitudeClosedForm, 1e-12); // (4.110) = (4.109)
     // And from the formulas directly, for another rocket.
@@ -113,14 +119,16 @@ void TestVerticalAscent::apogeeEnergyMethodEqualsClosedForm() {
     ASCENT_COMPARE_NEAR(apogeeByEnergy(burnout, g), apogeeAltitude(isp, mu, mf, mdot, g), 1e-12);
 }
 
-void TestVerticalAscent::apogeeTimeMatchesCoasting() {
+void TestVerticalAscent::apogeeTimeMatchesCoasting()
+{
     const Solution s = solveExample("4.1");
     const StageResult& st = s.stages[0];
     ASCENT_COMPARE_NEAR(*s.apogeeTime, apogeeTime(st.isp, st.ratios.massRatio, s.g0), 1e-12); // (4.108)
     ASCENT_COMPARE_NEAR(*s.apogeeTime, 185.2776717, 1e-9);
 }
 
-void TestVerticalAscent::noGravityBurnoutIsIdealVelocity() {
+void TestVerticalAscent::noGravityBurnoutIsIdealVelocity()
+{
     Scenario sc = textbookExample("4.1")->scenario;
     sc.gravity = GravityModel::None;
     const Solution s = solve(sc);
@@ -130,7 +138,8 @@ void TestVerticalAscent::noGravityBurnoutIsIdealVelocity() {
     ASCENT_COMPARE_NEAR(*s.burnoutAltitude, flown.altitude, 1e-10);
 }
 
-void TestVerticalAscent::curvesHoldExactEvents() {
+void TestVerticalAscent::curvesHoldExactEvents()
+{
     const Solution s = solveExample("4.2");
     const auto& c = s.curves;
     QCOMPARE(c.events.size(), std::size_t(3)); // two burnouts and the apogee
@@ -148,7 +157,8 @@ void TestVerticalAscent::curvesHoldExactEvents() {
     QCOMPARE(c.phase.back(), -1);
 }
 
-void TestVerticalAscent::multiStageCodeOnOneStageEqualsSingleStageFormulas() {
+void TestVerticalAscent::multiStageCodeOnOneStageEqualsSingleStageFormulas()
+{
     const Solution s = solveExample("4.1");
     const StageResult& st = s.stages[0];
     const double mu = st.ratios.massRatio, mf = st.ratios.burnoutMass;
@@ -156,7 +166,8 @@ void TestVerticalAscent::multiStageCodeOnOneStageEqualsSingleStageFormulas() {
     ASCENT_COMPARE_NEAR(*s.burnoutAltitude, burnoutAltitude(1200, mu, mf, 40, s.g0), 1e-11); // (4.104)
 }
 
-void TestVerticalAscent::lossesAddUp() {
+void TestVerticalAscent::lossesAddUp()
+{
     for (const char* id : {"4.1", "4.2"}) {
         const Solution s = solveExample(id);
         ASCENT_COMPARE_NEAR(s.idealVelocity - *s.burnoutVelocity, s.losses->gravity + s.losses->drag, 1e-12);

@@ -33,17 +33,20 @@ private:
     QTemporaryDir m_temp;
 };
 
-void TestChartExport::initTestCase() {
+void TestChartExport::initTestCase()
+{
     ui::Language::apply(QStringLiteral("en"));
     QVERIFY(m_temp.isValid());
 }
 
-QString TestChartExport::outputDir() {
+QString TestChartExport::outputDir()
+{
     const QString keep = qEnvironmentVariable("ASCENT_TEST_OUTPUT");
     return keep.isEmpty() ? m_temp.path() : keep;
 }
 
-void TestChartExport::png_data() {
+void TestChartExport::png_data()
+{
     QTest::addColumn<QString>("example");
     QTest::addColumn<int>("kind");
     for (const char* id : {"4.1", "4.2", "4.3"})
@@ -51,7 +54,8 @@ void TestChartExport::png_data() {
             QTest::addRow("%s %s", id, qPrintable(ui::chartFileName(kind))) << QString(id) << int(kind);
 }
 
-void TestChartExport::png() {
+void TestChartExport::png()
+{
     QFETCH(QString, example);
     QFETCH(int, kind);
     const model::Solution s = model::solve(model::textbookExample(example.toStdString())->scenario);
@@ -72,7 +76,8 @@ void TestChartExport::png() {
     QVERIFY2(colours.size() > 50, qPrintable(QString::number(colours.size())));
 }
 
-void TestChartExport::svgParses() {
+void TestChartExport::svgParses()
+{
     const model::Solution s = model::solve(model::textbookExample("4.2")->scenario);
     ui::VelocityAltitudeChart chart;
     chart.setSolution(s);
@@ -87,13 +92,15 @@ void TestChartExport::svgParses() {
     QVERIFY(doc.elementsByTagName(QStringLiteral("text")).size() > 10);     // titles, ticks, labels
 }
 
-void TestChartExport::csvRoundTrips_data() {
+void TestChartExport::csvRoundTrips_data()
+{
     QTest::addColumn<QString>("language");
     QTest::addRow("English") << "en";
     QTest::addRow("Czech") << "cs";
 }
 
-void TestChartExport::csvRoundTrips() {
+void TestChartExport::csvRoundTrips()
+{
     QFETCH(QString, language);
     ui::Language::apply(language);
     const model::Solution s = model::solve(model::textbookExample("4.1")->scenario);
@@ -120,7 +127,8 @@ void TestChartExport::csvRoundTrips() {
     ui::Language::apply(QStringLiteral("en"));
 }
 
-void TestChartExport::exportAllWritesEverything() {
+void TestChartExport::exportAllWritesEverything()
+{
     const auto example = model::textbookExample("4.3");
     const model::Solution s = model::solve(example->scenario);
     QTemporaryDir dir;
@@ -133,7 +141,8 @@ void TestChartExport::exportAllWritesEverything() {
     QVERIFY(QFileInfo(dir.filePath("report.txt")).size() > 100);
 }
 
-void TestChartExport::unwritableFolderFails() {
+void TestChartExport::unwritableFolderFails()
+{
     QTemporaryDir dir;
     const QString file = dir.filePath("plain-file");
     QFile f(file);

@@ -22,7 +22,8 @@ bool saveBytes(const QString& path, const QByteArray& bytes, QString* error)
 }
 
 /// Lays the chart out at the export size without showing it on a screen.
-void layOut(SolutionChart& chart, QSize size) {
+void layOut(SolutionChart& chart, QSize size)
+{
     chart.setAttribute(Qt::WA_DontShowOnScreen, true);
     chart.resize(size);
     if (!chart.isVisible())
@@ -32,7 +33,8 @@ void layOut(SolutionChart& chart, QSize size) {
 
 } // namespace
 
-bool prepareOutputFolder(const QString& dir, QString* error) {
+bool prepareOutputFolder(const QString& dir, QString* error)
+{
     QFileInfo info(dir);
     if (info.exists() && !info.isDir()) {
         if (error)
@@ -53,7 +55,8 @@ bool prepareOutputFolder(const QString& dir, QString* error) {
     return true;
 }
 
-QString chartCsv(const SolutionChart& chart) {
+QString chartCsv(const SolutionChart& chart)
+{
     const ChartTable t = chart.table();
     QLocale locale;
     locale.setNumberOptions(QLocale::OmitGroupSeparator);
@@ -83,7 +86,8 @@ QString chartCsv(const SolutionChart& chart) {
     return out;
 }
 
-bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error) {
+bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error)
+{
     if (options.format == u"csv")
         return saveBytes(path, chartCsv(chart).toUtf8(), error);
     layOut(chart, options.size);
@@ -120,12 +124,16 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
     return saveBytes(path, bytes, error);
 }
 
-bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error) {
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error)
+{
     if (!prepareOutputFolder(dir, error))
         return false;
     const QDir folder(dir);
     for (ChartKind kind : allChartKinds()) {
         const auto chart = makeChart(kind);
+        for (const SolutionChart* from : options.viewSettingsFrom)
+            if (from && from->kind() == kind)
+                chart->copyViewSettings(*from);
         chart->setSolution(input.solution);
         if (!exportChart(*chart, folder.filePath(chartFileName(kind) + u'.' + options.format), options,
                          error))

@@ -15,26 +15,31 @@ struct Installed {
     std::unique_ptr<QTranslator> own;
     std::unique_ptr<QTranslator> qt;
 };
-Installed& installed() {
+Installed& installed()
+{
     static Installed i;
     return i;
 }
 } // namespace
 
-QStringList Language::available() {
+QStringList Language::available()
+{
     return {QStringLiteral("cs"), QStringLiteral("en")};
 }
 
-QString Language::systemDefault() {
+QString Language::systemDefault()
+{
     const QString name = QLocale::system().name().left(2);
     return available().contains(name) ? name : QStringLiteral("en");
 }
 
-QString Language::current() {
+QString Language::current()
+{
     return installed().code.isEmpty() ? QStringLiteral("en") : installed().code;
 }
 
-void Language::apply(const QString& requested) {
+void Language::apply(const QString& requested)
+{
     const QString code = available().contains(requested) ? requested : QStringLiteral("en");
     Installed& i = installed();
     if (i.own)

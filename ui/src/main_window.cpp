@@ -463,6 +463,7 @@ void MainWindow::exportChart()
     settings.setValue(QStringLiteral("export/size"), options.size);
     // Export from a fresh chart so that the window's zoom and size do not change the file.
     auto copy = makeChart(chart->kind());
+    copy->copyViewSettings(*chart);
     copy->setSolution(m_document->hasValidSolution() ? m_document->lastValidSolution()
                                                      : m_document->solution());
     QString error;
@@ -483,6 +484,7 @@ void MainWindow::exportAll()
     }
     ExportOptions options;
     options.size = QSettings().value(QStringLiteral("export/size"), QSize(1200, 800)).toSize();
+    options.viewSettingsFrom.assign(m_charts.begin(), m_charts.end());
     const ReportInput input{m_document->scenario(), m_document->solution(), m_document->exampleId(),
                             m_document->readWarnings()};
     QString error;

@@ -4,12 +4,15 @@
 
 #include <QRegularExpression>
 
+#include <cmath>
+
 namespace ascent::ui {
 
 using model::Rule;
 
 namespace {
-QString keyName(const QString& key) {
+QString keyName(const QString& key)
+{
     if (key == u"payload_mass")
         return Messages::tr("payload mass m_PL");
     if (key == u"launch_mass")
@@ -61,12 +64,20 @@ QString keyName(const QString& key) {
     return key;
 }
 
-QString number(double x) {
-    return formatSignificant(x, 6);
+/// Six significant digits at most, and no trailing zeros: "36,000", "39,226.6", "0.2".
+QString number(double x)
+{
+    if (!std::isfinite(x))
+        return formatSignificant(x, 6);
+    const double rounded = QLocale::c().toDouble(QLocale::c().toString(x, 'g', 6));
+    if (std::abs(rounded) >= 1e15 || (rounded != 0 && std::abs(rounded) < 1e-6))
+        return QLocale().toString(rounded, 'g', 6);
+    return QLocale().toString(rounded, 'f', QLocale::FloatingPointShortest);
 }
 } // namespace
 
-QString Messages::fieldName(const QString& field) {
+QString Messages::fieldName(const QString& field)
+{
     static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\]\.?([a-z_0-9]*)(.*)$)"));
     const auto m = stagePath.match(field);
     if (m.hasMatch()) {
@@ -79,7 +90,8 @@ QString Messages::fieldName(const QString& field) {
     return keyName(dot >= 0 ? field.mid(dot + 1) : field);
 }
 
-QString Messages::rule(const model::Issue& i) {
+QString Messages::rule(const model::Issue& i)
+{
     switch (i.rule) {
     case Rule::Finite:
         return tr("must be a finite number");
@@ -123,7 +135,8 @@ QString Messages::rule(const model::Issue& i) {
     return {};
 }
 
-QString Messages::describe(const model::Issue& i) {
+QString Messages::describe(const model::Issue& i)
+{
     const QString field = QString::fromStdString(i.field);
     return tr("%1 (%2): %3").arg(field, fieldName(field), rule(i));
 }

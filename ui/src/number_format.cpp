@@ -4,7 +4,8 @@
 
 namespace ascent::ui {
 
-QString formatNumber(double value, int decimals, const QLocale& locale) {
+QString formatNumber(double value, int decimals, const QLocale& locale)
+{
     if (!std::isfinite(value))
         return QStringLiteral("—");
     if (value == 0.0)
@@ -12,7 +13,8 @@ QString formatNumber(double value, int decimals, const QLocale& locale) {
     return locale.toString(value, 'f', decimals);
 }
 
-QString formatSignificant(double value, int significant, const QLocale& locale) {
+QString formatSignificant(double value, int significant, const QLocale& locale)
+{
     if (!std::isfinite(value))
         return QStringLiteral("—");
     if (value == 0.0)
@@ -24,7 +26,8 @@ QString formatSignificant(double value, int significant, const QLocale& locale) 
     return formatNumber(value, decimals, locale);
 }
 
-bool parseNumber(const QString& text, double& value, const QLocale& locale) {
+bool parseNumber(const QString& text, double& value, const QLocale& locale)
+{
     QString t = text.trimmed();
     t.remove(QChar(0x00A0)).remove(QChar(0x202F)); // grouping spaces
     bool ok = false;

@@ -2,7 +2,8 @@
 
 namespace ascent::ui {
 
-QString QuickReference::html() {
+QString QuickReference::html()
+{
     struct Row {
         const char* number;
         const char* formula; // language-neutral HTML

@@ -12,19 +12,22 @@ using namespace ascent::model;
 
 namespace {
 
-void put(QJsonObject& o, const char* key, const std::optional<double>& x) {
+void put(QJsonObject& o, const char* key, const std::optional<double>& x)
+{
     if (x)
         o.insert(QLatin1String(key), *x);
 }
 
-QJsonArray array(const std::vector<double>& xs) {
+QJsonArray array(const std::vector<double>& xs)
+{
     QJsonArray a;
     for (double x : xs)
         a.append(x);
     return a;
 }
 
-QString gravityKey(GravityModel g) {
+QString gravityKey(GravityModel g)
+{
     return g == GravityModel::None       ? QStringLiteral("none")
            : g == GravityModel::Constant ? QStringLiteral("constant")
                                          : QStringLiteral("inverse_square");
@@ -170,7 +173,8 @@ QJsonObject numericalJson(const NumericalFlight& f)
     return o;
 }
 
-QJsonObject stageJson(const StageResult& r) {
+QJsonObject stageJson(const StageResult& r)
+{
     QJsonObject o;
     o.insert(QLatin1String("launch_mass"), r.ratios.launchMass);
     o.insert(QLatin1String("burnout_mass"), r.ratios.burnoutMass);
@@ -198,7 +202,8 @@ QJsonObject stageJson(const StageResult& r) {
     return o;
 }
 
-QString erratumKey(Erratum e) {
+QString erratumKey(Erratum e)
+{
     switch (e) {
     case Erratum::None:
         return {};
@@ -211,14 +216,16 @@ QString erratumKey(Erratum e) {
 }
 
 /// Decimals to show a computed value beside a printed one: one more than printed.
-int decimalsOf(const std::string& printed) {
+int decimalsOf(const std::string& printed)
+{
     const auto dot = printed.find('.');
     return dot == std::string::npos ? 0 : int(printed.size() - dot - 1);
 }
 
 } // namespace
 
-QString Report::exampleTitle(const std::string& id) {
+QString Report::exampleTitle(const std::string& id)
+{
     if (id == "4.1")
         return tr("Example 4.1: single-stage sounding rocket, vertical ascent");
     if (id == "4.2")
@@ -228,7 +235,8 @@ QString Report::exampleTitle(const std::string& id) {
     return QString::fromStdString(id);
 }
 
-QString Report::quantityName(const std::string& key) {
+QString Report::quantityName(const std::string& key)
+{
     static const std::pair<const char*, const char*> names[] = {
         {"propellant_mass", QT_TR_NOOP("propellant mass")},
         {"burn_time", QT_TR_NOOP("burn time")},
@@ -268,14 +276,14 @@ QString Report::quantityName(const std::string& key) {
     return QString::fromStdString(key);
 }
 
-QString Report::erratumText(Erratum e) {
+QString Report::erratumText(Erratum e)
+{
     switch (e) {
     case Erratum::None:
         return {};
     case Erratum::WrongDigit:
-        return tr(
-            "Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the "
-            "80225 m of (4.109).");
+        return tr("Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the "
+                  "80225 m of (4.109).");
     case Erratum::MissingInitialVelocityTerm:
         return tr(
             "Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from "
@@ -285,7 +293,8 @@ QString Report::erratumText(Erratum e) {
     return {};
 }
 
-QJsonObject Report::json(const ReportInput& in) {
+QJsonObject Report::json(const ReportInput& in)
+{
     const Solution& s = in.solution;
     QJsonObject o;
     o.insert(QLatin1String("title"), QString::fromStdString(in.scenario.title));
@@ -373,7 +382,8 @@ QJsonObject Report::json(const ReportInput& in) {
     return o;
 }
 
-QString Report::text(const ReportInput& in) {
+QString Report::text(const ReportInput& in)
+{
     const Solution& s = in.solution;
     QString out;
     QTextStream t(&out);

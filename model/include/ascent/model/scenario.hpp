@@ -69,7 +69,8 @@ struct Stage {
     std::optional<double> nozzleExitArea;
     double stageMass() const { return emptyMass + propellantMass; }
     /// F = Isp · ṁP (4.21, 4.65), where the mass flow is known.
-    std::optional<double> thrust() const {
+    std::optional<double> thrust() const
+    {
         return massFlow ? std::optional<double>(isp * *massFlow) : std::nullopt;
     }
     bool operator==(const Stage&) const = default;

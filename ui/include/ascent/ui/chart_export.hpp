@@ -6,11 +6,16 @@
 #include <QSize>
 #include <QString>
 
+#include <vector>
+
 namespace ascent::ui {
 
 struct ExportOptions {
     QSize size{1200, 800};
     QString format = QStringLiteral("png"); ///< png | svg | csv
+    /// Charts whose view settings the exported charts of the same kind take (the window's, see
+    /// SolutionChart::copyViewSettings); none for the headless export.
+    std::vector<const SolutionChart*> viewSettingsFrom;
 };
 
 class ChartExport {

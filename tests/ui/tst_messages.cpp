@@ -1,0 +1,86 @@
+// Every broken rule in words: the field path, the quantity, the rule, the numbers; in both languages.
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/messages.hpp>
+
+#include <QTest>
+
+using namespace ascent;
+using model::Rule;
+
+Q_DECLARE_METATYPE(ascent::model::Issue)
+
+class TestMessages : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { ui::Language::apply(QStringLiteral("en")); }
+    void english_data();
+    void english();
+    void everyRuleHasWords();
+    void czech();
+    void liftOffSentence();
+};
+
+void TestMessages::english_data()
+{
+    QTest::addColumn<model::Issue>("issue");
+    QTest::addColumn<QStringList>("mustSay");
+    auto row = [](const char* name, model::Issue i, QStringList say) {
+        QTest::addRow("%s", name) << i << say;
+    };
+    row("ε", {"stages[0].structural_ratio", Rule::OpenUnitInterval, 1.2, 0},
+        {"stages[0].structural_ratio", "structural ratio ε of stage 1", "between 0 and 1", "1.2"});
+    row("negative payload", {"payload_mass", Rule::NonNegative, -5, 0},
+        {"payload_mass", "payload mass", "-5"});
+    row("zero mass flow", {"stages[1].mass_flow", Rule::Positive, 0, 0},
+        {"mass flow", "stage 2", "greater than zero"});
+    row("NaN", {"g0", Rule::Finite, 0, 0}, {"g0", "finite"});
+    row("huge", {"launch_mass", Rule::AtMost, 1e12, 1e9}, {"launch_mass", "at most"});
+    row("propellant", {"stages[0].propellant_mass", Rule::PropellantBelowStageMass, 8000, 7840},
+        {"less than the stage mass", "7,840", "8,000"});
+    row("no stages", {"stages", Rule::AtLeastOneStage, 0, 1}, {"at least one stage"});
+    row("too many", {"stages", Rule::TooManyStages, 9, 8}, {"at most 8 stages are supported"});
+    row("thrust needs mass flow", {"stages[1].mass_flow", Rule::MassFlowRequired, 0, 0}, {"thrust"});
+    row("launch mass", {"launch_mass", Rule::LaunchMassNeedsSingleStage, 5, 0}, {"single stage"});
+}
+
+void TestMessages::english()
+{
+    QFETCH(model::Issue, issue);
+    QFETCH(QStringList, mustSay);
+    const QString text = ui::Messages::describe(issue);
+    for (const QString& s : mustSay)
+        QVERIFY2(text.contains(s), qPrintable(text + QStringLiteral(" lacks ") + s));
+}
+
+void TestMessages::everyRuleHasWords()
+{
+    for (int r = int(Rule::Finite); r <= int(Rule::Increasing); ++r)
+        QVERIFY2(!ui::Messages::rule({"x", Rule(r), 1, 2}).isEmpty(), qPrintable(QString::number(r)));
+}
+
+void TestMessages::czech()
+{
+    ui::Language::apply(QStringLiteral("cs"));
+    const QString text =
+        ui::Messages::describe({"stages[0].structural_ratio", Rule::OpenUnitInterval, 1.2, 0});
+    ui::Language::apply(QStringLiteral("en"));
+    QVERIFY2(text.contains(QStringLiteral("konstrukční číslo")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("1,2")), qPrintable(text));
+    QVERIFY(text.contains(QStringLiteral("stages[0].structural_ratio")));
+}
+
+void TestMessages::liftOffSentence()
+{
+    model::Scenario s = model::textbookExample("4.1")->scenario;
+    s.stages[0].massFlow = 30.0; // 36 kN < 39.2 kN
+    const model::Solution solution = model::solve(s);
+    QVERIFY(!solution.ok());
+    const QString text = ui::Messages::describe(solution.errors.front());
+    QVERIFY2(text.contains(QStringLiteral("does not lift off: thrust 36,000 N < weight 39,226.6 N")),
+             qPrintable(text));
+}
+
+QTEST_MAIN(TestMessages)
+#include "tst_messages.moc"
