@@ -1,6 +1,5 @@
 #pragma once
-// Writing charts and reports to files: the window's Export and the headless
-// --export-charts share this.
+// Writing charts and reports to files: the window's Export and the headless --export-charts share this.
 #include "ascent/ui/charts/solution_chart.hpp"
 #include "ascent/ui/report.hpp"
 
@@ -10,29 +9,24 @@
 namespace ascent::ui {
 
 struct ExportOptions {
-  QSize size{1200, 800};
-  QString format = QStringLiteral("png"); ///< png | svg | csv
+    QSize size{1200, 800};
+    QString format = QStringLiteral("png"); ///< png | svg | csv
 };
 
 class ChartExport {
-  Q_DECLARE_TR_FUNCTIONS(ChartExport)
+    Q_DECLARE_TR_FUNCTIONS(ChartExport)
 };
 
-/// Creates the folder if needed and checks it can be written; a translated
-/// reason otherwise.
-bool prepareOutputFolder(const QString &dir, QString *error);
+/// Creates the folder if needed and checks it can be written; a translated reason otherwise.
+bool prepareOutputFolder(const QString& dir, QString* error);
 
-/// Renders the chart at the given size into `path` (PNG, SVG) or writes its
-/// data (CSV).
-bool exportChart(SolutionChart &chart, const QString &path,
-                 const ExportOptions &options, QString *error);
+/// Renders the chart at the given size into `path` (PNG, SVG) or writes its data (CSV).
+bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error);
 
-/// The chart's CSV text in the current language (Czech: ';' between fields and
-/// decimal commas).
-QString chartCsv(const SolutionChart &chart);
+/// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
+QString chartCsv(const SolutionChart& chart);
 
 /// Every chart plus report.json and report.txt into `dir`.
-bool exportAll(const ReportInput &input, const QString &dir,
-               const ExportOptions &options, QString *error);
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error);
 
 } // namespace ascent::ui
