@@ -92,12 +92,20 @@ void TestTranslations::inStepWithSources()
     QTemporaryDir dir;
     const QString copy = dir.filePath(QStringLiteral("copy.ts"));
     QVERIFY(QFile::copy(committed, copy));
-    QProcess lupdate;
     // The same project description (sources, include paths) that CMake's update_translations uses.
+    const QString project = dir.filePath(QStringLiteral("project.json"));
+    QProcess generate;
+    generate.start(QStringLiteral(ASCENT_CMAKE),
+                   {QStringLiteral("-DIN_FILE=" ASCENT_LUPDATE_PROJECT_CMAKE),
+                    QStringLiteral("-DOUT_FILE=") + project, QStringLiteral("-P"),
+                    QStringLiteral(ASCENT_LUPDATE_PROJECT_SCRIPT)});
+    QVERIFY(generate.waitForFinished(60000));
+    QCOMPARE(generate.exitCode(), 0);
+    QProcess lupdate;
+    lupdate.setProcessChannelMode(QProcess::ForwardedChannels);
     lupdate.start(QStringLiteral(ASCENT_LUPDATE),
                   {QStringLiteral("-silent"), QStringLiteral("-locations"), QStringLiteral("none"),
-                   QStringLiteral("-project"), QStringLiteral(ASCENT_LUPDATE_PROJECT), QStringLiteral("-ts"),
-                   copy});
+                   QStringLiteral("-project"), project, QStringLiteral("-ts"), copy});
     QVERIFY(lupdate.waitForFinished(120000));
     QCOMPARE(lupdate.exitCode(), 0);
     const Messages before = readTs(committed);
