@@ -1082,6 +1082,473 @@
     </message>
 </context>
 <context>
+    <name>ascent::ui::AerodynamicsChart</name>
+    <message>
+        <source>C_D = %1, C_L = %2</source>
+        <translation>C_D = %1, C_L = %2</translation>
+    </message>
+    <message>
+        <source>C_L/C_D = %1 at C_L = %2</source>
+        <translation>C_L/C_D = %1 při C_L = %2</translation>
+    </message>
+    <message>
+        <source>C_L* = √(C_D0/k) = %1, C_D* = 2 C_D0 = %2 (4.38, 4.41)</source>
+        <translation>C_L* = √(C_D0/k) = %1, C_D* = 2 C_D0 = %2 (4.38, 4.41)</translation>
+    </message>
+    <message>
+        <source>(C_L/C_D)max = C_L*/(2 C_D0) = %1 (4.43)</source>
+        <translation>(C_L/C_D)max = C_L*/(2 C_D0) = %1 (4.43)</translation>
+    </message>
+    <message>
+        <source>C_D0 = %1</source>
+        <translation>C_D0 = %1</translation>
+    </message>
+    <message>
+        <source>Analytic polar C_D = C_D0 + k C_L² (4.35) with C_D0 = %1, k = %2, and C_L/C_D (4.36)</source>
+        <translation>Analytická polára C_D = C_D0 + k C_L² (4.35) pro C_D0 = %1, k = %2 a aerodynamická jemnost C_L/C_D (4.36)</translation>
+    </message>
+    <message>
+        <source> — C_D0 and k must be numbers greater than zero</source>
+        <translation> — C_D0 a k musí být čísla větší než nula</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>součinitel odporu C_D</translation>
+    </message>
+    <message>
+        <source>lift coefficient C_L</source>
+        <translation>součinitel vztlaku C_L</translation>
+    </message>
+    <message>
+        <source>lift-to-drag ratio C_L/C_D</source>
+        <translation>aerodynamická jemnost C_L/C_D</translation>
+    </message>
+    <message>
+        <source>polar C_D(C_L) (4.35)</source>
+        <translation>polára C_D(C_L) (4.35)</translation>
+    </message>
+    <message>
+        <source>C_L/C_D (4.36)</source>
+        <translation>C_L/C_D (4.36)</translation>
+    </message>
+    <message>
+        <source>tangent from the origin, slope (C_L/C_D)max</source>
+        <translation>tečna z počátku se směrnicí (C_L/C_D)max</translation>
+    </message>
+    <message>
+        <source>C_L = C_L*</source>
+        <translation>C_L = C_L*</translation>
+    </message>
+    <message>
+        <source>optimum C_L*, C_D* (4.38, 4.41)</source>
+        <translation>optimum C_L*, C_D* (4.38, 4.41)</translation>
+    </message>
+    <message>
+        <source>(C_L/C_D)max (4.43)</source>
+        <translation>(C_L/C_D)max (4.43)</translation>
+    </message>
+    <message>
+        <source>zero-lift drag C_D0</source>
+        <translation>odpor při nulovém vztlaku C_D0</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag C_&amp;D0</source>
+        <translation>Odpor při nulovém vztlaku C_&amp;D0</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor &amp;k</source>
+        <translation>Součinitel indukovaného odporu &amp;k</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0</source>
+        <translation>Součinitel odporu při nulovém vztlaku C_D0</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</source>
+        <translation>Součinitel odporu při nulovém vztlaku C_D0 analytické poláry, větší než 0, (4.35)</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k</source>
+        <translation>Součinitel indukovaného odporu k</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</source>
+        <translation>Součinitel indukovaného odporu k analytické poláry C_D = C_D0 + k C_L², větší než 0, (4.35, 4.39)</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlightConditionsChart</name>
+    <message>
+        <source>t = %1 s, q = %2 kPa</source>
+        <translation>t = %1 s, q = %2 kPa</translation>
+    </message>
+    <message>
+        <source>t = %1 s, M = %2</source>
+        <translation>t = %1 s, M = %2</translation>
+    </message>
+    <message>
+        <source>t = %1 s, γ = %2°</source>
+        <translation>t = %1 s, γ = %2°</translation>
+    </message>
+    <message>
+        <source>q_max = %1 kPa at t = %2 s, h = %3 km</source>
+        <translation>q_max = %1 kPa při t = %2 s, h = %3 km</translation>
+    </message>
+    <message>
+        <source>on the way down: q_max = %1 kPa at h = %2 km</source>
+        <translation>při sestupu: q_max = %1 kPa ve výšce h = %2 km</translation>
+    </message>
+    <message>
+        <source>M (−1: no air)</source>
+        <translation>M (−1: bez atmosféry)</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure, Mach number and flight-path angle: %1</source>
+        <translation>Dynamický tlak, Machovo číslo a sklon dráhy letu: %1</translation>
+    </message>
+    <message>
+        <source>No atmosphere model and a vertical flight: no dynamic pressure, no Mach number, γ = 90°</source>
+        <translation>Bez modelu atmosféry a při vertikálním letu: žádný dynamický tlak, žádné Machovo číslo, γ = 90°</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ(t) (4.56); without an atmosphere model there is no q and no Mach number</source>
+        <translation>Sklon dráhy letu γ(t) (4.56); bez modelu atmosféry není dynamický tlak q ani Machovo číslo</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V² and Mach number M (4.30); vertical flight, γ = 90°</source>
+        <translation>Dynamický tlak q = ½ ρ V² a Machovo číslo M (4.30); vertikální let, γ = 90°</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V², Mach number M (4.30) and flight-path angle γ (4.56)</source>
+        <translation>Dynamický tlak q = ½ ρ V², Machovo číslo M (4.30) a sklon dráhy letu γ (4.56)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>čas t [s]</translation>
+    </message>
+    <message>
+        <source>dynamic pressure q [kPa]</source>
+        <translation>dynamický tlak q [kPa]</translation>
+    </message>
+    <message>
+        <source>Mach number M</source>
+        <translation>Machovo číslo M</translation>
+    </message>
+    <message>
+        <source>flight-path angle γ [°]</source>
+        <translation>sklon dráhy letu γ [°]</translation>
+    </message>
+    <message>
+        <source>dynamic pressure q</source>
+        <translation>dynamický tlak q</translation>
+    </message>
+    <message>
+        <source>flight-path angle γ</source>
+        <translation>sklon dráhy letu γ</translation>
+    </message>
+    <message>
+        <source>maximum dynamic pressure q_max</source>
+        <translation>maximální dynamický tlak q_max</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlightHistoryChart</name>
+    <message>
+        <source>t = %1 s, V = %2 m/s</source>
+        <translation>t = %1 s, V = %2 m/s</translation>
+    </message>
+    <message>
+        <source>t = %1 s, h = %2 km</source>
+        <translation>t = %1 s, h = %2 km</translation>
+    </message>
+    <message>
+        <source>t_f%1 = %2 s, V_f%1 = %3 m/s</source>
+        <translation>t_f%1 = %2 s, V_f%1 = %3 m/s</translation>
+    </message>
+    <message>
+        <source>closed form: V_f = %1 m/s</source>
+        <translation>analyticky: V_f = %1 m/s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at t = %2 s</source>
+        <translation>h_max = %1 km při t = %2 s</translation>
+    </message>
+    <message>
+        <source>closed form: h_max = %1 km</source>
+        <translation>analyticky: h_max = %1 km</translation>
+    </message>
+    <message>
+        <source>t [s], numerical</source>
+        <translation>t [s], numericky</translation>
+    </message>
+    <message>
+        <source>V [m/s], numerical</source>
+        <translation>V [m/s], numericky</translation>
+    </message>
+    <message>
+        <source>h [m], numerical</source>
+        <translation>h [m], numericky</translation>
+    </message>
+    <message>
+        <source>t [s], closed form</source>
+        <translation>t [s], analyticky</translation>
+    </message>
+    <message>
+        <source>V [m/s], closed form</source>
+        <translation>V [m/s], analyticky</translation>
+    </message>
+    <message>
+        <source>h [m], closed form</source>
+        <translation>h [m], analyticky</translation>
+    </message>
+    <message>
+        <source>Velocity and altitude: %1</source>
+        <translation>Rychlost a výška: %1</translation>
+    </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t), closed form only: %1</source>
+        <translation>Rychlost V(t) a výška h(t), jen analyticky: %1</translation>
+    </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)</source>
+        <translation>Rychlost V(t) a výška h(t): numericky (plně) a analyticky (čárkovaně)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>čas t [s]</translation>
+    </message>
+    <message>
+        <source>velocity V [m/s]</source>
+        <translation>rychlost V [m/s]</translation>
+    </message>
+    <message>
+        <source>altitude h [km]</source>
+        <translation>výška h [km]</translation>
+    </message>
+    <message>
+        <source>V, numerical</source>
+        <translation>V, numericky</translation>
+    </message>
+    <message>
+        <source>h, numerical</source>
+        <translation>h, numericky</translation>
+    </message>
+    <message>
+        <source>V, closed form</source>
+        <translation>V, analyticky</translation>
+    </message>
+    <message>
+        <source>h, closed form</source>
+        <translation>h, analyticky</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>dohoření</translation>
+    </message>
+    <message>
+        <source>burnout, closed form</source>
+        <translation>dohoření, analyticky</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>absolutní dostup h_max</translation>
+    </message>
+    <message>
+        <source>apogee, closed form</source>
+        <translation>dostup, analyticky</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlowRegimeChart</name>
+    <message>
+        <source>t = %1 s: %2</source>
+        <translation>t = %1 s: %2</translation>
+    </message>
+    <message>
+        <source>burnout %1</source>
+        <translation>dohoření %1. stupně</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>dohoření</translation>
+    </message>
+    <message>
+        <source>apogee</source>
+        <translation>dostup</translation>
+    </message>
+    <message>
+        <source>pitch-over</source>
+        <translation>manévr náklonu</translation>
+    </message>
+    <message>
+        <source>not defined: no atmosphere model</source>
+        <translation>nedefinováno: bez modelu atmosféry</translation>
+    </message>
+    <message>
+        <source>not defined: at rest, no air model or no reference area S</source>
+        <translation>nedefinováno: v klidu, bez modelu atmosféry nebo bez vztažné plochy S</translation>
+    </message>
+    <message>
+        <source>incompressible, M &lt; 0.5</source>
+        <translation>nestlačitelné proudění, M &lt; 0,5</translation>
+    </message>
+    <message>
+        <source>subsonic, 0.5 ≤ M &lt; 0.8</source>
+        <translation>podzvukové, 0,5 ≤ M &lt; 0,8</translation>
+    </message>
+    <message>
+        <source>transonic, 0.8 ≤ M &lt; 1.2</source>
+        <translation>transsonické, 0,8 ≤ M &lt; 1,2</translation>
+    </message>
+    <message>
+        <source>supersonic, 1.2 ≤ M &lt; 5</source>
+        <translation>nadzvukové, 1,2 ≤ M &lt; 5</translation>
+    </message>
+    <message>
+        <source>hypersonic, M ≥ 5</source>
+        <translation>hypersonické, M ≥ 5</translation>
+    </message>
+    <message>
+        <source>continuum, Kn_δ ≤ 0.01</source>
+        <translation>kontinuum, Kn_δ ≤ 0,01</translation>
+    </message>
+    <message>
+        <source>slip flow, 0.01 &lt; Kn_δ ≤ 1</source>
+        <translation>skluzové proudění, 0,01 &lt; Kn_δ ≤ 1</translation>
+    </message>
+    <message>
+        <source>free molecular flow, Kn_δ &gt; 1</source>
+        <translation>volné molekulární proudění, Kn_δ &gt; 1</translation>
+    </message>
+    <message>
+        <source>M (−1: not defined)</source>
+        <translation>M (−1: nedefinováno)</translation>
+    </message>
+    <message>
+        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</source>
+        <translation>rychlostní oblast (0 nestlačitelné, 1 podzvukové, 2 transsonické, 3 nadzvukové, 4 hypersonické, −1 nedefinováno)</translation>
+    </message>
+    <message>
+        <source>Kn_δ (−1: not defined)</source>
+        <translation>Kn_δ (−1: nedefinováno)</translation>
+    </message>
+    <message>
+        <source>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</source>
+        <translation>režim proudění (0 kontinuum, 1 skluzové, 2 molekulární, −1 nedefinováno)</translation>
+    </message>
+    <message>
+        <source>Speed band and flow regime: %1</source>
+        <translation>Rychlostní oblast a režim proudění: %1</translation>
+    </message>
+    <message>
+        <source>Speed band and flow regime: they need the US 1976 atmosphere model</source>
+        <translation>Rychlostní oblast a režim proudění: potřebují model standardní atmosféry USA 1976</translation>
+    </message>
+    <message>
+        <source>Speed band by M (4.30) and flow regime by Kn_δ (4.34) along the flight</source>
+        <translation>Rychlostní oblast podle M (4.30) a režim proudění podle Kn_δ (4.34) během letu</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>čas t [s]</translation>
+    </message>
+    <message>
+        <source>flow regime</source>
+        <translation>režim proudění</translation>
+    </message>
+    <message>
+        <source>speed band</source>
+        <translation>rychlostní oblast</translation>
+    </message>
+    <message>
+        <source>not defined</source>
+        <translation>nedefinováno</translation>
+    </message>
+    <message>
+        <source>events: burnout, pitch-over, apogee</source>
+        <translation>události: dohoření, manévr náklonu, dostup</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::LossesChart</name>
+    <message>
+        <source>%1, %2: %3 m/s</source>
+        <translation>%1, %2: %3 m/s</translation>
+    </message>
+    <message>
+        <source>0 m/s</source>
+        <translation>0 m/s</translation>
+    </message>
+    <message>
+        <source>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</source>
+        <translation>sloupec (1 ideální ΔV, 2 gravitační ΔV_G, 3 aerodynamické ΔV_D, 4 řízením ΔV_C, 5 finální V_f)</translation>
+    </message>
+    <message>
+        <source>numerical [m/s]</source>
+        <translation>numericky [m/s]</translation>
+    </message>
+    <message>
+        <source>closed form [m/s]</source>
+        <translation>analyticky [m/s]</translation>
+    </message>
+    <message>
+        <source>Velocity losses of the closed form only; %1</source>
+        <translation>Ztráty rychlosti jen z analytického řešení; %1</translation>
+    </message>
+    <message>
+        <source>Velocity losses: %1</source>
+        <translation>Ztráty rychlosti: %1</translation>
+    </message>
+    <message>
+        <source>Velocity losses: the flight ended before the final burnout</source>
+        <translation>Ztráty rychlosti: let skončil před dohořením posledního stupně</translation>
+    </message>
+    <message>
+        <source>Velocity losses: ideal ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)</source>
+        <translation>Ztráty rychlosti: ideální ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>finální rychlost V_f</translation>
+    </message>
+    <message>
+        <source>steering loss ΔV_C</source>
+        <translation>ztráty řízením ΔV_C</translation>
+    </message>
+    <message>
+        <source>drag loss ΔV_D</source>
+        <translation>aerodynamické ztráty ΔV_D</translation>
+    </message>
+    <message>
+        <source>gravity loss ΔV_G</source>
+        <translation>gravitační ztráty ΔV_G</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV</source>
+        <translation>ideální charakteristická rychlost ΔV</translation>
+    </message>
+    <message>
+        <source>velocity [m/s]</source>
+        <translation>rychlost [m/s]</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
+        <translation>numericky (4.55, 4.56); jeho ideální ΔV zahrnuje %1 m/s z tlakového tahu (4.25)</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56)</source>
+        <translation>numericky (4.55, 4.56)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical, no air (4.96–4.110)</source>
+        <translation>analyticky: vertikální let bez atmosféry (4.96–4.110)</translation>
+    </message>
+    <message>
+        <source>@value m/s</source>
+        <translation>@value m/s</translation>
+    </message>
+</context>
+<context>
     <name>ascent::ui::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -1192,10 +1659,6 @@
         <translation>Otevřít scénář</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json);;All files (*)</source>
-        <translation>Scénáře Ascent (*.json);;Všechny soubory (*)</translation>
-    </message>
-    <message>
         <source>Cannot open the scenario</source>
         <translation>Scénář nelze otevřít</translation>
     </message>
@@ -1214,10 +1677,6 @@
     <message>
         <source>Save Scenario</source>
         <translation>Uložit scénář</translation>
-    </message>
-    <message>
-        <source>Ascent scenarios (*.json)</source>
-        <translation>Scénáře Ascent (*.json)</translation>
     </message>
     <message>
         <source>Export Size</source>
@@ -1290,6 +1749,14 @@
     <message>
         <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky&apos;s equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, &quot;Active motion of space bodies. Dynamics of rocket motion&quot;, and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;Výpočty a grafy dynamiky letu rakety: hmotnostní struktura, Ciolkovského rovnice, vertikální vzlet, vícestupňové rakety.&lt;/p&gt;&lt;p&gt;Doprovází 4. kapitolu české vysokoškolské učebnice mechaniky kosmického letu „Aktivní pohyb kosmických těles. Dynamika pohybu rakety“ a používá její symboly a čísla rovnic.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json);;All files (*)</source>
+        <translation>Scénáře Ascent (*.json);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json)</source>
+        <translation>Scénáře Ascent (*.json)</translation>
     </message>
 </context>
 <context>
@@ -1883,6 +2350,138 @@
         <source>existence check: their sum is 1, (4.74)</source>
         <translation>rovnice existence: součet je 1, (4.74)</translation>
     </message>
+    <message numerus="yes">
+        <source>table (%n row(s))</source>
+        <translation>
+            <numerusform>tabulka (%n řádek)</numerusform>
+            <numerusform>tabulka (%n řádky)</numerusform>
+            <numerusform>tabulka (%n řádků)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>This stage&apos;s C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
+        <translation>Součinitel C_D tohoto stupně je tabulka v závislosti na Machově čísle ze souboru scénáře; zůstává beze změny a upravuje se v souboru.</translation>
+    </message>
+    <message>
+        <source>Change atmosphere model</source>
+        <translation>Změnit model atmosféry</translation>
+    </message>
+    <message>
+        <source>Switch the gravity turn on</source>
+        <translation>Zapnout gravitační obrat</translation>
+    </message>
+    <message>
+        <source>Switch the gravity turn off</source>
+        <translation>Vypnout gravitační obrat</translation>
+    </message>
+    <message>
+        <source>C_D</source>
+        <translation>C_D</translation>
+    </message>
+    <message>
+        <source>S (m²)</source>
+        <translation>S (m²)</translation>
+    </message>
+    <message>
+        <source>S_e (m²)</source>
+        <translation>S_e (m²)</translation>
+    </message>
+    <message>
+        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
+        <translation>Součinitel odporu C_D stupně, bezrozměrný: odpor D = C_D · ½ ρ V² S, (4.28). S vztažnou plochou a standardní atmosférou USA 1976 brzdí numericky počítaný let; prázdné pole znamená let bez odporu.</translation>
+    </message>
+    <message>
+        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
+        <translation>Vztažná plocha S stupně v m², k níž se vztahuje C_D (obvykle příčný průřez), (4.28); prázdné pole znamená let bez odporu</translation>
+    </message>
+    <message>
+        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
+        <translation>Plocha ústí trysky S_e stupně v m²: se standardní atmosférou USA 1976 tah roste s výškou, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), a zadaný tah či I_sp platí u hladiny moře; prázdné pole znamená tah nezávislý na výšce</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>součinitel odporu C_D</translation>
+    </message>
+    <message>
+        <source>reference area S in square metres</source>
+        <translation>vztažná plocha S ve čtverečních metrech</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e in square metres</source>
+        <translation>plocha ústí trysky S_e ve čtverečních metrech</translation>
+    </message>
+    <message>
+        <source>Air, drag and gravity turn (numerical flight)</source>
+        <translation>Atmosféra, odpor a gravitační obrat (numerický výpočet letu)</translation>
+    </message>
+    <message>
+        <source>A&amp;tmosphere</source>
+        <translation>A&amp;tmosféra</translation>
+    </message>
+    <message>
+        <source>Atmosphere model</source>
+        <translation>Model atmosféry</translation>
+    </message>
+    <message>
+        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
+        <translation>Model atmosféry: žádný (vakuum, jak předpokládá analytické řešení) nebo standardní atmosféra USA 1976 do 86 km, jejíž hustota, tlak a rychlost zvuku určují odpor (4.28), výškový tah (4.23) a Machovo číslo (4.30)</translation>
+    </message>
+    <message>
+        <source>none (vacuum)</source>
+        <translation>žádný (vakuum)</translation>
+    </message>
+    <message>
+        <source>US Standard Atmosphere 1976</source>
+        <translation>standardní atmosféra USA 1976</translation>
+    </message>
+    <message>
+        <source>Without an atmosphere model the drag coefficients, reference areas and nozzle exit areas below have no effect.</source>
+        <translation>Bez modelu atmosféry nemají součinitele odporu, vztažné plochy ani plochy ústí trysek níže žádný vliv.</translation>
+    </message>
+    <message>
+        <source>Gravity &amp;turn (pitch-over)</source>
+        <translation>Gravitační &amp;obrat (manévr náklonu)</translation>
+    </message>
+    <message>
+        <source>Gravity turn</source>
+        <translation>Gravitační obrat</translation>
+    </message>
+    <message>
+        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</source>
+        <translation>Gravitační obrat: vertikální let do okamžiku manévru náklonu, pak se nastaví sklon dráhy letu γ, který se dále řídí rovnicí (4.56) s tahem ve směru rychlosti (α_F = 0). Vypnuto: vertikální let.</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t (s)</source>
+        <translation>Čas manévru náklonu t (s)</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t in seconds</source>
+        <translation>Čas manévru náklonu t v sekundách</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t in s since lift-off: the flight is vertical until then</source>
+        <translation>Čas manévru náklonu t v s od vzletu: do té doby je let vertikální</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ after the pitch-over in degrees</source>
+        <translation>Sklon dráhy letu γ po manévru náklonu ve stupních</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the flight stays vertical), (4.56)</source>
+        <translation>Sklon dráhy letu γ ve stupních nastavený při manévru náklonu, větší než 0 a nejvýše 90 (90: let zůstane vertikální), (4.56)</translation>
+    </message>
+    <message>
+        <source>Drag and nozzle of each stage; the drag of the stack is that of its lowest stage:</source>
+        <translation>Odpor a tryska každého stupně; odpor sestavy určuje její nejnižší stupeň:</translation>
+    </message>
+    <message>
+        <source>Drag and nozzle of the stages</source>
+        <translation>Odpor a trysky stupňů</translation>
+    </message>
+    <message>
+        <source>Angle γ after the pitch-over (°)</source>
+        <translation>Sklon γ po manévru náklonu (°)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>
@@ -1913,6 +2512,42 @@
     <message>
         <source>t = %1 s, %2 %3</source>
         <translation>t = %1 s, %2 %3</translation>
+    </message>
+    <message>
+        <source>no flight to integrate: every stage needs its propellant mass flow ṁ_P</source>
+        <translation>není co integrovat: každý stupeň potřebuje hmotnostní tok pohonných hmot ṁ_P</translation>
+    </message>
+    <message>
+        <source>the numerical flight was not computed</source>
+        <translation>numerický výpočet letu nebyl proveden</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — neaktuální: vstup obsahuje chybu</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Flight history</source>
+        <translation>Průběh letu</translation>
+    </message>
+    <message>
+        <source>q, M and γ</source>
+        <translation>q, M a γ</translation>
+    </message>
+    <message>
+        <source>Losses</source>
+        <translation>Ztráty</translation>
+    </message>
+    <message>
+        <source>Flow regime</source>
+        <translation>Režim proudění</translation>
+    </message>
+    <message>
+        <source>Aerodynamics</source>
+        <translation>Aerodynamika</translation>
     </message>
 </context>
 <context>
@@ -1968,6 +2603,113 @@
     <message>
         <source>optimal split</source>
         <translation>optimální rozdělení</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::TrajectoryChart</name>
+    <message>
+        <source>t = %1 s, h = %2 km</source>
+        <translation>t = %1 s, h = %2 km</translation>
+    </message>
+    <message>
+        <source>x = %1 km, h = %2 km</source>
+        <translation>x = %1 km, h = %2 km</translation>
+    </message>
+    <message>
+        <source>burnout %1: h = %2 km</source>
+        <translation>dohoření %1. stupně: h = %2 km</translation>
+    </message>
+    <message>
+        <source>burnout: h = %1 km</source>
+        <translation>dohoření: h = %1 km</translation>
+    </message>
+    <message>
+        <source>pitch-over at t = %1 s</source>
+        <translation>manévr náklonu při t = %1 s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at t = %2 s</source>
+        <translation>h_max = %1 km při t = %2 s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at x = %2 km</source>
+        <translation>h_max = %1 km při x = %2 km</translation>
+    </message>
+    <message>
+        <source>impact at t = %1 s</source>
+        <translation>dopad při t = %1 s</translation>
+    </message>
+    <message>
+        <source>impact at x = %1 km, t = %2 s</source>
+        <translation>dopad při x = %1 km, t = %2 s</translation>
+    </message>
+    <message>
+        <source>closed form: h_max = %1 km</source>
+        <translation>analyticky: h_max = %1 km</translation>
+    </message>
+    <message>
+        <source>Trajectory: %1</source>
+        <translation>Trajektorie: %1</translation>
+    </message>
+    <message>
+        <source>Trajectory of the closed form: altitude h over time t (%1)</source>
+        <translation>Trajektorie z analytického řešení: výška h v závislosti na čase t (%1)</translation>
+    </message>
+    <message>
+        <source>Trajectory of a vertical flight, which has no downrange: altitude h over time t</source>
+        <translation>Trajektorie vertikálního letu bez vodorovné vzdálenosti: výška h v závislosti na čase t</translation>
+    </message>
+    <message>
+        <source>Trajectory: altitude h over downrange x (4.49, 4.50)</source>
+        <translation>Trajektorie: výška h v závislosti na vodorovné vzdálenosti x (4.49, 4.50)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>čas t [s]</translation>
+    </message>
+    <message>
+        <source>downrange x [km]</source>
+        <translation>vodorovná vzdálenost x [km]</translation>
+    </message>
+    <message>
+        <source>altitude h [km]</source>
+        <translation>výška h [km]</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56)</source>
+        <translation>numericky (4.55, 4.56)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical, no air (4.96–4.110)</source>
+        <translation>analyticky: vertikální let bez atmosféry (4.96–4.110)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical ascent, x = 0</source>
+        <translation>analyticky: vertikální vzlet, x = 0</translation>
+    </message>
+    <message>
+        <source>edge of space, h = 100 km</source>
+        <translation>hranice vesmíru, h = 100 km</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>dohoření</translation>
+    </message>
+    <message>
+        <source>pitch-over</source>
+        <translation>manévr náklonu</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>absolutní dostup h_max</translation>
+    </message>
+    <message>
+        <source>impact</source>
+        <translation>dopad</translation>
+    </message>
+    <message>
+        <source>apogee, closed form</source>
+        <translation>dostup, analyticky</translation>
     </message>
 </context>
 <context>

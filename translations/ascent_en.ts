@@ -1081,6 +1081,473 @@
     </message>
 </context>
 <context>
+    <name>ascent::ui::AerodynamicsChart</name>
+    <message>
+        <source>C_D = %1, C_L = %2</source>
+        <translation>C_D = %1, C_L = %2</translation>
+    </message>
+    <message>
+        <source>C_L/C_D = %1 at C_L = %2</source>
+        <translation>C_L/C_D = %1 at C_L = %2</translation>
+    </message>
+    <message>
+        <source>C_L* = √(C_D0/k) = %1, C_D* = 2 C_D0 = %2 (4.38, 4.41)</source>
+        <translation>C_L* = √(C_D0/k) = %1, C_D* = 2 C_D0 = %2 (4.38, 4.41)</translation>
+    </message>
+    <message>
+        <source>(C_L/C_D)max = C_L*/(2 C_D0) = %1 (4.43)</source>
+        <translation>(C_L/C_D)max = C_L*/(2 C_D0) = %1 (4.43)</translation>
+    </message>
+    <message>
+        <source>C_D0 = %1</source>
+        <translation>C_D0 = %1</translation>
+    </message>
+    <message>
+        <source>Analytic polar C_D = C_D0 + k C_L² (4.35) with C_D0 = %1, k = %2, and C_L/C_D (4.36)</source>
+        <translation>Analytic polar C_D = C_D0 + k C_L² (4.35) with C_D0 = %1, k = %2, and C_L/C_D (4.36)</translation>
+    </message>
+    <message>
+        <source> — C_D0 and k must be numbers greater than zero</source>
+        <translation> — C_D0 and k must be numbers greater than zero</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>drag coefficient C_D</translation>
+    </message>
+    <message>
+        <source>lift coefficient C_L</source>
+        <translation>lift coefficient C_L</translation>
+    </message>
+    <message>
+        <source>lift-to-drag ratio C_L/C_D</source>
+        <translation>lift-to-drag ratio C_L/C_D</translation>
+    </message>
+    <message>
+        <source>polar C_D(C_L) (4.35)</source>
+        <translation>polar C_D(C_L) (4.35)</translation>
+    </message>
+    <message>
+        <source>C_L/C_D (4.36)</source>
+        <translation>C_L/C_D (4.36)</translation>
+    </message>
+    <message>
+        <source>tangent from the origin, slope (C_L/C_D)max</source>
+        <translation>tangent from the origin, slope (C_L/C_D)max</translation>
+    </message>
+    <message>
+        <source>C_L = C_L*</source>
+        <translation>C_L = C_L*</translation>
+    </message>
+    <message>
+        <source>optimum C_L*, C_D* (4.38, 4.41)</source>
+        <translation>optimum C_L*, C_D* (4.38, 4.41)</translation>
+    </message>
+    <message>
+        <source>(C_L/C_D)max (4.43)</source>
+        <translation>(C_L/C_D)max (4.43)</translation>
+    </message>
+    <message>
+        <source>zero-lift drag C_D0</source>
+        <translation>zero-lift drag C_D0</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag C_&amp;D0</source>
+        <translation>Zero-lift drag C_&amp;D0</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor &amp;k</source>
+        <translation>Induced-drag factor &amp;k</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0</source>
+        <translation>Zero-lift drag coefficient C_D0</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</source>
+        <translation>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k</source>
+        <translation>Induced-drag factor k</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</source>
+        <translation>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlightConditionsChart</name>
+    <message>
+        <source>t = %1 s, q = %2 kPa</source>
+        <translation>t = %1 s, q = %2 kPa</translation>
+    </message>
+    <message>
+        <source>t = %1 s, M = %2</source>
+        <translation>t = %1 s, M = %2</translation>
+    </message>
+    <message>
+        <source>t = %1 s, γ = %2°</source>
+        <translation>t = %1 s, γ = %2°</translation>
+    </message>
+    <message>
+        <source>q_max = %1 kPa at t = %2 s, h = %3 km</source>
+        <translation>q_max = %1 kPa at t = %2 s, h = %3 km</translation>
+    </message>
+    <message>
+        <source>on the way down: q_max = %1 kPa at h = %2 km</source>
+        <translation>on the way down: q_max = %1 kPa at h = %2 km</translation>
+    </message>
+    <message>
+        <source>M (−1: no air)</source>
+        <translation>M (−1: no air)</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure, Mach number and flight-path angle: %1</source>
+        <translation>Dynamic pressure, Mach number and flight-path angle: %1</translation>
+    </message>
+    <message>
+        <source>No atmosphere model and a vertical flight: no dynamic pressure, no Mach number, γ = 90°</source>
+        <translation>No atmosphere model and a vertical flight: no dynamic pressure, no Mach number, γ = 90°</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ(t) (4.56); without an atmosphere model there is no q and no Mach number</source>
+        <translation>Flight-path angle γ(t) (4.56); without an atmosphere model there is no q and no Mach number</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V² and Mach number M (4.30); vertical flight, γ = 90°</source>
+        <translation>Dynamic pressure q = ½ ρ V² and Mach number M (4.30); vertical flight, γ = 90°</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V², Mach number M (4.30) and flight-path angle γ (4.56)</source>
+        <translation>Dynamic pressure q = ½ ρ V², Mach number M (4.30) and flight-path angle γ (4.56)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>time t [s]</translation>
+    </message>
+    <message>
+        <source>dynamic pressure q [kPa]</source>
+        <translation>dynamic pressure q [kPa]</translation>
+    </message>
+    <message>
+        <source>Mach number M</source>
+        <translation>Mach number M</translation>
+    </message>
+    <message>
+        <source>flight-path angle γ [°]</source>
+        <translation>flight-path angle γ [°]</translation>
+    </message>
+    <message>
+        <source>dynamic pressure q</source>
+        <translation>dynamic pressure q</translation>
+    </message>
+    <message>
+        <source>flight-path angle γ</source>
+        <translation>flight-path angle γ</translation>
+    </message>
+    <message>
+        <source>maximum dynamic pressure q_max</source>
+        <translation>maximum dynamic pressure q_max</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlightHistoryChart</name>
+    <message>
+        <source>t = %1 s, V = %2 m/s</source>
+        <translation>t = %1 s, V = %2 m/s</translation>
+    </message>
+    <message>
+        <source>t = %1 s, h = %2 km</source>
+        <translation>t = %1 s, h = %2 km</translation>
+    </message>
+    <message>
+        <source>t_f%1 = %2 s, V_f%1 = %3 m/s</source>
+        <translation>t_f%1 = %2 s, V_f%1 = %3 m/s</translation>
+    </message>
+    <message>
+        <source>closed form: V_f = %1 m/s</source>
+        <translation>closed form: V_f = %1 m/s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at t = %2 s</source>
+        <translation>h_max = %1 km at t = %2 s</translation>
+    </message>
+    <message>
+        <source>closed form: h_max = %1 km</source>
+        <translation>closed form: h_max = %1 km</translation>
+    </message>
+    <message>
+        <source>t [s], numerical</source>
+        <translation>t [s], numerical</translation>
+    </message>
+    <message>
+        <source>V [m/s], numerical</source>
+        <translation>V [m/s], numerical</translation>
+    </message>
+    <message>
+        <source>h [m], numerical</source>
+        <translation>h [m], numerical</translation>
+    </message>
+    <message>
+        <source>t [s], closed form</source>
+        <translation>t [s], closed form</translation>
+    </message>
+    <message>
+        <source>V [m/s], closed form</source>
+        <translation>V [m/s], closed form</translation>
+    </message>
+    <message>
+        <source>h [m], closed form</source>
+        <translation>h [m], closed form</translation>
+    </message>
+    <message>
+        <source>Velocity and altitude: %1</source>
+        <translation>Velocity and altitude: %1</translation>
+    </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t), closed form only: %1</source>
+        <translation>Velocity V(t) and altitude h(t), closed form only: %1</translation>
+    </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)</source>
+        <translation>Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>time t [s]</translation>
+    </message>
+    <message>
+        <source>velocity V [m/s]</source>
+        <translation>velocity V [m/s]</translation>
+    </message>
+    <message>
+        <source>altitude h [km]</source>
+        <translation>altitude h [km]</translation>
+    </message>
+    <message>
+        <source>V, numerical</source>
+        <translation>V, numerical</translation>
+    </message>
+    <message>
+        <source>h, numerical</source>
+        <translation>h, numerical</translation>
+    </message>
+    <message>
+        <source>V, closed form</source>
+        <translation>V, closed form</translation>
+    </message>
+    <message>
+        <source>h, closed form</source>
+        <translation>h, closed form</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>burnout</translation>
+    </message>
+    <message>
+        <source>burnout, closed form</source>
+        <translation>burnout, closed form</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+    <message>
+        <source>apogee, closed form</source>
+        <translation>apogee, closed form</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::FlowRegimeChart</name>
+    <message>
+        <source>t = %1 s: %2</source>
+        <translation>t = %1 s: %2</translation>
+    </message>
+    <message>
+        <source>burnout %1</source>
+        <translation>burnout %1</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>burnout</translation>
+    </message>
+    <message>
+        <source>apogee</source>
+        <translation>apogee</translation>
+    </message>
+    <message>
+        <source>pitch-over</source>
+        <translation>pitch-over</translation>
+    </message>
+    <message>
+        <source>not defined: no atmosphere model</source>
+        <translation>not defined: no atmosphere model</translation>
+    </message>
+    <message>
+        <source>not defined: at rest, no air model or no reference area S</source>
+        <translation>not defined: at rest, no air model or no reference area S</translation>
+    </message>
+    <message>
+        <source>incompressible, M &lt; 0.5</source>
+        <translation>incompressible, M &lt; 0.5</translation>
+    </message>
+    <message>
+        <source>subsonic, 0.5 ≤ M &lt; 0.8</source>
+        <translation>subsonic, 0.5 ≤ M &lt; 0.8</translation>
+    </message>
+    <message>
+        <source>transonic, 0.8 ≤ M &lt; 1.2</source>
+        <translation>transonic, 0.8 ≤ M &lt; 1.2</translation>
+    </message>
+    <message>
+        <source>supersonic, 1.2 ≤ M &lt; 5</source>
+        <translation>supersonic, 1.2 ≤ M &lt; 5</translation>
+    </message>
+    <message>
+        <source>hypersonic, M ≥ 5</source>
+        <translation>hypersonic, M ≥ 5</translation>
+    </message>
+    <message>
+        <source>continuum, Kn_δ ≤ 0.01</source>
+        <translation>continuum, Kn_δ ≤ 0.01</translation>
+    </message>
+    <message>
+        <source>slip flow, 0.01 &lt; Kn_δ ≤ 1</source>
+        <translation>slip flow, 0.01 &lt; Kn_δ ≤ 1</translation>
+    </message>
+    <message>
+        <source>free molecular flow, Kn_δ &gt; 1</source>
+        <translation>free molecular flow, Kn_δ &gt; 1</translation>
+    </message>
+    <message>
+        <source>M (−1: not defined)</source>
+        <translation>M (−1: not defined)</translation>
+    </message>
+    <message>
+        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</source>
+        <translation>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</translation>
+    </message>
+    <message>
+        <source>Kn_δ (−1: not defined)</source>
+        <translation>Kn_δ (−1: not defined)</translation>
+    </message>
+    <message>
+        <source>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</source>
+        <translation>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</translation>
+    </message>
+    <message>
+        <source>Speed band and flow regime: %1</source>
+        <translation>Speed band and flow regime: %1</translation>
+    </message>
+    <message>
+        <source>Speed band and flow regime: they need the US 1976 atmosphere model</source>
+        <translation>Speed band and flow regime: they need the US 1976 atmosphere model</translation>
+    </message>
+    <message>
+        <source>Speed band by M (4.30) and flow regime by Kn_δ (4.34) along the flight</source>
+        <translation>Speed band by M (4.30) and flow regime by Kn_δ (4.34) along the flight</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>time t [s]</translation>
+    </message>
+    <message>
+        <source>flow regime</source>
+        <translation>flow regime</translation>
+    </message>
+    <message>
+        <source>speed band</source>
+        <translation>speed band</translation>
+    </message>
+    <message>
+        <source>not defined</source>
+        <translation>not defined</translation>
+    </message>
+    <message>
+        <source>events: burnout, pitch-over, apogee</source>
+        <translation>events: burnout, pitch-over, apogee</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::LossesChart</name>
+    <message>
+        <source>%1, %2: %3 m/s</source>
+        <translation>%1, %2: %3 m/s</translation>
+    </message>
+    <message>
+        <source>0 m/s</source>
+        <translation>0 m/s</translation>
+    </message>
+    <message>
+        <source>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</source>
+        <translation>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</translation>
+    </message>
+    <message>
+        <source>numerical [m/s]</source>
+        <translation>numerical [m/s]</translation>
+    </message>
+    <message>
+        <source>closed form [m/s]</source>
+        <translation>closed form [m/s]</translation>
+    </message>
+    <message>
+        <source>Velocity losses of the closed form only; %1</source>
+        <translation>Velocity losses of the closed form only; %1</translation>
+    </message>
+    <message>
+        <source>Velocity losses: %1</source>
+        <translation>Velocity losses: %1</translation>
+    </message>
+    <message>
+        <source>Velocity losses: the flight ended before the final burnout</source>
+        <translation>Velocity losses: the flight ended before the final burnout</translation>
+    </message>
+    <message>
+        <source>Velocity losses: ideal ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)</source>
+        <translation>Velocity losses: ideal ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>burnout velocity V_f</translation>
+    </message>
+    <message>
+        <source>steering loss ΔV_C</source>
+        <translation>steering loss ΔV_C</translation>
+    </message>
+    <message>
+        <source>drag loss ΔV_D</source>
+        <translation>drag loss ΔV_D</translation>
+    </message>
+    <message>
+        <source>gravity loss ΔV_G</source>
+        <translation>gravity loss ΔV_G</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV</source>
+        <translation>ideal velocity ΔV</translation>
+    </message>
+    <message>
+        <source>velocity [m/s]</source>
+        <translation>velocity [m/s]</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
+        <translation>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56)</source>
+        <translation>numerical (4.55, 4.56)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical, no air (4.96–4.110)</source>
+        <translation>closed form: vertical, no air (4.96–4.110)</translation>
+    </message>
+    <message>
+        <source>@value m/s</source>
+        <translation>@value m/s</translation>
+    </message>
+</context>
+<context>
     <name>ascent::ui::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -1191,10 +1658,6 @@
         <translation>Open Scenario</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json);;All files (*)</source>
-        <translation>Ascent scenarios (*.json);;All files (*)</translation>
-    </message>
-    <message>
         <source>Cannot open the scenario</source>
         <translation>Cannot open the scenario</translation>
     </message>
@@ -1213,10 +1676,6 @@
     <message>
         <source>Save Scenario</source>
         <translation>Save Scenario</translation>
-    </message>
-    <message>
-        <source>Ascent scenarios (*.json)</source>
-        <translation>Ascent scenarios (*.json)</translation>
     </message>
     <message>
         <source>Export Size</source>
@@ -1289,6 +1748,14 @@
     <message>
         <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json);;All files (*)</source>
+        <translation>Ascent scenarios (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Ascent scenarios (*.json)</source>
+        <translation>Ascent scenarios (*.json)</translation>
     </message>
 </context>
 <context>
@@ -1882,6 +2349,137 @@
         <source>existence check: their sum is 1, (4.74)</source>
         <translation>existence check: their sum is 1, (4.74)</translation>
     </message>
+    <message numerus="yes">
+        <source>table (%n row(s))</source>
+        <translation>
+            <numerusform>table (%n row)</numerusform>
+            <numerusform>table (%n rows)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>This stage's C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
+        <translation>This stage's C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</translation>
+    </message>
+    <message>
+        <source>Change atmosphere model</source>
+        <translation>Change atmosphere model</translation>
+    </message>
+    <message>
+        <source>Switch the gravity turn on</source>
+        <translation>Switch the gravity turn on</translation>
+    </message>
+    <message>
+        <source>Switch the gravity turn off</source>
+        <translation>Switch the gravity turn off</translation>
+    </message>
+    <message>
+        <source>C_D</source>
+        <translation>C_D</translation>
+    </message>
+    <message>
+        <source>S (m²)</source>
+        <translation>S (m²)</translation>
+    </message>
+    <message>
+        <source>S_e (m²)</source>
+        <translation>S_e (m²)</translation>
+    </message>
+    <message>
+        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
+        <translation>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</translation>
+    </message>
+    <message>
+        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
+        <translation>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</translation>
+    </message>
+    <message>
+        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
+        <translation>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>drag coefficient C_D</translation>
+    </message>
+    <message>
+        <source>reference area S in square metres</source>
+        <translation>reference area S in square metres</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e in square metres</source>
+        <translation>nozzle exit area S_e in square metres</translation>
+    </message>
+    <message>
+        <source>Air, drag and gravity turn (numerical flight)</source>
+        <translation>Air, drag and gravity turn (numerical flight)</translation>
+    </message>
+    <message>
+        <source>A&amp;tmosphere</source>
+        <translation>A&amp;tmosphere</translation>
+    </message>
+    <message>
+        <source>Atmosphere model</source>
+        <translation>Atmosphere model</translation>
+    </message>
+    <message>
+        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
+        <translation>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</translation>
+    </message>
+    <message>
+        <source>none (vacuum)</source>
+        <translation>none (vacuum)</translation>
+    </message>
+    <message>
+        <source>US Standard Atmosphere 1976</source>
+        <translation>US Standard Atmosphere 1976</translation>
+    </message>
+    <message>
+        <source>Without an atmosphere model the drag coefficients, reference areas and nozzle exit areas below have no effect.</source>
+        <translation>Without an atmosphere model the drag coefficients, reference areas and nozzle exit areas below have no effect.</translation>
+    </message>
+    <message>
+        <source>Gravity &amp;turn (pitch-over)</source>
+        <translation>Gravity &amp;turn (pitch-over)</translation>
+    </message>
+    <message>
+        <source>Gravity turn</source>
+        <translation>Gravity turn</translation>
+    </message>
+    <message>
+        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</source>
+        <translation>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t (s)</source>
+        <translation>Pitch-over time t (s)</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t in seconds</source>
+        <translation>Pitch-over time t in seconds</translation>
+    </message>
+    <message>
+        <source>Pitch-over time t in s since lift-off: the flight is vertical until then</source>
+        <translation>Pitch-over time t in s since lift-off: the flight is vertical until then</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ after the pitch-over in degrees</source>
+        <translation>Flight-path angle γ after the pitch-over in degrees</translation>
+    </message>
+    <message>
+        <source>Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the flight stays vertical), (4.56)</source>
+        <translation>Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the flight stays vertical), (4.56)</translation>
+    </message>
+    <message>
+        <source>Drag and nozzle of each stage; the drag of the stack is that of its lowest stage:</source>
+        <translation>Drag and nozzle of each stage; the drag of the stack is that of its lowest stage:</translation>
+    </message>
+    <message>
+        <source>Drag and nozzle of the stages</source>
+        <translation>Drag and nozzle of the stages</translation>
+    </message>
+    <message>
+        <source>Angle γ after the pitch-over (°)</source>
+        <translation>Angle γ after the pitch-over (°)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>
@@ -1912,6 +2510,42 @@
     <message>
         <source>t = %1 s, %2 %3</source>
         <translation>t = %1 s, %2 %3</translation>
+    </message>
+    <message>
+        <source>no flight to integrate: every stage needs its propellant mass flow ṁ_P</source>
+        <translation>no flight to integrate: every stage needs its propellant mass flow ṁ_P</translation>
+    </message>
+    <message>
+        <source>the numerical flight was not computed</source>
+        <translation>the numerical flight was not computed</translation>
+    </message>
+    <message>
+        <source> — stale: the input has an error</source>
+        <translation> — stale: the input has an error</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajectory</translation>
+    </message>
+    <message>
+        <source>Flight history</source>
+        <translation>Flight history</translation>
+    </message>
+    <message>
+        <source>q, M and γ</source>
+        <translation>q, M and γ</translation>
+    </message>
+    <message>
+        <source>Losses</source>
+        <translation>Losses</translation>
+    </message>
+    <message>
+        <source>Flow regime</source>
+        <translation>Flow regime</translation>
+    </message>
+    <message>
+        <source>Aerodynamics</source>
+        <translation>Aerodynamics</translation>
     </message>
 </context>
 <context>
@@ -1967,6 +2601,113 @@
     <message>
         <source>optimal split</source>
         <translation>optimal split</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::TrajectoryChart</name>
+    <message>
+        <source>t = %1 s, h = %2 km</source>
+        <translation>t = %1 s, h = %2 km</translation>
+    </message>
+    <message>
+        <source>x = %1 km, h = %2 km</source>
+        <translation>x = %1 km, h = %2 km</translation>
+    </message>
+    <message>
+        <source>burnout %1: h = %2 km</source>
+        <translation>burnout %1: h = %2 km</translation>
+    </message>
+    <message>
+        <source>burnout: h = %1 km</source>
+        <translation>burnout: h = %1 km</translation>
+    </message>
+    <message>
+        <source>pitch-over at t = %1 s</source>
+        <translation>pitch-over at t = %1 s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at t = %2 s</source>
+        <translation>h_max = %1 km at t = %2 s</translation>
+    </message>
+    <message>
+        <source>h_max = %1 km at x = %2 km</source>
+        <translation>h_max = %1 km at x = %2 km</translation>
+    </message>
+    <message>
+        <source>impact at t = %1 s</source>
+        <translation>impact at t = %1 s</translation>
+    </message>
+    <message>
+        <source>impact at x = %1 km, t = %2 s</source>
+        <translation>impact at x = %1 km, t = %2 s</translation>
+    </message>
+    <message>
+        <source>closed form: h_max = %1 km</source>
+        <translation>closed form: h_max = %1 km</translation>
+    </message>
+    <message>
+        <source>Trajectory: %1</source>
+        <translation>Trajectory: %1</translation>
+    </message>
+    <message>
+        <source>Trajectory of the closed form: altitude h over time t (%1)</source>
+        <translation>Trajectory of the closed form: altitude h over time t (%1)</translation>
+    </message>
+    <message>
+        <source>Trajectory of a vertical flight, which has no downrange: altitude h over time t</source>
+        <translation>Trajectory of a vertical flight, which has no downrange: altitude h over time t</translation>
+    </message>
+    <message>
+        <source>Trajectory: altitude h over downrange x (4.49, 4.50)</source>
+        <translation>Trajectory: altitude h over downrange x (4.49, 4.50)</translation>
+    </message>
+    <message>
+        <source>time t [s]</source>
+        <translation>time t [s]</translation>
+    </message>
+    <message>
+        <source>downrange x [km]</source>
+        <translation>downrange x [km]</translation>
+    </message>
+    <message>
+        <source>altitude h [km]</source>
+        <translation>altitude h [km]</translation>
+    </message>
+    <message>
+        <source>numerical (4.55, 4.56)</source>
+        <translation>numerical (4.55, 4.56)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical, no air (4.96–4.110)</source>
+        <translation>closed form: vertical, no air (4.96–4.110)</translation>
+    </message>
+    <message>
+        <source>closed form: vertical ascent, x = 0</source>
+        <translation>closed form: vertical ascent, x = 0</translation>
+    </message>
+    <message>
+        <source>edge of space, h = 100 km</source>
+        <translation>edge of space, h = 100 km</translation>
+    </message>
+    <message>
+        <source>burnout</source>
+        <translation>burnout</translation>
+    </message>
+    <message>
+        <source>pitch-over</source>
+        <translation>pitch-over</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+    <message>
+        <source>impact</source>
+        <translation>impact</translation>
+    </message>
+    <message>
+        <source>apogee, closed form</source>
+        <translation>apogee, closed form</translation>
     </message>
 </context>
 <context>

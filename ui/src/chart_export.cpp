@@ -124,13 +124,17 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
     return saveBytes(path, bytes, error);
 }
 
-bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error)
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
+               const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
     if (!prepareOutputFolder(dir, error))
         return false;
     const QDir folder(dir);
     for (ChartKind kind : allChartKinds()) {
         const auto chart = makeChart(kind);
+        for (const SolutionChart* from : viewSettingsFrom)
+            if (from && from->kind() == kind)
+                chart->copyViewSettings(*from);
         chart->setSolution(input.solution);
         if (!exportChart(*chart, folder.filePath(chartFileName(kind) + u'.' + options.format), options,
                          error))

@@ -463,6 +463,7 @@ void MainWindow::exportChart()
     settings.setValue(QStringLiteral("export/size"), options.size);
     // Export from a fresh chart so that the window's zoom and size do not change the file.
     auto copy = makeChart(chart->kind());
+    copy->copyViewSettings(*chart);
     copy->setSolution(m_document->hasValidSolution() ? m_document->lastValidSolution()
                                                      : m_document->solution());
     QString error;
@@ -486,7 +487,7 @@ void MainWindow::exportAll()
     const ReportInput input{m_document->scenario(), m_document->solution(), m_document->exampleId(),
                             m_document->readWarnings()};
     QString error;
-    if (!ui::exportAll(input, dir, options, &error) ||
+    if (!ui::exportAll(input, dir, options, &error, {m_charts.begin(), m_charts.end()}) ||
         !m_worked->exportHtml(dir + "/worked-solution.html", &error) ||
         !m_worked->exportPdf(dir + "/worked-solution.pdf", &error))
         QMessageBox::warning(this, tr("Export failed"), error);

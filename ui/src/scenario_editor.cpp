@@ -24,6 +24,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <tuple>
 
 namespace ascent::ui {
 
@@ -35,6 +36,7 @@ namespace {
 constexpr char rowProperty[] = "ascentStageRow";
 constexpr char columnProperty[] = "ascentStageColumn";
 constexpr char invalidProperty[] = "ascentInvalid";
+constexpr char airColumnProperty[] = "ascentAirColumn";
 
 /// The dimensionless mode's launch mass. Any scale gives the same λ, ε, μ and V_f/I_sp (4.86, 4.87).
 constexpr double dimensionlessLaunchMass = 1000.0;
@@ -56,6 +58,9 @@ enum StageColumn {
     FlowColumn
 };
 constexpr int stageColumns = 6;
+
+enum AirColumn { DragColumn, ReferenceAreaColumn, NozzleExitAreaColumn };
+constexpr int airColumns = 3;
 
 enum DerivedRow {
     LaunchMassRow,
@@ -99,6 +104,12 @@ std::optional<double> StageInput::*stageMember(const QString& key)
         return &StageInput::thrust;
     if (key == u"mass_flow")
         return &StageInput::massFlow;
+    if (key == u"drag_coefficient")
+        return &StageInput::dragCoefficient;
+    if (key == u"reference_area")
+        return &StageInput::referenceArea;
+    if (key == u"nozzle_exit_area")
+        return &StageInput::nozzleExitArea;
     return nullptr;
 }
 
@@ -391,6 +402,50 @@ void ScenarioEditor::buildUi()
     });
     layout->addWidget(m_stageGroup);
 
+    // What only the numerical flight takes into account: the air, the drag, the altitude thrust, the turn.
+    m_airGroup = new QGroupBox(content);
+    auto* airForm = new QFormLayout(m_airGroup);
+    airForm->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+    m_atmosphereLabel = new QLabel(m_airGroup);
+    m_atmosphere = new QComboBox(m_airGroup);
+    m_atmosphere->addItems({QString(), QString()});
+    airForm->addRow(m_atmosphereLabel, m_atmosphere);
+    m_atmosphereLabel->setBuddy(m_atmosphere);
+    connect(m_atmosphere, &QComboBox::currentIndexChanged, this, &ScenarioEditor::atmosphereChosen);
+    m_airNote = new QLabel(m_airGroup);
+    m_airNote->setWordWrap(true);
+    m_airNote->setStyleSheet(QStringLiteral("QLabel { font-style: italic; }"));
+    airForm->addRow(m_airNote);
+    m_pitchOverBox = new QCheckBox(m_airGroup);
+    airForm->addRow(m_pitchOverBox);
+    connect(m_pitchOverBox, &QCheckBox::toggled, this, &ScenarioEditor::pitchOverToggled);
+    m_pitchTimeLabel = new QLabel(m_airGroup);
+    m_pitchTime = makeNumberEdit(m_airGroup);
+    airForm->addRow(m_pitchTimeLabel, m_pitchTime);
+    m_pitchTimeLabel->setBuddy(m_pitchTime);
+    connectTopField(m_pitchTime, QStringLiteral("pitch_over.time"));
+    m_pitchAngleLabel = new QLabel(m_airGroup);
+    m_pitchAngle = makeNumberEdit(m_airGroup);
+    airForm->addRow(m_pitchAngleLabel, m_pitchAngle);
+    m_pitchAngleLabel->setBuddy(m_pitchAngle);
+    connectTopField(m_pitchAngle, QStringLiteral("pitch_over.flight_path_angle_deg"));
+    m_airTableLabel = new QLabel(m_airGroup);
+    m_airTableLabel->setWordWrap(true);
+    airForm->addRow(m_airTableLabel);
+    m_airTable = new QTableWidget(0, airColumns, m_airGroup);
+    m_airTable->setSelectionMode(QAbstractItemView::NoSelection);
+    m_airTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_airTable->setTabKeyNavigation(false);
+    m_airTable->setFocusPolicy(Qt::NoFocus);
+    m_airTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_airTable->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    m_airTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_airTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_airTable->horizontalHeader()->setStretchLastSection(true);
+    m_airTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    airForm->addRow(m_airTable);
+    layout->addWidget(m_airGroup);
+
     // What follows from the input, read-only.
     m_derivedGroup = new QGroupBox(content);
     auto* derivedLayout = new QVBoxLayout(m_derivedGroup);
@@ -451,6 +506,22 @@ void ScenarioEditor::createRow(int row)
                 [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
+    r.dragCoefficient = makeNumberEdit(nullptr);
+    r.referenceArea = makeNumberEdit(nullptr);
+    r.nozzleExitArea = makeNumberEdit(nullptr);
+    const std::tuple<QLineEdit*, int, Slot> airCells[] = {
+        {r.dragCoefficient, DragColumn, Slot::DragCoefficient},
+        {r.referenceArea, ReferenceAreaColumn, Slot::ReferenceArea},
+        {r.nozzleExitArea, NozzleExitAreaColumn, Slot::NozzleExitArea}};
+    for (const auto& [edit, column, slot] : airCells) {
+        edit->setProperty(rowProperty, row);
+        edit->setProperty(airColumnProperty, column);
+        edit->installEventFilter(this);
+        m_airTable->setCellWidget(row, column, edit);
+        connect(edit, &QLineEdit::textEdited, this,
+                [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
+        connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+    }
     connect(r.massForm, &QComboBox::currentIndexChanged, this,
             [this, row](int i) { massFormChosen(row, i); });
     connect(r.propulsion, &QComboBox::currentIndexChanged, this,
@@ -474,11 +545,18 @@ void ScenarioEditor::ensureRowCount(int count)
                     m_parseErrors.remove(w);
                     m_baseToolTips.remove(w);
                 }
+            for (int c = 0; c < airColumns; ++c)
+                if (QWidget* w = m_airTable->cellWidget(row, c)) {
+                    m_parseErrors.remove(w);
+                    m_baseToolTips.remove(w);
+                }
         }
         m_rows.resize(std::size_t(count));
         m_stageTable->setRowCount(count);
+        m_airTable->setRowCount(count);
     } else {
         m_stageTable->setRowCount(count);
+        m_airTable->setRowCount(count);
         m_rows.resize(std::size_t(count));
         for (int row = old; row < count; ++row)
             createRow(row);
@@ -494,7 +572,11 @@ void ScenarioEditor::updateTabOrder()
     for (const StageRow& r : m_rows)
         chain.insert(chain.end(),
                      {r.massForm, r.firstMass, r.secondMass, r.propulsion, r.propulsionValue, r.massFlow});
-    chain.insert(chain.end(), {m_add, m_remove, m_up, m_down, m_derivedTable});
+    chain.insert(chain.end(),
+                 {m_add, m_remove, m_up, m_down, m_atmosphere, m_pitchOverBox, m_pitchTime, m_pitchAngle});
+    for (const StageRow& r : m_rows)
+        chain.insert(chain.end(), {r.dragCoefficient, r.referenceArea, r.nozzleExitArea});
+    chain.push_back(m_derivedTable);
     for (std::size_t i = 1; i < chain.size(); ++i)
         setTabOrder(chain[i - 1], chain[i]);
 }
@@ -548,6 +630,7 @@ void ScenarioEditor::refresh(bool force)
     m_dimensionlessGroup->setVisible(m_dimensionless);
     m_vehicleGroup->setVisible(!m_dimensionless);
     m_stageGroup->setVisible(!m_dimensionless);
+    m_airGroup->setVisible(!m_dimensionless);
 
     if (force || m_title->text() != QString::fromStdString(s.title))
         m_title->setText(QString::fromStdString(s.title));
@@ -558,6 +641,24 @@ void ScenarioEditor::refresh(bool force)
     setBlockedIndex(m_gravity, int(s.gravity));
     m_radius->setEnabled(s.gravity == model::GravityModel::InverseSquare);
     m_g0->setEnabled(s.gravity != model::GravityModel::None);
+
+    setBlockedIndex(m_atmosphere, int(s.atmosphere));
+    m_airNote->setVisible(s.atmosphere == model::AtmosphereModel::None);
+    {
+        const QSignalBlocker blocker(m_pitchOverBox);
+        m_pitchOverBox->setChecked(s.pitchOver.has_value());
+    }
+    if (s.pitchOver)
+        m_lastPitchOver = *s.pitchOver;
+    // Switched off, the fields keep showing the turn that switching on would bring back.
+    setFieldText(m_pitchTime, m_lastPitchOver.time, force || !s.pitchOver);
+    setFieldText(m_pitchAngle, m_lastPitchOver.flightPathAngleDeg, force || !s.pitchOver);
+    m_pitchTime->setEnabled(s.pitchOver.has_value());
+    m_pitchAngle->setEnabled(s.pitchOver.has_value());
+    if (!s.pitchOver) {
+        setParseError(m_pitchTime, QStringLiteral("pitch_over.time"), false);
+        setParseError(m_pitchAngle, QStringLiteral("pitch_over.flight_path_angle_deg"), false);
+    }
 
     if (m_dimensionless) {
         const StageInput& in = s.stages[0];
@@ -577,6 +678,7 @@ void ScenarioEditor::refresh(bool force)
     m_down->setEnabled(selected >= 0 && selected + 1 < int(s.stages.size()));
     m_add->setEnabled(int(s.stages.size()) < model::maxStages);
     fitHeight(m_stageTable);
+    fitHeight(m_airTable);
     m_updating = false;
 }
 
@@ -598,6 +700,43 @@ void ScenarioEditor::updateRow(int row, bool force)
     setFieldText(r.secondMass, in.*stageMember(QLatin1String(keys.second)), changed);
     setFieldText(r.propulsionValue, in.*stageMember(QLatin1String(propulsionKey(propulsion))), changed);
     setFieldText(r.massFlow, in.massFlow, force);
+    setFieldText(r.referenceArea, in.referenceArea, force);
+    setFieldText(r.nozzleExitArea, in.nozzleExitArea, force);
+    // A C_D(M) table comes from the file and stays as it is: the cell says so and cannot be edited.
+    const bool table = !in.dragTable.empty();
+    if (table) {
+        const QString text = tr("table (%n row(s))", nullptr, int(in.dragTable.size()));
+        if (r.dragCoefficient->text() != text)
+            r.dragCoefficient->setText(text);
+        m_parseErrors.remove(r.dragCoefficient);
+    } else {
+        setFieldText(r.dragCoefficient, in.dragCoefficient, force || r.shownDragTable);
+    }
+    r.dragCoefficient->setReadOnly(table);
+    if (force || table != r.shownDragTable) {
+        const QString tip = table
+                                ? tooltipForKey(QStringLiteral("drag_coefficient")) + QStringLiteral("\n\n") +
+                                      tr("This stage's C_D is a table over the Mach number from the scenario "
+                                         "file; it is kept as it is and edited in the file.")
+                                : tooltipForKey(QStringLiteral("drag_coefficient"));
+        m_baseToolTips[r.dragCoefficient] = tip;
+        r.dragCoefficient->setToolTip(tip);
+        r.shownDragTable = table;
+    }
+    if (force) {
+        const std::pair<QLineEdit*, const char*> air[] = {{r.dragCoefficient, "drag_coefficient"},
+                                                          {r.referenceArea, "reference_area"},
+                                                          {r.nozzleExitArea, "nozzle_exit_area"}};
+        for (const auto& [edit, key] : air) {
+            const QString k = QLatin1String(key);
+            if (edit != r.dragCoefficient) {
+                m_baseToolTips[edit] = tooltipForKey(k);
+                edit->setToolTip(tooltipForKey(k));
+            }
+            edit->setAccessibleName(accessibleNameForKey(k, row + 1));
+            edit->setPlaceholderText(tr("none"));
+        }
+    }
     if (changed) {
         const QString keyList[] = {QLatin1String(keys.first), QLatin1String(keys.second),
                                    QLatin1String(propulsionKey(propulsion)), QStringLiteral("mass_flow")};
@@ -647,6 +786,10 @@ void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const
                 s.g0 = *v;
             else if (field == u"earth_radius")
                 s.earthRadius = *v;
+            else if (field == u"pitch_over.time" && s.pitchOver)
+                s.pitchOver->time = *v;
+            else if (field == u"pitch_over.flight_path_angle_deg" && s.pitchOver)
+                s.pitchOver->flightPathAngleDeg = *v;
         },
         tr("Edit %1").arg(Messages::fieldName(field)));
 }
@@ -663,6 +806,12 @@ QString ScenarioEditor::stageKey(int row, Slot slot) const
         return QLatin1String(propulsionKey(r.propulsionKind));
     case Slot::MassFlow:
         return QStringLiteral("mass_flow");
+    case Slot::DragCoefficient:
+        return QStringLiteral("drag_coefficient");
+    case Slot::ReferenceArea:
+        return QStringLiteral("reference_area");
+    case Slot::NozzleExitArea:
+        return QStringLiteral("nozzle_exit_area");
     }
     return {};
 }
@@ -675,7 +824,12 @@ void ScenarioEditor::stageFieldEdited(int row, Slot slot, const QString& text)
     QLineEdit* edit = slot == Slot::FirstMass         ? r.firstMass
                       : slot == Slot::SecondMass      ? r.secondMass
                       : slot == Slot::PropulsionValue ? r.propulsionValue
-                                                      : r.massFlow;
+                      : slot == Slot::MassFlow        ? r.massFlow
+                      : slot == Slot::DragCoefficient ? r.dragCoefficient
+                      : slot == Slot::ReferenceArea   ? r.referenceArea
+                                                      : r.nozzleExitArea;
+    if (edit->isReadOnly())
+        return;
     const QString key = stageKey(row, slot);
     const QString field = fieldPath(row, key);
     double value = 0.0;
@@ -797,6 +951,27 @@ void ScenarioEditor::gravityChosen(int index)
     Scenario s = m_document->scenario();
     s.gravity = model::GravityModel(index);
     m_document->setScenario(s, tr("Change gravity model"));
+}
+
+void ScenarioEditor::atmosphereChosen(int index)
+{
+    if (m_updating)
+        return;
+    Scenario s = m_document->scenario();
+    s.atmosphere = model::AtmosphereModel(index);
+    m_document->setScenario(s, tr("Change atmosphere model"));
+}
+
+void ScenarioEditor::pitchOverToggled(bool on)
+{
+    if (m_updating)
+        return;
+    Scenario s = m_document->scenario();
+    if (on)
+        s.pitchOver = m_lastPitchOver;
+    else
+        s.pitchOver.reset();
+    m_document->setScenario(s, on ? tr("Switch the gravity turn on") : tr("Switch the gravity turn off"));
 }
 
 void ScenarioEditor::setDimensionless(bool on)
@@ -1020,7 +1195,9 @@ void ScenarioEditor::markInvalid(QWidget* widget, const QString& message)
         return;
     if (!widget->property(invalidProperty).toBool()) {
         widget->setProperty(invalidProperty, true);
-        const char* type = qobject_cast<QComboBox*>(widget) ? "QComboBox" : "QLineEdit";
+        const char* type = qobject_cast<QComboBox*>(widget)   ? "QComboBox"
+                           : qobject_cast<QCheckBox*>(widget) ? "QCheckBox"
+                                                              : "QLineEdit";
         widget->setStyleSheet(
             QStringLiteral("%1 { border: 2px solid #c62828; background-color: #fdecea; color: #000000; }")
                 .arg(QLatin1String(type)));
@@ -1113,6 +1290,14 @@ QWidget* ScenarioEditor::fieldWidget(const QString& field) const
         return m_g0;
     if (field == u"earth_radius")
         return m_radius;
+    if (field == u"atmosphere")
+        return m_atmosphere;
+    if (field == u"pitch_over")
+        return m_pitchOverBox;
+    if (field == u"pitch_over.time")
+        return m_pitchTime;
+    if (field == u"pitch_over.flight_path_angle_deg")
+        return m_pitchAngle;
     static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\](?:\.([a-z_0-9]+))?)"));
     const auto m = stagePath.match(field);
     if (!m.hasMatch())
@@ -1131,6 +1316,12 @@ QWidget* ScenarioEditor::fieldWidget(const QString& field) const
         return r.propulsionValue;
     if (key == u"mass_flow")
         return r.massFlow;
+    if (key == u"drag_coefficient") // the number, or a row of the table: "drag_coefficient[2][1]"
+        return r.dragCoefficient;
+    if (key == u"reference_area")
+        return r.referenceArea;
+    if (key == u"nozzle_exit_area")
+        return r.nozzleExitArea;
     if (isPropulsionKey(key))
         return r.propulsion;
     if (key.isEmpty() || isMassKey(key))
@@ -1164,6 +1355,12 @@ QString ScenarioEditor::headerForKey(const QString& key) const
         return tr("F (N)");
     if (key == u"mass_flow")
         return tr("ṁ_P (kg/s)");
+    if (key == u"drag_coefficient")
+        return tr("C_D");
+    if (key == u"reference_area")
+        return tr("S (m²)");
+    if (key == u"nozzle_exit_area")
+        return tr("S_e (m²)");
     return key;
 }
 
@@ -1187,6 +1384,18 @@ QString ScenarioEditor::tooltipForKey(const QString& key) const
         return tr(
             "Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
             "empty for the ideal velocity only.");
+    if (key == u"drag_coefficient")
+        return tr(
+            "Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the "
+            "reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.");
+    if (key == u"reference_area")
+        return tr("Reference area S of the stage in m², the area C_D refers to (usually the cross-section), "
+                  "(4.28); empty for no drag");
+    if (key == u"nozzle_exit_area")
+        return tr(
+            "Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with "
+            "altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the "
+            "sea-level one; empty for a thrust that does not depend on altitude");
     return {};
 }
 
@@ -1209,6 +1418,12 @@ QString ScenarioEditor::accessibleNameForKey(const QString& key, int stage) cons
         name = tr("thrust F in newtons");
     else if (key == u"mass_flow")
         name = tr("propellant mass flow ṁ_P in kilograms per second");
+    else if (key == u"drag_coefficient")
+        name = tr("drag coefficient C_D");
+    else if (key == u"reference_area")
+        name = tr("reference area S in square metres");
+    else if (key == u"nozzle_exit_area")
+        name = tr("nozzle exit area S_e in square metres");
     return tr("Stage %1: %2").arg(stage).arg(name);
 }
 
@@ -1294,6 +1509,41 @@ void ScenarioEditor::retranslateUi()
     describe(m_down, tr("Move stage up the stack"),
              tr("Moves the selected stage one place higher: it fires one stage later"));
 
+    m_airGroup->setTitle(tr("Air, drag and gravity turn (numerical flight)"));
+    m_atmosphereLabel->setText(tr("A&tmosphere"));
+    describe(
+        m_atmosphere, tr("Atmosphere model"),
+        tr("Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 "
+           "up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude "
+           "thrust (4.23) and the Mach number (4.30)"));
+    m_atmosphere->setItemText(int(model::AtmosphereModel::None), tr("none (vacuum)"));
+    m_atmosphere->setItemText(int(model::AtmosphereModel::Us1976), tr("US Standard Atmosphere 1976"));
+    m_airNote->setText(
+        tr("Without an atmosphere model the drag coefficients, reference areas and nozzle exit "
+           "areas below have no effect."));
+    m_pitchOverBox->setText(tr("Gravity &turn (pitch-over)"));
+    describe(m_pitchOverBox, tr("Gravity turn"),
+             tr("Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and "
+                "follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight."));
+    m_pitchTimeLabel->setText(tr("Pitch-over time t (s)"));
+    describe(m_pitchTime, tr("Pitch-over time t in seconds"),
+             tr("Pitch-over time t in s since lift-off: the flight is vertical until then"));
+    m_pitchAngleLabel->setText(tr("Angle γ after the pitch-over (°)"));
+    describe(m_pitchAngle, tr("Flight-path angle γ after the pitch-over in degrees"),
+             tr("Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the "
+                "flight stays "
+                "vertical), (4.56)"));
+    m_airTableLabel->setText(tr("Drag and nozzle of each stage; the drag of the stack is that of its lowest "
+                                "stage:"));
+    m_airTable->setHorizontalHeaderLabels({headerForKey(QStringLiteral("drag_coefficient")),
+                                           headerForKey(QStringLiteral("reference_area")),
+                                           headerForKey(QStringLiteral("nozzle_exit_area"))});
+    m_airTable->setAccessibleName(tr("Drag and nozzle of the stages"));
+    QStringList airRowNames;
+    for (int row = 0; row < int(m_rows.size()); ++row)
+        airRowNames << QString::number(row + 1);
+    m_airTable->setVerticalHeaderLabels(airRowNames);
+
     m_derivedGroup->setTitle(tr("Derived from the input"));
     m_derivedTable->setAccessibleName(tr("Numbers derived from the input"));
     m_derivedTable->setToolTip(tr("Computed by the model from the input; read-only"));
@@ -1350,6 +1600,9 @@ bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
         const QVariant column = watched->property(columnProperty);
         if (row.isValid() && column.isValid() && row.toInt() < m_stageTable->rowCount())
             m_stageTable->setCurrentCell(row.toInt(), column.toInt());
+        const QVariant air = watched->property(airColumnProperty);
+        if (row.isValid() && air.isValid() && row.toInt() < m_airTable->rowCount())
+            m_airTable->setCurrentCell(row.toInt(), air.toInt());
     }
     return QWidget::eventFilter(watched, event);
 }

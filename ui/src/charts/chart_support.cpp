@@ -1,6 +1,11 @@
 #include "chart_support.hpp"
 
+#include "ascent/ui/charts/solution_chart.hpp"
+
 #include <QCursor>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QPen>
 #include <QToolTip>
 
 #include <algorithm>
@@ -22,13 +27,14 @@ void Annotations::clear()
     m_items.clear();
 }
 
-void Annotations::add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side)
+void Annotations::add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side,
+                      const QColor& colour)
 {
     auto* item = new QGraphicsSimpleTextItem(text, m_chart);
     QFont f = item->font();
     f.setPointSizeF(f.pointSizeF() * 0.95);
     item->setFont(f);
-    item->setBrush(m_chart->titleBrush());
+    item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
     m_items.push_back({item, value, series, side});
     for (QAbstractAxis* axis : series->attachedAxes())
@@ -40,23 +46,47 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
 void Annotations::reposition()
 {
     const QRectF area = m_chart->plotArea();
+    std::vector<QRectF> placed;
     for (Item& i : m_items) {
         if (!i.series)
             continue;
         const QPointF at = m_chart->mapToPosition(i.value, i.series);
         const QRectF box = i.text->boundingRect();
         QPointF pos = at + QPointF(8, -box.height() - 2);
-        if (i.side & Qt::AlignLeft)
+        // Left or right of the point as asked, unless the label fits only on the other side.
+        const bool left = (i.side & Qt::AlignLeft) ? at.x() - box.width() - 8 >= area.left() + 2
+                                                   : at.x() + 8 + box.width() > area.right() - 2 &&
+                                                         at.x() - box.width() - 8 >= area.left() + 2;
+        if (left)
             pos.setX(at.x() - box.width() - 8);
         if (i.side & Qt::AlignBottom)
             pos.setY(at.y() + 4);
         // Keep the label inside the plot area.
+        const double top = area.top() + 2, bottom = std::max(top, area.bottom() - box.height() - 2);
         pos.setX(
             std::clamp(pos.x(), area.left() + 2, std::max(area.left() + 2, area.right() - box.width() - 2)));
-        pos.setY(
-            std::clamp(pos.y(), area.top() + 2, std::max(area.top() + 2, area.bottom() - box.height() - 2)));
+        pos.setY(std::clamp(pos.y(), top, bottom));
+        const bool visible = area.adjusted(-1, -1, 1, 1).contains(at);
+        // A label that would cover one already placed moves a line away from its point, up for a label above
+        // the point, down for one below; at the plot's edge the other way.
+        if (visible) {
+            const double step = (box.height() + 1) * ((i.side & Qt::AlignBottom) ? 1.0 : -1.0);
+            const QPointF start = pos;
+            auto covers = [&](QPointF p) {
+                const QRectF r(p, box.size());
+                return std::any_of(placed.begin(), placed.end(),
+                                   [&](const QRectF& q) { return q.intersects(r); });
+            };
+            for (int tries = 0; tries < 12 && covers(pos); ++tries) {
+                const double y = start.y() + step * ((tries / 2) + 1) * ((tries % 2) ? -1.0 : 1.0);
+                pos.setY(std::clamp(y, top, bottom));
+            }
+            if (covers(pos))
+                pos = start;
+            placed.emplace_back(pos, box.size());
+        }
         i.text->setPos(pos);
-        i.text->setVisible(area.adjusted(-1, -1, 1, 1).contains(at));
+        i.text->setVisible(visible);
     }
 }
 
@@ -102,6 +132,62 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
 void setPoints(QXYSeries* series, const QList<QPointF>& points)
 {
     series->replace(points);
+}
+
+QLineSeries* addLine(QChart* chart, QAbstractAxis* x, QAbstractAxis* y, QColor color, double width,
+                     Qt::PenStyle style)
+{
+    auto* s = new QLineSeries;
+    QPen pen(color);
+    pen.setWidthF(width);
+    pen.setStyle(style);
+    s->setPen(pen);
+    chart->addSeries(s);
+    s->attachAxis(x);
+    s->attachAxis(y);
+    return s;
+}
+
+QScatterSeries* addMarkers(QChart* chart, QAbstractAxis* x, QAbstractAxis* y,
+                           QScatterSeries::MarkerShape shape, double size, QColor color)
+{
+    auto* s = new QScatterSeries;
+    s->setMarkerShape(shape);
+    s->setMarkerSize(size);
+    s->setColor(color);
+    s->setBorderColor(Qt::black);
+    chart->addSeries(s);
+    s->attachAxis(x);
+    s->attachAxis(y);
+    return s;
+}
+
+void showSeries(QChart* chart, QAbstractSeries* series, bool visible, bool inLegend)
+{
+    series->setVisible(visible);
+    for (QLegendMarker* m : chart->legend()->markers(series))
+        m->setVisible(visible && inLegend);
+}
+
+void colourAxis(QAbstractAxis* axis, QColor color)
+{
+    axis->setProperty("ascentOwnColour", true);
+    axis->setLinePenColor(color);
+    axis->setLabelsColor(color);
+}
+
+QString noNumericalFlightReason(const model::Solution& solution)
+{
+    if (solution.numerical)
+        return {};
+    if (!solution.timed)
+        return SolutionChart::tr("no flight to integrate: every stage needs its propellant mass flow ṁ_P");
+    return SolutionChart::tr("the numerical flight was not computed");
+}
+
+QString staleSuffix()
+{
+    return SolutionChart::tr(" — stale: the input has an error");
 }
 
 } // namespace ascent::ui

@@ -1,10 +1,14 @@
 #pragma once
 // Pieces the charts share: labelled markers that follow zoom and resize, hover tooltips, axis set-up.
+#include <ascent/model/solution.hpp>
+
 #include <QAbstractSeries>
 #include <QChart>
 #include <QGraphicsSimpleTextItem>
+#include <QLineSeries>
 #include <QObject>
 #include <QPointer>
+#include <QScatterSeries>
 #include <QValueAxis>
 #include <QXYSeries>
 
@@ -18,8 +22,9 @@ class Annotations : public QObject {
 public:
     explicit Annotations(QChart* chart);
     void clear();
-    void add(QPointF value, QAbstractSeries* series, const QString& text,
-             Qt::Alignment side = Qt::AlignRight);
+    /// A label beside the point; `colour` where it stands on a coloured area (the title's colour otherwise).
+    void add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side = Qt::AlignRight,
+             const QColor& colour = QColor());
     void reposition();
 
 private:
@@ -41,5 +46,26 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 
 /// Replaces the points of a series in one go (no per-point signals).
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
+
+/// A line series added to the chart and attached to the two axes.
+QLineSeries* addLine(QChart* chart, QAbstractAxis* x, QAbstractAxis* y, QColor color, double width,
+                     Qt::PenStyle style = Qt::SolidLine);
+
+/// A marker series (burnout, apogee …) added to the chart and attached to the two axes.
+QScatterSeries* addMarkers(QChart* chart, QAbstractAxis* x, QAbstractAxis* y,
+                           QScatterSeries::MarkerShape shape, double size, QColor color);
+
+/// Shows or hides a series together with its legend entry; `inLegend` false keeps it out of the legend (a
+/// marker that has a label of its own).
+void showSeries(QChart* chart, QAbstractSeries* series, bool visible, bool inLegend = true);
+
+/// Colours an axis like the series it belongs to; applyPalette() then leaves it so.
+void colourAxis(QAbstractAxis* axis, QColor color);
+
+/// Why a solution has no numerical flight to draw (translated); empty where it has one.
+QString noNumericalFlightReason(const model::Solution& solution);
+
+/// " — stale: the input has an error", translated, for a title.
+QString staleSuffix();
 
 } // namespace ascent::ui

@@ -1,8 +1,14 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 
+#include "ascent/ui/charts/aerodynamics_chart.hpp"
+#include "ascent/ui/charts/flight_conditions_chart.hpp"
+#include "ascent/ui/charts/flight_history_chart.hpp"
+#include "ascent/ui/charts/flow_regime_chart.hpp"
+#include "ascent/ui/charts/losses_chart.hpp"
 #include "ascent/ui/charts/mass_budget_chart.hpp"
 #include "ascent/ui/charts/payload_ratio_map_chart.hpp"
 #include "ascent/ui/charts/staging_chart.hpp"
+#include "ascent/ui/charts/trajectory_chart.hpp"
 #include "ascent/ui/charts/velocity_altitude_chart.hpp"
 
 #include <QAbstractAxis>
@@ -18,7 +24,10 @@ namespace ascent::ui {
 const std::vector<ChartKind>& allChartKinds()
 {
     static const std::vector<ChartKind> kinds{ChartKind::VelocityAltitude, ChartKind::PayloadRatioMap,
-                                              ChartKind::Staging, ChartKind::MassBudget};
+                                              ChartKind::Staging,          ChartKind::MassBudget,
+                                              ChartKind::Trajectory,       ChartKind::FlightHistory,
+                                              ChartKind::FlightConditions, ChartKind::Losses,
+                                              ChartKind::FlowRegime,       ChartKind::Aerodynamics};
     return kinds;
 }
 
@@ -33,6 +42,18 @@ QString chartFileName(ChartKind kind)
         return QStringLiteral("staging");
     case ChartKind::MassBudget:
         return QStringLiteral("mass-budget");
+    case ChartKind::Trajectory:
+        return QStringLiteral("trajectory");
+    case ChartKind::FlightHistory:
+        return QStringLiteral("flight-history");
+    case ChartKind::FlightConditions:
+        return QStringLiteral("flight-conditions");
+    case ChartKind::Losses:
+        return QStringLiteral("losses");
+    case ChartKind::FlowRegime:
+        return QStringLiteral("flow-regime");
+    case ChartKind::Aerodynamics:
+        return QStringLiteral("aerodynamics");
     }
     return {};
 }
@@ -48,6 +69,18 @@ QString chartTitle(ChartKind kind)
         return SolutionChart::tr("Staging");
     case ChartKind::MassBudget:
         return SolutionChart::tr("Mass budget");
+    case ChartKind::Trajectory:
+        return SolutionChart::tr("Trajectory");
+    case ChartKind::FlightHistory:
+        return SolutionChart::tr("Flight history");
+    case ChartKind::FlightConditions:
+        return SolutionChart::tr("q, M and γ");
+    case ChartKind::Losses:
+        return SolutionChart::tr("Losses");
+    case ChartKind::FlowRegime:
+        return SolutionChart::tr("Flow regime");
+    case ChartKind::Aerodynamics:
+        return SolutionChart::tr("Aerodynamics");
     }
     return {};
 }
@@ -168,6 +201,18 @@ std::unique_ptr<SolutionChart> makeChart(ChartKind kind, QWidget* parent)
         return std::make_unique<StagingChart>(parent);
     case ChartKind::MassBudget:
         return std::make_unique<MassBudgetChart>(parent);
+    case ChartKind::Trajectory:
+        return std::make_unique<TrajectoryChart>(parent);
+    case ChartKind::FlightHistory:
+        return std::make_unique<FlightHistoryChart>(parent);
+    case ChartKind::FlightConditions:
+        return std::make_unique<FlightConditionsChart>(parent);
+    case ChartKind::Losses:
+        return std::make_unique<LossesChart>(parent);
+    case ChartKind::FlowRegime:
+        return std::make_unique<FlowRegimeChart>(parent);
+    case ChartKind::Aerodynamics:
+        return std::make_unique<AerodynamicsChart>(parent);
     }
     return nullptr;
 }

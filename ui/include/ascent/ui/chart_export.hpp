@@ -6,6 +6,8 @@
 #include <QSize>
 #include <QString>
 
+#include <vector>
+
 namespace ascent::ui {
 
 struct ExportOptions {
@@ -26,7 +28,10 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
-/// Every chart plus report.json and report.txt into `dir`.
-bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error);
+/// Every chart plus report.json and report.txt into `dir`. Each chart takes the view settings of the chart
+/// of its kind in `viewSettingsFrom` (the window's, see SolutionChart::copyViewSettings); the headless
+/// export has none.
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
+               const std::vector<const SolutionChart*>& viewSettingsFrom = {});
 
 } // namespace ascent::ui

@@ -54,6 +54,10 @@ public:
     QComboBox* massFormBox(int stage) const;
     QComboBox* propulsionBox(int stage) const;
     QCheckBox* dimensionlessBox() const { return m_dimensionlessBox; }
+    QComboBox* atmosphereBox() const { return m_atmosphere; }
+    QCheckBox* pitchOverBox() const { return m_pitchOverBox; }
+    /// Drag coefficient, reference area and nozzle exit area of each stage, one row per stage.
+    QTableWidget* airTable() const { return m_airTable; }
 
 public Q_SLOTS:
     void setDimensionless(bool on);
@@ -82,12 +86,24 @@ private:
         QComboBox* propulsion = nullptr;
         QLineEdit* propulsionValue = nullptr;
         QLineEdit* massFlow = nullptr;
+        QLineEdit* dragCoefficient = nullptr; ///< read-only where the stage has a C_D(M) table
+        QLineEdit* referenceArea = nullptr;
+        QLineEdit* nozzleExitArea = nullptr;
         MassForm form = MassForm::EmptyAndPropellant;
         Propulsion propulsionKind = Propulsion::IspMetresPerSecond;
-        int shownForm = -1;       ///< the form the cells' words describe
-        int shownPropulsion = -1; ///< the propulsion the value cell's words describe
+        int shownForm = -1;          ///< the form the cells' words describe
+        int shownPropulsion = -1;    ///< the propulsion the value cell's words describe
+        bool shownDragTable = false; ///< the drag cell says "table", not a number
     };
-    enum class Slot { FirstMass, SecondMass, PropulsionValue, MassFlow };
+    enum class Slot {
+        FirstMass,
+        SecondMass,
+        PropulsionValue,
+        MassFlow,
+        DragCoefficient,
+        ReferenceArea,
+        NozzleExitArea
+    };
 
     void buildUi();
     QLineEdit* makeNumberEdit(QWidget* parent);
@@ -107,6 +123,8 @@ private:
     void massFormChosen(int row, int index);
     void propulsionChosen(int row, int index);
     void gravityChosen(int index);
+    void atmosphereChosen(int index);
+    void pitchOverToggled(bool on);
     void selectStage(int row);
     int selectedStage() const;
 
@@ -135,6 +153,20 @@ private:
     QLineEdit* m_g0 = nullptr;
     QLabel* m_radiusLabel = nullptr;
     QLineEdit* m_radius = nullptr;
+
+    QGroupBox* m_airGroup = nullptr;
+    QLabel* m_atmosphereLabel = nullptr;
+    QComboBox* m_atmosphere = nullptr;
+    QLabel* m_airNote = nullptr;
+    QCheckBox* m_pitchOverBox = nullptr;
+    QLabel* m_pitchTimeLabel = nullptr;
+    QLineEdit* m_pitchTime = nullptr;
+    QLabel* m_pitchAngleLabel = nullptr;
+    QLineEdit* m_pitchAngle = nullptr;
+    QLabel* m_airTableLabel = nullptr;
+    QTableWidget* m_airTable = nullptr;
+    /// What the gravity turn starts from when it is switched on: the last one shown.
+    model::PitchOver m_lastPitchOver{10.0, 85.0};
 
     QCheckBox* m_dimensionlessBox = nullptr;
     QGroupBox* m_dimensionlessGroup = nullptr;

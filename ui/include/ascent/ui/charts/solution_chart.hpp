@@ -13,7 +13,18 @@
 
 namespace ascent::ui {
 
-enum class ChartKind { VelocityAltitude, PayloadRatioMap, Staging, MassBudget };
+enum class ChartKind {
+    VelocityAltitude,
+    PayloadRatioMap,
+    Staging,
+    MassBudget,
+    Trajectory,
+    FlightHistory,
+    FlightConditions,
+    Losses,
+    FlowRegime,
+    Aerodynamics,
+};
 
 /// All kinds, in the order of the window's tabs.
 const std::vector<ChartKind>& allChartKinds();
@@ -45,6 +56,9 @@ public:
     /// Colours the background, titles, axes and legend from the widget's palette, so that the chart follows
     /// the system's light or dark theme. The series keep their own colours.
     void applyPalette();
+    /// Takes over what a person set in another chart of the same kind beyond the solution (the polar
+    /// parameters of the aerodynamics chart), so that an exported copy shows what the window shows.
+    virtual void copyViewSettings(const SolutionChart& other) { Q_UNUSED(other); }
 
 protected:
     /// Draws a valid solution.

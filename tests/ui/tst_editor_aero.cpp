@@ -1,0 +1,299 @@
+// The editor's inputs for the numerical flight driven as a person would: the atmosphere combo, the drag
+// coefficient, reference area and nozzle exit area of each stage, the gravity turn; what the document holds,
+// what is marked, and what the charts and the derived numbers then show.
+#include "tolerance.hpp"
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/charts/trajectory_chart.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/number_format.hpp>
+#include <ascent/ui/scenario_document.hpp>
+#include <ascent/ui/scenario_editor.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <memory>
+
+using namespace ascent;
+using ascent::ui::ScenarioDocument;
+using ascent::ui::ScenarioEditor;
+
+namespace {
+
+void typeInto(QLineEdit* edit, const QString& text)
+{
+    QVERIFY(edit);
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, text);
+    QMetaObject::invokeMethod(edit, "editingFinished"); // leaving the field ends the undo step
+}
+
+QString derived(const ScenarioEditor& editor, const QString& header, int column)
+{
+    const QTableWidget* t = editor.derivedTable();
+    for (int row = 0; row < t->rowCount(); ++row)
+        if (t->verticalHeaderItem(row) && t->verticalHeaderItem(row)->text().contains(header))
+            return t->item(row, column) ? t->item(row, column)->text() : QString();
+    return QStringLiteral("<no row %1>").arg(header);
+}
+
+} // namespace
+
+class TestEditorAero : public QObject {
+    Q_OBJECT
+    std::unique_ptr<ScenarioDocument> doc;
+    std::unique_ptr<ScenarioEditor> editor;
+    std::unique_ptr<ui::TrajectoryChart> chart;
+
+    void open(const QString& example)
+    {
+        doc = std::make_unique<ScenarioDocument>();
+        if (example.endsWith(u".json"))
+            QVERIFY(doc->open(QStringLiteral(ASCENT_SOURCE_DIR "/examples/") + example));
+        else
+            QVERIFY(doc->openExample(example));
+        editor = std::make_unique<ScenarioEditor>(doc.get());
+        editor->resize(720, 1200);
+        editor->show();
+        QVERIFY(QTest::qWaitForWindowExposed(editor.get()));
+        // A chart bound to the document as the window binds it.
+        chart = std::make_unique<ui::TrajectoryChart>();
+        chart->setSolution(doc->solution());
+        connect(doc.get(), &ScenarioDocument::solutionChanged, chart.get(),
+                [this](const model::Solution& s) { chart->setSolution(s); });
+    }
+
+    double shownApogee() const { return chart->apogeeMarker()->points().value(0).y() * 1000.0; }
+
+private Q_SLOTS:
+    void initTestCase() { ui::Language::apply(QStringLiteral("en")); } // English plurals
+    void init() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
+    void cleanup()
+    {
+        chart.reset();
+        editor.reset();
+        doc.reset();
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    }
+
+    void typedDragLowersTheApogee()
+    {
+        open(QStringLiteral("4.1"));
+        QComboBox* air = editor->atmosphereBox();
+        QCOMPARE(editor->fieldWidget(QStringLiteral("atmosphere")), air);
+        QCOMPARE(air->currentIndex(), int(model::AtmosphereModel::None));
+        air->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+        QCOMPARE(doc->scenario().atmosphere, model::AtmosphereModel::Us1976);
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].reference_area")), QStringLiteral("0.2"));
+        QCOMPARE(doc->scenario().stages[0].referenceArea, std::optional<double>(0.2));
+        // Air and an area, but no drag coefficient yet: the vacuum apogee of Example 4.1.
+        const double vacuum = *doc->solution().apogeeAltitude;
+        ASCENT_COMPARE_NEAR(vacuum, *doc->solution().closedForm->apogeeAltitude, 1e-9);
+        ASCENT_COMPARE_NEAR(shownApogee(), vacuum, 1e-9);
+        const int steps = doc->undoStack()->count();
+
+        QLineEdit* cd = editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"));
+        QVERIFY(cd && !cd->isReadOnly());
+        typeInto(cd, QStringLiteral("0.35"));
+        QCOMPARE(doc->scenario().stages[0].dragCoefficient, std::optional<double>(0.35));
+        QCOMPARE(doc->undoStack()->count(), steps + 1); // four keystrokes, one undo step
+        const model::Solution& s = doc->solution();
+        QCOMPARE(s.primaryModel, model::FlightModel::Numerical);
+        QVERIFY(s.features.drag);
+        const double withDrag = s.numerical->apogee->altitude;
+        QVERIFY2(withDrag < vacuum - 5000.0, qPrintable(QString::number(withDrag)));
+        // What the person sees: the chart's apogee and the derived number.
+        ASCENT_COMPARE_NEAR(shownApogee(), withDrag, 1e-12);
+        QCOMPARE(derived(*editor, QStringLiteral("apogee"), 0), ui::formatNumber(withDrag, 1));
+        // Against the model fed the same scenario directly.
+        model::Scenario expected = model::textbookExample("4.1")->scenario;
+        expected.atmosphere = model::AtmosphereModel::Us1976;
+        expected.stages[0].referenceArea = 0.2;
+        expected.stages[0].dragCoefficient = 0.35;
+        QCOMPARE(doc->scenario(), expected);
+        ASCENT_COMPARE_NEAR(model::solve(expected).numerical->apogee->altitude, withDrag, 1e-12);
+
+        doc->undoStack()->undo();
+        QVERIFY(!doc->scenario().stages[0].dragCoefficient);
+        QVERIFY(cd->text().isEmpty());
+        ASCENT_COMPARE_NEAR(shownApogee(), vacuum, 1e-9);
+    }
+
+    void invalidReferenceAreaIsMarked()
+    {
+        open(QStringLiteral("4.1"));
+        editor->atmosphereBox()->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+        QLineEdit* area = editor->fieldEdit(QStringLiteral("stages[0].reference_area"));
+        typeInto(area, QStringLiteral("-0.5"));
+        QVERIFY(!doc->solution().ok());
+        QVERIFY(ScenarioEditor::isMarkedInvalid(area));
+        QVERIFY(area->accessibleDescription().contains(QStringLiteral("reference_area")));
+        QVERIFY(editor->messageText().contains(QStringLiteral("stages[0].reference_area")));
+        QVERIFY(!ScenarioEditor::isMarkedInvalid(
+            editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"))));
+        QVERIFY(chart->isStale());
+        typeInto(area, QStringLiteral("0"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(area)); // must be greater than zero
+        typeInto(area, QStringLiteral("abc"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(area)); // not a number
+        typeInto(area, QStringLiteral("0.2"));
+        QVERIFY(doc->solution().ok());
+        QVERIFY(!ScenarioEditor::isMarkedInvalid(area));
+        QVERIFY(editor->messageText().isEmpty());
+        // A negative drag coefficient and nozzle area mark their own fields.
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient")), QStringLiteral("-1"));
+        QVERIFY(
+            ScenarioEditor::isMarkedInvalid(editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"))));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area")), QStringLiteral("-1"));
+        QVERIFY(
+            ScenarioEditor::isMarkedInvalid(editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area"))));
+        QVERIFY(!ScenarioEditor::isMarkedInvalid(area));
+    }
+
+    void nozzleExitAreaGivesAltitudeThrust()
+    {
+        open(QStringLiteral("4.1"));
+        editor->atmosphereBox()->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+        const double before = *doc->solution().burnoutVelocity;
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area")), QStringLiteral("0.05"));
+        QCOMPARE(doc->scenario().stages[0].nozzleExitArea, std::optional<double>(0.05));
+        QVERIFY(doc->solution().features.altitudeThrust);
+        QVERIFY(doc->solution().numerical->pressureThrustGain > 1.0);
+        QVERIFY(*doc->solution().burnoutVelocity > before + 1.0);
+    }
+
+    void dragTableFromTheFileIsKept()
+    {
+        open(QStringLiteral("sounding-rocket-drag.json"));
+        QCOMPARE(editor->atmosphereBox()->currentIndex(), int(model::AtmosphereModel::Us1976));
+        QLineEdit* cd = editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"));
+        QCOMPARE(cd->text(), QStringLiteral("table (6 rows)"));
+        QVERIFY(cd->isReadOnly());
+        QVERIFY(cd->toolTip().contains(QStringLiteral("table")));
+        QCOMPARE(editor->fieldWidget(QStringLiteral("stages[0].drag_coefficient[3][1]")), cd);
+        QCOMPARE(editor->fieldEdit(QStringLiteral("stages[0].reference_area"))->text(),
+                 QStringLiteral("0.2"));
+        const std::vector<model::MachDrag> table = doc->scenario().stages[0].dragTable;
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].reference_area")), QStringLiteral("0.25"));
+        QCOMPARE(doc->scenario().stages[0].referenceArea, std::optional<double>(0.25));
+        QCOMPARE(doc->scenario().stages[0].dragTable, table);
+        QVERIFY(!doc->scenario().stages[0].dragCoefficient);
+        // Typing into the read-only cell changes nothing.
+        QTest::keyClicks(cd, QStringLiteral("0.5"));
+        QCOMPARE(doc->scenario().stages[0].dragTable, table);
+        QCOMPARE(cd->text(), QStringLiteral("table (6 rows)"));
+    }
+
+    void gravityTurnSwitchesOnAndOff()
+    {
+        open(QStringLiteral("4.2"));
+        QCheckBox* turn = editor->pitchOverBox();
+        QCOMPARE(editor->fieldWidget(QStringLiteral("pitch_over")), turn);
+        QLineEdit* time = editor->fieldEdit(QStringLiteral("pitch_over.time"));
+        QLineEdit* angle = editor->fieldEdit(QStringLiteral("pitch_over.flight_path_angle_deg"));
+        QVERIFY(time && angle);
+        QVERIFY(!turn->isChecked() && !time->isEnabled() && !angle->isEnabled());
+        QVERIFY(chart->isVertical());
+        turn->setChecked(true);
+        QVERIFY(doc->scenario().pitchOver);
+        QVERIFY(time->isEnabled() && angle->isEnabled());
+        typeInto(time, QStringLiteral("12"));
+        typeInto(angle, QStringLiteral("70"));
+        QCOMPARE(doc->scenario().pitchOver, std::optional<model::PitchOver>({12.0, 70.0}));
+        QCOMPARE(*doc->solution().numerical->pitchOverTime, 12.0);
+        QVERIFY(!chart->isVertical());
+        QVERIFY(doc->solution().numerical->impact->downrange > 10'000.0);
+        // Out of range: the angle's field is marked, nothing else.
+        typeInto(angle, QStringLiteral("95"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(angle));
+        QVERIFY(!ScenarioEditor::isMarkedInvalid(time));
+        QVERIFY(editor->messageText().contains(QStringLiteral("pitch_over.flight_path_angle_deg")));
+        typeInto(angle, QStringLiteral("70"));
+        QVERIFY(!ScenarioEditor::isMarkedInvalid(angle));
+        typeInto(time, QStringLiteral("-3"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(time));
+        typeInto(time, QStringLiteral("12"));
+        // Off: vertical again; on again: the same turn.
+        turn->setChecked(false);
+        QVERIFY(!doc->scenario().pitchOver);
+        QVERIFY(chart->isVertical());
+        QCOMPARE(time->text(), QStringLiteral("12"));
+        turn->setChecked(true);
+        QCOMPARE(doc->scenario().pitchOver, std::optional<model::PitchOver>({12.0, 70.0}));
+        doc->undoStack()->undo();
+        QVERIFY(!doc->scenario().pitchOver);
+        QVERIFY(!turn->isChecked());
+    }
+
+    void gravityTurnFileIsShown()
+    {
+        open(QStringLiteral("gravity-turn.json"));
+        QVERIFY(editor->pitchOverBox()->isChecked());
+        QCOMPARE(editor->fieldEdit(QStringLiteral("pitch_over.time"))->text(), QStringLiteral("10"));
+        QCOMPARE(editor->fieldEdit(QStringLiteral("pitch_over.flight_path_angle_deg"))->text(),
+                 QStringLiteral("80"));
+        QCOMPARE(editor->airTable()->rowCount(), 2);
+        QCOMPARE(editor->fieldEdit(QStringLiteral("stages[1].drag_coefficient"))->text(),
+                 QStringLiteral("0.25"));
+        QCOMPARE(editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area"))->text(),
+                 QStringLiteral("0.3"));
+        QVERIFY(editor->fieldEdit(QStringLiteral("stages[1].nozzle_exit_area"))->text().isEmpty());
+        // Removing a stage removes its row; undo brings it back with its numbers.
+        editor->removeStage();
+        QCOMPARE(editor->airTable()->rowCount(), 1);
+        doc->undoStack()->undo();
+        QCOMPARE(editor->airTable()->rowCount(), 2);
+        QCOMPARE(editor->fieldEdit(QStringLiteral("stages[1].reference_area"))->text(),
+                 QStringLiteral("0.4"));
+    }
+
+    void czechNumbers()
+    {
+        QLocale::setDefault(QLocale(QLocale::Czech, QLocale::CzechRepublic));
+        open(QStringLiteral("4.1"));
+        editor->atmosphereBox()->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient")), QStringLiteral("0,3"));
+        QCOMPARE(doc->scenario().stages[0].dragCoefficient, std::optional<double>(0.3));
+        editor->pitchOverBox()->setChecked(true);
+        typeInto(editor->fieldEdit(QStringLiteral("pitch_over.time")), QStringLiteral("7,5"));
+        QCOMPARE(doc->scenario().pitchOver->time, 7.5);
+    }
+
+    void everyNewControlIsDescribed()
+    {
+        open(QStringLiteral("gravity-turn.json"));
+        QList<QWidget*> controls{editor->atmosphereBox(), editor->pitchOverBox(),
+                                 editor->fieldWidget(QStringLiteral("pitch_over.time")),
+                                 editor->fieldWidget(QStringLiteral("pitch_over.flight_path_angle_deg"))};
+        for (int stage = 0; stage < 2; ++stage)
+            for (const char* key : {"drag_coefficient", "reference_area", "nozzle_exit_area"})
+                controls << editor->fieldWidget(
+                    QStringLiteral("stages[%1].%2").arg(stage).arg(QLatin1String(key)));
+        for (QWidget* w : controls) {
+            QVERIFY(w);
+            QVERIFY2(!w->accessibleName().isEmpty(), qPrintable(w->metaObject()->className()));
+            QVERIFY2(!w->toolTip().isEmpty(), qPrintable(w->accessibleName()));
+        }
+        QVERIFY(editor->fieldWidget(QStringLiteral("stages[1].drag_coefficient"))
+                    ->accessibleName()
+                    .contains(u"Stage 2"));
+        QVERIFY(
+            editor->fieldWidget(QStringLiteral("stages[0].drag_coefficient"))->toolTip().contains(u"(4.28)"));
+        QVERIFY(
+            editor->fieldWidget(QStringLiteral("stages[0].nozzle_exit_area"))->toolTip().contains(u"(4.23"));
+        QVERIFY(editor->atmosphereBox()->toolTip().contains(u"1976"));
+        QVERIFY(editor->fieldWidget(QStringLiteral("pitch_over.flight_path_angle_deg"))
+                    ->toolTip()
+                    .contains(u"(4.56)"));
+    }
+};
+
+QTEST_MAIN(TestEditorAero)
+#include "tst_editor_aero.moc"

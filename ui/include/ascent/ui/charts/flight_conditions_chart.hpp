@@ -1,0 +1,48 @@
+#pragma once
+// What the air and the turn do along the numerical flight: dynamic pressure q = ½ ρ V², the Mach number
+// (4.30) and the flight-path angle γ (4.56) over time, with the largest q on the way up and down marked.
+#include "ascent/ui/charts/solution_chart.hpp"
+
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+namespace ascent::ui {
+
+class Annotations;
+
+class FlightConditionsChart : public SolutionChart {
+    Q_OBJECT
+public:
+    explicit FlightConditionsChart(QWidget* parent = nullptr);
+    ChartKind kind() const override { return ChartKind::FlightConditions; }
+    ChartTable table() const override;
+    void retranslate() override;
+
+    QLineSeries* dynamicPressureSeries() const { return m_pressure; } ///< q [kPa] over t [s]
+    QLineSeries* machSeries() const { return m_mach; }
+    QLineSeries* flightPathAngleSeries() const { return m_angle; } ///< γ [°]; hidden for a vertical flight
+    /// The ascent's q_max, then the descent's where there is one [kPa].
+    QScatterSeries* maxDynamicPressureMarkers() const { return m_maxPressure; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
+
+private:
+    void redraw();
+
+    model::Solution m_solution;
+    bool m_air = false;
+    bool m_turn = false;
+    QValueAxis* m_timeAxis;
+    QValueAxis* m_pressureAxis;
+    QValueAxis* m_machAxis;
+    QValueAxis* m_angleAxis;
+    QLineSeries* m_pressure;
+    QLineSeries* m_mach;
+    QLineSeries* m_angle;
+    QScatterSeries* m_maxPressure;
+    Annotations* m_annotations;
+};
+
+} // namespace ascent::ui

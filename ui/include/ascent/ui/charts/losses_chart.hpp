@@ -1,0 +1,48 @@
+#pragma once
+// Where the ideal velocity goes (4.70–4.72): the ideal velocity, the gravity, drag and steering losses and
+// the burnout velocity achieved, as bars for the numerical flight and, where it exists, the closed form.
+#include "ascent/ui/charts/solution_chart.hpp"
+
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QHorizontalBarSeries>
+#include <QValueAxis>
+
+namespace ascent::ui {
+
+class Annotations;
+
+class LossesChart : public SolutionChart {
+    Q_OBJECT
+public:
+    /// The bars of each set, read from the top down like the equation (4.70).
+    enum Bar { Ideal, Gravity, Drag, Steering, Achieved, barCount };
+    /// Where a bar is in a set: the bars are drawn from the bottom up, so the ideal velocity comes last.
+    static int barIndex(Bar bar) { return barCount - 1 - int(bar); }
+
+    explicit LossesChart(QWidget* parent = nullptr);
+    ChartKind kind() const override { return ChartKind::Losses; }
+    ChartTable table() const override;
+    void retranslate() override;
+
+    QBarSet* numericalSet() const { return m_numerical; }   ///< empty without a numerical burnout
+    QBarSet* closedFormSet() const { return m_closedForm; } ///< empty without a closed form
+
+protected:
+    void showSolution(const model::Solution& solution) override;
+    void changeEvent(QEvent* event) override;
+
+private:
+    void redraw();
+    void applyLabelColour();
+
+    model::Solution m_solution;
+    QHorizontalBarSeries* m_series;
+    QBarSet* m_numerical;
+    QBarSet* m_closedForm;
+    QBarCategoryAxis* m_categories;
+    QValueAxis* m_velocityAxis;
+    Annotations* m_annotations;
+};
+
+} // namespace ascent::ui

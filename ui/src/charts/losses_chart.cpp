@@ -1,0 +1,182 @@
+#include "ascent/ui/charts/losses_chart.hpp"
+
+#include "ascent/ui/number_format.hpp"
+#include "chart_support.hpp"
+
+#include <QChart>
+#include <QCursor>
+#include <QEvent>
+#include <QLegend>
+#include <QToolTip>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+
+namespace ascent::ui {
+
+using namespace ascent::model;
+
+namespace {
+/// ideal, gravity, drag, steering, achieved [m/s]
+using Bars = std::array<double, LossesChart::barCount>;
+
+std::optional<Bars> numericalBars(const Solution& s)
+{
+    if (!s.numerical || !s.numerical->losses || !s.numerical->burnout)
+        return std::nullopt;
+    const Losses& l = *s.numerical->losses;
+    return Bars{s.numerical->idealVelocity, l.gravity, l.drag, l.steering, s.numerical->burnout->velocity};
+}
+
+std::optional<Bars> closedFormBars(const Solution& s)
+{
+    if (!s.closedForm || !s.closedForm->losses || !s.closedForm->burnoutVelocity)
+        return std::nullopt;
+    const Losses& l = *s.closedForm->losses;
+    return Bars{s.idealVelocity, l.gravity, l.drag, l.steering, *s.closedForm->burnoutVelocity};
+}
+
+void fill(QBarSet* set, const std::optional<Bars>& bars)
+{
+    set->remove(0, set->count());
+    if (bars)
+        set->append(QList<qreal>(bars->rbegin(), bars->rend())); // from the bottom up
+}
+} // namespace
+
+LossesChart::LossesChart(QWidget* parent)
+    : SolutionChart(parent)
+{
+    auto* c = new QChart;
+    setChart(c);
+    c->setLocalizeNumbers(true);
+    m_series = new QHorizontalBarSeries;
+    m_numerical = new QBarSet(QString());
+    m_closedForm = new QBarSet(QString());
+    m_numerical->setColor(QColor(0xc8, 0x37, 0x1e));
+    m_closedForm->setColor(QColor(0x8a, 0x93, 0xa3));
+    m_series->append({m_numerical, m_closedForm});
+    m_series->setLabelsVisible(true);
+    m_series->setLabelsPosition(QAbstractBarSeries::LabelsOutsideEnd);
+    m_series->setLabelsFormat(QStringLiteral("@value"));
+    m_series->setLabelsPrecision(6);
+    m_series->setBarWidth(0.7);
+    c->addSeries(m_series);
+    m_categories = new QBarCategoryAxis;
+    m_velocityAxis = new QValueAxis;
+    c->addAxis(m_categories, Qt::AlignLeft);
+    c->addAxis(m_velocityAxis, Qt::AlignBottom);
+    m_series->attachAxis(m_categories);
+    m_series->attachAxis(m_velocityAxis);
+    c->legend()->setAlignment(Qt::AlignBottom);
+    connect(m_series, &QHorizontalBarSeries::hovered, this, [this](bool on, int index, QBarSet* set) {
+        if (on && index >= 0 && index < m_categories->count())
+            QToolTip::showText(QCursor::pos(), tr("%1, %2: %3 m/s")
+                                                   .arg(m_categories->at(index), set->label(),
+                                                        formatNumber(set->at(index), 3)));
+        else
+            QToolTip::hideText();
+    });
+    m_annotations = new Annotations(c);
+    retranslate();
+    applyPalette();
+    applyLabelColour();
+}
+
+void LossesChart::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::PaletteChange)
+        applyLabelColour();
+    SolutionChart::changeEvent(event);
+}
+
+void LossesChart::applyLabelColour()
+{
+    // The values stand above the bars, on the chart's background.
+    const QColor text = palette().color(QPalette::WindowText);
+    m_numerical->setLabelColor(text);
+    m_closedForm->setLabelColor(text);
+}
+
+void LossesChart::showSolution(const Solution& solution)
+{
+    m_solution = solution;
+    retranslate(); // draws too
+}
+
+void LossesChart::redraw()
+{
+    const auto numerical = numericalBars(m_solution);
+    const auto closed = closedFormBars(m_solution);
+    fill(m_numerical, numerical);
+    fill(m_closedForm, closed);
+    // Qt draws no value beside a bar of length zero: a label says it (the steering loss, the closed form's
+    // drag loss). The bars of a category lie in its lower and upper halves of the bar width.
+    m_annotations->clear();
+    const QBarSet* sets[] = {m_numerical, m_closedForm};
+    const double half = m_series->barWidth() / 2.0;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < sets[j]->count(); ++i)
+            if (sets[j]->at(i) == 0.0)
+                m_annotations->add({0.0, i - half + j * half}, m_series, tr("0 m/s"));
+    // An empty set keeps its legend entry: the title says which model is missing.
+    double top = 0.0;
+    for (const auto& bars : {numerical, closed})
+        if (bars)
+            top = std::max(top, *std::max_element(bars->begin(), bars->end()));
+    fitAxis(m_velocityAxis, 0.0, top > 0.0 ? top * 1.18 : 1.0, true); // room for the values
+    m_annotations->reposition();
+}
+
+ChartTable LossesChart::table() const
+{
+    ChartTable t;
+    t.headers = {tr("bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)"),
+                 tr("numerical [m/s]"), tr("closed form [m/s]")};
+    t.columns.resize(3);
+    const auto numerical = numericalBars(m_solution);
+    const auto closed = closedFormBars(m_solution);
+    if (!numerical && !closed)
+        return t;
+    for (int k = 0; k < barCount; ++k)
+        t.columns[0].push_back(k + 1);
+    if (numerical)
+        t.columns[1].assign(numerical->begin(), numerical->end());
+    if (closed)
+        t.columns[2].assign(closed->begin(), closed->end());
+    return t;
+}
+
+void LossesChart::retranslate()
+{
+    chart()->setLocale(QLocale());
+    const Solution& s = m_solution;
+    QString title;
+    if (!s.numerical && !s.stages.empty())
+        title = closedFormBars(s)
+                    ? tr("Velocity losses of the closed form only; %1").arg(noNumericalFlightReason(s))
+                    : tr("Velocity losses: %1").arg(noNumericalFlightReason(s));
+    else if (s.numerical && !s.numerical->losses)
+        title = tr("Velocity losses: the flight ended before the final burnout");
+    else
+        title = tr("Velocity losses: ideal ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)");
+    if (isStale())
+        title += staleSuffix();
+    chart()->setTitle(title);
+    m_categories->setCategories({tr("burnout velocity V_f"), tr("steering loss ΔV_C"), tr("drag loss ΔV_D"),
+                                 tr("gravity loss ΔV_G"), tr("ideal velocity ΔV")});
+    m_velocityAxis->setTitleText(tr("velocity [m/s]"));
+    if (s.numerical && s.numerical->pressureThrustGain != 0.0)
+        m_numerical->setLabel(
+            tr("numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)")
+                .arg(formatNumber(s.numerical->pressureThrustGain, 1)));
+    else
+        m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
+    m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));
+    m_series->setLabelsFormat(tr("@value m/s"));
+    if (!s.stages.empty() && !isStale())
+        redraw();
+}
+
+} // namespace ascent::ui
