@@ -6,6 +6,7 @@
 #include <ascent/ui/main_window.hpp>
 
 #include <QApplication>
+#include <QIcon>
 #include <QSettings>
 #include <QTextStream>
 
@@ -66,6 +67,8 @@ int main(int argc, char** argv)
         return app::runHeadless(job);
 
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("ascent"), QIcon(QStringLiteral(":/icons/ascent.svg"))));
     ui::MainWindow window;
     if (!job.scenarioPath.isEmpty())
         window.openFile(job.scenarioPath);

@@ -1751,12 +1751,20 @@
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;Výpočty a grafy dynamiky letu rakety: hmotnostní struktura, Ciolkovského rovnice, vertikální vzlet, vícestupňové rakety.&lt;/p&gt;&lt;p&gt;Doprovází 4. kapitolu české vysokoškolské učebnice mechaniky kosmického letu „Aktivní pohyb kosmických těles. Dynamika pohybu rakety“ a používá její symboly a čísla rovnic.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json);;All files (*)</source>
-        <translation>Scénáře Ascent (*.json);;Všechny soubory (*)</translation>
+        <source>Ascent scenarios (*.ascent.json *.json);;All files (*)</source>
+        <translation>Scénáře Ascent (*.ascent.json *.json);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json)</source>
-        <translation>Scénáře Ascent (*.json)</translation>
+        <source>Ascent scenarios (*.ascent.json);;JSON files (*.json)</source>
+        <translation>Scénáře Ascent (*.ascent.json);;Soubory JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Curves of &amp;Fig. 4-11…</source>
+        <translation>&amp;Křivky obr. 4-11…</translation>
+    </message>
+    <message>
+        <source>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</source>
+        <translation>Graf. Plus a minus mění měřítko, šipky posouvají, Home obnoví pohled.</translation>
     </message>
 </context>
 <context>
@@ -1796,6 +1804,53 @@
     <message>
         <source>stage %1</source>
         <translation>%1. stupeň</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::PayloadRatioFamilyDialog</name>
+    <message>
+        <source>Curves of Fig. 4-11</source>
+        <translation>Křivky obr. 4-11</translation>
+    </message>
+    <message>
+        <source>Structural ratios ε of the curves</source>
+        <translation>Konstrukční poměry ε křivek</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε = m_E / (m_E + m_P) (4.82) of each curve, separated by semicolons or spaces; each strictly between 0 and 1</source>
+        <translation>Konstrukční poměr ε = m_E / (m_E + m_P) (4.82) každé křivky, oddělené středníky nebo mezerami; každý ostře mezi 0 a 1</translation>
+    </message>
+    <message>
+        <source>Largest payload ratio λ shown</source>
+        <translation>Největší zobrazený poměr užitečného zatížení λ</translation>
+    </message>
+    <message>
+        <source>Payload ratio λ = m_PL / (m_E + m_P) (4.78) at the right end of the axis</source>
+        <translation>Poměr užitečného zatížení λ = m_PL / (m_E + m_P) (4.78) na pravém konci osy</translation>
+    </message>
+    <message>
+        <source>Structural ratios &amp;ε:</source>
+        <translation>Konstrukční poměry &amp;ε:</translation>
+    </message>
+    <message>
+        <source>Largest payload ratio &amp;λ:</source>
+        <translation>Největší poměr užitečného zatížení &amp;λ:</translation>
+    </message>
+    <message>
+        <source>ε: &apos;%1&apos; is not a number strictly between 0 and 1</source>
+        <translation>ε: &apos;%1&apos; není číslo ostře mezi 0 a 1</translation>
+    </message>
+    <message>
+        <source>ε: give at least one structural ratio</source>
+        <translation>ε: zadejte alespoň jeden konstrukční poměr</translation>
+    </message>
+    <message>
+        <source>ε: at most 12 curves</source>
+        <translation>ε: nejvýše 12 křivek</translation>
+    </message>
+    <message>
+        <source>λ: must be a number from 0.01 to 100</source>
+        <translation>λ: musí být číslo od 0,01 do 100</translation>
     </message>
 </context>
 <context>

@@ -1750,12 +1750,20 @@
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json);;All files (*)</source>
-        <translation>Ascent scenarios (*.json);;All files (*)</translation>
+        <source>Ascent scenarios (*.ascent.json *.json);;All files (*)</source>
+        <translation>Ascent scenarios (*.ascent.json *.json);;All files (*)</translation>
     </message>
     <message>
-        <source>Ascent scenarios (*.json)</source>
-        <translation>Ascent scenarios (*.json)</translation>
+        <source>Ascent scenarios (*.ascent.json);;JSON files (*.json)</source>
+        <translation>Ascent scenarios (*.ascent.json);;JSON files (*.json)</translation>
+    </message>
+    <message>
+        <source>Curves of &amp;Fig. 4-11…</source>
+        <translation>Curves of &amp;Fig. 4-11…</translation>
+    </message>
+    <message>
+        <source>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</source>
+        <translation>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</translation>
     </message>
 </context>
 <context>
@@ -1795,6 +1803,53 @@
     <message>
         <source>stage %1</source>
         <translation>stage %1</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::PayloadRatioFamilyDialog</name>
+    <message>
+        <source>Curves of Fig. 4-11</source>
+        <translation>Curves of Fig. 4-11</translation>
+    </message>
+    <message>
+        <source>Structural ratios ε of the curves</source>
+        <translation>Structural ratios ε of the curves</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε = m_E / (m_E + m_P) (4.82) of each curve, separated by semicolons or spaces; each strictly between 0 and 1</source>
+        <translation>Structural ratio ε = m_E / (m_E + m_P) (4.82) of each curve, separated by semicolons or spaces; each strictly between 0 and 1</translation>
+    </message>
+    <message>
+        <source>Largest payload ratio λ shown</source>
+        <translation>Largest payload ratio λ shown</translation>
+    </message>
+    <message>
+        <source>Payload ratio λ = m_PL / (m_E + m_P) (4.78) at the right end of the axis</source>
+        <translation>Payload ratio λ = m_PL / (m_E + m_P) (4.78) at the right end of the axis</translation>
+    </message>
+    <message>
+        <source>Structural ratios &amp;ε:</source>
+        <translation>Structural ratios &amp;ε:</translation>
+    </message>
+    <message>
+        <source>Largest payload ratio &amp;λ:</source>
+        <translation>Largest payload ratio &amp;λ:</translation>
+    </message>
+    <message>
+        <source>ε: '%1' is not a number strictly between 0 and 1</source>
+        <translation>ε: '%1' is not a number strictly between 0 and 1</translation>
+    </message>
+    <message>
+        <source>ε: give at least one structural ratio</source>
+        <translation>ε: give at least one structural ratio</translation>
+    </message>
+    <message>
+        <source>ε: at most 12 curves</source>
+        <translation>ε: at most 12 curves</translation>
+    </message>
+    <message>
+        <source>λ: must be a number from 0.01 to 100</source>
+        <translation>λ: must be a number from 0.01 to 100</translation>
     </message>
 </context>
 <context>

@@ -5,3 +5,7 @@ target_include_directories(ascent_ui PUBLIC include)
 target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::PrintSupport)
 target_compile_options(ascent_ui PRIVATE -Wall -Wextra)
 target_compile_definitions(ascent_ui PUBLIC QT_NO_KEYWORDS ASCENT_VERSION="${PROJECT_VERSION}")
+
+# The application icon, for the window (the installed hicolor icons serve the desktop).
+qt_add_resources(ascent_ui "icons" PREFIX "/icons" BASE "${PROJECT_SOURCE_DIR}/resources"
+                 FILES "${PROJECT_SOURCE_DIR}/resources/ascent.svg")

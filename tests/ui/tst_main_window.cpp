@@ -9,10 +9,13 @@
 #include <ascent/ui/charts/velocity_altitude_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
+#include <ascent/ui/payload_ratio_family_dialog.hpp>
 #include <ascent/ui/scenario_document.hpp>
 #include <ascent/ui/scenario_editor.hpp>
 
 #include <QAction>
+#include <QDialogButtonBox>
+#include <QPushButton>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
@@ -75,6 +78,7 @@ private Q_SLOTS:
     void example43ShowsOptimum();
     void czechNumberInput();
     void figure411MarksDesignPoint();
+    void figure411FamilyIsEditable();
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
@@ -189,6 +193,26 @@ void TestMainWindow::figure411MarksDesignPoint()
     ASCENT_COMPARE_NEAR(p.x(), 100.0 / 3900.0, 1e-12);           // λ = m_PL / m_1
     ASCENT_COMPARE_NEAR(p.y(), std::log(4000.0 / 880.0), 1e-12); // V_f / I_sp = ln μ
     QCOMPARE(int(map->familySeries().size()), 6);
+}
+
+void TestMainWindow::figure411FamilyIsEditable()
+{
+    ui::PayloadRatioFamilyDialog dialog({0.1, 0.2}, 0.5);
+    auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    typeInto(dialog.ratiosEdit(), QStringLiteral("0.3; 0.05 0.12"));
+    QVERIFY(ok->isEnabled());
+    QCOMPARE(dialog.structuralRatios(), (std::vector<double>{0.05, 0.12, 0.3}));
+    typeInto(dialog.maxLambdaEdit(), QStringLiteral("0.8"));
+    QCOMPARE(dialog.maxPayloadRatio(), 0.8);
+    typeInto(dialog.ratiosEdit(), QStringLiteral("0.3; 1.5"));
+    QVERIFY(!ok->isEnabled()); // ε must lie in (0, 1)
+
+    auto* map = qobject_cast<ui::PayloadRatioMapChart*>(m_window->charts().at(1));
+    m_window->tabs()->setCurrentWidget(map);
+    map->setFamily({0.05, 0.12, 0.3}, 0.8);
+    QCOMPARE(int(map->familySeries().size()), 3);
+    QCOMPARE(map->familySeries().back()->points().back().x(), 0.8);
+    ASCENT_COMPARE_NEAR(map->familySeries().front()->points().back().y(), std::log(1.8 / 0.85), 1e-12);
 }
 
 QTEST_MAIN(TestMainWindow)

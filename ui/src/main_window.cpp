@@ -1,8 +1,10 @@
 #include "ascent/ui/main_window.hpp"
 
 #include "ascent/ui/chart_export.hpp"
+#include "ascent/ui/charts/payload_ratio_map_chart.hpp"
 #include "ascent/ui/charts/solution_chart.hpp"
 #include "ascent/ui/language.hpp"
+#include "ascent/ui/payload_ratio_family_dialog.hpp"
 #include "ascent/ui/quick_reference.hpp"
 #include "ascent/ui/report.hpp"
 #include "ascent/ui/scenario_document.hpp"
@@ -135,6 +137,7 @@ void MainWindow::createActions()
                        [this, id] { openExample(QString::fromLatin1(id)); });
         a->setObjectName(name);
     }
+    make("payloadRatioFamily", {}, [this] { editPayloadRatioFamily(); });
     make("resetZoom", QKeySequence(Qt::CTRL | Qt::Key_0), [this] {
         if (SolutionChart* c = currentChart())
             c->resetZoom();
@@ -168,6 +171,7 @@ void MainWindow::createMenus()
             action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.')))));
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addAction(action("resetZoom"));
+    m_viewMenu->addAction(action("payloadRatioFamily"));
     m_languageMenu = menuBar()->addMenu(QString());
     m_languageMenu->addActions(m_languageGroup->actions());
     m_helpMenu = menuBar()->addMenu(QString());
@@ -196,12 +200,17 @@ void MainWindow::retranslateUi()
         action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'))))
             ->setText(Report::exampleTitle(id));
     action("resetZoom")->setText(tr("&Reset Zoom"));
+    action("payloadRatioFamily")->setText(tr("Curves of &Fig. 4-11…"));
     action("languageCs")->setText(QStringLiteral("Čeština"));
     action("languageEn")->setText(QStringLiteral("English"));
     action("equations")->setText(tr("&Equations of the Chapter"));
     action("about")->setText(tr("&About Ascent"));
-    for (std::size_t k = 0; k < m_charts.size(); ++k)
+    for (std::size_t k = 0; k < m_charts.size(); ++k) {
         m_tabs->setTabText(int(k), chartTitle(m_charts[k]->kind()));
+        m_charts[k]->setAccessibleName(chartTitle(m_charts[k]->kind()));
+        m_charts[k]->setAccessibleDescription(
+            tr("Chart. Plus and minus zoom, the arrow keys pan, Home resets."));
+    }
     m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Worked solution"));
     for (QAction* a : m_languageGroup->actions())
         a->setChecked(a->data().toString() == Language::current());
@@ -296,6 +305,14 @@ void MainWindow::restoreSettings()
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
     m_tabs->setCurrentIndex(settings.value(QStringLiteral("window/tab"), 0).toInt());
+    if (PayloadRatioMapChart* map = payloadRatioMap();
+        map && settings.contains(QStringLiteral("fig411/structuralRatios"))) {
+        std::vector<double> ratios;
+        for (const QVariant& v : settings.value(QStringLiteral("fig411/structuralRatios")).toList())
+            ratios.push_back(v.toDouble());
+        if (!ratios.empty())
+            map->setFamily(ratios, settings.value(QStringLiteral("fig411/maxPayloadRatio"), 0.5).toDouble());
+    }
     const QString last = settings.value(QStringLiteral("lastScenario")).toString();
     const QString example = settings.value(QStringLiteral("lastExample"), QStringLiteral("4.1")).toString();
     if (!last.isEmpty() && QFileInfo::exists(last) && m_document->open(last))
@@ -338,8 +355,8 @@ void MainWindow::open()
 {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scenario"), QString(),
-                                                      tr("Ascent scenarios (*.json);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Scenario"), QString(), tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
     if (!path.isEmpty())
         openFile(path);
 }
@@ -385,11 +402,11 @@ bool MainWindow::save()
 bool MainWindow::saveAs()
 {
     QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), m_document->filePath(),
-                                                tr("Ascent scenarios (*.json)"));
+                                                tr("Ascent scenarios (*.ascent.json);;JSON files (*.json)"));
     if (path.isEmpty())
         return false;
     if (QFileInfo(path).suffix().isEmpty())
-        path += QStringLiteral(".json");
+        path += QStringLiteral(".ascent.json"); // the desktop knows this suffix as a scenario file
     QString error;
     if (!m_document->saveAs(path, &error)) {
         QMessageBox::warning(this, tr("Cannot save the scenario"), error);
@@ -493,6 +510,33 @@ void MainWindow::exportAll()
         QMessageBox::warning(this, tr("Export failed"), error);
     else
         statusBar()->showMessage(tr("Exported every chart and the report into %1").arg(dir), 5000);
+}
+
+PayloadRatioMapChart* MainWindow::payloadRatioMap() const
+{
+    for (SolutionChart* c : m_charts)
+        if (auto* map = qobject_cast<PayloadRatioMapChart*>(c))
+            return map;
+    return nullptr;
+}
+
+void MainWindow::editPayloadRatioFamily()
+{
+    PayloadRatioMapChart* map = payloadRatioMap();
+    if (!map)
+        return;
+    PayloadRatioFamilyDialog dialog(map->family(), map->maxPayloadRatio(), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    map->setFamily(dialog.structuralRatios(), dialog.maxPayloadRatio());
+    map->setSolution(m_document->hasValidSolution() ? m_document->lastValidSolution()
+                                                    : m_document->solution());
+    QSettings settings;
+    QVariantList ratios;
+    for (double e : map->family())
+        ratios << e;
+    settings.setValue(QStringLiteral("fig411/structuralRatios"), ratios);
+    settings.setValue(QStringLiteral("fig411/maxPayloadRatio"), map->maxPayloadRatio());
 }
 
 void MainWindow::setLanguage(const QString& code)

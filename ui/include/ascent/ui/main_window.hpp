@@ -17,6 +17,7 @@ namespace ascent::ui {
 
 class ScenarioDocument;
 class ScenarioEditor;
+class PayloadRatioMapChart;
 class SolutionChart;
 class WorkedSolutionView;
 
@@ -67,6 +68,8 @@ private:
     void exportChart();
     void exportAll();
     void setLanguage(const QString& code);
+    void editPayloadRatioFamily();
+    PayloadRatioMapChart* payloadRatioMap() const;
     void showEquations();
     void about();
 
