@@ -1,6 +1,7 @@
 #include "command_line.hpp"
 
 #include <ascent/model/textbook.hpp>
+#include <ascent/ui/charts/solution_chart.hpp>
 
 #include <QCommandLineParser>
 #include <QRegularExpression>
@@ -71,7 +72,11 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     const QCommandLineOption screenshot(
         QStringList{QStringLiteral("screenshot")},
         tr("Render the whole window offscreen into the PNG file FILE, then exit."), tr("FILE"));
-    p.addOptions({list, example, scenario, report, exportCharts, screenshot, size, format, language});
+    const QCommandLineOption charts(QStringList{QStringLiteral("charts")},
+                                    tr("Export only these charts, by file name, separated by commas "
+                                       "(e.g. velocity-altitude,staging)."),
+                                    tr("NAMES"));
+    p.addOptions({list, example, scenario, report, exportCharts, screenshot, size, format, charts, language});
     p.addPositionalArgument(QStringLiteral("file"), tr("A scenario file to open."), tr("[file]"));
 
     ParseOutcome out;
@@ -146,6 +151,22 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         job.format = p.value(format);
         if (job.format != u"png" && job.format != u"svg" && job.format != u"csv") {
             out.error = tr("--format: must be png, svg or csv, not '%1'").arg(job.format);
+            return out;
+        }
+    }
+    if (p.isSet(charts)) {
+        QStringList known;
+        for (ui::ChartKind kind : ui::allChartKinds())
+            known << ui::chartFileName(kind);
+        job.charts = p.value(charts).split(u',', Qt::SkipEmptyParts);
+        for (const QString& name : std::as_const(job.charts))
+            if (!known.contains(name)) {
+                out.error =
+                    tr("--charts: unknown chart '%1'; the charts are %2").arg(name, known.join(u", "));
+                return out;
+            }
+        if (job.charts.isEmpty() || !p.isSet(exportCharts)) {
+            out.error = tr("--charts goes only with --export-charts and names at least one chart");
             return out;
         }
     }

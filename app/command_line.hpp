@@ -19,6 +19,7 @@ struct Job {
     QString screenshotPath;                 ///< --screenshot FILE (PNG of the whole window, offscreen)
     QSize size{1200, 800};                  ///< --size WxH
     QString format = QStringLiteral("png"); ///< --format png|svg|csv
+    QStringList charts;                     ///< --charts NAME,… (chart file names); empty: every chart
     QString language;                       ///< --language cs|en (empty: the system's)
 };
 

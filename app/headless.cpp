@@ -125,7 +125,7 @@ int runHeadless(const Job& job)
             if (job.exampleId == u"all")
                 dir = QDir(job.exportDir).filePath(QString::fromStdString(*s.loaded.exampleId));
             QString error;
-            ui::ExportOptions options{job.size, job.format};
+            ui::ExportOptions options{job.size, job.format, job.charts};
             if (!ui::exportAll(input, dir, options, &error))
                 return Headless::fail(error);
         }

@@ -68,7 +68,8 @@ int main(int argc, char** argv)
 
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
     QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));
-    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("ascent"), QIcon(QStringLiteral(":/icons/ascent.svg"))));
+    QApplication::setWindowIcon(
+        QIcon::fromTheme(QStringLiteral("ascent"), QIcon(QStringLiteral(":/icons/ascent.svg"))));
     ui::MainWindow window;
     if (!job.scenarioPath.isEmpty())
         window.openFile(job.scenarioPath);

@@ -149,6 +149,22 @@
         <source>--size and --format go only with --export-charts or --screenshot</source>
         <translation>--size a --format lze použít jen s --export-charts nebo --screenshot</translation>
     </message>
+    <message>
+        <source>Export only these charts, by file name, separated by commas (e.g. velocity-altitude,staging).</source>
+        <translation>Exportovat jen tyto grafy, podle názvu souboru, oddělené čárkami (např. velocity-altitude,staging).</translation>
+    </message>
+    <message>
+        <source>NAMES</source>
+        <translation>NÁZVY</translation>
+    </message>
+    <message>
+        <source>--charts: unknown chart &apos;%1&apos;; the charts are %2</source>
+        <translation>--charts: neznámý graf „%1“; grafy jsou %2</translation>
+    </message>
+    <message>
+        <source>--charts goes only with --export-charts and names at least one chart</source>
+        <translation>--charts lze použít jen s --export-charts a musí uvést aspoň jeden graf</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>

@@ -149,6 +149,22 @@
         <source>--size and --format go only with --export-charts or --screenshot</source>
         <translation>--size and --format go only with --export-charts or --screenshot</translation>
     </message>
+    <message>
+        <source>Export only these charts, by file name, separated by commas (e.g. velocity-altitude,staging).</source>
+        <translation>Export only these charts, by file name, separated by commas (e.g. velocity-altitude,staging).</translation>
+    </message>
+    <message>
+        <source>NAMES</source>
+        <translation>NAMES</translation>
+    </message>
+    <message>
+        <source>--charts: unknown chart '%1'; the charts are %2</source>
+        <translation>--charts: unknown chart '%1'; the charts are %2</translation>
+    </message>
+    <message>
+        <source>--charts goes only with --export-charts and names at least one chart</source>
+        <translation>--charts goes only with --export-charts and names at least one chart</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>

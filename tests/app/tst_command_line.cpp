@@ -56,6 +56,7 @@ private Q_SLOTS:
     void helpAndVersion();
     void exportCharts();
     void exportAllExamples();
+    void exportChosenCharts();
 
 private:
     QTemporaryDir m_dir;
@@ -193,6 +194,8 @@ void TestCommandLine::invalidInput_data()
     row("missing file", {"--scenario", "/nonexistent/scenario.json", "--report", "json"}, {}, "no such file");
     row("size 0x0", {"--example", "4.1", "--export-charts", "out", "--size", "0x0"}, {}, "--size");
     row("format gif", {"--example", "4.1", "--export-charts", "out", "--format", "gif"}, {}, "--format");
+    row("unknown chart", {"--example", "4.1", "--export-charts", "out", "--charts", "pie"}, {},
+        "unknown chart 'pie'");
 }
 
 void TestCommandLine::invalidInput()
@@ -235,6 +238,17 @@ void TestCommandLine::exportCharts()
     // An output path that is a file, not a folder.
     const Run bad = ascent({"--example", "4.2", "--export-charts", QDir(out).filePath("report.json")});
     QCOMPARE(bad.exitCode, 2);
+}
+
+void TestCommandLine::exportChosenCharts()
+{
+    const QString out = m_dir.filePath("chosen");
+    const Run r = ascent(
+        {"--example", "4.1", "--export-charts", out, "--charts", "staging,mass-budget", "--format", "svg"});
+    QCOMPARE(r.exitCode, 0);
+    QStringList files = QDir(out).entryList(QDir::Files);
+    files.sort();
+    QCOMPARE(files, (QStringList{"mass-budget.svg", "report.json", "report.txt", "staging.svg"}));
 }
 
 void TestCommandLine::exportAllExamples()

@@ -116,7 +116,8 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
-    if (!image.save(&buffer, "PNG")) {
+    // Less compression than Qt's default: charts are flat colour, the files grow by a fifth and write faster.
+    if (!image.save(&buffer, "PNG", 80)) {
         if (error)
             *error = ChartExport::tr("%1: the image cannot be encoded").arg(path);
         return false;
@@ -131,6 +132,8 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
         return false;
     const QDir folder(dir);
     for (ChartKind kind : allChartKinds()) {
+        if (!options.charts.isEmpty() && !options.charts.contains(chartFileName(kind)))
+            continue;
         const auto chart = makeChart(kind);
         for (const SolutionChart* from : viewSettingsFrom)
             if (from && from->kind() == kind)

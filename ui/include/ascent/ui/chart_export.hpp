@@ -13,6 +13,7 @@ namespace ascent::ui {
 struct ExportOptions {
     QSize size{1200, 800};
     QString format = QStringLiteral("png"); ///< png | svg | csv
+    QStringList charts;                     ///< file names of the charts to write (chartFileName); empty: all
 };
 
 class ChartExport {
