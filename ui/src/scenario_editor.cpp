@@ -223,7 +223,9 @@ void fitHeight(QTableWidget* table)
     table->verticalHeader()->resizeSections(QHeaderView::ResizeToContents);
     int height = 2 * table->frameWidth() + table->horizontalHeader()->sizeHint().height() +
                  table->verticalHeader()->length();
-    if (table->horizontalScrollBar()->isVisible())
+    // Room for the horizontal scroll bar whenever it may appear: measured before the table is shown, its
+    // visibility is not known yet, and a bar that appears later would hide the last row.
+    if (table->horizontalScrollBarPolicy() != Qt::ScrollBarAlwaysOff)
         height += table->horizontalScrollBar()->sizeHint().height();
     table->setFixedHeight(height);
 }
