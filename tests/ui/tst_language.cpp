@@ -1,4 +1,6 @@
 // The language switches while the app runs: menus, chart axes and validation messages change at once.
+#include "window_test_support.hpp"
+
 #include <ascent/ui/charts/velocity_altitude_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
@@ -18,29 +20,9 @@
 #include <QTest>
 
 using namespace ascent;
-
-namespace {
-ui::VelocityAltitudeChart* velocityChart(ui::MainWindow& w)
-{
-    return qobject_cast<ui::VelocityAltitudeChart*>(w.charts().at(0));
-}
-
-void typeInto(QLineEdit* edit, const QString& text)
-{
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
-}
-
-QString menuTitles(ui::MainWindow& w)
-{
-    QStringList titles;
-    for (QAction* a : w.menuBar()->actions())
-        titles << a->text();
-    return titles.join(u'|');
-}
-} // namespace
+using ascent::test::menuTitles;
+using ascent::test::typeInto;
+using ascent::test::velocityChart;
 
 class TestLanguage : public QObject {
     Q_OBJECT
@@ -57,20 +39,13 @@ private:
 
 void TestLanguage::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("AscentTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_language"));
+    ascent::test::isolateSettings("tst_language");
 }
 
 void TestLanguage::init()
 {
-    QSettings().clear();
-    ui::Language::apply(QStringLiteral("en"));
-    m_window = std::make_unique<ui::MainWindow>();
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    m_window->action("example41")->trigger();
+    m_window = ascent::test::openWindowOnExample41();
+    QVERIFY(m_window->isVisible());
 }
 
 void TestLanguage::languageSwitchesAtRunTime()

@@ -1,6 +1,7 @@
 // The real window driven as a person would: menu actions, typing into fields, undo, language; checks what
 // is drawn (series points, titles, messages).
 #include "tolerance.hpp"
+#include "window_test_support.hpp"
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
@@ -15,9 +16,9 @@
 
 #include <QAction>
 #include <QDialogButtonBox>
-#include <QPushButton>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -26,24 +27,14 @@
 #include <QValueAxis>
 
 using namespace ascent;
+using ascent::test::menuTitles;
+using ascent::test::typeInto;
+using ascent::test::velocityChart;
 
 namespace {
-ui::VelocityAltitudeChart* velocityChart(ui::MainWindow& w)
-{
-    return qobject_cast<ui::VelocityAltitudeChart*>(w.charts().at(0));
-}
-
 QPointF burnoutPoint(ui::MainWindow& w)
 {
     return velocityChart(w)->burnoutMarkers()->points().value(0);
-}
-
-void typeInto(QLineEdit* edit, const QString& text)
-{
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
 }
 
 bool allSeriesFinite(ui::MainWindow& w)
@@ -57,13 +48,6 @@ bool allSeriesFinite(ui::MainWindow& w)
     return true;
 }
 
-QString menuTitles(ui::MainWindow& w)
-{
-    QStringList titles;
-    for (QAction* a : w.menuBar()->actions())
-        titles << a->text();
-    return titles.join(u'|');
-}
 } // namespace
 
 class TestMainWindow : public QObject {
@@ -86,20 +70,13 @@ private:
 
 void TestMainWindow::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("AscentTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
+    ascent::test::isolateSettings("tst_main_window");
 }
 
 void TestMainWindow::init()
 {
-    QSettings().clear();
-    ui::Language::apply(QStringLiteral("en"));
-    m_window = std::make_unique<ui::MainWindow>();
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    m_window->action("example41")->trigger();
+    m_window = ascent::test::openWindowOnExample41();
+    QVERIFY(m_window->isVisible());
 }
 
 void TestMainWindow::opensExample41()
