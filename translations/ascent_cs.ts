@@ -2853,6 +2853,10 @@
         <source>apogee h_max</source>
         <translation>dostup h_max</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</source>
+        <translation>Rychlost V(t) a výška h(t), analyticky: vertikálně, bez atmosféry, konstantní g_0 (numerický let je na kartách trajektorie)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

@@ -2851,6 +2851,10 @@
         <source>apogee h_max</source>
         <translation>apogee h_max</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</source>
+        <translation>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

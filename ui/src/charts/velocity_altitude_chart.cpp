@@ -193,7 +193,11 @@ ChartTable VelocityAltitudeChart::table() const
 void VelocityAltitudeChart::retranslate()
 {
     chart()->setLocale(QLocale());
-    QString title = tr("Velocity V(t) and altitude h(t), vertical ascent");
+    // These curves are the closed form, which is vertical and without air; say so where the scenario is not.
+    QString title = m_solution.primaryModel == model::FlightModel::Numerical
+                        ? tr("Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 "
+                             "(the numerical flight is on the Trajectory tabs)")
+                        : tr("Velocity V(t) and altitude h(t), vertical ascent");
     if (isStale())
         title += tr(" — stale: the input has an error");
     chart()->setTitle(title);
