@@ -2857,6 +2857,10 @@
         <source>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</source>
         <translation>Rychlost V(t) a výška h(t), analyticky: vertikálně, bez atmosféry, konstantní g_0 (numerický let je na kartách trajektorie)</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</source>
+        <translation>Rychlost V(t) a výška h(t) potřebují spotřebu pohonných látek ṁ_P každého stupně</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

@@ -2855,6 +2855,10 @@
         <source>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</source>
         <translation>Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 (the numerical flight is on the Trajectory tabs)</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</source>
+        <translation>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

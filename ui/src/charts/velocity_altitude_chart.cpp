@@ -104,6 +104,7 @@ void VelocityAltitudeChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
+    chart()->setTitle(titleText());
 }
 
 void VelocityAltitudeChart::redraw()
@@ -173,6 +174,9 @@ void VelocityAltitudeChart::redraw()
         fitAxis(m_timeAxis, 0.0, c.time.back(), true);
         fitAxis(m_velocityAxis, *vmin, *vmax, true);
         fitAxis(m_altitudeAxis, *hmin / 1000.0, *hmax / 1000.0, true);
+    } else {
+        for (QValueAxis* axis : {m_timeAxis, m_velocityAxis, m_altitudeAxis})
+            fitAxis(axis, 0.0, 1.0, true);
     }
     m_annotations->reposition();
 }
@@ -190,17 +194,24 @@ ChartTable VelocityAltitudeChart::table() const
     return t;
 }
 
-void VelocityAltitudeChart::retranslate()
+QString VelocityAltitudeChart::titleText() const
 {
-    chart()->setLocale(QLocale());
     // These curves are the closed form, which is vertical and without air; say so where the scenario is not.
-    QString title = m_solution.primaryModel == model::FlightModel::Numerical
+    QString title = !m_solution.stages.empty() && !m_solution.timed
+                        ? tr("Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage")
+                    : m_solution.primaryModel == model::FlightModel::Numerical
                         ? tr("Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 "
                              "(the numerical flight is on the Trajectory tabs)")
                         : tr("Velocity V(t) and altitude h(t), vertical ascent");
     if (isStale())
         title += tr(" — stale: the input has an error");
-    chart()->setTitle(title);
+    return title;
+}
+
+void VelocityAltitudeChart::retranslate()
+{
+    chart()->setLocale(QLocale());
+    chart()->setTitle(titleText());
     m_timeAxis->setTitleText(tr("time t [s]"));
     m_velocityAxis->setTitleText(tr("velocity V [m/s]"));
     m_altitudeAxis->setTitleText(tr("altitude h [km]"));

@@ -29,6 +29,7 @@ protected:
 
 private:
     void ensurePhases(std::size_t stages);
+    QString titleText() const;
     void redraw();
 
     model::Solution m_solution;
