@@ -10,7 +10,8 @@
 #include <QSvgRenderer>
 #include <QTextStream>
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     QCoreApplication application(argc, argv);
     const QStringList arguments = QCoreApplication::arguments();
     QTextStream err(stderr);

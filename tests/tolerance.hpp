@@ -5,7 +5,8 @@
 #include <cmath>
 
 namespace ascent::test {
-inline bool near(double actual, double expected, double relative, double absolute = 1e-12) {
+inline bool near(double actual, double expected, double relative, double absolute = 1e-12)
+{
     return std::isfinite(actual) &&
            std::abs(actual - expected) <= std::max(absolute, relative * std::abs(expected));
 }

@@ -25,7 +25,8 @@ struct ReadError {
     QString reason;
 };
 
-QString typeName(const QJsonValue& v) {
+QString typeName(const QJsonValue& v)
+{
     switch (v.type()) {
     case QJsonValue::Null:
         return ScenarioFile::tr("null");
@@ -45,33 +46,38 @@ QString typeName(const QJsonValue& v) {
     return ScenarioFile::tr("nothing");
 }
 
-double number(const QJsonValue& v, const QString& path) {
+double number(const QJsonValue& v, const QString& path)
+{
     if (!v.isDouble())
         throw ReadError{path, ScenarioFile::tr("must be a number, not %1").arg(typeName(v))};
     return v.toDouble();
 }
 
-std::optional<double> optionalNumber(const QJsonObject& o, const char* key, const QString& path) {
+std::optional<double> optionalNumber(const QJsonObject& o, const char* key, const QString& path)
+{
     const auto it = o.constFind(QLatin1String(key));
     if (it == o.constEnd())
         return std::nullopt;
     return number(*it, path + QLatin1String(key));
 }
 
-QString string(const QJsonValue& v, const QString& path) {
+QString string(const QJsonValue& v, const QString& path)
+{
     if (!v.isString())
         throw ReadError{path, ScenarioFile::tr("must be a string, not %1").arg(typeName(v))};
     return v.toString();
 }
 
 void warnUnknown(const QJsonObject& o, const QSet<QString>& known, const QString& prefix,
-                 QStringList& warnings) {
+                 QStringList& warnings)
+{
     for (auto it = o.constBegin(); it != o.constEnd(); ++it)
         if (!known.contains(it.key()))
             warnings << ScenarioFile::tr("%1: unknown key, ignored").arg(prefix + it.key());
 }
 
-StageInput readStage(const QJsonValue& value, const QString& path, QStringList& warnings) {
+StageInput readStage(const QJsonValue& value, const QString& path, QStringList& warnings)
+{
     if (!value.isObject())
         throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(value))};
     const QJsonObject o = value.toObject();
@@ -112,7 +118,8 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
     return s;
 }
 
-Scenario readScenario(const QJsonObject& o, QStringList& warnings) {
+Scenario readScenario(const QJsonObject& o, QStringList& warnings)
+{
     static const QSet<QString> known{"format_version", "title",      "gravity",      "g0",
                                      "earth_radius",   "atmosphere", "payload_mass", "launch_mass",
                                      "stages",         "pitch_over", "samples"};
@@ -197,7 +204,8 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings) {
     return s;
 }
 
-void lineAndColumn(const QByteArray& bytes, int offset, int& line, int& column) {
+void lineAndColumn(const QByteArray& bytes, int offset, int& line, int& column)
+{
     line = 1;
     column = 1;
     for (int i = 0; i < offset && i < bytes.size(); ++i) {
@@ -210,14 +218,16 @@ void lineAndColumn(const QByteArray& bytes, int offset, int& line, int& column) 
     }
 }
 
-void put(QJsonObject& o, const char* key, const std::optional<double>& x) {
+void put(QJsonObject& o, const char* key, const std::optional<double>& x)
+{
     if (x)
         o.insert(QLatin1String(key), *x);
 }
 
 } // namespace
 
-ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes) {
+ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes)
+{
     ScenarioReadResult r;
     if (bytes.size() > maxScenarioFileSize) {
         r.error = tr("the file is larger than %1 KiB").arg(maxScenarioFileSize / 1024);
@@ -251,7 +261,8 @@ ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes) {
     return r;
 }
 
-ScenarioReadResult ScenarioFile::read(const QString& path) {
+ScenarioReadResult ScenarioFile::read(const QString& path)
+{
     ScenarioReadResult r;
     QFileInfo info(path);
     if (!info.exists()) {
@@ -278,7 +289,8 @@ ScenarioReadResult ScenarioFile::read(const QString& path) {
     return r;
 }
 
-QByteArray ScenarioFile::serialize(const Scenario& s) {
+QByteArray ScenarioFile::serialize(const Scenario& s)
+{
     QJsonObject o;
     o.insert(QLatin1String("format_version"), scenarioFormatVersion);
     if (!s.title.empty())

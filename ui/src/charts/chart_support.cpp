@@ -101,6 +101,19 @@ void attachTooltip(QXYSeries* series, std::function<QString(QPointF)> describe)
                      });
 }
 
+TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view)
+{
+    auto* c = new QChart;
+    view->setChart(c);
+    c->setLocalizeNumbers(true);
+    TimeVelocityAltitudeAxes axes{new QValueAxis, new QValueAxis, new QValueAxis};
+    axes.altitude->setGridLineVisible(false);
+    c->addAxis(axes.time, Qt::AlignBottom);
+    c->addAxis(axes.velocity, Qt::AlignLeft);
+    c->addAxis(axes.altitude, Qt::AlignRight);
+    return axes;
+}
+
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
 {
     if (!std::isfinite(lo) || !std::isfinite(hi)) {

@@ -4,6 +4,7 @@
 
 #include <QAbstractSeries>
 #include <QChart>
+#include <QChartView>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
 #include <QObject>
@@ -40,6 +41,15 @@ private:
 
 /// Shows `describe(point)` as a tooltip while the pointer is over the series.
 void attachTooltip(QXYSeries* series, std::function<QString(QPointF)> describe);
+
+/// The three axes of a chart over time with velocity on the left and altitude on the right: a new QChart
+/// set on the view, numbers in the chart's locale, the altitude axis without its own grid.
+struct TimeVelocityAltitudeAxes {
+    QValueAxis* time;
+    QValueAxis* velocity;
+    QValueAxis* altitude;
+};
+TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view);
 
 /// Nice bounds for an axis covering [lo, hi] with a margin.
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);

@@ -28,16 +28,11 @@ bool differ(double a, double b)
 FlightHistoryChart::FlightHistoryChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
-    m_timeAxis = new QValueAxis;
-    m_velocityAxis = new QValueAxis;
-    m_altitudeAxis = new QValueAxis;
-    m_altitudeAxis->setGridLineVisible(false);
-    c->addAxis(m_timeAxis, Qt::AlignBottom);
-    c->addAxis(m_velocityAxis, Qt::AlignLeft);
-    c->addAxis(m_altitudeAxis, Qt::AlignRight);
+    const TimeVelocityAltitudeAxes axes = makeTimeVelocityAltitudeChart(this);
+    QChart* c = chart();
+    m_timeAxis = axes.time;
+    m_velocityAxis = axes.velocity;
+    m_altitudeAxis = axes.altitude;
     colourAxis(m_velocityAxis, velocityColor);
     colourAxis(m_altitudeAxis, altitudeColor);
     m_closedVelocity = addLine(c, m_timeAxis, m_velocityAxis, closedVelocityColor, 2.0, Qt::DashLine);

@@ -22,16 +22,11 @@ const QColor altitudeColors[] = {QColor(0xc8, 0x37, 0x1e), QColor(0xe8, 0x8a, 0x
 VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
-    m_timeAxis = new QValueAxis;
-    m_velocityAxis = new QValueAxis;
-    m_altitudeAxis = new QValueAxis;
-    m_altitudeAxis->setGridLineVisible(false);
-    c->addAxis(m_timeAxis, Qt::AlignBottom);
-    c->addAxis(m_velocityAxis, Qt::AlignLeft);
-    c->addAxis(m_altitudeAxis, Qt::AlignRight);
+    const TimeVelocityAltitudeAxes axes = makeTimeVelocityAltitudeChart(this);
+    QChart* c = chart();
+    m_timeAxis = axes.time;
+    m_velocityAxis = axes.velocity;
+    m_altitudeAxis = axes.altitude;
     m_velocityAxis->setProperty("ascentOwnColour", true);
     m_altitudeAxis->setProperty("ascentOwnColour", true);
     m_velocityAxis->setLinePenColor(velocityColors[0]);
