@@ -265,22 +265,6 @@ FlightSummary summaryOf(const Solution& s)
     return {s.burnoutTime, s.burnoutVelocity, s.burnoutAltitude, s.apogeeAltitude, s.apogeeTime, s.losses};
 }
 
-FlightSummary summaryOf(const NumericalFlight& f)
-{
-    FlightSummary out;
-    if (f.burnout) {
-        out.burnoutTime = f.burnout->time;
-        out.burnoutVelocity = f.burnout->velocity;
-        out.burnoutAltitude = f.burnout->altitude;
-    }
-    if (f.apogee) {
-        out.apogeeAltitude = f.apogee->altitude;
-        out.apogeeTime = f.apogee->time;
-    }
-    out.losses = f.losses;
-    return out;
-}
-
 bool finite(const std::optional<double>& x)
 {
     return !x || std::isfinite(*x);
@@ -318,6 +302,22 @@ bool allFinite(const Solution& s)
 }
 
 } // namespace
+
+FlightSummary summaryOf(const NumericalFlight& f)
+{
+    FlightSummary out;
+    if (f.burnout) {
+        out.burnoutTime = f.burnout->time;
+        out.burnoutVelocity = f.burnout->velocity;
+        out.burnoutAltitude = f.burnout->altitude;
+    }
+    if (f.apogee) {
+        out.apogeeAltitude = f.apogee->altitude;
+        out.apogeeTime = f.apogee->time;
+    }
+    out.losses = f.losses;
+    return out;
+}
 
 Vehicle resolve(const Scenario& sc, Issues& issues)
 {

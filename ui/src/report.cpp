@@ -118,18 +118,7 @@ QJsonObject summaryJson(const FlightSummary& f)
 
 QJsonObject numericalJson(const NumericalFlight& f)
 {
-    FlightSummary summary;
-    if (f.burnout) {
-        summary.burnoutTime = f.burnout->time;
-        summary.burnoutVelocity = f.burnout->velocity;
-        summary.burnoutAltitude = f.burnout->altitude;
-    }
-    if (f.apogee) {
-        summary.apogeeAltitude = f.apogee->altitude;
-        summary.apogeeTime = f.apogee->time;
-    }
-    summary.losses = f.losses;
-    QJsonObject o = summaryJson(summary);
+    QJsonObject o = summaryJson(summaryOf(f));
     if (f.burnout) {
         o.insert(QLatin1String("burnout_downrange"), f.burnout->downrange);
         o.insert(QLatin1String("burnout_flight_path_angle_deg"), f.burnout->flightPathAngleDeg);

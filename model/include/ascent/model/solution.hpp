@@ -110,6 +110,9 @@ struct Solution {
     bool operator==(const Solution&) const = default;
 };
 
+/// The numerical flight's numbers under the keys the closed form uses.
+FlightSummary summaryOf(const NumericalFlight& flight);
+
 /// Resolves the scenario to a vehicle, checking every rule; errors go to `issues`.
 Vehicle resolve(const Scenario& scenario, Issues& issues);
 
