@@ -359,6 +359,46 @@
         <source>%1 (%2): %3</source>
         <translation>%1 (%2): %3</translation>
     </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>faktor indukovaného odporu k</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
+        <translation>součinitel vztlaku maximální klouzavosti C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α</source>
+        <translation>sklon vztlakové čáry C_L^α</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonická konstanta vztlaku A</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonická konstanta odporu B</translation>
+    </message>
+    <message>
+        <source>angle of attack α</source>
+        <translation>úhel náběhu α</translation>
+    </message>
+    <message>
+        <source>must lie between −%1 and %1 (got %2)</source>
+        <translation>musí ležet mezi −%1 a %1 (zadáno %2)</translation>
+    </message>
+    <message>
+        <source>conflicts: give the polar by induced_drag_factor k or by optimal_lift_coefficient C_L*, not both (4.39)</source>
+        <translation>je v rozporu: zadejte poláru buď faktorem indukovaného odporu induced_drag_factor k, nebo součinitelem optimal_lift_coefficient C_L*, ne obojím (4.39)</translation>
+    </message>
+    <message>
+        <source>is needed with the stage&apos;s lift and polar keys</source>
+        <translation>je potřeba k vztlakovým a polárovým klíčům stupně</translation>
+    </message>
+    <message>
+        <source>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</source>
+        <translation>vyžaduje gravitační zatáčku (pitch_over): svislý let drží α = 0</translation>
+    </message>
 </context>
 <context>
     <name>QuickReference</name>

@@ -358,6 +358,46 @@
         <source>%1 (%2): %3</source>
         <translation>%1 (%2): %3</translation>
     </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>induced-drag factor k</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
+        <translation>lift coefficient of maximum C_L/C_D, C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α</source>
+        <translation>lift-curve slope C_L^α</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonic lift constant A</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonic drag constant B</translation>
+    </message>
+    <message>
+        <source>angle of attack α</source>
+        <translation>angle of attack α</translation>
+    </message>
+    <message>
+        <source>must lie between −%1 and %1 (got %2)</source>
+        <translation>must lie between −%1 and %1 (got %2)</translation>
+    </message>
+    <message>
+        <source>conflicts: give the polar by induced_drag_factor k or by optimal_lift_coefficient C_L*, not both (4.39)</source>
+        <translation>conflicts: give the polar by induced_drag_factor k or by optimal_lift_coefficient C_L*, not both (4.39)</translation>
+    </message>
+    <message>
+        <source>is needed with the stage's lift and polar keys</source>
+        <translation>is needed with the stage's lift and polar keys</translation>
+    </message>
+    <message>
+        <source>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</source>
+        <translation>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</translation>
+    </message>
 </context>
 <context>
     <name>QuickReference</name>

@@ -192,6 +192,43 @@ double dragCoefficientAt(const std::vector<MachDrag>& table, double mach)
     return below.dragCoefficient + fraction * (upper->dragCoefficient - below.dragCoefficient);
 }
 
+bool hasLift(const Stage& stage)
+{
+    return stage.liftCurveSlope || stage.hypersonicLiftConstant;
+}
+
+bool hasPolar(const Stage& stage)
+{
+    return stage.inducedDragFactor || stage.optimalLiftCoefficient;
+}
+
+double zeroLiftDragCoefficientOf(const Stage& stage, double mach)
+{
+    return stage.dragTable.empty() ? stage.dragCoefficient.value_or(0.0)
+                                   : dragCoefficientAt(stage.dragTable, mach);
+}
+
+double inducedDragFactorOf(const Stage& stage, double mach)
+{
+    if (stage.inducedDragFactor)
+        return *stage.inducedDragFactor;
+    if (stage.optimalLiftCoefficient)
+        return inducedDragFactorFromOptimum(zeroLiftDragCoefficientOf(stage, mach),
+                                            *stage.optimalLiftCoefficient)
+            .value_or(0.0);
+    return 0.0;
+}
+
+AerodynamicCoefficients stageCoefficients(const Stage& stage, double mach, double angleOfAttack)
+{
+    const double zeroLift = zeroLiftDragCoefficientOf(stage, mach);
+    if (std::abs(mach) >= hypersonicMach && stage.hypersonicLiftConstant && stage.hypersonicDragConstant)
+        return {hypersonicLiftCoefficient(*stage.hypersonicLiftConstant, angleOfAttack),
+                hypersonicDragCoefficient(zeroLift, *stage.hypersonicDragConstant, angleOfAttack)};
+    const double lift = stage.liftCurveSlope ? *stage.liftCurveSlope * angleOfAttack : 0.0;
+    return {lift, polarDragCoefficient(zeroLift, inducedDragFactorOf(stage, mach), lift)};
+}
+
 PolarCurve samplePolar(double zeroLiftDrag, double inducedDragFactor, double maxLift, int samples)
 {
     PolarCurve curve;

@@ -151,17 +151,58 @@ bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& is
     return true;
 }
 
+/// The lift and polar keys of stage i: each in range, k and C_L* not both, and what they need beside them.
+bool checkLift(const StageInput& in, std::size_t i, Issues& issues)
+{
+    constexpr double top = maxAerodynamicCoefficient;
+    bool ok = checkNumber(issues, stageField(i, "induced_drag_factor"), in.inducedDragFactor,
+                          Rule::NonNegative, top);
+    ok &= checkNumber(issues, stageField(i, "optimal_lift_coefficient"), in.optimalLiftCoefficient,
+                      Rule::Positive, top);
+    ok &= checkNumber(issues, stageField(i, "lift_curve_slope"), in.liftCurveSlope, Rule::NonNegative, top);
+    ok &= checkNumber(issues, stageField(i, "hypersonic_lift_constant"), in.hypersonicLiftConstant,
+                      Rule::NonNegative, top);
+    ok &= checkNumber(issues, stageField(i, "hypersonic_drag_constant"), in.hypersonicDragConstant,
+                      Rule::NonNegative, top);
+    if (!ok)
+        return false;
+    auto missing = [&](const char* key) {
+        issues.push_back({stageField(i, key), Rule::LiftKeyMissing, 0.0, 0.0});
+        ok = false;
+    };
+    if (in.inducedDragFactor && in.optimalLiftCoefficient) {
+        issues.push_back({stageField(i, "optimal_lift_coefficient"), Rule::PolarConflict, 0.0, 0.0});
+        ok = false;
+    }
+    // The hypersonic constants act together (4.45, 4.46); a slope below M = 5 needs the polar's k (0
+    // allowed).
+    if (in.hypersonicLiftConstant && !in.hypersonicDragConstant)
+        missing("hypersonic_drag_constant");
+    if (in.hypersonicDragConstant && !in.hypersonicLiftConstant)
+        missing("hypersonic_lift_constant");
+    if (in.liftCurveSlope && !in.inducedDragFactor && !in.optimalLiftCoefficient)
+        missing("induced_drag_factor");
+    const bool any = in.inducedDragFactor || in.optimalLiftCoefficient || in.liftCurveSlope ||
+                     in.hypersonicLiftConstant || in.hypersonicDragConstant;
+    if (any && !in.dragCoefficient && in.dragTable.empty())
+        missing("drag_coefficient"); // C_D0 of (4.35, 4.46)
+    if (any && !in.referenceArea)
+        missing("reference_area"); // S of (4.27, 4.28)
+    return ok;
+}
+
 bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
 {
     const StageInput& in = sc.stages[i];
-    bool ok =
-        checkNumber(issues, stageField(i, "drag_coefficient"), in.dragCoefficient, Rule::NonNegative, 100.0);
+    bool ok = checkNumber(issues, stageField(i, "drag_coefficient"), in.dragCoefficient, Rule::NonNegative,
+                          maxAerodynamicCoefficient);
     ok &= checkNumber(issues, stageField(i, "reference_area"), in.referenceArea, Rule::Positive, 1e4);
     ok &= checkNumber(issues, stageField(i, "nozzle_exit_area"), in.nozzleExitArea, Rule::Positive, 1e4);
     for (std::size_t k = 0; k < in.dragTable.size(); ++k) {
         const std::string row = stageField(i, "drag_coefficient") + "[" + std::to_string(k) + "]";
         ok &= checkNumber(issues, row + "[0]", in.dragTable[k].mach, Rule::NonNegative, 100.0);
-        ok &= checkNumber(issues, row + "[1]", in.dragTable[k].dragCoefficient, Rule::NonNegative, 100.0);
+        ok &= checkNumber(issues, row + "[1]", in.dragTable[k].dragCoefficient, Rule::NonNegative,
+                          maxAerodynamicCoefficient);
         if (k > 0 && !(in.dragTable[k].mach > in.dragTable[k - 1].mach)) {
             issues.push_back({row + "[0]", Rule::Increasing, in.dragTable[k].mach, in.dragTable[k - 1].mach});
             ok = false;
@@ -171,6 +212,12 @@ bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& 
     out.dragTable = in.dragTable;
     out.referenceArea = in.referenceArea;
     out.nozzleExitArea = in.nozzleExitArea;
+    ok &= checkLift(in, i, issues);
+    out.inducedDragFactor = in.inducedDragFactor;
+    out.optimalLiftCoefficient = in.optimalLiftCoefficient;
+    out.liftCurveSlope = in.liftCurveSlope;
+    out.hypersonicLiftConstant = in.hypersonicLiftConstant;
+    out.hypersonicDragConstant = in.hypersonicDragConstant;
     return ok;
 }
 
@@ -288,15 +335,19 @@ bool allFinite(const Solution& s)
     if (s.optimalStaging)
         ok = ok && std::isfinite(s.optimalStaging->idealVelocity);
     if (s.losses)
-        ok = ok && std::isfinite(s.losses->gravity) && std::isfinite(s.losses->drag);
+        ok = ok && std::isfinite(s.losses->gravity) && std::isfinite(s.losses->drag) &&
+             std::isfinite(s.losses->steering);
     if (s.numerical) {
         const NumericalCurves& c = s.numerical->curves;
         for (const auto* v :
              {&c.time, &c.velocity, &c.altitude, &c.flightPathAngleDeg, &c.downrange, &c.mass, &c.thrust,
-              &c.drag, &c.dynamicPressure, &c.acceleration, &c.gravityLoss, &c.dragLoss})
+              &c.drag, &c.lift, &c.liftCoefficient, &c.dragCoefficient, &c.dynamicPressure, &c.acceleration,
+              &c.normalAcceleration, &c.gravityLoss, &c.dragLoss, &c.steeringLoss})
             ok = ok && std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); });
         ok = ok && std::isfinite(s.numerical->maxDynamicPressure.value) &&
-             std::isfinite(s.numerical->maxAcceleration.value) && std::isfinite(s.numerical->idealVelocity);
+             std::isfinite(s.numerical->maxAcceleration.value) && std::isfinite(s.numerical->idealVelocity) &&
+             std::isfinite(s.numerical->maxLift.value) && std::isfinite(s.numerical->descentMaxLift.value) &&
+             finite(s.numerical->burnoutLiftToDrag);
     }
     return ok;
 }
@@ -332,6 +383,15 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
         checkNumber(issues, "pitch_over.time", sc.pitchOver->time, Rule::NonNegative, 1e7);
         checkNumber(issues, "pitch_over.flight_path_angle_deg", sc.pitchOver->flightPathAngleDeg,
                     Rule::Positive, 90.0);
+    }
+    if (sc.angleOfAttackDeg) {
+        const double alpha = *sc.angleOfAttackDeg;
+        if (!std::isfinite(alpha))
+            issues.push_back({"angle_of_attack_deg", Rule::Finite, 0.0, 0.0});
+        else if (std::abs(alpha) > maxAngleOfAttackDeg)
+            issues.push_back({"angle_of_attack_deg", Rule::WithinPlusMinus, alpha, maxAngleOfAttackDeg});
+        else if (alpha != 0.0 && !sc.pitchOver) // the vertical flight is held along the velocity
+            issues.push_back({"angle_of_attack_deg", Rule::NeedsPitchOver, alpha, 0.0});
     }
     if (sc.stages.empty())
         issues.push_back({"stages", Rule::AtLeastOneStage, 0.0, 1.0});

@@ -88,6 +88,7 @@ private:
     struct Peaks {
         FlightPeak* dynamicPressure;
         FlightPeak* acceleration;
+        FlightPeak* lift;
         bool started = false;
     };
     std::optional<double> locateEvents(const DenseStepper& dense, const EquationsOfMotion& eom,
@@ -112,8 +113,8 @@ private:
     std::optional<double> m_pendingPitchOver;
     double m_finalBurnoutTime = 0.0;
     NumericalFlight m_out;
-    Peaks m_ascent{&m_out.maxDynamicPressure, &m_out.maxAcceleration};
-    Peaks m_descent{&m_out.descentMaxDynamicPressure, &m_out.descentMaxAcceleration};
+    Peaks m_ascent{&m_out.maxDynamicPressure, &m_out.maxAcceleration, &m_out.maxLift};
+    Peaks m_descent{&m_out.descentMaxDynamicPressure, &m_out.descentMaxAcceleration, &m_out.descentMaxLift};
     bool m_descending = false; ///< past the first apogee
 };
 
@@ -121,7 +122,7 @@ NumericalFlight Flight::fly()
 {
     const std::size_t n = m_vehicle.stages.size();
     const std::vector<double> launchMasses = subRocketLaunchMasses(m_vehicle);
-    m_x = {0.0, std::numbers::pi / 2, 0.0, 0.0, launchMasses.front(), 0.0, 0.0, 0.0};
+    m_x = {0.0, std::numbers::pi / 2, 0.0, 0.0, launchMasses.front(), 0.0, 0.0, 0.0, 0.0};
     if (m_scenario.pitchOver)
         m_pendingPitchOver = m_scenario.pitchOver->time;
 
@@ -137,8 +138,13 @@ NumericalFlight Flight::fly()
             m_x[fs::Mass] = launchMasses[i] - stage.propellantMass;
             addEvent(TrajectoryEventKind::Burnout, int(i), m_t, m_x, m_equations.size() - 1);
             m_out.stages.push_back({int(i), pointOf(m_t, m_x, m_vertical),
-                                    Losses{m_x[fs::GravityLoss], m_x[fs::DragLoss], 0.0},
+                                    Losses{m_x[fs::GravityLoss], m_x[fs::DragLoss], m_x[fs::SteeringLoss]},
                                     m_x[fs::IdealVelocity]});
+            if (i + 1 == n) {
+                const FlightForces f = m_equations.back().forces(m_x);
+                if (f.drag > 0.0)
+                    m_out.burnoutLiftToDrag = f.lift / f.drag; // (4.36) as forces
+            }
             if (i + 1 < n)
                 m_x[fs::Mass] = launchMasses[i + 1]; // separation: the spent stage's empty mass drops away
         }
@@ -364,7 +370,11 @@ void Flight::updatePeaks(const DenseStepper& dense, const EquationsOfMotion& eom
             dense.calc_state(times[k], states[k]);
     }
     auto dynamicPressureAt = [&](const FlightState& x) { return eom.forces(x).dynamicPressure; };
-    auto accelerationAt = [&](const FlightState& x) { return std::abs(eom.forces(x).acceleration); };
+    auto accelerationAt = [&](const FlightState& x) {
+        const FlightForces f = eom.forces(x);
+        return std::hypot(f.acceleration, f.normalAcceleration); // |a| exactly where the normal part is 0
+    };
+    auto liftAt = [&](const FlightState& x) { return std::abs(eom.forces(x).lift); };
     auto refine = [&](FlightPeak& peak, const auto& f) {
         double values[points];
         for (int k = 0; k < points; ++k)
@@ -400,6 +410,7 @@ void Flight::updatePeaks(const DenseStepper& dense, const EquationsOfMotion& eom
     };
     refine(*peaks.dynamicPressure, dynamicPressureAt);
     refine(*peaks.acceleration, accelerationAt);
+    refine(*peaks.lift, liftAt);
     peaks.started = true;
 }
 
@@ -438,7 +449,8 @@ void Flight::sample()
     NumericalCurves& c = m_out.curves;
     const std::size_t n = kept.size();
     for (auto* v : {&c.time, &c.velocity, &c.altitude, &c.flightPathAngleDeg, &c.downrange, &c.mass,
-                    &c.thrust, &c.drag, &c.dynamicPressure, &c.acceleration, &c.gravityLoss, &c.dragLoss})
+                    &c.thrust, &c.drag, &c.lift, &c.liftCoefficient, &c.dragCoefficient, &c.dynamicPressure,
+                    &c.acceleration, &c.normalAcceleration, &c.gravityLoss, &c.dragLoss, &c.steeringLoss})
         v->reserve(n);
     for (auto* v : {&c.mach, &c.reynolds, &c.knudsen, &c.boundaryLayerKnudsen})
         v->reserve(n);
@@ -490,10 +502,15 @@ void Flight::sample()
         c.mass.push_back(x[fs::Mass]);
         c.thrust.push_back(f.thrust);
         c.drag.push_back(f.drag);
+        c.lift.push_back(f.lift);
+        c.liftCoefficient.push_back(f.liftCoefficient);
+        c.dragCoefficient.push_back(f.dragCoefficient);
         c.dynamicPressure.push_back(f.dynamicPressure);
         c.acceleration.push_back(f.acceleration);
+        c.normalAcceleration.push_back(f.normalAcceleration);
         c.gravityLoss.push_back(x[fs::GravityLoss]);
         c.dragLoss.push_back(x[fs::DragLoss]);
+        c.steeringLoss.push_back(x[fs::SteeringLoss]);
         c.phase.push_back(eom.phase().burning ? eom.phase().stage : -1);
 
         std::optional<double> mach, reynolds, knudsen, knudsenDelta;
@@ -540,6 +557,9 @@ ModelFeatures modelFeatures(const Scenario& scenario)
     }
     f.inverseSquareGravity = scenario.gravity == GravityModel::InverseSquare;
     f.pitchOver = scenario.pitchOver.has_value();
+    f.angleOfAttack = f.pitchOver && scenario.angleOfAttackDeg.value_or(0.0) != 0.0;
+    for (const StageInput& s : scenario.stages)
+        f.lift |= f.angleOfAttack && air && s.referenceArea && (s.liftCurveSlope || s.hypersonicLiftConstant);
     return f;
 }
 
@@ -564,10 +584,10 @@ EquationsOfMotion::EquationsOfMotion(const Scenario& scenario, const Vehicle& ve
     }
     if (m_air && hasDrag(stage)) {
         m_referenceArea = *stage.referenceArea;
-        m_dragCoefficient = stage.dragCoefficient;
-        if (!stage.dragTable.empty())
-            m_dragTable = &stage.dragTable;
+        m_aerodynamics = &stage;
     }
+    if (!phase.vertical && scenario.angleOfAttackDeg)
+        m_angleOfAttack = *scenario.angleOfAttackDeg * degree;
 }
 
 FlightForces EquationsOfMotion::forces(const FlightState& x) const
@@ -596,12 +616,17 @@ FlightForces EquationsOfMotion::forces(const FlightState& x) const
     if (m_nozzleExitArea > 0.0)
         f.thrust = thrustAtAmbientPressure(m_seaLevelThrust, m_nozzleExitArea, f.air.pressure); // (4.23)
     f.dynamicPressure = m_air ? dynamicPressure(f.air.density, v) : 0.0;
-    if (m_referenceArea > 0.0 && f.air.density > 0.0) {
-        const double cd =
-            m_dragTable ? dragCoefficientAt(*m_dragTable, f.mach) : m_dragCoefficient.value_or(0.0);
-        f.drag = std::copysign(cd * f.dynamicPressure * m_referenceArea, v); // (4.28), against the motion
+    f.angleOfAttack = m_angleOfAttack;
+    if (m_aerodynamics && f.air.density > 0.0) {
+        const AerodynamicCoefficients c = stageCoefficients(*m_aerodynamics, f.mach, m_angleOfAttack);
+        f.liftCoefficient = c.lift;
+        f.dragCoefficient = c.drag;
+        f.drag = std::copysign(c.drag * f.dynamicPressure * m_referenceArea, v); // (4.28), against the motion
+        f.lift = c.lift * f.dynamicPressure * m_referenceArea;                   // (4.27)
     }
-    f.acceleration = (f.thrust - f.drag) / std::max(x[fs::Mass], m_minimumMass);
+    const double mass = std::max(x[fs::Mass], m_minimumMass);
+    f.acceleration = (f.thrust * std::cos(m_angleOfAttack) - f.drag) / mass;       // n_xa g (4.60)
+    f.normalAcceleration = (f.thrust * std::sin(m_angleOfAttack) + f.lift) / mass; // −n_za g (4.61)
     return f;
 }
 
@@ -615,16 +640,18 @@ void EquationsOfMotion::operator()(const FlightState& x, FlightState& dxdt, doub
     const bool round = m_gravity == GravityModel::InverseSquare;
     const double r = std::max(m_earthRadius + x[fs::Altitude], 0.5 * m_earthRadius);
 
-    dxdt[fs::Velocity] = (f.thrust - f.drag) / mass - f.gravity * sinGamma; // (4.55)
-    dxdt[fs::FlightPathAngle] = m_phase.vertical ? 0.0
-                                                 : -(f.gravity - (round ? v * v / r : 0.0)) * cosGamma /
-                                                       std::max(v, minimumTurnSpeed); // (4.56)
-    dxdt[fs::Altitude] = v * sinGamma;                                                // (4.50)
-    dxdt[fs::Downrange] = v * cosGamma * (round ? m_earthRadius / r : 1.0);           // (4.49), x = R θ
+    dxdt[fs::Velocity] = f.acceleration - f.gravity * sinGamma; // (4.55)
+    dxdt[fs::FlightPathAngle] =
+        m_phase.vertical ? 0.0
+                         : (f.normalAcceleration - (f.gravity - (round ? v * v / r : 0.0)) * cosGamma) /
+                               std::max(v, minimumTurnSpeed);               // (4.56)
+    dxdt[fs::Altitude] = v * sinGamma;                                      // (4.50)
+    dxdt[fs::Downrange] = v * cosGamma * (round ? m_earthRadius / r : 1.0); // (4.49), x = R θ
     dxdt[fs::Mass] = m_phase.burning ? -m_massFlow : 0.0;
     dxdt[fs::IdealVelocity] = f.thrust / mass;
     dxdt[fs::GravityLoss] = f.gravity * sinGamma; // (4.72)
     dxdt[fs::DragLoss] = f.drag / mass;           // (4.71)
+    dxdt[fs::SteeringLoss] = f.thrust * (1.0 - std::cos(m_angleOfAttack)) / mass;
 }
 
 std::optional<NumericalFlight> flyNumerically(const Scenario& scenario, const Vehicle& vehicle,

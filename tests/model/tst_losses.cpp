@@ -77,6 +77,23 @@ void TestLosses::lossesAddUp_data()
     QTest::addRow("4.2 as above, altitude thrust") << s;
     s.pitchOver = PitchOver{40.0, 30.0}; // kicked during the second burn
     QTest::addRow("4.2 as above, kicked in the second stage") << s;
+    // Lift: the polar on both stages, the body held at α from the kick on.
+    s.pitchOver = PitchOver{6.0, 82.0};
+    for (StageInput& st : s.stages) {
+        st.inducedDragFactor = 0.4;
+        st.liftCurveSlope = 3.0;
+    }
+    s.angleOfAttackDeg = 4.0;
+    QTest::addRow("4.2 as above with lift, α = 4°, kicked at 6 s") << s;
+    s.angleOfAttackDeg = -3.0;
+    s.stages[1].inducedDragFactor.reset();
+    s.stages[1].optimalLiftCoefficient = 0.8;
+    s.stages[1].hypersonicLiftConstant = 2.0;
+    s.stages[1].hypersonicDragConstant = 1.5;
+    QTest::addRow("4.2 as above, α = −3°, C_L* and hypersonic constants above") << s;
+    s.angleOfAttackDeg = 8.0;
+    s.atmosphere = AtmosphereModel::None;
+    QTest::addRow("4.2 in vacuum, α = 8°: steering without lift") << s;
 }
 
 void TestLosses::lossesAddUp()
@@ -87,9 +104,12 @@ void TestLosses::lossesAddUp()
     QCOMPARE(s.primaryModel, FlightModel::Numerical);
     const NumericalFlight& f = *s.numerical;
     QVERIFY(f.burnout && f.losses);
-    QCOMPARE(f.losses->steering, 0.0); // the thrust is along the velocity; the kick turns without a cost
+    if (scenario.angleOfAttackDeg.value_or(0.0) == 0.0)
+        QCOMPARE(f.losses->steering, 0.0); // the thrust is along the velocity; the kick turns without a cost
+    else
+        QVERIFY(f.losses->steering > 0.0); // F (1 − cos α) of the thrust turns the path
     QVERIFY(f.losses->gravity > 0.0);
-    QVERIFY(f.losses->drag > 0.0);
+    QVERIFY(f.losses->drag > 0.0 || scenario.atmosphere == AtmosphereModel::None);
     // (4.70): V_f = ideal − ΔV_G − ΔV_D − ΔV_C. The ideal velocity is Σ Isp ln μ (4.13), plus the pressure
     // thrust gained on the way up where the nozzle exit area is given.
     ASCENT_COMPARE_NEAR(f.idealVelocity, s.idealVelocity + f.pressureThrustGain, 1e-15);
@@ -111,24 +131,33 @@ void TestLosses::lossesAreTheIntegralsOfTheCurves_data()
 
 void TestLosses::lossesAreTheIntegralsOfTheCurves()
 {
-    // ΔV_G = ∫ g sin γ dt (4.72) and ΔV_D = ∫ D/m dt (4.71), here by the trapezoid rule over dense samples
-    // of the curves: g from h, sin γ from γ, D and m as sampled.
+    // ΔV_G = ∫ g sin γ dt (4.72), ΔV_D = ∫ D/m dt (4.71) and ΔV_C = ∫ F (1 − cos α)/m dt, here by the
+    // trapezoid rule over dense samples of the curves: g from h, sin γ from γ, D, F and m as sampled, α as
+    // given from the pitch-over on.
     QFETCH(Scenario, scenario);
     scenario.samples = 40000;
     const Solution s = solve(scenario);
     const NumericalFlight& f = *s.numerical;
     const NumericalCurves& c = f.curves;
-    std::vector<double> gravity(c.time.size()), drag(c.time.size());
+    std::vector<double> gravity(c.time.size()), drag(c.time.size()), steering(c.time.size());
+    const double alpha = scenario.angleOfAttackDeg.value_or(0.0) * std::numbers::pi / 180.0;
     for (std::size_t k = 0; k < c.time.size(); ++k) {
         double g = scenario.g0;
         if (scenario.gravity == GravityModel::InverseSquare)
             g *= std::pow(scenario.earthRadius / (scenario.earthRadius + c.altitude[k]), 2);
         gravity[k] = g * std::sin(c.flightPathAngleDeg[k] * std::numbers::pi / 180.0);
         drag[k] = c.drag[k] / c.mass[k];
+        const bool turning =
+            f.pitchOverTime && c.time[k] >= *f.pitchOverTime && c.flightPathAngleDeg[k] != 90.0;
+        steering[k] = turning ? c.thrust[k] * (1.0 - std::cos(alpha)) / c.mass[k] : 0.0;
     }
     const double end = f.burnout->time;
     ASCENT_COMPARE_NEAR(integral(f, gravity, end), f.losses->gravity, 1e-5);
     ASCENT_COMPARE_NEAR(integral(f, drag, end), f.losses->drag, 1e-4);
+    if (alpha != 0.0)
+        ASCENT_COMPARE_NEAR(integral(f, steering, end), f.losses->steering, 1e-5);
+    else
+        QCOMPARE(f.losses->steering, 0.0);
 }
 
 void TestLosses::verticalGravityLossIsG0TimesBurnTime()

@@ -1,5 +1,6 @@
 // The numerical flight (trajectory.hpp): against the closed forms where those hold, the integrator's order,
 // conservation laws of vacuum flight, the events, the gravity turn, and which model solve() puts first.
+#include "flight_scenarios.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -30,24 +31,11 @@ Scenario example(const char* id)
     return textbookExample(id)->scenario;
 }
 
-Vehicle vehicleOf(const Scenario& s)
-{
-    Issues issues;
-    Vehicle v = resolve(s, issues);
-    return issues.empty() ? v : Vehicle{};
-}
+using ascent::test::vehicleOf;
 
-/// Example 4.2 flown through the air with a gravity turn: the scenario most of the new physics meets in.
 Scenario gravityTurn()
 {
-    Scenario s = example("4.2");
-    s.atmosphere = AtmosphereModel::Us1976;
-    for (StageInput& st : s.stages) {
-        st.dragCoefficient = 0.3;
-        st.referenceArea = 0.8;
-    }
-    s.pitchOver = PitchOver{10.0, 80.0};
-    return s;
+    return ascent::test::gravityTurnThroughAir();
 }
 
 const FlightPoint* eventOf(const NumericalFlight& f, TrajectoryEventKind kind, int n = 0)

@@ -18,6 +18,7 @@ class TestValidation : public QObject {
 private Q_SLOTS:
     void rules_data();
     void rules();
+    void liftScenariosThatAreValid();
     void examplesAreValid();
     void randomScenariosStayFinite();
 };
@@ -90,6 +91,46 @@ void TestValidation::rules_data()
     QTest::addRow("drag table not increasing") << s << "stages[0].drag_coefficient[1][0]" << Rule::Increasing;
     s = ex("4.1"), s.pitchOver = PitchOver{10, 120};
     QTest::addRow("pitch-over angle above 90°") << s << "pitch_over.flight_path_angle_deg" << Rule::AtMost;
+
+    // Lift: a stage of Example 4.1 with the polar's C_D0 and S, flown through a gravity turn.
+    Scenario lift = ex("4.1");
+    lift.atmosphere = AtmosphereModel::Us1976;
+    lift.stages[0].dragCoefficient = 0.3, lift.stages[0].referenceArea = 0.5;
+    lift.stages[0].inducedDragFactor = 0.4, lift.stages[0].liftCurveSlope = 3.0;
+    lift.pitchOver = PitchOver{15, 85};
+    lift.angleOfAttackDeg = 2.0;
+    s = lift, s.stages[0].inducedDragFactor = -0.1;
+    QTest::addRow("negative k") << s << "stages[0].induced_drag_factor" << Rule::NonNegative;
+    s = lift, s.stages[0].inducedDragFactor = nan;
+    QTest::addRow("k NaN") << s << "stages[0].induced_drag_factor" << Rule::Finite;
+    s = lift, s.stages[0].inducedDragFactor.reset(), s.stages[0].optimalLiftCoefficient = 0.0;
+    QTest::addRow("C_L* zero") << s << "stages[0].optimal_lift_coefficient" << Rule::Positive;
+    s = lift, s.stages[0].optimalLiftCoefficient = 0.5;
+    QTest::addRow("k and C_L* both") << s << "stages[0].optimal_lift_coefficient" << Rule::PolarConflict;
+    s = lift, s.stages[0].liftCurveSlope = inf;
+    QTest::addRow("slope infinite") << s << "stages[0].lift_curve_slope" << Rule::Finite;
+    s = lift, s.stages[0].liftCurveSlope = 1e3;
+    QTest::addRow("slope huge") << s << "stages[0].lift_curve_slope" << Rule::AtMost;
+    s = lift, s.stages[0].hypersonicLiftConstant = -1.0, s.stages[0].hypersonicDragConstant = 1.0;
+    QTest::addRow("negative A") << s << "stages[0].hypersonic_lift_constant" << Rule::NonNegative;
+    s = lift, s.stages[0].hypersonicLiftConstant = 2.0;
+    QTest::addRow("A without B") << s << "stages[0].hypersonic_drag_constant" << Rule::LiftKeyMissing;
+    s = lift, s.stages[0].hypersonicDragConstant = 2.0;
+    QTest::addRow("B without A") << s << "stages[0].hypersonic_lift_constant" << Rule::LiftKeyMissing;
+    s = lift, s.stages[0].inducedDragFactor.reset();
+    QTest::addRow("slope without the polar") << s << "stages[0].induced_drag_factor" << Rule::LiftKeyMissing;
+    s = lift, s.stages[0].dragCoefficient.reset();
+    QTest::addRow("polar without C_D0") << s << "stages[0].drag_coefficient" << Rule::LiftKeyMissing;
+    s = lift, s.stages[0].referenceArea.reset();
+    QTest::addRow("polar without S") << s << "stages[0].reference_area" << Rule::LiftKeyMissing;
+    s = lift, s.angleOfAttackDeg = 95.0;
+    QTest::addRow("α above 90°") << s << "angle_of_attack_deg" << Rule::WithinPlusMinus;
+    s = lift, s.angleOfAttackDeg = -91.0;
+    QTest::addRow("α below −90°") << s << "angle_of_attack_deg" << Rule::WithinPlusMinus;
+    s = lift, s.angleOfAttackDeg = nan;
+    QTest::addRow("α NaN") << s << "angle_of_attack_deg" << Rule::Finite;
+    s = lift, s.pitchOver.reset();
+    QTest::addRow("α without a gravity turn") << s << "angle_of_attack_deg" << Rule::NeedsPitchOver;
 }
 
 void TestValidation::rules()
@@ -101,6 +142,29 @@ void TestValidation::rules()
     QVERIFY(!s.ok());
     QCOMPARE(QString::fromStdString(s.errors.front().field), field);
     QCOMPARE(int(s.errors.front().rule), int(rule));
+}
+
+void TestValidation::liftScenariosThatAreValid()
+{
+    // The edges of the lift rules are allowed: k = 0 (lift without induced drag), α = ±90°, α = 0 without a
+    // turn, the polar keys without an angle of attack, a drag table as C_D0 with C_L*.
+    Scenario s = ex("4.1");
+    s.atmosphere = AtmosphereModel::Us1976;
+    s.stages[0].dragTable = {{0.0, 0.3}, {2.0, 0.5}};
+    s.stages[0].referenceArea = 0.5;
+    s.stages[0].optimalLiftCoefficient = 0.6;
+    QVERIFY(solve(s).ok());
+    s.angleOfAttackDeg = 0.0;
+    QVERIFY(solve(s).ok());
+    s.stages[0].optimalLiftCoefficient.reset();
+    s.stages[0].inducedDragFactor = 0.0;
+    s.stages[0].liftCurveSlope = 2.0;
+    s.pitchOver = PitchOver{15, 85};
+    for (double alpha : {90.0, -90.0, 5.0}) {
+        s.angleOfAttackDeg = alpha;
+        const Solution solution = solve(s);
+        QVERIFY2(solution.ok(), solution.errors.empty() ? "" : solution.errors.front().field.c_str());
+    }
 }
 
 void TestValidation::examplesAreValid()

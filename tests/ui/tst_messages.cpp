@@ -43,6 +43,17 @@ void TestMessages::english_data()
     row("too many", {"stages", Rule::TooManyStages, 9, 8}, {"at most 8 stages are supported"});
     row("thrust needs mass flow", {"stages[1].mass_flow", Rule::MassFlowRequired, 0, 0}, {"thrust"});
     row("launch mass", {"launch_mass", Rule::LaunchMassNeedsSingleStage, 5, 0}, {"single stage"});
+    row("angle of attack range", {"angle_of_attack_deg", Rule::WithinPlusMinus, -95, 90},
+        {"angle_of_attack_deg", "angle of attack α", "−90 and 90", "-95"});
+    row("k and C_L*", {"stages[1].optimal_lift_coefficient", Rule::PolarConflict, 0, 0},
+        {"C_L* of stage 2", "not both"});
+    row("lift without C_D0", {"stages[0].drag_coefficient", Rule::LiftKeyMissing, 0, 0},
+        {"drag coefficient C_D of stage 1", "lift and polar keys"});
+    row("α without a turn", {"angle_of_attack_deg", Rule::NeedsPitchOver, 5, 0}, {"pitch_over"});
+    row("k named", {"stages[0].induced_drag_factor", Rule::NonNegative, -1, 0}, {"induced-drag factor k"});
+    row("slope named", {"stages[0].lift_curve_slope", Rule::Finite, 0, 0}, {"lift-curve slope C_L^α"});
+    row("A named", {"stages[0].hypersonic_lift_constant", Rule::Finite, 0, 0}, {"hypersonic lift constant A"});
+    row("B named", {"stages[0].hypersonic_drag_constant", Rule::Finite, 0, 0}, {"hypersonic drag constant B"});
 }
 
 void TestMessages::english()
@@ -56,7 +67,7 @@ void TestMessages::english()
 
 void TestMessages::everyRuleHasWords()
 {
-    for (int r = int(Rule::Finite); r <= int(Rule::Increasing); ++r)
+    for (int r = int(Rule::Finite); r <= int(Rule::NeedsPitchOver); ++r)
         QVERIFY2(!ui::Messages::rule({"x", Rule(r), 1, 2}).isEmpty(), qPrintable(QString::number(r)));
 }
 

@@ -61,6 +61,18 @@ QString keyName(const QString& key)
         return Messages::tr("reference area S");
     if (key == u"nozzle_exit_area")
         return Messages::tr("nozzle exit area S_e");
+    if (key == u"induced_drag_factor")
+        return Messages::tr("induced-drag factor k");
+    if (key == u"optimal_lift_coefficient")
+        return Messages::tr("lift coefficient of maximum C_L/C_D, C_L*");
+    if (key == u"lift_curve_slope")
+        return Messages::tr("lift-curve slope C_L^α");
+    if (key == u"hypersonic_lift_constant")
+        return Messages::tr("hypersonic lift constant A");
+    if (key == u"hypersonic_drag_constant")
+        return Messages::tr("hypersonic drag constant B");
+    if (key == u"angle_of_attack_deg")
+        return Messages::tr("angle of attack α");
     return key;
 }
 
@@ -131,6 +143,15 @@ QString Messages::rule(const model::Issue& i)
         return tr("goes only with a single stage given by its structural ratio");
     case Rule::Increasing:
         return tr("must increase from row to row (got %1 after %2)").arg(number(i.value), number(i.limit));
+    case Rule::WithinPlusMinus:
+        return tr("must lie between −%1 and %1 (got %2)").arg(number(i.limit), number(i.value));
+    case Rule::PolarConflict:
+        return tr("conflicts: give the polar by induced_drag_factor k or by optimal_lift_coefficient C_L*, "
+                  "not both (4.39)");
+    case Rule::LiftKeyMissing:
+        return tr("is needed with the stage's lift and polar keys");
+    case Rule::NeedsPitchOver:
+        return tr("needs a gravity turn (pitch_over): the vertical flight keeps α = 0");
     }
     return {};
 }

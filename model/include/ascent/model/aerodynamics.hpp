@@ -112,6 +112,36 @@ double hypersonicDragCoefficient(double zeroLiftDragCoefficient, double dragCons
 /// either end. An empty table gives 0; a single row gives its value everywhere.
 double dragCoefficientAt(const std::vector<MachDrag>& table, double mach);
 
+/// Lift and drag coefficients at one instant of the flight.
+struct AerodynamicCoefficients {
+    double lift = 0.0; ///< C_L
+    double drag = 0.0; ///< C_D
+    bool operator==(const AerodynamicCoefficients&) const = default;
+};
+
+/// The Mach number from which a stage with A and B uses the hypersonic forms (4.45, 4.46): the lower bound
+/// of the hypersonic band.
+inline constexpr double hypersonicMach = 5.0;
+
+/// Whether the stage can produce lift: a lift-curve slope C_L^α, or the hypersonic constant A.
+bool hasLift(const Stage& stage);
+
+/// Whether the stage gives the analytic polar: k or C_L*.
+bool hasPolar(const Stage& stage);
+
+/// C_D0 of a stage at a Mach number: its Mach table or its single number; 0 without either.
+double zeroLiftDragCoefficientOf(const Stage& stage, double mach);
+
+/// The stage's induced-drag factor k at a Mach number: as given, or from C_L* by (4.39), k = C_D0(M)/C_L*²,
+/// so that a Mach table of C_D0 keeps C_L* and scales k; 0 without either.
+double inducedDragFactorOf(const Stage& stage, double mach);
+
+/// C_L and C_D of a stage at Mach number M and angle of attack α [rad]. At M ≥ hypersonicMach, where the
+/// stage gives A and B: C_L = A sin²α cos²α (4.45, odd in α) and C_D = C_D0 + B |sin α|³ (4.46). Otherwise
+/// C_L = C_L^α α (0 without a slope) and the polar C_D = C_D0 + k C_L² (4.35) at every speed: the book
+/// names the hypersonic exponent (4.44) but goes on with (4.35), and so does the flight.
+AerodynamicCoefficients stageCoefficients(const Stage& stage, double mach, double angleOfAttack);
+
 /// The analytic polar (4.35) sampled for the charts (Figs. 4-5 to 4-7), with its optimum.
 struct PolarCurve {
     std::vector<double> liftCoefficient; ///< C_L, evenly from 0 to the maximum asked for

@@ -33,6 +33,12 @@ struct StageInput {
     std::vector<MachDrag> dragTable;       ///< C_D(M)  "drag_coefficient" (a table)
     std::optional<double> referenceArea;   ///< S [m²]  "reference_area"
     std::optional<double> nozzleExitArea;  ///< Se [m²]  "nozzle_exit_area"
+    // Lift. With k or C_L* the drag coefficient above is C_D0 of the analytic polar (4.35).
+    std::optional<double> inducedDragFactor;      ///< k [1] (4.35)  "induced_drag_factor"
+    std::optional<double> optimalLiftCoefficient; ///< C_L* [1] (4.38, 4.39)  "optimal_lift_coefficient"
+    std::optional<double> liftCurveSlope;         ///< C_L^α [1/rad], C_L = C_L^α α  "lift_curve_slope"
+    std::optional<double> hypersonicLiftConstant; ///< A [1] (4.45)  "hypersonic_lift_constant"
+    std::optional<double> hypersonicDragConstant; ///< B [1] (4.46)  "hypersonic_drag_constant"
     bool operator==(const StageInput&) const = default;
 };
 
@@ -53,6 +59,9 @@ struct Scenario {
     std::optional<double> launchMass; ///< m0 [kg], only with one stage given by ε (Example 4.1)
     std::vector<StageInput> stages;   ///< from the first (lowest) stage up
     std::optional<PitchOver> pitchOver;
+    /// α [°] "angle_of_attack_deg": held between the body axis (the thrust, α_F = α) and the velocity from
+    /// the pitch-over on; the vertical flight before it has α = 0. Nonzero only with a pitch-over.
+    std::optional<double> angleOfAttackDeg;
     int samples = 1000; ///< points per sampled curve
     bool operator==(const Scenario&) const = default;
 };
@@ -67,6 +76,11 @@ struct Stage {
     std::vector<MachDrag> dragTable;
     std::optional<double> referenceArea;
     std::optional<double> nozzleExitArea;
+    std::optional<double> inducedDragFactor;      ///< k
+    std::optional<double> optimalLiftCoefficient; ///< C_L*; k = C_D0 / C_L*² (4.39) at each Mach number
+    std::optional<double> liftCurveSlope;         ///< C_L^α [1/rad]
+    std::optional<double> hypersonicLiftConstant; ///< A, with B, at M ≥ 5
+    std::optional<double> hypersonicDragConstant; ///< B, with A, at M ≥ 5
     double stageMass() const { return emptyMass + propellantMass; }
     /// F = Isp · ṁP (4.21, 4.65), where the mass flow is known.
     std::optional<double> thrust() const

@@ -1,7 +1,8 @@
 #pragma once
 // The general flight, integrated numerically: the flight-path equations (4.55, 4.56) with gravity, the US
-// 1976 atmosphere, drag (4.26–4.28), altitude thrust (4.22–4.25), staging and a gravity turn; the velocity
-// losses (4.70–4.72) integrated along the way; the events located on the integrator's dense output.
+// 1976 atmosphere, lift and drag (4.26–4.28, 4.35–4.46), altitude thrust (4.22–4.25), staging, a gravity
+// turn and an angle of attack; the velocity losses (4.70–4.72) integrated along the way; the events located
+// on the integrator's dense output.
 #include "ascent/model/aerodynamics.hpp"
 #include "ascent/model/scenario.hpp"
 
@@ -16,7 +17,7 @@ namespace ascent::model {
 struct Losses {
     double gravity = 0.0;  ///< ΔV_G = ∫ g sin γ dt (4.72)
     double drag = 0.0;     ///< ΔV_D = ∫ D/m dt (4.71)
-    double steering = 0.0; ///< ΔV_C = ∫ (F/m)(1 − cos α_F) dt; 0 here, the thrust is along the velocity
+    double steering = 0.0; ///< ΔV_C = ∫ (F/m)(1 − cos α_F) dt; 0 while the thrust is along the velocity
     bool operator==(const Losses&) const = default;
 };
 
@@ -30,7 +31,12 @@ struct ModelFeatures {
     bool inverseSquareGravity = false; ///< "gravity": "inverse_square"
     bool altitudeThrust = false; ///< atmosphere us1976 and a stage with a nozzle exit area (4.22–4.25)
     bool pitchOver = false;      ///< a gravity turn
-    bool any() const { return drag || inverseSquareGravity || altitudeThrust || pitchOver; }
+    bool angleOfAttack = false;  ///< a gravity turn flown at α ≠ 0: thrust across the velocity (4.56)
+    bool lift = false;           ///< α ≠ 0, us1976 and a stage with C_L^α or A: L (4.27) in (4.56)
+    bool any() const
+    {
+        return drag || inverseSquareGravity || altitudeThrust || pitchOver || angleOfAttack || lift;
+    }
     bool operator==(const ModelFeatures&) const = default;
 };
 
@@ -50,7 +56,7 @@ struct TrajectoryOptions {
 };
 
 /// The integrated state. γ is in radians; the downrange is measured along the ground.
-using FlightState = std::array<double, 8>;
+using FlightState = std::array<double, 9>;
 
 /// The components of a FlightState.
 namespace flight_state {
@@ -63,6 +69,8 @@ enum : std::size_t {
     IdealVelocity, ///< ∫ F/m dt [m/s], = Σ Isp ln μ with constant thrust (4.8)
     GravityLoss,   ///< ∫ g sin γ dt [m/s] (4.72)
     DragLoss,      ///< ∫ D/m dt [m/s] (4.71)
+    SteeringLoss, ///< ∫ (F/m)(1 − cos α_F) dt [m/s]: the thrust that turns the velocity instead of adding to
+                  ///< it
 };
 }
 
@@ -78,24 +86,31 @@ struct FlightPhase {
 /// The forces on the vehicle at one state, and the air they come from.
 struct FlightForces {
     double thrust = 0.0; ///< F = F0 + ΔF (4.23) with a nozzle exit area and air, F0 = Isp ṁP otherwise [N]
-    double drag = 0.0;   ///< D = C_D(M) ½ ρ V |V| S (4.28), signed against V [N]
-    double gravity = 0.0;         ///< g: 0, g0, or g0 (R/(R + h))² [m/s²]
-    AtmosphereState air;          ///< zero density and pressure without an atmosphere model
-    double mach = 0.0;            ///< |V| / a (4.30); 0 without air
-    double dynamicPressure = 0.0; ///< q = ½ ρ V² [Pa]
-    double acceleration = 0.0;    ///< (F − D)/m, the non-gravitational (sensed) acceleration [m/s²]
+    double drag = 0.0;   ///< D = C_D(M, α) ½ ρ V |V| S (4.28), signed against V [N]
+    double lift = 0.0; ///< L = C_L ½ ρ V² S (4.27), across the velocity, towards larger γ for C_L > 0 [N]
+    double liftCoefficient = 0.0;    ///< C_L; 0 where there is no air or no reference area
+    double dragCoefficient = 0.0;    ///< C_D; 0 where there is no air or no reference area
+    double angleOfAttack = 0.0;      ///< α = α_F [rad] of the phase
+    double gravity = 0.0;            ///< g: 0, g0, or g0 (R/(R + h))² [m/s²]
+    AtmosphereState air;             ///< zero density and pressure without an atmosphere model
+    double mach = 0.0;               ///< |V| / a (4.30); 0 without air
+    double dynamicPressure = 0.0;    ///< q = ½ ρ V² [Pa]
+    double acceleration = 0.0;       ///< (F cos α_F − D)/m = n_xa g (4.60) without gravity's part [m/s²]
+    double normalAcceleration = 0.0; ///< (F sin α_F + L)/m = −n_za g (4.61) [m/s²]
 };
 
 /// The right-hand side of the flight equations for one phase, as odeint calls it: dx/dt = f(x).
 ///
-/// (4.55) dV/dt = (F − D)/m − g sin γ (α_F = 0, the thrust along the velocity);
-/// (4.56) dγ/dt = −(g − V²/(R + h)) cos γ / V with L = 0. The term V²/(R + h), the curvature of a round
+/// (4.55) dV/dt = (F cos α_F − D)/m − g sin γ;
+/// (4.56) dγ/dt = [(F sin α_F + L)/m − (g − V²/(R + h)) cos γ] / V. The thrust is along the body axis, so
+/// α_F = α, the scenario's angle of attack in a turning phase and 0 in a vertical one (the body stays along
+/// the velocity there: γ = 90° is held). The term V²/(R + h), the curvature of a round
 /// earth, is kept only with inverse-square gravity, which is the round-earth model (with dx/dt = R dθ/dt).
 /// Constant or no gravity is the flat-earth model of the closed forms: no curvature term, dx/dt = V cos γ,
 /// and a gravity turn in vacuum is a parabola. A vertical flight (cos γ = 0) is the same in both and
 /// reproduces (4.96–4.110) with constant g.
 /// The turn rate divides by max(V, 1 mm/s), a guard only: after a pitch-over V ≥ V cos γ stays far above it.
-/// Keeps a pointer to the vehicle's drag table: the vehicle must outlive it.
+/// Keeps a pointer to the vehicle's stage: the vehicle must outlive it.
 class EquationsOfMotion {
 public:
     EquationsOfMotion(const Scenario& scenario, const Vehicle& vehicle, FlightPhase phase);
@@ -109,13 +124,13 @@ private:
     double m_g0 = 0.0;
     double m_earthRadius = 0.0;
     bool m_air = false;
-    double m_seaLevelThrust = 0.0; ///< Isp ṁP while burning [N]
-    double m_massFlow = 0.0;       ///< while burning [kg/s]
-    double m_nozzleExitArea = 0.0; ///< 0 where the thrust does not depend on altitude [m²]
-    double m_minimumMass = 0.0;    ///< the phase's burnout mass: a floor against rounding [kg]
-    double m_referenceArea = 0.0;  ///< 0 where the stage has no drag [m²]
-    std::optional<double> m_dragCoefficient;
-    const std::vector<MachDrag>* m_dragTable = nullptr;
+    double m_seaLevelThrust = 0.0;         ///< Isp ṁP while burning [N]
+    double m_massFlow = 0.0;               ///< while burning [kg/s]
+    double m_nozzleExitArea = 0.0;         ///< 0 where the thrust does not depend on altitude [m²]
+    double m_minimumMass = 0.0;            ///< the phase's burnout mass: a floor against rounding [kg]
+    double m_referenceArea = 0.0;          ///< 0 where the stage has no drag [m²]
+    double m_angleOfAttack = 0.0;          ///< α = α_F [rad]
+    const Stage* m_aerodynamics = nullptr; ///< the stage whose C_D0, polar and lift act; null without air
 };
 
 /// A state of the flight as it is reported.
@@ -190,13 +205,18 @@ struct NumericalCurves {
     std::vector<double> mass;               ///< [kg]
     std::vector<double> thrust;             ///< [N]
     std::vector<double> drag;               ///< [N]
+    std::vector<double> lift;               ///< L (4.27) [N]
+    std::vector<double> liftCoefficient;    ///< C_L
+    std::vector<double> dragCoefficient;    ///< C_D (the polar's with lift)
     std::vector<double> dynamicPressure;    ///< q = ½ ρ V² [Pa]
-    std::vector<double> acceleration; ///< (F − D)/m [m/s²], the axial load factor n_xa times g0 (4.58)
-    std::vector<double> gravityLoss;  ///< running ∫ g sin γ dt [m/s]
-    std::vector<double> dragLoss;     ///< running ∫ D/m dt [m/s]
-    std::vector<std::optional<double>> mach;                 ///< (4.30)
-    std::vector<std::optional<double>> reynolds;             ///< (4.31) on the diameter √(4S/π)
-    std::vector<std::optional<double>> knudsen;              ///< (4.33) on the diameter
+    std::vector<double> acceleration; ///< (F cos α_F − D)/m [m/s²], the load factor n_xa times g (4.60)
+    std::vector<double> normalAcceleration;      ///< (F sin α_F + L)/m [m/s²], −n_za times g (4.61)
+    std::vector<double> gravityLoss;             ///< running ∫ g sin γ dt [m/s]
+    std::vector<double> dragLoss;                ///< running ∫ D/m dt [m/s]
+    std::vector<double> steeringLoss;            ///< running ∫ (F/m)(1 − cos α_F) dt [m/s]
+    std::vector<std::optional<double>> mach;     ///< (4.30)
+    std::vector<std::optional<double>> reynolds; ///< (4.31) on the diameter √(4S/π)
+    std::vector<std::optional<double>> knudsen;  ///< (4.33) on the diameter
     std::vector<std::optional<double>> boundaryLayerKnudsen; ///< (4.34), δ = 5 l/√Re (Blasius, laminar)
     std::vector<std::optional<FlowRegime>> flowRegime;       ///< by Kn_δ
     std::vector<std::optional<SpeedBand>> speedBand;         ///< by M
@@ -216,14 +236,18 @@ struct NumericalFlight {
     std::optional<FlightPoint> apogee;   ///< the highest of the points where V sin γ turns negative
     std::optional<FlightPoint> impact;   ///< where the flight returns to the ground
     std::optional<double> pitchOverTime; ///< empty without a pitch-over or where it could not happen (V ≤ 0)
-    /// The peaks of the ascent, lift-off to the first apogee (the whole flight without one): q = ½ ρ V² [Pa]
-    /// and |F − D|/m [m/s²], the non-gravitational acceleration an accelerometer on board reads (the axial
-    /// load factor of (4.58) times g0).
+    /// The peaks of the ascent, lift-off to the first apogee (the whole flight without one): q = ½ ρ V² [Pa];
+    /// the magnitude of (F cos α_F − D, F sin α_F + L)/m [m/s²], the non-gravitational acceleration an
+    /// accelerometer on board reads (the load factors of (4.60, 4.61) times g; |F − D|/m at α = 0); |L| [N].
     FlightPeak maxDynamicPressure;
     FlightPeak maxAcceleration;
+    FlightPeak maxLift;
     /// The same after the first apogee, on the way down (re-entry); zero where there is no descent.
     FlightPeak descentMaxDynamicPressure;
     FlightPeak descentMaxAcceleration;
+    FlightPeak descentMaxLift;
+    /// L/D at the final burnout; empty where there is no drag there (no air, no area, or C_D = 0).
+    std::optional<double> burnoutLiftToDrag;
     std::vector<TrajectoryEvent> events; ///< in time order, ending with Impact or End
     FlightEnd end = FlightEnd::Impact;
     FlightPoint last; ///< the state where the integration stopped
@@ -242,7 +266,9 @@ struct NumericalFlight {
 /// climbing (V > 0): at rest on the pad or falling back it does not happen. A kick to 90° stays vertical.
 /// The spent stage drops its empty mass at each burnout; after the last burnout its empty shell stays with
 /// the payload (the closed form's final mass) and gives the drag. Without an atmosphere model the thrust
-/// keeps its given value: the altitude thrust (4.22–4.25) needs the air's pressure. Never throws.
+/// keeps its given value: the altitude thrust (4.22–4.25) needs the air's pressure. From the pitch-over on
+/// the body is held at the scenario's angle of attack to the velocity, with the thrust along it (α_F = α):
+/// the part F (1 − cos α) of the thrust that turns the flight is the steering loss. Never throws.
 std::optional<NumericalFlight> flyNumerically(const Scenario& scenario, const Vehicle& vehicle,
                                               const TrajectoryOptions& options = {});
 

@@ -24,6 +24,10 @@ enum class Rule {
     PropulsionConflict,         ///< more than one of isp, isp_seconds, thrust
     LaunchMassNeedsSingleStage, ///< launch_mass only with one stage given by ε
     Increasing,                 ///< table rows in increasing order (value after limit)
+    WithinPlusMinus,            ///< −limit <= value <= limit (an angle)
+    PolarConflict,              ///< both induced_drag_factor and optimal_lift_coefficient were given
+    LiftKeyMissing,             ///< a key the stage's other lift or polar keys need (the field names it)
+    NeedsPitchOver,             ///< an angle of attack needs a gravity turn: the vertical flight has none
 };
 
 /// One broken rule: the field path (JSON-style, e.g. "stages[1].structural_ratio"), the rule, the offending
@@ -44,5 +48,9 @@ inline constexpr int maxStages = 8;
 inline constexpr double maxMass = 1e9;
 inline constexpr double maxExhaustVelocity = 1e5;
 inline constexpr double maxThrust = 1e10;
+/// The documented maximum of the aerodynamic coefficients C_D, k, C_L*, C_L^α [1/rad], A and B.
+inline constexpr double maxAerodynamicCoefficient = 100.0;
+/// The largest angle of attack [°] in either direction.
+inline constexpr double maxAngleOfAttackDeg = 90.0;
 
 } // namespace ascent::model
