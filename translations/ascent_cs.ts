@@ -1017,6 +1017,34 @@
         <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
         <translation>Chyba v učebnici: uvedeno 80255 m s jednou chybnou číslicí; energetická metoda dává přesně 80225 m jako (4.109).</translation>
     </message>
+    <message>
+        <source>angle of attack α = %1°</source>
+        <translation>úhel náběhu α = %1°</translation>
+    </message>
+    <message>
+        <source>lift</source>
+        <translation>vztlak</translation>
+    </message>
+    <message>
+        <source>max acceleration |F + L + D|/m (4.60, 4.61)</source>
+        <translation>maximální zrychlení |F + L + D|/m (4.60, 4.61)</translation>
+    </message>
+    <message>
+        <source>max lift L_max (4.27)</source>
+        <translation>maximální vztlak L_max (4.27)</translation>
+    </message>
+    <message>
+        <source>time of max lift</source>
+        <translation>čas maximálního vztlaku</translation>
+    </message>
+    <message>
+        <source>altitude of max lift</source>
+        <translation>výška maximálního vztlaku</translation>
+    </message>
+    <message>
+        <source>lift-to-drag ratio at burnout L/D (4.36)</source>
+        <translation>aerodynamická jemnost při dohoření L/D (4.36)</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>

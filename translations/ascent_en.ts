@@ -1016,6 +1016,34 @@
         <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
         <translation>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</translation>
     </message>
+    <message>
+        <source>angle of attack α = %1°</source>
+        <translation>angle of attack α = %1°</translation>
+    </message>
+    <message>
+        <source>lift</source>
+        <translation>lift</translation>
+    </message>
+    <message>
+        <source>max acceleration |F + L + D|/m (4.60, 4.61)</source>
+        <translation>max acceleration |F + L + D|/m (4.60, 4.61)</translation>
+    </message>
+    <message>
+        <source>max lift L_max (4.27)</source>
+        <translation>max lift L_max (4.27)</translation>
+    </message>
+    <message>
+        <source>time of max lift</source>
+        <translation>time of max lift</translation>
+    </message>
+    <message>
+        <source>altitude of max lift</source>
+        <translation>altitude of max lift</translation>
+    </message>
+    <message>
+        <source>lift-to-drag ratio at burnout L/D (4.36)</source>
+        <translation>lift-to-drag ratio at burnout L/D (4.36)</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>

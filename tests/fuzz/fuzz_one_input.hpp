@@ -27,6 +27,12 @@ inline void checkSolution(const model::Solution& s)
         ok = ok && std::isfinite(x);
     for (double x : s.curves.velocity)
         ok = ok && std::isfinite(x);
+    if (s.numerical) {
+        const model::NumericalCurves& c = s.numerical->curves;
+        for (const auto* v : {&c.velocity, &c.flightPathAngleDeg, &c.lift, &c.drag, &c.steeringLoss})
+            ok = ok && std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); });
+        ok = ok && std::isfinite(s.numerical->maxLift.value) && finite(s.numerical->burnoutLiftToDrag);
+    }
     if (!ok)
         std::abort(); // a finding: a valid scenario gave a non-finite number
 }

@@ -31,6 +31,8 @@ private Q_SLOTS:
     void topLevelFromTheNumericalModel();
     void closedFormPrimaryKeepsItsValues();
     void textHasTheNewLines();
+    void liftKeysRoundTrip();
+    void liftInTheReport();
 };
 
 void TestReportNumerical::initTestCase()
@@ -51,7 +53,15 @@ void TestReportNumerical::exampleFilesUseTheNewKeys()
     QCOMPARE(turn.pitchOver->time, 10.0);
     QCOMPARE(turn.pitchOver->flightPathAngleDeg, 80.0);
     QCOMPARE(turn.stages[0].nozzleExitArea, std::optional<double>(0.3));
-    for (const model::Scenario& s : {drag, turn}) {
+    const model::Scenario lifting = fromFile("lifting-ascent.json");
+    QCOMPARE(lifting.angleOfAttackDeg, std::optional<double>(2.0));
+    QCOMPARE(lifting.stages[0].liftCurveSlope, std::optional<double>(3.0));
+    QCOMPARE(lifting.stages[0].inducedDragFactor, std::optional<double>(0.35));
+    QCOMPARE(lifting.stages[1].optimalLiftCoefficient, std::optional<double>(0.8));
+    QCOMPARE(lifting.stages[1].hypersonicLiftConstant, std::optional<double>(2.0));
+    QCOMPARE(lifting.stages[1].hypersonicDragConstant, std::optional<double>(1.6));
+    QVERIFY(!lifting.title.empty());
+    for (const model::Scenario& s : {drag, turn, lifting}) {
         const model::Solution solution = model::solve(s);
         QVERIFY(solution.ok());
         QCOMPARE(solution.primaryModel, model::FlightModel::Numerical);
@@ -145,6 +155,77 @@ void TestReportNumerical::textHasTheNewLines()
     QVERIFY(text.contains(ui::formatNumber(s.numerical->impact->time, 3) + QStringLiteral(" s")));
     QVERIFY(text.contains(ui::formatNumber(*s.closedForm->burnoutVelocity, 3) + QStringLiteral(" / ") +
                           ui::formatNumber(s.numerical->burnout->velocity, 3)));
+}
+
+void TestReportNumerical::liftKeysRoundTrip()
+{
+    // Every lift key is read, written back and read again as the same number; an unknown key beside them
+    // is still a warning, and a wrong type an error naming the key's path.
+    const QByteArray text = R"({"payload_mass": 200, "angle_of_attack_deg": -3.5,
+        "pitch_over": {"time": 8, "flight_path_angle_deg": 75},
+        "stages": [{"empty_mass": 1568, "propellant_mass": 6272, "thrust": 600000, "mass_flow": 200,
+                    "drag_coefficient": [[0, 0.3], [2, 0.4]], "reference_area": 0.8,
+                    "induced_drag_factor": 0.25, "lift_curve_slope": 3.5, "lift_slope": 1},
+                   {"empty_mass": 392, "propellant_mass": 1568, "thrust": 138000, "mass_flow": 60,
+                    "drag_coefficient": 0.25, "reference_area": 0.4, "optimal_lift_coefficient": 0.7,
+                    "hypersonic_lift_constant": 1.9, "hypersonic_drag_constant": 1.4}]})";
+    const ui::ScenarioReadResult r = ui::ScenarioFile::parse(text);
+    QVERIFY2(r.scenario, qPrintable(r.error));
+    const model::Scenario& s = *r.scenario;
+    QCOMPARE(s.angleOfAttackDeg, std::optional<double>(-3.5));
+    QCOMPARE(s.stages[0].inducedDragFactor, std::optional<double>(0.25));
+    QCOMPARE(s.stages[0].liftCurveSlope, std::optional<double>(3.5));
+    QCOMPARE(s.stages[1].optimalLiftCoefficient, std::optional<double>(0.7));
+    QCOMPARE(s.stages[1].hypersonicLiftConstant, std::optional<double>(1.9));
+    QCOMPARE(s.stages[1].hypersonicDragConstant, std::optional<double>(1.4));
+    QCOMPARE(r.warnings, QStringList{QStringLiteral("stages[0].lift_slope: unknown key, ignored")});
+    const QByteArray written = ui::ScenarioFile::serialize(s);
+    for (const char* key :
+         {"angle_of_attack_deg", "induced_drag_factor", "lift_curve_slope", "optimal_lift_coefficient",
+          "hypersonic_lift_constant", "hypersonic_drag_constant"})
+        QVERIFY2(written.contains(key), key);
+    const ui::ScenarioReadResult again = ui::ScenarioFile::parse(written);
+    QVERIFY(again.scenario && again.warnings.isEmpty());
+    QCOMPARE(*again.scenario, s);
+    QVERIFY(model::solve(s).ok());
+    // Without the keys nothing of them is written.
+    const QByteArray plain = ui::ScenarioFile::serialize(model::textbookExample("4.2")->scenario);
+    QVERIFY(!plain.contains("angle_of_attack") && !plain.contains("lift"));
+    const ui::ScenarioReadResult bad =
+        ui::ScenarioFile::parse(R"({"payload_mass": 1, "stages": [{"lift_curve_slope": "3"}]})");
+    QVERIFY(!bad.scenario);
+    QVERIFY2(bad.error.contains(QStringLiteral("stages[0].lift_curve_slope")), qPrintable(bad.error));
+}
+
+void TestReportNumerical::liftInTheReport()
+{
+    const model::Scenario scenario = fromFile("lifting-ascent.json");
+    const model::Solution s = model::solve(scenario);
+    QVERIFY(s.ok() && s.features.lift && s.features.angleOfAttack);
+    const model::NumericalFlight& f = *s.numerical;
+    const QJsonObject o = ui::Report::json({scenario, s, std::nullopt, {}});
+    QCOMPARE(o.value("angle_of_attack_deg").toDouble(), 2.0);
+    const QJsonObject lift = o.value("max_lift").toObject();
+    QCOMPARE(lift.value("value").toDouble(), f.maxLift.value);
+    QCOMPARE(lift.value("time").toDouble(), f.maxLift.time);
+    QCOMPARE(lift.value("altitude").toDouble(), f.maxLift.altitude);
+    QVERIFY(f.maxLift.value > 1000.0);
+    const QJsonObject losses = o.value("losses").toObject();
+    QCOMPARE(losses.value("steering").toDouble(), f.losses->steering);
+    QVERIFY(f.losses->steering > 0.0);
+    const QJsonObject numerical = o.value("numerical").toObject();
+    QVERIFY(numerical.contains("max_lift") && numerical.contains("descent_max_lift"));
+    // Burnout is above the air of US 1976: no L/D there.
+    QVERIFY(!f.burnoutLiftToDrag && !o.contains("burnout_lift_to_drag"));
+    const QString text = ui::Report::text({scenario, s, std::nullopt, {}});
+    for (const char* label : {"angle of attack α = 2", "lift)", "max lift L_max (4.27)", "time of max lift",
+                              "max acceleration |F + L + D|/m", "steering loss ΔV_C"})
+        QVERIFY2(text.contains(QString::fromUtf8(label)), label);
+    QVERIFY(text.contains(ui::formatNumber(f.maxLift.value, 0) + QStringLiteral(" N")));
+    // A flight without lift keeps its old lines.
+    const model::Scenario turn = fromFile("gravity-turn.json");
+    const QString plain = ui::Report::text({turn, model::solve(turn), std::nullopt, {}});
+    QVERIFY(!plain.contains(QStringLiteral("max lift")) && plain.contains(QStringLiteral("(F − D)/m")));
 }
 
 QTEST_MAIN(TestReportNumerical)

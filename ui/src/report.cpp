@@ -136,8 +136,11 @@ QJsonObject numericalJson(const NumericalFlight& f)
         o.insert(QLatin1String("pitch_over_time"), *f.pitchOverTime);
     o.insert(QLatin1String("max_dynamic_pressure"), peakJson(f.maxDynamicPressure));
     o.insert(QLatin1String("max_acceleration"), peakJson(f.maxAcceleration));
+    o.insert(QLatin1String("max_lift"), peakJson(f.maxLift));
     o.insert(QLatin1String("descent_max_dynamic_pressure"), peakJson(f.descentMaxDynamicPressure));
     o.insert(QLatin1String("descent_max_acceleration"), peakJson(f.descentMaxAcceleration));
+    o.insert(QLatin1String("descent_max_lift"), peakJson(f.descentMaxLift));
+    put(o, "burnout_lift_to_drag", f.burnoutLiftToDrag);
     o.insert(QLatin1String("end"), endKey(f.end));
     o.insert(QLatin1String("end_time"), f.last.time);
     o.insert(QLatin1String("steps"), f.steps);
@@ -311,12 +314,15 @@ QJsonObject Report::json(const ReportInput& in)
                                               ? QStringLiteral("us1976")
                                               : QStringLiteral("none"));
     o.insert(QLatin1String("primary_model"), modelKey(s.primaryModel));
+    put(o, "angle_of_attack_deg", in.scenario.angleOfAttackDeg);
     if (s.numerical) {
         // Only the numerical model has these; for a vertical flight in vacuum they are what the closed form
         // implies (no downrange, 90°, no dynamic pressure).
         const NumericalFlight& f = *s.numerical;
         o.insert(QLatin1String("max_dynamic_pressure"), peakJson(f.maxDynamicPressure));
         o.insert(QLatin1String("max_acceleration"), f.maxAcceleration.value);
+        o.insert(QLatin1String("max_lift"), peakJson(f.maxLift));
+        put(o, "burnout_lift_to_drag", f.burnoutLiftToDrag);
         if (f.burnout) {
             o.insert(QLatin1String("burnout_downrange"), f.burnout->downrange);
             o.insert(QLatin1String("burnout_flight_path_angle_deg"), f.burnout->flightPathAngleDeg);
@@ -408,6 +414,10 @@ QString Report::text(const ReportInput& in)
             why << tr("thrust with altitude");
         if (s.features.pitchOver)
             why << tr("gravity turn");
+        if (s.features.angleOfAttack)
+            why << tr("angle of attack α = %1°").arg(formatNumber(*in.scenario.angleOfAttackDeg, 2));
+        if (s.features.lift)
+            why << tr("lift");
         t << tr("Values from the numerical trajectory (%1)").arg(why.join(QStringLiteral(", "))) << '\n';
     } else if (s.timed) {
         t << tr("Values from the closed form: vertical flight, constant g, no air") << '\n';
@@ -440,8 +450,16 @@ QString Report::text(const ReportInput& in)
         line(tr("max dynamic pressure q_max"), f.maxDynamicPressure.value, 0, QStringLiteral("Pa"));
         line(tr("time of max dynamic pressure"), f.maxDynamicPressure.time, 3, QStringLiteral("s"));
         line(tr("altitude of max dynamic pressure"), f.maxDynamicPressure.altitude, 1, QStringLiteral("m"));
-        line(tr("max acceleration (F − D)/m"), f.maxAcceleration.value, 3, QStringLiteral("m/s²"));
+        line(s.features.angleOfAttack ? tr("max acceleration |F + L + D|/m (4.60, 4.61)")
+                                      : tr("max acceleration (F − D)/m"),
+             f.maxAcceleration.value, 3, QStringLiteral("m/s²"));
         line(tr("max acceleration in multiples of g0"), f.maxAcceleration.value / standardGravity, 2, {});
+        if (s.features.lift) {
+            line(tr("max lift L_max (4.27)"), f.maxLift.value, 0, QStringLiteral("N"));
+            line(tr("time of max lift"), f.maxLift.time, 3, QStringLiteral("s"));
+            line(tr("altitude of max lift"), f.maxLift.altitude, 1, QStringLiteral("m"));
+            optLine(tr("lift-to-drag ratio at burnout L/D (4.36)"), f.burnoutLiftToDrag, 3, {});
+        }
         if (f.burnout) {
             line(tr("burnout downrange"), f.burnout->downrange, 1, QStringLiteral("m"));
             line(tr("burnout flight-path angle γ_f"), f.burnout->flightPathAngleDeg, 3, QStringLiteral("°"));
@@ -492,6 +510,9 @@ QString Report::text(const ReportInput& in)
                 both(tr("gravity loss ΔV_G (4.72)"), c.losses->gravity, f.losses->gravity, 3,
                      QStringLiteral("m/s"));
                 both(tr("drag loss ΔV_D (4.71)"), c.losses->drag, f.losses->drag, 3, QStringLiteral("m/s"));
+                if (f.losses->steering != 0.0)
+                    both(tr("steering loss ΔV_C"), c.losses->steering, f.losses->steering, 3,
+                         QStringLiteral("m/s"));
             }
         }
     }

@@ -82,10 +82,22 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
         throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(value))};
     const QJsonObject o = value.toObject();
     const QString p = path + QLatin1Char('.');
-    static const QSet<QString> known{
-        "empty_mass",      "propellant_mass", "stage_mass", "structural_ratio", "isp",
-        "isp_seconds",     "thrust",          "mass_flow",  "drag_coefficient", "reference_area",
-        "nozzle_exit_area"};
+    static const QSet<QString> known{"empty_mass",
+                                     "propellant_mass",
+                                     "stage_mass",
+                                     "structural_ratio",
+                                     "isp",
+                                     "isp_seconds",
+                                     "thrust",
+                                     "mass_flow",
+                                     "drag_coefficient",
+                                     "reference_area",
+                                     "nozzle_exit_area",
+                                     "induced_drag_factor",
+                                     "optimal_lift_coefficient",
+                                     "lift_curve_slope",
+                                     "hypersonic_lift_constant",
+                                     "hypersonic_drag_constant"};
     warnUnknown(o, known, p, warnings);
     StageInput s;
     s.emptyMass = optionalNumber(o, "empty_mass", p);
@@ -98,6 +110,11 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
     s.massFlow = optionalNumber(o, "mass_flow", p);
     s.referenceArea = optionalNumber(o, "reference_area", p);
     s.nozzleExitArea = optionalNumber(o, "nozzle_exit_area", p);
+    s.inducedDragFactor = optionalNumber(o, "induced_drag_factor", p);
+    s.optimalLiftCoefficient = optionalNumber(o, "optimal_lift_coefficient", p);
+    s.liftCurveSlope = optionalNumber(o, "lift_curve_slope", p);
+    s.hypersonicLiftConstant = optionalNumber(o, "hypersonic_lift_constant", p);
+    s.hypersonicDragConstant = optionalNumber(o, "hypersonic_drag_constant", p);
     const QJsonValue cd = o.value(QLatin1String("drag_coefficient"));
     const QString cdPath = p + QLatin1String("drag_coefficient");
     if (cd.isArray()) {
@@ -122,7 +139,7 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings)
 {
     static const QSet<QString> known{"format_version", "title",      "gravity",      "g0",
                                      "earth_radius",   "atmosphere", "payload_mass", "launch_mass",
-                                     "stages",         "pitch_over", "samples"};
+                                     "stages",         "pitch_over", "samples",      "angle_of_attack_deg"};
     warnUnknown(o, known, {}, warnings);
     Scenario s;
     if (const auto version = optionalNumber(o, "format_version", {})) {
@@ -166,6 +183,7 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings)
         throw ReadError{QStringLiteral("payload_mass"), ScenarioFile::tr("is missing")};
     s.payloadMass = number(o.value(QLatin1String("payload_mass")), QStringLiteral("payload_mass"));
     s.launchMass = optionalNumber(o, "launch_mass", {});
+    s.angleOfAttackDeg = optionalNumber(o, "angle_of_attack_deg", {});
     if (const auto samples = optionalNumber(o, "samples", {})) {
         if (*samples != std::floor(*samples) || *samples < 2 || *samples > 100000)
             throw ReadError{QStringLiteral("samples"),
@@ -329,6 +347,11 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
         }
         put(so, "reference_area", st.referenceArea);
         put(so, "nozzle_exit_area", st.nozzleExitArea);
+        put(so, "induced_drag_factor", st.inducedDragFactor);
+        put(so, "optimal_lift_coefficient", st.optimalLiftCoefficient);
+        put(so, "lift_curve_slope", st.liftCurveSlope);
+        put(so, "hypersonic_lift_constant", st.hypersonicLiftConstant);
+        put(so, "hypersonic_drag_constant", st.hypersonicDragConstant);
         stages.append(so);
     }
     o.insert(QLatin1String("stages"), stages);
@@ -336,6 +359,7 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
         o.insert(QLatin1String("pitch_over"),
                  QJsonObject{{QStringLiteral("time"), s.pitchOver->time},
                              {QStringLiteral("flight_path_angle_deg"), s.pitchOver->flightPathAngleDeg}});
+    put(o, "angle_of_attack_deg", s.angleOfAttackDeg);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
