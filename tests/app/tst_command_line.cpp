@@ -256,8 +256,14 @@ void TestCommandLine::exportAllExamples()
     const QString out = m_dir.filePath("all");
     const Run r = ascent({"--example", "all", "--export-charts", out, "--format", "csv"});
     QCOMPARE(r.exitCode, 0);
-    for (const char* id : {"4.1", "4.2", "4.3"})
-        QVERIFY(QFile::exists(QDir(out).filePath(QString::fromLatin1(id) + "/velocity-altitude.csv")));
+    for (const char* id : {"4.1", "4.2", "4.3"}) {
+        QVERIFY(QFile::exists(QDir(out).filePath(QString::fromLatin1(id) + "/payload-ratio-map.csv")));
+        QVERIFY(QFile::exists(QDir(out).filePath(QString::fromLatin1(id) + "/report.json")));
+    }
+    // Only the charts that have something to show: 4.3 has no mass flows, so no V(t), h(t).
+    QVERIFY(QFile::exists(QDir(out).filePath("4.2/velocity-altitude.csv")));
+    QVERIFY(!QFile::exists(QDir(out).filePath("4.3/velocity-altitude.csv")));
+    QVERIFY(!QFile::exists(QDir(out).filePath("4.1/flow-regime.csv")));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

@@ -6,6 +6,9 @@
 #include <ascent/ui/charts/solution_chart.hpp>
 #include <ascent/ui/charts/velocity_altitude_chart.hpp>
 #include <ascent/ui/language.hpp>
+#include <ascent/ui/scenario_file.hpp>
+
+#include "png_encoder.hpp"
 
 #include <QDir>
 #include <QDomDocument>
@@ -25,7 +28,11 @@ private Q_SLOTS:
     void svgParses();
     void csvRoundTrips_data();
     void csvRoundTrips();
-    void exportAllWritesEverything();
+    void pngEncoderRoundTrips_data();
+    void pngEncoderRoundTrips();
+    void exportAllWritesWhatApplies_data();
+    void exportAllWritesWhatApplies();
+    void exportAllWritesNamedCharts();
     void unwritableFolderFails();
 
 private:
@@ -127,18 +134,109 @@ void TestChartExport::csvRoundTrips()
     ui::Language::apply(QStringLiteral("en"));
 }
 
-void TestChartExport::exportAllWritesEverything()
+void TestChartExport::pngEncoderRoundTrips_data()
 {
-    const auto example = model::textbookExample("4.3");
-    const model::Solution s = model::solve(example->scenario);
+    QTest::addColumn<int>("format");
+    QTest::addColumn<QSize>("size");
+    QTest::addRow("opaque chart") << int(QImage::Format_RGB32) << QSize(1200, 800);
+    QTest::addRow("with alpha") << int(QImage::Format_ARGB32) << QSize(333, 77);
+    QTest::addRow("premultiplied") << int(QImage::Format_ARGB32_Premultiplied) << QSize(64, 65);
+    QTest::addRow("one pixel") << int(QImage::Format_RGB32) << QSize(1, 1);
+    QTest::addRow("RGB888 source") << int(QImage::Format_RGB888) << QSize(97, 31);
+}
+
+// The encoder's output read back by Qt's own PNG reader (libpng): every pixel as it went in.
+void TestChartExport::pngEncoderRoundTrips()
+{
+    QFETCH(int, format);
+    QFETCH(QSize, size);
+    QImage image(size, QImage::Format(format));
+    // Every byte value in every channel, including alpha 0 and partial alpha, plus flat runs and steps.
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            const int a = image.hasAlphaChannel() ? (x * 7 + y * 3) % 256 : 255;
+            const int r = x < size.width() / 3 ? 255 : (x * 13 + y) % 256;
+            image.setPixelColor(x, y, QColor(r, (y * 11) % 256, (x ^ y) % 256, a));
+        }
+    const QByteArray png = ui::encodeChartPng(image);
+    QVERIFY(png.startsWith("\x89PNG\r\n\x1a\n"));
+    QImage back;
+    QVERIFY(back.loadFromData(png, "PNG"));
+    QCOMPARE(back.size(), size);
+    QCOMPARE(back.hasAlphaChannel(), image.hasAlphaChannel());
+    const QImage::Format compareAs = image.hasAlphaChannel() ? QImage::Format_ARGB32 : QImage::Format_RGB32;
+    QCOMPARE(back.convertToFormat(compareAs), image.convertToFormat(compareAs));
+    QVERIFY(ui::encodeChartPng(QImage()).isEmpty());
+}
+
+void TestChartExport::exportAllWritesWhatApplies_data()
+{
+    QTest::addColumn<QString>("source");
+    QTest::addColumn<QStringList>("charts");
+    const QStringList timed{"velocity-altitude", "payload-ratio-map", "mass-budget", "trajectory",
+                            "flight-history", "losses"};
+    // One stage, vertical, no air: no staging, no flight conditions, flow regime or polar to speak of.
+    QTest::addRow("4.1") << "4.1" << timed;
+    QTest::addRow("4.2") << "4.2" << (QStringList(timed) << "staging");
+    // No mass flows: nothing over time.
+    QTest::addRow("4.3") << "4.3" << QStringList{"payload-ratio-map", "staging", "mass-budget"};
+    // Drag in the US 1976 atmosphere: everything along the flight as well.
+    QTest::addRow("sounding rocket") << "sounding-rocket-drag.json"
+                                     << (QStringList(timed) << "flight-conditions" << "flow-regime"
+                                                            << "aerodynamics");
+}
+
+void TestChartExport::exportAllWritesWhatApplies()
+{
+    QFETCH(QString, source);
+    QFETCH(QStringList, charts);
+    model::Scenario scenario;
+    std::optional<std::string> id;
+    if (source.endsWith(".json")) {
+        const auto read = ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/") + source);
+        QVERIFY2(read.scenario, qPrintable(read.error));
+        scenario = *read.scenario;
+    } else {
+        const auto example = model::textbookExample(source.toStdString());
+        scenario = example->scenario;
+        id = example->id;
+    }
+    const model::Solution s = model::solve(scenario);
+    QVERIFY(s.ok());
     QTemporaryDir dir;
     QString error;
-    QVERIFY2(ui::exportAll({example->scenario, s, example->id, {}}, dir.path(), {}, &error),
-             qPrintable(error));
-    for (ui::ChartKind kind : ui::allChartKinds())
-        QVERIFY(QFileInfo::exists(dir.filePath(ui::chartFileName(kind) + ".png")));
+    QVERIFY2(ui::exportAll({scenario, s, id, {}}, dir.path(), {}, &error), qPrintable(error));
+    QStringList expected;
+    for (const QString& c : charts)
+        expected << c + ".png";
+    expected << "report.json" << "report.txt";
+    expected.sort();
+    QStringList written = QDir(dir.path()).entryList(QDir::Files);
+    written.sort();
+    QCOMPARE(written, expected);
+    for (const QString& c : charts) {
+        const QImage image(dir.filePath(c + ".png"));
+        QCOMPARE(image.size(), QSize(1200, 800));
+    }
     QVERIFY(QFileInfo(dir.filePath("report.json")).size() > 100);
     QVERIFY(QFileInfo(dir.filePath("report.txt")).size() > 100);
+}
+
+// A chart asked for by name is written even where it only says why it has nothing to show.
+void TestChartExport::exportAllWritesNamedCharts()
+{
+    const auto example = model::textbookExample("4.1");
+    const model::Solution s = model::solve(example->scenario);
+    QVERIFY(!ui::chartApplies(ui::ChartKind::FlowRegime, s));
+    QTemporaryDir dir;
+    QString error;
+    ui::ExportOptions options;
+    options.charts = QStringList{"flow-regime", "staging"};
+    QVERIFY2(ui::exportAll({example->scenario, s, example->id, {}}, dir.path(), options, &error),
+             qPrintable(error));
+    QStringList written = QDir(dir.path()).entryList(QDir::Files);
+    written.sort();
+    QCOMPARE(written, (QStringList{"flow-regime.png", "report.json", "report.txt", "staging.png"}));
 }
 
 void TestChartExport::unwritableFolderFails()

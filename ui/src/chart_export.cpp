@@ -1,6 +1,7 @@
 #include "ascent/ui/chart_export.hpp"
 
 #include "ascent/ui/atomic_file.hpp"
+#include "png_encoder.hpp"
 
 #include <QBuffer>
 #include <QDir>
@@ -11,6 +12,9 @@
 #include <QSvgGenerator>
 #include <QTemporaryFile>
 #include <QTextStream>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <deque>
 
 namespace ascent::ui {
 
@@ -106,23 +110,69 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
         }
         return saveBytes(path, bytes, error);
     }
-    QImage image(options.size, QImage::Format_ARGB32_Premultiplied);
+    return writeChartPng(renderChart(chart, options.size), path, error);
+}
+
+QImage renderChart(SolutionChart& chart, QSize size)
+{
+    QImage image;
+    renderChart(chart, size, image);
+    return image;
+}
+
+void renderChart(SolutionChart& chart, QSize size, QImage& image)
+{
+    layOut(chart, size);
+    // Opaque: the PNG is RGB, a quarter smaller to encode than RGBA.
+    if (image.size() != size || image.format() != QImage::Format_RGB32)
+        image = QImage(size, QImage::Format_RGB32);
     image.fill(Qt::white);
     {
         QPainter painter(&image);
         painter.setRenderHint(QPainter::Antialiasing);
         chart.render(&painter);
     }
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    // Less compression than Qt's default: charts are flat colour, the files grow by a fifth and write faster.
-    if (!image.save(&buffer, "PNG", 80)) {
+}
+
+bool writeChartPng(const QImage& image, const QString& path, QString* error)
+{
+    const QByteArray bytes = encodeChartPng(image);
+    if (bytes.isEmpty()) {
         if (error)
             *error = ChartExport::tr("%1: the image cannot be encoded").arg(path);
         return false;
     }
     return saveBytes(path, bytes, error);
+}
+
+bool chartApplies(ChartKind kind, const model::Solution& s)
+{
+    const auto airAlongTheFlight = [&s] {
+        return s.numerical && std::any_of(s.numerical->curves.mach.begin(), s.numerical->curves.mach.end(),
+                                          [](const std::optional<double>& m) { return m.has_value(); });
+    };
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return s.timed;
+    case ChartKind::PayloadRatioMap:
+    case ChartKind::MassBudget:
+        return true;
+    case ChartKind::Staging:
+        return s.vehicle.stages.size() >= 2;
+    case ChartKind::Trajectory:
+    case ChartKind::FlightHistory:
+    case ChartKind::Losses:
+        return s.numerical.has_value();
+    case ChartKind::FlightConditions:
+        return airAlongTheFlight() || s.features.pitchOver;
+    case ChartKind::FlowRegime:
+        return airAlongTheFlight();
+    case ChartKind::Aerodynamics:
+        return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), [](const model::Stage& st) {
+            return st.dragCoefficient.has_value() || !st.dragTable.empty();
+        });
+    }
+    return false;
 }
 
 bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
@@ -131,17 +181,66 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
     if (!prepareOutputFolder(dir, error))
         return false;
     const QDir folder(dir);
+    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by the thread
+    // pool while the next one is drawn; at most a few images wait, so memory stays bounded.
+    // The images of the charts being encoded, reused from chart to chart (and export to export): a ring of
+    // one more than may wait, so the one drawn next is never one still being encoded.
+    const std::size_t inFlight = std::size_t(std::max(2, QThreadPool::globalInstance()->maxThreadCount()));
+    thread_local std::vector<QImage> ring;
+    ring.resize(inFlight + 1);
+    std::size_t drawn = 0;
+    std::deque<QFuture<QString>> writing;
+    QString firstError;
+    const auto finishOne = [&writing, &firstError] {
+        const QString e = writing.front().result();
+        writing.pop_front();
+        if (firstError.isEmpty())
+            firstError = e;
+    };
     for (ChartKind kind : allChartKinds()) {
-        if (!options.charts.isEmpty() && !options.charts.contains(chartFileName(kind)))
+        const bool named = options.charts.contains(chartFileName(kind));
+        if (!options.charts.isEmpty() && !named)
+            continue;
+        if (!named && !chartApplies(kind, input.solution))
             continue;
         const auto chart = makeChart(kind);
         for (const SolutionChart* from : viewSettingsFrom)
             if (from && from->kind() == kind)
                 chart->copyViewSettings(*from);
+        // Sized before the solution arrives, so that the series are laid out once, at the export size.
+        if (options.format != u"csv")
+            layOut(*chart, options.size);
         chart->setSolution(input.solution);
-        if (!exportChart(*chart, folder.filePath(chartFileName(kind) + u'.' + options.format), options,
-                         error))
-            return false;
+        const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
+        if (options.format != u"png") {
+            QString e;
+            if (!exportChart(*chart, path, options, &e)) {
+                firstError = e;
+                break;
+            }
+            continue;
+        }
+        while (writing.size() >= ring.size())
+            finishOne();
+        QImage& image = ring[drawn++ % ring.size()];
+        renderChart(*chart, options.size, image);
+        const QImage* source = &image; // untouched here until its future is finished
+        writing.push_back(QtConcurrent::run([source, path] {
+            QString e;
+            writeChartPng(*source, path, &e);
+            return e;
+        }));
+        while (writing.size() > inFlight)
+            finishOne();
+        if (!firstError.isEmpty())
+            break;
+    }
+    while (!writing.empty())
+        finishOne();
+    if (!firstError.isEmpty()) {
+        if (error)
+            *error = firstError;
+        return false;
     }
     return saveBytes(folder.filePath(QStringLiteral("report.json")),
                      QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented), error) &&

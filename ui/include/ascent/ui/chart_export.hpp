@@ -3,6 +3,7 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 #include "ascent/ui/report.hpp"
 
+#include <QImage>
 #include <QSize>
 #include <QString>
 
@@ -26,10 +27,25 @@ bool prepareOutputFolder(const QString& dir, QString* error);
 /// Renders the chart at the given size into `path` (PNG, SVG) or writes its data (CSV).
 bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error);
 
+/// The chart drawn at the given size on white, as it is exported. Widgets: call from the GUI thread.
+QImage renderChart(SolutionChart& chart, QSize size);
+/// The same into `image`, which keeps its memory when it already has that size.
+void renderChart(SolutionChart& chart, QSize size, QImage& image);
+
+/// Encodes the image as PNG and writes it atomically; a translated reason otherwise. Any thread.
+bool writeChartPng(const QImage& image, const QString& path, QString* error);
+
+/// Whether the chart has something to show for the solution: the flow regime needs an atmosphere along the
+/// flight, staging two stages, V(t) the mass flows, and so on. Where it has not, the chart says why in its
+/// title; "Export all" and --export-charts leave it out unless it is asked for by name.
+bool chartApplies(ChartKind kind, const model::Solution& solution);
+
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
-/// Every chart plus report.json and report.txt into `dir`. Each chart takes the view settings of the chart
+/// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json
+/// and report.txt into `dir`. PNG files are encoded and written by the thread pool while the next chart is
+/// drawn. Each chart takes the view settings of the chart
 /// of its kind in `viewSettingsFrom` (the window's, see SolutionChart::copyViewSettings); the headless
 /// export has none.
 bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,

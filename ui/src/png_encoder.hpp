@@ -1,0 +1,19 @@
+#pragma once
+// PNG encoding tuned for charts.
+//
+// Qt's PNG writer (libpng on zlib) tries all five row filters on every row and keeps the alpha channel; for
+// a 1200×800 chart that was 30–50 ms, most of an export. Charts are opaque and mostly flat colour: 8-bit
+// RGB with the Sub filter, compressed by libdeflate (Debian's libdeflate, a well-kept deflate library with
+// fast checksums), encodes the same picture in a few milliseconds, in smaller files. libdeflate compresses
+// whole buffers and has no PNG layer, so the PNG framing (signature, IHDR, one IDAT, IEND, each with its
+// CRC-32) is written here: a dozen lines of the PNG specification. Any PNG reader reads the result.
+#include <QByteArray>
+#include <QImage>
+
+namespace ascent::ui {
+
+/// The image as PNG bytes, or an empty array when memory runs out. A format with an alpha channel is
+/// written as RGBA, an opaque one as RGB. Safe to call from any thread.
+QByteArray encodeChartPng(const QImage& image);
+
+} // namespace ascent::ui
