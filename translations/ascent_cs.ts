@@ -397,7 +397,7 @@
     </message>
     <message>
         <source>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</source>
-        <translation>vyžaduje gravitační zatáčku (pitch_over): svislý let drží α = 0</translation>
+        <translation>vyžaduje gravitační obrat (pitch_over): vertikální let drží α = 0</translation>
     </message>
 </context>
 <context>
@@ -1248,16 +1248,20 @@
         <translation>Součinitel odporu při nulovém vztlaku C_D0</translation>
     </message>
     <message>
-        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</source>
-        <translation>Součinitel odporu při nulovém vztlaku C_D0 analytické poláry, větší než 0, (4.35)</translation>
-    </message>
-    <message>
         <source>Induced-drag factor k</source>
         <translation>Součinitel indukovaného odporu k</translation>
     </message>
     <message>
         <source>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</source>
         <translation>Součinitel indukovaného odporu k analytické poláry C_D = C_D0 + k C_L², větší než 0, (4.35, 4.39)</translation>
+    </message>
+    <message>
+        <source> — the polar of stage %1</source>
+        <translation> — polára %1. stupně</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</source>
+        <translation>Součinitel odporu při nulovém vztlaku C_D0 analytické poláry, větší než 0, (4.35); převzatý z nejnižšího stupně s klíčem induced_drag_factor nebo optimal_lift_coefficient, zde jej lze přepsat a zkoušet</translation>
     </message>
 </context>
 <context>
@@ -1333,6 +1337,22 @@
     <message>
         <source>maximum dynamic pressure q_max</source>
         <translation>maximální dynamický tlak q_max</translation>
+    </message>
+    <message>
+        <source>t = %1 s, L = %2 kN</source>
+        <translation>t = %1 s, L = %2 kN</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V², Mach number M (4.30), flight-path angle γ (4.56) and lift L (4.27) at α = %1°</source>
+        <translation>Dynamický tlak q = ½ ρ V², Machovo číslo M (4.30), sklon dráhy letu γ (4.56) a vztlak L (4.27) při α = %1°</translation>
+    </message>
+    <message>
+        <source>lift L [kN]</source>
+        <translation>vztlak L [kN]</translation>
+    </message>
+    <message>
+        <source>lift L (4.27)</source>
+        <translation>vztlak L (4.27)</translation>
     </message>
 </context>
 <context>
@@ -2586,10 +2606,6 @@
         <translation>Gravitační obrat</translation>
     </message>
     <message>
-        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</source>
-        <translation>Gravitační obrat: vertikální let do okamžiku manévru náklonu, pak se nastaví sklon dráhy letu γ, který se dále řídí rovnicí (4.56) s tahem ve směru rychlosti (α_F = 0). Vypnuto: vertikální let.</translation>
-    </message>
-    <message>
         <source>Pitch-over time t (s)</source>
         <translation>Čas manévru náklonu t (s)</translation>
     </message>
@@ -2620,6 +2636,94 @@
     <message>
         <source>Angle γ after the pitch-over (°)</source>
         <translation>Sklon γ po manévru náklonu (°)</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>C_L*</source>
+        <translation>C_L*</translation>
+    </message>
+    <message>
+        <source>C_L^α (1/rad)</source>
+        <translation>C_L^α (1/rad)</translation>
+    </message>
+    <message>
+        <source>A (M ≥ 5)</source>
+        <translation>A (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>B (M ≥ 5)</source>
+        <translation>B (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the stage&apos;s analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage&apos;s C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <translation>Faktor indukovaného odporu k analytické poláry stupně C_D = C_D0 + k C_L², (4.35), 0 nebo více; C_D stupně je pak C_D0. Zadejte k nebo C_L*, ne obojí; prázdné pole: bez poláry.</translation>
+    </message>
+    <message>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar&apos;s k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <translation>Součinitel vztlaku C_L* při maximální aerodynamické jemnosti, větší než 0: k poláry = C_D0 / C_L*², (4.38, 4.39). Zadejte C_L* nebo k, ne obojí; prázdné pole: bez poláry.</translation>
+    </message>
+    <message>
+        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
+        <translation>Sklon vztlakové čáry C_L^α stupně v 1/rad: C_L = C_L^α · α pod Machovým číslem 5 a vztlak L = C_L · ½ ρ V² S, (4.27). Vyžaduje k nebo C_L*; prázdné pole: bez vztlaku.</translation>
+    </message>
+    <message>
+        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
+        <translation>Hypersonická konstanta vztlaku A: od Machova čísla 5 je C_L = A sin²α cos²α, (4.45). Zadává se spolu s B; prázdné pole: polára při všech rychlostech.</translation>
+    </message>
+    <message>
+        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
+        <translation>Hypersonická konstanta odporu B: od Machova čísla 5 je C_D = C_D0 + B |sin α|³, (4.46). Zadává se spolu s A; prázdné pole: polára při všech rychlostech.</translation>
+    </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>faktor indukovaného odporu k</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
+        <translation>součinitel vztlaku maximální aerodynamické jemnosti C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α in 1/rad</source>
+        <translation>sklon vztlakové čáry C_L^α v 1/rad</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonická konstanta vztlaku A</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonická konstanta odporu B</translation>
+    </message>
+    <message>
+        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</source>
+        <translation>Gravitační obrat: do času manévru náklonu vertikální let, pak se nastaví sklon dráhy letu γ a dále se řídí rovnicí (4.56), s tahem v ose tělesa pod úhlem náběhu α k rychlosti (α_F = α). Vypnuto: vertikální let.</translation>
+    </message>
+    <message>
+        <source>Angle of attack α after the pitch-over (°)</source>
+        <translation>Úhel náběhu α po manévru náklonu (°)</translation>
+    </message>
+    <message>
+        <source>Angle of attack α after the pitch-over in degrees, optional</source>
+        <translation>Úhel náběhu α po manévru náklonu ve stupních, nepovinný</translation>
+    </message>
+    <message>
+        <source>Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L in (4.56), F (1 − cos α) lost to steering. Empty or 0: the thrust along the velocity.</source>
+        <translation>Úhel náběhu α ve stupních, od −90 do 90, držený od manévru náklonu mezi podélnou osou tělesa (a tahem, α_F = α) a rychlostí: F cos α v (4.55), F sin α a vztlak L v (4.56), F (1 − cos α) jsou ztráty řízením. Prázdné pole nebo 0: tah ve směru rychlosti.</translation>
+    </message>
+    <message>
+        <source>0</source>
+        <translation>0</translation>
+    </message>
+    <message>
+        <source>Lift of each stage: the analytic polar (4.35–4.39), the lift-curve slope and the hypersonic forms (4.45, 4.46); they act with the atmosphere and an angle of attack:</source>
+        <translation>Vztlak každého stupně: analytická polára (4.35–4.39), sklon vztlakové čáry a hypersonické vztahy (4.45, 4.46); působí s modelem atmosféry a nenulovým úhlem náběhu:</translation>
+    </message>
+    <message>
+        <source>Lift of the stages</source>
+        <translation>Vztlak stupňů</translation>
     </message>
 </context>
 <context>

@@ -1247,16 +1247,20 @@
         <translation>Zero-lift drag coefficient C_D0</translation>
     </message>
     <message>
-        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</source>
-        <translation>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)</translation>
-    </message>
-    <message>
         <source>Induced-drag factor k</source>
         <translation>Induced-drag factor k</translation>
     </message>
     <message>
         <source>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</source>
         <translation>Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)</translation>
+    </message>
+    <message>
+        <source> — the polar of stage %1</source>
+        <translation> — the polar of stage %1</translation>
+    </message>
+    <message>
+        <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</source>
+        <translation>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</translation>
     </message>
 </context>
 <context>
@@ -1332,6 +1336,22 @@
     <message>
         <source>maximum dynamic pressure q_max</source>
         <translation>maximum dynamic pressure q_max</translation>
+    </message>
+    <message>
+        <source>t = %1 s, L = %2 kN</source>
+        <translation>t = %1 s, L = %2 kN</translation>
+    </message>
+    <message>
+        <source>Dynamic pressure q = ½ ρ V², Mach number M (4.30), flight-path angle γ (4.56) and lift L (4.27) at α = %1°</source>
+        <translation>Dynamic pressure q = ½ ρ V², Mach number M (4.30), flight-path angle γ (4.56) and lift L (4.27) at α = %1°</translation>
+    </message>
+    <message>
+        <source>lift L [kN]</source>
+        <translation>lift L [kN]</translation>
+    </message>
+    <message>
+        <source>lift L (4.27)</source>
+        <translation>lift L (4.27)</translation>
     </message>
 </context>
 <context>
@@ -2584,10 +2604,6 @@
         <translation>Gravity turn</translation>
     </message>
     <message>
-        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</source>
-        <translation>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight.</translation>
-    </message>
-    <message>
         <source>Pitch-over time t (s)</source>
         <translation>Pitch-over time t (s)</translation>
     </message>
@@ -2618,6 +2634,94 @@
     <message>
         <source>Angle γ after the pitch-over (°)</source>
         <translation>Angle γ after the pitch-over (°)</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>C_L*</source>
+        <translation>C_L*</translation>
+    </message>
+    <message>
+        <source>C_L^α (1/rad)</source>
+        <translation>C_L^α (1/rad)</translation>
+    </message>
+    <message>
+        <source>A (M ≥ 5)</source>
+        <translation>A (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>B (M ≥ 5)</source>
+        <translation>B (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <translation>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</translation>
+    </message>
+    <message>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <translation>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</translation>
+    </message>
+    <message>
+        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
+        <translation>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</translation>
+    </message>
+    <message>
+        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
+        <translation>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</translation>
+    </message>
+    <message>
+        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
+        <translation>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</translation>
+    </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>induced-drag factor k</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
+        <translation>lift coefficient of maximum lift-to-drag ratio C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α in 1/rad</source>
+        <translation>lift-curve slope C_L^α in 1/rad</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonic lift constant A</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonic drag constant B</translation>
+    </message>
+    <message>
+        <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</source>
+        <translation>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</translation>
+    </message>
+    <message>
+        <source>Angle of attack α after the pitch-over (°)</source>
+        <translation>Angle of attack α after the pitch-over (°)</translation>
+    </message>
+    <message>
+        <source>Angle of attack α after the pitch-over in degrees, optional</source>
+        <translation>Angle of attack α after the pitch-over in degrees, optional</translation>
+    </message>
+    <message>
+        <source>Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L in (4.56), F (1 − cos α) lost to steering. Empty or 0: the thrust along the velocity.</source>
+        <translation>Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L in (4.56), F (1 − cos α) lost to steering. Empty or 0: the thrust along the velocity.</translation>
+    </message>
+    <message>
+        <source>0</source>
+        <translation>0</translation>
+    </message>
+    <message>
+        <source>Lift of each stage: the analytic polar (4.35–4.39), the lift-curve slope and the hypersonic forms (4.45, 4.46); they act with the atmosphere and an angle of attack:</source>
+        <translation>Lift of each stage: the analytic polar (4.35–4.39), the lift-curve slope and the hypersonic forms (4.45, 4.46); they act with the atmosphere and an angle of attack:</translation>
+    </message>
+    <message>
+        <source>Lift of the stages</source>
+        <translation>Lift of the stages</translation>
     </message>
 </context>
 <context>

@@ -123,8 +123,10 @@ NumericalFlight Flight::fly()
     const std::size_t n = m_vehicle.stages.size();
     const std::vector<double> launchMasses = subRocketLaunchMasses(m_vehicle);
     m_x = {0.0, std::numbers::pi / 2, 0.0, 0.0, launchMasses.front(), 0.0, 0.0, 0.0, 0.0};
-    if (m_scenario.pitchOver)
+    if (m_scenario.pitchOver) {
         m_pendingPitchOver = m_scenario.pitchOver->time;
+        m_out.angleOfAttackDeg = m_scenario.angleOfAttackDeg.value_or(0.0);
+    }
 
     m_steps.reserve(256);
     bool flying = true;

@@ -5,6 +5,8 @@
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
+#include <ascent/ui/charts/aerodynamics_chart.hpp>
+#include <ascent/ui/charts/flight_conditions_chart.hpp>
 #include <ascent/ui/charts/trajectory_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/number_format.hpp>
@@ -31,7 +33,10 @@ void typeInto(QLineEdit* edit, const QString& text)
     QVERIFY(edit);
     edit->setFocus();
     edit->selectAll();
-    QTest::keyClicks(edit, text);
+    if (text.isEmpty())
+        QTest::keyClick(edit, Qt::Key_Backspace); // emptied, as a person empties a field
+    else
+        QTest::keyClicks(edit, text);
     QMetaObject::invokeMethod(edit, "editingFinished"); // leaving the field ends the undo step
 }
 
@@ -292,6 +297,126 @@ private Q_SLOTS:
         QVERIFY(editor->fieldWidget(QStringLiteral("pitch_over.flight_path_angle_deg"))
                     ->toolTip()
                     .contains(u"(4.56)"));
+    }
+
+    void typedLiftBendsThePath()
+    {
+        // The polar, the slope and α typed into the editor: the scenario holds them, one undo step each,
+        // and the flight climbs steeper than at α = 0.
+        open(QStringLiteral("gravity-turn.json"));
+        const double burnoutAngle = doc->solution().numerical->burnout->flightPathAngleDeg;
+        QCOMPARE(editor->liftTable()->rowCount(), 2);
+        QLineEdit* k = editor->fieldEdit(QStringLiteral("stages[0].induced_drag_factor"));
+        QLineEdit* slope = editor->fieldEdit(QStringLiteral("stages[0].lift_curve_slope"));
+        QLineEdit* alpha = editor->fieldEdit(QStringLiteral("angle_of_attack_deg"));
+        QVERIFY(k && slope && alpha && alpha->isEnabled());
+        const int steps = doc->undoStack()->count();
+        typeInto(k, QStringLiteral("0.4"));
+        typeInto(slope, QStringLiteral("3"));
+        QCOMPARE(doc->scenario().stages[0].inducedDragFactor, std::optional<double>(0.4));
+        QCOMPARE(doc->scenario().stages[0].liftCurveSlope, std::optional<double>(3.0));
+        QVERIFY(doc->solution().ok());
+        // Lift keys without α change nothing of the flight.
+        QCOMPARE(doc->solution().numerical->burnout->flightPathAngleDeg, burnoutAngle);
+        typeInto(alpha, QStringLiteral("2.5"));
+        QCOMPARE(doc->scenario().angleOfAttackDeg, std::optional<double>(2.5));
+        QCOMPARE(doc->undoStack()->count(), steps + 3);
+        const model::Solution& s = doc->solution();
+        QVERIFY(s.ok() && s.features.lift);
+        QVERIFY(s.numerical->burnout->flightPathAngleDeg > burnoutAngle + 1.0);
+        QVERIFY(s.numerical->maxLift.value > 0.0);
+        // What the charts show: the lift line, and the polar of stage 1 on the Aerodynamics tab.
+        ui::FlightConditionsChart conditions;
+        conditions.setSolution(s);
+        QVERIFY(conditions.liftSeries()->isVisible());
+        QVERIFY(conditions.chart()->title().contains(QStringLiteral("α = 2.5°")));
+        ui::AerodynamicsChart polar;
+        polar.setSolution(s);
+        QCOMPARE(polar.sourceStage(), 0);
+        QCOMPARE(polar.zeroLiftDrag(), 0.3);
+        QCOMPARE(polar.inducedDragFactor(), 0.4);
+        QVERIFY(polar.chart()->title().contains(QStringLiteral("stage 1")));
+        QCOMPARE(polar.zeroLiftDragEdit()->text(), QStringLiteral("0.3"));
+        // Typed in the tab, the polar is the person's until the scenario's changes.
+        polar.inducedDragFactorEdit()->selectAll();
+        QTest::keyClicks(polar.inducedDragFactorEdit(), QStringLiteral("0.1"));
+        QCOMPARE(polar.inducedDragFactor(), 0.1);
+        polar.setSolution(s);
+        QCOMPARE(polar.inducedDragFactor(), 0.1);
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].induced_drag_factor")), QStringLiteral("0.5"));
+        polar.setSolution(doc->solution());
+        QCOMPARE(polar.inducedDragFactor(), 0.5);
+        // The turn switched off takes α with it (a vertical flight has none), on again brings it back.
+        editor->pitchOverBox()->setChecked(false);
+        QVERIFY(!doc->scenario().angleOfAttackDeg && doc->solution().ok());
+        QVERIFY(!alpha->isEnabled());
+        QCOMPARE(alpha->text(), QStringLiteral("2.5"));
+        editor->pitchOverBox()->setChecked(true);
+        QCOMPARE(doc->scenario().angleOfAttackDeg, std::optional<double>(2.5));
+        // Emptied, α is gone from the scenario.
+        typeInto(alpha, QString());
+        QVERIFY(!doc->scenario().angleOfAttackDeg);
+    }
+
+    void invalidLiftIsMarked()
+    {
+        open(QStringLiteral("lifting-ascent.json"));
+        QVERIFY(doc->solution().ok());
+        QCOMPARE(editor->fieldEdit(QStringLiteral("stages[1].optimal_lift_coefficient"))->text(),
+                 QStringLiteral("0.8"));
+        QCOMPARE(editor->fieldEdit(QStringLiteral("angle_of_attack_deg"))->text(), QStringLiteral("2"));
+        // k and C_L* both: the second is marked.
+        QLineEdit* k2 = editor->fieldEdit(QStringLiteral("stages[1].induced_drag_factor"));
+        QLineEdit* optimum2 = editor->fieldEdit(QStringLiteral("stages[1].optimal_lift_coefficient"));
+        typeInto(k2, QStringLiteral("0.3"));
+        QVERIFY(!doc->solution().ok());
+        QVERIFY(ScenarioEditor::isMarkedInvalid(optimum2));
+        QVERIFY(editor->messageText().contains(QStringLiteral("not both")));
+        typeInto(k2, QString());
+        QVERIFY(doc->solution().ok() && !ScenarioEditor::isMarkedInvalid(optimum2));
+        // α beyond 90°, a negative slope, a hypersonic constant alone: each marks its own field.
+        QLineEdit* alpha = editor->fieldEdit(QStringLiteral("angle_of_attack_deg"));
+        typeInto(alpha, QStringLiteral("-120"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(alpha));
+        QVERIFY(editor->messageText().contains(QStringLiteral("angle_of_attack_deg")));
+        typeInto(alpha, QStringLiteral("2"));
+        QLineEdit* slope = editor->fieldEdit(QStringLiteral("stages[0].lift_curve_slope"));
+        typeInto(slope, QStringLiteral("-3"));
+        QVERIFY(ScenarioEditor::isMarkedInvalid(slope));
+        typeInto(slope, QStringLiteral("3"));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[1].hypersonic_drag_constant")), QString());
+        QVERIFY(ScenarioEditor::isMarkedInvalid(
+            editor->fieldEdit(QStringLiteral("stages[1].hypersonic_drag_constant"))));
+        QVERIFY(editor->messageText().contains(QStringLiteral("lift and polar keys")));
+    }
+
+    void everyLiftControlIsDescribed()
+    {
+        open(QStringLiteral("lifting-ascent.json"));
+        QWidget* alpha = editor->fieldWidget(QStringLiteral("angle_of_attack_deg"));
+        QVERIFY(alpha && alpha->toolTip().contains(u"(4.56)") && !alpha->accessibleName().isEmpty());
+        const std::pair<const char*, const char*> keys[] = {{"induced_drag_factor", "(4.35)"},
+                                                            {"optimal_lift_coefficient", "(4.38, 4.39)"},
+                                                            {"lift_curve_slope", "(4.27)"},
+                                                            {"hypersonic_lift_constant", "(4.45)"},
+                                                            {"hypersonic_drag_constant", "(4.46)"}};
+        for (int stage = 0; stage < 2; ++stage)
+            for (const auto& [key, equation] : keys) {
+                QWidget* w =
+                    editor->fieldWidget(QStringLiteral("stages[%1].%2").arg(stage).arg(QLatin1String(key)));
+                QVERIFY2(w, key);
+                QVERIFY2(w->toolTip().contains(QLatin1String(equation)), key);
+                QVERIFY2(w->accessibleName().contains(QStringLiteral("Stage %1").arg(stage + 1)), key);
+            }
+        // In Czech too.
+        ui::Language::apply(QStringLiteral("cs"));
+        QCoreApplication::processEvents(); // the widgets hear of the new language
+        const QString tip = editor->fieldWidget(QStringLiteral("stages[0].induced_drag_factor"))->toolTip();
+        const QString alphaTip = alpha->toolTip();
+        ui::Language::apply(QStringLiteral("en"));
+        QCoreApplication::processEvents();
+        QVERIFY2(tip.contains(QStringLiteral("indukovaného odporu")), qPrintable(tip));
+        QVERIFY2(alphaTip.contains(QStringLiteral("náběhu")), qPrintable(alphaTip));
     }
 };
 

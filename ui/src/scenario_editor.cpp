@@ -37,6 +37,7 @@ constexpr char rowProperty[] = "ascentStageRow";
 constexpr char columnProperty[] = "ascentStageColumn";
 constexpr char invalidProperty[] = "ascentInvalid";
 constexpr char airColumnProperty[] = "ascentAirColumn";
+constexpr char liftColumnProperty[] = "ascentLiftColumn";
 
 /// The dimensionless mode's launch mass. Any scale gives the same λ, ε, μ and V_f/I_sp (4.86, 4.87).
 constexpr double dimensionlessLaunchMass = 1000.0;
@@ -61,6 +62,7 @@ constexpr int stageColumns = 6;
 
 enum AirColumn { DragColumn, ReferenceAreaColumn, NozzleExitAreaColumn };
 constexpr int airColumns = 3;
+constexpr int liftColumns = 5;
 
 enum DerivedRow {
     LaunchMassRow,
@@ -110,6 +112,16 @@ std::optional<double> StageInput::*stageMember(const QString& key)
         return &StageInput::referenceArea;
     if (key == u"nozzle_exit_area")
         return &StageInput::nozzleExitArea;
+    if (key == u"induced_drag_factor")
+        return &StageInput::inducedDragFactor;
+    if (key == u"optimal_lift_coefficient")
+        return &StageInput::optimalLiftCoefficient;
+    if (key == u"lift_curve_slope")
+        return &StageInput::liftCurveSlope;
+    if (key == u"hypersonic_lift_constant")
+        return &StageInput::hypersonicLiftConstant;
+    if (key == u"hypersonic_drag_constant")
+        return &StageInput::hypersonicDragConstant;
     return nullptr;
 }
 
@@ -228,6 +240,23 @@ void fitHeight(QTableWidget* table)
     if (table->horizontalScrollBarPolicy() != Qt::ScrollBarAlwaysOff)
         height += table->horizontalScrollBar()->sizeHint().height();
     table->setFixedHeight(height);
+}
+
+/// A table of one row of line edits per stage, sized to its contents: the air and lift tables.
+QTableWidget* makeStageCellTable(int columns, QWidget* parent)
+{
+    auto* table = new QTableWidget(0, columns, parent);
+    table->setSelectionMode(QAbstractItemView::NoSelection);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->setTabKeyNavigation(false);
+    table->setFocusPolicy(Qt::NoFocus);
+    table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    table->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    return table;
 }
 
 void setBlockedIndex(QComboBox* box, int index)
@@ -431,21 +460,21 @@ void ScenarioEditor::buildUi()
     airForm->addRow(m_pitchAngleLabel, m_pitchAngle);
     m_pitchAngleLabel->setBuddy(m_pitchAngle);
     connectTopField(m_pitchAngle, QStringLiteral("pitch_over.flight_path_angle_deg"));
+    m_angleOfAttackLabel = new QLabel(m_airGroup);
+    m_angleOfAttack = makeNumberEdit(m_airGroup);
+    airForm->addRow(m_angleOfAttackLabel, m_angleOfAttack);
+    m_angleOfAttackLabel->setBuddy(m_angleOfAttack);
+    connectTopField(m_angleOfAttack, QStringLiteral("angle_of_attack_deg"));
     m_airTableLabel = new QLabel(m_airGroup);
     m_airTableLabel->setWordWrap(true);
     airForm->addRow(m_airTableLabel);
-    m_airTable = new QTableWidget(0, airColumns, m_airGroup);
-    m_airTable->setSelectionMode(QAbstractItemView::NoSelection);
-    m_airTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_airTable->setTabKeyNavigation(false);
-    m_airTable->setFocusPolicy(Qt::NoFocus);
-    m_airTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
-    m_airTable->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    m_airTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    m_airTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_airTable->horizontalHeader()->setStretchLastSection(true);
-    m_airTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_airTable = makeStageCellTable(airColumns, m_airGroup);
     airForm->addRow(m_airTable);
+    m_liftTableLabel = new QLabel(m_airGroup);
+    m_liftTableLabel->setWordWrap(true);
+    airForm->addRow(m_liftTableLabel);
+    m_liftTable = makeStageCellTable(liftColumns, m_airGroup);
+    airForm->addRow(m_liftTable);
     layout->addWidget(m_airGroup);
 
     // What follows from the input, read-only.
@@ -524,6 +553,18 @@ void ScenarioEditor::createRow(int row)
                 [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
+    for (int column = 0; column < liftColumns; ++column) {
+        QLineEdit* edit = makeNumberEdit(nullptr);
+        r.lift[std::size_t(column)] = edit;
+        edit->setProperty(rowProperty, row);
+        edit->setProperty(liftColumnProperty, column);
+        edit->installEventFilter(this);
+        m_liftTable->setCellWidget(row, column, edit);
+        const Slot slot = Slot(int(Slot::Lift) + column);
+        connect(edit, &QLineEdit::textEdited, this,
+                [this, row, slot](const QString& text) { stageFieldEdited(row, slot, text); });
+        connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
+    }
     connect(r.massForm, &QComboBox::currentIndexChanged, this,
             [this, row](int i) { massFormChosen(row, i); });
     connect(r.propulsion, &QComboBox::currentIndexChanged, this,
@@ -547,18 +588,21 @@ void ScenarioEditor::ensureRowCount(int count)
                     m_parseErrors.remove(w);
                     m_baseToolTips.remove(w);
                 }
-            for (int c = 0; c < airColumns; ++c)
-                if (QWidget* w = m_airTable->cellWidget(row, c)) {
-                    m_parseErrors.remove(w);
-                    m_baseToolTips.remove(w);
-                }
+            for (QTableWidget* table : {m_airTable, m_liftTable})
+                for (int c = 0; c < table->columnCount(); ++c)
+                    if (QWidget* w = table->cellWidget(row, c)) {
+                        m_parseErrors.remove(w);
+                        m_baseToolTips.remove(w);
+                    }
         }
         m_rows.resize(std::size_t(count));
         m_stageTable->setRowCount(count);
         m_airTable->setRowCount(count);
+        m_liftTable->setRowCount(count);
     } else {
         m_stageTable->setRowCount(count);
         m_airTable->setRowCount(count);
+        m_liftTable->setRowCount(count);
         m_rows.resize(std::size_t(count));
         for (int row = old; row < count; ++row)
             createRow(row);
@@ -574,10 +618,12 @@ void ScenarioEditor::updateTabOrder()
     for (const StageRow& r : m_rows)
         chain.insert(chain.end(),
                      {r.massForm, r.firstMass, r.secondMass, r.propulsion, r.propulsionValue, r.massFlow});
-    chain.insert(chain.end(),
-                 {m_add, m_remove, m_up, m_down, m_atmosphere, m_pitchOverBox, m_pitchTime, m_pitchAngle});
+    chain.insert(chain.end(), {m_add, m_remove, m_up, m_down, m_atmosphere, m_pitchOverBox, m_pitchTime,
+                               m_pitchAngle, m_angleOfAttack});
     for (const StageRow& r : m_rows)
         chain.insert(chain.end(), {r.dragCoefficient, r.referenceArea, r.nozzleExitArea});
+    for (const StageRow& r : m_rows)
+        chain.insert(chain.end(), r.lift.begin(), r.lift.end());
     chain.push_back(m_derivedTable);
     for (std::size_t i = 1; i < chain.size(); ++i)
         setTabOrder(chain[i - 1], chain[i]);
@@ -650,16 +696,20 @@ void ScenarioEditor::refresh(bool force)
         const QSignalBlocker blocker(m_pitchOverBox);
         m_pitchOverBox->setChecked(s.pitchOver.has_value());
     }
-    if (s.pitchOver)
+    if (s.pitchOver) {
         m_lastPitchOver = *s.pitchOver;
+        m_lastAngleOfAttack = s.angleOfAttackDeg;
+    }
     // Switched off, the fields keep showing the turn that switching on would bring back.
     setFieldText(m_pitchTime, m_lastPitchOver.time, force || !s.pitchOver);
     setFieldText(m_pitchAngle, m_lastPitchOver.flightPathAngleDeg, force || !s.pitchOver);
-    m_pitchTime->setEnabled(s.pitchOver.has_value());
-    m_pitchAngle->setEnabled(s.pitchOver.has_value());
+    setFieldText(m_angleOfAttack, m_lastAngleOfAttack, force || !s.pitchOver);
+    for (QLineEdit* edit : {m_pitchTime, m_pitchAngle, m_angleOfAttack})
+        edit->setEnabled(s.pitchOver.has_value());
     if (!s.pitchOver) {
         setParseError(m_pitchTime, QStringLiteral("pitch_over.time"), false);
         setParseError(m_pitchAngle, QStringLiteral("pitch_over.flight_path_angle_deg"), false);
+        setParseError(m_angleOfAttack, QStringLiteral("angle_of_attack_deg"), false);
     }
 
     if (m_dimensionless) {
@@ -681,6 +731,7 @@ void ScenarioEditor::refresh(bool force)
     m_add->setEnabled(int(s.stages.size()) < model::maxStages);
     fitHeight(m_stageTable);
     fitHeight(m_airTable);
+    fitHeight(m_liftTable);
     m_updating = false;
 }
 
@@ -704,6 +755,8 @@ void ScenarioEditor::updateRow(int row, bool force)
     setFieldText(r.massFlow, in.massFlow, force);
     setFieldText(r.referenceArea, in.referenceArea, force);
     setFieldText(r.nozzleExitArea, in.nozzleExitArea, force);
+    for (std::size_t c = 0; c < r.lift.size(); ++c)
+        setFieldText(r.lift[c], in.*stageMember(QLatin1String(liftKeys()[c])), force);
     // A C_D(M) table comes from the file and stays as it is: the cell says so and cannot be edited.
     const bool table = !in.dragTable.empty();
     if (table) {
@@ -738,6 +791,13 @@ void ScenarioEditor::updateRow(int row, bool force)
             edit->setAccessibleName(accessibleNameForKey(k, row + 1));
             edit->setPlaceholderText(tr("none"));
         }
+        for (std::size_t c = 0; c < r.lift.size(); ++c) {
+            const QString k = QLatin1String(liftKeys()[c]);
+            m_baseToolTips[r.lift[c]] = tooltipForKey(k);
+            r.lift[c]->setToolTip(tooltipForKey(k));
+            r.lift[c]->setAccessibleName(accessibleNameForKey(k, row + 1));
+            r.lift[c]->setPlaceholderText(tr("none"));
+        }
     }
     if (changed) {
         const QString keyList[] = {QLatin1String(keys.first), QLatin1String(keys.second),
@@ -768,7 +828,7 @@ void ScenarioEditor::setParseError(QWidget* widget, const QString& field, bool b
 
 void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const QString& text)
 {
-    const bool optional = field == u"launch_mass";
+    const bool optional = field == u"launch_mass" || field == u"angle_of_attack_deg";
     double value = 0.0;
     const bool empty = text.trimmed().isEmpty();
     if (empty ? !optional : !parseNumber(text, value)) {
@@ -792,6 +852,8 @@ void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const
                 s.pitchOver->time = *v;
             else if (field == u"pitch_over.flight_path_angle_deg" && s.pitchOver)
                 s.pitchOver->flightPathAngleDeg = *v;
+            else if (field == u"angle_of_attack_deg" && s.pitchOver)
+                s.angleOfAttackDeg = v;
         },
         tr("Edit %1").arg(Messages::fieldName(field)));
 }
@@ -814,7 +876,12 @@ QString ScenarioEditor::stageKey(int row, Slot slot) const
         return QStringLiteral("reference_area");
     case Slot::NozzleExitArea:
         return QStringLiteral("nozzle_exit_area");
+    case Slot::Lift:
+        break;
     }
+    const int lift = int(slot) - int(Slot::Lift);
+    if (lift >= 0 && lift < liftColumns)
+        return QLatin1String(liftKeys()[std::size_t(lift)]);
     return {};
 }
 
@@ -829,7 +896,8 @@ void ScenarioEditor::stageFieldEdited(int row, Slot slot, const QString& text)
                       : slot == Slot::MassFlow        ? r.massFlow
                       : slot == Slot::DragCoefficient ? r.dragCoefficient
                       : slot == Slot::ReferenceArea   ? r.referenceArea
-                                                      : r.nozzleExitArea;
+                      : slot == Slot::NozzleExitArea  ? r.nozzleExitArea
+                                                      : r.lift[std::size_t(int(slot) - int(Slot::Lift))];
     if (edit->isReadOnly())
         return;
     const QString key = stageKey(row, slot);
@@ -969,10 +1037,14 @@ void ScenarioEditor::pitchOverToggled(bool on)
     if (m_updating)
         return;
     Scenario s = m_document->scenario();
-    if (on)
+    // The angle of attack goes with the turn (a vertical flight keeps α = 0) and comes back with it.
+    if (on) {
         s.pitchOver = m_lastPitchOver;
-    else
+        s.angleOfAttackDeg = m_lastAngleOfAttack;
+    } else {
         s.pitchOver.reset();
+        s.angleOfAttackDeg.reset();
+    }
     m_document->setScenario(s, on ? tr("Switch the gravity turn on") : tr("Switch the gravity turn off"));
 }
 
@@ -998,6 +1070,7 @@ void ScenarioEditor::setDimensionless(bool on)
         s.gravity = model::GravityModel::None;
         s.launchMass.reset();
         s.pitchOver.reset();
+        s.angleOfAttackDeg.reset();
         StageInput stage;
         stage.structuralRatio = structuralRatio;
         stage.isp = isp;
@@ -1300,6 +1373,8 @@ QWidget* ScenarioEditor::fieldWidget(const QString& field) const
         return m_pitchTime;
     if (field == u"pitch_over.flight_path_angle_deg")
         return m_pitchAngle;
+    if (field == u"angle_of_attack_deg")
+        return m_angleOfAttack;
     static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\](?:\.([a-z_0-9]+))?)"));
     const auto m = stagePath.match(field);
     if (!m.hasMatch())
@@ -1324,6 +1399,9 @@ QWidget* ScenarioEditor::fieldWidget(const QString& field) const
         return r.referenceArea;
     if (key == u"nozzle_exit_area")
         return r.nozzleExitArea;
+    for (std::size_t c = 0; c < r.lift.size(); ++c)
+        if (key == QLatin1String(liftKeys()[c]))
+            return r.lift[c];
     if (isPropulsionKey(key))
         return r.propulsion;
     if (key.isEmpty() || isMassKey(key))
@@ -1363,6 +1441,16 @@ QString ScenarioEditor::headerForKey(const QString& key) const
         return tr("S (m²)");
     if (key == u"nozzle_exit_area")
         return tr("S_e (m²)");
+    if (key == u"induced_drag_factor")
+        return tr("k");
+    if (key == u"optimal_lift_coefficient")
+        return tr("C_L*");
+    if (key == u"lift_curve_slope")
+        return tr("C_L^α (1/rad)");
+    if (key == u"hypersonic_lift_constant")
+        return tr("A (M ≥ 5)");
+    if (key == u"hypersonic_drag_constant")
+        return tr("B (M ≥ 5)");
     return key;
 }
 
@@ -1398,6 +1486,22 @@ QString ScenarioEditor::tooltipForKey(const QString& key) const
             "Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with "
             "altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the "
             "sea-level one; empty for a thrust that does not depend on altitude");
+    if (key == u"induced_drag_factor")
+        return tr(
+            "Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; "
+            "the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.");
+    if (key == u"optimal_lift_coefficient")
+        return tr("Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = "
+                  "C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.");
+    if (key == u"lift_curve_slope")
+        return tr("Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift "
+                  "L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.");
+    if (key == u"hypersonic_lift_constant")
+        return tr("Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; "
+                  "empty for the polar at every speed.");
+    if (key == u"hypersonic_drag_constant")
+        return tr("Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; "
+                  "empty for the polar at every speed.");
     return {};
 }
 
@@ -1426,6 +1530,16 @@ QString ScenarioEditor::accessibleNameForKey(const QString& key, int stage) cons
         name = tr("reference area S in square metres");
     else if (key == u"nozzle_exit_area")
         name = tr("nozzle exit area S_e in square metres");
+    else if (key == u"induced_drag_factor")
+        name = tr("induced-drag factor k");
+    else if (key == u"optimal_lift_coefficient")
+        name = tr("lift coefficient of maximum lift-to-drag ratio C_L*");
+    else if (key == u"lift_curve_slope")
+        name = tr("lift-curve slope C_L^α in 1/rad");
+    else if (key == u"hypersonic_lift_constant")
+        name = tr("hypersonic lift constant A");
+    else if (key == u"hypersonic_drag_constant")
+        name = tr("hypersonic drag constant B");
     return tr("Stage %1: %2").arg(stage).arg(name);
 }
 
@@ -1526,7 +1640,8 @@ void ScenarioEditor::retranslateUi()
     m_pitchOverBox->setText(tr("Gravity &turn (pitch-over)"));
     describe(m_pitchOverBox, tr("Gravity turn"),
              tr("Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and "
-                "follows (4.56) with the thrust along the velocity (α_F = 0). Off: a vertical flight."));
+                "follows (4.56), with the thrust along the body at the angle of attack α to the velocity "
+                "(α_F = α). Off: a vertical flight."));
     m_pitchTimeLabel->setText(tr("Pitch-over time t (s)"));
     describe(m_pitchTime, tr("Pitch-over time t in seconds"),
              tr("Pitch-over time t in s since lift-off: the flight is vertical until then"));
@@ -1535,6 +1650,23 @@ void ScenarioEditor::retranslateUi()
              tr("Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the "
                 "flight stays "
                 "vertical), (4.56)"));
+    m_angleOfAttackLabel->setText(tr("Angle of attack α after the pitch-over (°)"));
+    describe(m_angleOfAttack, tr("Angle of attack α after the pitch-over in degrees, optional"),
+             tr("Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body "
+                "axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L "
+                "in (4.56), F (1 − cos α) lost to steering. Empty or 0: the thrust along the velocity."));
+    m_angleOfAttack->setPlaceholderText(tr("0"));
+    m_liftTableLabel->setText(
+        tr("Lift of each stage: the analytic polar (4.35–4.39), the lift-curve slope and "
+           "the hypersonic forms (4.45, 4.46); they act with the atmosphere and an angle "
+           "of attack:"));
+    {
+        QStringList headers;
+        for (const char* key : liftKeys())
+            headers << headerForKey(QLatin1String(key));
+        m_liftTable->setHorizontalHeaderLabels(headers);
+    }
+    m_liftTable->setAccessibleName(tr("Lift of the stages"));
     m_airTableLabel->setText(tr("Drag and nozzle of each stage; the drag of the stack is that of its lowest "
                                 "stage:"));
     m_airTable->setHorizontalHeaderLabels({headerForKey(QStringLiteral("drag_coefficient")),
@@ -1545,6 +1677,7 @@ void ScenarioEditor::retranslateUi()
     for (int row = 0; row < int(m_rows.size()); ++row)
         airRowNames << QString::number(row + 1);
     m_airTable->setVerticalHeaderLabels(airRowNames);
+    m_liftTable->setVerticalHeaderLabels(airRowNames);
 
     m_derivedGroup->setTitle(tr("Derived from the input"));
     m_derivedTable->setAccessibleName(tr("Numbers derived from the input"));
@@ -1594,6 +1727,14 @@ void ScenarioEditor::changeEvent(QEvent* event)
     QWidget::changeEvent(event);
 }
 
+const std::array<const char*, 5>& ScenarioEditor::liftKeys()
+{
+    static const std::array<const char*, liftColumns> keys{"induced_drag_factor", "optimal_lift_coefficient",
+                                                           "lift_curve_slope", "hypersonic_lift_constant",
+                                                           "hypersonic_drag_constant"};
+    return keys;
+}
+
 bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
 {
     if (event->type() == QEvent::FocusIn) {
@@ -1605,6 +1746,9 @@ bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
         const QVariant air = watched->property(airColumnProperty);
         if (row.isValid() && air.isValid() && row.toInt() < m_airTable->rowCount())
             m_airTable->setCurrentCell(row.toInt(), air.toInt());
+        const QVariant lift = watched->property(liftColumnProperty);
+        if (row.isValid() && lift.isValid() && row.toInt() < m_liftTable->rowCount())
+            m_liftTable->setCurrentCell(row.toInt(), lift.toInt());
     }
     return QWidget::eventFilter(watched, event);
 }

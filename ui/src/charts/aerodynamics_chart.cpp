@@ -156,6 +156,7 @@ void AerodynamicsChart::edited()
     if (m_inputValid) {
         m_zeroLiftDrag = zeroLift;
         m_inducedDragFactor = induced;
+        m_sourceStage = -1; // typed: no longer the stage's polar
         redraw();
     }
     retranslate();
@@ -171,9 +172,33 @@ void AerodynamicsChart::changeEvent(QEvent* event)
     SolutionChart::changeEvent(event);
 }
 
-void AerodynamicsChart::showSolution(const Solution&)
+void AerodynamicsChart::showSolution(const Solution& solution)
 {
-    // The polar does not depend on the scenario.
+    if (!solution.ok())
+        return; // the last valid polar stays
+    const std::vector<Stage>& stages = solution.vehicle.stages;
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+        if (!hasPolar(stages[i]))
+            continue;
+        // The polar at low speed: C_D0 at M = 0 of a table, k as given or from C_L* (4.39).
+        const double zeroLift = zeroLiftDragCoefficientOf(stages[i], 0.0);
+        const double induced = inducedDragFactorOf(stages[i], 0.0);
+        if (!(zeroLift > 0.0 && induced > 0.0))
+            break; // no optimum to draw (4.38): the typed polar stays
+        const auto applied = std::make_tuple(int(i), zeroLift, induced);
+        if (m_appliedPolar != applied) {
+            m_appliedPolar = applied;
+            setPolarParameters(zeroLift, induced);
+            m_sourceStage = int(i);
+            retranslate();
+        }
+        return;
+    }
+    if (m_sourceStage >= 0) { // the scenario's polar is gone: keep its numbers, typed from now on
+        m_sourceStage = -1;
+        m_appliedPolar.reset();
+        retranslate();
+    }
 }
 
 void AerodynamicsChart::redraw()
@@ -234,6 +259,8 @@ void AerodynamicsChart::retranslate()
     chart()->setOpacity(1.0);
     QString title = tr("Analytic polar C_D = C_D0 + k C_L² (4.35) with C_D0 = %1, k = %2, and C_L/C_D (4.36)")
                         .arg(coefficient(m_zeroLiftDrag, 3), coefficient(m_inducedDragFactor, 3));
+    if (m_sourceStage >= 0)
+        title += tr(" — the polar of stage %1").arg(m_sourceStage + 1);
     if (!m_inputValid)
         title += tr(" — C_D0 and k must be numbers greater than zero");
     chart()->setTitle(title);
@@ -251,7 +278,8 @@ void AerodynamicsChart::retranslate()
     m_inducedDragLabel->setText(tr("Induced-drag factor &k"));
     m_zeroLiftDragEdit->setAccessibleName(tr("Zero-lift drag coefficient C_D0"));
     m_zeroLiftDragEdit->setToolTip(
-        tr("Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35)"));
+        tr("Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the "
+           "lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore"));
     m_inducedDragEdit->setAccessibleName(tr("Induced-drag factor k"));
     m_inducedDragEdit->setToolTip(
         tr("Induced-drag factor k of the analytic polar C_D = C_D0 + k C_L², greater than 0, (4.35, 4.39)"));

@@ -236,6 +236,7 @@ struct NumericalFlight {
     std::optional<FlightPoint> apogee;   ///< the highest of the points where V sin γ turns negative
     std::optional<FlightPoint> impact;   ///< where the flight returns to the ground
     std::optional<double> pitchOverTime; ///< empty without a pitch-over or where it could not happen (V ≤ 0)
+    double angleOfAttackDeg = 0.0;       ///< α = α_F held from the pitch-over on [°]
     /// The peaks of the ascent, lift-off to the first apogee (the whole flight without one): q = ½ ρ V² [Pa];
     /// the magnitude of (F cos α_F − D, F sin α_F + L)/m [m/s²], the non-gravitational acceleration an
     /// accelerometer on board reads (the load factors of (4.60, 4.61) times g; |F − D|/m at α = 0); |L| [N].

@@ -10,6 +10,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <array>
 #include <vector>
 
 class QCheckBox;
@@ -58,6 +59,10 @@ public:
     QCheckBox* pitchOverBox() const { return m_pitchOverBox; }
     /// Drag coefficient, reference area and nozzle exit area of each stage, one row per stage.
     QTableWidget* airTable() const { return m_airTable; }
+    /// The lift keys of each stage (k, C_L*, C_L^α, A, B), one row per stage.
+    QTableWidget* liftTable() const { return m_liftTable; }
+    /// The scenario keys of the lift table's columns, in order.
+    static const std::array<const char*, 5>& liftKeys();
 
 public Q_SLOTS:
     void setDimensionless(bool on);
@@ -89,6 +94,7 @@ private:
         QLineEdit* dragCoefficient = nullptr; ///< read-only where the stage has a C_D(M) table
         QLineEdit* referenceArea = nullptr;
         QLineEdit* nozzleExitArea = nullptr;
+        std::array<QLineEdit*, 5> lift{}; ///< the edits of liftKeys(), in order
         MassForm form = MassForm::EmptyAndPropellant;
         Propulsion propulsionKind = Propulsion::IspMetresPerSecond;
         int shownForm = -1;          ///< the form the cells' words describe
@@ -102,7 +108,8 @@ private:
         MassFlow,
         DragCoefficient,
         ReferenceArea,
-        NozzleExitArea
+        NozzleExitArea,
+        Lift ///< the first of liftKeys(); Lift + i is the i-th
     };
 
     void buildUi();
@@ -163,10 +170,15 @@ private:
     QLineEdit* m_pitchTime = nullptr;
     QLabel* m_pitchAngleLabel = nullptr;
     QLineEdit* m_pitchAngle = nullptr;
+    QLabel* m_angleOfAttackLabel = nullptr;
+    QLineEdit* m_angleOfAttack = nullptr;
     QLabel* m_airTableLabel = nullptr;
     QTableWidget* m_airTable = nullptr;
-    /// What the gravity turn starts from when it is switched on: the last one shown.
+    QLabel* m_liftTableLabel = nullptr;
+    QTableWidget* m_liftTable = nullptr;
+    /// What the gravity turn starts from when it is switched on: the last one shown, with its α.
     model::PitchOver m_lastPitchOver{10.0, 85.0};
+    std::optional<double> m_lastAngleOfAttack;
 
     QCheckBox* m_dimensionlessBox = nullptr;
     QGroupBox* m_dimensionlessGroup = nullptr;

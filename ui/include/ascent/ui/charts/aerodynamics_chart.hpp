@@ -1,14 +1,18 @@
 #pragma once
 // The analytic polar C_D = C_D0 + k C_L² (4.35) and the lift-to-drag ratio C_L/C_D (4.36) over the same
 // C_L axis (Figs. 4-5 to 4-7), with the optimum C_L*, C_D* = 2 C_D0 and (C_L/C_D)max (4.38–4.43) marked.
-// C_D0 and k are typed into the chart itself: the scenario has no polar (its stages fly at α = 0).
+// C_D0 and k come from the lowest stage of the scenario that gives a polar (k or C_L*, with its C_D at M = 0
+// as C_D0); they can be typed into the chart too, to explore, until the scenario's polar changes.
 #include "ascent/ui/charts/solution_chart.hpp"
 
 #include <ascent/model/aerodynamics.hpp>
 
 #include <QLineSeries>
+
 #include <QScatterSeries>
 #include <QValueAxis>
+#include <optional>
+#include <tuple>
 
 class QLabel;
 class QLineEdit;
@@ -35,6 +39,8 @@ public:
     /// Sets C_D0 and k (both > 0, else nothing changes) and shows them in the fields.
     void setPolarParameters(double zeroLiftDrag, double inducedDragFactor);
     const model::PolarCurve& polar() const { return m_polar; }
+    /// The stage (from 0) the polar was taken from; -1 while it is the typed or default one.
+    int sourceStage() const { return m_sourceStage; }
 
     QLineEdit* zeroLiftDragEdit() const { return m_zeroLiftDragEdit; }
     QLineEdit* inducedDragFactorEdit() const { return m_inducedDragEdit; }
@@ -56,6 +62,10 @@ private:
     double m_zeroLiftDrag = defaultZeroLiftDrag;
     double m_inducedDragFactor = defaultInducedDragFactor;
     bool m_inputValid = true;
+    int m_sourceStage = -1;
+    /// The scenario's polar last applied (stage, C_D0, k): a new solution with the same one keeps what was
+    /// typed since.
+    std::optional<std::tuple<int, double, double>> m_appliedPolar;
     model::PolarCurve m_polar;
     QWidget* m_panel;
     QLabel* m_zeroLiftDragLabel;

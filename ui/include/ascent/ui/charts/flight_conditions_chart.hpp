@@ -1,6 +1,7 @@
 #pragma once
 // What the air and the turn do along the numerical flight: dynamic pressure q = ½ ρ V², the Mach number
-// (4.30) and the flight-path angle γ (4.56) over time, with the largest q on the way up and down marked.
+// (4.30), the flight-path angle γ (4.56) and, where the flight has lift, L = C_L ½ ρ V² S (4.27) over time,
+// with the largest q on the way up and down marked.
 #include "ascent/ui/charts/solution_chart.hpp"
 
 #include <QLineSeries>
@@ -22,6 +23,7 @@ public:
     QLineSeries* dynamicPressureSeries() const { return m_pressure; } ///< q [kPa] over t [s]
     QLineSeries* machSeries() const { return m_mach; }
     QLineSeries* flightPathAngleSeries() const { return m_angle; } ///< γ [°]; hidden for a vertical flight
+    QLineSeries* liftSeries() const { return m_lift; } ///< L [kN]; hidden where the lift is 0 throughout
     /// The ascent's q_max, then the descent's where there is one [kPa].
     QScatterSeries* maxDynamicPressureMarkers() const { return m_maxPressure; }
 
@@ -34,13 +36,16 @@ private:
     model::Solution m_solution;
     bool m_air = false;
     bool m_turn = false;
+    bool m_lifting = false;
     QValueAxis* m_timeAxis;
     QValueAxis* m_pressureAxis;
     QValueAxis* m_machAxis;
     QValueAxis* m_angleAxis;
+    QValueAxis* m_liftAxis;
     QLineSeries* m_pressure;
     QLineSeries* m_mach;
     QLineSeries* m_angle;
+    QLineSeries* m_lift;
     QScatterSeries* m_maxPressure;
     Annotations* m_annotations;
 };
