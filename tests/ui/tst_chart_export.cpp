@@ -33,6 +33,7 @@ private Q_SLOTS:
     void exportAllWritesWhatApplies_data();
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
+    void exportedTitleIsTheCurrentOne();
     void unwritableFolderFails();
 
 private:
@@ -173,8 +174,8 @@ void TestChartExport::exportAllWritesWhatApplies_data()
 {
     QTest::addColumn<QString>("source");
     QTest::addColumn<QStringList>("charts");
-    const QStringList timed{"velocity-altitude", "payload-ratio-map", "mass-budget", "trajectory",
-                            "flight-history", "losses"};
+    const QStringList timed{"velocity-altitude", "payload-ratio-map", "mass-budget",
+                            "trajectory",        "flight-history",    "losses"};
     // One stage, vertical, no air: no staging, no flight conditions, flow regime or polar to speak of.
     QTest::addRow("4.1") << "4.1" << timed;
     QTest::addRow("4.2") << "4.2" << (QStringList(timed) << "staging");
@@ -182,7 +183,8 @@ void TestChartExport::exportAllWritesWhatApplies_data()
     QTest::addRow("4.3") << "4.3" << QStringList{"payload-ratio-map", "staging", "mass-budget"};
     // Drag in the US 1976 atmosphere: everything along the flight as well.
     QTest::addRow("sounding rocket") << "sounding-rocket-drag.json"
-                                     << (QStringList(timed) << "flight-conditions" << "flow-regime"
+                                     << (QStringList(timed) << "flight-conditions"
+                                                            << "flow-regime"
                                                             << "aerodynamics");
 }
 
@@ -209,7 +211,8 @@ void TestChartExport::exportAllWritesWhatApplies()
     QStringList expected;
     for (const QString& c : charts)
         expected << c + ".png";
-    expected << "report.json" << "report.txt";
+    expected << "report.json"
+             << "report.txt";
     expected.sort();
     QStringList written = QDir(dir.path()).entryList(QDir::Files);
     written.sort();
@@ -237,6 +240,33 @@ void TestChartExport::exportAllWritesNamedCharts()
     QStringList written = QDir(dir.path()).entryList(QDir::Files);
     written.sort();
     QCOMPARE(written, (QStringList{"flow-regime.png", "report.json", "report.txt", "staging.png"}));
+}
+
+// Export all draws each chart after its solution: the title a fresh chart starts with (no flight yet) must
+// not be what the file shows.
+void TestChartExport::exportedTitleIsTheCurrentOne()
+{
+    const auto read = ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.json"));
+    QVERIFY2(read.scenario, qPrintable(read.error));
+    const model::Solution s = model::solve(*read.scenario);
+    const auto fresh = ui::makeChart(ui::ChartKind::FlightConditions);
+    const QString placeholder = fresh->chart()->title();
+    const auto shown = ui::makeChart(ui::ChartKind::FlightConditions);
+    shown->setSolution(s);
+    QVERIFY(shown->chart()->title() != placeholder);
+    QTemporaryDir dir;
+    QString error;
+    ui::ExportOptions options;
+    options.format = QStringLiteral("svg");
+    options.charts = QStringList{"flight-conditions"};
+    QVERIFY2(ui::exportAll({*read.scenario, s, std::nullopt, {}}, dir.path(), options, &error),
+             qPrintable(error));
+    QFile svg(dir.filePath("flight-conditions.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(svg.readAll());
+    // The SVG writer may split a line into runs where the font changes; the first words are one run.
+    QVERIFY(text.contains(shown->chart()->title().left(16).toHtmlEscaped()));
+    QVERIFY2(!text.contains(placeholder.left(24).toHtmlEscaped()), qPrintable(placeholder));
 }
 
 void TestChartExport::unwritableFolderFails()

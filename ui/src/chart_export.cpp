@@ -207,9 +207,6 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
         for (const SolutionChart* from : viewSettingsFrom)
             if (from && from->kind() == kind)
                 chart->copyViewSettings(*from);
-        // Sized before the solution arrives, so that the series are laid out once, at the export size.
-        if (options.format != u"csv")
-            layOut(*chart, options.size);
         chart->setSolution(input.solution);
         const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
         if (options.format != u"png") {
