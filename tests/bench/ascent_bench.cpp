@@ -189,9 +189,20 @@ int main(int argc, char** argv)
     const auto at = args.indexOf(QStringLiteral("--iterations"));
     if (at > 0 && at + 1 < args.size())
         iterations = std::max(1, args[at + 1].toInt());
-    liveEdit(iterations);
-    startupAndMemory(iterations);
-    closedForm(iterations);
-    trajectory(iterations);
+    // --only live_edit,closed_form,…: just these figures (for profiling one of them).
+    const auto only = args.indexOf(QStringLiteral("--only"));
+    const QStringList chosen =
+        only > 0 && only + 1 < args.size() ? args[only + 1].split(u',') : QStringList{};
+    const auto wanted = [&chosen](const char* name) {
+        return chosen.isEmpty() || chosen.contains(QLatin1String(name));
+    };
+    if (wanted("live_edit"))
+        liveEdit(iterations);
+    if (wanted("startup") || wanted("peak_rss"))
+        startupAndMemory(iterations);
+    if (wanted("closed_form"))
+        closedForm(iterations);
+    if (wanted("trajectory"))
+        trajectory(iterations);
     return 0;
 }

@@ -10,6 +10,8 @@
 
 #include "png_encoder.hpp"
 
+#include <QAbstractAxis>
+#include <QChart>
 #include <QDir>
 #include <QDomDocument>
 #include <QImage>
@@ -34,6 +36,7 @@ private Q_SLOTS:
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
     void exportedTitleIsTheCurrentOne();
+    void gridFollowsThePaletteOpaquely();
     void unwritableFolderFails();
 
 private:
@@ -267,6 +270,36 @@ void TestChartExport::exportedTitleIsTheCurrentOne()
     // The SVG writer may split a line into runs where the font changes; the first words are one run.
     QVERIFY(text.contains(shown->chart()->title().left(16).toHtmlEscaped()));
     QVERIFY2(!text.contains(placeholder.left(24).toHtmlEscaped()), qPrintable(placeholder));
+}
+
+// Light and dark palettes: the grid lies between the background and Mid, and it is opaque (a translucent
+// line is the slow path of Qt's raster engine, see SolutionChart::applyPalette).
+void TestChartExport::gridFollowsThePaletteOpaquely()
+{
+    for (const bool dark : {false, true}) {
+        const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+        chart->setSolution(model::solve(model::textbookExample("4.1")->scenario));
+        QPalette palette = chart->palette();
+        palette.setColor(QPalette::Base, dark ? QColor(30, 30, 30) : QColor(255, 255, 255));
+        palette.setColor(QPalette::Mid, dark ? QColor(120, 120, 120) : QColor(160, 160, 160));
+        chart->setPalette(palette);
+        QCOMPARE(chart->chart()->backgroundBrush().color(), palette.color(QPalette::Base));
+        int gridded = 0;
+        for (QAbstractAxis* axis : chart->chart()->axes()) {
+            if (!axis->isGridLineVisible())
+                continue;
+            ++gridded;
+            const QColor grid = axis->gridLineColor();
+            QCOMPARE(grid.alpha(), 255);
+            const auto between = [](int value, int a, int b) {
+                return value > std::min(a, b) && value < std::max(a, b);
+            };
+            QVERIFY2(
+                between(grid.red(), palette.color(QPalette::Base).red(), palette.color(QPalette::Mid).red()),
+                qPrintable(grid.name()));
+        }
+        QVERIFY(gridded > 0);
+    }
 }
 
 void TestChartExport::unwritableFolderFails()
