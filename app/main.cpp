@@ -2,6 +2,7 @@
 #include "command_line.hpp"
 #include "headless.hpp"
 
+#include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
 
@@ -43,6 +44,8 @@ int main(int argc, char** argv)
     }
     std::unique_ptr<QCoreApplication> application =
         widgets ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    if (widgets)
+        ui::AppStyle::install();
     QCoreApplication::setOrganizationName(QStringLiteral("Ascent"));
     QCoreApplication::setApplicationName(QStringLiteral("ascent"));
     QCoreApplication::setApplicationVersion(QStringLiteral(ASCENT_VERSION));

@@ -10,6 +10,7 @@
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/trajectory.hpp>
+#include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
 #include <ascent/ui/scenario_document.hpp>
@@ -63,6 +64,42 @@ model::Scenario threeStages()
     return s;
 }
 
+/// ASCENT_BENCH_WIDGETS: which widgets the frame's paint goes to. Each visible widget is painted alone
+/// (without its children) many times into the frame; the most expensive are printed as comments.
+void paintCostByWidget(QWidget& window, QImage& frame)
+{
+    struct Cost {
+        double ms;
+        QString name;
+    };
+    std::vector<Cost> costs;
+    const QList<QWidget*> widgets = window.findChildren<QWidget*>();
+    for (QWidget* w : widgets) {
+        if (!w->isVisible() || w->size().isEmpty())
+            continue;
+        QElapsedTimer t;
+        t.start();
+        constexpr int repeats = 20;
+        for (int k = 0; k < repeats; ++k) {
+            QPainter painter(&frame);
+            w->render(&painter, QPoint(), QRegion(), QWidget::DrawWindowBackground);
+        }
+        costs.push_back(
+            {double(t.nsecsElapsed()) / 1e6 / repeats,
+             QString::fromLatin1(w->metaObject()->className()) + u' ' + w->objectName() +
+                 QStringLiteral(" in ") +
+                 QString::fromLatin1(w->parentWidget() ? w->parentWidget()->metaObject()->className() : "") +
+                 u' ' + QString::number(w->width()) + u'x' + QString::number(w->height())});
+    }
+    std::sort(costs.begin(), costs.end(), [](const Cost& a, const Cost& b) { return a.ms > b.ms; });
+    double total = 0.0;
+    for (const Cost& c : costs)
+        total += c.ms;
+    std::printf("# widgets painted alone: %zu, sum %.2f ms\n", costs.size(), total);
+    for (std::size_t k = 0; k < std::min<std::size_t>(25, costs.size()); ++k)
+        std::printf("#   %.3f ms  %s\n", costs[k].ms, qPrintable(costs[k].name));
+}
+
 void liveEdit(int iterations)
 {
     ui::MainWindow window;
@@ -91,6 +128,8 @@ void liveEdit(int iterations)
             std::printf("# edit %.2f ms, paint %.2f ms\n", edited, ms.back() - edited);
     }
     std::printf("live_edit median_ms=%.3f p99_ms=%.3f\n", percentile(ms, 0.5), percentile(ms, 0.99));
+    if (qEnvironmentVariableIsSet("ASCENT_BENCH_WIDGETS"))
+        paintCostByWidget(window, frame);
 }
 
 /// Runs `ascent` with arguments; returns wall milliseconds and the child's peak RSS in MiB.
@@ -183,6 +222,8 @@ int main(int argc, char** argv)
 {
     QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
     QApplication app(argc, argv);
+    if (!qEnvironmentVariableIsSet("ASCENT_BENCH_PLAIN_STYLE"))
+        ui::AppStyle::install(); // as the application runs
     ui::Language::apply(QStringLiteral("en"));
     int iterations = 200;
     const QStringList args = QCoreApplication::arguments();

@@ -1,0 +1,32 @@
+#pragma once
+// The application's widget style: the platform's own, with two of Fusion's drawings replaced by opaque ones
+// of the same shape where Fusion is the style (the default without a desktop theme).
+//
+// Why: Qt 6.4's raster engine hands every translucent or gradient fill taller than 96 scan lines to the
+// thread pool and waits for it. Fusion draws each group box through a translucent nine-patch pixmap and each
+// scroll bar with gradients, so on a two-core machine a group box cost 0.8 ms and a scroll bar 0.6 ms to
+// paint (measured alone at the editor's size), a third of a live-edit frame. The replacements keep Fusion's
+// geometry (the base style still lays everything out and draws the arrows) and its colours, mixed opaque.
+#include <QProxyStyle>
+
+namespace ascent::ui {
+
+class AppStyle : public QProxyStyle {
+    Q_OBJECT
+public:
+    /// Wraps the given style (the application's current one when null); takes ownership like QProxyStyle.
+    explicit AppStyle(QStyle* base = nullptr);
+
+    void drawPrimitive(PrimitiveElement element, const QStyleOption* option, QPainter* painter,
+                       const QWidget* widget = nullptr) const override;
+    void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
+                            const QWidget* widget = nullptr) const override;
+
+    /// Sets the style on the application; call once after QApplication exists.
+    static void install();
+
+private:
+    bool replacesFusion() const;
+};
+
+} // namespace ascent::ui
