@@ -1,6 +1,7 @@
 #include "ascent/ui/chart_export.hpp"
 
 #include "ascent/ui/atomic_file.hpp"
+#include "large_buffer.hpp"
 #include "png_encoder.hpp"
 
 #include <QBuffer>
@@ -125,7 +126,9 @@ void renderChart(SolutionChart& chart, QSize size, QImage& image)
     layOut(chart, size);
     // Opaque: the PNG is RGB, a quarter smaller to encode than RGBA.
     if (image.size() != size || image.format() != QImage::Format_RGB32)
-        image = QImage(size, QImage::Format_RGB32);
+        image = largeImage(size, QImage::Format_RGB32);
+    if (image.isNull())
+        image = QImage(size, QImage::Format_RGB32); // out of large memory: fails below like any image
     image.fill(Qt::white);
     {
         QPainter painter(&image);

@@ -1,5 +1,7 @@
 #include "png_encoder.hpp"
 
+#include "large_buffer.hpp"
+
 #include <libdeflate.h>
 
 #include <array>
@@ -37,12 +39,13 @@ void appendChunk(QByteArray& out, const char (&type)[5], const unsigned char* da
 
 /// The image's rows as PNG scanlines: a filter byte (1, Sub: each byte minus the one a pixel to its left)
 /// and then R G B [A] per pixel. Sub turns the flat runs of a chart into zeros, which compress best.
-void scanlines(const QImage& image, bool alpha, std::vector<unsigned char>& out)
+bool scanlines(const QImage& image, bool alpha, LargeBuffer& out)
 {
     const std::size_t width = static_cast<std::size_t>(image.width());
     const std::size_t channels = alpha ? 4 : 3;
     const std::size_t rowBytes = 1 + width * channels;
-    out.resize(rowBytes * static_cast<std::size_t>(image.height()));
+    if (!out.resize(rowBytes * static_cast<std::size_t>(image.height())))
+        return false;
     for (int y = 0; y < image.height(); ++y) {
         const auto* in = reinterpret_cast<const QRgb*>(image.constScanLine(y));
         unsigned char* o = out.data() + rowBytes * static_cast<std::size_t>(y);
@@ -58,13 +61,14 @@ void scanlines(const QImage& image, bool alpha, std::vector<unsigned char>& out)
             left = p;
         }
     }
+    return true;
 }
 
 /// The buffers of one thread, kept between images: an export encodes dozens of the same size, and fresh
 /// megabytes each time cost more in page faults than the compression itself.
 struct Buffers {
-    std::vector<unsigned char> raw;
-    std::vector<unsigned char> compressed;
+    LargeBuffer raw;
+    LargeBuffer compressed;
     std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
 };
 
@@ -78,8 +82,9 @@ QByteArray encodeChartPng(const QImage& image)
     const QImage::Format format = alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32;
     const QImage source = image.format() == format ? image : image.convertToFormat(format);
     thread_local Buffers buffers;
-    std::vector<unsigned char>& raw = buffers.raw;
-    scanlines(source, alpha, raw);
+    LargeBuffer& raw = buffers.raw;
+    if (!scanlines(source, alpha, raw))
+        return {};
 
     // Level 3: measured on 1200×800 charts, levels 2–4 are the fastest of libdeflate 1.14 (level 1 takes
     // twice as long) and level 3 gives the smallest files of them, about a tenth smaller than zlib's level 1.
@@ -87,8 +92,9 @@ QByteArray encodeChartPng(const QImage& image)
         buffers.compressor.reset(libdeflate_alloc_compressor(3));
     if (!buffers.compressor)
         return {};
-    std::vector<unsigned char>& compressed = buffers.compressed;
-    compressed.resize(libdeflate_zlib_compress_bound(buffers.compressor.get(), raw.size()));
+    LargeBuffer& compressed = buffers.compressed;
+    if (!compressed.resize(libdeflate_zlib_compress_bound(buffers.compressor.get(), raw.size())))
+        return {};
     const std::size_t compressedSize = libdeflate_zlib_compress(
         buffers.compressor.get(), raw.data(), raw.size(), compressed.data(), compressed.size());
     if (compressedSize == 0)
