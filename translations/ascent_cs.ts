@@ -2330,36 +2330,12 @@
         <translation>Stupně</translation>
     </message>
     <message>
-        <source>m_E and m_P</source>
-        <translation>m_E a m_P</translation>
-    </message>
-    <message>
-        <source>m_i and ε</source>
-        <translation>m_i a ε</translation>
-    </message>
-    <message>
-        <source>m_i and m_P</source>
-        <translation>m_i a m_P</translation>
-    </message>
-    <message>
         <source>Stage %1: how the mass is given</source>
         <translation>%1. stupeň: zadání hmotnosti</translation>
     </message>
     <message>
         <source>How the stage&apos;s mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
         <translation>Jak je zadána hmotnost stupně: prázdnou hmotností a hmotností pohonných látek (m_E, m_P), hmotností stupně a konstrukčním číslem (m_i, ε = m_E / m_i, 4.82), nebo hmotností stupně a hmotností pohonných látek</translation>
-    </message>
-    <message>
-        <source>I_sp in m/s</source>
-        <translation>I_sp v m/s</translation>
-    </message>
-    <message>
-        <source>I_sp in s</source>
-        <translation>I_sp v s</translation>
-    </message>
-    <message>
-        <source>thrust F in N</source>
-        <translation>tah F v N</translation>
     </message>
     <message>
         <source>Stage %1: how the propulsion is given</source>
@@ -2702,10 +2678,6 @@
         <translation>Gravitační obrat: do času manévru náklonu vertikální let, pak se nastaví sklon dráhy letu γ a dále se řídí rovnicí (4.56), s tahem v ose tělesa pod úhlem náběhu α k rychlosti (α_F = α). Vypnuto: vertikální let.</translation>
     </message>
     <message>
-        <source>Angle of attack α after the pitch-over (°)</source>
-        <translation>Úhel náběhu α po manévru náklonu (°)</translation>
-    </message>
-    <message>
         <source>Angle of attack α after the pitch-over in degrees, optional</source>
         <translation>Úhel náběhu α po manévru náklonu ve stupních, nepovinný</translation>
     </message>
@@ -2724,6 +2696,22 @@
     <message>
         <source>Lift of the stages</source>
         <translation>Vztlak stupňů</translation>
+    </message>
+    <message>
+        <source>m_E, m_P</source>
+        <translation>m_E, m_P</translation>
+    </message>
+    <message>
+        <source>m_i, ε</source>
+        <translation>m_i, ε</translation>
+    </message>
+    <message>
+        <source>m_i, m_P</source>
+        <translation>m_i, m_P</translation>
+    </message>
+    <message>
+        <source>Angle of attack α (°)</source>
+        <translation>Úhel náběhu α (°)</translation>
     </message>
 </context>
 <context>

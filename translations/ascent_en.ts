@@ -2329,36 +2329,12 @@
         <translation>Stages</translation>
     </message>
     <message>
-        <source>m_E and m_P</source>
-        <translation>m_E and m_P</translation>
-    </message>
-    <message>
-        <source>m_i and ε</source>
-        <translation>m_i and ε</translation>
-    </message>
-    <message>
-        <source>m_i and m_P</source>
-        <translation>m_i and m_P</translation>
-    </message>
-    <message>
         <source>Stage %1: how the mass is given</source>
         <translation>Stage %1: how the mass is given</translation>
     </message>
     <message>
         <source>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
         <translation>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</translation>
-    </message>
-    <message>
-        <source>I_sp in m/s</source>
-        <translation>I_sp in m/s</translation>
-    </message>
-    <message>
-        <source>I_sp in s</source>
-        <translation>I_sp in s</translation>
-    </message>
-    <message>
-        <source>thrust F in N</source>
-        <translation>thrust F in N</translation>
     </message>
     <message>
         <source>Stage %1: how the propulsion is given</source>
@@ -2700,10 +2676,6 @@
         <translation>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</translation>
     </message>
     <message>
-        <source>Angle of attack α after the pitch-over (°)</source>
-        <translation>Angle of attack α after the pitch-over (°)</translation>
-    </message>
-    <message>
         <source>Angle of attack α after the pitch-over in degrees, optional</source>
         <translation>Angle of attack α after the pitch-over in degrees, optional</translation>
     </message>
@@ -2722,6 +2694,22 @@
     <message>
         <source>Lift of the stages</source>
         <translation>Lift of the stages</translation>
+    </message>
+    <message>
+        <source>m_E, m_P</source>
+        <translation>m_E, m_P</translation>
+    </message>
+    <message>
+        <source>m_i, ε</source>
+        <translation>m_i, ε</translation>
+    </message>
+    <message>
+        <source>m_i, m_P</source>
+        <translation>m_i, m_P</translation>
+    </message>
+    <message>
+        <source>Angle of attack α (°)</source>
+        <translation>Angle of attack α (°)</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -421,6 +423,44 @@ private Q_SLOTS:
         flow1->setFocus();
         QCOMPARE(QApplication::focusWidget(), flow1);
         QCOMPARE(editor->stageTable()->selectionModel()->selectedRows().front().row(), 0);
+    }
+
+    void stageTablesFitTheEditor_data()
+    {
+        QTest::addColumn<int>("width");
+        QTest::addRow("the main window's default editor width") << 502;
+        QTest::addRow("wider") << 720;
+    }
+
+    void stageTablesFitTheEditor()
+    {
+        QFETCH(int, width);
+        open("4.2");
+        editor->resize(width, 900);
+        for (int i = 0; i < 2; ++i)
+            QTest::mouseClick(button(*editor, QStringLiteral("Add stage")), Qt::LeftButton);
+        QCOMPARE(editor->stageTable()->rowCount(), 4);
+        QCoreApplication::processEvents();
+        // One scroll bar at most, the form's own vertical one: no table and not the form scrolls sideways.
+        const auto* form = editor->findChild<QScrollArea*>();
+        QVERIFY(form);
+        QVERIFY(!form->horizontalScrollBar()->isVisible());
+        for (const QTableWidget* table : {editor->stageTable(), editor->airTable(), editor->liftTable()}) {
+            const QByteArray name = table->accessibleName().toUtf8();
+            QVERIFY2(!table->horizontalScrollBar()->isVisible(), name);
+            QVERIFY2(!table->verticalScrollBar()->isVisible(), name);
+            QVERIFY2(table->horizontalHeader()->length() <= table->viewport()->width(), name);
+            QVERIFY2(table->verticalHeader()->length() <= table->viewport()->height(), name);
+            for (int c = 0; c < table->columnCount(); ++c) {
+                const QTableWidgetItem* header = table->horizontalHeaderItem(c);
+                QVERIFY2(header && header->toolTip().size() > header->text().size(), name);
+                for (int row = 0; row < table->rowCount(); ++row) {
+                    const QWidget* cell = table->cellWidget(row, c);
+                    QVERIFY2(cell && cell->width() <= table->horizontalHeader()->sectionSize(c), name);
+                    QVERIFY2(cell->width() >= cell->minimumWidth(), name);
+                }
+            }
+        }
     }
 
     void externalChangesDoNotFightTheTypist()

@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,6 +21,7 @@
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -41,6 +43,10 @@ constexpr char liftColumnProperty[] = "ascentLiftColumn";
 
 /// The dimensionless mode's launch mass. Any scale gives the same λ, ε, μ and V_f/I_sp (4.86, 4.87).
 constexpr double dimensionlessLaunchMass = 1000.0;
+
+/// The digits a table cell's edit shows at least, "6272" or "0.2755": narrow enough for six columns of
+/// the stage table at the editor's default width. The form's own edits show ten.
+constexpr int cellDigits = 7;
 
 /// λ = m_PL / m_1 (4.78) with m_PL + m_1 = m0: m_PL = λ/(1 + λ)·m0 and m_1 = m0 − m_PL. This maps λ and ε to
 /// masses exactly, so the solution's λ_1 and ε_1 are the numbers typed.
@@ -242,19 +248,138 @@ void fitHeight(QTableWidget* table)
     table->setFixedHeight(height);
 }
 
-/// A table of one row of line edits per stage, sized to its contents: the air and lift tables.
+/// A table of one row of cell widgets per stage, as wide as the editor and as tall as its rows: the stage,
+/// air and lift tables. fitColumns shares its width among the columns on every resize; its size hint is
+/// the width at which every header fits on one line.
+class StageCellTable final : public QTableWidget {
+public:
+    using QTableWidget::QTableWidget;
+    QSize sizeHint() const override { return {bestWidth, QTableWidget::sizeHint().height()}; }
+    int bestWidth = 0;
+};
+
+constexpr int headerTextRole = Qt::UserRole; ///< a header's whole text, the shown one may be wrapped
+
+QString headerText(const QTableWidget* table, int column)
+{
+    const QTableWidgetItem* item = table->horizontalHeaderItem(column);
+    if (!item)
+        return {};
+    const QVariant whole = item->data(headerTextRole);
+    return whole.isValid() ? whole.toString() : item->text();
+}
+
+/// The header's room around its text: what its size hint adds to the widest line.
+int headerPadding(const QTableWidget* table, int column)
+{
+    const QHeaderView* header = table->horizontalHeader();
+    const QTableWidgetItem* item = table->horizontalHeaderItem(column);
+    int widest = 0;
+    for (const QString& line : (item ? item->text() : QString()).split(u'\n'))
+        widest = std::max(widest, header->fontMetrics().horizontalAdvance(line));
+    return std::max(0, header->sectionSizeHint(column) - widest);
+}
+
+/// The text broken into lines at spaces, each at most `room` wide where the words allow.
+QString wrapped(const QString& text, const QFontMetrics& metrics, int room)
+{
+    QStringList lines;
+    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts)) {
+        if (!lines.isEmpty() && metrics.horizontalAdvance(lines.back() + u' ' + word) <= room)
+            lines.back() += u' ' + word;
+        else
+            lines << word;
+    }
+    return lines.join(u'\n');
+}
+
+/// What a column needs: at least its cells' minimum and its header's longest word, at best its header on
+/// one line.
+struct ColumnNeed {
+    int least = 0;
+    int best = 0;
+    int padding = 0;
+};
+
+ColumnNeed columnNeed(const QTableWidget* table, int column)
+{
+    ColumnNeed need;
+    for (int row = 0; row < table->rowCount(); ++row)
+        if (const QWidget* w = table->cellWidget(row, column))
+            need.least = std::max({need.least, w->minimumWidth(), w->minimumSizeHint().width()});
+    const QFontMetrics metrics = table->horizontalHeader()->fontMetrics();
+    need.padding = headerPadding(table, column);
+    const QString text = headerText(table, column);
+    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts))
+        need.least = std::max(need.least, need.padding + metrics.horizontalAdvance(word));
+    need.best = std::max(need.least, need.padding + metrics.horizontalAdvance(text));
+    return need;
+}
+
+/// Shares the table's width among its columns so that all of them show and none scrolls sideways: each
+/// gets its header's one-line width where there is room (the rest spread evenly), else shrinks towards
+/// its least and its header wraps. The table is never narrower than its columns' least: below that the
+/// editor scrolls as a whole. The per-table scroll bars this replaces were a visible part of a live-edit
+/// frame (QScrollBar::paintEvent ≈ 9 %).
+void fitColumns(QTableWidget* table)
+{
+    const int columns = table->columnCount();
+    if (columns == 0)
+        return;
+    std::vector<ColumnNeed> needs(static_cast<std::size_t>(columns));
+    int least = 0;
+    int best = 0;
+    for (int c = 0; c < columns; ++c) {
+        needs[std::size_t(c)] = columnNeed(table, c);
+        least += needs[std::size_t(c)].least;
+        best += needs[std::size_t(c)].best;
+    }
+    QHeaderView* header = table->horizontalHeader();
+    const QHeaderView* vertical = table->verticalHeader();
+    const int chrome = 2 * table->frameWidth() + (vertical->isHidden() ? 0 : vertical->sizeHint().width());
+    table->setMinimumWidth(chrome + least);
+    if (auto* cells = dynamic_cast<StageCellTable*>(table); cells && cells->bestWidth != chrome + best) {
+        cells->bestWidth = chrome + best;
+        cells->updateGeometry();
+    }
+    const int available = std::max(least, table->width() - chrome);
+    const QFontMetrics metrics = header->fontMetrics();
+    int used = 0;
+    for (int c = 0; c < columns; ++c) {
+        const ColumnNeed& need = needs[std::size_t(c)];
+        int width = 0;
+        if (c + 1 == columns)
+            width = available - used;
+        else if (available >= best)
+            width = need.best + (available - best) / columns;
+        else
+            width = need.least +
+                    int(qint64(need.best - need.least) * (available - least) / std::max(1, best - least));
+        used += width;
+        if (header->sectionSize(c) != width)
+            header->resizeSection(c, width);
+        if (QTableWidgetItem* item = table->horizontalHeaderItem(c)) {
+            const QString text = headerText(table, c);
+            const QString shown = width >= need.best ? text : wrapped(text, metrics, width - need.padding);
+            if (item->text() != shown)
+                item->setText(shown);
+        }
+    }
+    fitHeight(table); // a wrapped header is taller
+}
+
 QTableWidget* makeStageCellTable(int columns, QWidget* parent)
 {
-    auto* table = new QTableWidget(0, columns, parent);
+    auto* table = new StageCellTable(0, columns, parent);
     table->setSelectionMode(QAbstractItemView::NoSelection);
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table->setTabKeyNavigation(false);
     table->setFocusPolicy(Qt::NoFocus);
-    table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     table->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table->horizontalHeader()->setStretchLastSection(true);
+    table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table->horizontalHeader()->setMinimumSectionSize(1);
     table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     return table;
 }
@@ -288,12 +413,12 @@ ScenarioEditor::~ScenarioEditor() = default;
 // ---------------------------------------------------------------------------------------------------------
 // Building
 
-QLineEdit* ScenarioEditor::makeNumberEdit(QWidget* parent)
+QLineEdit* ScenarioEditor::makeNumberEdit(QWidget* parent, int digits)
 {
     auto* edit = new QLineEdit(parent);
     edit->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     edit->setClearButtonEnabled(false);
-    edit->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000000000")));
+    edit->setMinimumWidth(fontMetrics().horizontalAdvance(QString(digits, u'0')));
     return edit;
 }
 
@@ -311,6 +436,8 @@ void ScenarioEditor::buildUi()
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->viewport()->installEventFilter(this); // the stage buttons' rows follow its width
+    m_scroll = scroll;
     outer->addWidget(scroll);
     auto* content = new QWidget(scroll);
     scroll->setWidget(content);
@@ -398,29 +525,20 @@ void ScenarioEditor::buildUi()
     // The stages, lowest first.
     m_stageGroup = new QGroupBox(content);
     auto* stageLayout = new QVBoxLayout(m_stageGroup);
-    m_stageTable = new QTableWidget(0, stageColumns, m_stageGroup);
+    // The cells are widgets: Tab goes from one to the next (updateTabOrder), not from index to index.
+    m_stageTable = makeStageCellTable(stageColumns, m_stageGroup);
     m_stageTable->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_stageTable->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_stageTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // The cells are widgets: Tab goes from one to the next (updateTabOrder), not from index to index.
-    m_stageTable->setTabKeyNavigation(false);
-    m_stageTable->setFocusPolicy(Qt::NoFocus);
-    m_stageTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
-    m_stageTable->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    m_stageTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    m_stageTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_stageTable->horizontalHeader()->setStretchLastSection(true);
-    m_stageTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_stageTable->installEventFilter(this);
     stageLayout->addWidget(m_stageTable);
-    auto* buttons = new QHBoxLayout;
+    m_stageButtons = new QGridLayout;
     m_add = new QPushButton(m_stageGroup);
     m_remove = new QPushButton(m_stageGroup);
     m_up = new QPushButton(m_stageGroup);
     m_down = new QPushButton(m_stageGroup);
-    for (QPushButton* b : {m_add, m_remove, m_up, m_down})
-        buttons->addWidget(b);
-    buttons->addStretch();
-    stageLayout->addLayout(buttons);
+    m_stageButtons->setColumnStretch(4, 1);
+    m_stageButtons->setHorizontalSpacing(4); // one row at the editor's default width, in both languages
+    stageLayout->addLayout(m_stageButtons);
     connect(m_add, &QPushButton::clicked, this, &ScenarioEditor::addStage);
     connect(m_remove, &QPushButton::clicked, this, &ScenarioEditor::removeStage);
     connect(m_up, &QPushButton::clicked, this, &ScenarioEditor::moveStageUp);
@@ -437,6 +555,9 @@ void ScenarioEditor::buildUi()
     m_airGroup = new QGroupBox(content);
     auto* airForm = new QFormLayout(m_airGroup);
     airForm->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+    // Its labels are long ("Angle of attack α after the pitch-over (°)"): in a narrow editor a field goes
+    // below its label rather than the form scrolling sideways.
+    airForm->setRowWrapPolicy(QFormLayout::WrapLongRows);
     m_atmosphereLabel = new QLabel(m_airGroup);
     m_atmosphere = new QComboBox(m_airGroup);
     m_atmosphere->addItems({QString(), QString()});
@@ -469,11 +590,13 @@ void ScenarioEditor::buildUi()
     m_airTableLabel->setWordWrap(true);
     airForm->addRow(m_airTableLabel);
     m_airTable = makeStageCellTable(airColumns, m_airGroup);
+    m_airTable->installEventFilter(this);
     airForm->addRow(m_airTable);
     m_liftTableLabel = new QLabel(m_airGroup);
     m_liftTableLabel->setWordWrap(true);
     airForm->addRow(m_liftTableLabel);
     m_liftTable = makeStageCellTable(liftColumns, m_airGroup);
+    m_liftTable->installEventFilter(this);
     airForm->addRow(m_liftTable);
     layout->addWidget(m_airGroup);
 
@@ -513,12 +636,12 @@ void ScenarioEditor::createRow(int row)
     StageRow r;
     r.massForm = new QComboBox;
     r.massForm->addItems({QString(), QString(), QString()});
-    r.firstMass = makeNumberEdit(nullptr);
-    r.secondMass = makeNumberEdit(nullptr);
+    r.firstMass = makeNumberEdit(nullptr, cellDigits);
+    r.secondMass = makeNumberEdit(nullptr, cellDigits);
     r.propulsion = new QComboBox;
     r.propulsion->addItems({QString(), QString(), QString()});
-    r.propulsionValue = makeNumberEdit(nullptr);
-    r.massFlow = makeNumberEdit(nullptr);
+    r.propulsionValue = makeNumberEdit(nullptr, cellDigits);
+    r.massFlow = makeNumberEdit(nullptr, cellDigits);
     const std::pair<QWidget*, int> cells[] = {
         {r.massForm, MassFormColumn},     {r.firstMass, FirstMassColumn},   {r.secondMass, SecondMassColumn},
         {r.propulsion, PropulsionColumn}, {r.propulsionValue, ValueColumn}, {r.massFlow, FlowColumn}};
@@ -537,9 +660,9 @@ void ScenarioEditor::createRow(int row)
                 [this, row, slot = slot](const QString& text) { stageFieldEdited(row, slot, text); });
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
-    r.dragCoefficient = makeNumberEdit(nullptr);
-    r.referenceArea = makeNumberEdit(nullptr);
-    r.nozzleExitArea = makeNumberEdit(nullptr);
+    r.dragCoefficient = makeNumberEdit(nullptr, cellDigits);
+    r.referenceArea = makeNumberEdit(nullptr, cellDigits);
+    r.nozzleExitArea = makeNumberEdit(nullptr, cellDigits);
     const std::tuple<QLineEdit*, int, Slot> airCells[] = {
         {r.dragCoefficient, DragColumn, Slot::DragCoefficient},
         {r.referenceArea, ReferenceAreaColumn, Slot::ReferenceArea},
@@ -554,7 +677,7 @@ void ScenarioEditor::createRow(int row)
         connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
     }
     for (int column = 0; column < liftColumns; ++column) {
-        QLineEdit* edit = makeNumberEdit(nullptr);
+        QLineEdit* edit = makeNumberEdit(nullptr, cellDigits);
         r.lift[std::size_t(column)] = edit;
         edit->setProperty(rowProperty, row);
         edit->setProperty(liftColumnProperty, column);
@@ -609,6 +732,33 @@ void ScenarioEditor::ensureRowCount(int count)
     }
     retranslateUi();
     updateTabOrder();
+}
+
+/// The four stage buttons in one row where the editor is wide enough for it, else in two. The editor's
+/// width decides, not the group's: a row wider than the editor would make the whole form scroll sideways.
+void ScenarioEditor::placeStageButtons()
+{
+    const QPushButton* buttons[] = {m_add, m_remove, m_up, m_down};
+    int spacing = m_stageButtons->horizontalSpacing();
+    if (spacing < 0)
+        spacing = style()->pixelMetric(QStyle::PM_LayoutHorizontalSpacing);
+    int oneRow = 3 * spacing;
+    for (const QPushButton* b : buttons)
+        oneRow += b->sizeHint().width();
+    const auto sides = [](const QMargins& m) { return m.left() + m.right(); };
+    const int margins = sides(m_scroll->widget()->layout()->contentsMargins()) +
+                        sides(m_stageGroup->contentsMargins()) +
+                        sides(m_stageGroup->layout()->contentsMargins());
+    const bool twoRows = oneRow > m_scroll->viewport()->width() - margins;
+    if (twoRows == m_buttonsInTwoRows && m_stageButtons->count() > 0)
+        return;
+    m_buttonsInTwoRows = twoRows;
+    for (QPushButton* b : {m_add, m_remove, m_up, m_down})
+        m_stageButtons->removeWidget(b);
+    m_stageButtons->addWidget(m_add, 0, 0);
+    m_stageButtons->addWidget(m_remove, 0, 1);
+    m_stageButtons->addWidget(m_up, twoRows ? 1 : 0, twoRows ? 0 : 2);
+    m_stageButtons->addWidget(m_down, twoRows ? 1 : 0, twoRows ? 1 : 3);
 }
 
 void ScenarioEditor::updateTabOrder()
@@ -1593,25 +1743,44 @@ void ScenarioEditor::retranslateUi()
     m_stageTable->setHorizontalHeaderLabels({tr("Mass given as"), tr("m_E or m_i (kg)"), tr("m_P (kg) or ε"),
                                              tr("Propulsion"), tr("I_sp or F"), tr("ṁ_P (kg/s)")});
     m_stageTable->setAccessibleName(tr("Stages"));
+    const QString massFormTip =
+        tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and "
+           "structural "
+           "ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass");
+    const QString propulsionTip =
+        tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
+           "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)");
     QStringList rowNames;
     for (int row = 0; row < int(m_rows.size()); ++row) {
         rowNames << QString::number(row + 1);
         const StageRow& r = m_rows[std::size_t(row)];
-        r.massForm->setItemText(int(MassForm::EmptyAndPropellant), tr("m_E and m_P"));
-        r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i and ε"));
-        r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i and m_P"));
-        describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1),
-                 tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and "
-                    "structural "
-                    "ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass"));
-        r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp in m/s"));
-        r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp in s"));
-        r.propulsion->setItemText(int(Propulsion::Thrust), tr("thrust F in N"));
-        describe(
-            r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1),
-            tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
-               "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)"));
+        r.massForm->setItemText(int(MassForm::EmptyAndPropellant), tr("m_E, m_P"));
+        r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i, ε"));
+        r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i, m_P"));
+        describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1), massFormTip);
+        r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp (m/s)"));
+        r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp (s)"));
+        r.propulsion->setItemText(int(Propulsion::Thrust), tr("F (N)"));
+        describe(r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1), propulsionTip);
     }
+    // A narrow column wraps its header (fitColumns): the tooltip has the whole text and what it means.
+    auto describeHeaders = [this](QTableWidget* table, const std::vector<QStringList>& keysOrTips) {
+        for (int c = 0; c < table->columnCount() && c < int(keysOrTips.size()); ++c)
+            if (QTableWidgetItem* item = table->horizontalHeaderItem(c)) {
+                QStringList tips;
+                for (const QString& k : keysOrTips[std::size_t(c)])
+                    tips << (stageMember(k) ? tooltipForKey(k) : k);
+                item->setData(headerTextRole, item->text());
+                item->setToolTip(item->text() + QStringLiteral("\n\n") + tips.join(u'\n'));
+            }
+    };
+    describeHeaders(m_stageTable,
+                    {{massFormTip},
+                     {QStringLiteral("empty_mass"), QStringLiteral("stage_mass")},
+                     {QStringLiteral("propellant_mass"), QStringLiteral("structural_ratio")},
+                     {propulsionTip},
+                     {QStringLiteral("isp"), QStringLiteral("isp_seconds"), QStringLiteral("thrust")},
+                     {QStringLiteral("mass_flow")}});
     m_stageTable->setVerticalHeaderLabels(rowNames);
     m_add->setText(tr("&Add stage"));
     describe(m_add, tr("Add stage"), tr("Adds a stage on top, a copy of the highest one"));
@@ -1650,7 +1819,7 @@ void ScenarioEditor::retranslateUi()
              tr("Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the "
                 "flight stays "
                 "vertical), (4.56)"));
-    m_angleOfAttackLabel->setText(tr("Angle of attack α after the pitch-over (°)"));
+    m_angleOfAttackLabel->setText(tr("Angle of attack α (°)"));
     describe(m_angleOfAttack, tr("Angle of attack α after the pitch-over in degrees, optional"),
              tr("Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body "
                 "axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L "
@@ -1678,6 +1847,16 @@ void ScenarioEditor::retranslateUi()
         airRowNames << QString::number(row + 1);
     m_airTable->setVerticalHeaderLabels(airRowNames);
     m_liftTable->setVerticalHeaderLabels(airRowNames);
+    std::vector<QStringList> liftTips;
+    for (const char* key : liftKeys())
+        liftTips.push_back({QLatin1String(key)});
+    describeHeaders(m_liftTable, liftTips);
+    describeHeaders(m_airTable, {{QStringLiteral("drag_coefficient")},
+                                 {QStringLiteral("reference_area")},
+                                 {QStringLiteral("nozzle_exit_area")}});
+    for (QTableWidget* table : {m_stageTable, m_airTable, m_liftTable})
+        fitColumns(table);
+    placeStageButtons();
 
     m_derivedGroup->setTitle(tr("Derived from the input"));
     m_derivedTable->setAccessibleName(tr("Numbers derived from the input"));
@@ -1737,6 +1916,17 @@ const std::array<const char*, 5>& ScenarioEditor::liftKeys()
 
 bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
 {
+    if (event->type() == QEvent::Resize && watched == m_scroll->viewport()) {
+        placeStageButtons();
+        return false;
+    }
+    if (event->type() == QEvent::Resize &&
+        (watched == m_stageTable || watched == m_airTable || watched == m_liftTable)) {
+        auto* table = static_cast<QTableWidget*>(watched);
+        // The new width is the table's already; its viewport follows when the table handles the event.
+        fitColumns(table);
+        return false;
+    }
     if (event->type() == QEvent::FocusIn) {
         // The cell whose widget has the focus becomes current, and its row the selected stage.
         const QVariant row = watched->property(rowProperty);

@@ -15,10 +15,12 @@
 
 class QCheckBox;
 class QComboBox;
+class QGridLayout;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
+class QScrollArea;
 class QTableWidget;
 
 namespace ascent::ui {
@@ -113,12 +115,13 @@ private:
     };
 
     void buildUi();
-    QLineEdit* makeNumberEdit(QWidget* parent);
+    QLineEdit* makeNumberEdit(QWidget* parent, int digits = 10);
     void connectTopField(QLineEdit* edit, const QString& field);
     void ensureRowCount(int count);
     void createRow(int row);
     void updateRow(int row, bool force);
     void updateTabOrder();
+    void placeStageButtons();
     void refresh(bool force = false);
     void updateDerived();
     void updateMessages();
@@ -196,6 +199,9 @@ private:
     QPushButton* m_remove = nullptr;
     QPushButton* m_up = nullptr;
     QPushButton* m_down = nullptr;
+    QGridLayout* m_stageButtons = nullptr;
+    bool m_buttonsInTwoRows = false;
+    QScrollArea* m_scroll = nullptr;
 
     QGroupBox* m_derivedGroup = nullptr;
     QLabel* m_staleLabel = nullptr;
