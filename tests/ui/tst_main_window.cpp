@@ -60,6 +60,7 @@ private Q_SLOTS:
     void invalidStructuralRatioKeepsChartsFinite();
     void undoRestoresValueAndChart();
     void example43ShowsOptimum();
+    void openingLeavesNoEmptyChartOnShow();
     void czechNumberInput();
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
@@ -145,6 +146,23 @@ void TestMainWindow::example43ShowsOptimum()
     ASCENT_COMPARE_NEAR(staging->givenSplit()->at(0).x(), 3300.0, 1e-12);
     ASCENT_COMPARE_NEAR(staging->singleStage()->at(0).y(), 4597.4306, 1e-8);
     QVERIFY(staging->sweep()->count() >= 1000);
+}
+
+// Example 4.3 has no mass flows, 4.1 one stage: opening either does not leave a chart that only says what
+// it is missing on show; a chart that has something stays.
+void TestMainWindow::openingLeavesNoEmptyChartOnShow()
+{
+    QCOMPARE(m_window->tabs()->currentWidget(), m_window->charts().at(0)); // V(t), h(t) of 4.1
+    m_window->action("example43")->trigger();
+    const auto* shown = qobject_cast<ui::SolutionChart*>(m_window->tabs()->currentWidget());
+    QVERIFY(shown);
+    QCOMPARE(shown->kind(), ui::ChartKind::PayloadRatioMap);      // the first tab that has something for 4.3
+    m_window->tabs()->setCurrentWidget(m_window->charts().at(2)); // staging
+    m_window->action("example41")->trigger();                     // one stage: no staging
+    QCOMPARE(m_window->tabs()->currentWidget(), m_window->charts().at(0)); // back to V(t), h(t)
+    m_window->tabs()->setCurrentWidget(m_window->charts().at(3)); // mass budget has something for every one
+    m_window->action("example42")->trigger();
+    QCOMPARE(m_window->tabs()->currentWidget(), m_window->charts().at(3));
 }
 
 void TestMainWindow::czechNumberInput()

@@ -370,10 +370,24 @@ bool MainWindow::openFile(const QString& path)
         return false;
     }
     addRecentFile(path);
+    showAnApplicableChart();
     const QStringList warnings = m_document->readWarnings();
     statusBar()->showMessage(
         warnings.isEmpty() ? tr("Opened %1").arg(QFileInfo(path).fileName()) : warnings.join(u"; "), 8000);
     return true;
+}
+
+void MainWindow::showAnApplicableChart()
+{
+    const model::Solution& s = m_document->solution();
+    const SolutionChart* shown = currentChart();
+    if (!s.ok() || !shown || chartApplies(shown->kind(), s))
+        return;
+    for (SolutionChart* chart : m_charts)
+        if (chartApplies(chart->kind(), s)) {
+            m_tabs->setCurrentWidget(chart);
+            return;
+        }
 }
 
 bool MainWindow::openExample(const QString& id)
@@ -382,6 +396,7 @@ bool MainWindow::openExample(const QString& id)
         return false;
     if (!m_document->openExample(id))
         return false;
+    showAnApplicableChart();
     statusBar()->showMessage(Report::exampleTitle(id.toStdString()), 5000);
     return true;
 }

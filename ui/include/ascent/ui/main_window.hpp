@@ -49,6 +49,9 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    /// After opening: where the chart on show has nothing for the new scenario (V(t) without mass flows,
+    /// staging with one stage…), the first chart tab that has something takes its place.
+    void showAnApplicableChart();
     void createActions();
     void createMenus();
     void retranslateUi();
