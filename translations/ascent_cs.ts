@@ -3021,6 +3021,10 @@
         <source>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</source>
         <translation>Rychlost V(t) a výška h(t) potřebují spotřebu pohonných látek ṁ_P každého stupně</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
+        <translation>Rychlost V(t) a výška h(t) vertikálního vzletu, analyticky; let sám je gravitační obrat (4.55, 4.56), viz kartu Průběh letu</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

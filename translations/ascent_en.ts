@@ -3019,6 +3019,10 @@
         <source>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</source>
         <translation>Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
+        <translation>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::WorkedSolutionView</name>

@@ -8,6 +8,7 @@
 #include <ascent/ui/charts/aerodynamics_chart.hpp>
 #include <ascent/ui/charts/flight_conditions_chart.hpp>
 #include <ascent/ui/charts/trajectory_chart.hpp>
+#include <ascent/ui/charts/velocity_altitude_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/number_format.hpp>
 #include <ascent/ui/scenario_document.hpp>
@@ -235,6 +236,37 @@ private Q_SLOTS:
         doc->undoStack()->undo();
         QVERIFY(!doc->scenario().pitchOver);
         QVERIFY(!turn->isChecked());
+    }
+
+    void velocityChartTitleSaysWhatItDraws()
+    {
+        // The V(t), h(t) chart draws the closed form, vertical whatever the scenario: with a gravity turn
+        // switched on its title says so, and where the turned flight is.
+        open(QStringLiteral("4.2"));
+        ui::VelocityAltitudeChart velocity;
+        velocity.setSolution(doc->solution());
+        const QString vertical = velocity.chart()->title();
+        QVERIFY(vertical.contains(QStringLiteral("vertical ascent")));
+        QVERIFY(!vertical.contains(QStringLiteral("gravity turn")));
+        editor->pitchOverBox()->setChecked(true);
+        QCOMPARE(doc->solution().primaryModel, model::FlightModel::Numerical);
+        velocity.setSolution(doc->solution());
+        const QString turned = velocity.chart()->title();
+        QVERIFY2(turned.contains(QStringLiteral("closed form")) &&
+                     turned.contains(QStringLiteral("vertical")),
+                 qPrintable(turned));
+        QVERIFY2(turned.contains(QStringLiteral("gravity turn")) &&
+                     turned.contains(QStringLiteral("Flight history")),
+                 qPrintable(turned));
+        // Drag without a turn: the closed form's assumptions, no turn mentioned.
+        editor->pitchOverBox()->setChecked(false);
+        editor->atmosphereBox()->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient")), QStringLiteral("0.3"));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].reference_area")), QStringLiteral("0.8"));
+        QVERIFY(doc->solution().features.drag && !doc->solution().features.pitchOver);
+        velocity.setSolution(doc->solution());
+        QVERIFY(velocity.chart()->title().contains(QStringLiteral("no air")));
+        QVERIFY(!velocity.chart()->title().contains(QStringLiteral("gravity turn")));
     }
 
     void gravityTurnFileIsShown()

@@ -191,13 +191,18 @@ ChartTable VelocityAltitudeChart::table() const
 
 QString VelocityAltitudeChart::titleText() const
 {
-    // These curves are the closed form, which is vertical and without air; say so where the scenario is not.
-    QString title = !m_solution.stages.empty() && !m_solution.timed
-                        ? tr("Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage")
-                    : m_solution.primaryModel == model::FlightModel::Numerical
-                        ? tr("Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 "
-                             "(the numerical flight is on the Trajectory tabs)")
-                        : tr("Velocity V(t) and altitude h(t), vertical ascent");
+    // These curves are the closed form, which is vertical and without air; say so where the scenario is not,
+    // and where it turns, that the flight drawn here is not the one asked for.
+    const bool numerical = m_solution.primaryModel == model::FlightModel::Numerical;
+    QString title =
+        !m_solution.stages.empty() && !m_solution.timed
+            ? tr("Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage")
+        : numerical && m_solution.features.pitchOver
+            ? tr("Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is "
+                 "a gravity turn (4.55, 4.56), see the Flight history tab")
+        : numerical ? tr("Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 "
+                         "(the numerical flight is on the Trajectory tabs)")
+                    : tr("Velocity V(t) and altitude h(t), vertical ascent");
     if (isStale())
         title += tr(" — stale: the input has an error");
     return title;
