@@ -2713,6 +2713,10 @@
         <source>Angle of attack α (°)</source>
         <translation>Úhel náběhu α (°)</translation>
     </message>
+    <message>
+        <source>apogee h_max (m), numerical flight (4.55, 4.56)</source>
+        <translation>absolutní dostup h_max (m), numerický let (4.55, 4.56)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

@@ -2711,6 +2711,10 @@
         <source>Angle of attack α (°)</source>
         <translation>Angle of attack α (°)</translation>
     </message>
+    <message>
+        <source>apogee h_max (m), numerical flight (4.55, 4.56)</source>
+        <translation>apogee h_max (m), numerical flight (4.55, 4.56)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

@@ -269,6 +269,36 @@ private Q_SLOTS:
         QVERIFY(!velocity.chart()->title().contains(QStringLiteral("gravity turn")));
     }
 
+    void derivedApogeeCitesItsModel()
+    {
+        open(QStringLiteral("4.2"));
+        const QTableWidget* table = editor->derivedTable();
+        auto apogeeRow = [&] {
+            for (int row = 0; row < table->rowCount(); ++row)
+                if (table->verticalHeaderItem(row)->text().contains(QStringLiteral("h_max")))
+                    return table->verticalHeaderItem(row)->text();
+            return QString();
+        };
+        QVERIFY2(apogeeRow().contains(QStringLiteral("(4.110)")), qPrintable(apogeeRow()));
+        // A gravity turn makes the numerical flight primary: its apogee is shown, and cited as such.
+        editor->pitchOverBox()->setChecked(true);
+        const model::Solution& turned = doc->solution();
+        QCOMPARE(turned.primaryModel, model::FlightModel::Numerical);
+        QVERIFY(*turned.apogeeAltitude < *turned.closedForm->apogeeAltitude - 1000.0);
+        QCOMPARE(derived(*editor, QStringLiteral("h_max"), 0), ui::formatNumber(*turned.apogeeAltitude, 1));
+        QVERIFY2(!apogeeRow().contains(QStringLiteral("4.110")), qPrintable(apogeeRow()));
+        QVERIFY2(apogeeRow().contains(QStringLiteral("numerical")) &&
+                     apogeeRow().contains(QStringLiteral("4.55")),
+                 qPrintable(apogeeRow()));
+        // Invalid input keeps the last valid numbers, and their source.
+        typeInto(editor->fieldEdit(QStringLiteral("pitch_over.flight_path_angle_deg")), QStringLiteral("95"));
+        QVERIFY(!doc->solution().ok());
+        QVERIFY(apogeeRow().contains(QStringLiteral("numerical")));
+        typeInto(editor->fieldEdit(QStringLiteral("pitch_over.flight_path_angle_deg")), QStringLiteral("80"));
+        editor->pitchOverBox()->setChecked(false);
+        QVERIFY(apogeeRow().contains(QStringLiteral("(4.110)")));
+    }
+
     void gravityTurnFileIsShown()
     {
         open(QStringLiteral("gravity-turn.json"));

@@ -1328,6 +1328,15 @@ void ScenarioEditor::updateDerived()
     m_staleLabel->setVisible(stale);
     m_staleLabel->setText(shown ? tr("The input has errors: these numbers belong to the last valid input.")
                                 : tr("The input has errors: nothing to show yet."));
+    // The apogee is the primary model's: the energy method (4.110) of the closed form, or the numerical
+    // flight's, integrated from (4.55, 4.56); the row says which.
+    const bool numerical = shown && shown->primaryModel == model::FlightModel::Numerical;
+    if (QTableWidgetItem* apogee = m_derivedTable->verticalHeaderItem(ApogeeRow)) {
+        const QString name = numerical ? tr("apogee h_max (m), numerical flight (4.55, 4.56)")
+                                       : tr("apogee h_max (m), (4.110)");
+        if (apogee->text() != name)
+            apogee->setText(name);
+    }
     const int columns = 1 + (shown ? int(shown->stages.size()) : 0);
     m_derivedTable->setColumnCount(columns);
     QStringList headers{tr("Vehicle")};
