@@ -1045,6 +1045,10 @@
         <source>lift-to-drag ratio at burnout L/D (4.36)</source>
         <translation>aerodynamická jemnost při dohoření L/D (4.36)</translation>
     </message>
+    <message>
+        <source>Example %1</source>
+        <translation>Příklad %1</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>

@@ -1044,6 +1044,10 @@
         <source>lift-to-drag ratio at burnout L/D (4.36)</source>
         <translation>lift-to-drag ratio at burnout L/D (4.36)</translation>
     </message>
+    <message>
+        <source>Example %1</source>
+        <translation>Example %1</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>

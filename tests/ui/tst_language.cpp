@@ -8,6 +8,7 @@
 #include <ascent/ui/report.hpp>
 #include <ascent/ui/scenario_document.hpp>
 #include <ascent/ui/scenario_editor.hpp>
+#include <ascent/ui/worked_solution_view.hpp>
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
@@ -31,6 +32,7 @@ private Q_SLOTS:
     void init();
     void languageSwitchesAtRunTime();
     void czechTextReport();
+    void czechExampleTitles();
     void czechRoundTripOfNumbers();
 
 private:
@@ -83,6 +85,36 @@ void TestLanguage::czechTextReport()
     QVERIFY(text.contains(QStringLiteral("hmotnostní číslo")));
     QVERIFY(text.contains(QStringLiteral("dostup")));
     QVERIFY(!text.contains(QStringLiteral("burnout velocity")));
+}
+
+void TestLanguage::czechExampleTitles()
+{
+    // The examples' titles: the Examples menu, the window title, the editor's title field, and, once the
+    // example is edited, the scenario's own title in the text report and the worked solution.
+    m_window->action("languageCs")->trigger();
+    QCoreApplication::processEvents();
+    QVERIFY2(m_window->action("example42")->text().startsWith(QStringLiteral("Příklad 4.2:")),
+             qPrintable(m_window->action("example42")->text()));
+    QVERIFY2(m_window->windowTitle().startsWith(QStringLiteral("Příklad 4.1:")),
+             qPrintable(m_window->windowTitle()));
+    auto* title = qobject_cast<QLineEdit*>(m_window->editor()->fieldWidget(QStringLiteral("title")));
+    QVERIFY(title);
+    QCOMPARE(title->text(), QStringLiteral("Příklad 4.1"));
+    model::Scenario edited = model::textbookExample("4.1")->scenario;
+    edited.payloadMass = 120.0;
+    const model::Solution s = model::solve(edited);
+    const QString report = ui::Report::text({edited, s, std::nullopt, {}});
+    QVERIFY2(report.startsWith(QStringLiteral("Příklad 4.1\n")), qPrintable(report.left(80)));
+    const QString worked =
+        ui::WorkedSolutionView::html({s, nullptr, std::nullopt, QStringLiteral("Example 4.1")});
+    QVERIFY(worked.contains(QStringLiteral("<title>Příklad 4.1</title>")));
+    // A title of the person's own stays as typed, and the English window says Example again.
+    QCOMPARE(ui::Report::scenarioTitle("Example 4.1 with more payload"),
+             QStringLiteral("Example 4.1 with more payload"));
+    m_window->action("languageEn")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(title->text(), QStringLiteral("Example 4.1"));
+    QVERIFY(m_window->action("example42")->text().startsWith(QStringLiteral("Example 4.2:")));
 }
 
 void TestLanguage::czechRoundTripOfNumbers()

@@ -227,6 +227,14 @@ QString Report::exampleTitle(const std::string& id)
     return QString::fromStdString(id);
 }
 
+QString Report::scenarioTitle(const std::string& title)
+{
+    for (const model::TextbookExample& e : model::textbookExamples())
+        if (title == e.scenario.title)
+            return tr("Example %1").arg(QString::fromStdString(e.id));
+    return QString::fromStdString(title);
+}
+
 QString Report::quantityName(const std::string& key)
 {
     static const std::pair<const char*, const char*> names[] = {
@@ -391,8 +399,7 @@ QString Report::text(const ReportInput& in)
         if (value)
             line(label, *value, decimals, unit);
     };
-    const QString title =
-        in.exampleId ? exampleTitle(*in.exampleId) : QString::fromStdString(in.scenario.title);
+    const QString title = in.exampleId ? exampleTitle(*in.exampleId) : scenarioTitle(in.scenario.title);
     t << (title.isEmpty() ? tr("Ascent report") : title) << '\n';
     t << tr("Gravity: %1")
              .arg(s.gravity == GravityModel::None ? tr("none")

@@ -2,6 +2,7 @@
 
 #include "ascent/ui/messages.hpp"
 #include "ascent/ui/number_format.hpp"
+#include "ascent/ui/report.hpp"
 #include "ascent/ui/scenario_document.hpp"
 
 #include <ascent/model/units.hpp>
@@ -830,8 +831,9 @@ void ScenarioEditor::refresh(bool force)
     m_stageGroup->setVisible(!m_dimensionless);
     m_airGroup->setVisible(!m_dimensionless);
 
-    if (force || m_title->text() != QString::fromStdString(s.title))
-        m_title->setText(QString::fromStdString(s.title));
+    // A textbook example's stored title shows in the language of the window; typed, it is the person's.
+    if (const QString title = Report::scenarioTitle(s.title); force || m_title->text() != title)
+        m_title->setText(title);
     setFieldText(m_payload, s.payloadMass, force);
     setFieldText(m_launch, s.launchMass, force);
     setFieldText(m_g0, s.g0, force);

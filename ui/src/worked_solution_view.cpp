@@ -729,7 +729,7 @@ QString WorkedSolutionView::html(const WorkedSolutionInput& in)
     Page page;
     const QString title = in.exampleId         ? Report::exampleTitle(*in.exampleId)
                           : in.title.isEmpty() ? tr("Worked solution")
-                                               : in.title;
+                                               : Report::scenarioTitle(in.title.toStdString());
     page.heading(title.toHtmlEscaped(), 2);
     const Solution* shown = &in.solution;
     if (!in.solution.ok()) {

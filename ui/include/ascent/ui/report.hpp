@@ -33,6 +33,9 @@ public:
     static QString erratumText(model::Erratum erratum);
     /// The example's title in the current language.
     static QString exampleTitle(const std::string& id);
+    /// A scenario's own title as shown: a textbook example's stored one ("Example 4.2", model data) in the
+    /// current language, any other as it is.
+    static QString scenarioTitle(const std::string& title);
 };
 
 } // namespace ascent::ui
