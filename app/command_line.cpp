@@ -58,9 +58,10 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
                                       tr("Use the scenario file FILE (JSON)."), tr("FILE"));
     const QCommandLineOption report(QStringList{QStringLiteral("report")},
                                     tr("Print the report as json or text, then exit."), tr("FORMAT"));
-    const QCommandLineOption exportCharts(QStringList{QStringLiteral("export-charts")},
-                                          tr("Write every chart into DIR without a window, then exit."),
-                                          tr("DIR"));
+    const QCommandLineOption exportCharts(
+        QStringList{QStringLiteral("export-charts")},
+        tr("Write the charts that apply (or those of --charts) into DIR without a window, then exit."),
+        tr("DIR"));
     const QCommandLineOption size(QStringList{QStringLiteral("size")},
                                   tr("Size of exported charts in pixels (default 1200x800)."), tr("WxH"));
     const QCommandLineOption format(QStringList{QStringLiteral("format")},

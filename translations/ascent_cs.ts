@@ -62,10 +62,6 @@
         <translation>FORMÁT</translation>
     </message>
     <message>
-        <source>Write every chart into DIR without a window, then exit.</source>
-        <translation>Zapsat všechny grafy do složky SLOŽKA bez otevření okna a skončit.</translation>
-    </message>
-    <message>
         <source>DIR</source>
         <translation>SLOŽKA</translation>
     </message>
@@ -164,6 +160,10 @@
     <message>
         <source>--charts goes only with --export-charts and names at least one chart</source>
         <translation>--charts lze použít jen s --export-charts a musí uvést aspoň jeden graf</translation>
+    </message>
+    <message>
+        <source>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</source>
+        <translation>Zapsat grafy, které se ke vstupu hodí (nebo ty z --charts), do složky SLOŽKA bez otevření okna a skončit.</translation>
     </message>
 </context>
 <context>

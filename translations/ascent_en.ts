@@ -62,10 +62,6 @@
         <translation>FORMAT</translation>
     </message>
     <message>
-        <source>Write every chart into DIR without a window, then exit.</source>
-        <translation>Write every chart into DIR without a window, then exit.</translation>
-    </message>
-    <message>
         <source>DIR</source>
         <translation>DIR</translation>
     </message>
@@ -164,6 +160,10 @@
     <message>
         <source>--charts goes only with --export-charts and names at least one chart</source>
         <translation>--charts goes only with --export-charts and names at least one chart</translation>
+    </message>
+    <message>
+        <source>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</source>
+        <translation>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</translation>
     </message>
 </context>
 <context>
