@@ -1874,6 +1874,11 @@
         <source>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</source>
         <translation>Graf. Plus a minus mění měřítko, šipky posouvají, Home obnoví pohled.</translation>
     </message>
+    <message>
+        <source>Solution</source>
+        <comment>tab</comment>
+        <translation>Řešení</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
@@ -2787,6 +2792,56 @@
     <message>
         <source>Aerodynamics</source>
         <translation>Aerodynamika</translation>
+    </message>
+    <message>
+        <source>V(t), h(t)</source>
+        <comment>tab</comment>
+        <translation>V(t), h(t)</translation>
+    </message>
+    <message>
+        <source>Fig. 4-11</source>
+        <comment>tab</comment>
+        <translation>Obr. 4-11</translation>
+    </message>
+    <message>
+        <source>Staging</source>
+        <comment>tab</comment>
+        <translation>Stupně</translation>
+    </message>
+    <message>
+        <source>Masses</source>
+        <comment>tab</comment>
+        <translation>Hmotnosti</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <comment>tab</comment>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Flight</source>
+        <comment>tab</comment>
+        <translation>Let</translation>
+    </message>
+    <message>
+        <source>q, M, γ</source>
+        <comment>tab</comment>
+        <translation>q, M, γ</translation>
+    </message>
+    <message>
+        <source>Losses</source>
+        <comment>tab</comment>
+        <translation>Ztráty</translation>
+    </message>
+    <message>
+        <source>Flow</source>
+        <comment>tab</comment>
+        <translation>Proudění</translation>
+    </message>
+    <message>
+        <source>Polar</source>
+        <comment>tab</comment>
+        <translation>Polára</translation>
     </message>
 </context>
 <context>

@@ -1873,6 +1873,11 @@
         <source>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</source>
         <translation>Chart. Plus and minus zoom, the arrow keys pan, Home resets.</translation>
     </message>
+    <message>
+        <source>Solution</source>
+        <comment>tab</comment>
+        <translation>Solution</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
@@ -2785,6 +2790,56 @@
     <message>
         <source>Aerodynamics</source>
         <translation>Aerodynamics</translation>
+    </message>
+    <message>
+        <source>V(t), h(t)</source>
+        <comment>tab</comment>
+        <translation>V(t), h(t)</translation>
+    </message>
+    <message>
+        <source>Fig. 4-11</source>
+        <comment>tab</comment>
+        <translation>Fig. 4-11</translation>
+    </message>
+    <message>
+        <source>Staging</source>
+        <comment>tab</comment>
+        <translation>Staging</translation>
+    </message>
+    <message>
+        <source>Masses</source>
+        <comment>tab</comment>
+        <translation>Masses</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <comment>tab</comment>
+        <translation>Trajectory</translation>
+    </message>
+    <message>
+        <source>Flight</source>
+        <comment>tab</comment>
+        <translation>Flight</translation>
+    </message>
+    <message>
+        <source>q, M, γ</source>
+        <comment>tab</comment>
+        <translation>q, M, γ</translation>
+    </message>
+    <message>
+        <source>Losses</source>
+        <comment>tab</comment>
+        <translation>Losses</translation>
+    </message>
+    <message>
+        <source>Flow</source>
+        <comment>tab</comment>
+        <translation>Flow</translation>
+    </message>
+    <message>
+        <source>Polar</source>
+        <comment>tab</comment>
+        <translation>Polar</translation>
     </message>
 </context>
 <context>

@@ -21,6 +21,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTest>
 #include <QUndoStack>
@@ -61,6 +62,7 @@ private Q_SLOTS:
     void undoRestoresValueAndChart();
     void example43ShowsOptimum();
     void openingLeavesNoEmptyChartOnShow();
+    void everyTabInSight();
     void czechNumberInput();
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
@@ -163,6 +165,25 @@ void TestMainWindow::openingLeavesNoEmptyChartOnShow()
     m_window->tabs()->setCurrentWidget(m_window->charts().at(3)); // mass budget has something for every one
     m_window->action("example42")->trigger();
     QCOMPARE(m_window->tabs()->currentWidget(), m_window->charts().at(3));
+}
+
+// At 1400×900 every tab fits the bar without scroll arrows, in both languages; each tooltip has the long
+// title.
+void TestMainWindow::everyTabInSight()
+{
+    for (const char* language : {"en", "cs"}) {
+        ui::Language::apply(QString::fromLatin1(language));
+        QCoreApplication::processEvents();
+        QTabBar* bar = m_window->tabs()->tabBar();
+        const int last = bar->count() - 1;
+        QVERIFY2(bar->tabRect(last).right() <= bar->width(), qPrintable(QStringLiteral("%1: %2 > %3")
+                                                                            .arg(language)
+                                                                            .arg(bar->tabRect(last).right())
+                                                                            .arg(bar->width())));
+        for (std::size_t k = 0; k < m_window->charts().size(); ++k)
+            QCOMPARE(m_window->tabs()->tabToolTip(int(k)), ui::chartTitle(m_window->charts()[k]->kind()));
+    }
+    ui::Language::apply(QStringLiteral("en"));
 }
 
 void TestMainWindow::czechNumberInput()

@@ -62,7 +62,7 @@ MainWindow::MainWindow(QWidget* parent)
         auto chart = makeChart(kind);
         chart->setObjectName(chartFileName(kind));
         m_charts.push_back(chart.get());
-        m_tabs->addTab(chart.release(), chartTitle(kind));
+        m_tabs->addTab(chart.release(), chartTabTitle(kind));
     }
     m_worked = new WorkedSolutionView(m_document);
     m_tabs->addTab(m_worked, QString());
@@ -206,12 +206,15 @@ void MainWindow::retranslateUi()
     action("equations")->setText(tr("&Equations of the Chapter"));
     action("about")->setText(tr("&About Ascent"));
     for (std::size_t k = 0; k < m_charts.size(); ++k) {
-        m_tabs->setTabText(int(k), chartTitle(m_charts[k]->kind()));
+        // Short titles, so that every tab is in sight at the usual window width; the whole one as tooltip.
+        m_tabs->setTabText(int(k), chartTabTitle(m_charts[k]->kind()));
+        m_tabs->setTabToolTip(int(k), chartTitle(m_charts[k]->kind()));
         m_charts[k]->setAccessibleName(chartTitle(m_charts[k]->kind()));
         m_charts[k]->setAccessibleDescription(
             tr("Chart. Plus and minus zoom, the arrow keys pan, Home resets."));
     }
-    m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Worked solution"));
+    m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Solution", "tab"));
+    m_tabs->setTabToolTip(m_tabs->indexOf(m_worked), tr("Worked solution"));
     for (QAction* a : m_languageGroup->actions())
         a->setChecked(a->data().toString() == Language::current());
     updateRecentMenu();

@@ -85,6 +85,33 @@ QString chartTitle(ChartKind kind)
     return {};
 }
 
+QString chartTabTitle(ChartKind kind)
+{
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return SolutionChart::tr("V(t), h(t)", "tab");
+    case ChartKind::PayloadRatioMap:
+        return SolutionChart::tr("Fig. 4-11", "tab");
+    case ChartKind::Staging:
+        return SolutionChart::tr("Staging", "tab");
+    case ChartKind::MassBudget:
+        return SolutionChart::tr("Masses", "tab");
+    case ChartKind::Trajectory:
+        return SolutionChart::tr("Trajectory", "tab");
+    case ChartKind::FlightHistory:
+        return SolutionChart::tr("Flight", "tab");
+    case ChartKind::FlightConditions:
+        return SolutionChart::tr("q, M, γ", "tab");
+    case ChartKind::Losses:
+        return SolutionChart::tr("Losses", "tab");
+    case ChartKind::FlowRegime:
+        return SolutionChart::tr("Flow", "tab");
+    case ChartKind::Aerodynamics:
+        return SolutionChart::tr("Polar", "tab");
+    }
+    return {};
+}
+
 SolutionChart::SolutionChart(QWidget* parent)
     : QChartView(parent)
 {

@@ -32,6 +32,8 @@ const std::vector<ChartKind>& allChartKinds();
 QString chartFileName(ChartKind kind);
 /// Translated title, e.g. "Velocity and altitude".
 QString chartTitle(ChartKind kind);
+/// Translated short title for the window's tab, e.g. "V(t), h(t)"; the tab's tooltip has chartTitle().
+QString chartTabTitle(ChartKind kind);
 
 /// A table of the chart's data for CSV: one column per header; rows of equal length.
 struct ChartTable {
