@@ -2819,11 +2819,6 @@
         <translation>Trajektorie</translation>
     </message>
     <message>
-        <source>Flight</source>
-        <comment>tab</comment>
-        <translation>Let</translation>
-    </message>
-    <message>
         <source>q, M, γ</source>
         <comment>tab</comment>
         <translation>q, M, γ</translation>
@@ -2842,6 +2837,11 @@
         <source>Polar</source>
         <comment>tab</comment>
         <translation>Polára</translation>
+    </message>
+    <message>
+        <source>Flight history</source>
+        <comment>tab</comment>
+        <translation>Průběh letu</translation>
     </message>
 </context>
 <context>

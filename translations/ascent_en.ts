@@ -2817,11 +2817,6 @@
         <translation>Trajectory</translation>
     </message>
     <message>
-        <source>Flight</source>
-        <comment>tab</comment>
-        <translation>Flight</translation>
-    </message>
-    <message>
         <source>q, M, γ</source>
         <comment>tab</comment>
         <translation>q, M, γ</translation>
@@ -2840,6 +2835,11 @@
         <source>Polar</source>
         <comment>tab</comment>
         <translation>Polar</translation>
+    </message>
+    <message>
+        <source>Flight history</source>
+        <comment>tab</comment>
+        <translation>Flight history</translation>
     </message>
 </context>
 <context>

@@ -99,7 +99,7 @@ QString chartTabTitle(ChartKind kind)
     case ChartKind::Trajectory:
         return SolutionChart::tr("Trajectory", "tab");
     case ChartKind::FlightHistory:
-        return SolutionChart::tr("Flight", "tab");
+        return SolutionChart::tr("Flight history", "tab");
     case ChartKind::FlightConditions:
         return SolutionChart::tr("q, M, γ", "tab");
     case ChartKind::Losses:
