@@ -106,7 +106,13 @@ void liveEdit(int iterations)
     window.setAttribute(Qt::WA_DontShowOnScreen);
     window.resize(1400, 900);
     window.show();
-    window.openExample(QStringLiteral("4.2"));
+    // ASCENT_BENCH_SCENARIO=file: the same figure for another scenario (e.g. one with drag, where the
+    // numerical flight is the primary model and its charts follow every edit).
+    const QString scenario = qEnvironmentVariable("ASCENT_BENCH_SCENARIO");
+    if (scenario.isEmpty())
+        window.openExample(QStringLiteral("4.2"));
+    else if (!window.openFile(scenario))
+        std::printf("# cannot open %s\n", qPrintable(scenario));
     QCoreApplication::processEvents();
     QImage frame(window.size(), QImage::Format_ARGB32_Premultiplied);
     ui::ScenarioDocument* doc = window.document();
