@@ -1267,6 +1267,14 @@
         <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</source>
         <translation>Součinitel odporu při nulovém vztlaku C_D0 analytické poláry, větší než 0, (4.35); převzatý z nejnižšího stupně s klíčem induced_drag_factor nebo optimal_lift_coefficient, zde jej lze přepsat a zkoušet</translation>
     </message>
+    <message>
+        <source>hypersonic polar C_D0 + k |C_L|^n, n = %1 (4.44)</source>
+        <translation>hypersonická polára C_D0 + k |C_L|^n, n = %1 (4.44)</translation>
+    </message>
+    <message>
+        <source>C_D hypersonic (4.44)</source>
+        <translation>C_D hypersonický (4.44)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlightConditionsChart</name>

@@ -1266,6 +1266,14 @@
         <source>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</source>
         <translation>Zero-lift drag coefficient C_D0 of the analytic polar, greater than 0, (4.35); taken from the lowest stage with induced_drag_factor or optimal_lift_coefficient, and typed here to explore</translation>
     </message>
+    <message>
+        <source>hypersonic polar C_D0 + k |C_L|^n, n = %1 (4.44)</source>
+        <translation>hypersonic polar C_D0 + k |C_L|^n, n = %1 (4.44)</translation>
+    </message>
+    <message>
+        <source>C_D hypersonic (4.44)</source>
+        <translation>C_D hypersonic (4.44)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlightConditionsChart</name>

@@ -323,6 +323,20 @@ private Q_SLOTS:
             QCOMPARE(polar.front().y(), 0.0);
             for (const QPointF& p : polar)
                 ASCENT_COMPARE_NEAR(p.x(), zeroLift + induced * p.y() * p.y(), 1e-12);
+            // The hypersonic polar (4.44): the induced part k |C_L|^n has one exponent along the whole curve,
+            // read back from each point, and that exponent is the book's fit to this (C_L/C_D)max.
+            const QList<QPointF> hypersonic = chart.hypersonicPolarSeries()->points();
+            QCOMPARE(hypersonic.size(), polar.size());
+            const double n = 2.235 - 0.09567 * best;
+            int read = 0;
+            for (const QPointF& p : hypersonic) {
+                if (p.y() < 0.05 || std::abs(p.y() - 1.0) < 0.05)
+                    continue;
+                ASCENT_COMPARE_NEAR(std::log((p.x() - zeroLift) / induced) / std::log(p.y()), n, 1e-9);
+                ++read;
+            }
+            QVERIFY(read > 100);
+            QCOMPARE(chart.table().columns.size(), std::size_t(4));
         };
         QCOMPARE(chart.zeroLiftDrag(), 0.02);
         QCOMPARE(chart.inducedDragFactor(), 0.05);

@@ -62,6 +62,7 @@ AerodynamicsChart::AerodynamicsChart(QWidget* parent)
     m_optimumLine = addLine(c, m_dragAxis, m_liftAxis, optimumColor, 1.2, Qt::DotLine);
     m_tangent = addLine(c, m_dragAxis, m_liftAxis, QColor(0x60, 0x60, 0x60), 1.4, Qt::DashLine);
     m_liftToDrag = addLine(c, m_ratioAxis, m_liftAxis, ratioColor, 2.4);
+    m_hypersonicPolar = addLine(c, m_dragAxis, m_liftAxis, polarColor.lighter(135), 1.8, Qt::DashLine);
     m_polarSeries = addLine(c, m_dragAxis, m_liftAxis, polarColor, 2.6);
     m_zeroLift = addMarkers(c, m_dragAxis, m_liftAxis, QScatterSeries::MarkerShapeCircle, 9, polarColor);
     m_optimum = addMarkers(c, m_dragAxis, m_liftAxis, QScatterSeries::MarkerShapeStar, 18, optimumColor);
@@ -214,6 +215,20 @@ void AerodynamicsChart::redraw()
     }
     setPoints(m_polarSeries, polar);
     setPoints(m_liftToDrag, ratio);
+    // Above M = 5 the induced drag grows with a power n of C_L fitted to (C_L/C_D)max (4.44); the flight
+    // keeps (4.35), as the book does, so this curve is for comparison only.
+    m_hypersonicDrag.clear();
+    QList<QPointF> hypersonic;
+    if (!polar.isEmpty()) {
+        const double n = hypersonicInducedDragExponent(p.maxLiftToDrag);
+        for (const double lift : p.liftCoefficient) {
+            m_hypersonicDrag.push_back(m_zeroLiftDrag +
+                                       hypersonicInducedDragCoefficient(m_inducedDragFactor, lift, n));
+            hypersonic.append({m_hypersonicDrag.back(), lift});
+        }
+    }
+    setPoints(m_hypersonicPolar, hypersonic);
+    nameHypersonicPolar();
     if (polar.isEmpty()) {
         for (QXYSeries* s :
              std::initializer_list<QXYSeries*>{m_tangent, m_optimumLine, m_optimum, m_bestRatio, m_zeroLift})
@@ -221,7 +236,7 @@ void AerodynamicsChart::redraw()
         return;
     }
     const double liftMax = p.liftCoefficient.back();
-    const double dragMax = p.dragCoefficient.back();
+    const double dragMax = std::max(p.dragCoefficient.back(), m_hypersonicDrag.back());
     const double optimalLift = p.optimalLiftCoefficient;
     // The tangent from the origin touches the polar at the optimum: its slope is (C_L/C_D)max (4.42).
     setPoints(m_tangent, {{0.0, 0.0}, {liftMax / p.maxLiftToDrag, liftMax}});
@@ -244,11 +259,19 @@ void AerodynamicsChart::redraw()
     m_annotations->reposition();
 }
 
+void AerodynamicsChart::nameHypersonicPolar()
+{
+    m_hypersonicPolar->setName(
+        tr("hypersonic polar C_D0 + k |C_L|^n, n = %1 (4.44)")
+            .arg(formatNumber(hypersonicInducedDragExponent(m_polar.maxLiftToDrag), 3)));
+}
+
 ChartTable AerodynamicsChart::table() const
 {
     ChartTable t;
-    t.headers = {QStringLiteral("C_L"), QStringLiteral("C_D"), QStringLiteral("C_L/C_D")};
-    t.columns = {m_polar.liftCoefficient, m_polar.dragCoefficient, m_polar.liftToDrag};
+    t.headers = {QStringLiteral("C_L"), QStringLiteral("C_D"), QStringLiteral("C_L/C_D"),
+                 tr("C_D hypersonic (4.44)")};
+    t.columns = {m_polar.liftCoefficient, m_polar.dragCoefficient, m_polar.liftToDrag, m_hypersonicDrag};
     return t;
 }
 
@@ -268,6 +291,7 @@ void AerodynamicsChart::retranslate()
     m_liftAxis->setTitleText(tr("lift coefficient C_L"));
     m_ratioAxis->setTitleText(tr("lift-to-drag ratio C_L/C_D"));
     m_polarSeries->setName(tr("polar C_D(C_L) (4.35)"));
+    nameHypersonicPolar();
     m_liftToDrag->setName(tr("C_L/C_D (4.36)"));
     m_tangent->setName(tr("tangent from the origin, slope (C_L/C_D)max"));
     m_optimumLine->setName(tr("C_L = C_L*"));

@@ -44,8 +44,10 @@ public:
 
     QLineEdit* zeroLiftDragEdit() const { return m_zeroLiftDragEdit; }
     QLineEdit* inducedDragFactorEdit() const { return m_inducedDragEdit; }
-    QLineSeries* polarSeries() const { return m_polarSeries; }          ///< (C_D, C_L)
-    QLineSeries* liftToDragSeries() const { return m_liftToDrag; }      ///< (C_L/C_D, C_L)
+    QLineSeries* polarSeries() const { return m_polarSeries; }     ///< (C_D, C_L)
+    QLineSeries* liftToDragSeries() const { return m_liftToDrag; } ///< (C_L/C_D, C_L)
+    /// (C_D, C_L) of the hypersonic polar C_D = C_D0 + k |C_L|^n, n from (C_L/C_D)max (4.44)
+    QLineSeries* hypersonicPolarSeries() const { return m_hypersonicPolar; }
     QScatterSeries* optimumMarker() const { return m_optimum; }         ///< (C_D*, C_L*)
     QScatterSeries* maxLiftToDragMarker() const { return m_bestRatio; } ///< ((C_L/C_D)max, C_L*)
 
@@ -77,6 +79,9 @@ private:
     QValueAxis* m_ratioAxis;
     QLineSeries* m_polarSeries;
     QLineSeries* m_liftToDrag;
+    void nameHypersonicPolar();
+    QLineSeries* m_hypersonicPolar;
+    std::vector<double> m_hypersonicDrag; ///< C_D of (4.44) at the polar's C_L samples
     QLineSeries* m_tangent;
     QLineSeries* m_optimumLine;
     QScatterSeries* m_optimum;
