@@ -13,6 +13,8 @@
 #include <QSvgGenerator>
 #include <QTemporaryFile>
 #include <QTextStream>
+#include <QThread>
+#include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <deque>
@@ -184,11 +186,14 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
     if (!prepareOutputFolder(dir, error))
         return false;
     const QDir folder(dir);
-    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by the thread
-    // pool while the next one is drawn; at most a few images wait, so memory stays bounded.
-    // The images of the charts being encoded, reused from chart to chart (and export to export): a ring of
-    // one more than may wait, so the one drawn next is never one still being encoded.
-    const std::size_t inFlight = std::size_t(std::max(2, QThreadPool::globalInstance()->maxThreadCount()));
+    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
+    // export's own while the next one is drawn. Not the global pool: Qt's raster engine hands large
+    // translucent fills to it and waits, and the drawing would wait behind a whole PNG. The images are
+    // reused from chart to chart (and export to export): a ring of one more than may wait, so the one drawn
+    // next is never one still being encoded, and memory stays bounded.
+    QThreadPool encoders;
+    encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
+    const std::size_t inFlight = std::size_t(encoders.maxThreadCount()) + 1;
     thread_local std::vector<QImage> ring;
     ring.resize(inFlight + 1);
     std::size_t drawn = 0;
@@ -225,7 +230,7 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
         QImage& image = ring[drawn++ % ring.size()];
         renderChart(*chart, options.size, image);
         const QImage* source = &image; // untouched here until its future is finished
-        writing.push_back(QtConcurrent::run([source, path] {
+        writing.push_back(QtConcurrent::run(&encoders, [source, path] {
             QString e;
             writeChartPng(*source, path, &e);
             return e;
