@@ -28,7 +28,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
@@ -51,11 +50,8 @@ MainWindow::MainWindow(QWidget* parent)
 {
     setObjectName(QStringLiteral("MainWindow"));
     setAcceptDrops(true);
-    m_editor = new ScenarioEditor(m_document);
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(m_editor);
-    scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(380);
+    m_editor = new ScenarioEditor(m_document); // scrolls itself
+    m_editor->setMinimumWidth(380);
     m_tabs = new QTabWidget;
     m_tabs->setDocumentMode(true);
     for (ChartKind kind : allChartKinds()) {
@@ -67,7 +63,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_worked = new WorkedSolutionView(m_document);
     m_tabs->addTab(m_worked, QString());
     m_splitter = new QSplitter;
-    m_splitter->addWidget(scroll);
+    m_splitter->addWidget(m_editor);
     m_splitter->addWidget(m_tabs);
     m_splitter->setStretchFactor(0, 0);
     m_splitter->setStretchFactor(1, 1);
