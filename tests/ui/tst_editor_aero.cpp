@@ -1,6 +1,7 @@
 // The editor's inputs for the numerical flight driven as a person would: the atmosphere combo, the drag
 // coefficient, reference area and nozzle exit area of each stage, the gravity turn; what the document holds,
 // what is marked, and what the charts and the derived numbers then show.
+#include "editor_test_support.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -24,6 +25,7 @@
 #include <memory>
 
 using namespace ascent;
+using ascent::test::derived;
 using ascent::ui::ScenarioDocument;
 using ascent::ui::ScenarioEditor;
 
@@ -39,15 +41,6 @@ void typeInto(QLineEdit* edit, const QString& text)
     else
         QTest::keyClicks(edit, text);
     QMetaObject::invokeMethod(edit, "editingFinished"); // leaving the field ends the undo step
-}
-
-QString derived(const ScenarioEditor& editor, const QString& header, int column)
-{
-    const QTableWidget* t = editor.derivedTable();
-    for (int row = 0; row < t->rowCount(); ++row)
-        if (t->verticalHeaderItem(row) && t->verticalHeaderItem(row)->text().contains(header))
-            return t->item(row, column) ? t->item(row, column)->text() : QString();
-    return QStringLiteral("<no row %1>").arg(header);
 }
 
 } // namespace

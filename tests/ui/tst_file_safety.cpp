@@ -50,6 +50,15 @@ void answerNextMessageBox(QMessageBox::StandardButton button, bool* seen)
         answerNextMessageBox(button, seen); // not shown yet
     });
 }
+
+/// Changes the window's scenario without saving it (one more kilogram of payload); the changed scenario.
+model::Scenario leaveUnsavedChange(ui::MainWindow& w)
+{
+    model::Scenario edited = w.document()->scenario();
+    edited.payloadMass += 1;
+    w.document()->setScenario(edited, QStringLiteral("edit"));
+    return edited;
+}
 } // namespace
 
 class TestFileSafety : public QObject {
@@ -212,9 +221,7 @@ void TestFileSafety::unsavedChangesAskedOnQuit()
 {
     ui::MainWindow w;
     w.show();
-    model::Scenario edited = w.document()->scenario();
-    edited.payloadMass += 1;
-    w.document()->setScenario(edited, QStringLiteral("edit"));
+    const model::Scenario edited = leaveUnsavedChange(w);
     bool asked = false;
     answerNextMessageBox(QMessageBox::Cancel, &asked);
     w.action("quit")->trigger();
@@ -229,9 +236,7 @@ void TestFileSafety::unsavedChangesAskedOnExample()
 {
     ui::MainWindow w;
     w.show();
-    model::Scenario edited = w.document()->scenario();
-    edited.payloadMass += 1;
-    w.document()->setScenario(edited, QStringLiteral("edit"));
+    const model::Scenario edited = leaveUnsavedChange(w);
     bool asked = false;
     answerNextMessageBox(QMessageBox::Cancel, &asked);
     w.action("example42")->trigger();

@@ -52,8 +52,10 @@ void TestMessages::english_data()
     row("α without a turn", {"angle_of_attack_deg", Rule::NeedsPitchOver, 5, 0}, {"pitch_over"});
     row("k named", {"stages[0].induced_drag_factor", Rule::NonNegative, -1, 0}, {"induced-drag factor k"});
     row("slope named", {"stages[0].lift_curve_slope", Rule::Finite, 0, 0}, {"lift-curve slope C_L^α"});
-    row("A named", {"stages[0].hypersonic_lift_constant", Rule::Finite, 0, 0}, {"hypersonic lift constant A"});
-    row("B named", {"stages[0].hypersonic_drag_constant", Rule::Finite, 0, 0}, {"hypersonic drag constant B"});
+    row("A named", {"stages[0].hypersonic_lift_constant", Rule::Finite, 0, 0},
+        {"hypersonic lift constant A"});
+    row("B named", {"stages[0].hypersonic_drag_constant", Rule::Finite, 0, 0},
+        {"hypersonic drag constant B"});
 }
 
 void TestMessages::english()

@@ -1,5 +1,6 @@
 // ScenarioEditor driven as a person would: keystrokes into the real fields, combo boxes, buttons; checks what
 // the document holds and what the form shows (texts, marks, messages, derived numbers).
+#include "editor_test_support.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -27,6 +28,7 @@
 #include <memory>
 
 using namespace ascent;
+using ascent::test::derived;
 using ascent::ui::ScenarioDocument;
 using ascent::ui::ScenarioEditor;
 
@@ -44,16 +46,6 @@ void typeInto(QLineEdit* edit, const QString& text)
     edit->setFocus();
     edit->selectAll();
     QTest::keyClicks(edit, text);
-}
-
-/// The derived table's cell in the row whose header contains `header`.
-QString derived(const ScenarioEditor& editor, const QString& header, int column)
-{
-    const QTableWidget* t = editor.derivedTable();
-    for (int row = 0; row < t->rowCount(); ++row)
-        if (t->verticalHeaderItem(row) && t->verticalHeaderItem(row)->text().contains(header))
-            return t->item(row, column) ? t->item(row, column)->text() : QString();
-    return QStringLiteral("<no row %1>").arg(header);
 }
 
 bool allFinite(const model::Solution& s)

@@ -27,12 +27,8 @@ VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     m_timeAxis = axes.time;
     m_velocityAxis = axes.velocity;
     m_altitudeAxis = axes.altitude;
-    m_velocityAxis->setProperty("ascentOwnColour", true);
-    m_altitudeAxis->setProperty("ascentOwnColour", true);
-    m_velocityAxis->setLinePenColor(velocityColors[0]);
-    m_velocityAxis->setLabelsColor(velocityColors[0]);
-    m_altitudeAxis->setLinePenColor(altitudeColors[0]);
-    m_altitudeAxis->setLabelsColor(altitudeColors[0]);
+    colourAxis(m_velocityAxis, velocityColors[0]);
+    colourAxis(m_altitudeAxis, altitudeColors[0]);
 
     auto markers = [&](QScatterSeries::MarkerShape shape, double size, QColor color, QValueAxis* y) {
         auto* s = new QScatterSeries;
