@@ -16,9 +16,6 @@
 #include <QWidget>
 
 #include <cstdio>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 namespace ascent::app {
 
@@ -97,12 +94,6 @@ int runHeadless(const Job& job)
         ids << job.exampleId; // empty for a scenario file
 
     if (job.kind == Job::Kind::ExportCharts) {
-#ifdef __GLIBC__
-        // Every chart is a few megabytes of image, allocated and freed again and again: glibc would map and
-        // unmap each one (and fault its pages in anew); keeping them on the heap makes the export faster.
-        mallopt(M_MMAP_THRESHOLD, 64 << 20);
-        mallopt(M_TRIM_THRESHOLD, 256 << 20);
-#endif
         QString error;
         if (!ui::prepareOutputFolder(job.exportDir, &error))
             return Headless::fail(error);

@@ -184,11 +184,16 @@ void TestChartExport::exportAllWritesWhatApplies_data()
     QTest::addRow("4.2") << "4.2" << (QStringList(timed) << "staging");
     // No mass flows: nothing over time.
     QTest::addRow("4.3") << "4.3" << QStringList{"payload-ratio-map", "staging", "mass-budget"};
-    // Drag in the US 1976 atmosphere: everything along the flight as well.
+    // Drag in the US 1976 atmosphere: everything along the flight as well; a C_D alone is no polar.
     QTest::addRow("sounding rocket") << "sounding-rocket-drag.json"
                                      << (QStringList(timed) << "flight-conditions"
-                                                            << "flow-regime"
-                                                            << "aerodynamics");
+                                                            << "flow-regime");
+    // Two stages with a polar each: staging and the polar too.
+    QTest::addRow("lifting ascent") << "lifting-ascent.json"
+                                    << (QStringList(timed) << "staging"
+                                                           << "flight-conditions"
+                                                           << "flow-regime"
+                                                           << "aerodynamics");
 }
 
 void TestChartExport::exportAllWritesWhatApplies()

@@ -173,8 +173,9 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
     case ChartKind::FlowRegime:
         return airAlongTheFlight();
     case ChartKind::Aerodynamics:
+        // The polar of a stage that gives one (k or C_L*); a drag coefficient alone is no polar.
         return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), [](const model::Stage& st) {
-            return st.dragCoefficient.has_value() || !st.dragTable.empty();
+            return st.inducedDragFactor.has_value() || st.optimalLiftCoefficient.has_value();
         });
     }
     return false;

@@ -6,9 +6,7 @@
 
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <memory>
-#include <vector>
 
 namespace ascent::ui {
 
@@ -103,18 +101,14 @@ QByteArray encodeChartPng(const QImage& image)
     QByteArray out;
     out.reserve(static_cast<qsizetype>(compressedSize) + 64);
     out.append("\x89PNG\r\n\x1a\n", 8);
-    std::array<unsigned char, 13> header{};
-    const auto put32 = [&header](int at, std::uint32_t v) {
-        for (int k = 0; k < 4; ++k)
-            header[at + k] = static_cast<unsigned char>(v >> (24 - 8 * k));
-    };
-    put32(0, static_cast<std::uint32_t>(source.width()));
-    put32(4, static_cast<std::uint32_t>(source.height()));
-    header[8] = 8;               // bit depth
-    header[9] = alpha ? 6 : 2;   // colour type: RGBA or RGB
-    header[10] = header[11] = 0; // deflate, adaptive filtering (the per-row filter byte)
-    header[12] = 0;              // no interlace
-    appendChunk(out, "IHDR", header.data(), header.size());
+    QByteArray
+        header; // IHDR: width, height, bit depth 8, RGB or RGBA, deflate, per-row filters, no interlace
+    appendBigEndian(header, static_cast<std::uint32_t>(source.width()));
+    appendBigEndian(header, static_cast<std::uint32_t>(source.height()));
+    const char rest[] = {8, char(alpha ? 6 : 2), 0, 0, 0};
+    header.append(rest, sizeof rest);
+    appendChunk(out, "IHDR", reinterpret_cast<const unsigned char*>(header.constData()),
+                std::size_t(header.size()));
     appendChunk(out, "IDAT", compressed.data(), compressedSize);
     appendChunk(out, "IEND", nullptr, 0);
     return out;
