@@ -10,14 +10,6 @@ namespace ascent::ui {
 
 namespace {
 
-/// `over` laid on `under` with the given opacity, as one opaque colour.
-QColor over(const QColor& top, const QColor& under, double opacity)
-{
-    const auto mix = [opacity](double a, double b) { return float(opacity * a + (1.0 - opacity) * b); };
-    return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
-                            mix(top.blueF(), under.blueF()));
-}
-
 // Fusion's layout constant for the space above a group box frame (qfusionstyle.cpp).
 constexpr int groupBoxTopMargin = 3;
 
@@ -37,8 +29,8 @@ void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter
     const QColor window = option->palette.color(QPalette::Window);
     painter->save();
     painter->setRenderHint(QPainter::Antialiasing, true);
-    painter->setPen(QPen(over(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0), 1.0));
-    painter->setBrush(over(Qt::black, window, 3.0 / 255.0));
+    painter->setPen(QPen(opaqueBlend(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0), 1.0));
+    painter->setBrush(opaqueBlend(Qt::black, window, 3.0 / 255.0));
     painter->drawRoundedRect(frame, 2.0, 2.0);
     painter->restore();
 }
@@ -107,6 +99,13 @@ void drawScrollBar(const QStyle* base, const QStyleOptionSlider* bar, QPainter* 
 }
 
 } // namespace
+
+QColor opaqueBlend(const QColor& top, const QColor& under, double opacity)
+{
+    const auto mix = [opacity](double a, double b) { return float(opacity * a + (1.0 - opacity) * b); };
+    return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
+                            mix(top.blueF(), under.blueF()));
+}
 
 AppStyle::AppStyle(QStyle* base)
     : QProxyStyle(base)

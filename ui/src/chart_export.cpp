@@ -1,8 +1,10 @@
 #include "ascent/ui/chart_export.hpp"
 
 #include "ascent/ui/atomic_file.hpp"
+
 #include "large_buffer.hpp"
 #include "png_encoder.hpp"
+#include <ascent/model/aerodynamics.hpp>
 
 #include <QBuffer>
 #include <QDir>
@@ -174,9 +176,7 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
         return airAlongTheFlight();
     case ChartKind::Aerodynamics:
         // The polar of a stage that gives one (k or C_L*); a drag coefficient alone is no polar.
-        return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), [](const model::Stage& st) {
-            return st.inducedDragFactor.has_value() || st.optimalLiftCoefficient.has_value();
-        });
+        return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), model::hasPolar);
     }
     return false;
 }

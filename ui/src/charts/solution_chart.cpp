@@ -1,5 +1,7 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 
+#include "ascent/ui/app_style.hpp"
+
 #include "ascent/ui/charts/aerodynamics_chart.hpp"
 #include "ascent/ui/charts/flight_conditions_chart.hpp"
 #include "ascent/ui/charts/flight_history_chart.hpp"
@@ -138,16 +140,6 @@ void SolutionChart::setSolution(const model::Solution& solution)
         retranslate(); // the title says whether the picture is stale
 }
 
-namespace {
-/// `over` laid on `under` with the given opacity, as one opaque colour.
-QColor mixed(const QColor& over, const QColor& under, double weight)
-{
-    const auto mix = [weight](double a, double b) { return weight * a + (1.0 - weight) * b; };
-    return QColor::fromRgbF(float(mix(over.redF(), under.redF())), float(mix(over.greenF(), under.greenF())),
-                            float(mix(over.blueF(), under.blueF())));
-}
-} // namespace
-
 void SolutionChart::applyPalette()
 {
     QChart* c = chart();
@@ -158,7 +150,7 @@ void SolutionChart::applyPalette()
     // The grid is a light shade of Mid over the background, mixed here into one opaque colour: Qt's raster
     // engine draws a translucent line about fifteen times slower than an opaque one (measured: twenty
     // antialiased 700 px lines, 2.2 ms against 0.14 ms), and the grid is in every frame of a live edit.
-    const QColor grid = mixed(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
+    const QColor grid = opaqueBlend(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
     c->setBackgroundBrush(p.brush(QPalette::Base));
     c->setBackgroundPen(Qt::NoPen);
     c->setTitleBrush(text);

@@ -11,6 +11,10 @@
 
 namespace ascent::ui {
 
+/// `top` laid over `under` with the given opacity, as one opaque colour: what a translucent fill would show,
+/// at the cost of an opaque one (the charts' grid uses it too).
+QColor opaqueBlend(const QColor& top, const QColor& under, double opacity);
+
 class AppStyle : public QProxyStyle {
     Q_OBJECT
 public:
