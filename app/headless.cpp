@@ -118,6 +118,7 @@ int runHeadless(const Job& job)
         solved.push_back({std::move(*loaded), std::move(solution)});
     }
 
+    ui::ChartBatch batch; // PNG files of one example are written while the next is drawn
     for (const Solved& s : solved) {
         const ui::ReportInput input{s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings};
         if (job.kind == Job::Kind::ExportCharts) {
@@ -125,8 +126,8 @@ int runHeadless(const Job& job)
             if (job.exampleId == u"all")
                 dir = QDir(job.exportDir).filePath(QString::fromStdString(*s.loaded.exampleId));
             QString error;
-            ui::ExportOptions options{job.size, job.format, job.charts};
-            if (!ui::exportAll(input, dir, options, &error))
+            const ui::ExportOptions options{job.size, job.format, job.charts};
+            if (!batch.add(input, dir, options) && !batch.finish(&error))
                 return Headless::fail(error);
         }
         if (job.reportFormat == u"json") {
@@ -135,6 +136,9 @@ int runHeadless(const Job& job)
             QTextStream(stdout) << ui::Report::text(input);
         }
     }
+    QString error;
+    if (!batch.finish(&error))
+        return Headless::fail(error);
     return 0;
 }
 

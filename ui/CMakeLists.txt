@@ -3,10 +3,10 @@ file(GLOB ascent_ui_sources CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp include/asce
 add_library(ascent_ui STATIC ${ascent_ui_sources})
 target_include_directories(ascent_ui PUBLIC include)
 target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent Qt6::Charts Qt6::Svg Qt6::PrintSupport)
-# libdeflate for the chart export's PNG encoder (see src/png_encoder.hpp).
+# ISA-L's igzip for the chart export's PNG encoder (see src/png_encoder.hpp).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBDEFLATE)
+pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
+target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBISAL)
 target_compile_options(ascent_ui PRIVATE -Wall -Wextra)
 target_compile_definitions(ascent_ui PUBLIC QT_NO_KEYWORDS ASCENT_VERSION="${PROJECT_VERSION}")
 

@@ -147,7 +147,7 @@ void TestMainWindow::example43ShowsOptimum()
     ASCENT_COMPARE_NEAR(opt.y(), 6966.6853, 1e-8);
     ASCENT_COMPARE_NEAR(staging->givenSplit()->at(0).x(), 3300.0, 1e-12);
     ASCENT_COMPARE_NEAR(staging->singleStage()->at(0).y(), 4597.4306, 1e-8);
-    QVERIFY(staging->sweep()->count() >= 1000);
+    QVERIFY(ui::sampledPoints(staging->sweep()).size() >= 1000);
 }
 
 // Example 4.3 has no mass flows, 4.1 one stage: opening either does not leave a chart that only says what
@@ -227,8 +227,9 @@ void TestMainWindow::figure411FamilyIsEditable()
     m_window->tabs()->setCurrentWidget(map);
     map->setFamily({0.05, 0.12, 0.3}, 0.8);
     QCOMPARE(int(map->familySeries().size()), 3);
-    QCOMPARE(map->familySeries().back()->points().back().x(), 0.8);
-    ASCENT_COMPARE_NEAR(map->familySeries().front()->points().back().y(), std::log(1.8 / 0.85), 1e-12);
+    QCOMPARE(ui::sampledPoints(map->familySeries().back()).back().x(), 0.8);
+    ASCENT_COMPARE_NEAR(ui::sampledPoints(map->familySeries().front()).back().y(), std::log(1.8 / 0.85),
+                        1e-12);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -1,6 +1,7 @@
 // The charts of the numerical flight, read as a person reads them: the points of the series, the markers,
 // the bars, the bands and the titles, against the model's own numbers for the book's examples and the
 // example files with air, drag and a gravity turn.
+#include "scenario_test_support.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/aerodynamics.hpp>
@@ -33,21 +34,9 @@ using ui::LossesChart;
 
 namespace {
 
-/// A book's example ("4.1") or an example file ("sounding-rocket-drag").
-model::Scenario scenario(const QString& name)
-{
-    if (const auto example = model::textbookExample(name.toStdString()))
-        return example->scenario;
-    const ui::ScenarioReadResult read =
-        ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/%1.json").arg(name));
-    if (!read.scenario)
-        qFatal("%s: %s", qPrintable(name), qPrintable(read.error));
-    return *read.scenario;
-}
-
 model::Solution solved(const QString& name)
 {
-    const model::Solution s = model::solve(scenario(name));
+    const model::Solution s = model::solve(test::scenarioNamed(name));
     if (!s.ok() || !s.numerical)
         qFatal("%s: no numerical flight", qPrintable(name));
     return s;
@@ -90,7 +79,7 @@ private Q_SLOTS:
         ui::TrajectoryChart chart;
         chart.setSolution(s);
         QCOMPARE(chart.isVertical(), vertical);
-        const QList<QPointF> points = chart.numericalSeries()->points();
+        const QList<QPointF> points = ui::sampledPoints(chart.numericalSeries());
         QCOMPARE(points.size(), qsizetype(f.curves.time.size()));
         QVERIFY(f.impact);
         QVERIFY(f.apogee);
@@ -128,8 +117,10 @@ private Q_SLOTS:
         QVERIFY(s.closedForm && s.closedForm->apogeeAltitude && s.closedForm->burnoutVelocity);
         ui::TrajectoryChart trajectory;
         trajectory.setSolution(s);
-        QVERIFY(trajectory.numericalSeries()->isVisible() && trajectory.numericalSeries()->count() > 100);
-        QVERIFY(trajectory.closedFormSeries()->isVisible() && trajectory.closedFormSeries()->count() > 100);
+        QVERIFY(trajectory.numericalSeries()->isVisible() &&
+                ui::sampledPoints(trajectory.numericalSeries()).size() > 100);
+        QVERIFY(trajectory.closedFormSeries()->isVisible() &&
+                ui::sampledPoints(trajectory.closedFormSeries()).size() > 100);
         QCOMPARE(trajectory.closedFormSeries()->pen().style(), Qt::DashLine);
         QCOMPARE(trajectory.numericalSeries()->pen().style(), Qt::SolidLine);
         const QPointF closedApogee = trajectory.closedFormApogeeMarker()->points().value(0);
@@ -140,17 +131,17 @@ private Q_SLOTS:
         history.setSolution(s);
         for (QLineSeries* series : {history.numericalVelocity(), history.numericalAltitude(),
                                     history.closedFormVelocity(), history.closedFormAltitude()})
-            QVERIFY(series->isVisible() && series->count() > 100);
+            QVERIFY(series->isVisible() && ui::sampledPoints(series).size() > 100);
         // The highest closed-form velocity is its burnout velocity (4.97), the numerical one is lower.
         double closedTop = 0.0, numericalTop = 0.0;
-        for (const QPointF& p : history.closedFormVelocity()->points())
+        for (const QPointF& p : ui::sampledPoints(history.closedFormVelocity()))
             closedTop = std::max(closedTop, p.y());
-        for (const QPointF& p : history.numericalVelocity()->points())
+        for (const QPointF& p : ui::sampledPoints(history.numericalVelocity()))
             numericalTop = std::max(numericalTop, p.y());
         ASCENT_COMPARE_NEAR(closedTop, *s.closedForm->burnoutVelocity, 1e-12);
         ASCENT_COMPARE_NEAR(numericalTop, s.numerical->burnout->velocity, 1e-9);
         QVERIFY(numericalTop < closedTop - 10.0);
-        QCOMPARE(history.numericalVelocity()->points().back().x(), s.numerical->curves.time.back());
+        QCOMPARE(ui::sampledPoints(history.numericalVelocity()).back().x(), s.numerical->curves.time.back());
     }
 
     void maxDynamicPressureMarked_data() { addFlights(); }
@@ -176,7 +167,7 @@ private Q_SLOTS:
         ASCENT_COMPARE_NEAR(marked.x(), peak.time, 1e-12);
         ASCENT_COMPARE_NEAR(marked.y(), peak.value / 1000.0, 1e-12);
         const double apogeeTime = s.numerical->apogee->time;
-        for (const QPointF& p : chart.dynamicPressureSeries()->points())
+        for (const QPointF& p : ui::sampledPoints(chart.dynamicPressureSeries()))
             if (p.x() <= apogeeTime)
                 QVERIFY2(p.y() <= marked.y() * (1.0 + 1e-9), qPrintable(QString::number(p.x())));
         QVERIFY(peak.value > 1000.0);
@@ -313,19 +304,19 @@ private Q_SLOTS:
             ASCENT_COMPARE_NEAR(optimum.x(), 2.0 * zeroLift, 1e-12);
             ASCENT_COMPARE_NEAR(optimum.y(), optimalLift, 1e-12);
             double searched = 0.0;
-            for (const QPointF& p : chart.liftToDragSeries()->points())
+            for (const QPointF& p : ui::sampledPoints(chart.liftToDragSeries()))
                 searched = std::max(searched, p.x());
             QVERIFY(searched <= best * (1.0 + 1e-12));
             QVERIFY(searched >= best * (1.0 - 1e-4));
             // The polar passes through the optimum and starts at C_D0.
-            const QList<QPointF> polar = chart.polarSeries()->points();
+            const QList<QPointF> polar = ui::sampledPoints(chart.polarSeries());
             ASCENT_COMPARE_NEAR(polar.front().x(), zeroLift, 1e-12);
             QCOMPARE(polar.front().y(), 0.0);
             for (const QPointF& p : polar)
                 ASCENT_COMPARE_NEAR(p.x(), zeroLift + induced * p.y() * p.y(), 1e-12);
             // The hypersonic polar (4.44): the induced part k |C_L|^n has one exponent along the whole curve,
             // read back from each point, and that exponent is the book's fit to this (C_L/C_D)max.
-            const QList<QPointF> hypersonic = chart.hypersonicPolarSeries()->points();
+            const QList<QPointF> hypersonic = ui::sampledPoints(chart.hypersonicPolarSeries());
             QCOMPARE(hypersonic.size(), polar.size());
             const double n = 2.235 - 0.09567 * best;
             int read = 0;

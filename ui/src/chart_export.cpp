@@ -181,31 +181,40 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
     return false;
 }
 
-bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
-               const std::vector<const SolutionChart*>& viewSettingsFrom)
+ChartBatch::ChartBatch()
 {
-    if (!prepareOutputFolder(dir, error))
+    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
+    // batch's own while the next one is drawn. Not the global pool: Qt's raster engine hands large
+    // translucent fills to it and waits, and the drawing would wait behind a whole PNG.
+    m_encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
+}
+
+ChartBatch::~ChartBatch()
+{
+    finish(nullptr);
+}
+
+void ChartBatch::finishOne()
+{
+    const QString e = m_writing.front().result();
+    m_writing.pop_front();
+    if (m_error.isEmpty())
+        m_error = e;
+}
+
+bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
+                     const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    if (!m_error.isEmpty())
+        return false;
+    if (!prepareOutputFolder(dir, &m_error))
         return false;
     const QDir folder(dir);
-    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
-    // export's own while the next one is drawn. Not the global pool: Qt's raster engine hands large
-    // translucent fills to it and waits, and the drawing would wait behind a whole PNG. The images are
-    // reused from chart to chart (and export to export): a ring of one more than may wait, so the one drawn
-    // next is never one still being encoded, and memory stays bounded.
-    QThreadPool encoders;
-    encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
-    const std::size_t inFlight = std::size_t(encoders.maxThreadCount()) + 1;
+    // The images are reused from chart to chart (and batch to batch): one for each encoder and the one
+    // drawn next, which is never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see
+    // large_buffer.hpp), so the batch keeps no more of it than that.
     thread_local std::vector<QImage> ring;
-    ring.resize(inFlight + 1);
-    std::size_t drawn = 0;
-    std::deque<QFuture<QString>> writing;
-    QString firstError;
-    const auto finishOne = [&writing, &firstError] {
-        const QString e = writing.front().result();
-        writing.pop_front();
-        if (firstError.isEmpty())
-            firstError = e;
-    };
+    ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
     for (ChartKind kind : allChartKinds()) {
         const bool named = options.charts.contains(chartFileName(kind));
         if (!options.charts.isEmpty() && !named)
@@ -219,38 +228,43 @@ bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions
         chart->setSolution(input.solution);
         const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
         if (options.format != u"png") {
-            QString e;
-            if (!exportChart(*chart, path, options, &e)) {
-                firstError = e;
-                break;
-            }
+            if (!exportChart(*chart, path, options, &m_error))
+                return false;
             continue;
         }
-        while (writing.size() >= ring.size())
+        while (m_writing.size() >= ring.size() - 1)
             finishOne();
-        QImage& image = ring[drawn++ % ring.size()];
+        if (!m_error.isEmpty())
+            return false;
+        QImage& image = ring[m_drawn++ % ring.size()];
         renderChart(*chart, options.size, image);
         const QImage* source = &image; // untouched here until its future is finished
-        writing.push_back(QtConcurrent::run(&encoders, [source, path] {
+        m_writing.push_back(QtConcurrent::run(&m_encoders, [source, path] {
             QString e;
             writeChartPng(*source, path, &e);
             return e;
         }));
-        while (writing.size() > inFlight)
-            finishOne();
-        if (!firstError.isEmpty())
-            break;
-    }
-    while (!writing.empty())
-        finishOne();
-    if (!firstError.isEmpty()) {
-        if (error)
-            *error = firstError;
-        return false;
     }
     return saveBytes(folder.filePath(QStringLiteral("report.json")),
-                     QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented), error) &&
-           saveBytes(folder.filePath(QStringLiteral("report.txt")), Report::text(input).toUtf8(), error);
+                     QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented), &m_error) &&
+           saveBytes(folder.filePath(QStringLiteral("report.txt")), Report::text(input).toUtf8(), &m_error);
+}
+
+bool ChartBatch::finish(QString* error)
+{
+    while (!m_writing.empty())
+        finishOne();
+    if (!m_error.isEmpty() && error)
+        *error = m_error;
+    return m_error.isEmpty();
+}
+
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
+               const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    ChartBatch batch;
+    const bool added = batch.add(input, dir, options, viewSettingsFrom);
+    return batch.finish(error) && added;
 }
 
 } // namespace ascent::ui

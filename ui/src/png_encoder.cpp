@@ -1,20 +1,15 @@
 #include "png_encoder.hpp"
 
-#include "large_buffer.hpp"
-
-#include <libdeflate.h>
+#include <isa-l/crc.h>
+#include <isa-l/igzip_lib.h>
 
 #include <array>
 #include <cstdint>
-#include <memory>
+#include <vector>
 
 namespace ascent::ui {
 
 namespace {
-
-struct CompressorDeleter {
-    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
 
 void appendBigEndian(QByteArray& out, std::uint32_t value)
 {
@@ -23,30 +18,43 @@ void appendBigEndian(QByteArray& out, std::uint32_t value)
     out.append(bytes.data(), 4);
 }
 
+void writeBigEndian(char* at, std::uint32_t value)
+{
+    at[0] = static_cast<char>(value >> 24);
+    at[1] = static_cast<char>(value >> 16);
+    at[2] = static_cast<char>(value >> 8);
+    at[3] = static_cast<char>(value);
+}
+
+/// CRC-32 of the PNG specification (section 5.5): the reflected IEEE polynomial of gzip.
+std::uint32_t crc32(const char* data, std::size_t size)
+{
+    return crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>(data), size);
+}
+
 /// One PNG chunk: length, type, data, CRC-32 of type and data (PNG specification, section 5.3).
-void appendChunk(QByteArray& out, const char (&type)[5], const unsigned char* data, std::size_t size)
+void appendChunk(QByteArray& out, const char (&type)[5], const char* data, std::size_t size)
 {
     appendBigEndian(out, static_cast<std::uint32_t>(size));
     const qsizetype typeAt = out.size();
     out.append(type, 4);
     if (size)
-        out.append(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size));
-    const auto* crcFrom = reinterpret_cast<const unsigned char*>(out.constData() + typeAt);
-    appendBigEndian(out, libdeflate_crc32(0, crcFrom, size + 4));
+        out.append(data, static_cast<qsizetype>(size));
+    appendBigEndian(out, crc32(out.constData() + typeAt, size + 4));
 }
 
-/// The image's rows as PNG scanlines: a filter byte (1, Sub: each byte minus the one a pixel to its left)
-/// and then R G B [A] per pixel. Sub turns the flat runs of a chart into zeros, which compress best.
-bool scanlines(const QImage& image, bool alpha, LargeBuffer& out)
+/// Rows [first, last) of the image as PNG scanlines into `out`: a filter byte (1, Sub: each byte minus the
+/// one a pixel to its left) and then R G B [A] per pixel. Sub turns the flat runs of a chart into zeros,
+/// which compress best.
+void scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
 {
     const std::size_t width = static_cast<std::size_t>(image.width());
     const std::size_t channels = alpha ? 4 : 3;
     const std::size_t rowBytes = 1 + width * channels;
-    if (!out.resize(rowBytes * static_cast<std::size_t>(image.height())))
-        return false;
-    for (int y = 0; y < image.height(); ++y) {
+    out.resize(rowBytes * static_cast<std::size_t>(last - first));
+    for (int y = first; y < last; ++y) {
         const auto* in = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-        unsigned char* o = out.data() + rowBytes * static_cast<std::size_t>(y);
+        unsigned char* o = out.data() + rowBytes * static_cast<std::size_t>(y - first);
         *o++ = 1;
         QRgb left = 0; // the pixel left of the first is zero in every channel
         for (std::size_t x = 0; x < width; ++x) {
@@ -59,16 +67,17 @@ bool scanlines(const QImage& image, bool alpha, LargeBuffer& out)
             left = p;
         }
     }
-    return true;
 }
 
-/// The buffers of one thread, kept between images: an export encodes dozens of the same size, and fresh
-/// megabytes each time cost more in page faults than the compression itself.
+/// What one thread keeps between images: the compressor's level-1 tables and a slice of scanlines (a
+/// few dozen rows, so that it stays in the cache between filtering and compressing).
 struct Buffers {
-    LargeBuffer raw;
-    LargeBuffer compressed;
-    std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
+    std::vector<unsigned char> level = std::vector<unsigned char>(ISAL_DEF_LVL1_DEFAULT);
+    std::vector<unsigned char> slice;
 };
+
+constexpr std::size_t sliceBytes = 256 * 1024;
+constexpr qsizetype outputStep = 256 * 1024;
 
 } // namespace
 
@@ -79,27 +88,11 @@ QByteArray encodeChartPng(const QImage& image)
     const bool alpha = image.hasAlphaChannel();
     const QImage::Format format = alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32;
     const QImage source = image.format() == format ? image : image.convertToFormat(format);
+    if (source.isNull())
+        return {};
     thread_local Buffers buffers;
-    LargeBuffer& raw = buffers.raw;
-    if (!scanlines(source, alpha, raw))
-        return {};
-
-    // Level 3: measured on 1200×800 charts, levels 2–4 are the fastest of libdeflate 1.14 (level 1 takes
-    // twice as long) and level 3 gives the smallest files of them, about a tenth smaller than zlib's level 1.
-    if (!buffers.compressor)
-        buffers.compressor.reset(libdeflate_alloc_compressor(3));
-    if (!buffers.compressor)
-        return {};
-    LargeBuffer& compressed = buffers.compressed;
-    if (!compressed.resize(libdeflate_zlib_compress_bound(buffers.compressor.get(), raw.size())))
-        return {};
-    const std::size_t compressedSize = libdeflate_zlib_compress(
-        buffers.compressor.get(), raw.data(), raw.size(), compressed.data(), compressed.size());
-    if (compressedSize == 0)
-        return {};
 
     QByteArray out;
-    out.reserve(static_cast<qsizetype>(compressedSize) + 64);
     out.append("\x89PNG\r\n\x1a\n", 8);
     QByteArray
         header; // IHDR: width, height, bit depth 8, RGB or RGBA, deflate, per-row filters, no interlace
@@ -107,9 +100,44 @@ QByteArray encodeChartPng(const QImage& image)
     appendBigEndian(header, static_cast<std::uint32_t>(source.height()));
     const char rest[] = {8, char(alpha ? 6 : 2), 0, 0, 0};
     header.append(rest, sizeof rest);
-    appendChunk(out, "IHDR", reinterpret_cast<const unsigned char*>(header.constData()),
-                std::size_t(header.size()));
-    appendChunk(out, "IDAT", compressed.data(), compressedSize);
+    appendChunk(out, "IHDR", header.constData(), std::size_t(header.size()));
+
+    // One IDAT chunk: its length is written once the zlib stream is complete.
+    const qsizetype lengthAt = out.size();
+    out.append("\0\0\0\0IDAT", 8);
+    const qsizetype dataAt = out.size();
+
+    // Level 1 of ISA-L's igzip: on 1200×800 charts it compressed in 0.6 ms what took libdeflate (level 2–4,
+    // its fastest on such pictures) 4 ms and zlib 5 ms, for files a tenth larger than libdeflate's.
+    isal_zstream stream;
+    isal_deflate_init(&stream);
+    stream.level = 1;
+    stream.level_buf = buffers.level.data();
+    stream.level_buf_size = static_cast<std::uint32_t>(buffers.level.size());
+    stream.gzip_flag = IGZIP_ZLIB;
+    stream.flush = NO_FLUSH;
+    const std::size_t rowBytes = 1 + std::size_t(source.width()) * (alpha ? 4 : 3);
+    const int rowsPerSlice = std::max(1, int(sliceBytes / rowBytes));
+    for (int first = 0; first < source.height(); first += rowsPerSlice) {
+        const int last = std::min(source.height(), first + rowsPerSlice);
+        scanlines(source, alpha, first, last, buffers.slice);
+        stream.next_in = buffers.slice.data();
+        stream.avail_in = static_cast<std::uint32_t>(buffers.slice.size());
+        stream.end_of_stream = last == source.height() ? 1 : 0;
+        do {
+            const qsizetype written = dataAt + qsizetype(stream.total_out);
+            if (out.size() - written < outputStep / 4)
+                out.resize(written + outputStep); // the new bytes are left uninitialised
+            stream.next_out = reinterpret_cast<std::uint8_t*>(out.data() + written);
+            stream.avail_out = static_cast<std::uint32_t>(out.size() - written);
+            if (isal_deflate(&stream) != COMP_OK)
+                return {};
+        } while (stream.avail_in > 0 || (stream.end_of_stream && stream.internal_state.state != ZSTATE_END));
+    }
+    const qsizetype dataSize = qsizetype(stream.total_out);
+    out.resize(dataAt + dataSize);
+    writeBigEndian(out.data() + lengthAt, static_cast<std::uint32_t>(dataSize));
+    appendBigEndian(out, crc32(out.constData() + lengthAt + 4, std::size_t(dataSize) + 4));
     appendChunk(out, "IEND", nullptr, 0);
     return out;
 }

@@ -3,10 +3,10 @@
 //
 // Qt's PNG writer (libpng on zlib) tries all five row filters on every row and keeps the alpha channel; for
 // a 1200×800 chart that was 30–50 ms, most of an export. Charts are opaque and mostly flat colour: 8-bit
-// RGB with the Sub filter, compressed by libdeflate (Debian's libdeflate, a well-kept deflate library with
-// fast checksums), encodes the same picture in a few milliseconds, in smaller files. libdeflate compresses
-// whole buffers and has no PNG layer, so the PNG framing (signature, IHDR, one IDAT, IEND, each with its
-// CRC-32) is written here: a dozen lines of the PNG specification. Any PNG reader reads the result.
+// RGB with the Sub filter, compressed by ISA-L's igzip at level 1 (Debian's libisal, Intel's well-kept
+// deflate library, vectorised), encodes the same picture in about a millisecond. igzip has no PNG layer, so
+// the PNG framing (signature, IHDR, one IDAT, IEND, each with its CRC-32) is written here: a dozen lines of
+// the PNG specification. Any PNG reader reads the result.
 #include <QByteArray>
 #include <QImage>
 

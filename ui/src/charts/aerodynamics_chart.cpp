@@ -21,7 +21,7 @@ namespace {
 const QColor polarColor(0x1f, 0x5f, 0xbf);
 const QColor ratioColor(0xc8, 0x37, 0x1e);
 const QColor optimumColor(0x1a, 0x9a, 0x3a);
-constexpr int polarSamples = 400;
+constexpr int polarSamples = 1000; // drawn simplified (setPoints): samples cost little
 /// The polar is drawn from C_L = 0 to this many times C_L*.
 constexpr double liftRange = 2.5;
 

@@ -142,9 +142,123 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     axis->setRange(first, last);
 }
 
+namespace {
+
+const char* const sampledProperty = "ascentSampledPoints";
+const char* const toleranceProperty = "ascentDrawnTolerance";
+const char* const followsAxesProperty = "ascentFollowsAxes";
+/// A drawn line stays within this fraction of the axes' spans of every sample: 0.15 px on a 1200 px chart.
+constexpr double tolerancePerSpan = 1.0 / 8192.0;
+/// Shorter lines are drawn as they are.
+constexpr qsizetype simplifyFrom = 64;
+
+/// The points of `p` a polyline needs to pass within one unit of every other point, distances measured in
+/// units of (tx, ty): Ramer–Douglas–Peucker, with the distance to the segment (not its line), so that a
+/// curve that turns back (a polar) keeps its tip.
+QList<QPointF> simplified(const QList<QPointF>& p, double tx, double ty)
+{
+    const qsizetype n = p.size();
+    std::vector<bool> keep(std::size_t(n), false);
+    keep.front() = keep.back() = true;
+    std::vector<std::pair<qsizetype, qsizetype>> open{{0, n - 1}};
+    while (!open.empty()) {
+        const auto [a, b] = open.back();
+        open.pop_back();
+        if (b - a < 2)
+            continue;
+        const double ax = p[a].x() / tx, ay = p[a].y() / ty;
+        const double dx = p[b].x() / tx - ax, dy = p[b].y() / ty - ay;
+        const double length2 = dx * dx + dy * dy;
+        double worst = 0.0;
+        qsizetype at = a;
+        for (qsizetype i = a + 1; i < b; ++i) {
+            const double px = p[i].x() / tx - ax, py = p[i].y() / ty - ay;
+            const double t = length2 > 0.0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+            const double ex = px - t * dx, ey = py - t * dy;
+            const double d2 = ex * ex + ey * ey;
+            if (d2 > worst) {
+                worst = d2;
+                at = i;
+            }
+        }
+        if (worst > 1.0) {
+            keep[std::size_t(at)] = true;
+            open.push_back({a, at});
+            open.push_back({at, b});
+        }
+    }
+    QList<QPointF> out;
+    for (qsizetype i = 0; i < n; ++i)
+        if (keep[std::size_t(i)])
+            out.append(p[i]);
+    return out;
+}
+
+/// The tolerance along one axis: a fraction of the smaller of the axis's span (what is in view) and the
+/// data's (an axis not yet fitted to new data may span far more); never zero.
+double tolerance(const QValueAxis* axis, double dataLo, double dataHi)
+{
+    double span = dataHi - dataLo;
+    if (axis && axis->max() > axis->min())
+        span = span > 0.0 ? std::min(span, axis->max() - axis->min()) : axis->max() - axis->min();
+    if (!(span > 0.0))
+        span = std::max({std::abs(dataLo), std::abs(dataHi), 1.0}) * 1e-6;
+    return span * tolerancePerSpan;
+}
+
+/// Draws the series' samples simplified for the current axes; again when the axes' spans have changed by
+/// more than a factor of two since (a zoom), so that a close look shows every sample's detail.
+void drawSampled(QXYSeries* series, bool force)
+{
+    const QList<QPointF> points = sampledPoints(series);
+    if (series->type() != QAbstractSeries::SeriesTypeLine || points.size() < simplifyFrom) {
+        if (force)
+            series->replace(points);
+        return;
+    }
+    double xLo = points.front().x(), xHi = xLo, yLo = points.front().y(), yHi = yLo;
+    for (const QPointF& q : points) {
+        if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
+            if (force)
+                series->replace(points); // nothing to simplify safely; Qt Charts skips nothing either
+            return;
+        }
+        xLo = std::min(xLo, q.x()), xHi = std::max(xHi, q.x());
+        yLo = std::min(yLo, q.y()), yHi = std::max(yHi, q.y());
+    }
+    const QValueAxis* horizontal = nullptr;
+    const QValueAxis* vertical = nullptr;
+    for (QAbstractAxis* axis : series->attachedAxes())
+        if (auto* v = qobject_cast<QValueAxis*>(axis))
+            (v->orientation() == Qt::Horizontal ? horizontal : vertical) = v;
+    const QPointF t(tolerance(horizontal, xLo, xHi), tolerance(vertical, yLo, yHi));
+    const QPointF used = series->property(toleranceProperty).toPointF();
+    const auto near = [](double a, double b) { return a > 0.0 && b > 0.0 && a < 2.0 * b && b < 2.0 * a; };
+    if (!force && near(t.x(), used.x()) && near(t.y(), used.y()))
+        return;
+    series->setProperty(toleranceProperty, t);
+    series->replace(simplified(points, t.x(), t.y()));
+}
+
+} // namespace
+
+QList<QPointF> sampledPoints(const QXYSeries* series)
+{
+    const QVariant sampled = series->property(sampledProperty);
+    return sampled.isValid() ? sampled.value<QList<QPointF>>() : series->points();
+}
+
 void setPoints(QXYSeries* series, const QList<QPointF>& points)
 {
-    series->replace(points);
+    series->setProperty(sampledProperty, QVariant::fromValue(points));
+    if (!series->property(followsAxesProperty).toBool() && !series->attachedAxes().isEmpty()) {
+        series->setProperty(followsAxesProperty, true);
+        for (QAbstractAxis* axis : series->attachedAxes())
+            if (auto* v = qobject_cast<QValueAxis*>(axis))
+                QObject::connect(v, &QValueAxis::rangeChanged, series,
+                                 [series] { drawSampled(series, false); });
+    }
+    drawSampled(series, true);
 }
 
 QLineSeries* addLine(QChart* chart, QAbstractAxis* x, QAbstractAxis* y, QColor color, double width,

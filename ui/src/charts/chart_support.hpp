@@ -54,7 +54,11 @@ TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view);
 /// Nice bounds for an axis covering [lo, hi] with a margin.
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 
-/// Replaces the points of a series in one go (no per-point signals).
+/// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
+/// what shows (sampledPoints() keeps them all): within 1/8192 of the axes' spans of every sample, again on
+/// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line
+/// twice per change of data or axes (once for its hover shape), which was most of a chart's drawing time.
+/// Attach the series to its axes first.
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
 
 /// A line series added to the chart and attached to the two axes.

@@ -85,7 +85,6 @@ void PayloadRatioMapChart::rebuildFamily()
         chart()->removeSeries(m_design);
     for (std::size_t k = 0; k < m_family.size(); ++k) {
         auto* s = new QLineSeries;
-        s->replace(sampleCurve(m_family[k], m_maxPayloadRatio, m_samples));
         QPen pen(
             QColor::fromHsv(int(220 - 200.0 * k / std::max<std::size_t>(1, m_family.size() - 1)), 200, 190));
         pen.setWidthF(2.0);
@@ -93,6 +92,7 @@ void PayloadRatioMapChart::rebuildFamily()
         chart()->addSeries(s);
         s->attachAxis(m_lambdaAxis);
         s->attachAxis(m_ratioAxis);
+        setPoints(s, sampleCurve(m_family[k], m_maxPayloadRatio, m_samples));
         const double eps = m_family[k];
         attachTooltip(s, [eps](QPointF p) {
             return SolutionChart::tr("ε = %1, λ = %2: V_f / I_sp = %3")
@@ -122,7 +122,7 @@ void PayloadRatioMapChart::redraw()
     QList<QPointF> points;
     double maxLambda = m_maxPayloadRatio, maxY = 0.0;
     for (const QLineSeries* c : m_curves)
-        for (const QPointF& p : c->points())
+        for (const QPointF& p : sampledPoints(c))
             maxY = std::max(maxY, std::min(p.y(), 6.0));
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const MassRatios& r = s.stages[i].ratios;
@@ -133,8 +133,6 @@ void PayloadRatioMapChart::redraw()
         if (std::none_of(m_family.begin(), m_family.end(),
                          [&](double e) { return std::abs(e - r.structuralRatio) < 1e-9; })) {
             auto* curve = new QLineSeries;
-            curve->replace(
-                sampleCurve(r.structuralRatio, std::max(m_maxPayloadRatio, r.payloadRatio * 1.1), m_samples));
             QPen pen(Qt::black);
             pen.setStyle(Qt::DashLine);
             pen.setWidthF(1.6);
@@ -143,6 +141,8 @@ void PayloadRatioMapChart::redraw()
             chart()->addSeries(curve);
             curve->attachAxis(m_lambdaAxis);
             curve->attachAxis(m_ratioAxis);
+            setPoints(curve, sampleCurve(r.structuralRatio, std::max(m_maxPayloadRatio, r.payloadRatio * 1.1),
+                                         m_samples));
             m_stageCurves.push_back(curve);
         }
     }
@@ -167,13 +167,13 @@ ChartTable PayloadRatioMapChart::table() const
     t.headers << QStringLiteral("lambda");
     std::vector<double> lambda;
     if (!m_curves.empty())
-        for (const QPointF& p : m_curves.front()->points())
+        for (const QPointF& p : sampledPoints(m_curves.front()))
             lambda.push_back(p.x());
     t.columns.push_back(lambda);
     for (std::size_t k = 0; k < m_curves.size(); ++k) {
         t.headers << QStringLiteral("Vf/Isp eps=%1").arg(m_family[k]);
         std::vector<double> y;
-        for (const QPointF& p : m_curves[k]->points())
+        for (const QPointF& p : sampledPoints(m_curves[k]))
             y.push_back(p.y());
         t.columns.push_back(y);
     }

@@ -67,7 +67,7 @@ void StagingChart::redraw()
     sweep.reserve(qsizetype(s.stagingCurve.size()));
     for (const StagingPoint& p : s.stagingCurve)
         sweep.append({p.upperStagesMass, p.idealVelocity});
-    m_sweep->replace(sweep);
+    setPoints(m_sweep, sweep);
     const double total =
         std::accumulate(s.stages.begin(), s.stages.end(), 0.0,
                         [](double a, const StageResult& r) { return a + r.ratios.stageMass; });

@@ -3,9 +3,13 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 #include "ascent/ui/report.hpp"
 
+#include <QFuture>
 #include <QImage>
 #include <QSize>
 #include <QString>
+#include <QThreadPool>
+
+#include <deque>
 
 #include <vector>
 
@@ -42,6 +46,30 @@ bool chartApplies(ChartKind kind, const model::Solution& solution);
 
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
+
+/// Exports of several scenarios, one after another, whose PNG files are encoded and written by a thread pool
+/// while the next chart is drawn, across scenarios (the headless --example all is one batch).
+class ChartBatch {
+public:
+    ChartBatch();
+    ChartBatch(const ChartBatch&) = delete;
+    ChartBatch& operator=(const ChartBatch&) = delete;
+    /// Waits for the files still being written.
+    ~ChartBatch();
+    /// Draws the charts of one scenario into `dir` as exportAll() describes; the last PNG files may still be
+    /// being written on return. False once anything failed (the reason comes from finish()).
+    bool add(const ReportInput& input, const QString& dir, const ExportOptions& options,
+             const std::vector<const SolutionChart*>& viewSettingsFrom = {});
+    /// Waits for every file; false with the first translated reason when something was not written.
+    bool finish(QString* error);
+
+private:
+    void finishOne();
+    QThreadPool m_encoders;
+    std::deque<QFuture<QString>> m_writing;
+    std::size_t m_drawn = 0;
+    QString m_error;
+};
 
 /// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json
 /// and report.txt into `dir`. PNG files are encoded and written by the thread pool while the next chart is

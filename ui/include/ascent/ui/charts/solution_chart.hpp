@@ -7,6 +7,7 @@
 #include <QString>
 #include <QStringList>
 #include <QVector>
+#include <QXYSeries>
 
 #include <memory>
 #include <vector>
@@ -34,6 +35,10 @@ QString chartFileName(ChartKind kind);
 QString chartTitle(ChartKind kind);
 /// Translated short title for the window's tab, e.g. "V(t), h(t)"; the tab's tooltip has chartTitle().
 QString chartTabTitle(ChartKind kind);
+
+/// Every point given to a series of a chart, before a line is simplified for drawing (the series holds
+/// only the points that show at its axes' scale; see setPoints in chart_support.hpp).
+QList<QPointF> sampledPoints(const QXYSeries* series);
 
 /// A table of the chart's data for CSV: one column per header; rows of equal length.
 struct ChartTable {

@@ -1,0 +1,128 @@
+// Lines are drawn with fewer points than they have samples (see setPoints in chart_support.hpp): what is
+// drawn must be a subsequence of the samples that passes within half a pixel of every one of them, measured
+// here in the chart's own pixels, at the export size and after a zoom, for every chart of every example.
+#include "scenario_test_support.hpp"
+
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/scenario_file.hpp>
+
+#include <QLineSeries>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace ascent;
+
+namespace {
+
+double distanceToSegment(QPointF p, QPointF a, QPointF b)
+{
+    const QPointF d = b - a;
+    const double length2 = QPointF::dotProduct(d, d);
+    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - a, d) / length2, 0.0, 1.0) : 0.0;
+    const QPointF e = p - (a + t * d);
+    return std::hypot(e.x(), e.y());
+}
+
+struct Check {
+    qsizetype samples = 0;
+    qsizetype drawn = 0;
+    double worstPixels = 0.0;
+    bool subsequence = true;
+};
+
+/// Whether the drawn points are samples in their order, first and last included, and how far the farthest
+/// sample lies from the drawn polyline in pixels.
+Check check(QChart* chart, QLineSeries* series)
+{
+    const QList<QPointF> samples = ui::sampledPoints(series);
+    const QList<QPointF> drawn = series->points();
+    Check c{samples.size(), drawn.size(), 0.0,
+            !drawn.isEmpty() && drawn.front() == samples.front() && drawn.back() == samples.back()};
+    qsizetype next = 0; // the first drawn point not yet matched
+    for (const QPointF& s : samples) {
+        if (next < drawn.size() && s == drawn[next]) {
+            ++next;
+            continue;
+        }
+        if (next == 0 || next == drawn.size()) {
+            c.subsequence = false;
+            continue;
+        }
+        const QPointF p = chart->mapToPosition(s, series);
+        const QPointF a = chart->mapToPosition(drawn[next - 1], series);
+        const QPointF b = chart->mapToPosition(drawn[next], series);
+        c.worstPixels = std::max(c.worstPixels, distanceToSegment(p, a, b));
+    }
+    c.subsequence = c.subsequence && next == drawn.size();
+    return c;
+}
+
+} // namespace
+
+class TestChartLines : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { ui::Language::apply(QStringLiteral("en")); }
+
+    void drawnWithinHalfAPixel_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("kind");
+        for (const char* name :
+             {"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent"})
+            for (ui::ChartKind kind : ui::allChartKinds())
+                QTest::addRow("%s %s", name, qPrintable(ui::chartFileName(kind)))
+                    << QString(name) << int(kind);
+    }
+    void drawnWithinHalfAPixel()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const model::Solution solution = model::solve(test::scenarioNamed(name));
+        QVERIFY(solution.ok());
+        auto chart = ui::makeChart(ui::ChartKind(kind));
+        chart->setSolution(solution);
+        (void)ui::renderChart(*chart, QSize(1200, 800)); // laid out at the export size
+        for (const bool zoomed : {false, true}) {
+            if (zoomed)
+                chart->chart()->zoom(25.0); // a close look: the lines are drawn again from their samples
+            for (QAbstractSeries* s : chart->chart()->series()) {
+                auto* line = qobject_cast<QLineSeries*>(s);
+                if (!line || !line->isVisible() || ui::sampledPoints(line).size() < 2)
+                    continue;
+                const Check c = check(chart->chart(), line);
+                const QString what = QStringLiteral("%1%2: %3 of %4 samples drawn, %5 px off")
+                                         .arg(line->name(), zoomed ? QStringLiteral(" (zoomed)") : QString())
+                                         .arg(c.drawn)
+                                         .arg(c.samples)
+                                         .arg(c.worstPixels);
+                QVERIFY2(c.subsequence, qPrintable(what));
+                QVERIFY2(c.worstPixels <= 0.5, qPrintable(what));
+                // A smooth curve of a thousand samples needs far fewer at this size: the point of it all.
+                if (!zoomed && c.samples >= 1000 && line->pen().style() == Qt::SolidLine)
+                    QVERIFY2(c.drawn * 3 < c.samples, qPrintable(what));
+            }
+        }
+    }
+
+    // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.
+    void csvHasEverySample()
+    {
+        const model::Solution solution = model::solve(model::textbookExample("4.2")->scenario);
+        for (ui::ChartKind kind : {ui::ChartKind::PayloadRatioMap, ui::ChartKind::Staging}) {
+            auto chart = ui::makeChart(kind);
+            chart->setSolution(solution);
+            const ui::ChartTable table = chart->table();
+            QVERIFY(!table.columns.empty());
+            QVERIFY2(table.columns.front().size() >= 1000, qPrintable(ui::chartFileName(kind)));
+        }
+    }
+};
+
+QTEST_MAIN(TestChartLines)
+#include "tst_chart_lines.moc"
