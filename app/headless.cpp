@@ -1,5 +1,7 @@
 #include "headless.hpp"
 
+#include "export_processes.hpp"
+
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/chart_export.hpp>
@@ -118,27 +120,42 @@ int runHeadless(const Job& job)
         solved.push_back({std::move(*loaded), std::move(solution)});
     }
 
-    ui::ChartBatch batch; // PNG files of one example are written while the next is drawn
-    for (const Solved& s : solved) {
-        const ui::ReportInput input{s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings};
-        if (job.kind == Job::Kind::ExportCharts) {
-            QString dir = job.exportDir;
-            if (job.exampleId == u"all")
-                dir = QDir(job.exportDir).filePath(QString::fromStdString(*s.loaded.exampleId));
-            QString error;
-            const ui::ExportOptions options{job.size, job.format, job.charts};
-            if (!batch.add(input, dir, options) && !batch.finish(&error))
-                return Headless::fail(error);
-        }
-        if (job.reportFormat == u"json") {
-            QTextStream(stdout) << QJsonDocument(ui::Report::json(input)).toJson(QJsonDocument::Indented);
-        } else if (job.reportFormat == u"text") {
-            QTextStream(stdout) << ui::Report::text(input);
-        }
+    std::vector<ui::ReportInput> inputs;
+    for (const Solved& s : solved)
+        inputs.push_back({s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings});
+
+    if (job.kind == Job::Kind::ExportCharts) {
+        const ui::ExportOptions options{job.size, job.format, job.charts};
+        const auto folder = [&job](const ui::ReportInput& input) {
+            return job.exampleId == u"all"
+                       ? QDir(job.exportDir).filePath(QString::fromStdString(*input.exampleId))
+                       : job.exportDir;
+        };
+        std::size_t charts = 0;
+        for (const ui::ReportInput& input : inputs)
+            for (ui::ChartKind kind : ui::allChartKinds())
+                charts += ui::exported(kind, input.solution, options) ? 1 : 0;
+        // One batch: the PNG files of one example are written while the next is drawn; shared among a
+        // process per core.
+        const QString error = runShared(exportProcesses(charts), [&](const Share& share) {
+            ui::ChartBatch batch;
+            batch.drawOnly([share](std::size_t i) { return share.mine(i); }, share.first());
+            for (const ui::ReportInput& input : inputs)
+                if (!batch.add(input, folder(input), options))
+                    break;
+            QString e;
+            batch.finish(&e);
+            return e;
+        });
+        if (!error.isEmpty())
+            return Headless::fail(error);
     }
-    QString error;
-    if (!batch.finish(&error))
-        return Headless::fail(error);
+    for (const ui::ReportInput& input : inputs) {
+        if (job.reportFormat == u"json")
+            QTextStream(stdout) << QJsonDocument(ui::Report::json(input)).toJson(QJsonDocument::Indented);
+        else if (job.reportFormat == u"text")
+            QTextStream(stdout) << ui::Report::text(input);
+    }
     return 0;
 }
 

@@ -11,6 +11,8 @@
 #include <QSettings>
 #include <QTextStream>
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 namespace {
@@ -66,8 +68,13 @@ int main(int argc, char** argv)
         QTextStream(stdout) << parsed.output;
         return 0;
     }
-    if (job.kind != app::Job::Kind::Window && job.kind != app::Job::Kind::Screenshot)
-        return app::runHeadless(job);
+    if (job.kind != app::Job::Kind::Window && job.kind != app::Job::Kind::Screenshot) {
+        const int status = app::runHeadless(job);
+        // Every file is written and committed and nothing else is kept: out without tearing down Qt, the
+        // fonts and the charts' memory piece by piece (10-15 ms, a tenth of an export).
+        std::fflush(nullptr);
+        std::_Exit(status);
+    }
 
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
     QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));

@@ -10,6 +10,7 @@
 #include <QThreadPool>
 
 #include <deque>
+#include <functional>
 
 #include <vector>
 
@@ -47,6 +48,9 @@ bool chartApplies(ChartKind kind, const model::Solution& solution);
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
+/// Whether an export with these options writes the chart: the ones named, or else the ones that apply.
+bool exported(ChartKind kind, const model::Solution& solution, const ExportOptions& options);
+
 /// Exports of several scenarios, one after another, whose PNG files are encoded and written by a thread pool
 /// while the next chart is drawn, across scenarios (the headless --example all is one batch).
 class ChartBatch {
@@ -62,12 +66,19 @@ public:
              const std::vector<const SolutionChart*>& viewSettingsFrom = {});
     /// Waits for every file; false with the first translated reason when something was not written.
     bool finish(QString* error);
+    /// Draws only the charts whose index in the batch (0, 1, … over every add(), counting the charts that
+    /// are exported) `mine` accepts, and the reports only if `writesReports`: one process's share of a
+    /// batch that several processes export together.
+    void drawOnly(std::function<bool(std::size_t index)> mine, bool writesReports);
 
 private:
     void finishOne();
     QThreadPool m_encoders;
     std::deque<QFuture<QString>> m_writing;
     std::size_t m_drawn = 0;
+    std::size_t m_seen = 0;
+    std::function<bool(std::size_t)> m_mine;
+    bool m_writesReports = true;
     QString m_error;
 };
 
