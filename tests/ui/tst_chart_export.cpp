@@ -15,6 +15,7 @@
 #include <QDir>
 #include <QDomDocument>
 #include <QImage>
+#include <QRandomGenerator>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
@@ -32,6 +33,7 @@ private Q_SLOTS:
     void csvRoundTrips();
     void pngEncoderRoundTrips_data();
     void pngEncoderRoundTrips();
+    void vectorFilterEqualsScalar();
     void exportAllWritesWhatApplies_data();
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
@@ -146,6 +148,8 @@ void TestChartExport::pngEncoderRoundTrips_data()
     QTest::addRow("with alpha") << int(QImage::Format_ARGB32) << QSize(333, 77);
     QTest::addRow("premultiplied") << int(QImage::Format_ARGB32_Premultiplied) << QSize(64, 65);
     QTest::addRow("one pixel") << int(QImage::Format_RGB32) << QSize(1, 1);
+    QTest::addRow("width not a multiple of four") << int(QImage::Format_RGB32) << QSize(1203, 5);
+    QTest::addRow("alpha, width 4k + 1") << int(QImage::Format_ARGB32) << QSize(9, 300);
     QTest::addRow("RGB888 source") << int(QImage::Format_RGB888) << QSize(97, 31);
 }
 
@@ -171,6 +175,26 @@ void TestChartExport::pngEncoderRoundTrips()
     const QImage::Format compareAs = image.hasAlphaChannel() ? QImage::Format_ARGB32 : QImage::Format_RGB32;
     QCOMPARE(back.convertToFormat(compareAs), image.convertToFormat(compareAs));
     QVERIFY(ui::encodeChartPng(QImage()).isEmpty());
+}
+
+// The SSSE3 Sub filter writes the bytes the pixel-by-pixel one writes, for every width and both layouts.
+void TestChartExport::vectorFilterEqualsScalar()
+{
+    QRandomGenerator random(7);
+    for (const bool alpha : {false, true})
+        for (int width : {1, 3, 4, 5, 7, 8, 64, 1201}) {
+            QImage image(width, 3, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < width; ++x)
+                    image.setPixel(x, y, alpha ? random.generate() : (random.generate() | 0xff000000u));
+            const std::size_t bytes = (1 + std::size_t(width) * (alpha ? 4 : 3)) * 3;
+            std::vector<unsigned char> vector(bytes + 16, 0xab), scalar(bytes + 16, 0xab);
+            ui::detail::subFilterRows(image, alpha, 0, 3, vector.data(), true);
+            ui::detail::subFilterRows(image, alpha, 0, 3, scalar.data(), false);
+            QVERIFY2(std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
+                     qPrintable(QStringLiteral("width %1, alpha %2").arg(width).arg(alpha)));
+            QCOMPARE(scalar[1], (unsigned char)(qRed(image.pixel(0, 0)))); // the first pixel minus zero
+        }
 }
 
 void TestChartExport::exportAllWritesWhatApplies_data()

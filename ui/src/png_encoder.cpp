@@ -4,6 +4,9 @@
 #include <isa-l/igzip_lib.h>
 
 #include <array>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 #include <cstdint>
 #include <vector>
 
@@ -43,21 +46,55 @@ void appendChunk(QByteArray& out, const char (&type)[5], const char* data, std::
     appendBigEndian(out, crc32(out.constData() + typeAt, size + 4));
 }
 
-/// Rows [first, last) of the image as PNG scanlines into `out`: a filter byte (1, Sub: each byte minus the
-/// one a pixel to its left) and then R G B [A] per pixel. Sub turns the flat runs of a chart into zeros,
-/// which compress best.
-void scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ASCENT_PNG_SSSE3 1
+/// Four pixels at a time: each minus the one to its left (bytes, wrapping), then B G R A reordered to R G B
+/// [A]. Stores 16 bytes for 12 without alpha: the caller leaves room behind the row.
+__attribute__((target("ssse3"))) std::size_t subRowSsse3(const QRgb* in, std::size_t width, bool alpha,
+                                                         unsigned char* o)
+{
+    const __m128i order = alpha ? _mm_setr_epi8(2, 1, 0, 3, 6, 5, 4, 7, 10, 9, 8, 11, 14, 13, 12, 15)
+                                : _mm_setr_epi8(2, 1, 0, 6, 5, 4, 10, 9, 8, 14, 13, 12, -1, -1, -1, -1);
+    const std::size_t step = alpha ? 16 : 12;
+    __m128i previous = _mm_setzero_si128();
+    std::size_t x = 0;
+    for (; x + 4 <= width; x += 4, o += step) {
+        const __m128i current = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + x));
+        const __m128i left = _mm_alignr_epi8(current, previous, 12);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(o), _mm_shuffle_epi8(_mm_sub_epi8(current, left), order));
+        previous = current;
+    }
+    return x;
+}
+#endif
+
+} // namespace
+
+namespace detail {
+
+void subFilterRows(const QImage& image, bool alpha, int first, int last, unsigned char* out, bool vector)
 {
     const std::size_t width = static_cast<std::size_t>(image.width());
     const std::size_t channels = alpha ? 4 : 3;
     const std::size_t rowBytes = 1 + width * channels;
-    out.resize(rowBytes * static_cast<std::size_t>(last - first));
+#ifdef ASCENT_PNG_SSSE3
+    vector = vector && __builtin_cpu_supports("ssse3");
+#else
+    vector = false;
+#endif
     for (int y = first; y < last; ++y) {
         const auto* in = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-        unsigned char* o = out.data() + rowBytes * static_cast<std::size_t>(y - first);
+        unsigned char* o = out + rowBytes * static_cast<std::size_t>(y - first);
         *o++ = 1;
-        QRgb left = 0; // the pixel left of the first is zero in every channel
-        for (std::size_t x = 0; x < width; ++x) {
+        std::size_t x = 0;
+#ifdef ASCENT_PNG_SSSE3
+        if (vector) {
+            x = subRowSsse3(in, width, alpha, o);
+            o += x * channels;
+        }
+#endif
+        QRgb left = x ? in[x - 1] : 0; // the pixel left of the first is zero in every channel
+        for (; x < width; ++x) {
             const QRgb p = in[x];
             *o++ = static_cast<unsigned char>(qRed(p) - qRed(left));
             *o++ = static_cast<unsigned char>(qGreen(p) - qGreen(left));
@@ -67,6 +104,21 @@ void scanlines(const QImage& image, bool alpha, int first, int last, std::vector
             left = p;
         }
     }
+}
+
+} // namespace detail
+
+namespace {
+
+/// Rows [first, last) of the image as PNG scanlines into `out`, sized to them (with room behind for the
+/// vector code's last store).
+void scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
+{
+    const std::size_t rowBytes = 1 + std::size_t(image.width()) * (alpha ? 4 : 3);
+    const std::size_t size = rowBytes * static_cast<std::size_t>(last - first);
+    out.reserve(size + 16);
+    out.resize(size);
+    detail::subFilterRows(image, alpha, first, last, out.data(), true);
 }
 
 /// What one thread keeps between images: the compressor's level-1 tables and a slice of scanlines (a

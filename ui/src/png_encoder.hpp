@@ -16,4 +16,11 @@ namespace ascent::ui {
 /// written as RGBA, an opaque one as RGB. Safe to call from any thread.
 QByteArray encodeChartPng(const QImage& image);
 
+namespace detail {
+/// Rows [first, last) of an RGB32 or ARGB32 image as PNG scanlines with the Sub filter (filter byte 1, then
+/// each byte minus the one a pixel to its left, R G B [A]) into `out`, which has room for them and 16 bytes
+/// more. `vector`: with SSSE3 where the processor has it (the same bytes, four pixels at a time).
+void subFilterRows(const QImage& image, bool alpha, int first, int last, unsigned char* out, bool vector);
+} // namespace detail
+
 } // namespace ascent::ui
