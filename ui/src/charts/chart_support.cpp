@@ -147,8 +147,8 @@ namespace {
 const char* const sampledProperty = "ascentSampledPoints";
 const char* const toleranceProperty = "ascentDrawnTolerance";
 const char* const followsAxesProperty = "ascentFollowsAxes";
-/// A drawn line stays within this fraction of the axes' spans of every sample: 0.15 px on a 1200 px chart.
-constexpr double tolerancePerSpan = 1.0 / 8192.0;
+/// A drawn line stays within this fraction of the axes' spans of every sample: 0.3 px on a 1200 px chart.
+constexpr double tolerancePerSpan = 1.0 / 4096.0;
 /// Shorter lines are drawn as they are.
 constexpr qsizetype simplifyFrom = 64;
 

@@ -55,7 +55,7 @@ TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view);
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
-/// what shows (sampledPoints() keeps them all): within 1/8192 of the axes' spans of every sample, again on
+/// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on
 /// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line
 /// twice per change of data or axes (once for its hover shape), which was most of a chart's drawing time.
 /// Attach the series to its axes first.
