@@ -210,6 +210,8 @@ double tolerance(const QValueAxis* axis, double dataLo, double dataHi)
 /// more than a factor of two since (a zoom), so that a close look shows every sample's detail.
 void drawSampled(QXYSeries* series, bool force)
 {
+    if (DeferredLines::defers(series))
+        return; // drawn once the axes are set
     const QList<QPointF> points = sampledPoints(series);
     if (series->type() != QAbstractSeries::SeriesTypeLine || points.size() < simplifyFrom) {
         if (force)
@@ -248,6 +250,31 @@ QList<QPointF> sampledPoints(const QXYSeries* series)
     return sampled.isValid() ? sampled.value<QList<QPointF>>() : series->points();
 }
 
+DeferredLines* DeferredLines::s_current = nullptr;
+
+DeferredLines::DeferredLines()
+    : m_outer(s_current)
+{
+    s_current = this;
+}
+
+DeferredLines::~DeferredLines()
+{
+    s_current = m_outer;
+    for (const QPointer<QXYSeries>& series : m_series)
+        if (series)
+            drawSampled(series, true);
+}
+
+bool DeferredLines::defers(const QXYSeries* series)
+{
+    for (const DeferredLines* d = s_current; d; d = d->m_outer)
+        if (std::any_of(d->m_series.begin(), d->m_series.end(),
+                        [series](const QPointer<QXYSeries>& s) { return s == series; }))
+            return true;
+    return false;
+}
+
 void setPoints(QXYSeries* series, const QList<QPointF>& points)
 {
     series->setProperty(sampledProperty, QVariant::fromValue(points));
@@ -257,6 +284,13 @@ void setPoints(QXYSeries* series, const QList<QPointF>& points)
             if (auto* v = qobject_cast<QValueAxis*>(axis))
                 QObject::connect(v, &QValueAxis::rangeChanged, series,
                                  [series] { drawSampled(series, false); });
+    }
+    if (DeferredLines* d = DeferredLines::s_current) {
+        // Empty until the axes are set: Qt Charts recomputes a series with points on every axis change.
+        if (!DeferredLines::defers(series))
+            d->m_series.push_back(series);
+        series->clear();
+        return;
     }
     drawSampled(series, true);
 }

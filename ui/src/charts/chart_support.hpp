@@ -61,6 +61,25 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 /// Attach the series to its axes first.
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
 
+/// While one exists (GUI thread), setPoints() only keeps the samples and empties the series; the lines are
+/// drawn when it ends, once, for the axes as they are then. A chart's update sets its points first and fits
+/// its axes after; Qt Charts would otherwise lay every line out again for each axis that changes.
+class DeferredLines {
+public:
+    DeferredLines();
+    DeferredLines(const DeferredLines&) = delete;
+    DeferredLines& operator=(const DeferredLines&) = delete;
+    ~DeferredLines();
+    /// Whether the series waits for the end of a DeferredLines.
+    static bool defers(const QXYSeries* series);
+
+private:
+    friend void setPoints(QXYSeries* series, const QList<QPointF>& points);
+    static DeferredLines* s_current;
+    DeferredLines* m_outer;
+    std::vector<QPointer<QXYSeries>> m_series;
+};
+
 /// A line series added to the chart and attached to the two axes.
 QLineSeries* addLine(QChart* chart, QAbstractAxis* x, QAbstractAxis* y, QColor color, double width,
                      Qt::PenStyle style = Qt::SolidLine);

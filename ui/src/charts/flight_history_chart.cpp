@@ -118,7 +118,8 @@ void FlightHistoryChart::redraw()
     for (QXYSeries* series :
          std::initializer_list<QXYSeries*>{m_velocity, m_altitude, m_closedVelocity, m_closedAltitude,
                                            m_burnouts, m_closedBurnout, m_apogee, m_closedApogee})
-        showSeries(ch0, series, series->count() > 0, qobject_cast<QLineSeries*>(series) != nullptr);
+        showSeries(ch0, series, !sampledPoints(series).isEmpty(),
+                   qobject_cast<QLineSeries*>(series) != nullptr);
 
     const bool several = burnouts.size() > 1;
     for (qsizetype i = 0; i < burnouts.size(); ++i) {

@@ -1,5 +1,7 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 
+#include "chart_support.hpp"
+
 #include "ascent/ui/app_style.hpp"
 
 #include "ascent/ui/charts/aerodynamics_chart.hpp"
@@ -134,8 +136,10 @@ void SolutionChart::setSolution(const model::Solution& solution)
     m_stale = !solution.ok();
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
-    if (!m_stale)
+    if (!m_stale) {
+        const DeferredLines lines; // drawn once at the end, for the axes the solution gets
         showSolution(solution);
+    }
     if (m_stale != wasStale)
         retranslate(); // the title says whether the picture is stale
 }
