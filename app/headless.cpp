@@ -1,7 +1,5 @@
 #include "headless.hpp"
 
-#include "export_processes.hpp"
-
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/chart_export.hpp>
@@ -131,23 +129,13 @@ int runHeadless(const Job& job)
                        ? QDir(job.exportDir).filePath(QString::fromStdString(*input.exampleId))
                        : job.exportDir;
         };
-        std::size_t charts = 0;
+        // One batch: the PNG files of one example are written while the next is drawn.
+        ui::ChartBatch batch;
         for (const ui::ReportInput& input : inputs)
-            for (ui::ChartKind kind : ui::allChartKinds())
-                charts += ui::exported(kind, input.solution, options) ? 1 : 0;
-        // One batch: the PNG files of one example are written while the next is drawn; shared among a
-        // process per core.
-        const QString error = runShared(exportProcesses(charts), [&](const Share& share) {
-            ui::ChartBatch batch;
-            batch.drawOnly([share](std::size_t i) { return share.mine(i); }, share.first());
-            for (const ui::ReportInput& input : inputs)
-                if (!batch.add(input, folder(input), options))
-                    break;
-            QString e;
-            batch.finish(&e);
-            return e;
-        });
-        if (!error.isEmpty())
+            if (!batch.add(input, folder(input), options))
+                break;
+        QString error;
+        if (!batch.finish(&error))
             return Headless::fail(error);
     }
     for (const ui::ReportInput& input : inputs) {

@@ -5,6 +5,7 @@
 #include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
+#include <ascent/ui/process_memory.hpp>
 
 #include <QApplication>
 #include <QIcon>
@@ -33,6 +34,7 @@ bool hasDisplay()
 
 int main(int argc, char** argv)
 {
+    ascent::ui::reserveHugePageHeap(); // before Qt allocates
     using namespace ascent;
     const bool widgets = app::CommandLine::needsWidgets(argc, argv);
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);

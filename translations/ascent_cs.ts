@@ -167,17 +167,6 @@
     </message>
 </context>
 <context>
-    <name>ExportProcesses</name>
-    <message>
-        <source>a process of the export ended by signal %1</source>
-        <translation>proces exportu skončil signálem %1</translation>
-    </message>
-    <message>
-        <source>a process of the export failed</source>
-        <translation>proces exportu selhal</translation>
-    </message>
-</context>
-<context>
     <name>Headless</name>
     <message>
         <source>%1: cannot be written</source>

@@ -167,17 +167,6 @@
     </message>
 </context>
 <context>
-    <name>ExportProcesses</name>
-    <message>
-        <source>a process of the export ended by signal %1</source>
-        <translation>a process of the export ended by signal %1</translation>
-    </message>
-    <message>
-        <source>a process of the export failed</source>
-        <translation>a process of the export failed</translation>
-    </message>
-</context>
-<context>
     <name>Headless</name>
     <message>
         <source>%1: cannot be written</source>

@@ -8,7 +8,6 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThread>
 
 namespace {
 struct Run {
@@ -17,13 +16,11 @@ struct Run {
     QByteArray err;
 };
 
-Run ascent(const QStringList& arguments, const QList<QPair<QString, QString>>& extraEnvironment = {})
+Run ascent(const QStringList& arguments)
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    for (const auto& [name, value] : extraEnvironment)
-        env.insert(name, value);
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir::tempPath() + QStringLiteral("/ascent-test-config"));
     p.setProcessEnvironment(env);
@@ -60,8 +57,7 @@ private Q_SLOTS:
     void exportCharts();
     void exportAllExamples();
     void exportChosenCharts();
-    void exportSharedAmongProcesses();
-    void exportShareFails();
+    void exportOfABatchFails();
 
 private:
     QTemporaryDir m_dir;
@@ -271,54 +267,18 @@ void TestCommandLine::exportAllExamples()
     QVERIFY(!QFile::exists(QDir(out).filePath("4.1/flow-regime.csv")));
 }
 
-// The batch of --example all is drawn by a process per core (forked copies); the files are those one
-// process writes, pixel for pixel, and so is the report on stdout.
-void TestCommandLine::exportSharedAmongProcesses()
+// One example of the batch that cannot be written (its folder is a file) fails the export with one line
+// that names it, and nothing on stdout.
+void TestCommandLine::exportOfABatchFails()
 {
-    const QString shared = m_dir.filePath("shared"), alone = m_dir.filePath("alone");
-    const QStringList common{"--example", "all", "--size", "600x400", "--report", "json"};
-    const Run a = ascent(QStringList(common) << "--export-charts" << shared, {{"ASCENT_DEBUG", "1"}});
-    const Run b =
-        ascent(QStringList(common) << "--export-charts" << alone, {{"ASCENT_EXPORT_PROCESSES", "1"}});
-    QCOMPARE(a.exitCode, 0);
-    QCOMPARE(b.exitCode, 0);
-    QCOMPARE(a.out, b.out);
-    if (QThread::idealThreadCount() >= 2)
-        QVERIFY2(a.err.contains("export shared among 2 processes"), a.err.constData());
-    int pictures = 0;
-    for (const char* id : {"4.1", "4.2", "4.3"}) {
-        const QDir s(QDir(shared).filePath(QString::fromLatin1(id))),
-            o(QDir(alone).filePath(QString::fromLatin1(id)));
-        QCOMPARE(s.entryList(QDir::Files), o.entryList(QDir::Files));
-        for (const QString& name : o.entryList(QDir::Files)) {
-            if (name.endsWith(u".png")) {
-                const QImage left(s.filePath(name)), right(o.filePath(name));
-                QVERIFY2(!left.isNull() && left == right, qPrintable(name));
-                ++pictures;
-            } else {
-                QFile l(s.filePath(name)), r(o.filePath(name));
-                QVERIFY(l.open(QIODevice::ReadOnly) && r.open(QIODevice::ReadOnly));
-                QCOMPARE(l.readAll(), r.readAll());
-            }
-        }
-    }
-    QCOMPARE(pictures, 16);
-}
-
-// A share that fails (here: 4.3's folder is a file) fails the export with one line, as one process does.
-void TestCommandLine::exportShareFails()
-{
-    for (const char* processes : {"2", "1"}) {
-        const QString out = m_dir.filePath(QStringLiteral("failing-%1").arg(processes));
-        QVERIFY(QDir().mkpath(out));
-        writeFile(m_dir, QStringLiteral("failing-%1/4.3").arg(processes), "not a folder");
-        const Run r =
-            ascent({"--example", "all", "--export-charts", out}, {{"ASCENT_EXPORT_PROCESSES", processes}});
-        QCOMPARE(r.exitCode, 2);
-        QCOMPARE(r.err.count('\n'), 1);
-        QVERIFY2(r.err.contains("4.3") && r.err.contains("not a folder"), r.err.constData());
-        QVERIFY(r.out.isEmpty());
-    }
+    const QString out = m_dir.filePath(QStringLiteral("failing"));
+    QVERIFY(QDir().mkpath(out));
+    writeFile(m_dir, QStringLiteral("failing/4.3"), "not a folder");
+    const Run r = ascent({"--example", "all", "--export-charts", out, "--report", "json"});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.contains("4.3") && r.err.contains("not a folder"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

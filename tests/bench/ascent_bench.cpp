@@ -13,6 +13,7 @@
 #include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
+#include <ascent/ui/process_memory.hpp>
 #include <ascent/ui/scenario_document.hpp>
 
 #include <QApplication>
@@ -226,6 +227,7 @@ void trajectory(int iterations)
 
 int main(int argc, char** argv)
 {
+    ascent::ui::reserveHugePageHeap();        // as the application does
     QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
     QApplication app(argc, argv);
     if (!qEnvironmentVariableIsSet("ASCENT_BENCH_PLAIN_STYLE"))

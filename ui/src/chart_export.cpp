@@ -208,12 +208,6 @@ bool exported(ChartKind kind, const model::Solution& solution, const ExportOptio
     return options.charts.isEmpty() ? chartApplies(kind, solution) : named;
 }
 
-void ChartBatch::drawOnly(std::function<bool(std::size_t)> mine, bool writesReports)
-{
-    m_mine = std::move(mine);
-    m_writesReports = writesReports;
-}
-
 bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
                      const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
@@ -228,7 +222,7 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
     thread_local std::vector<QImage> ring;
     ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
     for (ChartKind kind : allChartKinds()) {
-        if (!exported(kind, input.solution, options) || (m_mine && !m_mine(m_seen++)))
+        if (!exported(kind, input.solution, options))
             continue;
         const auto chart = makeChart(kind);
         for (const SolutionChart* from : viewSettingsFrom)
@@ -254,8 +248,6 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
             return e;
         }));
     }
-    if (!m_writesReports)
-        return true;
     return saveBytes(folder.filePath(QStringLiteral("report.json")),
                      QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented), &m_error) &&
            saveBytes(folder.filePath(QStringLiteral("report.txt")), Report::text(input).toUtf8(), &m_error);

@@ -10,7 +10,6 @@
 #include <QThreadPool>
 
 #include <deque>
-#include <functional>
 
 #include <vector>
 
@@ -66,19 +65,12 @@ public:
              const std::vector<const SolutionChart*>& viewSettingsFrom = {});
     /// Waits for every file; false with the first translated reason when something was not written.
     bool finish(QString* error);
-    /// Draws only the charts whose index in the batch (0, 1, … over every add(), counting the charts that
-    /// are exported) `mine` accepts, and the reports only if `writesReports`: one process's share of a
-    /// batch that several processes export together.
-    void drawOnly(std::function<bool(std::size_t index)> mine, bool writesReports);
 
 private:
     void finishOne();
     QThreadPool m_encoders;
     std::deque<QFuture<QString>> m_writing;
     std::size_t m_drawn = 0;
-    std::size_t m_seen = 0;
-    std::function<bool(std::size_t)> m_mine;
-    bool m_writesReports = true;
     QString m_error;
 };
 
