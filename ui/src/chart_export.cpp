@@ -187,6 +187,10 @@ ChartBatch::ChartBatch()
     // batch's own while the next one is drawn. Not the global pool: Qt's raster engine hands large
     // translucent fills to it and waits, and the drawing would wait behind a whole PNG.
     m_encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
+    // The images are reused from chart to chart: one for each encoder and the one drawn next, which is
+    // never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see large_buffer.hpp),
+    // so the batch keeps no more of it than that.
+    m_ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
 }
 
 ChartBatch::~ChartBatch()
@@ -216,11 +220,6 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
     if (!prepareOutputFolder(dir, &m_error))
         return false;
     const QDir folder(dir);
-    // The images are reused from chart to chart (and batch to batch): one for each encoder and the one
-    // drawn next, which is never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see
-    // large_buffer.hpp), so the batch keeps no more of it than that.
-    thread_local std::vector<QImage> ring;
-    ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
     for (ChartKind kind : allChartKinds()) {
         if (!exported(kind, input.solution, options))
             continue;
@@ -235,11 +234,12 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
                 return false;
             continue;
         }
-        while (m_writing.size() >= ring.size() - 1)
+        // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
+        while (m_writing.size() >= m_ring.size())
             finishOne();
         if (!m_error.isEmpty())
             return false;
-        QImage& image = ring[m_drawn++ % ring.size()];
+        QImage& image = m_ring[m_drawn++ % m_ring.size()];
         renderChart(*chart, options.size, image);
         const QImage* source = &image; // untouched here until its future is finished
         m_writing.push_back(QtConcurrent::run(&m_encoders, [source, path] {

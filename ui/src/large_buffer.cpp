@@ -29,26 +29,6 @@ void freeLarge(void* memory)
     std::free(memory);
 }
 
-LargeBuffer::~LargeBuffer()
-{
-    freeLarge(m_data);
-}
-
-bool LargeBuffer::resize(std::size_t size)
-{
-    if (size > m_capacity) {
-        freeLarge(m_data);
-        m_data = static_cast<unsigned char*>(allocateLarge(size));
-        m_capacity = m_data ? size : 0;
-        if (!m_data) {
-            m_size = 0;
-            return false;
-        }
-    }
-    m_size = size;
-    return true;
-}
-
 QImage largeImage(QSize size, QImage::Format format)
 {
     const int depth = QImage::toPixelFormat(format).bitsPerPixel();

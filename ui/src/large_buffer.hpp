@@ -2,7 +2,7 @@
 // Memory for the images and buffers of the chart export, in transparent huge pages where the system offers
 // them (Linux with transparent_hugepage set to "madvise" or "always").
 //
-// Why: the export draws into and encodes several 4 MB images; the first touch of fresh memory costs a page
+// Why: the export draws into and encodes 4 MB images; the first touch of fresh memory costs a page
 // fault per 4 KiB page, and on the virtual machines this was measured on, that was 10 ms per image (about
 // 10 µs a fault), more than drawing the chart. With 2 MiB pages the same image takes two faults.
 #include <QImage>
@@ -10,24 +10,6 @@
 #include <cstddef>
 
 namespace ascent::ui {
-
-/// A growable byte buffer that never initialises its contents; memory from allocateLarge().
-class LargeBuffer {
-public:
-    LargeBuffer() = default;
-    LargeBuffer(const LargeBuffer&) = delete;
-    LargeBuffer& operator=(const LargeBuffer&) = delete;
-    ~LargeBuffer();
-    /// Makes room for `size` bytes, keeping nothing of the old contents; false when memory runs out.
-    bool resize(std::size_t size);
-    unsigned char* data() { return m_data; }
-    std::size_t size() const { return m_size; }
-
-private:
-    unsigned char* m_data = nullptr;
-    std::size_t m_size = 0;
-    std::size_t m_capacity = 0;
-};
 
 /// At least `size` bytes aligned to 2 MiB and advised as huge pages (plain aligned memory elsewhere);
 /// release with freeLarge(). Null when memory runs out.

@@ -70,6 +70,7 @@ private:
     void finishOne();
     QThreadPool m_encoders;
     std::deque<QFuture<QString>> m_writing;
+    std::vector<QImage> m_ring;
     std::size_t m_drawn = 0;
     QString m_error;
 };
