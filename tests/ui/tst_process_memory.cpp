@@ -40,21 +40,18 @@ class TestProcessMemory : public QObject {
 private Q_SLOTS:
     void heapInHugePages()
     {
-        ascent::ui::reserveHugePageHeap();
+        const bool advised = ascent::ui::reserveHugePageHeap();
         // An allocation of the size of a chart's data, touched as the charts touch theirs.
         constexpr std::size_t size = std::size_t(8) << 20;
         std::unique_ptr<char, decltype(&std::free)> block(static_cast<char*>(std::malloc(size)), &std::free);
         QVERIFY(block);
         std::memset(block.get(), 1, size);
+        if (!advised)
+            QSKIP("no glibc heap to advise here (another system, or the address sanitizer's allocator)");
         QFile mode(QStringLiteral("/sys/kernel/mm/transparent_hugepage/enabled"));
-        const bool offered = mode.open(QIODevice::ReadOnly) && !mode.readAll().contains("[never]");
-#if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-        if (offered)
-            QVERIFY2(hugeKibibytesAround(block.get() + size / 2) >= 2048,
-                     "the heap block is not in huge pages");
-#endif
-        if (!offered)
+        if (!mode.open(QIODevice::ReadOnly) || mode.readAll().contains("[never]"))
             QSKIP("this kernel gives no transparent huge pages");
+        QVERIFY2(hugeKibibytesAround(block.get() + size / 2) >= 2048, "the heap block is not in huge pages");
     }
 };
 

@@ -16,7 +16,7 @@
 
 namespace ascent::ui {
 
-void reserveHugePageHeap()
+bool reserveHugePageHeap()
 {
 #ifdef ASCENT_HUGE_HEAP
     constexpr std::size_t reserve = std::size_t(24) << 20;
@@ -24,16 +24,18 @@ void reserveHugePageHeap()
     // Blocks up to 32 MiB (glibc's largest threshold) come from the heap rather than a fresh mapping each,
     // and a free heap top is kept rather than given back, so the advised memory is what gets reused.
     if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 128 << 20))
-        return;
+        return false;
     void* block = std::malloc(reserve);
     if (!block)
-        return;
+        return false;
     const auto at = reinterpret_cast<std::uintptr_t>(block);
     const std::uintptr_t from = (at + hugePage - 1) & ~(hugePage - 1);
     const std::uintptr_t to = (at + reserve) & ~(hugePage - 1);
-    if (to > from)
-        madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+    const bool advised = to > from && madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) == 0;
     std::free(block);
+    return advised;
+#else
+    return false;
 #endif
 }
 

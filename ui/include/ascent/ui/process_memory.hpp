@@ -9,7 +9,8 @@ namespace ascent::ui {
 
 /// Grows the heap once by a block advised as huge pages and keeps it for later allocations (large blocks
 /// too). Call first thing in main(). Does nothing off Linux and glibc, under the address sanitizer (it has
-/// its own allocator), or where the kernel gives no huge pages (the advice is then ignored).
-void reserveHugePageHeap();
+/// its own allocator), or where the kernel gives no huge pages (the advice is then ignored). True where the
+/// heap was advised.
+bool reserveHugePageHeap();
 
 } // namespace ascent::ui
