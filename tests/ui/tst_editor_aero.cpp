@@ -269,7 +269,7 @@ private Q_SLOTS:
         auto apogeeRow = [&] {
             for (int row = 0; row < table->rowCount(); ++row)
                 if (table->verticalHeaderItem(row)->text().contains(QStringLiteral("h_max")))
-                    return table->verticalHeaderItem(row)->text();
+                    return table->verticalHeaderItem(row)->text().simplified(); // read across its lines
             return QString();
         };
         QVERIFY2(apogeeRow().contains(QStringLiteral("(4.110)")), qPrintable(apogeeRow()));

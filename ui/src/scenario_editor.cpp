@@ -294,6 +294,14 @@ QString wrapped(const QString& text, const QFontMetrics& metrics, int room)
     return lines.join(u'\n');
 }
 
+/// A row name of the derived numbers on lines of about 28 characters: the longest ran to 300 px, and the
+/// table scrolled sideways in an editor a third of the window wide.
+QString derivedRowName(const QTableWidget* table, const QString& text)
+{
+    const QFontMetrics metrics = table->verticalHeader()->fontMetrics();
+    return wrapped(text, metrics, 28 * metrics.averageCharWidth());
+}
+
 /// What a column needs: at least its cells' minimum and its header's longest word, at best its header on
 /// one line.
 struct ColumnNeed {
@@ -1334,10 +1342,13 @@ void ScenarioEditor::updateDerived()
     // flight's, integrated from (4.55, 4.56); the row says which.
     const bool numerical = shown && shown->primaryModel == model::FlightModel::Numerical;
     if (QTableWidgetItem* apogee = m_derivedTable->verticalHeaderItem(ApogeeRow)) {
-        const QString name = numerical ? tr("apogee h_max (m), numerical flight (4.55, 4.56)")
-                                       : tr("apogee h_max (m), (4.110)");
-        if (apogee->text() != name)
+        const QString name =
+            derivedRowName(m_derivedTable, numerical ? tr("apogee h_max (m), numerical flight (4.55, 4.56)")
+                                                     : tr("apogee h_max (m), (4.110)"));
+        if (apogee->text() != name) {
             apogee->setText(name);
+            m_derivedTable->setProperty("ascentSized", QVariant()); // its row may take another line
+        }
     }
     const int columns = 1 + (shown ? int(shown->stages.size()) : 0);
     m_derivedTable->setColumnCount(columns);
@@ -1896,7 +1907,7 @@ void ScenarioEditor::retranslateUi()
     };
     QStringList derivedNames;
     for (const auto& [row, name] : rows)
-        derivedNames << name;
+        derivedNames << derivedRowName(m_derivedTable, name);
     m_derivedTable->setVerticalHeaderLabels(derivedNames);
 
     for (int row = 0; row < int(m_rows.size()); ++row)
