@@ -19,6 +19,8 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTabBar>
@@ -63,6 +65,7 @@ private Q_SLOTS:
     void example43ShowsOptimum();
     void openingLeavesNoEmptyChartOnShow();
     void everyTabInSight();
+    void editorNeverScrollsSideways();
     void czechNumberInput();
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
@@ -182,6 +185,28 @@ void TestMainWindow::everyTabInSight()
                                                                             .arg(bar->width())));
         for (std::size_t k = 0; k < m_window->charts().size(); ++k)
             QCOMPARE(m_window->tabs()->tabToolTip(int(k)), ui::chartTitle(m_window->charts()[k]->kind()));
+    }
+    ui::Language::apply(QStringLiteral("en"));
+}
+
+// Made as small as it goes, in both languages and with Example 4.2's two stages, the window still shows the
+// whole width of the editor's form: it scrolls up and down only.
+void TestMainWindow::editorNeverScrollsSideways()
+{
+    m_window->action("example42")->trigger();
+    for (const char* language : {"en", "cs"}) {
+        ui::Language::apply(QString::fromLatin1(language));
+        QCoreApplication::processEvents();
+        m_window->resize(1, 1); // the window's minimum
+        QCoreApplication::processEvents();
+        const auto* form = m_window->editor()->findChild<QScrollArea*>();
+        QVERIFY(form && form->widget());
+        const QByteArray what = QByteArray(language) + ": form " +
+                                QByteArray::number(form->widget()->width()) + " px in " +
+                                QByteArray::number(form->viewport()->width()) + " px";
+        QVERIFY2(!form->horizontalScrollBar()->isVisible(), what.constData());
+        QVERIFY2(form->widget()->width() <= form->viewport()->width(), what.constData());
+        QVERIFY2(m_window->width() < 1000, what.constData()); // still a small window
     }
     ui::Language::apply(QStringLiteral("en"));
 }

@@ -50,8 +50,7 @@ MainWindow::MainWindow(QWidget* parent)
 {
     setObjectName(QStringLiteral("MainWindow"));
     setAcceptDrops(true);
-    m_editor = new ScenarioEditor(m_document); // scrolls itself
-    m_editor->setMinimumWidth(380);
+    m_editor = new ScenarioEditor(m_document); // scrolls itself, up and down; as wide as its form needs
     m_tabs = new QTabWidget;
     m_tabs->setDocumentMode(true);
     for (ChartKind kind : allChartKinds()) {

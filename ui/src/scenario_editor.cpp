@@ -438,6 +438,14 @@ void ScenarioEditor::connectTopField(QLineEdit* edit, const QString& field)
     connect(edit, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
 }
 
+QSize ScenarioEditor::minimumSizeHint() const
+{
+    const QWidget* content = m_scroll->widget();
+    const int width = content->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
+                      2 * m_scroll->frameWidth();
+    return {width, QWidget::minimumSizeHint().height()};
+}
+
 void ScenarioEditor::buildUi()
 {
     auto* outer = new QVBoxLayout(this);

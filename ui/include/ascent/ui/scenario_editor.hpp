@@ -76,6 +76,10 @@ public Q_SLOTS:
     /// Sets every text of the editor in the current language and number format.
     void retranslateUi();
 
+    /// As wide as the form needs, so that it scrolls up and down but never sideways: the window's minimum
+    /// width follows from it.
+    QSize minimumSizeHint() const override;
+
 Q_SIGNALS:
     /// The first message about the input, for the status bar; empty when all is valid.
     void statusMessage(const QString& message);
