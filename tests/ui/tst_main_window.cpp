@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -66,6 +67,7 @@ private Q_SLOTS:
     void openingLeavesNoEmptyChartOnShow();
     void everyTabInSight();
     void editorNeverScrollsSideways();
+    void firstStartFitsTheScreen();
     void czechNumberInput();
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
@@ -209,6 +211,27 @@ void TestMainWindow::editorNeverScrollsSideways()
         QVERIFY2(m_window->width() < 1000, what.constData()); // still a small window
     }
     ui::Language::apply(QStringLiteral("en"));
+}
+
+// Without a saved geometry the window opens at 1400 × 900 or what the screen has room for: the offscreen
+// screen is 800 × 600, like a small projector.
+void TestMainWindow::firstStartFitsTheScreen()
+{
+    m_window.reset();
+    QSettings().clear();
+    ui::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QSize room = window.screen()->availableGeometry().size();
+    QVERIFY(room.width() < 1400 && room.height() < 900); // else this checks nothing
+    QVERIFY2(window.width() <= std::max(room.width(), window.minimumSizeHint().width()) &&
+                 window.height() <= std::max(room.height(), window.minimumSizeHint().height()),
+             qPrintable(QStringLiteral("%1 x %2 on %3 x %4")
+                            .arg(window.width())
+                            .arg(window.height())
+                            .arg(room.width())
+                            .arg(room.height())));
+    QVERIFY(window.width() >= window.minimumSizeHint().width());
 }
 
 void TestMainWindow::czechNumberInput()
