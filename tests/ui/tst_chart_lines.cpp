@@ -9,6 +9,7 @@
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include <QLegend>
 #include <QLineSeries>
 #include <QtTest>
 
@@ -107,6 +108,17 @@ private Q_SLOTS:
                 if (!zoomed && c.samples >= 1000 && line->pen().style() == Qt::SolidLine)
                     QVERIFY2(c.drawn * 3 < c.samples, qPrintable(what));
             }
+        }
+    }
+
+    // In a narrow chart the legend elides its names; every chart shows them whole as tooltips.
+    void legendNamesAsTooltips()
+    {
+        const model::Solution solution = model::solve(model::textbookExample("4.2")->scenario);
+        for (ui::ChartKind kind : ui::allChartKinds()) {
+            auto chart = ui::makeChart(kind);
+            chart->setSolution(solution);
+            QVERIFY2(chart->chart()->legend()->showToolTips(), qPrintable(ui::chartFileName(kind)));
         }
     }
 
