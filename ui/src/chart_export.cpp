@@ -2,7 +2,6 @@
 
 #include "ascent/ui/atomic_file.hpp"
 
-#include "large_buffer.hpp"
 #include "png_encoder.hpp"
 #include <ascent/model/aerodynamics.hpp>
 
@@ -130,9 +129,7 @@ void renderChart(SolutionChart& chart, QSize size, QImage& image)
     layOut(chart, size);
     // Opaque: the PNG is RGB, a quarter smaller to encode than RGBA.
     if (image.size() != size || image.format() != QImage::Format_RGB32)
-        image = largeImage(size, QImage::Format_RGB32);
-    if (image.isNull())
-        image = QImage(size, QImage::Format_RGB32); // out of large memory: fails below like any image
+        image = QImage(size, QImage::Format_RGB32);
     image.fill(Qt::white);
     {
         QPainter painter(&image);
@@ -181,6 +178,17 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
     return false;
 }
 
+namespace {
+
+/// Whether an export with these options writes the chart: the ones named, or else the ones that apply.
+bool exported(ChartKind kind, const model::Solution& solution, const ExportOptions& options)
+{
+    return options.charts.isEmpty() ? chartApplies(kind, solution)
+                                    : options.charts.contains(chartFileName(kind));
+}
+
+} // namespace
+
 ChartBatch::ChartBatch()
 {
     // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
@@ -188,7 +196,7 @@ ChartBatch::ChartBatch()
     // translucent fills to it and waits, and the drawing would wait behind a whole PNG.
     m_encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
     // The images are reused from chart to chart: one for each encoder and the one drawn next, which is
-    // never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see large_buffer.hpp),
+    // never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see process_memory.hpp),
     // so the batch keeps no more of it than that.
     m_ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
 }
@@ -204,12 +212,6 @@ void ChartBatch::finishOne()
     m_writing.pop_front();
     if (m_error.isEmpty())
         m_error = e;
-}
-
-bool exported(ChartKind kind, const model::Solution& solution, const ExportOptions& options)
-{
-    const bool named = options.charts.contains(chartFileName(kind));
-    return options.charts.isEmpty() ? chartApplies(kind, solution) : named;
 }
 
 bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,

@@ -14,19 +14,19 @@ namespace ascent::ui {
 
 namespace {
 
-void appendBigEndian(QByteArray& out, std::uint32_t value)
-{
-    const std::array<char, 4> bytes{static_cast<char>(value >> 24), static_cast<char>(value >> 16),
-                                    static_cast<char>(value >> 8), static_cast<char>(value)};
-    out.append(bytes.data(), 4);
-}
-
 void writeBigEndian(char* at, std::uint32_t value)
 {
     at[0] = static_cast<char>(value >> 24);
     at[1] = static_cast<char>(value >> 16);
     at[2] = static_cast<char>(value >> 8);
     at[3] = static_cast<char>(value);
+}
+
+void appendBigEndian(QByteArray& out, std::uint32_t value)
+{
+    std::array<char, 4> bytes;
+    writeBigEndian(bytes.data(), value);
+    out.append(bytes.data(), 4);
 }
 
 /// CRC-32 of the PNG specification (section 5.5): the reflected IEEE polynomial of gzip.
@@ -146,8 +146,8 @@ QByteArray encodeChartPng(const QImage& image)
 
     QByteArray out;
     out.append("\x89PNG\r\n\x1a\n", 8);
-    QByteArray
-        header; // IHDR: width, height, bit depth 8, RGB or RGBA, deflate, per-row filters, no interlace
+    // IHDR: width, height, bit depth 8, RGB or RGBA, deflate, per-row filters, no interlace.
+    QByteArray header;
     appendBigEndian(header, static_cast<std::uint32_t>(source.width()));
     appendBigEndian(header, static_cast<std::uint32_t>(source.height()));
     const char rest[] = {8, char(alpha ? 6 : 2), 0, 0, 0};

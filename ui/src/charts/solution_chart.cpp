@@ -134,8 +134,6 @@ void SolutionChart::setSolution(const model::Solution& solution)
 {
     const bool wasStale = m_stale;
     m_stale = !solution.ok();
-    // A legend too long for its row (nine entries on a 1024 × 768 screen) elides its names: whole on hover.
-    chart()->legend()->setShowToolTips(true);
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
     if (!m_stale) {
@@ -161,6 +159,8 @@ void SolutionChart::applyPalette()
     c->setBackgroundPen(Qt::NoPen);
     c->setTitleBrush(text);
     c->legend()->setLabelColor(text);
+    // A legend too long for its row (nine entries on a 1024 × 768 screen) elides its names: whole on hover.
+    c->legend()->setShowToolTips(true);
     for (QAbstractAxis* axis : c->axes()) {
         axis->setTitleBrush(text);
         axis->setGridLineColor(grid);

@@ -10,7 +10,6 @@
 #include <QThreadPool>
 
 #include <deque>
-
 #include <vector>
 
 namespace ascent::ui {
@@ -46,9 +45,6 @@ bool chartApplies(ChartKind kind, const model::Solution& solution);
 
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
-
-/// Whether an export with these options writes the chart: the ones named, or else the ones that apply.
-bool exported(ChartKind kind, const model::Solution& solution, const ExportOptions& options);
 
 /// Exports of several scenarios, one after another, whose PNG files are encoded and written by a thread pool
 /// while the next chart is drawn, across scenarios (the headless --example all is one batch).

@@ -61,7 +61,8 @@ public:
     /// Resets zoom and pan to show all data.
     virtual void resetZoom();
     /// Colours the background, titles, axes and legend from the widget's palette, so that the chart follows
-    /// the system's light or dark theme. The series keep their own colours.
+    /// the system's light or dark theme. The series keep their own colours. The legend shows names it elides
+    /// as tooltips.
     void applyPalette();
     /// Takes over what a person set in another chart of the same kind beyond the solution (the polar
     /// parameters of the aerodynamics chart), so that an exported copy shows what the window shows.
