@@ -47,9 +47,7 @@ bool usable(const QString& text, double& value)
 AerodynamicsChart::AerodynamicsChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_dragAxis = new QValueAxis;
     m_liftAxis = new QValueAxis;
     m_ratioAxis = new QValueAxis;

@@ -101,11 +101,8 @@ void attachTooltip(QXYSeries* series, std::function<QString(QPointF)> describe)
                      });
 }
 
-TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view)
+TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* c)
 {
-    auto* c = new QChart;
-    view->setChart(c);
-    c->setLocalizeNumbers(true);
     TimeVelocityAltitudeAxes axes{new QValueAxis, new QValueAxis, new QValueAxis};
     axes.altitude->setGridLineVisible(false);
     c->addAxis(axes.time, Qt::AlignBottom);

@@ -42,14 +42,14 @@ private:
 /// Shows `describe(point)` as a tooltip while the pointer is over the series.
 void attachTooltip(QXYSeries* series, std::function<QString(QPointF)> describe);
 
-/// The three axes of a chart over time with velocity on the left and altitude on the right: a new QChart
-/// set on the view, numbers in the chart's locale, the altitude axis without its own grid.
+/// The three axes of a chart over time with velocity on the left and altitude on the right, added to the
+/// chart; the altitude axis without its own grid.
 struct TimeVelocityAltitudeAxes {
     QValueAxis* time;
     QValueAxis* velocity;
     QValueAxis* altitude;
 };
-TimeVelocityAltitudeAxes makeTimeVelocityAltitudeChart(QChartView* view);
+TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* chart);
 
 /// Nice bounds for an axis covering [lo, hi] with a margin.
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);

@@ -23,9 +23,7 @@ const QColor liftColor(0x1f, 0x5f, 0xbf);
 FlightConditionsChart::FlightConditionsChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_timeAxis = new QValueAxis;
     m_pressureAxis = new QValueAxis;
     m_machAxis = new QValueAxis;

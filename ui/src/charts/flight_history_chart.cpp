@@ -28,7 +28,7 @@ bool differ(double a, double b)
 FlightHistoryChart::FlightHistoryChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    const TimeVelocityAltitudeAxes axes = makeTimeVelocityAltitudeChart(this);
+    const TimeVelocityAltitudeAxes axes = addTimeVelocityAltitudeAxes(chart());
     QChart* c = chart();
     m_timeAxis = axes.time;
     m_velocityAxis = axes.velocity;

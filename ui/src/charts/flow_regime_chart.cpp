@@ -105,9 +105,7 @@ void appendBands(Strip strip, const std::vector<double>& time, const StripSample
 FlowRegimeChart::FlowRegimeChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_timeAxis = new QValueAxis;
     m_stripAxis = new QCategoryAxis;
     m_stripAxis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionCenter);

@@ -48,9 +48,7 @@ void fill(QBarSet* set, const std::optional<Bars>& bars)
 LossesChart::LossesChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_series = new QHorizontalBarSeries;
     m_numerical = new QBarSet(QString());
     m_closedForm = new QBarSet(QString());

@@ -14,9 +14,7 @@ using namespace ascent::model;
 MassBudgetChart::MassBudgetChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_series = new QStackedBarSeries;
     m_empty = new QBarSet(QString());
     m_propellant = new QBarSet(QString());

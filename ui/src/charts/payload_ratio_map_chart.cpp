@@ -46,9 +46,7 @@ QList<QPointF> sampleCurve(double eps, double maxLambda, int samples)
 PayloadRatioMapChart::PayloadRatioMapChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_lambdaAxis = new QValueAxis;
     m_ratioAxis = new QValueAxis;
     c->addAxis(m_lambdaAxis, Qt::AlignBottom);

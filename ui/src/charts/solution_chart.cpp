@@ -116,8 +116,22 @@ QString chartTabTitle(ChartKind kind)
     return {};
 }
 
+namespace {
+
+/// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
+/// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
+/// away; that was a tenth of the time of a chart export.
+QChart* newChart()
+{
+    auto* c = new QChart;
+    c->setLocalizeNumbers(true);
+    return c;
+}
+
+} // namespace
+
 SolutionChart::SolutionChart(QWidget* parent)
-    : QChartView(parent)
+    : QChartView(newChart(), parent)
 {
     setRenderHint(QPainter::Antialiasing);
     setRubberBand(QChartView::RectangleRubberBand);

@@ -16,9 +16,7 @@ using namespace ascent::model;
 StagingChart::StagingChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_massAxis = new QValueAxis;
     m_velocityAxis = new QValueAxis;
     c->addAxis(m_massAxis, Qt::AlignBottom);

@@ -33,9 +33,7 @@ bool isVerticalFlight(const NumericalFlight& f)
 TrajectoryChart::TrajectoryChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    auto* c = new QChart;
-    setChart(c);
-    c->setLocalizeNumbers(true);
+    QChart* c = chart();
     m_xAxis = new QValueAxis;
     m_altitudeAxis = new QValueAxis;
     c->addAxis(m_xAxis, Qt::AlignBottom);

@@ -22,7 +22,7 @@ const QColor altitudeColors[] = {QColor(0xc8, 0x37, 0x1e), QColor(0xe8, 0x8a, 0x
 VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     : SolutionChart(parent)
 {
-    const TimeVelocityAltitudeAxes axes = makeTimeVelocityAltitudeChart(this);
+    const TimeVelocityAltitudeAxes axes = addTimeVelocityAltitudeAxes(chart());
     QChart* c = chart();
     m_timeAxis = axes.time;
     m_velocityAxis = axes.velocity;
