@@ -71,6 +71,7 @@ private Q_SLOTS:
     void czechNumberInput();
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
+    void figure411CurvesReachEveryDesignPoint();
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
@@ -278,6 +279,39 @@ void TestMainWindow::figure411FamilyIsEditable()
     QCOMPARE(ui::sampledPoints(map->familySeries().back()).back().x(), 0.8);
     ASCENT_COMPARE_NEAR(ui::sampledPoints(map->familySeries().front()).back().y(), std::log(1.8 / 0.85),
                         1e-12);
+}
+
+void TestMainWindow::figure411CurvesReachEveryDesignPoint()
+{
+    // Example 4.3's first stage has λ = 0.5385, beyond the family's 0…0.5: the λ axis grows past it, and the
+    // curves run to the axis's end, so the ε = 0.2 curve passes through the point.
+    m_window->action("example43")->trigger();
+    auto* map = qobject_cast<ui::PayloadRatioMapChart*>(m_window->charts().at(1));
+    QVERIFY(map);
+    m_window->tabs()->setCurrentWidget(map);
+    QCoreApplication::processEvents();
+    auto* lambdaAxis = qobject_cast<QValueAxis*>(map->chart()->axes(Qt::Horizontal).value(0));
+    QVERIFY(lambdaAxis);
+    const QList<QPointF> design = ui::sampledPoints(map->designPoints());
+    QCOMPARE(design.size(), 2);
+    const double firstLambda = 3500.0 / 6500.0; // the upper stack over m_1 = m_E + m_P of the first stage
+    ASCENT_COMPARE_NEAR(design[0].x(), firstLambda, 1e-3);
+    QVERIFY(lambdaAxis->max() > firstLambda);
+    const auto& family = map->familySeries();
+    const auto twenty = std::find_if(family.begin(), family.end(), [&](const QLineSeries* s) {
+        return s->name().contains(QStringLiteral("0.200")) || s->name().contains(QStringLiteral("0,200"));
+    });
+    QVERIFY(twenty != family.end());
+    for (const QLineSeries* curve : family)
+        QCOMPARE(ui::sampledPoints(curve).back().x(), lambdaAxis->max());
+    // The curve's own samples, read between the two around the point, give the point's height.
+    const QList<QPointF> samples = ui::sampledPoints(*twenty);
+    const auto after = std::find_if(samples.begin(), samples.end(),
+                                    [&](const QPointF& q) { return q.x() >= design[0].x(); });
+    QVERIFY(after != samples.begin() && after != samples.end());
+    const QPointF a = *(after - 1), b = *after;
+    const double onCurve = a.y() + (b.y() - a.y()) * (design[0].x() - a.x()) / (b.x() - a.x());
+    ASCENT_COMPARE_NEAR(onCurve, design[0].y(), 1e-5);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -91,6 +91,7 @@ void PayloadRatioMapChart::rebuildFamily()
         s->attachAxis(m_lambdaAxis);
         s->attachAxis(m_ratioAxis);
         setPoints(s, sampleCurve(m_family[k], m_maxPayloadRatio, m_samples));
+        m_familyEnd = m_maxPayloadRatio;
         const double eps = m_family[k];
         attachTooltip(s, [eps](QPointF p) {
             return SolutionChart::tr("ε = %1, λ = %2: V_f / I_sp = %3")
@@ -119,15 +120,26 @@ void PayloadRatioMapChart::redraw()
     m_annotations->clear();
     QList<QPointF> points;
     double maxLambda = m_maxPayloadRatio, maxY = 0.0;
+    for (const StageResult& st : s.stages) {
+        const MassRatios& r = st.ratios;
+        points.append({r.payloadRatio, finalVelocityPerIsp(r.payloadRatio, r.structuralRatio)});
+        maxLambda = std::max(maxLambda, std::min(r.payloadRatio * 1.1, 100.0));
+        maxY = std::max(maxY, points.back().y());
+    }
+    // The curves run to the end of the λ axis, which a design point beyond the family's range extends: a
+    // point at λ = 0.54 sits on its ε curve, not beyond its end. Sampled again only when that end moves.
+    fitAxis(m_lambdaAxis, 0.0, maxLambda, true);
+    const double lambdaEnd = m_lambdaAxis->max();
+    if (lambdaEnd != m_familyEnd) {
+        for (std::size_t k = 0; k < m_curves.size(); ++k)
+            setPoints(m_curves[k], sampleCurve(m_family[k], lambdaEnd, m_samples));
+        m_familyEnd = lambdaEnd;
+    }
     for (const QLineSeries* c : m_curves)
         for (const QPointF& p : sampledPoints(c))
             maxY = std::max(maxY, std::min(p.y(), 6.0));
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const MassRatios& r = s.stages[i].ratios;
-        const QPointF point(r.payloadRatio, finalVelocityPerIsp(r.payloadRatio, r.structuralRatio));
-        points.append(point);
-        maxLambda = std::max(maxLambda, std::min(r.payloadRatio * 1.1, 100.0));
-        maxY = std::max(maxY, point.y());
         if (std::none_of(m_family.begin(), m_family.end(),
                          [&](double e) { return std::abs(e - r.structuralRatio) < 1e-9; })) {
             auto* curve = new QLineSeries;
@@ -139,8 +151,7 @@ void PayloadRatioMapChart::redraw()
             chart()->addSeries(curve);
             curve->attachAxis(m_lambdaAxis);
             curve->attachAxis(m_ratioAxis);
-            setPoints(curve, sampleCurve(r.structuralRatio, std::max(m_maxPayloadRatio, r.payloadRatio * 1.1),
-                                         m_samples));
+            setPoints(curve, sampleCurve(r.structuralRatio, lambdaEnd, m_samples));
             m_stageCurves.push_back(curve);
         }
     }
@@ -154,7 +165,6 @@ void PayloadRatioMapChart::redraw()
                                     formatNumber(st.ratios.structuralRatio, 3),
                                     formatNumber(st.idealVelocity, 1)));
     }
-    fitAxis(m_lambdaAxis, 0.0, maxLambda, true);
     fitAxis(m_ratioAxis, 0.0, maxY, true);
     m_annotations->reposition();
 }

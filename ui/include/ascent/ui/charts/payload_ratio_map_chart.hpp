@@ -36,7 +36,8 @@ private:
     model::Solution m_solution;
     std::vector<double> m_family{0.05, 0.1, 0.15, 0.2, 0.25, 0.3};
     double m_maxPayloadRatio = 0.5;
-    int m_samples = 1000; ///< per curve; drawn simplified (setPoints in chart_support.hpp)
+    double m_familyEnd = 0.0; ///< the λ the family's curves are sampled to: the end of the λ axis
+    int m_samples = 1000;     ///< per curve; drawn simplified (setPoints in chart_support.hpp)
     QValueAxis* m_lambdaAxis;
     QValueAxis* m_ratioAxis;
     std::vector<QLineSeries*> m_curves;
