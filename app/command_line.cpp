@@ -87,13 +87,13 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     }
     if (p.isSet(help)) {
         out.output = p.helpText();
-        out.job = Job{Job::Kind::Help};
+        out.job.emplace().kind = Job::Kind::Help;
         return out;
     }
     if (p.isSet(version)) {
         out.output =
             QCoreApplication::applicationName() + u' ' + QCoreApplication::applicationVersion() + u'\n';
-        out.job = Job{Job::Kind::Version};
+        out.job.emplace().kind = Job::Kind::Version;
         return out;
     }
     Job job;

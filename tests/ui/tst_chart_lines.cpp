@@ -9,12 +9,17 @@
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QLegend>
 #include <QLineSeries>
+#include <QRegularExpression>
+#include <QTextDocument>
 #include <QtTest>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 using namespace ascent;
 
@@ -109,6 +114,65 @@ private Q_SLOTS:
                     QVERIFY2(c.drawn * 3 < c.samples, qPrintable(what));
             }
         }
+    }
+
+    // The numbers along an axis keep at least half a line apart, in the narrowest chart the window allows
+    // (its minimum size) as at the export size, in English and in Czech (1 000,0: wider). Read from the
+    // label items Qt Charts draws, grouped by their axis.
+    void tickLabelsKeepApart_data() { drawnWithinHalfAPixel_data(); }
+    void tickLabelsKeepApart()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const model::Solution solution = model::solve(test::scenarioNamed(name));
+        QVERIFY(solution.ok());
+        const QRegularExpression number(QStringLiteral("^[−\\-]?[0-9][0-9 \u00a0.,]*$"));
+        for (const char* language : {"en", "cs"}) {
+            ui::Language::apply(QString::fromLatin1(language));
+            for (const QSize size : {QSize(1200, 800), QSize(320, 240)}) {
+                auto chart = ui::makeChart(ui::ChartKind(kind));
+                chart->setSolution(solution);
+                (void)ui::renderChart(*chart, size);
+                std::map<QGraphicsItem*, std::vector<QRectF>> axes; // the labels of each axis
+                for (QGraphicsItem* item : chart->scene()->items()) {
+                    auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+                    if (!text || !text->isVisible() ||
+                        !number.match(text->toPlainText().trimmed()).hasMatch())
+                        continue;
+                    if (dynamic_cast<QGraphicsObject*>(text->parentItem()))
+                        continue; // a value inside a bar, not a tick label
+
+                    const double margin = text->document()->documentMargin();
+                    axes[text->parentItem()].push_back(
+                        text->sceneBoundingRect().adjusted(margin, margin, -margin, -margin));
+                }
+                const double line = QFontMetricsF(chart->chart()->axes().value(0)->labelsFont()).height();
+                for (auto& entry : axes) {
+                    std::vector<QRectF>& labels = entry.second;
+                    if (labels.size() < 2)
+                        continue;
+                    const bool horizontal = std::all_of(labels.begin(), labels.end(), [&](const QRectF& r) {
+                        return std::abs(r.center().y() - labels.front().center().y()) < 1.0;
+                    });
+                    std::sort(labels.begin(), labels.end(), [&](const QRectF& a, const QRectF& b) {
+                        return horizontal ? a.left() < b.left() : a.top() < b.top();
+                    });
+                    for (std::size_t k = 1; k < labels.size(); ++k) {
+                        const double gap = horizontal ? labels[k].left() - labels[k - 1].right()
+                                                      : labels[k].top() - labels[k - 1].bottom();
+                        QVERIFY2(gap >= 0.5 * line,
+                                 qPrintable(QStringLiteral("%1 at %2 x %3, %5: %4 px between two labels")
+                                                .arg(QString::fromLatin1(language))
+                                                .arg(size.width())
+                                                .arg(size.height())
+                                                .arg(gap)
+                                                .arg(horizontal ? QStringLiteral("horizontal")
+                                                                : QStringLiteral("vertical"))));
+                    }
+                }
+            }
+        }
+        ui::Language::apply(QStringLiteral("en"));
     }
 
     // In a narrow chart the legend elides its names; every chart shows them whole as tooltips.

@@ -8,6 +8,7 @@
 #include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
+#include <QGraphicsLayout>
 #include <QImage>
 #include <QJsonDocument>
 #include <QPainter>
@@ -37,6 +38,9 @@ void layOut(SolutionChart& chart, QSize size)
     if (!chart.isVisible())
         chart.show();
     chart.chart()->resize(size);
+    // A narrow chart widens its tick steps once its plot area is known (spaceTicks): a second layout, now.
+    if (QGraphicsLayout* layout = chart.chart()->layout(); layout && !layout->isActivated())
+        layout->activate();
 }
 
 } // namespace

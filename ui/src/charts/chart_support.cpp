@@ -3,8 +3,10 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 
 #include <QCursor>
+#include <QFontMetricsF>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QPen>
 #include <QToolTip>
 
@@ -111,6 +113,21 @@ TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* c)
     return axes;
 }
 
+namespace {
+
+constexpr const char* niceStepProperty = "ascentNiceStep";
+constexpr const char* decimalsProperty = "ascentDecimals";
+
+/// The nice step (1, 2 or 5 × 10^k) after a nice step.
+double nextNiceStep(double step)
+{
+    const double power = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    const double fraction = step / power;
+    return (fraction < 1.5 ? 2.0 : fraction < 3.5 ? 5.0 : 10.0) * power;
+}
+
+} // namespace
+
 void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
 {
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
@@ -132,11 +149,48 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     const double first = std::floor(lo / step + 1e-9) * step;
     const double last = std::ceil(hi / step - 1e-9) * step;
     const int decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
+    axis->setProperty(niceStepProperty, step); // what spaceTicks widens from
+    axis->setProperty(decimalsProperty, decimals);
     axis->setTickType(QValueAxis::TicksDynamic);
     axis->setTickAnchor(0.0);
     axis->setTickInterval(step);
     axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
     axis->setRange(first, last);
+}
+
+bool spaceTicks(QChart* chart)
+{
+    const QRectF area = chart->plotArea();
+    const QLocale locale = chart->localizeNumbers() ? chart->locale() : QLocale::c();
+    bool changed = false;
+    for (QAbstractAxis* a : chart->axes()) {
+        auto* axis = qobject_cast<QValueAxis*>(a);
+        const double nice = axis ? axis->property(niceStepProperty).toDouble() : 0.0;
+        if (!(nice > 0.0) || !axis->isVisible() || !axis->labelsVisible())
+            continue;
+        const bool horizontal = axis->orientation() == Qt::Horizontal;
+        const double span = axis->max() - axis->min();
+        const double length = horizontal ? area.width() : area.height();
+        if (!(span > 0.0) || !(length > 0.0))
+            continue;
+        const QFontMetricsF metrics(axis->labelsFont());
+        double room = 2.0 * metrics.height();
+        if (horizontal) {
+            // The longest label is at one end of the range (the largest magnitude, or a minus sign).
+            const int decimals = axis->property(decimalsProperty).toInt();
+            room = metrics.height() +
+                   std::max(metrics.horizontalAdvance(locale.toString(axis->min(), 'f', decimals)),
+                            metrics.horizontalAdvance(locale.toString(axis->max(), 'f', decimals)));
+        }
+        double step = nice;
+        for (int k = 0; k < 30 && step / span * length < room; ++k)
+            step = nextNiceStep(step);
+        if (step != axis->tickInterval()) {
+            axis->setTickInterval(step);
+            changed = true;
+        }
+    }
+    return changed;
 }
 
 namespace {

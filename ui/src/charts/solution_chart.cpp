@@ -20,6 +20,8 @@
 #include <QEvent>
 #include <QKeyEvent>
 #include <QLegend>
+#include <QScopedValueRollback>
+#include <QValueAxis>
 #include <QWheelEvent>
 #include <cmath>
 
@@ -121,6 +123,8 @@ namespace {
 /// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
 /// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
 /// away; that was a tenth of the time of a chart export.
+constexpr const char* spacedProperty = "ascentSpacedBy"; // the axis's changes call spaceTicks
+
 QChart* newChart()
 {
     auto* c = new QChart;
@@ -137,6 +141,33 @@ SolutionChart::SolutionChart(QWidget* parent)
     setRubberBand(QChartView::RectangleRubberBand);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
+}
+
+SolutionChart::~SolutionChart()
+{
+    // The chart and its axes outlive this part of the object (QChartView deletes them): no more calls here.
+    if (QChart* c = chart()) {
+        c->disconnect(this);
+        for (QAbstractAxis* axis : c->axes())
+            axis->disconnect(this);
+    }
+}
+
+void SolutionChart::spaceTicks()
+{
+    if (m_spacing)
+        return; // a step it sets itself
+    const QScopedValueRollback spacing(m_spacing, true);
+    for (QAbstractAxis* axis : chart()->axes()) {
+        auto* v = qobject_cast<QValueAxis*>(axis);
+        if (!v || v->property(spacedProperty).toBool())
+            continue;
+        v->setProperty(spacedProperty, true); // a zoom, or a fit outside setSolution, spaces it again
+        connect(v, &QValueAxis::rangeChanged, this, &SolutionChart::spaceTicks);
+        connect(v, &QValueAxis::tickIntervalChanged, this, &SolutionChart::spaceTicks);
+    }
+    ui::spaceTicks(chart());
 }
 
 void SolutionChart::resetZoom()
@@ -151,8 +182,12 @@ void SolutionChart::setSolution(const model::Solution& solution)
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
     if (!m_stale) {
-        const DeferredLines lines; // drawn once at the end, for the axes the solution gets
-        showSolution(solution);
+        {
+            const DeferredLines lines; // drawn once at the end, for the axes the solution gets
+            const QScopedValueRollback spacing(m_spacing, true); // once, after every axis is fitted
+            showSolution(solution);
+        }
+        spaceTicks();
     }
     if (m_stale != wasStale)
         retranslate(); // the title says whether the picture is stale

@@ -50,6 +50,7 @@ class SolutionChart : public QChartView {
     Q_OBJECT
 public:
     explicit SolutionChart(QWidget* parent = nullptr);
+    ~SolutionChart() override;
     /// Shows the solution. An invalid one keeps the last valid picture, marked as stale.
     void setSolution(const model::Solution& solution);
     virtual ChartKind kind() const = 0;
@@ -77,7 +78,12 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
+    /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
+    /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
+    void spaceTicks();
+
     bool m_stale = false;
+    bool m_spacing = false; ///< spaceTicks waits (within an update) or is at work
 };
 
 /// A new chart of the given kind.
