@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 using namespace ascent;
@@ -183,6 +184,41 @@ private Q_SLOTS:
             auto chart = ui::makeChart(kind);
             chart->setSolution(solution);
             QVERIFY2(chart->chart()->legend()->showToolTips(), qPrintable(ui::chartFileName(kind)));
+        }
+    }
+
+    // Nine names do not fit below a narrow V(t), h(t) chart: the legend moves beside the plot, where none is
+    // shortened, and below again when the chart is wide; read from the label items Qt Charts draws.
+    void legendMovesBesideWhenNamesDoNotFit()
+    {
+        const auto shortened = [](const QGraphicsItem* legend) {
+            QStringList names;
+            std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
+                for (const QGraphicsItem* child : item->childItems()) {
+                    if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child);
+                        text && text->isVisible())
+                        if (text->toPlainText().endsWith(QStringLiteral("...")))
+                            names << text->toPlainText();
+                    walk(child);
+                }
+            };
+            walk(legend);
+            return names;
+        };
+        const model::Solution solution = model::solve(model::textbookExample("4.2")->scenario);
+        auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+        chart->setSolution(solution);
+        QLegend* legend = chart->chart()->legend();
+        QCOMPARE(legend->markers().size(), 9);
+        for (const auto& [size, alignment] :
+             {std::pair{QSize(1200, 800), Qt::AlignBottom}, std::pair{QSize(480, 520), Qt::AlignRight},
+              std::pair{QSize(1200, 800), Qt::AlignBottom}}) {
+            (void)ui::renderChart(*chart, size);
+            const QString at = QStringLiteral("%1 x %2").arg(size.width()).arg(size.height());
+            QVERIFY2(legend->alignment() == alignment, qPrintable(at));
+            QVERIFY2(shortened(legend).isEmpty(),
+                     qPrintable(at + QStringLiteral(": ") + shortened(legend).join(QStringLiteral(", "))));
+            QVERIFY2(chart->chart()->plotArea().width() > size.width() / 4, qPrintable(at));
         }
     }
 

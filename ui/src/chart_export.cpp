@@ -38,9 +38,11 @@ void layOut(SolutionChart& chart, QSize size)
     if (!chart.isVisible())
         chart.show();
     chart.chart()->resize(size);
-    // A narrow chart widens its tick steps once its plot area is known (spaceTicks): a second layout, now.
-    if (QGraphicsLayout* layout = chart.chart()->layout(); layout && !layout->isActivated())
-        layout->activate();
+    // A narrow chart widens its tick steps and moves its legend once its plot area is known (spaceTicks,
+    // placeLegend): another layout or two, now.
+    if (QGraphicsLayout* layout = chart.chart()->layout())
+        for (int k = 0; k < 4 && !layout->isActivated(); ++k)
+            layout->activate();
 }
 
 } // namespace

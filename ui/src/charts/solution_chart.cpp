@@ -18,8 +18,10 @@
 #include <QAbstractAxis>
 #include <QCoreApplication>
 #include <QEvent>
+#include <QGraphicsTextItem>
 #include <QKeyEvent>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QScopedValueRollback>
 #include <QValueAxis>
 #include <QWheelEvent>
@@ -142,6 +144,54 @@ SolutionChart::SolutionChart(QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
+    connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegend);
+}
+
+namespace {
+
+/// Whether Qt Charts shortened a name of the legend to fit it (its labels end in "..." then).
+bool legendElided(const QGraphicsItem* item)
+{
+    for (const QGraphicsItem* child : item->childItems()) {
+        if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child);
+            text && text->isVisible() && text->toPlainText().endsWith(QStringLiteral("...")))
+            return true;
+        if (legendElided(child))
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+void SolutionChart::placeLegend()
+{
+    QLegend* legend = chart()->legend();
+    if (!legend->isVisible() || (!m_legendMoved && legend->alignment() != Qt::AlignBottom))
+        return;
+    QStringList names;
+    for (const QLegendMarker* m : legend->markers())
+        if (m->isVisible())
+            names << m->label();
+    const QString joined = names.join(QChar(u'\n'));
+    const double width = chart()->size().width();
+    if (joined != m_legendNames) {
+        m_legendNames = joined;
+        m_legendElidedBelow = 0;
+        if (m_legendMoved) { // new names: below again, and looked at after the next layout
+            m_legendMoved = false;
+            legend->setAlignment(Qt::AlignBottom);
+            return;
+        }
+    }
+    if (!m_legendMoved && legendElided(legend)) {
+        m_legendElidedBelow = width;
+        m_legendMoved = true;
+        legend->setAlignment(Qt::AlignRight);
+    } else if (m_legendMoved && width > m_legendElidedBelow + 1.0) {
+        m_legendMoved = false;
+        legend->setAlignment(Qt::AlignBottom);
+    }
 }
 
 SolutionChart::~SolutionChart()
