@@ -222,6 +222,38 @@ private Q_SLOTS:
         }
     }
 
+    // A legend moved beside the plot must not cost the axes their numbers: in a chart as narrow as on a
+    // 1024 x 768 screen no number along an axis is shortened ("6 ..." for 6 000), in Czech, whose names are
+    // the longer. Where beside would shorten them, or the names too, the legend stays below.
+    void axisNumbersNeverShortened_data() { drawnWithinHalfAPixel_data(); }
+    void axisNumbersNeverShortened()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const model::Solution solution = model::solve(test::scenarioNamed(name));
+        QVERIFY(solution.ok());
+        ui::Language::apply(QStringLiteral("cs"));
+        auto chart = ui::makeChart(ui::ChartKind(kind));
+        chart->setSolution(solution);
+        (void)ui::renderChart(*chart, QSize(450, 610));
+        ui::Language::apply(QStringLiteral("en"));
+        const QRegularExpression shortenedNumber(QStringLiteral("^[−\\-]?[0-9][0-9 \u00a0.,]*\\.\\.\\.$"));
+        QStringList shortened;
+        for (QGraphicsItem* item : chart->scene()->items()) {
+            const auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+            if (text && text->isVisible() && shortenedNumber.match(text->toPlainText().trimmed()).hasMatch())
+                shortened << text->toPlainText();
+        }
+        // Known, and not the legend's doing (below as before): with three axes on its right Qt Charts
+        // squeezes the q axis of these two flights (to 5 000 kPa) at this width. Next: q in MPa beyond 1 000
+        // kPa.
+        QEXPECT_FAIL("gravity-turn flight-conditions", "M and γ on the right: Qt Charts squeezes the q axis",
+                     Continue);
+        QEXPECT_FAIL("lifting-ascent flight-conditions",
+                     "M and γ on the right: Qt Charts squeezes the q axis", Continue);
+        QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
+    }
+
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.
     void csvHasEverySample()
     {

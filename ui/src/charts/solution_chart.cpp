@@ -149,17 +149,20 @@ SolutionChart::SolutionChart(QWidget* parent)
 
 namespace {
 
-/// Whether Qt Charts shortened a name of the legend to fit it (its labels end in "..." then).
-bool legendElided(const QGraphicsItem* item)
+/// How many texts under the item Qt Charts shortened to fit them (they end in "..." then), leaving out the
+/// texts under `skip`.
+int shortenedTexts(const QGraphicsItem* item, const QGraphicsItem* skip = nullptr)
 {
+    int n = 0;
     for (const QGraphicsItem* child : item->childItems()) {
+        if (child == skip)
+            continue;
         if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child);
             text && text->isVisible() && text->toPlainText().endsWith(QStringLiteral("...")))
-            return true;
-        if (legendElided(child))
-            return true;
+            ++n;
+        n += shortenedTexts(child, skip);
     }
-    return false;
+    return n;
 }
 
 } // namespace
@@ -167,30 +170,37 @@ bool legendElided(const QGraphicsItem* item)
 void SolutionChart::placeLegend()
 {
     QLegend* legend = chart()->legend();
-    if (!legend->isVisible() || (!m_legendMoved && legend->alignment() != Qt::AlignBottom))
-        return;
+    if (!legend->isVisible() || (!m_legendBeside && legend->alignment() != Qt::AlignBottom))
+        return; // hidden, or beside the plot by the chart's own choice
+    const auto place = [&](bool beside) {
+        m_legendBeside = beside;
+        legend->setAlignment(beside ? Qt::AlignRight : Qt::AlignBottom); // looked at after the next layout
+    };
     QStringList names;
     for (const QLegendMarker* m : legend->markers())
         if (m->isVisible())
             names << m->label();
     const QString joined = names.join(QChar(u'\n'));
-    const double width = chart()->size().width();
-    if (joined != m_legendNames) {
+    if (joined != m_legendNames) { // other names: below first, as if new
         m_legendNames = joined;
-        m_legendElidedBelow = 0;
-        if (m_legendMoved) { // new names: below again, and looked at after the next layout
-            m_legendMoved = false;
-            legend->setAlignment(Qt::AlignBottom);
-            return;
-        }
+        m_legendShortenedBelow = m_legendBesideFailed = 0.0;
+        if (m_legendBeside)
+            return place(false);
     }
-    if (!m_legendMoved && legendElided(legend)) {
-        m_legendElidedBelow = width;
-        m_legendMoved = true;
-        legend->setAlignment(Qt::AlignRight);
-    } else if (m_legendMoved && width > m_legendElidedBelow + 1.0) {
-        m_legendMoved = false;
-        legend->setAlignment(Qt::AlignBottom);
+    const double width = chart()->size().width();
+    if (!m_legendBeside) {
+        if (width > m_legendBesideFailed && shortenedTexts(legend) > 0) {
+            m_legendShortenedBelow = width;
+            m_shortenedElsewhere = shortenedTexts(chart(), legend);
+            place(true);
+        }
+    } else if (shortenedTexts(legend) > 0 || shortenedTexts(chart(), legend) > m_shortenedElsewhere) {
+        // Beside, the names are still shortened (Qt Charts keeps a legend there narrow), or the axes' numbers
+        // are now: no better, so below again, and not tried again at this width.
+        m_legendBesideFailed = width;
+        place(false);
+    } else if (width > m_legendShortenedBelow + 1.0) {
+        place(false); // wider than where the names were shortened below: try there again
     }
 }
 
