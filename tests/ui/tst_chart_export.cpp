@@ -37,6 +37,7 @@ private Q_SLOTS:
     void exportAllWritesWhatApplies_data();
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
+    void batchWritesWhatEachExampleAloneWrites();
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
     void unwritableFolderFails();
@@ -272,6 +273,42 @@ void TestChartExport::exportAllWritesNamedCharts()
     QStringList written = QDir(dir.path()).entryList(QDir::Files);
     written.sort();
     QCOMPARE(written, (QStringList{"flow-regime.png", "report.json", "report.txt", "staging.png"}));
+}
+
+// A batch draws every example with one chart of each kind (--example all); the files must be those of each
+// example exported alone, byte for byte, every chart named so that all ten kinds are drawn three times.
+void TestChartExport::batchWritesWhatEachExampleAloneWrites()
+{
+    ui::ExportOptions options;
+    for (ui::ChartKind kind : ui::allChartKinds())
+        options.charts << ui::chartFileName(kind);
+    QTemporaryDir batchDir, aloneDir;
+    std::vector<std::pair<model::Scenario, model::Solution>> solved;
+    for (const model::TextbookExample& e : model::textbookExamples())
+        solved.emplace_back(e.scenario, model::solve(e.scenario));
+    QString error;
+    {
+        ui::ChartBatch batch;
+        for (std::size_t k = 0; k < solved.size(); ++k)
+            QVERIFY(batch.add({solved[k].first, solved[k].second, model::textbookExamples()[k].id, {}},
+                              QDir(batchDir.path()).filePath(QString::number(k)), options));
+        QVERIFY2(batch.finish(&error), qPrintable(error));
+    }
+    for (std::size_t k = 0; k < solved.size(); ++k) {
+        const QString alone = QDir(aloneDir.path()).filePath(QString::number(k));
+        QVERIFY2(ui::exportAll({solved[k].first, solved[k].second, model::textbookExamples()[k].id, {}},
+                               alone, options, &error),
+                 qPrintable(error));
+        const QStringList files = QDir(alone).entryList(QDir::Files);
+        QCOMPARE(files.size(), 12); // ten charts and two reports
+        for (const QString& name : files) {
+            QFile a(QDir(alone).filePath(name)),
+                b(QDir(QDir(batchDir.path()).filePath(QString::number(k))).filePath(name));
+            QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+            QVERIFY2(a.readAll() == b.readAll(),
+                     qPrintable(QStringLiteral("example %1: %2").arg(k).arg(name)));
+        }
+    }
 }
 
 // Export all draws each chart after its solution: the title a fresh chart starts with (no flight yet) must

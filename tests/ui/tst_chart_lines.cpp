@@ -9,12 +9,14 @@
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include <QDir>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLegend>
 #include <QLineSeries>
 #include <QRegularExpression>
 #include <QTextDocument>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <algorithm>
@@ -252,6 +254,64 @@ private Q_SLOTS:
         QEXPECT_FAIL("lifting-ascent flight-conditions",
                      "M and γ on the right: Qt Charts squeezes the q axis", Continue);
         QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
+    }
+
+    // A chart drawn again for another solution draws what a new chart draws: the window keeps its charts
+    // from example to example, and a batch export draws every example with one chart of each kind. Whole
+    // images compared, after the chart showed the scenario before.
+    void redrawnChartDrawsWhatANewOneDraws_data()
+    {
+        QTest::addColumn<QString>("before");
+        QTest::addColumn<QString>("after");
+        QTest::addColumn<int>("kind");
+        const std::pair<const char*, const char*> pairs[] = {{"4.1", "4.2"},
+                                                             {"4.2", "4.3"},
+                                                             {"4.3", "4.1"},
+                                                             {"sounding-rocket-drag", "gravity-turn"},
+                                                             {"gravity-turn", "lifting-ascent"},
+                                                             {"lifting-ascent", "4.2"}};
+        for (const auto& [before, after] : pairs)
+            for (ui::ChartKind kind : ui::allChartKinds()) {
+                // Without a polar of its own the polar chart keeps the one shown before (or typed in): a
+                // setting of the view, not drawn from the solution; the batch makes that chart new each time.
+                if (kind == ui::ChartKind::Aerodynamics &&
+                    !ui::chartApplies(kind, model::solve(test::scenarioNamed(after))))
+                    continue;
+                QTest::addRow("%s then %s %s", before, after, qPrintable(ui::chartFileName(kind)))
+                    << QString(before) << QString(after) << int(kind);
+            }
+    }
+    void redrawnChartDrawsWhatANewOneDraws()
+    {
+        QFETCH(QString, before);
+        QFETCH(QString, after);
+        QFETCH(int, kind);
+        const model::Solution first = model::solve(test::scenarioNamed(before));
+        const model::Solution second = model::solve(test::scenarioNamed(after));
+        QVERIFY(first.ok() && second.ok());
+        const QSize size(1200, 800);
+        auto fresh = ui::makeChart(ui::ChartKind(kind));
+        fresh->setSolution(second);
+        const QImage expected = ui::renderChart(*fresh, size);
+        auto reused = ui::makeChart(ui::ChartKind(kind));
+        reused->setSolution(first);
+        (void)ui::renderChart(*reused, size);
+        reused->setSolution(second);
+        const QImage drawn = ui::renderChart(*reused, size);
+        QCOMPARE(drawn.size(), expected.size());
+        int differing = 0;
+        for (int y = 0; y < drawn.height(); ++y)
+            for (int x = 0; x < drawn.width(); ++x)
+                differing += drawn.pixel(x, y) != expected.pixel(x, y);
+        if (differing) { // both pictures, to look at
+            const QString stem =
+                QDir::temp().filePath(QStringLiteral("redrawn-%1-%2-%3")
+                                          .arg(before, after, ui::chartFileName(ui::ChartKind(kind))));
+            expected.save(stem + QStringLiteral("-new.png"));
+            drawn.save(stem + QStringLiteral("-redrawn.png"));
+            qWarning("pictures: %s-{new,redrawn}.png", qPrintable(stem));
+        }
+        QCOMPARE(differing, 0);
     }
 
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.

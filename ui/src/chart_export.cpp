@@ -11,6 +11,7 @@
 #include <QGraphicsLayout>
 #include <QImage>
 #include <QJsonDocument>
+#include <QLegend>
 #include <QPainter>
 #include <QSvgGenerator>
 #include <QTemporaryFile>
@@ -40,9 +41,11 @@ void layOut(SolutionChart& chart, QSize size)
     chart.chart()->resize(size);
     // A narrow chart widens its tick steps and moves its legend once its plot area is known (spaceTicks,
     // placeLegend): another layout or two, now.
-    if (QGraphicsLayout* layout = chart.chart()->layout())
-        for (int k = 0; k < 4 && !layout->isActivated(); ++k)
-            layout->activate();
+    QGraphicsLayout* layouts[] = {chart.chart()->layout(), chart.chart()->legend()->layout()};
+    for (int k = 0; k < 4; ++k)
+        for (QGraphicsLayout* layout : layouts)
+            if (layout && !layout->isActivated())
+                layout->activate();
 }
 
 } // namespace
@@ -210,6 +213,10 @@ ChartBatch::ChartBatch()
 ChartBatch::~ChartBatch()
 {
     finish(nullptr);
+    // Deleted by the event loop: a headless run ends without one (see main), so it spends no time tearing
+    // the charts down one by one.
+    for (auto& kept : m_charts)
+        kept.second.release()->deleteLater();
 }
 
 void ChartBatch::finishOne()
@@ -231,7 +238,16 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
     for (ChartKind kind : allChartKinds()) {
         if (!exported(kind, input.solution, options))
             continue;
-        const auto chart = makeChart(kind);
+        // One chart of a kind draws every example of the batch (a chart drawn again draws what a new one
+        // would: tst_chart_lines), unless it keeps settings of its own beyond the solution.
+        std::unique_ptr<SolutionChart>& kept = m_charts[kind];
+        std::unique_ptr<SolutionChart> made; // for this example only
+        if (!kept) {
+            made = makeChart(kind);
+            if (!made->hasViewSettings())
+                kept = std::move(made);
+        }
+        SolutionChart* chart = made ? made.get() : kept.get();
         for (const SolutionChart* from : viewSettingsFrom)
             if (from && from->kind() == kind)
                 chart->copyViewSettings(*from);

@@ -254,11 +254,13 @@ double tolerance(const QValueAxis* axis, double dataLo, double dataHi)
         span = span > 0.0 ? std::min(span, axis->max() - axis->min()) : axis->max() - axis->min();
     if (!(span > 0.0))
         span = std::max({std::abs(dataLo), std::abs(dataHi), 1.0}) * 1e-6;
-    return span * tolerancePerSpan;
+    // A power of two at or below: the points drawn follow from the axes as they are, whatever they were
+    // before, so that a chart drawn again for another solution draws what a new one draws.
+    return std::exp2(std::floor(std::log2(span * tolerancePerSpan)));
 }
 
-/// Draws the series' samples simplified for the current axes; again when the axes' spans have changed by
-/// more than a factor of two since (a zoom), so that a close look shows every sample's detail.
+/// Draws the series' samples simplified for the current axes; again when a zoom moves the tolerance to
+/// another power of two, so that a close look shows every sample's detail.
 void drawSampled(QXYSeries* series, bool force)
 {
     if (DeferredLines::defers(series))
@@ -286,8 +288,7 @@ void drawSampled(QXYSeries* series, bool force)
             (v->orientation() == Qt::Horizontal ? horizontal : vertical) = v;
     const QPointF t(tolerance(horizontal, xLo, xHi), tolerance(vertical, yLo, yHi));
     const QPointF used = series->property(toleranceProperty).toPointF();
-    const auto near = [](double a, double b) { return a > 0.0 && b > 0.0 && a < 2.0 * b && b < 2.0 * a; };
-    if (!force && near(t.x(), used.x()) && near(t.y(), used.y()))
+    if (!force && t == used)
         return;
     series->setProperty(toleranceProperty, t);
     series->replace(simplified(points, t.x(), t.y()));

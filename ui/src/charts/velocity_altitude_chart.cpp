@@ -104,15 +104,8 @@ void VelocityAltitudeChart::redraw()
     const FlightCurves& c = s.curves;
     ensurePhases(s.stages.size());
     std::vector<QList<QPointF>> v(m_velocity.size()), h(m_altitude.size());
-    // The curves are smooth: a point every two pixels of the plot draws them exactly, and the extra samples
-    // only cost painting time (the data export keeps every sample). Phase ends and events are always kept.
-    const double width = std::max(200.0, chart()->plotArea().width() / 2.0);
-    const std::size_t stride = std::max<std::size_t>(1, std::size_t(double(c.time.size()) / width));
+    // Every sample: setPoints draws a line with the ones that show at the axes' scale, and again on zoom.
     for (std::size_t k = 0; k < c.time.size(); ++k) {
-        const bool boundary =
-            k + 1 == c.time.size() || c.phase[k + 1] != c.phase[k] || (k > 0 && c.phase[k - 1] != c.phase[k]);
-        if (k % stride != 0 && !boundary)
-            continue;
         const std::size_t phase = c.phase[k] < 0 ? s.stages.size() : std::size_t(c.phase[k]);
         v[phase].append({c.time[k], c.velocity[k]});
         h[phase].append({c.time[k], c.altitude[k] / 1000.0});

@@ -10,6 +10,8 @@
 #include <QThreadPool>
 
 #include <deque>
+#include <map>
+#include <memory>
 #include <vector>
 
 namespace ascent::ui {
@@ -69,6 +71,7 @@ private:
     std::vector<QImage> m_ring;
     std::size_t m_drawn = 0;
     QString m_error;
+    std::map<ChartKind, std::unique_ptr<SolutionChart>> m_charts; ///< one of each kind, drawn again
 };
 
 /// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json

@@ -33,6 +33,7 @@ public:
     ChartTable table() const override;
     void retranslate() override;
     void copyViewSettings(const SolutionChart& other) override;
+    bool hasViewSettings() const override { return true; }
 
     double zeroLiftDrag() const { return m_zeroLiftDrag; }
     double inducedDragFactor() const { return m_inducedDragFactor; }

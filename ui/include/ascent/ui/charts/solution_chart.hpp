@@ -68,6 +68,8 @@ public:
     /// Takes over what a person set in another chart of the same kind beyond the solution (the polar
     /// parameters of the aerodynamics chart), so that an exported copy shows what the window shows.
     virtual void copyViewSettings(const SolutionChart& other) { Q_UNUSED(other); }
+    /// Whether the chart has such settings: what it draws then depends on more than the solution shown.
+    virtual bool hasViewSettings() const { return false; }
 
 protected:
     /// Draws a valid solution.
