@@ -216,7 +216,8 @@ ChartBatch::~ChartBatch()
     // Deleted by the event loop: a headless run ends without one (see main), so it spends no time tearing
     // the charts down one by one.
     for (auto& kept : m_charts)
-        kept.second.release()->deleteLater();
+        if (kept.second) // none kept for a chart with settings of its own
+            kept.second.release()->deleteLater();
 }
 
 void ChartBatch::finishOne()
