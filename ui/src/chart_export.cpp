@@ -8,10 +8,8 @@
 #include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
-#include <QGraphicsLayout>
 #include <QImage>
 #include <QJsonDocument>
-#include <QLegend>
 #include <QPainter>
 #include <QSvgGenerator>
 #include <QTemporaryFile>
@@ -39,13 +37,7 @@ void layOut(SolutionChart& chart, QSize size)
     if (!chart.isVisible())
         chart.show();
     chart.chart()->resize(size);
-    // A narrow chart widens its tick steps and moves its legend once its plot area is known (spaceTicks,
-    // placeLegend): another layout or two, now.
-    QGraphicsLayout* layouts[] = {chart.chart()->layout(), chart.chart()->legend()->layout()};
-    for (int k = 0; k < 4; ++k)
-        for (QGraphicsLayout* layout : layouts)
-            if (layout && !layout->isActivated())
-                layout->activate();
+    chart.settleLayout();
 }
 
 } // namespace

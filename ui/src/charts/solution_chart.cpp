@@ -18,6 +18,7 @@
 #include <QAbstractAxis>
 #include <QCoreApplication>
 #include <QEvent>
+#include <QGraphicsLayout>
 #include <QGraphicsTextItem>
 #include <QKeyEvent>
 #include <QLegend>
@@ -143,8 +144,16 @@ SolutionChart::SolutionChart(QWidget* parent)
     setRubberBand(QChartView::RectangleRubberBand);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    // The chart at the view's size from the start, as setChart() would make it: at its own empty size every
+    // axis label of a layout before the first resize is shortened, one text measurement per letter (a hidden
+    // tab is laid out so; the window's first start measured 2.5 times the texts).
+    chart()->resize(size());
+    setSceneRect(chart()->geometry());
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
-    connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegend);
+    // The legend is placed once the layouts of an event have settled: a window's first start lays its
+    // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
+    // shortening nine names letter by letter.
+    connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegendLater);
 }
 
 namespace {
@@ -170,6 +179,8 @@ int shortenedTexts(const QGraphicsItem* item, const QGraphicsItem* skip = nullpt
 void SolutionChart::placeLegend()
 {
     QLegend* legend = chart()->legend();
+    if (!isVisible())
+        return; // placed when shown
     if (!legend->isVisible() || (!m_legendBeside && legend->alignment() != Qt::AlignBottom))
         return; // hidden, or beside the plot by the chart's own choice
     const auto place = [&](bool beside) {
@@ -214,10 +225,49 @@ SolutionChart::~SolutionChart()
     }
 }
 
+void SolutionChart::showEvent(QShowEvent* event)
+{
+    QChartView::showEvent(event);
+    // Hidden, a chart is laid out at whatever size its tab had (a first start lays hidden tabs out at 640
+    // px); its ticks and legend are placed for the size it is shown at.
+    spaceTicks();
+    placeLegendLater();
+}
+
+void SolutionChart::placeLegendLater()
+{
+    if (m_legendQueued)
+        return;
+    m_legendQueued = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            m_legendQueued = false;
+            placeLegend();
+        },
+        Qt::QueuedConnection);
+}
+
+void SolutionChart::settleLayout()
+{
+    // Each pass may move the legend or widen a tick step, which asks for another layout.
+    for (int pass = 0; pass < 4; ++pass) {
+        bool laidOut = false;
+        for (QGraphicsLayout* layout : {chart()->layout(), chart()->legend()->layout()})
+            if (layout && !layout->isActivated()) {
+                layout->activate();
+                laidOut = true;
+            }
+        placeLegend();
+        if (!laidOut && chart()->layout()->isActivated() && chart()->legend()->layout()->isActivated())
+            break;
+    }
+}
+
 void SolutionChart::spaceTicks()
 {
-    if (m_spacing)
-        return; // a step it sets itself
+    if (m_spacing || !isVisible())
+        return; // a step it sets itself, or placed when shown
     const QScopedValueRollback spacing(m_spacing, true);
     for (QAbstractAxis* axis : chart()->axes()) {
         auto* v = qobject_cast<QValueAxis*>(axis);

@@ -70,11 +70,15 @@ public:
     virtual void copyViewSettings(const SolutionChart& other) { Q_UNUSED(other); }
     /// Whether the chart has such settings: what it draws then depends on more than the solution shown.
     virtual bool hasViewSettings() const { return false; }
+    /// Lays the chart out for its size now, with its ticks spaced and its legend placed (which the window
+    /// leaves to its event loop), until nothing moves: before it is drawn into an image.
+    void settleLayout();
 
 protected:
     /// Draws a valid solution.
     virtual void showSolution(const model::Solution& solution) = 0;
     void changeEvent(QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
@@ -87,9 +91,11 @@ private:
     /// right of the plot, one name a line, if they fit there without shortening an axis's numbers; back
     /// below once the chart is wider than where they were shortened, or when the names change.
     void placeLegend();
+    void placeLegendLater();
 
     bool m_stale = false;
     bool m_spacing = false;              ///< spaceTicks waits (within an update) or is at work
+    bool m_legendQueued = false;         ///< placeLegend will run from the event loop
     bool m_legendBeside = false;         ///< placeLegend moved the legend from below to the right
     double m_legendShortenedBelow = 0.0; ///< the chart width at which the names below were shortened
     double m_legendBesideFailed = 0.0;   ///< the chart width at which beside was no better
