@@ -123,11 +123,11 @@ QString chartTabTitle(ChartKind kind)
 
 namespace {
 
-/// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
-/// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
-/// away; that was a tenth of the time of a chart export.
 constexpr const char* spacedProperty = "ascentSpacedBy"; // the axis's changes call spaceTicks
 
+/// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
+/// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
+/// away; that was a twentieth of the time of a chart export.
 QChart* newChart()
 {
     auto* c = new QChart;
