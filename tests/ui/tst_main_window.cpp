@@ -16,6 +16,7 @@
 
 #include <QAction>
 #include <QDialogButtonBox>
+#include <QLegend>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
@@ -72,6 +73,7 @@ private Q_SLOTS:
     void figure411MarksDesignPoint();
     void figure411FamilyIsEditable();
     void figure411CurvesReachEveryDesignPoint();
+    void legendFollowsTheWindowsWidth();
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
@@ -312,6 +314,23 @@ void TestMainWindow::figure411CurvesReachEveryDesignPoint()
     const QPointF a = *(after - 1), b = *after;
     const double onCurve = a.y() + (b.y() - a.y()) * (design[0].x() - a.x()) / (b.x() - a.x());
     ASCENT_COMPARE_NEAR(onCurve, design[0].y(), 1e-5);
+}
+
+// In the window the legend is placed from the event loop once a resize has settled: Example 4.2's nine V(t),
+// h(t) names go beside the plot in a window as narrow as a 1024 x 768 screen allows, below again at 1400.
+void TestMainWindow::legendFollowsTheWindowsWidth()
+{
+    m_window->action("example42")->trigger();
+    auto* chart = qobject_cast<ui::VelocityAltitudeChart*>(m_window->charts().at(0));
+    QVERIFY(chart);
+    m_window->tabs()->setCurrentWidget(chart);
+    QLegend* legend = chart->chart()->legend();
+    QCoreApplication::processEvents();
+    QCOMPARE(legend->alignment(), Qt::AlignBottom);
+    m_window->resize(973, 700);
+    QTRY_COMPARE(legend->alignment(), Qt::AlignRight);
+    m_window->resize(1400, 900);
+    QTRY_COMPARE(legend->alignment(), Qt::AlignBottom);
 }
 
 QTEST_MAIN(TestMainWindow)
