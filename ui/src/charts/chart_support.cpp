@@ -158,11 +158,10 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     axis->setRange(first, last);
 }
 
-bool spaceTicks(QChart* chart)
+void spaceTicks(QChart* chart)
 {
     const QRectF area = chart->plotArea();
     const QLocale locale = chart->localizeNumbers() ? chart->locale() : QLocale::c();
-    bool changed = false;
     for (QAbstractAxis* a : chart->axes()) {
         auto* axis = qobject_cast<QValueAxis*>(a);
         const double nice = axis ? axis->property(niceStepProperty).toDouble() : 0.0;
@@ -185,12 +184,9 @@ bool spaceTicks(QChart* chart)
         double step = nice;
         for (int k = 0; k < 30 && step / span * length < room; ++k)
             step = nextNiceStep(step);
-        if (step != axis->tickInterval()) {
+        if (step != axis->tickInterval())
             axis->setTickInterval(step);
-            changed = true;
-        }
     }
-    return changed;
 }
 
 namespace {

@@ -56,9 +56,8 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 
 /// Spaces the ticks of the chart's fitted axes (fitAxis) for its plot area: an axis whose labels would run
 /// into each other at fitAxis's step takes the next nice one (2, 5, 10 × …) until they have room (a label's
-/// width and a line along a horizontal axis, two lines along a vertical one). Returns whether a
-/// step changed.
-bool spaceTicks(QChart* chart);
+/// width and a line along a horizontal axis, two lines along a vertical one).
+void spaceTicks(QChart* chart);
 
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
 /// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on

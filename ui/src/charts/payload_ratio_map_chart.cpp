@@ -91,7 +91,6 @@ void PayloadRatioMapChart::rebuildFamily()
         s->attachAxis(m_lambdaAxis);
         s->attachAxis(m_ratioAxis);
         setPoints(s, sampleCurve(m_family[k], m_maxPayloadRatio, m_samples));
-        m_familyEnd = m_maxPayloadRatio;
         const double eps = m_family[k];
         attachTooltip(s, [eps](QPointF p) {
             return SolutionChart::tr("ε = %1, λ = %2: V_f / I_sp = %3")
@@ -99,6 +98,7 @@ void PayloadRatioMapChart::rebuildFamily()
         });
         m_curves.push_back(s);
     }
+    m_familyEnd = m_maxPayloadRatio;
     chart()->addSeries(m_design);
     m_design->attachAxis(m_lambdaAxis);
     m_design->attachAxis(m_ratioAxis);

@@ -26,6 +26,7 @@
 #include <QScopedValueRollback>
 #include <QValueAxis>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 namespace ascent::ui {
@@ -250,16 +251,18 @@ void SolutionChart::placeLegendLater()
 
 void SolutionChart::settleLayout()
 {
-    // Each pass may move the legend or widen a tick step, which asks for another layout.
+    // Placing the legend or widening a tick step asks for another layout; a few passes settle it.
+    QGraphicsLayout* const layouts[] = {chart()->layout(), chart()->legend()->layout()};
+    const auto settled = [&] {
+        return std::all_of(std::begin(layouts), std::end(layouts),
+                           [](QGraphicsLayout* l) { return !l || l->isActivated(); });
+    };
     for (int pass = 0; pass < 4; ++pass) {
-        bool laidOut = false;
-        for (QGraphicsLayout* layout : {chart()->layout(), chart()->legend()->layout()})
-            if (layout && !layout->isActivated()) {
+        for (QGraphicsLayout* layout : layouts)
+            if (layout && !layout->isActivated())
                 layout->activate();
-                laidOut = true;
-            }
         placeLegend();
-        if (!laidOut && chart()->layout()->isActivated() && chart()->legend()->layout()->isActivated())
+        if (settled())
             break;
     }
 }
