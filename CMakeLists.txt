@@ -17,7 +17,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Concurrent Charts Svg PrintSupport Xml Test LinguistTools)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Concurrent Charts Svg Xml Test LinguistTools)
 qt_standard_project_setup()
 
 include(CTest)

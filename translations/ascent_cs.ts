@@ -3320,10 +3320,6 @@
         <translation>Varování</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>Nelze zapsat %1: %2</translation>
-    </message>
-    <message>
         <source>Cannot write %1 as PDF.</source>
         <translation>%1 nelze zapsat jako PDF.</translation>
     </message>

@@ -3318,10 +3318,6 @@
         <translation>Warnings</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>Cannot write %1: %2</translation>
-    </message>
-    <message>
         <source>Cannot write %1 as PDF.</source>
         <translation>Cannot write %1 as PDF.</translation>
     </message>

@@ -2,7 +2,7 @@
 file(GLOB ascent_ui_sources CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp include/ascent/ui/*.hpp include/ascent/ui/*/*.hpp)
 add_library(ascent_ui STATIC ${ascent_ui_sources})
 target_include_directories(ascent_ui PUBLIC include)
-target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent Qt6::Charts Qt6::Svg Qt6::PrintSupport)
+target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent Qt6::Charts Qt6::Svg)
 # ISA-L's igzip for the chart export's PNG encoder (see src/png_encoder.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)

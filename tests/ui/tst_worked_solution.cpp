@@ -11,10 +11,14 @@
 #include <ascent/ui/worked_solution_view.hpp>
 
 #include <QApplication>
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <csignal>
+#include <sys/resource.h>
 
 using namespace ascent;
 using ascent::ui::ScenarioDocument;
@@ -219,6 +223,40 @@ private Q_SLOTS:
         error.clear();
         QVERIFY(!view.exportPdf(dir.filePath(QStringLiteral("no/such/dir/w.pdf")), &error));
         QVERIFY(!error.isEmpty());
+    }
+
+    void failedPdfExportKeepsOldFile()
+    {
+        // An earlier export, then one that fails part-way: the process may write at most 4 KiB a file
+        // (RLIMIT_FSIZE holds for root too), far less than the page.
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.2"));
+        WorkedSolutionView view(&doc);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString pdf = dir.filePath(QStringLiteral("worked.pdf"));
+        QString error;
+        QVERIFY2(view.exportPdf(pdf, &error), qPrintable(error));
+        QFile file(pdf);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray before = file.readAll();
+        file.close();
+        QVERIFY(before.size() > 4096);
+
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit old{};
+        getrlimit(RLIMIT_FSIZE, &old);
+        rlimit tight = old;
+        tight.rlim_cur = 4096;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &tight), 0);
+        const bool written = view.exportPdf(pdf, &error);
+        setrlimit(RLIMIT_FSIZE, &old);
+
+        QVERIFY(!written);
+        QVERIFY2(error.contains(QStringLiteral("worked.pdf")), qPrintable(error));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 1); // nothing half-written beside it
     }
 
     void headlessHtmlIsTheSamePage()

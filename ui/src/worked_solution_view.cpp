@@ -10,11 +10,11 @@
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/units.hpp>
 
+#include <QBuffer>
 #include <QDir>
 #include <QEvent>
-#include <QFile>
-#include <QFileInfo>
-#include <QPrinter>
+#include <QPageSize>
+#include <QPdfWriter>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QTextDocument>
@@ -809,29 +809,27 @@ bool WorkedSolutionView::writeHtml(const QString& html, const QString& path, QSt
 
 bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QString* error)
 {
+    // Drawn into memory first and saved like every other file: an export that fails leaves the old PDF as
+    // it was (QPrinter wrote straight into the file, which had to be opened, and so emptied, beforehand).
+    QByteArray bytes;
     {
-        // QPrinter reports no reason when it cannot write; find out first.
-        QFile probe(path);
-        if (!probe.open(QIODevice::WriteOnly)) {
-            if (error)
-                *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), probe.errorString());
-            return false;
-        }
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        QPdfWriter pdf(&buffer);
+        pdf.setResolution(1200);
+        pdf.setPageSize(QPageSize(QPageSize::A4));
+        pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+        pdf.setCreator(QStringLiteral("Ascent"));
+        QTextDocument document;
+        document.setHtml(html);
+        document.print(&pdf);
     }
-    QTextDocument document;
-    document.setHtml(html);
-    QPrinter printer(QPrinter::HighResolution);
-    printer.setOutputFormat(QPrinter::PdfFormat);
-    printer.setOutputFileName(path);
-    printer.setPageSize(QPageSize(QPageSize::A4));
-    printer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
-    document.print(&printer);
-    if (QFileInfo(path).size() <= 0) {
+    if (bytes.isEmpty()) {
         if (error)
             *error = tr("Cannot write %1 as PDF.").arg(QDir::toNativeSeparators(path));
         return false;
     }
-    return true;
+    return AtomicFile::write(path, bytes, error);
 }
 
 QString WorkedSolutionView::currentHtml() const
