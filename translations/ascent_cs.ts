@@ -1366,6 +1366,10 @@
         <source>lift L (4.27)</source>
         <translation>vztlak L (4.27)</translation>
     </message>
+    <message>
+        <source>dynamic pressure q [MPa]</source>
+        <translation>dynamický tlak q [MPa]</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlightHistoryChart</name>

@@ -1365,6 +1365,10 @@
         <source>lift L (4.27)</source>
         <translation>lift L (4.27)</translation>
     </message>
+    <message>
+        <source>dynamic pressure q [MPa]</source>
+        <translation>dynamic pressure q [MPa]</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlightHistoryChart</name>

@@ -246,13 +246,6 @@ private Q_SLOTS:
             if (text && text->isVisible() && shortenedNumber.match(text->toPlainText().trimmed()).hasMatch())
                 shortened << text->toPlainText();
         }
-        // Known, and not the legend's doing (below as before): with M and γ on its right Qt Charts
-        // squeezes the q axis of these two flights (to 5 000 kPa) at this width. Next: q in MPa beyond 1 000
-        // kPa.
-        QEXPECT_FAIL("gravity-turn flight-conditions", "M and γ on the right: Qt Charts squeezes the q axis",
-                     Continue);
-        QEXPECT_FAIL("lifting-ascent flight-conditions",
-                     "M and γ on the right: Qt Charts squeezes the q axis", Continue);
         QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
     }
 

@@ -165,7 +165,12 @@ private Q_SLOTS:
         const model::FlightPeak& peak = s.numerical->maxDynamicPressure;
         const QPointF marked = chart.maxDynamicPressureMarkers()->points().value(0);
         ASCENT_COMPARE_NEAR(marked.x(), peak.time, 1e-12);
-        ASCENT_COMPARE_NEAR(marked.y(), peak.value / 1000.0, 1e-12);
+        ASCENT_COMPARE_NEAR(marked.y(), peak.value / chart.pressureUnit(), 1e-12);
+        // Kilopascals, megapascals where the flight reaches 1 MPa (up or down), and the axis says which.
+        const double highest = std::max(peak.value, s.numerical->descentMaxDynamicPressure.value);
+        QCOMPARE(chart.pressureUnit(), highest >= 1e6 ? 1e6 : 1e3);
+        const QString unit = chart.pressureUnit() == 1e6 ? QStringLiteral("[MPa]") : QStringLiteral("[kPa]");
+        QVERIFY(chart.chart()->axes(Qt::Vertical).constFirst()->titleText().endsWith(unit));
         const double apogeeTime = s.numerical->apogee->time;
         for (const QPointF& p : ui::sampledPoints(chart.dynamicPressureSeries()))
             if (p.x() <= apogeeTime)

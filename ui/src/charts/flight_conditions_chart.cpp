@@ -47,8 +47,9 @@ FlightConditionsChart::FlightConditionsChart(QWidget* parent)
     m_pressure = addLine(c, m_timeAxis, m_pressureAxis, pressureColor, 2.6);
     m_maxPressure =
         addMarkers(c, m_timeAxis, m_pressureAxis, QScatterSeries::MarkerShapeStar, 18, pressureColor);
-    attachTooltip(m_pressure, [](QPointF p) {
-        return tr("t = %1 s, q = %2 kPa").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
+    attachTooltip(m_pressure, [this](QPointF p) {
+        return tr("t = %1 s, q = %2 kPa")
+            .arg(formatNumber(p.x(), 1), formatNumber(p.y() * m_pressureUnit / 1e3, 2));
     });
     attachTooltip(m_mach, [](QPointF p) {
         return tr("t = %1 s, M = %2").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
@@ -82,11 +83,15 @@ void FlightConditionsChart::redraw()
     m_air = false;
     m_turn = false;
     m_lifting = false;
+    m_pressureUnit = 1e3;
     if (s.numerical) {
         const NumericalCurves& c = s.numerical->curves;
+        const double peak =
+            std::max(s.numerical->maxDynamicPressure.value, s.numerical->descentMaxDynamicPressure.value);
+        m_pressureUnit = peak >= 1e6 ? 1e6 : 1e3;
         for (std::size_t k = 0; k < c.time.size(); ++k) {
             tMax = std::max(tMax, c.time[k]);
-            q.append({c.time[k], c.dynamicPressure[k] / 1000.0});
+            q.append({c.time[k], c.dynamicPressure[k] / m_pressureUnit});
             qMax = std::max(qMax, q.back().y());
             angle.append({c.time[k], c.flightPathAngleDeg[k]});
             angleMin = std::min(angleMin, c.flightPathAngleDeg[k]);
@@ -105,9 +110,9 @@ void FlightConditionsChart::redraw()
         if (m_air) {
             const FlightPeak& up = s.numerical->maxDynamicPressure;
             const FlightPeak& down = s.numerical->descentMaxDynamicPressure;
-            peaks.append({up.time, up.value / 1000.0});
+            peaks.append({up.time, up.value / m_pressureUnit});
             if (down.value > 0.0)
-                peaks.append({down.time, down.value / 1000.0});
+                peaks.append({down.time, down.value / m_pressureUnit});
         }
     }
     if (!m_air)
@@ -198,7 +203,8 @@ void FlightConditionsChart::retranslate()
         title += staleSuffix();
     chart()->setTitle(title);
     m_timeAxis->setTitleText(tr("time t [s]"));
-    m_pressureAxis->setTitleText(tr("dynamic pressure q [kPa]"));
+    m_pressureAxis->setTitleText(m_pressureUnit == 1e6 ? tr("dynamic pressure q [MPa]")
+                                                       : tr("dynamic pressure q [kPa]"));
     m_machAxis->setTitleText(tr("Mach number M"));
     m_angleAxis->setTitleText(tr("flight-path angle γ [°]"));
     m_liftAxis->setTitleText(tr("lift L [kN]"));

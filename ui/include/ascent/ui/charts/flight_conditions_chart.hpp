@@ -20,11 +20,15 @@ public:
     ChartTable table() const override;
     void retranslate() override;
 
-    QLineSeries* dynamicPressureSeries() const { return m_pressure; } ///< q [kPa] over t [s]
+    /// q over t [s], in kilopascals, or in megapascals where q reaches 1 MPa (a descent from a high apogee):
+    /// beside the Mach and γ axes a narrow chart has no room for "5 000".
+    QLineSeries* dynamicPressureSeries() const { return m_pressure; }
+    /// Pascals in one unit of the q axis: 1e3 (kPa) or 1e6 (MPa).
+    double pressureUnit() const { return m_pressureUnit; }
     QLineSeries* machSeries() const { return m_mach; }
     QLineSeries* flightPathAngleSeries() const { return m_angle; } ///< γ [°]; hidden for a vertical flight
     QLineSeries* liftSeries() const { return m_lift; } ///< L [kN]; hidden where the lift is 0 throughout
-    /// The ascent's q_max, then the descent's where there is one [kPa].
+    /// The ascent's q_max, then the descent's where there is one [pressureUnit()].
     QScatterSeries* maxDynamicPressureMarkers() const { return m_maxPressure; }
 
 protected:
@@ -37,6 +41,7 @@ private:
     bool m_air = false;
     bool m_turn = false;
     bool m_lifting = false;
+    double m_pressureUnit = 1e3;
     QValueAxis* m_timeAxis;
     QValueAxis* m_pressureAxis;
     QValueAxis* m_machAxis;
