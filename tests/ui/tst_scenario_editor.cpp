@@ -113,6 +113,22 @@ private Q_SLOTS:
         QCOMPARE(derived(*editor, QStringLiteral("t_f"), 1), ui::formatNumber(78.0, 3));
     }
 
+    void longTitleReadsFromItsBeginning()
+    {
+        doc = std::make_unique<ScenarioDocument>();
+        QString error;
+        QVERIFY2(doc->open(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.json"), &error),
+                 qPrintable(error));
+        editor = std::make_unique<ScenarioEditor>(doc.get());
+        editor->show();
+        QVERIFY(QTest::qWaitForWindowExposed(editor.get()));
+        QLineEdit* title = editor->fieldEdit(QStringLiteral("title"));
+        const QString whole = QString::fromStdString(doc->scenario().title);
+        QCOMPARE(title->text(), whole);
+        QVERIFY(title->fontMetrics().horizontalAdvance(whole) > title->width()); // longer than the field
+        QCOMPARE(title->cursorPosition(), 0);
+    }
+
     void typingAPayloadResolves()
     {
         open("4.1");

@@ -848,8 +848,12 @@ void ScenarioEditor::refresh(bool force)
     m_airGroup->setVisible(!m_dimensionless);
 
     // A textbook example's stored title shows in the language of the window; typed, it is the person's.
-    if (const QString title = Report::scenarioTitle(s.title); force || m_title->text() != title)
+    if (const QString title = Report::scenarioTitle(s.title); force || m_title->text() != title) {
         m_title->setText(title);
+        // A long title from a file reads from its beginning (setText leaves its end in view).
+        if (!m_title->hasFocus())
+            m_title->setCursorPosition(0);
+    }
     setFieldText(m_payload, s.payloadMass, force);
     setFieldText(m_launch, s.launchMass, force);
     setFieldText(m_g0, s.g0, force);
