@@ -1168,6 +1168,10 @@
         <source>%1: cannot be read: %2</source>
         <translation>%1: nelze přečíst: %2</translation>
     </message>
+    <message>
+        <source>has a title with no language code</source>
+        <translation>má název bez kódu jazyka</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::AerodynamicsChart</name>

@@ -1167,6 +1167,10 @@
         <source>%1: cannot be read: %2</source>
         <translation>%1: cannot be read: %2</translation>
     </message>
+    <message>
+        <source>has a title with no language code</source>
+        <translation>has a title with no language code</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::AerodynamicsChart</name>

@@ -160,6 +160,8 @@ void TestFileSafety::badFiles_data()
     QTest::addRow("bad drag table") << QByteArray(
                                            R"({"payload_mass": 1, "stages": [{"drag_coefficient": [[1]]}]})")
                                     << "stages[0].drag_coefficient[0]";
+    QTest::addRow("titles not an object") << QByteArray(R"({"titles": "Czech"})") << "titles";
+    QTest::addRow("title in a language not text") << QByteArray(R"({"titles": {"cs": 5}})") << "titles.cs";
     QTest::addRow("empty") << QByteArray() << "JSON";
 }
 

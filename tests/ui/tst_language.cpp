@@ -14,11 +14,14 @@
 #include <ascent/model/textbook.hpp>
 
 #include <QAction>
+#include <QFile>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 
 using namespace ascent;
 using ascent::test::menuTitles;
@@ -33,6 +36,7 @@ private Q_SLOTS:
     void languageSwitchesAtRunTime();
     void czechTextReport();
     void czechExampleTitles();
+    void titlesOfTheExampleFiles();
     void czechRoundTripOfNumbers();
 
 private:
@@ -115,6 +119,45 @@ void TestLanguage::czechExampleTitles()
     QCoreApplication::processEvents();
     QCOMPARE(title->text(), QStringLiteral("Example 4.1"));
     QVERIFY(m_window->action("example42")->text().startsWith(QStringLiteral("Example 4.2:")));
+}
+
+void TestLanguage::titlesOfTheExampleFiles()
+{
+    // A file may give its title in other languages ("titles"); the shipped examples give Czech ones. Shown
+    // in the editor, the text report and the worked solution of a Czech window, English again in English.
+    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.json")));
+    const model::Scenario opened = m_window->document()->scenario();
+    const std::string czech = opened.titles.at("cs");
+    QCOMPARE(czech, std::string("Dvoustupňová raketa z příkladu 4.2 v gravitačním obratu"));
+    auto* title = qobject_cast<QLineEdit*>(m_window->editor()->fieldWidget(QStringLiteral("title")));
+    QVERIFY(title);
+    QCOMPARE(title->text(), QString::fromStdString(opened.title));
+    m_window->action("languageCs")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(title->text(), QString::fromStdString(czech));
+    const model::Solution& s = m_window->document()->solution();
+    const QString report = ui::Report::text({opened, s, std::nullopt, {}});
+    QVERIFY2(report.startsWith(QString::fromStdString(czech) + u'\n'), qPrintable(report.left(80)));
+    QTemporaryDir dir;
+    const QString page = dir.filePath(QStringLiteral("worked.html"));
+    QVERIFY(m_window->workedSolution()->exportHtml(page));
+    QFile html(page);
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(html.readAll()).contains(QString::fromStdString(czech)));
+    m_window->action("languageEn")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(title->text(), QString::fromStdString(opened.title));
+
+    // A title typed in the editor is the person's in every language: the file's translations go with it.
+    typeInto(title, QStringLiteral("My gravity turn"));
+    QVERIFY(m_window->document()->scenario().titles.empty());
+    m_window->action("languageCs")->trigger();
+    QCoreApplication::processEvents();
+    QCOMPARE(title->text(), QStringLiteral("My gravity turn"));
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(title->text(), QString::fromStdString(czech));
+    m_window->action("languageEn")->trigger();
+    QCoreApplication::processEvents();
 }
 
 void TestLanguage::czechRoundTripOfNumbers()

@@ -1,5 +1,6 @@
 #include "ascent/ui/report.hpp"
 
+#include "ascent/ui/language.hpp"
 #include "ascent/ui/messages.hpp"
 #include "ascent/ui/number_format.hpp"
 
@@ -235,6 +236,14 @@ QString Report::scenarioTitle(const std::string& title)
     return QString::fromStdString(title);
 }
 
+QString Report::scenarioTitle(const model::Scenario& scenario)
+{
+    const auto translated = scenario.titles.find(Language::current().toStdString());
+    if (translated != scenario.titles.end() && !translated->second.empty())
+        return QString::fromStdString(translated->second);
+    return scenarioTitle(scenario.title);
+}
+
 QString Report::quantityName(const std::string& key)
 {
     static const std::pair<const char*, const char*> names[] = {
@@ -399,7 +408,7 @@ QString Report::text(const ReportInput& in)
         if (value)
             line(label, *value, decimals, unit);
     };
-    const QString title = in.exampleId ? exampleTitle(*in.exampleId) : scenarioTitle(in.scenario.title);
+    const QString title = in.exampleId ? exampleTitle(*in.exampleId) : scenarioTitle(in.scenario);
     t << (title.isEmpty() ? tr("Ascent report") : title) << '\n';
     t << tr("Gravity: %1")
              .arg(s.gravity == GravityModel::None ? tr("none")

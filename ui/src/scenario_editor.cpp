@@ -470,7 +470,12 @@ void ScenarioEditor::buildUi()
     m_titleLabel->setBuddy(m_title);
     connect(m_title, &QLineEdit::textEdited, this, [this](const QString& text) {
         m_document->editField(
-            QStringLiteral("title"), [&](Scenario& s) { s.title = text.toStdString(); }, tr("Edit title"));
+            QStringLiteral("title"),
+            [&](Scenario& s) {
+                s.title = text.toStdString();
+                s.titles.clear(); // typed, the title is the person's in every language
+            },
+            tr("Edit title"));
     });
     connect(m_title, &QLineEdit::editingFinished, m_document, &ScenarioDocument::closeEditRun);
 
@@ -848,7 +853,7 @@ void ScenarioEditor::refresh(bool force)
     m_airGroup->setVisible(!m_dimensionless);
 
     // A textbook example's stored title shows in the language of the window; typed, it is the person's.
-    if (const QString title = Report::scenarioTitle(s.title); force || m_title->text() != title) {
+    if (const QString title = Report::scenarioTitle(s); force || m_title->text() != title) {
         m_title->setText(title);
         // A long title from a file reads from its beginning (setText leaves its end in view).
         if (!m_title->hasFocus())

@@ -137,9 +137,10 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
 
 Scenario readScenario(const QJsonObject& o, QStringList& warnings)
 {
-    static const QSet<QString> known{"format_version", "title",      "gravity",      "g0",
-                                     "earth_radius",   "atmosphere", "payload_mass", "launch_mass",
-                                     "stages",         "pitch_over", "samples",      "angle_of_attack_deg"};
+    static const QSet<QString> known{
+        "format_version",     "title",        "titles",      "gravity", "g0",         "earth_radius",
+        "atmosphere",         "payload_mass", "launch_mass", "stages",  "pitch_over", "samples",
+        "angle_of_attack_deg"};
     warnUnknown(o, known, {}, warnings);
     Scenario s;
     if (const auto version = optionalNumber(o, "format_version", {})) {
@@ -154,6 +155,20 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings)
     }
     if (o.contains(QLatin1String("title")))
         s.title = string(o.value(QLatin1String("title")), QStringLiteral("title")).toStdString();
+    if (o.contains(QLatin1String("titles"))) {
+        const QJsonValue v = o.value(QLatin1String("titles"));
+        if (!v.isObject())
+            throw ReadError{QStringLiteral("titles"),
+                            ScenarioFile::tr("must be an object, not %1").arg(typeName(v))};
+        const QJsonObject titles = v.toObject();
+        for (auto it = titles.constBegin(); it != titles.constEnd(); ++it) {
+            const QString path = QStringLiteral("titles.") + it.key();
+            if (it.key().isEmpty())
+                throw ReadError{QStringLiteral("titles"),
+                                ScenarioFile::tr("has a title with no language code")};
+            s.titles[it.key().toStdString()] = string(it.value(), path).toStdString();
+        }
+    }
     if (o.contains(QLatin1String("gravity"))) {
         const QString g = string(o.value(QLatin1String("gravity")), QStringLiteral("gravity"));
         if (g == u"constant")
@@ -313,6 +328,12 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
     o.insert(QLatin1String("format_version"), scenarioFormatVersion);
     if (!s.title.empty())
         o.insert(QLatin1String("title"), QString::fromStdString(s.title));
+    if (!s.titles.empty()) {
+        QJsonObject titles;
+        for (const auto& [language, title] : s.titles)
+            titles.insert(QString::fromStdString(language), QString::fromStdString(title));
+        o.insert(QLatin1String("titles"), titles);
+    }
     o.insert(QLatin1String("gravity"), s.gravity == GravityModel::None ? QStringLiteral("none")
                                        : s.gravity == GravityModel::Constant
                                            ? QStringLiteral("constant")

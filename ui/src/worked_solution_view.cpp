@@ -778,7 +778,7 @@ void WorkedSolutionView::rerender()
                           ? std::optional<Solution>(m_document->lastValidSolution())
                           : std::nullopt;
         m_exampleId = m_document->exampleId();
-        m_title = QString::fromStdString(m_document->scenario().title);
+        m_title = Report::scenarioTitle(m_document->scenario());
     }
     render();
 }

@@ -2,6 +2,7 @@
 // A scenario as a person gives it: every key of the scenario file, in SI units, nothing derived.
 #include "ascent/model/units.hpp"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ struct PitchOver {
 
 struct Scenario {
     std::string title;
+    /// The title in other languages, by ISO 639-1 code ("cs"): what a window in that language shows in
+    /// place of `title`. A title typed in the editor replaces all of them.
+    std::map<std::string, std::string> titles;
     GravityModel gravity = GravityModel::Constant;
     double g0 = standardGravity;
     double earthRadius = earthMeanRadius;

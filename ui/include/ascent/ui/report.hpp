@@ -36,6 +36,9 @@ public:
     /// A scenario's own title as shown: a textbook example's stored one ("Example 4.2", model data) in the
     /// current language, any other as it is.
     static QString scenarioTitle(const std::string& title);
+    /// The scenario's title as shown: its title in the current language where the file gives one
+    /// (Scenario::titles), else scenarioTitle(title).
+    static QString scenarioTitle(const model::Scenario& scenario);
 };
 
 } // namespace ascent::ui
