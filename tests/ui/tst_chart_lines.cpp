@@ -222,6 +222,25 @@ private Q_SLOTS:
                      qPrintable(at + QStringLiteral(": ") + shortened(legend).join(QStringLiteral(", "))));
             QVERIFY2(chart->chart()->plotArea().width() > size.width() / 4, qPrintable(at));
         }
+
+        // The other way: the masses' legend is beside the plot by the chart's own choice; in a narrow chart
+        // (a tab on a 1024 x 768 projector) the Czech name of the payload was shortened there, and goes
+        // below.
+        ui::Language::apply(QStringLiteral("cs"));
+        auto masses = ui::makeChart(ui::ChartKind::MassBudget);
+        masses->setSolution(solution);
+        QLegend* massLegend = masses->chart()->legend();
+        for (const auto& [size, alignment] :
+             {std::pair{QSize(1200, 800), Qt::AlignRight}, std::pair{QSize(700, 560), Qt::AlignBottom},
+              std::pair{QSize(1200, 800), Qt::AlignRight}}) {
+            (void)ui::renderChart(*masses, size);
+            const QString at = QStringLiteral("%1 x %2").arg(size.width()).arg(size.height());
+            QVERIFY2(massLegend->alignment() == alignment, qPrintable(at));
+            QVERIFY2(
+                shortened(massLegend).isEmpty(),
+                qPrintable(at + QStringLiteral(": ") + shortened(massLegend).join(QStringLiteral(", "))));
+        }
+        ui::Language::apply(QStringLiteral("en"));
     }
 
     // A legend moved beside the plot must not cost the axes their numbers: in a chart as narrow as on a

@@ -182,37 +182,41 @@ void SolutionChart::placeLegend()
     QLegend* legend = chart()->legend();
     if (!isVisible())
         return; // placed when shown
-    if (!legend->isVisible() || (!m_legendBeside && legend->alignment() != Qt::AlignBottom))
-        return; // hidden, or beside the plot by the chart's own choice
-    const auto place = [&](bool beside) {
-        m_legendBeside = beside;
-        legend->setAlignment(beside ? Qt::AlignRight : Qt::AlignBottom); // looked at after the next layout
+    if (!m_legendMoved)
+        m_legendHome = legend->alignment(); // the chart's own choice
+    if (!legend->isVisible() || (m_legendHome != Qt::AlignBottom && m_legendHome != Qt::AlignRight))
+        return;
+    const Qt::Alignment other = m_legendHome == Qt::AlignBottom ? Qt::AlignRight : Qt::AlignBottom;
+    const auto place = [&](bool moved) {
+        m_legendMoved = moved;
+        legend->setAlignment(moved ? other : m_legendHome); // looked at after the next layout
     };
     QStringList names;
     for (const QLegendMarker* m : legend->markers())
         if (m->isVisible())
             names << m->label();
     const QString joined = names.join(QChar(u'\n'));
-    if (joined != m_legendNames) { // other names: below first, as if new
+    if (joined != m_legendNames) { // other names: at home first, as if new
         m_legendNames = joined;
-        m_legendShortenedBelow = m_legendBesideFailed = 0.0;
-        if (m_legendBeside)
+        m_legendShortenedHome = m_legendMoveFailed = 0.0;
+        if (m_legendMoved)
             return place(false);
     }
     const double width = chart()->size().width();
-    if (!m_legendBeside) {
-        if (width > m_legendBesideFailed && shortenedTexts(legend) > 0) {
-            m_legendShortenedBelow = width;
+    if (!m_legendMoved) {
+        if (width > m_legendMoveFailed && shortenedTexts(legend) > 0) {
+            m_legendShortenedHome = width;
             m_shortenedElsewhere = shortenedTexts(chart(), legend);
             place(true);
         }
     } else if (shortenedTexts(legend) > 0 || shortenedTexts(chart(), legend) > m_shortenedElsewhere) {
-        // Beside, the names are still shortened (Qt Charts keeps a legend there narrow), or the axes' numbers
-        // are now: no better, so below again, and not tried again at this width.
-        m_legendBesideFailed = width;
+        // There the names are still shortened (Qt Charts keeps a legend beside narrow, and a row below as
+        // wide as the chart), or the axes' numbers are now: no better, so home again, and not tried again at
+        // this width.
+        m_legendMoveFailed = width;
         place(false);
-    } else if (width > m_legendShortenedBelow + 1.0) {
-        place(false); // wider than where the names were shortened below: try there again
+    } else if (width > m_legendShortenedHome + 1.0) {
+        place(false); // wider than where the names were shortened at home: try there again
     }
 }
 

@@ -87,20 +87,22 @@ private:
     /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
     /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
     void spaceTicks();
-    /// A legend below the plot whose names Qt Charts shortens (nine entries in a narrow chart) moves to the
-    /// right of the plot, one name a line, if they fit there without shortening an axis's numbers; back
-    /// below once the chart is wider than where they were shortened, or when the names change.
+    /// A legend whose names Qt Charts shortens moves to the other place: from below the plot to its right,
+    /// one name a line (nine entries in a narrow chart), or from the right to below, in a row (long names
+    /// in a narrow chart), if they fit there without shortening an axis's numbers; back to the chart's own
+    /// place once the chart is wider than where they were shortened, or when the names change.
     void placeLegend();
     void placeLegendLater();
 
     bool m_stale = false;
-    bool m_spacing = false;              ///< spaceTicks waits (within an update) or is at work
-    bool m_legendQueued = false;         ///< placeLegend will run from the event loop
-    bool m_legendBeside = false;         ///< placeLegend moved the legend from below to the right
-    double m_legendShortenedBelow = 0.0; ///< the chart width at which the names below were shortened
-    double m_legendBesideFailed = 0.0;   ///< the chart width at which beside was no better
-    int m_shortenedElsewhere = 0;        ///< texts outside the legend shortened before it moved beside
-    QString m_legendNames;               ///< the names placeLegend last saw
+    bool m_spacing = false;                       ///< spaceTicks waits (within an update) or is at work
+    bool m_legendQueued = false;                  ///< placeLegend will run from the event loop
+    Qt::Alignment m_legendHome = Qt::AlignBottom; ///< where the chart itself puts its legend: below or right
+    bool m_legendMoved = false;         ///< placeLegend moved the legend from there to the other place
+    double m_legendShortenedHome = 0.0; ///< the chart width at which the names there were shortened
+    double m_legendMoveFailed = 0.0;    ///< the chart width at which the other place was no better
+    int m_shortenedElsewhere = 0;       ///< texts outside the legend shortened before it moved
+    QString m_legendNames;              ///< the names placeLegend last saw
 };
 
 /// A new chart of the given kind.
