@@ -268,6 +268,40 @@ private Q_SLOTS:
         QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
     }
 
+    // The labels beside marked points (burnouts, q_max, the optimum) stay inside the plot, at the export size
+    // and as narrow as a tab on a 1024 x 768 screen, in Czech, whose labels are the longer: a label wider
+    // than the plot goes on two lines.
+    void annotationsStayInThePlot_data() { drawnWithinHalfAPixel_data(); }
+    void annotationsStayInThePlot()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const model::Solution solution = model::solve(test::scenarioNamed(name));
+        QVERIFY(solution.ok());
+        ui::Language::apply(QStringLiteral("cs"));
+        auto chart = ui::makeChart(ui::ChartKind(kind));
+        chart->setSolution(solution);
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            (void)ui::renderChart(*chart, size);
+            const QRectF plot = chart->chart()->plotArea().adjusted(-1, -1, 1, 1);
+            for (QGraphicsItem* child : chart->chart()->childItems()) {
+                const auto* label = dynamic_cast<const QGraphicsSimpleTextItem*>(child);
+                if (!label || !label->isVisible())
+                    continue;
+                const QRectF box = label->mapRectToParent(label->boundingRect());
+                QVERIFY2(plot.contains(box), qPrintable(QStringLiteral("%1 x %2: \"%3\" at %4, %5 %6 x %7")
+                                                            .arg(size.width())
+                                                            .arg(size.height())
+                                                            .arg(label->text())
+                                                            .arg(box.x())
+                                                            .arg(box.y())
+                                                            .arg(box.width())
+                                                            .arg(box.height())));
+            }
+        }
+        ui::Language::apply(QStringLiteral("en"));
+    }
+
     // A chart drawn again for another solution draws what a new chart draws: the window keeps its charts
     // from example to example, and a batch export draws every example with one chart of each kind. Whole
     // images compared, after the chart showed the scenario before.

@@ -15,6 +15,67 @@
 
 namespace ascent::ui {
 
+namespace {
+
+/// The text on as many lines as it needs to be at most `width` wide: broken after the ", " between its
+/// quantities (none inside brackets, which hold equation numbers), and a quantity wider than that before an
+/// equation in it. A word wider than `width` stays whole.
+QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
+{
+    if (metrics.horizontalAdvance(text) <= width)
+        return text;
+    QStringList pieces; // each ends with the separator that follows it
+    int depth = 0, start = 0;
+    for (int k = 0; k + 1 < text.size(); ++k) {
+        const QChar c = text[k];
+        depth += (c == u'(' || c == u'[') - (c == u')' || c == u']');
+        if (depth == 0 && c == u',' && text[k + 1] == u' ') {
+            pieces << text.mid(start, k + 2 - start);
+            start = k + 2;
+        }
+    }
+    pieces << text.mid(start);
+    QStringList lines;
+    QString line;
+    const auto put = [&](const QString& piece) {
+        if (!line.isEmpty() && metrics.horizontalAdvance((line + piece).trimmed()) > width) {
+            lines << line.trimmed();
+            line.clear();
+        }
+        line += piece;
+    };
+    for (const QString& piece : pieces) {
+        if (metrics.horizontalAdvance(piece.trimmed()) <= width) {
+            put(piece);
+            continue;
+        }
+        // A quantity too wide for a line: broken before the symbol of an equation ("at | t = 605.4 s") or
+        // after a colon, and only where none of those fits, between any two words.
+        const QStringList words = piece.split(u' ', Qt::SkipEmptyParts);
+        QStringList units;
+        for (qsizetype w = 0; w < words.size(); ++w) {
+            const bool starts =
+                w == 0 || (w + 1 < words.size() && words[w + 1] == u"=") || words[w - 1].endsWith(u':');
+            if (starts)
+                units << QString();
+            units.back() += words[w] + u' ';
+        }
+        for (const QString& unit : units) {
+            if (metrics.horizontalAdvance(unit.trimmed()) <= width) {
+                put(unit);
+                continue;
+            }
+            for (const QString& word : unit.split(u' ', Qt::SkipEmptyParts))
+                put(word + u' ');
+        }
+    }
+    if (!line.trimmed().isEmpty())
+        lines << line.trimmed();
+    return lines.join(u'\n');
+}
+
+} // namespace
+
 Annotations::Annotations(QChart* chart)
     : QObject(chart)
     , m_chart(chart)
@@ -38,7 +99,7 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
     item->setFont(f);
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
-    m_items.push_back({item, value, series, side});
+    m_items.push_back({item, value, series, side, text});
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis))
             connect(v, &QValueAxis::rangeChanged, this, &Annotations::reposition, Qt::UniqueConnection);
@@ -53,6 +114,10 @@ void Annotations::reposition()
         if (!i.series)
             continue;
         const QPointF at = m_chart->mapToPosition(i.value, i.series);
+        // On two lines or more where the plot is narrower than the label (a narrow window, Czech).
+        if (const QString lines = wrapped(i.whole, QFontMetricsF(i.text->font()), area.width() - 4);
+            lines != i.text->text())
+            i.text->setText(lines);
         const QRectF box = i.text->boundingRect();
         QPointF pos = at + QPointF(8, -box.height() - 2);
         // Left or right of the point as asked, unless the label fits only on the other side.

@@ -34,6 +34,7 @@ private:
         QPointF value;
         QPointer<QAbstractSeries> series;
         Qt::Alignment side;
+        QString whole; ///< the text on one line
     };
     QChart* m_chart;
     std::vector<Item> m_items;
