@@ -71,6 +71,17 @@ Check check(QChart* chart, QLineSeries* series)
     return c;
 }
 
+/// The chart of that kind drawing the named scenario's solution; none where the scenario has no solution.
+std::unique_ptr<ui::SolutionChart> solvedChart(const QString& name, int kind)
+{
+    const model::Solution solution = model::solve(test::scenarioNamed(name));
+    if (!solution.ok())
+        return nullptr;
+    auto chart = ui::makeChart(ui::ChartKind(kind));
+    chart->setSolution(solution);
+    return chart;
+}
+
 } // namespace
 
 class TestChartLines : public QObject {
@@ -251,11 +262,9 @@ private Q_SLOTS:
     {
         QFETCH(QString, name);
         QFETCH(int, kind);
-        const model::Solution solution = model::solve(test::scenarioNamed(name));
-        QVERIFY(solution.ok());
         ui::Language::apply(QStringLiteral("cs"));
-        auto chart = ui::makeChart(ui::ChartKind(kind));
-        chart->setSolution(solution);
+        const auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
         (void)ui::renderChart(*chart, QSize(450, 610));
         ui::Language::apply(QStringLiteral("en"));
         const QRegularExpression shortenedNumber(QStringLiteral("^[−\\-]?[0-9][0-9 \u00a0.,]*\\.\\.\\.$"));
@@ -276,11 +285,9 @@ private Q_SLOTS:
     {
         QFETCH(QString, name);
         QFETCH(int, kind);
-        const model::Solution solution = model::solve(test::scenarioNamed(name));
-        QVERIFY(solution.ok());
         ui::Language::apply(QStringLiteral("cs"));
-        auto chart = ui::makeChart(ui::ChartKind(kind));
-        chart->setSolution(solution);
+        const auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
         for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
             (void)ui::renderChart(*chart, size);
             const QRectF plot = chart->chart()->plotArea().adjusted(-1, -1, 1, 1);

@@ -1,6 +1,8 @@
 // Careful with the user's files: a failed save leaves the old file intact, unsaved changes are asked about,
 // files carry their format version and read back identically, and every kind of bad file gets a clear
 // message while the current scenario stays.
+#include "file_size_limit.hpp"
+
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
@@ -17,9 +19,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-
-#include <csignal>
-#include <sys/resource.h>
 
 using namespace ascent;
 
@@ -98,15 +97,9 @@ void TestFileSafety::failedSaveKeepsOldFile()
     const QByteArray before = readAll(path);
     QVERIFY(before.size() > 64);
 
-    std::signal(SIGXFSZ, SIG_IGN);
-    rlimit old{};
-    getrlimit(RLIMIT_FSIZE, &old);
-    rlimit tight = old;
-    tight.rlim_cur = 64;
-    QCOMPARE(setrlimit(RLIMIT_FSIZE, &tight), 0);
     QString error;
-    const bool saved = ui::ScenarioFile::write(path, model::textbookExample("4.2")->scenario, &error);
-    setrlimit(RLIMIT_FSIZE, &old);
+    const bool saved = test::withFileSizeLimit(
+        64, [&] { return ui::ScenarioFile::write(path, model::textbookExample("4.2")->scenario, &error); });
 
     QVERIFY(!saved);
     QVERIFY2(error.contains(QStringLiteral("kept.json")), qPrintable(error));

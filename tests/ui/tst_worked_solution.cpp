@@ -1,5 +1,6 @@
 // WorkedSolutionView: the book's steps with equation numbers and the numbers in the reader's format, the
 // textbook check with its errata, the stale banner, live re-rendering and the HTML and PDF export.
+#include "file_size_limit.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -16,9 +17,6 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
-
-#include <csignal>
-#include <sys/resource.h>
 
 using namespace ascent;
 using ascent::ui::ScenarioDocument;
@@ -243,14 +241,7 @@ private Q_SLOTS:
         file.close();
         QVERIFY(before.size() > 4096);
 
-        std::signal(SIGXFSZ, SIG_IGN);
-        rlimit old{};
-        getrlimit(RLIMIT_FSIZE, &old);
-        rlimit tight = old;
-        tight.rlim_cur = 4096;
-        QCOMPARE(setrlimit(RLIMIT_FSIZE, &tight), 0);
-        const bool written = view.exportPdf(pdf, &error);
-        setrlimit(RLIMIT_FSIZE, &old);
+        const bool written = test::withFileSizeLimit(4096, [&] { return view.exportPdf(pdf, &error); });
 
         QVERIFY(!written);
         QVERIFY2(error.contains(QStringLiteral("worked.pdf")), qPrintable(error));
