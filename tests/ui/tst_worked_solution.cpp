@@ -215,6 +215,12 @@ private Q_SLOTS:
         QVERIFY(p.open(QIODevice::ReadOnly));
         QVERIFY(p.read(5) == "%PDF-");
         QVERIFY(p.size() > 10000);
+        // The page's title, for the viewer's window: UTF-16 with its byte-order mark, as Qt writes it.
+        const QString heading = ui::Report::exampleTitle("4.2");
+        QByteArray title("/Title (\xfe\xff");
+        for (const QChar c : heading)
+            title.append(char(c.unicode() >> 8)).append(char(c.unicode() & 0xff));
+        QVERIFY(p.readAll().contains(title));
 
         QVERIFY(!view.exportHtml(dir.filePath(QStringLiteral("no/such/dir/w.html")), &error));
         QVERIFY(!error.isEmpty());

@@ -822,6 +822,7 @@ bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QStr
         pdf.setCreator(QStringLiteral("Ascent"));
         QTextDocument document;
         document.setHtml(html);
+        pdf.setTitle(document.metaInformation(QTextDocument::DocumentTitle)); // a PDF viewer's window title
         document.print(&pdf);
     }
     if (bytes.isEmpty()) {
