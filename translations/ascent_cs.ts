@@ -1656,10 +1656,6 @@
         <translation>rychlost [m/s]</translation>
     </message>
     <message>
-        <source>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
-        <translation>numericky (4.55, 4.56); jeho ideální ΔV zahrnuje %1 m/s z tlakového tahu (4.25)</translation>
-    </message>
-    <message>
         <source>numerical (4.55, 4.56)</source>
         <translation>numericky (4.55, 4.56)</translation>
     </message>
@@ -1670,6 +1666,10 @@
     <message>
         <source>@value m/s</source>
         <translation>@value m/s</translation>
+    </message>
+    <message>
+        <source>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
+        <translation>; numerické ideální ΔV zahrnuje %1 m/s z tlakového tahu (4.25)</translation>
     </message>
 </context>
 <context>

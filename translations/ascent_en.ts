@@ -1655,10 +1655,6 @@
         <translation>velocity [m/s]</translation>
     </message>
     <message>
-        <source>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
-        <translation>numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)</translation>
-    </message>
-    <message>
         <source>numerical (4.55, 4.56)</source>
         <translation>numerical (4.55, 4.56)</translation>
     </message>
@@ -1669,6 +1665,10 @@
     <message>
         <source>@value m/s</source>
         <translation>@value m/s</translation>
+    </message>
+    <message>
+        <source>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
+        <translation>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</translation>
     </message>
 </context>
 <context>

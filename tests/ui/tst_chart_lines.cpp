@@ -13,6 +13,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QRegularExpression>
 #include <QTextDocument>
@@ -307,6 +308,82 @@ private Q_SLOTS:
             }
         }
         ui::Language::apply(QStringLiteral("en"));
+    }
+
+    // Every name in a legend reads whole, inside the chart, clear of the plot and of the axes' texts: at the
+    // export size and as narrow as a tab on a 1024 x 768 screen, in both languages. Where neither below nor
+    // beside the plot fits them in one row or column (ten flow regimes, nine curves of V(t), h(t) in English,
+    // the polar's long names) they go in rows below the plot.
+    void legendNamesReadWhole_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("kind");
+        for (const char* language : {"en", "cs"})
+            for (const char* name :
+                 {"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent"})
+                for (ui::ChartKind kind : ui::allChartKinds())
+                    QTest::addRow("%s %s %s", language, name, qPrintable(ui::chartFileName(kind)))
+                        << QString(language) << QString(name) << int(kind);
+    }
+    void legendNamesReadWhole()
+    {
+        QFETCH(QString, language);
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        ui::Language::apply(language);
+        const auto chart = solvedChart(name, kind);
+        ui::Language::apply(QStringLiteral("en"));
+        QVERIFY(chart);
+        QLegend* legend = chart->chart()->legend();
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610), QSize(1200, 800)}) {
+            (void)ui::renderChart(*chart, size);
+            int names = 0;
+            for (const QLegendMarker* m : legend->markers())
+                names += m->isVisible() && !m->label().isEmpty();
+            const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
+            QList<const QGraphicsTextItem*> inLegend;
+            std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
+                for (const QGraphicsItem* child : item->childItems()) {
+                    if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child);
+                        text && text->isVisible())
+                        inLegend << text;
+                    walk(child);
+                }
+            };
+            if (legend->isVisible())
+                walk(legend);
+            QStringList shown;
+            for (const QGraphicsTextItem* text : inLegend)
+                shown << text->toPlainText();
+            QCOMPARE(inLegend.size(), legend->isVisible() ? names : 0);
+            for (const QString& s : shown)
+                QVERIFY2(!s.isEmpty() && !s.endsWith(QStringLiteral("...")),
+                         qPrintable(at + shown.join(QStringLiteral(" | "))));
+            const QRectF whole(QPointF(0, 0), size);
+            const QRectF plot = chart->chart()->mapRectToScene(chart->chart()->plotArea());
+            QList<QRectF> others; // the axes' numbers and titles, the chart's title
+            for (QGraphicsItem* item : chart->scene()->items()) {
+                const auto* text = dynamic_cast<const QGraphicsTextItem*>(item);
+                if (text && text->isVisible() && !inLegend.contains(text) && !text->toPlainText().isEmpty())
+                    others << text->sceneBoundingRect();
+            }
+            for (const QGraphicsTextItem* text : inLegend) {
+                const QRectF box = text->sceneBoundingRect();
+                const QString what = at + QStringLiteral("\"%1\" at %2, %3 %4 x %5")
+                                              .arg(text->toPlainText())
+                                              .arg(box.x())
+                                              .arg(box.y())
+                                              .arg(box.width())
+                                              .arg(box.height());
+                QVERIFY2(whole.contains(box), qPrintable(what));
+                QVERIFY2(!box.adjusted(2, 2, -2, -2).intersects(plot),
+                         qPrintable(what + QStringLiteral(" (plot)")));
+                for (const QRectF& other : others)
+                    QVERIFY2(!box.adjusted(2, 2, -2, -2).intersects(other),
+                             qPrintable(what + QStringLiteral(" (a text)")));
+            }
+        }
     }
 
     // A chart drawn again for another solution draws what a new chart draws: the window keeps its charts

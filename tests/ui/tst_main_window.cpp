@@ -16,6 +16,7 @@
 
 #include <QAction>
 #include <QDialogButtonBox>
+#include <QGraphicsTextItem>
 #include <QLegend>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -30,6 +31,8 @@
 #include <QTest>
 #include <QUndoStack>
 #include <QValueAxis>
+
+#include <functional>
 
 using namespace ascent;
 using ascent::test::menuTitles;
@@ -74,6 +77,7 @@ private Q_SLOTS:
     void figure411FamilyIsEditable();
     void figure411CurvesReachEveryDesignPoint();
     void legendFollowsTheWindowsWidth();
+    void legendInRowsWhereNeitherPlaceFits();
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
@@ -331,6 +335,64 @@ void TestMainWindow::legendFollowsTheWindowsWidth()
     QTRY_COMPARE(legend->alignment(), Qt::AlignRight);
     m_window->resize(1400, 900);
     QTRY_COMPARE(legend->alignment(), Qt::AlignBottom);
+}
+
+namespace {
+
+/// The names the legend shows, and whether each is whole, inside the view and clear of the plot.
+QString legendProblems(ui::SolutionChart& chart)
+{
+    QStringList problems;
+    const QRectF view(QPointF(0, 0), QSizeF(chart.viewport()->size()));
+    const QRectF plot = chart.chart()->mapRectToScene(chart.chart()->plotArea());
+    std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child); text && text->isVisible()) {
+                const QString name = text->toPlainText();
+                const QRectF box = chart.mapFromScene(text->sceneBoundingRect()).boundingRect();
+                if (name.isEmpty() || name.endsWith(QStringLiteral("...")) || !view.contains(box) ||
+                    box.adjusted(2, 2, -2, -2).intersects(chart.mapFromScene(plot).boundingRect()))
+                    problems << name;
+            }
+            walk(child);
+        }
+    };
+    walk(chart.chart()->legend());
+    return problems.join(QStringLiteral(" | "));
+}
+
+} // namespace
+
+// In a narrow window (the chart beside the editor 422 px wide) the losses' two names fit neither in a row
+// below the plot nor beside it: they go in rows below it, whole, and stay so through a change of language and
+// of the input (the event loop lays the legend out again), and the legend goes back below in a row when the
+// window is wide again, the plot as tall as before.
+void TestMainWindow::legendInRowsWhereNeitherPlaceFits()
+{
+    m_window->action("example42")->trigger();
+    ui::SolutionChart* losses = nullptr;
+    for (ui::SolutionChart* c : m_window->charts())
+        if (c->kind() == ui::ChartKind::Losses)
+            losses = c;
+    QVERIFY(losses);
+    m_window->tabs()->setCurrentWidget(losses);
+    QLegend* legend = losses->chart()->legend();
+    QTRY_VERIFY(legend->isAttachedToChart() && legend->alignment() == Qt::AlignBottom);
+    const double plotHeight = losses->chart()->plotArea().height();
+    m_window->resize(930, 700); // the chart 422 px wide
+    QTRY_VERIFY(!legend->isAttachedToChart());
+    QTRY_COMPARE(legendProblems(*losses), QString());
+    m_window->action("languageCs")->trigger();
+    QTRY_COMPARE(legendProblems(*losses), QString());
+    QVERIFY(!legend->isAttachedToChart());
+    typeInto(m_window->editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("150"));
+    QTRY_COMPARE(legendProblems(*losses), QString());
+    m_window->action("languageEn")->trigger();
+    QTRY_COMPARE(legendProblems(*losses), QString());
+    m_window->resize(1400, 900);
+    QTRY_VERIFY(legend->isAttachedToChart() && legend->alignment() == Qt::AlignBottom);
+    QTRY_COMPARE(losses->chart()->plotArea().height(), plotHeight);
+    QCOMPARE(legendProblems(*losses), QString());
 }
 
 QTEST_MAIN(TestMainWindow)

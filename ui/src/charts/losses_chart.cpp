@@ -159,18 +159,17 @@ void LossesChart::retranslate()
         title = tr("Velocity losses: the flight ended before the final burnout");
     else
         title = tr("Velocity losses: ideal ΔV − (ΔV_G + ΔV_D + ΔV_C) = V_f (4.70–4.72)");
+    // Said in the title, not the legend: a name that long is shortened in any legend of a narrow chart.
+    if (s.numerical && s.numerical->losses && s.numerical->pressureThrustGain != 0.0)
+        title += tr("; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)")
+                     .arg(formatNumber(s.numerical->pressureThrustGain, 1));
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
     m_categories->setCategories({tr("burnout velocity V_f"), tr("steering loss ΔV_C"), tr("drag loss ΔV_D"),
                                  tr("gravity loss ΔV_G"), tr("ideal velocity ΔV")});
     m_velocityAxis->setTitleText(tr("velocity [m/s]"));
-    if (s.numerical && s.numerical->pressureThrustGain != 0.0)
-        m_numerical->setLabel(
-            tr("numerical (4.55, 4.56); its ideal ΔV includes %1 m/s of pressure thrust (4.25)")
-                .arg(formatNumber(s.numerical->pressureThrustGain, 1)));
-    else
-        m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
+    m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
     m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));
     m_series->setLabelsFormat(tr("@value m/s"));
     if (!s.stages.empty() && !isStale())

@@ -28,6 +28,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace ascent::ui {
 
@@ -155,6 +156,16 @@ SolutionChart::SolutionChart(QWidget* parent)
     // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
     // shortening nine names letter by letter.
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegendLater);
+    // Qt Charts lays a legend detached from the chart out again its own way when a name changes (see
+    // layOutLegendRows).
+    chart()->legend()->installEventFilter(this);
+}
+
+bool SolutionChart::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::LayoutRequest && m_legendPlace == LegendPlace::Rows)
+        placeLegendLater();
+    return QChartView::eventFilter(watched, event);
 }
 
 namespace {
@@ -175,6 +186,26 @@ int shortenedTexts(const QGraphicsItem* item, const QGraphicsItem* skip = nullpt
     return n;
 }
 
+/// How many of the legend's names Qt Charts shortened to fit them: to "..." at their end, or to nothing.
+int shortenedNames(const QLegend* legend)
+{
+    int names = 0;
+    for (const QLegendMarker* m : legend->markers())
+        names += m->isVisible() && !m->label().isEmpty();
+    int whole = 0;
+    std::function<void(const QGraphicsItem*)> count = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child); text && text->isVisible()) {
+                const QString shown = text->toPlainText();
+                whole += !shown.isEmpty() && !shown.endsWith(QStringLiteral("..."));
+            }
+            count(child);
+        }
+    };
+    count(legend);
+    return std::max(0, names - whole);
+}
+
 } // namespace
 
 void SolutionChart::placeLegend()
@@ -182,14 +213,28 @@ void SolutionChart::placeLegend()
     QLegend* legend = chart()->legend();
     if (!isVisible())
         return; // placed when shown
-    if (!m_legendMoved)
+    if (m_legendPlace == LegendPlace::Home)
         m_legendHome = legend->alignment(); // the chart's own choice
     if (!legend->isVisible() || (m_legendHome != Qt::AlignBottom && m_legendHome != Qt::AlignRight))
         return;
     const Qt::Alignment other = m_legendHome == Qt::AlignBottom ? Qt::AlignRight : Qt::AlignBottom;
-    const auto place = [&](bool moved) {
-        m_legendMoved = moved;
-        legend->setAlignment(moved ? other : m_legendHome); // looked at after the next layout
+    const auto place = [&](LegendPlace where) {
+        const bool wasRows = m_legendPlace == LegendPlace::Rows;
+        m_legendPlace = where;
+        if (where == LegendPlace::Rows) {
+            if (!wasRows) {
+                legend->detachFromChart();
+                legend->setAlignment(Qt::AlignTop); // a detached legend fills rows from its top down
+            }
+            layOutLegendRows();
+            return;
+        }
+        if (wasRows) {
+            setLegendBand(0.0);
+            legend->attachToChart();
+        }
+        legend->setAlignment(where == LegendPlace::Other ? other
+                                                         : m_legendHome); // looked at after the next layout
     };
     QStringList names;
     for (const QLegendMarker* m : legend->markers())
@@ -199,25 +244,100 @@ void SolutionChart::placeLegend()
     if (joined != m_legendNames) { // other names: at home first, as if new
         m_legendNames = joined;
         m_legendShortenedHome = m_legendMoveFailed = 0.0;
-        if (m_legendMoved)
-            return place(false);
+        if (m_legendPlace != LegendPlace::Home)
+            return place(LegendPlace::Home);
     }
     const double width = chart()->size().width();
-    if (!m_legendMoved) {
-        if (width > m_legendMoveFailed && shortenedTexts(legend) > 0) {
+    switch (m_legendPlace) {
+    case LegendPlace::Home:
+        if (shortenedNames(legend) > 0) {
             m_legendShortenedHome = width;
-            m_shortenedElsewhere = shortenedTexts(chart(), legend);
-            place(true);
+            if (width > m_legendMoveFailed) {
+                m_shortenedElsewhere = shortenedTexts(chart(), legend);
+                place(LegendPlace::Other);
+            } else {
+                place(LegendPlace::Rows); // the other place was no better at this width
+            }
         }
-    } else if (shortenedTexts(legend) > 0 || shortenedTexts(chart(), legend) > m_shortenedElsewhere) {
-        // There the names are still shortened (Qt Charts keeps a legend beside narrow, and a row below as
-        // wide as the chart), or the axes' numbers are now: no better, so home again, and not tried again at
-        // this width.
-        m_legendMoveFailed = width;
-        place(false);
-    } else if (width > m_legendShortenedHome + 1.0) {
-        place(false); // wider than where the names were shortened at home: try there again
+        break;
+    case LegendPlace::Other:
+        if (shortenedNames(legend) > 0 || shortenedTexts(chart(), legend) > m_shortenedElsewhere) {
+            // There the names are still shortened (Qt Charts keeps a legend beside narrow, and a row below as
+            // wide as the chart), or the axes' numbers are now: no better, so in rows below the plot, and the
+            // other place not tried again at this width.
+            m_legendMoveFailed = width;
+            place(LegendPlace::Rows);
+        } else if (width > m_legendShortenedHome + 1.0) {
+            place(LegendPlace::Home); // wider than where the names were shortened at home: try there again
+        }
+        break;
+    case LegendPlace::Rows:
+        if (width > m_legendShortenedHome + 1.0)
+            place(LegendPlace::Home);
+        else
+            layOutLegendRows(); // for the chart's size now
+        break;
     }
+}
+
+void SolutionChart::layOutLegendRows()
+{
+    QChart* c = chart();
+    QLegend* legend = c->legend();
+    const QRectF area = c->rect();
+    const double left = c->margins().left();
+    const double width = std::max(1.0, area.width() - c->margins().left() - c->margins().right());
+    qreal inLeft = 0, inTop = 0, inRight = 0, inBottom = 0;
+    legend->layout()->getContentsMargins(&inLeft, &inTop, &inRight, &inBottom);
+    // Detached, Qt Charts lays the legend out in rows, each name shortened only when it alone is wider than
+    // the legend; but it starts a new row when the next name would not fit as wide as the one before, so a
+    // wider one runs past the edge (ten names of the flow regimes at 450 px). Its layout gives each name
+    // its width and the order; the rows are made here.
+    const auto markers = [legend] {
+        std::vector<QGraphicsItem*> items;
+        for (QGraphicsItem* group : legend->childItems())
+            for (QGraphicsItem* marker : group->childItems())
+                if (group->isVisible() && marker->isVisible())
+                    items.push_back(marker);
+        std::stable_sort(items.begin(), items.end(), [](const QGraphicsItem* a, const QGraphicsItem* b) {
+            return std::pair(a->pos().y(), a->pos().x()) < std::pair(b->pos().y(), b->pos().x());
+        });
+        return items;
+    };
+    const double inner = width - inLeft - inRight;
+    const auto rowsOf = [inner](const std::vector<QGraphicsItem*>& items, bool move) {
+        QPointF at(0.0, 0.0);
+        double rowHeight = 0.0;
+        for (QGraphicsItem* item : items) {
+            const QSizeF size = item->boundingRect().size();
+            if (at.x() > 0.0 && at.x() + size.width() > inner) {
+                at = QPointF(0.0, at.y() + rowHeight);
+                rowHeight = 0.0;
+            }
+            if (move)
+                item->setPos(at);
+            at.rx() += size.width();
+            rowHeight = std::max(rowHeight, size.height());
+        }
+        return at.y() + rowHeight;
+    };
+    legend->setGeometry(QRectF(left, 0.0, width, area.height()));
+    const double rows = std::ceil(rowsOf(markers(), false) + inTop + inBottom);
+    constexpr double gap = 6.0; // between the axis's title and the first row
+    setLegendBand(rows + gap);
+    legend->setGeometry(QRectF(left, area.height() - c->margins().bottom() + gap, width, rows));
+    rowsOf(markers(), true); // after Qt Charts' layout for this geometry
+}
+
+void SolutionChart::setLegendBand(double band)
+{
+    band = std::round(band);
+    if (band == m_legendBand)
+        return;
+    QMargins margins = chart()->margins();
+    margins.setBottom(margins.bottom() - int(m_legendBand) + int(band));
+    m_legendBand = band;
+    chart()->setMargins(margins);
 }
 
 SolutionChart::~SolutionChart()

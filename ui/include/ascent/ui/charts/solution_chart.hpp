@@ -89,16 +89,27 @@ private:
     void spaceTicks();
     /// A legend whose names Qt Charts shortens moves to the other place: from below the plot to its right,
     /// one name a line (nine entries in a narrow chart), or from the right to below, in a row (long names
-    /// in a narrow chart), if they fit there without shortening an axis's numbers; back to the chart's own
-    /// place once the chart is wider than where they were shortened, or when the names change.
+    /// in a narrow chart), if they fit there without shortening an axis's numbers; where neither place fits
+    /// them, in rows below the plot. Back to the chart's own place once the chart is wider than where they
+    /// were shortened, or when the names change.
     void placeLegend();
+    /// The legend, detached from the chart's layout, in as many rows as its names need below the plot, in a
+    /// band of the chart's bottom margin.
+    void layOutLegendRows();
+    /// Widens the chart's bottom margin by `band` pixels for the legend's rows (none: 0).
+    void setLegendBand(double band);
+    /// Qt Charts lays a detached legend out again its own way (one row past the edge) when its markers
+    /// change: the rows are laid out again after it.
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void placeLegendLater();
 
     bool m_stale = false;
     bool m_spacing = false;                       ///< spaceTicks waits (within an update) or is at work
     bool m_legendQueued = false;                  ///< placeLegend will run from the event loop
     Qt::Alignment m_legendHome = Qt::AlignBottom; ///< where the chart itself puts its legend: below or right
-    bool m_legendMoved = false;         ///< placeLegend moved the legend from there to the other place
+    enum class LegendPlace { Home, Other, Rows };
+    LegendPlace m_legendPlace = LegendPlace::Home; ///< where placeLegend put the legend
+    double m_legendBand = 0.0;                     ///< the bottom margin's pixels for the legend's rows
     double m_legendShortenedHome = 0.0; ///< the chart width at which the names there were shortened
     double m_legendMoveFailed = 0.0;    ///< the chart width at which the other place was no better
     int m_shortenedElsewhere = 0;       ///< texts outside the legend shortened before it moved
