@@ -15,6 +15,7 @@
 
 #include <QAction>
 #include <QFile>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
@@ -138,6 +139,11 @@ void TestLanguage::titlesOfTheExampleFiles()
     const model::Solution& s = m_window->document()->solution();
     const QString report = ui::Report::text({opened, s, std::nullopt, {}});
     QVERIFY2(report.startsWith(QString::fromStdString(czech) + u'\n'), qPrintable(report.left(80)));
+    // The JSON report keeps the file's title and its translations, whatever the window's language.
+    const QJsonObject json = ui::Report::json({opened, s, std::nullopt, {}});
+    QCOMPARE(json.value(QStringLiteral("title")).toString(), QString::fromStdString(opened.title));
+    QCOMPARE(json.value(QStringLiteral("titles")).toObject().value(QStringLiteral("cs")).toString(),
+             QString::fromStdString(czech));
     QTemporaryDir dir;
     const QString page = dir.filePath(QStringLiteral("worked.html"));
     QVERIFY(m_window->workedSolution()->exportHtml(page));

@@ -307,6 +307,12 @@ QJsonObject Report::json(const ReportInput& in)
     const Solution& s = in.solution;
     QJsonObject o;
     o.insert(QLatin1String("title"), QString::fromStdString(in.scenario.title));
+    if (!in.scenario.titles.empty()) { // as the scenario file gives them
+        QJsonObject titles;
+        for (const auto& [language, title] : in.scenario.titles)
+            titles.insert(QString::fromStdString(language), QString::fromStdString(title));
+        o.insert(QLatin1String("titles"), titles);
+    }
     if (in.exampleId)
         o.insert(QLatin1String("example"), QString::fromStdString(*in.exampleId));
     o.insert(QLatin1String("gravity"), gravityKey(s.gravity));
