@@ -201,9 +201,10 @@ private Q_SLOTS:
         }
     }
 
-    // Nine names do not fit below a narrow V(t), h(t) chart: the legend moves beside the plot, where none is
-    // shortened, and below again when the chart is wide; read from the label items Qt Charts draws.
-    void legendMovesBesideWhenNamesDoNotFit()
+    // Nine names do not fit in a row below a narrow V(t), h(t) chart: they go in rows there, none shortened,
+    // the plot as wide as the chart allows (beside it, one name a line, they took it a third of the width),
+    // and in a row again when the chart is wide; read from the label items Qt Charts draws.
+    void legendMovesWhenNamesDoNotFit()
     {
         const auto shortened = [](const QGraphicsItem* legend) {
             QStringList names;
@@ -211,7 +212,8 @@ private Q_SLOTS:
                 for (const QGraphicsItem* child : item->childItems()) {
                     if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child);
                         text && text->isVisible())
-                        if (text->toPlainText().endsWith(QStringLiteral("...")))
+                        if (text->toPlainText().isEmpty() ||
+                            text->toPlainText().endsWith(QStringLiteral("...")))
                             names << text->toPlainText();
                     walk(child);
                 }
@@ -224,15 +226,17 @@ private Q_SLOTS:
         chart->setSolution(solution);
         QLegend* legend = chart->chart()->legend();
         QCOMPARE(legend->markers().size(), 9);
-        for (const auto& [size, alignment] :
-             {std::pair{QSize(1200, 800), Qt::AlignBottom}, std::pair{QSize(480, 520), Qt::AlignRight},
-              std::pair{QSize(1200, 800), Qt::AlignBottom}}) {
+        for (const auto& [size, inRows] :
+             {std::pair{QSize(1200, 800), false}, std::pair{QSize(480, 520), true},
+              std::pair{QSize(1200, 800), false}}) {
             (void)ui::renderChart(*chart, size);
             const QString at = QStringLiteral("%1 x %2").arg(size.width()).arg(size.height());
-            QVERIFY2(legend->alignment() == alignment, qPrintable(at));
+            QVERIFY2(legend->isAttachedToChart() == !inRows, qPrintable(at));
+            if (!inRows)
+                QVERIFY2(legend->alignment() == Qt::AlignBottom, qPrintable(at));
             QVERIFY2(shortened(legend).isEmpty(),
                      qPrintable(at + QStringLiteral(": ") + shortened(legend).join(QStringLiteral(", "))));
-            QVERIFY2(chart->chart()->plotArea().width() > size.width() / 4, qPrintable(at));
+            QVERIFY2(chart->chart()->plotArea().width() > size.width() / 2, qPrintable(at));
         }
 
         // The other way: the masses' legend is beside the plot by the chart's own choice; in a narrow chart
@@ -247,7 +251,7 @@ private Q_SLOTS:
               std::pair{QSize(1200, 800), Qt::AlignRight}}) {
             (void)ui::renderChart(*masses, size);
             const QString at = QStringLiteral("%1 x %2").arg(size.width()).arg(size.height());
-            QVERIFY2(massLegend->alignment() == alignment, qPrintable(at));
+            QVERIFY2(massLegend->isAttachedToChart() && massLegend->alignment() == alignment, qPrintable(at));
             QVERIFY2(
                 shortened(massLegend).isEmpty(),
                 qPrintable(at + QStringLiteral(": ") + shortened(massLegend).join(QStringLiteral(", "))));

@@ -321,7 +321,7 @@ void TestMainWindow::figure411CurvesReachEveryDesignPoint()
 }
 
 // In the window the legend is placed from the event loop once a resize has settled: Example 4.2's nine V(t),
-// h(t) names go beside the plot in a window as narrow as a 1024 x 768 screen allows, below again at 1400.
+// h(t) names go in rows below the plot in a window as narrow as a 1024 x 768 screen allows, in a row at 1400.
 void TestMainWindow::legendFollowsTheWindowsWidth()
 {
     m_window->action("example42")->trigger();
@@ -332,9 +332,10 @@ void TestMainWindow::legendFollowsTheWindowsWidth()
     QCoreApplication::processEvents();
     QCOMPARE(legend->alignment(), Qt::AlignBottom);
     m_window->resize(973, 700);
-    QTRY_COMPARE(legend->alignment(), Qt::AlignRight);
+    QTRY_VERIFY(!legend->isAttachedToChart()); // in rows below the plot
     m_window->resize(1400, 900);
-    QTRY_COMPARE(legend->alignment(), Qt::AlignBottom);
+    QTRY_VERIFY(legend->isAttachedToChart());
+    QCOMPARE(legend->alignment(), Qt::AlignBottom);
 }
 
 namespace {

@@ -217,7 +217,6 @@ void SolutionChart::placeLegend()
         m_legendHome = legend->alignment(); // the chart's own choice
     if (!legend->isVisible() || (m_legendHome != Qt::AlignBottom && m_legendHome != Qt::AlignRight))
         return;
-    const Qt::Alignment other = m_legendHome == Qt::AlignBottom ? Qt::AlignRight : Qt::AlignBottom;
     const auto place = [&](LegendPlace where) {
         const bool wasRows = m_legendPlace == LegendPlace::Rows;
         m_legendPlace = where;
@@ -233,8 +232,8 @@ void SolutionChart::placeLegend()
             setLegendBand(0.0);
             legend->attachToChart();
         }
-        legend->setAlignment(where == LegendPlace::Other ? other
-                                                         : m_legendHome); // looked at after the next layout
+        // Looked at after the next layout.
+        legend->setAlignment(where == LegendPlace::Other ? Qt::AlignBottom : m_legendHome);
     };
     QStringList names;
     for (const QLegendMarker* m : legend->markers())
@@ -252,19 +251,21 @@ void SolutionChart::placeLegend()
     case LegendPlace::Home:
         if (shortenedNames(legend) > 0) {
             m_legendShortenedHome = width;
-            if (width > m_legendMoveFailed) {
+            // A legend beside the plot tries a row below it first. One below never goes beside: a column of
+            // names there takes the plot a third of a narrow chart's width (the labels of its marked points
+            // ran into each other), rows below take it a few lines of height.
+            if (m_legendHome == Qt::AlignRight && width > m_legendMoveFailed) {
                 m_shortenedElsewhere = shortenedTexts(chart(), legend);
                 place(LegendPlace::Other);
             } else {
-                place(LegendPlace::Rows); // the other place was no better at this width
+                place(LegendPlace::Rows);
             }
         }
         break;
     case LegendPlace::Other:
         if (shortenedNames(legend) > 0 || shortenedTexts(chart(), legend) > m_shortenedElsewhere) {
-            // There the names are still shortened (Qt Charts keeps a legend beside narrow, and a row below as
-            // wide as the chart), or the axes' numbers are now: no better, so in rows below the plot, and the
-            // other place not tried again at this width.
+            // In a row below the names are still shortened (Qt Charts keeps the row as wide as the chart), or
+            // the axes' numbers are now: in rows below the plot, and the row not tried again at this width.
             m_legendMoveFailed = width;
             place(LegendPlace::Rows);
         } else if (width > m_legendShortenedHome + 1.0) {

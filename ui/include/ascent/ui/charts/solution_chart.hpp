@@ -87,11 +87,10 @@ private:
     /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
     /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
     void spaceTicks();
-    /// A legend whose names Qt Charts shortens moves to the other place: from below the plot to its right,
-    /// one name a line (nine entries in a narrow chart), or from the right to below, in a row (long names
-    /// in a narrow chart), if they fit there without shortening an axis's numbers; where neither place fits
-    /// them, in rows below the plot. Back to the chart's own place once the chart is wider than where they
-    /// were shortened, or when the names change.
+    /// A legend whose names Qt Charts shortens moves: from beside the plot to a row below it (long names in a
+    /// narrow chart) if they fit there without shortening an axis's numbers, else, and from below, to rows
+    /// below the plot, as many as the names need. Back to the chart's own place once the chart is wider than
+    /// where they were shortened, or when the names change.
     void placeLegend();
     /// The legend, detached from the chart's layout, in as many rows as its names need below the plot, in a
     /// band of the chart's bottom margin.
@@ -111,7 +110,7 @@ private:
     LegendPlace m_legendPlace = LegendPlace::Home; ///< where placeLegend put the legend
     double m_legendBand = 0.0;                     ///< the bottom margin's pixels for the legend's rows
     double m_legendShortenedHome = 0.0; ///< the chart width at which the names there were shortened
-    double m_legendMoveFailed = 0.0;    ///< the chart width at which the other place was no better
+    double m_legendMoveFailed = 0.0;    ///< the chart width at which a row below was no better
     int m_shortenedElsewhere = 0;       ///< texts outside the legend shortened before it moved
     QString m_legendNames;              ///< the names placeLegend last saw
 };
