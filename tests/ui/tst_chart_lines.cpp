@@ -9,6 +9,7 @@
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include <QAbstractAxis>
 #include <QDir>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -80,6 +81,15 @@ std::unique_ptr<ui::SolutionChart> solvedChart(const QString& name, int kind)
         return nullptr;
     auto chart = ui::makeChart(ui::ChartKind(kind));
     chart->setSolution(solution);
+    return chart;
+}
+
+/// solvedChart with its texts in that language; the tests' own, English, again after.
+std::unique_ptr<ui::SolutionChart> solvedChartIn(const QString& language, const QString& name, int kind)
+{
+    ui::Language::apply(language);
+    auto chart = solvedChart(name, kind);
+    ui::Language::apply(QStringLiteral("en"));
     return chart;
 }
 
@@ -335,9 +345,7 @@ private Q_SLOTS:
         QFETCH(QString, language);
         QFETCH(QString, name);
         QFETCH(int, kind);
-        ui::Language::apply(language);
-        const auto chart = solvedChart(name, kind);
-        ui::Language::apply(QStringLiteral("en"));
+        const auto chart = solvedChartIn(language, name, kind);
         QVERIFY(chart);
         QLegend* legend = chart->chart()->legend();
         for (const QSize size : {QSize(1200, 800), QSize(450, 610), QSize(1200, 800)}) {
@@ -386,6 +394,46 @@ private Q_SLOTS:
                 for (const QRectF& other : others)
                     QVERIFY2(!box.adjusted(2, 2, -2, -2).intersects(other),
                              qPrintable(what + QStringLiteral(" (a text)")));
+            }
+        }
+    }
+
+    // Every axis title reads whole: where Qt Charts would shorten it in a narrow chart it gives way to its
+    // symbol and unit ("λ [1]"), and where even that finds no room (two of the four axes of q, M, γ, L at 450
+    // px) to none, the axis's colour saying which it is; at the export size again, the titles are as before.
+    void axisTitlesReadWhole_data() { legendNamesReadWhole_data(); }
+    void axisTitlesReadWhole()
+    {
+        QFETCH(QString, language);
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const auto chart = solvedChartIn(language, name, kind);
+        QVERIFY(chart);
+        const auto titles = [&] {
+            QStringList t;
+            for (const QAbstractAxis* axis : chart->chart()->axes())
+                t << (axis->isTitleVisible() ? axis->titleText() : QStringLiteral("(none)"));
+            return t;
+        };
+        QStringList wide;
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610), QSize(1200, 800)}) {
+            (void)ui::renderChart(*chart, size);
+            const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
+            QStringList shown;
+            for (const QGraphicsItem* item : chart->scene()->items())
+                if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item);
+                    text && text->isVisible())
+                    shown << text->toPlainText();
+            for (const QAbstractAxis* axis : chart->chart()->axes())
+                if (axis->isVisible() && axis->isTitleVisible() && !axis->titleText().isEmpty())
+                    QVERIFY2(shown.contains(axis->titleText()),
+                             qPrintable(at + axis->titleText() + QStringLiteral(" among ") +
+                                        shown.filter(QStringLiteral("...")).join(QStringLiteral(" | "))));
+            if (size.width() == 1200) {
+                if (wide.isEmpty())
+                    wide = titles();
+                QCOMPARE(titles(), wide);
+                QVERIFY2(!titles().contains(QStringLiteral("(none)")), qPrintable(titles().join(u'|')));
             }
         }
     }

@@ -14,6 +14,7 @@
 #include <ascent/ui/scenario_document.hpp>
 #include <ascent/ui/scenario_editor.hpp>
 
+#include <QAbstractAxis>
 #include <QAction>
 #include <QDialogButtonBox>
 #include <QGraphicsTextItem>
@@ -78,6 +79,7 @@ private Q_SLOTS:
     void figure411CurvesReachEveryDesignPoint();
     void legendFollowsTheWindowsWidth();
     void legendInRowsWhereNeitherPlaceFits();
+    void axisTitlesFollowTheWindowsWidth();
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
@@ -394,6 +396,50 @@ void TestMainWindow::legendInRowsWhereNeitherPlaceFits()
     QTRY_VERIFY(legend->isAttachedToChart() && legend->alignment() == Qt::AlignBottom);
     QTRY_COMPARE(losses->chart()->plotArea().height(), plotHeight);
     QCOMPARE(legendProblems(*losses), QString());
+}
+
+// The four axes of q, M, γ and L in a narrow window: every title shown is whole (short ones, or none where
+// not even the symbol fits), through a change of language, and the whole titles again when wide.
+void TestMainWindow::axisTitlesFollowTheWindowsWidth()
+{
+    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.json")));
+    ui::SolutionChart* conditions = nullptr;
+    for (ui::SolutionChart* c : m_window->charts())
+        if (c->kind() == ui::ChartKind::FlightConditions)
+            conditions = c;
+    QVERIFY(conditions);
+    m_window->tabs()->setCurrentWidget(conditions);
+    const auto titles = [conditions] {
+        QStringList t;
+        for (const QAbstractAxis* axis : conditions->chart()->axes())
+            t << (axis->isTitleVisible() ? axis->titleText() : QString());
+        return t;
+    };
+    const auto cut = [conditions] { // titles not shown whole
+        QStringList shown;
+        for (const QGraphicsItem* item : conditions->scene()->items())
+            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item); text && text->isVisible())
+                shown << text->toPlainText();
+        QStringList missing;
+        for (const QAbstractAxis* axis : conditions->chart()->axes())
+            if (axis->isTitleVisible() && !shown.contains(axis->titleText()))
+                missing << axis->titleText();
+        return missing.join(u'|');
+    };
+    QTRY_COMPARE(cut(), QString());
+    const QStringList wide = titles();
+    QVERIFY(!wide.contains(QString()));
+    m_window->resize(930, 700);
+    QTRY_VERIFY(titles() != wide);
+    QTRY_COMPARE(cut(), QString());
+    m_window->action("languageCs")->trigger();
+    QTRY_COMPARE(cut(), QString());
+    QVERIFY(titles().join(u'|').contains(QStringLiteral("[°]")));
+    m_window->action("languageEn")->trigger();
+    QTRY_COMPARE(cut(), QString());
+    m_window->resize(1400, 900);
+    QTRY_COMPARE(titles(), wide);
+    QTRY_COMPARE(cut(), QString());
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -285,9 +285,9 @@ void AerodynamicsChart::retranslate()
     if (!m_inputValid)
         title += tr(" — C_D0 and k must be numbers greater than zero");
     chart()->setTitle(title);
-    m_dragAxis->setTitleText(tr("drag coefficient C_D"));
-    m_liftAxis->setTitleText(tr("lift coefficient C_L"));
-    m_ratioAxis->setTitleText(tr("lift-to-drag ratio C_L/C_D"));
+    setAxisTitle(m_dragAxis, tr("drag coefficient C_D"), QStringLiteral("C_D"));
+    setAxisTitle(m_liftAxis, tr("lift coefficient C_L"), QStringLiteral("C_L"));
+    setAxisTitle(m_ratioAxis, tr("lift-to-drag ratio C_L/C_D"), QStringLiteral("C_L/C_D"));
     m_polarSeries->setName(tr("polar C_D(C_L) (4.35)"));
     nameHypersonicPolar();
     m_liftToDrag->setName(tr("C_L/C_D (4.36)"));

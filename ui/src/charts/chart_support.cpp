@@ -436,6 +436,21 @@ QScatterSeries* addMarkers(QChart* chart, QAbstractAxis* x, QAbstractAxis* y,
     return s;
 }
 
+namespace {
+constexpr const char* shortTitleProperty = "ascentShortTitle";
+} // namespace
+
+void setAxisTitle(QAbstractAxis* axis, const QString& title, const QString& shortTitle)
+{
+    axis->setProperty(shortTitleProperty, shortTitle);
+    axis->setTitleText(title);
+}
+
+QString shortAxisTitle(const QAbstractAxis* axis)
+{
+    return axis->property(shortTitleProperty).toString();
+}
+
 void showSeries(QChart* chart, QAbstractSeries* series, bool visible, bool inLegend)
 {
     series->setVisible(visible);

@@ -98,6 +98,12 @@ QScatterSeries* addMarkers(QChart* chart, QAbstractAxis* x, QAbstractAxis* y,
 /// marker that has a label of its own).
 void showSeries(QChart* chart, QAbstractSeries* series, bool visible, bool inLegend = true);
 
+/// Sets an axis's title, and the short one (its symbol and unit: "q [kPa]") it shows where Qt Charts would
+/// shorten the title to fit a narrow chart (see SolutionChart::fitAxisTitles).
+void setAxisTitle(QAbstractAxis* axis, const QString& title, const QString& shortTitle);
+/// The short title setAxisTitle gave the axis; empty where it gave none.
+QString shortAxisTitle(const QAbstractAxis* axis);
+
 /// Colours an axis like the series it belongs to; applyPalette() then leaves it so.
 void colourAxis(QAbstractAxis* axis, QColor color);
 

@@ -202,12 +202,14 @@ void FlightConditionsChart::retranslate()
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
-    m_timeAxis->setTitleText(tr("time t [s]"));
-    m_pressureAxis->setTitleText(m_pressureUnit == 1e6 ? tr("dynamic pressure q [MPa]")
-                                                       : tr("dynamic pressure q [kPa]"));
-    m_machAxis->setTitleText(tr("Mach number M"));
-    m_angleAxis->setTitleText(tr("flight-path angle γ [°]"));
-    m_liftAxis->setTitleText(tr("lift L [kN]"));
+    setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
+    if (m_pressureUnit == 1e6)
+        setAxisTitle(m_pressureAxis, tr("dynamic pressure q [MPa]"), QStringLiteral("q [MPa]"));
+    else
+        setAxisTitle(m_pressureAxis, tr("dynamic pressure q [kPa]"), QStringLiteral("q [kPa]"));
+    setAxisTitle(m_machAxis, tr("Mach number M"), QStringLiteral("M"));
+    setAxisTitle(m_angleAxis, tr("flight-path angle γ [°]"), QStringLiteral("γ [°]"));
+    setAxisTitle(m_liftAxis, tr("lift L [kN]"), QStringLiteral("L [kN]"));
     m_lift->setName(tr("lift L (4.27)"));
     m_pressure->setName(tr("dynamic pressure q"));
     m_mach->setName(tr("Mach number M"));

@@ -181,9 +181,9 @@ void FlightHistoryChart::retranslate()
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
-    m_timeAxis->setTitleText(tr("time t [s]"));
-    m_velocityAxis->setTitleText(tr("velocity V [m/s]"));
-    m_altitudeAxis->setTitleText(tr("altitude h [km]"));
+    setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
+    setAxisTitle(m_velocityAxis, tr("velocity V [m/s]"), QStringLiteral("V [m/s]"));
+    setAxisTitle(m_altitudeAxis, tr("altitude h [km]"), QStringLiteral("h [km]"));
     m_velocity->setName(tr("V, numerical"));
     m_altitude->setName(tr("h, numerical"));
     m_closedVelocity->setName(tr("V, closed form"));

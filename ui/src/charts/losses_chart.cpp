@@ -168,7 +168,7 @@ void LossesChart::retranslate()
     chart()->setTitle(title);
     m_categories->setCategories({tr("burnout velocity V_f"), tr("steering loss ΔV_C"), tr("drag loss ΔV_D"),
                                  tr("gravity loss ΔV_G"), tr("ideal velocity ΔV")});
-    m_velocityAxis->setTitleText(tr("velocity [m/s]"));
+    setAxisTitle(m_velocityAxis, tr("velocity [m/s]"), QStringLiteral("ΔV [m/s]"));
     m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
     m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));
     m_series->setLabelsFormat(tr("@value m/s"));

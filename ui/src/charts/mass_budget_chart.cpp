@@ -93,7 +93,7 @@ void MassBudgetChart::retranslate()
     m_empty->setLabel(tr("empty mass m_E"));
     m_propellant->setLabel(tr("propellant m_P"));
     m_payload->setLabel(tr("payload m_PL (all above the stage)"));
-    m_massAxis->setTitleText(tr("mass [kg]"));
+    setAxisTitle(m_massAxis, tr("mass [kg]"), QStringLiteral("m [kg]"));
     m_categories->setTitleText(tr("sub-rocket"));
     QStringList names;
     for (std::size_t i = 0; i < m_solution.stages.size(); ++i)

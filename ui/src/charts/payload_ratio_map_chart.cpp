@@ -195,7 +195,7 @@ void PayloadRatioMapChart::retranslate()
     if (isStale())
         title += tr(" — stale: the input has an error");
     chart()->setTitle(title);
-    m_lambdaAxis->setTitleText(tr("payload ratio λ = m_PL / (m_E + m_P) [1]"));
+    setAxisTitle(m_lambdaAxis, tr("payload ratio λ = m_PL / (m_E + m_P) [1]"), QStringLiteral("λ [1]"));
     m_ratioAxis->setTitleText(tr("V_f / I_sp [1]"));
     for (std::size_t k = 0; k < m_curves.size(); ++k)
         m_curves[k]->setName(tr("ε = %1").arg(formatNumber(m_family[k], 3)));

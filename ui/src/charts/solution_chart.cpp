@@ -24,6 +24,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QScopedValueRollback>
+#include <QSet>
 #include <QValueAxis>
 #include <QWheelEvent>
 #include <algorithm>
@@ -156,14 +157,16 @@ SolutionChart::SolutionChart(QWidget* parent)
     // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
     // shortening nine names letter by letter.
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegendLater);
-    // Qt Charts lays a legend detached from the chart out again its own way when a name changes (see
-    // layOutLegendRows).
+    // After every layout of the chart or its legend: Qt Charts lays a legend detached from the chart out
+    // again its own way when a name changes (see layOutLegendRows), and a new axis title (another
+    // language) may not fit where the plot area stays as it was.
+    chart()->installEventFilter(this);
     chart()->legend()->installEventFilter(this);
 }
 
 bool SolutionChart::eventFilter(QObject* watched, QEvent* event)
 {
-    if (event->type() == QEvent::LayoutRequest && m_legendPlace == LegendPlace::Rows)
+    if (event->type() == QEvent::LayoutRequest && isVisible())
         placeLegendLater();
     return QChartView::eventFilter(watched, event);
 }
@@ -281,6 +284,69 @@ void SolutionChart::placeLegend()
     }
 }
 
+void SolutionChart::fitAxisTitles()
+{
+    if (!isVisible())
+        return; // fitted when shown
+    // A title the chart set again since (a language, a unit) is its whole one: shown, looked at afresh;
+    // hidden, kept for when it is shown again.
+    std::erase_if(m_fullTitles, [](FullTitle& f) {
+        if (!f.axis)
+            return true;
+        const bool setAgain = f.axis->titleText() != shortAxisTitle(f.axis);
+        if (setAgain && !f.axis->isTitleVisible())
+            f.title = f.axis->titleText();
+        return setAgain && f.axis->isTitleVisible();
+    });
+    const QSizeF size = chart()->size();
+    if (!m_fullTitles.empty() &&
+        (size.width() > m_shortTitlesAt.width() + 1.0 || size.height() > m_shortTitlesAt.height() + 1.0)) {
+        for (const FullTitle& f : m_fullTitles) { // larger than where they were shortened: whole again
+            f.axis->setTitleText(f.title);
+            f.axis->setTitleVisible(true);
+        }
+        m_fullTitles.clear();
+        return;
+    }
+    // An axis's title is shown whole, or Qt Charts shortened it ("dopravní číslo λ = m_PL / (m_...", or just
+    // "..." for a vertical one in the squeeze of four axes).
+    QSet<QString> whole;
+    std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (child == chart()->legend())
+                continue;
+            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child); text && text->isVisible())
+                whole.insert(text->toPlainText());
+            walk(child);
+        }
+    };
+    walk(chart());
+    // First every title cut goes short; of those cut even so one goes (the last axis first), and the others
+    // are looked at again with the room that made.
+    QList<QAbstractAxis*> cut;
+    for (QAbstractAxis* axis : chart()->axes())
+        if (!shortAxisTitle(axis).isEmpty() && axis->isVisible() && axis->isTitleVisible() &&
+            !axis->titleText().isEmpty() && !whole.contains(axis->titleText()))
+            cut << axis;
+    const auto remember = [this, size](QAbstractAxis* axis) {
+        if (std::none_of(m_fullTitles.begin(), m_fullTitles.end(),
+                         [axis](const FullTitle& f) { return f.axis == axis; }))
+            m_fullTitles.push_back({axis, axis->titleText()});
+        m_shortTitlesAt = size;
+    };
+    bool shortened = false;
+    for (QAbstractAxis* axis : cut)
+        if (axis->titleText() != shortAxisTitle(axis)) {
+            remember(axis);
+            axis->setTitleText(shortAxisTitle(axis));
+            shortened = true;
+        }
+    if (!shortened && !cut.isEmpty()) {
+        remember(cut.back());
+        cut.back()->setTitleVisible(false); // no room even for its symbol: its colour says which it is
+    }
+}
+
 void SolutionChart::layOutLegendRows()
 {
     QChart* c = chart();
@@ -370,25 +436,36 @@ void SolutionChart::placeLegendLater()
         [this] {
             m_legendQueued = false;
             placeLegend();
+            if (layoutSettled()) // else again after the layout it asked for (see eventFilter)
+                fitAxisTitles();
         },
         Qt::QueuedConnection);
 }
 
+bool SolutionChart::layoutSettled() const
+{
+    // isActivated: laid out, and not invalidated since.
+    const QGraphicsLayout* const layouts[] = {chart()->layout(), chart()->legend()->layout()};
+    return std::all_of(std::begin(layouts), std::end(layouts),
+                       [](const QGraphicsLayout* l) { return !l || l->isActivated(); });
+}
+
 void SolutionChart::settleLayout()
 {
-    // Placing the legend or widening a tick step asks for another layout; a few passes settle it.
+    // Placing the legend, widening a tick step or shortening an axis title asks for another layout; a few
+    // passes settle it. The titles are looked at in a settled layout only: one on the way to it shortens
+    // titles that fit in the end.
     QGraphicsLayout* const layouts[] = {chart()->layout(), chart()->legend()->layout()};
-    const auto settled = [&] {
-        return std::all_of(std::begin(layouts), std::end(layouts),
-                           [](QGraphicsLayout* l) { return !l || l->isActivated(); });
-    };
-    for (int pass = 0; pass < 4; ++pass) {
+    for (int pass = 0; pass < 8; ++pass) {
         for (QGraphicsLayout* layout : layouts)
             if (layout && !layout->isActivated())
                 layout->activate();
         placeLegend();
-        if (settled())
-            break;
+        if (layoutSettled()) {
+            fitAxisTitles();
+            if (layoutSettled())
+                break;
+        }
     }
 }
 

@@ -133,9 +133,12 @@ void StagingChart::retranslate()
     if (isStale())
         title += tr(" — stale: the input has an error");
     chart()->setTitle(title);
-    m_massAxis->setTitleText(m_solution.stages.size() > 2 ? tr("mass of the stages above the first [kg]")
-                                                          : tr("mass of the second stage m_2 [kg]"));
-    m_velocityAxis->setTitleText(tr("ideal velocity V_f [m/s]"));
+    if (m_solution.stages.size() > 2)
+        setAxisTitle(m_massAxis, tr("mass of the stages above the first [kg]"),
+                     QStringLiteral("m_2 + … [kg]"));
+    else
+        setAxisTitle(m_massAxis, tr("mass of the second stage m_2 [kg]"), QStringLiteral("m_2 [kg]"));
+    setAxisTitle(m_velocityAxis, tr("ideal velocity V_f [m/s]"), QStringLiteral("V_f [m/s]"));
     m_sweep->setName(tr("V_f of the split (4.13)"));
     m_single->setName(tr("one stage of the same masses"));
     m_given->setName(tr("given split"));

@@ -210,8 +210,11 @@ void TrajectoryChart::retranslate()
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
-    m_xAxis->setTitleText(m_vertical ? tr("time t [s]") : tr("downrange x [km]"));
-    m_altitudeAxis->setTitleText(tr("altitude h [km]"));
+    if (m_vertical)
+        setAxisTitle(m_xAxis, tr("time t [s]"), QStringLiteral("t [s]"));
+    else
+        setAxisTitle(m_xAxis, tr("downrange x [km]"), QStringLiteral("x [km]"));
+    setAxisTitle(m_altitudeAxis, tr("altitude h [km]"), QStringLiteral("h [km]"));
     m_numerical->setName(tr("numerical (4.55, 4.56)"));
     m_closedForm->setName(m_vertical ? tr("closed form: vertical, no air (4.96–4.110)")
                                      : tr("closed form: vertical ascent, x = 0"));

@@ -201,9 +201,9 @@ void VelocityAltitudeChart::retranslate()
 {
     chart()->setLocale(QLocale());
     chart()->setTitle(titleText());
-    m_timeAxis->setTitleText(tr("time t [s]"));
-    m_velocityAxis->setTitleText(tr("velocity V [m/s]"));
-    m_altitudeAxis->setTitleText(tr("altitude h [km]"));
+    setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
+    setAxisTitle(m_velocityAxis, tr("velocity V [m/s]"), QStringLiteral("V [m/s]"));
+    setAxisTitle(m_altitudeAxis, tr("altitude h [km]"), QStringLiteral("h [km]"));
     const std::size_t stages = m_velocity.empty() ? 0 : m_velocity.size() - 1;
     for (std::size_t k = 0; k < m_velocity.size(); ++k) {
         const bool coast = k == stages;

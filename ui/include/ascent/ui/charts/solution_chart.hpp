@@ -3,7 +3,9 @@
 // of these, so both draw with the same code.
 #include <ascent/model/solution.hpp>
 
+#include <QAbstractAxis>
 #include <QChartView>
+#include <QPointer>
 #include <QString>
 #include <QStringList>
 #include <QVector>
@@ -97,8 +99,14 @@ private:
     void layOutLegendRows();
     /// Widens the chart's bottom margin by `band` pixels for the legend's rows (none: 0).
     void setLegendBand(double band);
-    /// Qt Charts lays a detached legend out again its own way (one row past the edge) when its markers
-    /// change: the rows are laid out again after it.
+    /// An axis title Qt Charts shortens to fit ("dopravní číslo λ = m_PL / (m_...", or "..." for a vertical
+    /// one squeezed between four axes) gives way to its short one (setAxisTitle: "λ [1]"), and one shortened
+    /// even so to none; whole again once the chart is larger than where it was shortened.
+    void fitAxisTitles();
+    /// Whether the chart and its legend are laid out, with no new layout asked for since.
+    bool layoutSettled() const;
+    /// After a layout of the chart or its legend, the legend and the axis titles are placed again: Qt Charts
+    /// lays a detached legend out its own way (one row past the edge) when its markers change.
     bool eventFilter(QObject* watched, QEvent* event) override;
     void placeLegendLater();
 
@@ -113,6 +121,12 @@ private:
     double m_legendMoveFailed = 0.0;    ///< the chart width at which a row below was no better
     int m_shortenedElsewhere = 0;       ///< texts outside the legend shortened before it moved
     QString m_legendNames;              ///< the names placeLegend last saw
+    struct FullTitle {
+        QPointer<QAbstractAxis> axis;
+        QString title;
+    };
+    std::vector<FullTitle> m_fullTitles; ///< axes showing their short titles or none, and their whole ones
+    QSizeF m_shortTitlesAt;              ///< the chart's size when they were shortened
 };
 
 /// A new chart of the given kind.
