@@ -6,10 +6,13 @@
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/charts/mass_budget_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
 #include <QAbstractAxis>
+#include <QBarCategoryAxis>
+#include <QBarSet>
 #include <QDir>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -398,9 +401,10 @@ private Q_SLOTS:
         }
     }
 
-    // Every axis title reads whole: where Qt Charts would shorten it in a narrow chart it gives way to its
-    // symbol and unit ("λ [1]"), and where even that finds no room (two of the four axes of q, M, γ, L at 450
-    // px) to none, the axis's colour saying which it is; at the export size again, the titles are as before.
+    // Every axis title and category name reads whole: where Qt Charts would shorten it in a narrow chart it
+    // gives way to its symbol and unit ("λ [1]"), and where even that finds no room (two of the four axes of
+    // q, M, γ, L at 450 px) to none, the axis's colour saying which it is; at the export size again, the
+    // titles are as before.
     void axisTitlesReadWhole_data() { legendNamesReadWhole_data(); }
     void axisTitlesReadWhole()
     {
@@ -429,12 +433,82 @@ private Q_SLOTS:
                     QVERIFY2(shown.contains(axis->titleText()),
                              qPrintable(at + axis->titleText() + QStringLiteral(" among ") +
                                         shown.filter(QStringLiteral("...")).join(QStringLiteral(" | "))));
+            // So do the names of bar categories, or their symbols ("ΔV_D") where the names find no room.
+            for (QAbstractAxis* axis : chart->chart()->axes())
+                if (auto* categories = qobject_cast<QBarCategoryAxis*>(axis))
+                    for (const QString& category : categories->categories())
+                        QVERIFY2(shown.contains(category), qPrintable(at + category));
             if (size.width() == 1200) {
                 if (wide.isEmpty())
                     wide = titles();
                 QCOMPARE(titles(), wide);
                 QVERIFY2(!titles().contains(QStringLiteral("(none)")), qPrintable(titles().join(u'|')));
             }
+        }
+    }
+
+    // The masses on the segments of the mass budget: each one written is its segment's mass in the locale's
+    // digits (Qt Charts wrote Saturn V's 2 160 000 kg as "2,16E+06") and lies inside its segment, or beside
+    // the bar where the segment is too thin (Qt Charts put the number over its edges), none over another; at
+    // the export size the textbook's masses are all written.
+    void massesOnTheirSegments_data()
+    {
+        QTest::addColumn<QString>("name");
+        for (const char* name : {"4.1", "4.2", "4.3", "saturn-v", "lifting-ascent"})
+            QTest::addRow("%s", name) << QString(name);
+    }
+    void massesOnTheirSegments()
+    {
+        QFETCH(QString, name);
+        const auto made = solvedChartIn(QStringLiteral("cs"), name, int(ui::ChartKind::MassBudget));
+        auto* chart = qobject_cast<ui::MassBudgetChart*>(made.get());
+        QVERIFY(chart);
+        const QLocale czech(QLocale::Czech);
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            (void)ui::renderChart(*chart, size);
+            const QBarSet* const sets[] = {chart->emptySet(), chart->propellantSet(), chart->payloadSet()};
+            const auto& labels = chart->segmentLabels();
+            QCOMPARE(qsizetype(labels.size()), sets[0]->count() * 3);
+            int written = 0;
+            QList<QRectF> boxes;
+            for (int stage = 0; stage < sets[0]->count(); ++stage) {
+                double base = 0.0;
+                for (int part = 0; part < 3; ++part) {
+                    const double mass = sets[part]->at(stage);
+                    QAbstractSeries* series = chart->chart()->series().front();
+                    const QRectF segment =
+                        QRectF(chart->chart()->mapToPosition(QPointF(stage - 0.25, base + mass), series),
+                               chart->chart()->mapToPosition(QPointF(stage + 0.25, base), series))
+                            .normalized();
+                    base += mass;
+                    const QGraphicsSimpleTextItem* label = labels[std::size_t(stage * 3 + part)];
+                    if (!label->isVisible())
+                        continue;
+                    ++written;
+                    const QString at = QStringLiteral("%1 x %2, stage %3 part %4: \"%5\"")
+                                           .arg(size.width())
+                                           .arg(size.height())
+                                           .arg(stage + 1)
+                                           .arg(part)
+                                           .arg(label->text());
+                    bool ok = false;
+                    const double read = czech.toDouble(label->text(), &ok);
+                    QVERIFY2(ok && std::abs(read - mass) <= 0.05, qPrintable(at));
+                    const QRectF box = label->mapRectToParent(label->boundingRect());
+                    // On its segment, or beside the bar level with it (the bottom one above the axis).
+                    const QRectF plot = chart->chart()->plotArea().adjusted(-0.5, -0.5, 0.5, 0.5);
+                    const bool beside =
+                        box.left() >= segment.right() && plot.contains(box) &&
+                        (box.top() <= segment.bottom() && box.bottom() >= segment.top() - 0.5);
+                    QVERIFY2(segment.contains(box) || beside, qPrintable(at));
+                    for (const QRectF& other : boxes)
+                        QVERIFY2(!other.intersects(box),
+                                 qPrintable(at + QStringLiteral(" overlaps another")));
+                    boxes << box;
+                }
+            }
+            if (size.width() == 1200 && (name == u"4.1" || name == u"4.2"))
+                QCOMPARE(written, name == u"4.1" ? 3 : 6); // thin ones (100 kg, 200 kg) beside the bar
         }
     }
 

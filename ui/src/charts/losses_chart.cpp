@@ -71,7 +71,7 @@ LossesChart::LossesChart(QWidget* parent)
     connect(m_series, &QHorizontalBarSeries::hovered, this, [this](bool on, int index, QBarSet* set) {
         if (on && index >= 0 && index < m_categories->count())
             QToolTip::showText(QCursor::pos(), tr("%1, %2: %3 m/s")
-                                                   .arg(m_categories->at(index), set->label(),
+                                                   .arg(categoryNames().at(index), set->label(),
                                                         formatNumber(set->at(index), 3)));
         else
             QToolTip::hideText();
@@ -146,6 +146,36 @@ ChartTable LossesChart::table() const
     return t;
 }
 
+QStringList LossesChart::categoryNames() const
+{
+    return {tr("burnout velocity V_f"), tr("steering loss ΔV_C"), tr("drag loss ΔV_D"),
+            tr("gravity loss ΔV_G"), tr("ideal velocity ΔV")};
+}
+
+QStringList LossesChart::categorySymbols()
+{
+    return {QStringLiteral("V_f"), QStringLiteral("ΔV_C"), QStringLiteral("ΔV_D"), QStringLiteral("ΔV_G"),
+            QStringLiteral("ΔV")};
+}
+
+void LossesChart::fitLabels()
+{
+    const QSizeF size = chart()->size();
+    if (!m_symbolsAt.isEmpty()) {
+        if (size.width() > m_symbolsAt.width() + 1.0 || size.height() > m_symbolsAt.height() + 1.0) {
+            m_categories->setCategories(categoryNames());
+            m_symbolsAt = QSizeF();
+        }
+        return;
+    }
+    const QSet<QString> shown = shownTexts();
+    const QStringList names = categoryNames();
+    if (std::all_of(names.begin(), names.end(), [&](const QString& n) { return shown.contains(n); }))
+        return;
+    m_categories->setCategories(categorySymbols());
+    m_symbolsAt = size;
+}
+
 void LossesChart::retranslate()
 {
     chart()->setLocale(QLocale());
@@ -166,8 +196,7 @@ void LossesChart::retranslate()
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
-    m_categories->setCategories({tr("burnout velocity V_f"), tr("steering loss ΔV_C"), tr("drag loss ΔV_D"),
-                                 tr("gravity loss ΔV_G"), tr("ideal velocity ΔV")});
+    m_categories->setCategories(m_symbolsAt.isEmpty() ? categoryNames() : categorySymbols());
     setAxisTitle(m_velocityAxis, tr("velocity [m/s]"), QStringLiteral("ΔV [m/s]"));
     m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
     m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));

@@ -5,7 +5,11 @@
 
 #include <QChart>
 #include <QCursor>
+#include <QEvent>
 #include <QToolTip>
+
+#include <cmath>
+#include <iterator>
 
 namespace ascent::ui {
 
@@ -23,9 +27,7 @@ MassBudgetChart::MassBudgetChart(QWidget* parent)
     m_propellant->setColor(QColor(0xe8, 0x8a, 0x1a));
     m_payload->setColor(QColor(0x1a, 0x9a, 0x3a));
     m_series->append({m_empty, m_propellant, m_payload});
-    m_series->setLabelsVisible(true);
-    m_series->setLabelsFormat(QStringLiteral("@value"));
-    m_series->setLabelsPrecision(6);
+    m_series->setLabelsVisible(false); // written by placeSegmentLabels
     c->addSeries(m_series);
     m_categories = new QBarCategoryAxis;
     m_massAxis = new QValueAxis;
@@ -41,8 +43,68 @@ MassBudgetChart::MassBudgetChart(QWidget* parent)
         else
             QToolTip::hideText();
     });
+    connect(c, &QChart::plotAreaChanged, this, &MassBudgetChart::placeSegmentLabels);
     retranslate();
     applyPalette();
+}
+
+void MassBudgetChart::changeEvent(QEvent* event)
+{
+    SolutionChart::changeEvent(event); // applies the palette to the axes first
+    if (event->type() == QEvent::PaletteChange)
+        placeSegmentLabels();
+}
+
+void MassBudgetChart::placeSegmentLabels()
+{
+    const QBarSet* const sets[] = {m_empty, m_propellant, m_payload};
+    const std::size_t count = m_solution.stages.size() * std::size(sets);
+    while (m_labels.size() < count) {
+        auto* label = new QGraphicsSimpleTextItem(chart());
+        label->setZValue(10.0); // above the bars
+        m_labels.push_back(label);
+    }
+    for (QGraphicsSimpleTextItem* label : m_labels)
+        label->setVisible(false);
+    const double half = m_series->barWidth() / 2.0;
+    const QRectF plot = chart()->plotArea();
+    for (std::size_t i = 0; i < m_solution.stages.size(); ++i) {
+        double base = 0.0;
+        QRectF besideAbove; // the last label put beside this bar, the one below the next
+        const double nextBar = chart()->mapToPosition(QPointF(double(i + 1) - half, 0.0), m_series).x();
+        for (std::size_t k = 0; k < std::size(sets); ++k) {
+            QGraphicsSimpleTextItem* label = m_labels[i * std::size(sets) + k];
+            const double mass = sets[k]->count() > int(i) ? sets[k]->at(int(i)) : 0.0;
+            const QRectF segment =
+                QRectF(chart()->mapToPosition(QPointF(double(i) - half, base + mass), m_series),
+                       chart()->mapToPosition(QPointF(double(i) + half, base), m_series))
+                    .normalized();
+            base += mass;
+            if (!(mass > 0.0))
+                continue;
+            const bool whole = std::abs(mass - std::round(mass)) < 0.05;
+            label->setFont(sets[k]->labelFont());
+            label->setText(formatNumber(mass, whole ? 0 : 1, chart()->locale())); // as its axes
+            const QSizeF size = label->boundingRect().size();
+            if (size.height() + 2.0 <= segment.height() && size.width() + 4.0 <= segment.width()) {
+                label->setBrush(Qt::white);
+                label->setPos(segment.center() - QPointF(size.width() / 2.0, size.height() / 2.0));
+                label->setVisible(true);
+                continue;
+            }
+            // Too thin a segment: beside the bar, in the axes' colour, where that is free.
+            QRectF box(QPointF(segment.right() + 4.0, segment.center().y() - size.height() / 2.0), size);
+            if (box.bottom() > plot.bottom()) // the bottom segment: level with it, above the axis
+                box.moveBottom(plot.bottom());
+            if (!plot.contains(box) || box.right() + 4.0 > nextBar ||
+                (!besideAbove.isNull() && box.bottom() > besideAbove.top()))
+                continue;
+            label->setBrush(m_massAxis->labelsBrush());
+            label->setPos(box.topLeft());
+            label->setVisible(true);
+            besideAbove = box;
+        }
+    }
 }
 
 void MassBudgetChart::showSolution(const Solution& solution)
@@ -63,7 +125,7 @@ void MassBudgetChart::showSolution(const Solution& solution)
     m_propellant->append(propellant);
     m_payload->append(payload);
     fitAxis(m_massAxis, 0.0, top * 1.02, true);
-    retranslate();
+    retranslate(); // writes the masses on the segments too
 }
 
 ChartTable MassBudgetChart::table() const
@@ -99,6 +161,7 @@ void MassBudgetChart::retranslate()
     for (std::size_t i = 0; i < m_solution.stages.size(); ++i)
         names << tr("stage %1").arg(i + 1);
     m_categories->setCategories(names);
+    placeSegmentLabels(); // in the locale's digits
 }
 
 } // namespace ascent::ui

@@ -284,6 +284,22 @@ void SolutionChart::placeLegend()
     }
 }
 
+QSet<QString> SolutionChart::shownTexts() const
+{
+    QSet<QString> shown;
+    std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (child == chart()->legend())
+                continue;
+            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child); text && text->isVisible())
+                shown.insert(text->toPlainText());
+            walk(child);
+        }
+    };
+    walk(chart());
+    return shown;
+}
+
 void SolutionChart::fitAxisTitles()
 {
     if (!isVisible())
@@ -310,17 +326,7 @@ void SolutionChart::fitAxisTitles()
     }
     // An axis's title is shown whole, or Qt Charts shortened it ("dopravní číslo λ = m_PL / (m_...", or just
     // "..." for a vertical one in the squeeze of four axes).
-    QSet<QString> whole;
-    std::function<void(const QGraphicsItem*)> walk = [&](const QGraphicsItem* item) {
-        for (const QGraphicsItem* child : item->childItems()) {
-            if (child == chart()->legend())
-                continue;
-            if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(child); text && text->isVisible())
-                whole.insert(text->toPlainText());
-            walk(child);
-        }
-    };
-    walk(chart());
+    const QSet<QString> whole = shownTexts();
     // First every title cut goes short; of those cut even so one goes (the last axis first), and the others
     // are looked at again with the room that made.
     QList<QAbstractAxis*> cut;
@@ -436,8 +442,10 @@ void SolutionChart::placeLegendLater()
         [this] {
             m_legendQueued = false;
             placeLegend();
-            if (layoutSettled()) // else again after the layout it asked for (see eventFilter)
+            if (isVisible() && layoutSettled()) { // else after the layout it asked for (see eventFilter)
                 fitAxisTitles();
+                fitLabels();
+            }
         },
         Qt::QueuedConnection);
 }
@@ -463,6 +471,8 @@ void SolutionChart::settleLayout()
         placeLegend();
         if (layoutSettled()) {
             fitAxisTitles();
+            if (isVisible())
+                fitLabels();
             if (layoutSettled())
                 break;
         }

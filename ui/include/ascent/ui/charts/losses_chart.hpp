@@ -31,9 +31,14 @@ public:
 protected:
     void showSolution(const model::Solution& solution) override;
     void changeEvent(QEvent* event) override;
+    /// The categories' names give way to their symbols ("ΔV_D") where Qt Charts would shorten them (Czech at
+    /// 450 px: "aerodynamické ztráty ..."), whole again when the chart is larger.
+    void fitLabels() override;
 
 private:
     void redraw();
+    QStringList categoryNames() const;    ///< from the bottom up, translated
+    static QStringList categorySymbols(); ///< the same by their symbols
     void applyLabelColour();
 
     model::Solution m_solution;
@@ -43,6 +48,7 @@ private:
     QBarCategoryAxis* m_categories;
     QValueAxis* m_velocityAxis;
     Annotations* m_annotations;
+    QSizeF m_symbolsAt; ///< the chart's size when the categories went to their symbols; empty: names
 };
 
 } // namespace ascent::ui

@@ -4,8 +4,11 @@
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
+#include <QGraphicsSimpleTextItem>
 #include <QStackedBarSeries>
 #include <QValueAxis>
+
+#include <vector>
 
 namespace ascent::ui {
 
@@ -20,12 +23,21 @@ public:
     QBarSet* emptySet() const { return m_empty; }
     QBarSet* propellantSet() const { return m_propellant; }
     QBarSet* payloadSet() const { return m_payload; }
+    /// The masses written on the segments, one for each stage and part (m_E, m_P, m_PL of stage 1, then of
+    /// stage 2, ...); hidden where the segment is too small for its number.
+    const std::vector<QGraphicsSimpleTextItem*>& segmentLabels() const { return m_labels; }
 
 protected:
     void showSolution(const model::Solution& solution) override;
+    void changeEvent(QEvent* event) override; ///< a new palette: the numbers beside the bars take its colour
 
 private:
+    /// Each segment's mass in the locale's digits (Qt Charts writes 2 160 000 as "2,16E+06" and puts a number
+    /// on a segment thinner than it), in the middle of its segment where it fits.
+    void placeSegmentLabels();
+
     model::Solution m_solution;
+    std::vector<QGraphicsSimpleTextItem*> m_labels;
     QStackedBarSeries* m_series;
     QBarSet* m_empty;
     QBarSet* m_propellant;

@@ -6,6 +6,7 @@
 #include <QAbstractAxis>
 #include <QChartView>
 #include <QPointer>
+#include <QSet>
 #include <QString>
 #include <QStringList>
 #include <QVector>
@@ -79,6 +80,12 @@ public:
 protected:
     /// Draws a valid solution.
     virtual void showSolution(const model::Solution& solution) = 0;
+    /// Called in a settled layout of a shown chart, after its axis titles are fitted: a chart whose own texts
+    /// Qt Charts shortens to fit (the names of bar categories) puts shorter ones there.
+    virtual void fitLabels() {}
+    /// The texts the chart shows outside its legend (axis titles and numbers, category names, its title), as
+    /// Qt Charts shows them: a text it shortened to fit ends in "...".
+    QSet<QString> shownTexts() const;
     void changeEvent(QEvent* event) override;
     void showEvent(QShowEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
