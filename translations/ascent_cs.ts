@@ -1600,10 +1600,6 @@
         <translation>%1, %2: %3 m/s</translation>
     </message>
     <message>
-        <source>0 m/s</source>
-        <translation>0 m/s</translation>
-    </message>
-    <message>
         <source>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</source>
         <translation>sloupec (1 ideální ΔV, 2 gravitační ΔV_G, 3 aerodynamické ΔV_D, 4 řízením ΔV_C, 5 finální V_f)</translation>
     </message>
@@ -1664,12 +1660,12 @@
         <translation>analyticky: vertikální let bez atmosféry (4.96–4.110)</translation>
     </message>
     <message>
-        <source>@value m/s</source>
-        <translation>@value m/s</translation>
-    </message>
-    <message>
         <source>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
         <translation>; numerické ideální ΔV zahrnuje %1 m/s z tlakového tahu (4.25)</translation>
+    </message>
+    <message>
+        <source>%1 m/s</source>
+        <translation>%1 m/s</translation>
     </message>
 </context>
 <context>

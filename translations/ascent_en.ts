@@ -1599,10 +1599,6 @@
         <translation>%1, %2: %3 m/s</translation>
     </message>
     <message>
-        <source>0 m/s</source>
-        <translation>0 m/s</translation>
-    </message>
-    <message>
         <source>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</source>
         <translation>bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)</translation>
     </message>
@@ -1663,12 +1659,12 @@
         <translation>closed form: vertical, no air (4.96–4.110)</translation>
     </message>
     <message>
-        <source>@value m/s</source>
-        <translation>@value m/s</translation>
-    </message>
-    <message>
         <source>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</source>
         <translation>; the numerical ideal ΔV includes %1 m/s of pressure thrust (4.25)</translation>
+    </message>
+    <message>
+        <source>%1 m/s</source>
+        <translation>%1 m/s</translation>
     </message>
 </context>
 <context>

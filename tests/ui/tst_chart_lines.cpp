@@ -6,6 +6,7 @@
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/charts/losses_chart.hpp>
 #include <ascent/ui/charts/mass_budget_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
@@ -509,6 +510,60 @@ private Q_SLOTS:
             }
             if (size.width() == 1200 && (name == u"4.1" || name == u"4.2"))
                 QCOMPARE(written, name == u"4.1" ? 3 : 6); // thin ones (100 kg, 200 kg) beside the bar
+        }
+    }
+
+    // The velocities of the losses' bars: each its bar's to 0.1 m/s in the locale's digits (Qt Charts wrote
+    // six significant digits: "563,817" beside "5 937,16"), written beside the end of its own bar: read from
+    // the picture, the pixels just before the label are its bar's colour.
+    void lossesValuesBesideTheirBars_data()
+    {
+        QTest::addColumn<QString>("name");
+        for (const char* name : {"4.2", "gravity-turn", "lifting-ascent"})
+            QTest::addRow("%s", name) << QString(name);
+    }
+    void lossesValuesBesideTheirBars()
+    {
+        QFETCH(QString, name);
+        const auto made = solvedChartIn(QStringLiteral("cs"), name, int(ui::ChartKind::Losses));
+        auto* chart = qobject_cast<ui::LossesChart*>(made.get());
+        QVERIFY(chart);
+        const QLocale czech(QLocale::Czech);
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            const QImage image = ui::renderChart(*chart, size);
+            QBarSet* const sets[] = {chart->numericalSet(), chart->closedFormSet()};
+            for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < sets[j]->count(); ++i) {
+                    const QGraphicsSimpleTextItem* label =
+                        chart->valueLabels()[std::size_t(j * ui::LossesChart::barCount + i)];
+                    const QString at = QStringLiteral("%1 x %2, set %3 bar %4: \"%5\"")
+                                           .arg(size.width())
+                                           .arg(size.height())
+                                           .arg(j)
+                                           .arg(i)
+                                           .arg(label->text());
+                    QVERIFY2(label->isVisible(), qPrintable(at));
+                    const double v = sets[j]->at(i);
+                    bool ok = false;
+                    const double read = czech.toDouble(label->text().section(u' ', 0, -2), &ok);
+                    QVERIFY2(ok && std::abs(read - v) <= 0.05 + 1e-9, qPrintable(at));
+                    QVERIFY2(label->text().endsWith(QStringLiteral(" m/s")), qPrintable(at));
+                    if (v <= 0.0 || label->brush().color() == Qt::white)
+                        continue; // at the axis, or inside the bar's end
+                    const QRectF box = chart->mapFromScene(label->sceneBoundingRect()).boundingRect();
+                    const double axis =
+                        chart->mapFromScene(chart->chart()->mapToScene(chart->chart()->plotArea().topLeft()))
+                            .x();
+                    if (box.left() - 4.0 - axis < 8.0)
+                        continue; // a bar too short to see (3.2 m/s of steering loss)
+                    const QColor before =
+                        image.pixelColor(int(box.left()) - 7, int(box.center().y())); // past the 4 px gap
+                    const QColor bar = sets[j]->color();
+                    QVERIFY2(std::abs(before.red() - bar.red()) + std::abs(before.green() - bar.green()) +
+                                     std::abs(before.blue() - bar.blue()) <
+                                 40,
+                             qPrintable(at + QStringLiteral(" after ") + before.name()));
+                }
         }
     }
 

@@ -55,10 +55,7 @@ LossesChart::LossesChart(QWidget* parent)
     m_numerical->setColor(QColor(0xc8, 0x37, 0x1e));
     m_closedForm->setColor(QColor(0x8a, 0x93, 0xa3));
     m_series->append({m_numerical, m_closedForm});
-    m_series->setLabelsVisible(true);
-    m_series->setLabelsPosition(QAbstractBarSeries::LabelsOutsideEnd);
-    m_series->setLabelsFormat(QStringLiteral("@value"));
-    m_series->setLabelsPrecision(6);
+    m_series->setLabelsVisible(false); // written by placeValueLabels
     m_series->setBarWidth(0.7);
     c->addSeries(m_series);
     m_categories = new QBarCategoryAxis;
@@ -76,7 +73,8 @@ LossesChart::LossesChart(QWidget* parent)
         else
             QToolTip::hideText();
     });
-    m_annotations = new Annotations(c);
+    connect(c, &QChart::plotAreaChanged, this, &LossesChart::placeValueLabels);
+    connect(m_velocityAxis, &QValueAxis::rangeChanged, this, &LossesChart::placeValueLabels); // a zoom
     retranslate();
     applyPalette();
     applyLabelColour();
@@ -91,10 +89,7 @@ void LossesChart::changeEvent(QEvent* event)
 
 void LossesChart::applyLabelColour()
 {
-    // The values stand above the bars, on the chart's background.
-    const QColor text = palette().color(QPalette::WindowText);
-    m_numerical->setLabelColor(text);
-    m_closedForm->setLabelColor(text);
+    placeValueLabels(); // the values stand beside the bars, on the chart's background
 }
 
 void LossesChart::showSolution(const Solution& solution)
@@ -109,22 +104,47 @@ void LossesChart::redraw()
     const auto closed = closedFormBars(m_solution);
     fill(m_numerical, numerical);
     fill(m_closedForm, closed);
-    // Qt draws no value beside a bar of length zero: a label says it (the steering loss, the closed form's
-    // drag loss). The bars of a category lie in its lower and upper halves of the bar width.
-    m_annotations->clear();
-    const QBarSet* sets[] = {m_numerical, m_closedForm};
-    const double half = m_series->barWidth() / 2.0;
-    for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < sets[j]->count(); ++i)
-            if (sets[j]->at(i) == 0.0)
-                m_annotations->add({0.0, i - half + j * half}, m_series, tr("0 m/s"));
     // An empty set keeps its legend entry: the title says which model is missing.
     double top = 0.0;
     for (const auto& bars : {numerical, closed})
         if (bars)
             top = std::max(top, *std::max_element(bars->begin(), bars->end()));
     fitAxis(m_velocityAxis, 0.0, top > 0.0 ? top * 1.18 : 1.0, true); // room for the values
-    m_annotations->reposition();
+    placeValueLabels();
+}
+
+void LossesChart::placeValueLabels()
+{
+    const QBarSet* const sets[] = {m_numerical, m_closedForm};
+    while (m_values.size() < 2 * std::size_t(barCount)) {
+        auto* label = new QGraphicsSimpleTextItem(chart());
+        label->setZValue(10.0); // above the bars
+        m_values.push_back(label);
+    }
+    const QRectF plot = chart()->plotArea();
+    const double half = m_series->barWidth() / 2.0; // a category's two bars: its lower and upper half
+    for (std::size_t j = 0; j < 2; ++j)
+        for (int i = 0; i < barCount; ++i) {
+            QGraphicsSimpleTextItem* label = m_values[j * std::size_t(barCount) + std::size_t(i)];
+            label->setVisible(false);
+            if (i >= sets[j]->count())
+                continue;
+            const double v = sets[j]->at(i);
+            const QPointF end =
+                chart()->mapToPosition(QPointF(v, i - half + (double(j) + 0.5) * half), m_series);
+            const QPointF start = chart()->mapToPosition(QPointF(0.0, 0.0), m_series);
+            label->setFont(sets[j]->labelFont());
+            label->setText(tr("%1 m/s").arg(formatNumber(v, 1, chart()->locale())));
+            const QSizeF size = label->boundingRect().size();
+            QPointF at(end.x() + 4.0, end.y() - size.height() / 2.0);
+            label->setBrush(palette().color(QPalette::WindowText)); // on the chart's background
+            if (at.x() + size.width() > plot.right() && end.x() - start.x() > size.width() + 8.0) {
+                at.setX(end.x() - size.width() - 4.0); // inside the bar's end
+                label->setBrush(Qt::white);
+            }
+            label->setPos(at);
+            label->setVisible(plot.adjusted(-1, -1, 1, 1).contains(end));
+        }
 }
 
 ChartTable LossesChart::table() const
@@ -200,7 +220,6 @@ void LossesChart::retranslate()
     setAxisTitle(m_velocityAxis, tr("velocity [m/s]"), QStringLiteral("ΔV [m/s]"));
     m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
     m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));
-    m_series->setLabelsFormat(tr("@value m/s"));
     if (!s.stages.empty() && !isStale())
         redraw();
 }

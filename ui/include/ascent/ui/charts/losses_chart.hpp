@@ -5,12 +5,14 @@
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
+#include <QGraphicsSimpleTextItem>
 #include <QHorizontalBarSeries>
 #include <QValueAxis>
 
+#include <vector>
+
 namespace ascent::ui {
 
-class Annotations;
 
 class LossesChart : public SolutionChart {
     Q_OBJECT
@@ -27,6 +29,8 @@ public:
 
     QBarSet* numericalSet() const { return m_numerical; }   ///< empty without a numerical burnout
     QBarSet* closedFormSet() const { return m_closedForm; } ///< empty without a closed form
+    /// The velocities written at the bars' ends: the numerical set's five, then the closed form's.
+    const std::vector<QGraphicsSimpleTextItem*>& valueLabels() const { return m_values; }
 
 protected:
     void showSolution(const model::Solution& solution) override;
@@ -37,6 +41,9 @@ protected:
 
 private:
     void redraw();
+    /// Each bar's velocity to 0.1 m/s in the locale's digits beside its end, where Qt Charts wrote six
+    /// significant digits ("563,817 m/s" beside "5 937,16 m/s"); inside the bar where the plot ends first.
+    void placeValueLabels();
     QStringList categoryNames() const;    ///< from the bottom up, translated
     static QStringList categorySymbols(); ///< the same by their symbols
     void applyLabelColour();
@@ -47,7 +54,7 @@ private:
     QBarSet* m_closedForm;
     QBarCategoryAxis* m_categories;
     QValueAxis* m_velocityAxis;
-    Annotations* m_annotations;
+    std::vector<QGraphicsSimpleTextItem*> m_values;
     QSizeF m_symbolsAt; ///< the chart's size when the categories went to their symbols; empty: names
 };
 
