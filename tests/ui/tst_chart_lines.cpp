@@ -402,10 +402,10 @@ private Q_SLOTS:
         }
     }
 
-    // Every axis title and category name reads whole: where Qt Charts would shorten it in a narrow chart it
-    // gives way to its symbol and unit ("λ [1]"), and where even that finds no room (two of the four axes of
-    // q, M, γ, L at 450 px) to none, the axis's colour saying which it is; at the export size again, the
-    // titles are as before.
+    // The chart's title, every axis title and category name read whole: where Qt Charts would shorten it in a
+    // narrow chart it gives way to its symbol and unit ("λ [1]"), and where even that finds no room (two of
+    // the four axes of q, M, γ, L at 450 px) to none, the axis's colour saying which it is; at the export
+    // size again, the titles are as before.
     void axisTitlesReadWhole_data() { legendNamesReadWhole_data(); }
     void axisTitlesReadWhole()
     {
@@ -421,6 +421,8 @@ private Q_SLOTS:
             return t;
         };
         QStringList wide;
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        const QString wholeTitle = chart->chart()->title();
         for (const QSize size : {QSize(1200, 800), QSize(450, 610), QSize(1200, 800)}) {
             (void)ui::renderChart(*chart, size);
             const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
@@ -434,6 +436,11 @@ private Q_SLOTS:
                     QVERIFY2(shown.contains(axis->titleText()),
                              qPrintable(at + axis->titleText() + QStringLiteral(" among ") +
                                         shown.filter(QStringLiteral("...")).join(QStringLiteral(" | "))));
+            // So does the chart's title, on two lines or more where one is too narrow.
+            QStringList flowing; // the texts with their lines joined
+            for (QString text : shown)
+                flowing << text.replace(QChar(0x2028), u' ').replace(u'\n', u' ');
+            QVERIFY2(flowing.contains(wholeTitle), qPrintable(at + wholeTitle));
             // So do the names of bar categories, or their symbols ("ΔV_D") where the names find no room.
             for (QAbstractAxis* axis : chart->chart()->axes())
                 if (auto* categories = qobject_cast<QBarCategoryAxis*>(axis))
@@ -444,6 +451,7 @@ private Q_SLOTS:
                     wide = titles();
                 QCOMPARE(titles(), wide);
                 QVERIFY2(!titles().contains(QStringLiteral("(none)")), qPrintable(titles().join(u'|')));
+                QCOMPARE(chart->chart()->title(), wholeTitle);
             }
         }
     }

@@ -15,11 +15,6 @@
 
 namespace ascent::ui {
 
-namespace {
-
-/// The text on as many lines as it needs to be at most `width` wide: broken after the ", " between its
-/// quantities (none inside brackets, which hold equation numbers), and a quantity wider than that before an
-/// equation in it. A word wider than `width` stays whole.
 QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
 {
     if (metrics.horizontalAdvance(text) <= width)
@@ -29,7 +24,7 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
     for (int k = 0; k + 1 < text.size(); ++k) {
         const QChar c = text[k];
         depth += (c == u'(' || c == u'[') - (c == u')' || c == u']');
-        if (depth == 0 && c == u',' && text[k + 1] == u' ') {
+        if (depth == 0 && (c == u',' || c == u';') && text[k + 1] == u' ') {
             pieces << text.mid(start, k + 2 - start);
             start = k + 2;
         }
@@ -73,8 +68,6 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
         lines << line.trimmed();
     return lines.join(u'\n');
 }
-
-} // namespace
 
 Annotations::Annotations(QChart* chart)
     : QObject(chart)

@@ -5,6 +5,7 @@
 #include <QAbstractSeries>
 #include <QChart>
 #include <QChartView>
+#include <QFontMetricsF>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
 #include <QObject>
@@ -17,6 +18,11 @@
 #include <vector>
 
 namespace ascent::ui {
+
+/// The text on as many lines as it needs to be at most `width` wide: broken after the ", " or "; " between
+/// its quantities (none inside brackets, which hold equation numbers), and a quantity wider than that before
+/// an equation in it. A word wider than `width` stays whole.
+QString wrapped(const QString& text, const QFontMetricsF& metrics, double width);
 
 /// Text labels anchored at data points of a series; they move with the plot area and the axes.
 class Annotations : public QObject {

@@ -178,22 +178,24 @@ QStringList LossesChart::categorySymbols()
             QStringLiteral("ΔV")};
 }
 
-void LossesChart::fitLabels()
+bool LossesChart::fitLabels()
 {
     const QSizeF size = chart()->size();
     if (!m_symbolsAt.isEmpty()) {
         if (size.width() > m_symbolsAt.width() + 1.0 || size.height() > m_symbolsAt.height() + 1.0) {
             m_categories->setCategories(categoryNames());
             m_symbolsAt = QSizeF();
+            return true;
         }
-        return;
+        return false;
     }
     const QSet<QString> shown = shownTexts();
     const QStringList names = categoryNames();
     if (std::all_of(names.begin(), names.end(), [&](const QString& n) { return shown.contains(n); }))
-        return;
+        return false;
     m_categories->setCategories(categorySymbols());
     m_symbolsAt = size;
+    return true;
 }
 
 void LossesChart::retranslate()

@@ -300,10 +300,10 @@ QSet<QString> SolutionChart::shownTexts() const
     return shown;
 }
 
-void SolutionChart::fitAxisTitles()
+bool SolutionChart::fitAxisTitles()
 {
     if (!isVisible())
-        return; // fitted when shown
+        return false; // fitted when shown
     // A title the chart set again since (a language, a unit) is its whole one: shown, looked at afresh;
     // hidden, kept for when it is shown again.
     std::erase_if(m_fullTitles, [](FullTitle& f) {
@@ -322,7 +322,7 @@ void SolutionChart::fitAxisTitles()
             f.axis->setTitleVisible(true);
         }
         m_fullTitles.clear();
-        return;
+        return true;
     }
     // An axis's title is shown whole, or Qt Charts shortened it ("dopravní číslo λ = m_PL / (m_...", or just
     // "..." for a vertical one in the squeeze of four axes).
@@ -351,6 +351,41 @@ void SolutionChart::fitAxisTitles()
         remember(cut.back());
         cut.back()->setTitleVisible(false); // no room even for its symbol: its colour says which it is
     }
+    return !cut.isEmpty();
+}
+
+bool SolutionChart::fitChartTitle()
+{
+    QChart* c = chart();
+    const QSizeF size = c->size();
+    if (!m_wholeChartTitle.isEmpty()) {
+        if (c->title() != m_wrappedChartTitle) { // the chart set another since: looked at afresh
+            m_wholeChartTitle.clear();
+        } else if (size.width() > m_chartTitleWrappedAt.width() + 1.0) {
+            c->setTitle(m_wholeChartTitle); // wider than where it was wrapped: on one line again
+            m_wholeChartTitle.clear();
+            return true;
+        } else {
+            return false;
+        }
+    }
+    const QString title = c->title();
+    if (title.isEmpty() || shownTexts().contains(title))
+        return false;
+    // Qt Charts shortens a title wider than the chart: on lines of its own instead, each narrower than the
+    // chart's content by more than the text's margins (4 px a side) and a text document's rounding.
+    const double width = size.width() - c->margins().left() - c->margins().right() - 24.0;
+    QStringList lines = wrapped(title, QFontMetricsF(c->titleFont()), width).split(u'\n');
+    if (lines.size() < 2)
+        return false;
+    for (QString& line : lines)
+        line = line.toHtmlEscaped();
+    m_wholeChartTitle = title;
+    m_wrappedChartTitle =
+        QStringLiteral("<div align=\"center\">%1</div>").arg(lines.join(QStringLiteral("<br>")));
+    m_chartTitleWrappedAt = size;
+    c->setTitle(m_wrappedChartTitle);
+    return true;
 }
 
 void SolutionChart::layOutLegendRows()
@@ -443,6 +478,7 @@ void SolutionChart::placeLegendLater()
             m_legendQueued = false;
             placeLegend();
             if (isVisible() && layoutSettled()) { // else after the layout it asked for (see eventFilter)
+                fitChartTitle();
                 fitAxisTitles();
                 fitLabels();
             }
@@ -469,13 +505,14 @@ void SolutionChart::settleLayout()
             if (layout && !layout->isActivated())
                 layout->activate();
         placeLegend();
-        if (layoutSettled()) {
-            fitAxisTitles();
-            if (isVisible())
-                fitLabels();
-            if (layoutSettled())
-                break;
-        }
+        if (!layoutSettled())
+            continue;
+        // A title or label put anew is laid out by the next pass (Qt Charts asks for no layout at once).
+        const bool changed = fitChartTitle() | fitAxisTitles() | (isVisible() && fitLabels());
+        if (changed)
+            chart()->layout()->invalidate();
+        else if (layoutSettled())
+            break;
     }
 }
 

@@ -13,7 +13,6 @@
 
 namespace ascent::ui {
 
-
 class LossesChart : public SolutionChart {
     Q_OBJECT
 public:
@@ -37,7 +36,7 @@ protected:
     void changeEvent(QEvent* event) override;
     /// The categories' names give way to their symbols ("ΔV_D") where Qt Charts would shorten them (Czech at
     /// 450 px: "aerodynamické ztráty ..."), whole again when the chart is larger.
-    void fitLabels() override;
+    bool fitLabels() override;
 
 private:
     void redraw();

@@ -82,7 +82,7 @@ protected:
     virtual void showSolution(const model::Solution& solution) = 0;
     /// Called in a settled layout of a shown chart, after its axis titles are fitted: a chart whose own texts
     /// Qt Charts shortens to fit (the names of bar categories) puts shorter ones there.
-    virtual void fitLabels() {}
+    virtual bool fitLabels() { return false; } ///< whether it put any anew
     /// The texts the chart shows outside its legend (axis titles and numbers, category names, its title), as
     /// Qt Charts shows them: a text it shortened to fit ends in "...".
     QSet<QString> shownTexts() const;
@@ -109,7 +109,10 @@ private:
     /// An axis title Qt Charts shortens to fit ("dopravní číslo λ = m_PL / (m_...", or "..." for a vertical
     /// one squeezed between four axes) gives way to its short one (setAxisTitle: "λ [1]"), and one shortened
     /// even so to none; whole again once the chart is larger than where it was shortened.
-    void fitAxisTitles();
+    bool fitAxisTitles(); ///< whether it put any title anew
+    /// A chart title Qt Charts would shorten goes on two lines or more (broken between its parts, see wrapped
+    /// in chart_support.hpp); on one again once the chart is wider than where it was broken.
+    bool fitChartTitle(); ///< whether it put the title anew
     /// Whether the chart and its legend are laid out, with no new layout asked for since.
     bool layoutSettled() const;
     /// After a layout of the chart or its legend, the legend and the axis titles are placed again: Qt Charts
@@ -133,7 +136,10 @@ private:
         QString title;
     };
     std::vector<FullTitle> m_fullTitles; ///< axes showing their short titles or none, and their whole ones
-    QSizeF m_shortTitlesAt;              ///< the chart's size when they were shortened
+    QString m_wholeChartTitle;   ///< the chart's title as it set it, while fitChartTitle shows it on lines
+    QString m_wrappedChartTitle; ///< what fitChartTitle shows
+    QSizeF m_chartTitleWrappedAt;
+    QSizeF m_shortTitlesAt; ///< the chart's size when they were shortened
 };
 
 /// A new chart of the given kind.
