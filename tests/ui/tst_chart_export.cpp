@@ -104,6 +104,17 @@ void TestChartExport::svgParses()
     QCOMPARE(doc.documentElement().tagName(), QStringLiteral("svg"));
     QVERIFY(doc.elementsByTagName(QStringLiteral("polyline")).size() > 10); // the curves
     QVERIFY(doc.elementsByTagName(QStringLiteral("text")).size() > 10);     // titles, ticks, labels
+    // The SVG's title is the chart's, on one line even where the chart shows it on several (a narrow one).
+    const QString narrow = QDir(outputDir()).filePath(QStringLiteral("4.2-velocity-altitude-narrow.svg"));
+    QVERIFY(ui::exportChart(chart, narrow, {QSize(320, 400), QStringLiteral("svg")}, nullptr));
+    QVERIFY(chart.chart()->title().contains(QStringLiteral("<br>")));
+    QFile narrowFile(narrow);
+    QVERIFY(narrowFile.open(QIODevice::ReadOnly));
+    QDomDocument narrowDoc;
+    QVERIFY(narrowDoc.setContent(&narrowFile));
+    QCOMPARE(narrowDoc.documentElement().firstChildElement(QStringLiteral("title")).text(),
+             chart.wholeTitle());
+    QVERIFY(!chart.wholeTitle().contains(u'<'));
 }
 
 void TestChartExport::csvRoundTrips_data()

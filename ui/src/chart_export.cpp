@@ -108,7 +108,7 @@ bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions&
             svg.setOutputDevice(&buffer);
             svg.setSize(options.size);
             svg.setViewBox(QRect(QPoint(0, 0), options.size));
-            svg.setTitle(chart.chart()->title());
+            svg.setTitle(chart.wholeTitle());
             svg.setDescription(QStringLiteral("Ascent"));
             QPainter painter(&svg);
             chart.render(&painter);

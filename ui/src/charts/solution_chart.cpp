@@ -354,6 +354,12 @@ bool SolutionChart::fitAxisTitles()
     return !cut.isEmpty();
 }
 
+QString SolutionChart::wholeTitle() const
+{
+    const QString shown = chart()->title();
+    return !m_wholeChartTitle.isEmpty() && shown == m_wrappedChartTitle ? m_wholeChartTitle : shown;
+}
+
 bool SolutionChart::fitChartTitle()
 {
     QChart* c = chart();

@@ -62,6 +62,8 @@ public:
     /// Re-translates titles, axes and legends (after a language change).
     virtual void retranslate() = 0;
     bool isStale() const { return m_stale; }
+    /// The chart's title as the chart gives it, on one line (the one shown may be on several: fitChartTitle).
+    QString wholeTitle() const;
     /// Resets zoom and pan to show all data.
     virtual void resetZoom();
     /// Colours the background, titles, axes and legend from the widget's palette, so that the chart follows
