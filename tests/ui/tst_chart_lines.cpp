@@ -423,7 +423,7 @@ private Q_SLOTS:
         QStringList wide;
         (void)ui::renderChart(*chart, QSize(1200, 800));
         const QString wholeTitle = chart->chart()->title();
-        for (const QSize size : {QSize(1200, 800), QSize(450, 610), QSize(1200, 800)}) {
+        for (const QSize size : {QSize(1200, 800), QSize(700, 610), QSize(450, 610), QSize(1200, 800)}) {
             (void)ui::renderChart(*chart, size);
             const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
             QStringList shown;
@@ -473,8 +473,14 @@ private Q_SLOTS:
         auto* chart = qobject_cast<ui::MassBudgetChart*>(made.get());
         QVERIFY(chart);
         const QLocale czech(QLocale::Czech);
-        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+        // At the export size, narrow, and zoomed in (the numbers follow their segments, or go).
+        for (const auto& [size, zoom] : {std::pair{QSize(1200, 800), 1.0}, std::pair{QSize(450, 610), 1.0},
+                                         std::pair{QSize(1200, 800), 2.5}}) {
             (void)ui::renderChart(*chart, size);
+            if (zoom != 1.0) {
+                chart->chart()->zoom(zoom);
+                (void)ui::renderChart(*chart, size);
+            }
             const QBarSet* const sets[] = {chart->emptySet(), chart->propellantSet(), chart->payloadSet()};
             const auto& labels = chart->segmentLabels();
             QCOMPARE(qsizetype(labels.size()), sets[0]->count() * 3);
@@ -516,7 +522,7 @@ private Q_SLOTS:
                     boxes << box;
                 }
             }
-            if (size.width() == 1200 && (name == u"4.1" || name == u"4.2"))
+            if (size.width() == 1200 && zoom == 1.0 && (name == u"4.1" || name == u"4.2"))
                 QCOMPARE(written, name == u"4.1" ? 3 : 6); // thin ones (100 kg, 200 kg) beside the bar
         }
     }
@@ -608,29 +614,33 @@ private Q_SLOTS:
         const model::Solution first = model::solve(test::scenarioNamed(before));
         const model::Solution second = model::solve(test::scenarioNamed(after));
         QVERIFY(first.ok() && second.ok());
-        const QSize size(1200, 800);
-        auto fresh = ui::makeChart(ui::ChartKind(kind));
-        fresh->setSolution(second);
-        const QImage expected = ui::renderChart(*fresh, size);
-        auto reused = ui::makeChart(ui::ChartKind(kind));
-        reused->setSolution(first);
-        (void)ui::renderChart(*reused, size);
-        reused->setSolution(second);
-        const QImage drawn = ui::renderChart(*reused, size);
-        QCOMPARE(drawn.size(), expected.size());
-        int differing = 0;
-        for (int y = 0; y < drawn.height(); ++y)
-            for (int x = 0; x < drawn.width(); ++x)
-                differing += drawn.pixel(x, y) != expected.pixel(x, y);
-        if (differing) { // both pictures, to look at
-            const QString stem =
-                QDir::temp().filePath(QStringLiteral("redrawn-%1-%2-%3")
-                                          .arg(before, after, ui::chartFileName(ui::ChartKind(kind))));
-            expected.save(stem + QStringLiteral("-new.png"));
-            drawn.save(stem + QStringLiteral("-redrawn.png"));
-            qWarning("pictures: %s-{new,redrawn}.png", qPrintable(stem));
+        // At the export size, and as narrow as texts give way (short axis titles, titles on lines, legends in
+        // rows: those of the scenario before must not stay).
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            auto fresh = ui::makeChart(ui::ChartKind(kind));
+            fresh->setSolution(second);
+            const QImage expected = ui::renderChart(*fresh, size);
+            auto reused = ui::makeChart(ui::ChartKind(kind));
+            reused->setSolution(first);
+            (void)ui::renderChart(*reused, size);
+            reused->setSolution(second);
+            const QImage drawn = ui::renderChart(*reused, size);
+            QCOMPARE(drawn.size(), expected.size());
+            int differing = 0;
+            for (int y = 0; y < drawn.height(); ++y)
+                for (int x = 0; x < drawn.width(); ++x)
+                    differing += drawn.pixel(x, y) != expected.pixel(x, y);
+            if (differing) { // both pictures, to look at
+                const QString stem =
+                    QDir::temp().filePath(QStringLiteral("redrawn-%1-%2-%3-%4")
+                                              .arg(before, after, ui::chartFileName(ui::ChartKind(kind)))
+                                              .arg(size.width()));
+                expected.save(stem + QStringLiteral("-new.png"));
+                drawn.save(stem + QStringLiteral("-redrawn.png"));
+                qWarning("pictures: %s-{new,redrawn}.png", qPrintable(stem));
+            }
+            QCOMPARE(differing, 0);
         }
-        QCOMPARE(differing, 0);
     }
 
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.

@@ -74,7 +74,9 @@ LossesChart::LossesChart(QWidget* parent)
             QToolTip::hideText();
     });
     connect(c, &QChart::plotAreaChanged, this, &LossesChart::placeValueLabels);
-    connect(m_velocityAxis, &QValueAxis::rangeChanged, this, &LossesChart::placeValueLabels); // a zoom
+    // A zoom or a pan moves the bars along either axis.
+    connect(m_velocityAxis, &QValueAxis::rangeChanged, this, &LossesChart::placeValueLabels);
+    connect(m_categories, &QBarCategoryAxis::rangeChanged, this, &LossesChart::placeValueLabels);
     retranslate();
     applyPalette();
     applyLabelColour();
@@ -218,12 +220,15 @@ void LossesChart::retranslate()
     if (isStale())
         title += staleSuffix();
     chart()->setTitle(title);
-    m_categories->setCategories(m_symbolsAt.isEmpty() ? categoryNames() : categorySymbols());
+    m_categories->setCategories(categoryNames()); // their symbols where these are cut: fitLabels
+    m_symbolsAt = QSizeF();
     setAxisTitle(m_velocityAxis, tr("velocity [m/s]"), QStringLiteral("ΔV [m/s]"));
     m_numerical->setLabel(tr("numerical (4.55, 4.56)"));
     m_closedForm->setLabel(tr("closed form: vertical, no air (4.96–4.110)"));
     if (!s.stages.empty() && !isStale())
         redraw();
+    else
+        placeValueLabels(); // in the new language's digits
 }
 
 } // namespace ascent::ui

@@ -44,6 +44,9 @@ MassBudgetChart::MassBudgetChart(QWidget* parent)
             QToolTip::hideText();
     });
     connect(c, &QChart::plotAreaChanged, this, &MassBudgetChart::placeSegmentLabels);
+    // A zoom or a pan moves the segments along either axis.
+    connect(m_massAxis, &QValueAxis::rangeChanged, this, &MassBudgetChart::placeSegmentLabels);
+    connect(m_categories, &QBarCategoryAxis::rangeChanged, this, &MassBudgetChart::placeSegmentLabels);
     retranslate();
     applyPalette();
 }
@@ -80,8 +83,8 @@ void MassBudgetChart::placeSegmentLabels()
                        chart()->mapToPosition(QPointF(double(i) + half, base), m_series))
                     .normalized();
             base += mass;
-            if (!(mass > 0.0))
-                continue;
+            if (!(mass > 0.0) || !plot.adjusted(-1, -1, 1, 1).contains(segment))
+                continue; // nothing to write, or zoomed out of sight
             const bool whole = std::abs(mass - std::round(mass)) < 0.05;
             label->setFont(sets[k]->labelFont());
             label->setText(formatNumber(mass, whole ? 0 : 1, chart()->locale())); // as its axes

@@ -306,13 +306,11 @@ bool SolutionChart::fitAxisTitles()
         return false; // fitted when shown
     // A title the chart set again since (a language, a unit) is its whole one: shown, looked at afresh;
     // hidden, kept for when it is shown again.
-    std::erase_if(m_fullTitles, [](FullTitle& f) {
-        if (!f.axis)
-            return true;
-        const bool setAgain = f.axis->titleText() != shortAxisTitle(f.axis);
-        if (setAgain && !f.axis->isTitleVisible())
+    for (FullTitle& f : m_fullTitles)
+        if (f.axis && !f.axis->isTitleVisible() && f.axis->titleText() != shortAxisTitle(f.axis))
             f.title = f.axis->titleText();
-        return setAgain && f.axis->isTitleVisible();
+    std::erase_if(m_fullTitles, [](const FullTitle& f) {
+        return !f.axis || (f.axis->isTitleVisible() && f.axis->titleText() != shortAxisTitle(f.axis));
     });
     const QSizeF size = chart()->size();
     if (!m_fullTitles.empty() &&
@@ -354,6 +352,20 @@ bool SolutionChart::fitAxisTitles()
     return !cut.isEmpty();
 }
 
+void SolutionChart::unfitTexts()
+{
+    for (const FullTitle& f : m_fullTitles)
+        if (f.axis) {
+            if (f.axis->titleText() == shortAxisTitle(f.axis))
+                f.axis->setTitleText(f.title);
+            f.axis->setTitleVisible(true);
+        }
+    m_fullTitles.clear();
+    if (!m_wholeChartTitle.isEmpty() && chart()->title() == m_wrappedChartTitle)
+        chart()->setTitle(m_wholeChartTitle);
+    m_wholeChartTitle.clear();
+}
+
 QString SolutionChart::wholeTitle() const
 {
     const QString shown = chart()->title();
@@ -369,6 +381,10 @@ bool SolutionChart::fitChartTitle()
             m_wholeChartTitle.clear();
         } else if (size.width() > m_chartTitleWrappedAt.width() + 1.0) {
             c->setTitle(m_wholeChartTitle); // wider than where it was wrapped: on one line again
+            m_wholeChartTitle.clear();
+            return true;
+        } else if (size.width() < m_chartTitleWrappedAt.width() - 1.0) {
+            c->setTitle(m_wholeChartTitle); // narrower: wrapped again for this width at the next pass
             m_wholeChartTitle.clear();
             return true;
         } else {
@@ -506,7 +522,7 @@ void SolutionChart::settleLayout()
     // passes settle it. The titles are looked at in a settled layout only: one on the way to it shortens
     // titles that fit in the end.
     QGraphicsLayout* const layouts[] = {chart()->layout(), chart()->legend()->layout()};
-    for (int pass = 0; pass < 8; ++pass) {
+    for (int pass = 0; pass < 12; ++pass) {
         for (QGraphicsLayout* layout : layouts)
             if (layout && !layout->isActivated())
                 layout->activate();
@@ -550,6 +566,7 @@ void SolutionChart::setSolution(const model::Solution& solution)
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
     if (!m_stale) {
+        unfitTexts(); // another solution's numbers may leave room for the whole titles: looked at afresh
         {
             const DeferredLines lines; // drawn once at the end, for the axes the solution gets
             const QScopedValueRollback spacing(m_spacing, true); // once, after every axis is fitted

@@ -115,6 +115,8 @@ private:
     /// A chart title Qt Charts would shorten goes on two lines or more (broken between its parts, see wrapped
     /// in chart_support.hpp); on one again once the chart is wider than where it was broken.
     bool fitChartTitle(); ///< whether it put the title anew
+    /// The whole axis titles and chart title again, as the chart set them (before a new solution).
+    void unfitTexts();
     /// Whether the chart and its legend are laid out, with no new layout asked for since.
     bool layoutSettled() const;
     /// After a layout of the chart or its legend, the legend and the axis titles are placed again: Qt Charts
