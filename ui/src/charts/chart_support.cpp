@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ascent::ui {
 
@@ -44,14 +45,27 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
             put(piece);
             continue;
         }
-        // A quantity too wide for a line: broken before the symbol of an equation ("at | t = 605.4 s") or
-        // after a colon, and only where none of those fits, between any two words.
+        // A quantity too wide for a line: broken before the left side of an equation ("at | t = 605.4 s",
+        // "impulse | V_f / I_sp = ln(...)") or after a colon, and only where none of those fits, between any
+        // two words.
         const QStringList words = piece.split(u' ', Qt::SkipEmptyParts);
+        const auto isOperator = [](const QString& w) {
+            return w == u"/" || w == u"+" || w == u"−" || w == u"-" || w == u"×" || w == u"·";
+        };
+        std::vector<bool> starts(std::size_t(words.size()), false);
+        for (qsizetype w = 0; w < words.size(); ++w) {
+            if (w == 0 || words[w - 1].endsWith(u':'))
+                starts[std::size_t(w)] = true;
+            if (w + 1 < words.size() && words[w + 1] == u"=") {
+                qsizetype left = w; // the left side: symbols joined by operators
+                while (left >= 2 && isOperator(words[left - 1]))
+                    left -= 2;
+                starts[std::size_t(left)] = true;
+            }
+        }
         QStringList units;
         for (qsizetype w = 0; w < words.size(); ++w) {
-            const bool starts =
-                w == 0 || (w + 1 < words.size() && words[w + 1] == u"=") || words[w - 1].endsWith(u':');
-            if (starts)
+            if (starts[std::size_t(w)])
                 units << QString();
             units.back() += words[w] + u' ';
         }
