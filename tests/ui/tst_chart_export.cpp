@@ -8,12 +8,14 @@
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include "charts/chart_support.hpp"
 #include "png_encoder.hpp"
 
 #include <QAbstractAxis>
 #include <QChart>
 #include <QDir>
 #include <QDomDocument>
+#include <QFontMetricsF>
 #include <QImage>
 #include <QRandomGenerator>
 #include <QSet>
@@ -29,6 +31,7 @@ private Q_SLOTS:
     void png_data();
     void png();
     void svgParses();
+    void longTextsBreakBetweenQuantities();
     void csvRoundTrips_data();
     void csvRoundTrips();
     void pngEncoderRoundTrips_data();
@@ -115,6 +118,45 @@ void TestChartExport::svgParses()
     QCOMPARE(narrowDoc.documentElement().firstChildElement(QStringLiteral("title")).text(),
              chart.wholeTitle());
     QVERIFY(!chart.wholeTitle().contains(u'<'));
+}
+
+// Titles and labels too wide for a chart go on lines (wrapped, chart_support.hpp): broken after ", " or "; "
+// outside brackets, before the whole left side of an equation, never inside it; each line as wide as allowed.
+void TestChartExport::longTextsBreakBetweenQuantities()
+{
+    const QFontMetricsF metrics{QFont()};
+    // Wrapped as wide as the widest of the lines expected.
+    const auto lines = [&](const QString& text, const QStringList& expected) {
+        double width = 0.0;
+        for (const QString& line : expected)
+            width = std::max(width, metrics.horizontalAdvance(line));
+        return ui::wrapped(text, metrics, width + 1.0).split(u'\n');
+    };
+    // The title of Fig. 4-11 on a narrow chart: the equation whole on its line.
+    const QString figure =
+        QStringLiteral("Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)");
+    const QStringList figureLines{QStringLiteral("Ideal velocity per specific impulse"),
+                                  QStringLiteral("V_f / I_sp = ln((1 + λ) / (ε + λ)),"),
+                                  QStringLiteral("(4.87)")};
+    QCOMPARE(lines(figure, figureLines), figureLines);
+    // Even where the line before would have room for the symbol before the equation's operator.
+    const double roomy =
+        metrics.horizontalAdvance(QStringLiteral("Ideal velocity per specific impulse V_f /")) + 1.0;
+    QCOMPARE(ui::wrapped(figure, metrics, roomy).split(u'\n'),
+             (QStringList{QStringLiteral("Ideal velocity per specific impulse"),
+                          QStringLiteral("V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)")}));
+    // A marked point's label: before the equation of the time, not inside the altitude's.
+    const QStringList pointLines{QStringLiteral("h_max = 1 602,89 km při"), QStringLiteral("t = 605,4 s")};
+    QCOMPARE(lines(QStringLiteral("h_max = 1 602,89 km při t = 605,4 s"), pointLines), pointLines);
+    // After "; " and ", " between quantities, none inside the brackets of equation numbers.
+    const QStringList partLines{QStringLiteral("closed form (4.55, 4.56);"),
+                                QStringLiteral("the flight is a gravity turn,"),
+                                QStringLiteral("see the tab")};
+    QCOMPARE(lines(QStringLiteral("closed form (4.55, 4.56); the flight is a gravity turn, see the tab"),
+                   partLines),
+             partLines);
+    // A text that fits stays on one line.
+    QCOMPARE(lines(figure, {figure}), QStringList{figure});
 }
 
 void TestChartExport::csvRoundTrips_data()
