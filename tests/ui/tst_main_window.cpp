@@ -373,12 +373,8 @@ QString legendProblems(ui::SolutionChart& chart)
 void TestMainWindow::legendInRowsWhereNeitherPlaceFits()
 {
     m_window->action("example42")->trigger();
-    ui::SolutionChart* losses = nullptr;
-    for (ui::SolutionChart* c : m_window->charts())
-        if (c->kind() == ui::ChartKind::Losses)
-            losses = c;
+    ui::SolutionChart* losses = test::showChart(*m_window, ui::ChartKind::Losses);
     QVERIFY(losses);
-    m_window->tabs()->setCurrentWidget(losses);
     QLegend* legend = losses->chart()->legend();
     QTRY_VERIFY(legend->isAttachedToChart() && legend->alignment() == Qt::AlignBottom);
     const double plotHeight = losses->chart()->plotArea().height();
@@ -403,12 +399,8 @@ void TestMainWindow::legendInRowsWhereNeitherPlaceFits()
 void TestMainWindow::axisTitlesFollowTheWindowsWidth()
 {
     QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.json")));
-    ui::SolutionChart* conditions = nullptr;
-    for (ui::SolutionChart* c : m_window->charts())
-        if (c->kind() == ui::ChartKind::FlightConditions)
-            conditions = c;
+    ui::SolutionChart* conditions = test::showChart(*m_window, ui::ChartKind::FlightConditions);
     QVERIFY(conditions);
-    m_window->tabs()->setCurrentWidget(conditions);
     const auto titles = [conditions] {
         QStringList t;
         for (const QAbstractAxis* axis : conditions->chart()->axes())

@@ -9,6 +9,7 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTest>
 
 #include <memory>
@@ -48,6 +49,17 @@ inline void typeInto(QLineEdit* edit, const QString& text)
 inline ui::VelocityAltitudeChart* velocityChart(ui::MainWindow& w)
 {
     return qobject_cast<ui::VelocityAltitudeChart*>(w.charts().at(0));
+}
+
+/// The window's chart of that kind, its tab brought into view; none where the window has none.
+inline ui::SolutionChart* showChart(ui::MainWindow& w, ui::ChartKind kind)
+{
+    for (ui::SolutionChart* c : w.charts())
+        if (c->kind() == kind) {
+            w.tabs()->setCurrentWidget(c);
+            return c;
+        }
+    return nullptr;
 }
 
 /// The menu bar's titles, joined by '|'.
