@@ -3,6 +3,7 @@
 #include "headless.hpp"
 
 #include <ascent/ui/app_style.hpp>
+#include <ascent/ui/font_warmup.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
 #include <ascent/ui/process_memory.hpp>
@@ -37,6 +38,8 @@ int main(int argc, char** argv)
     ascent::ui::reserveHugePageHeap(); // before Qt allocates
     using namespace ascent;
     const bool widgets = app::CommandLine::needsWidgets(argc, argv);
+    if (widgets)
+        ui::startReadingFontConfiguration(); // while Qt starts
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);
     if (!opensWindow) {
         qInstallMessageHandler(quietMessages);

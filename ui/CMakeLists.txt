@@ -7,6 +7,9 @@ target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
 target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBISAL)
+# fontconfig, already Qt's: its configuration is read ahead on another thread (src/font_warmup.cpp).
+find_package(Fontconfig REQUIRED)
+target_link_libraries(ascent_ui PRIVATE Fontconfig::Fontconfig)
 target_compile_options(ascent_ui PRIVATE -Wall -Wextra)
 target_compile_definitions(ascent_ui PUBLIC QT_NO_KEYWORDS ASCENT_VERSION="${PROJECT_VERSION}")
 

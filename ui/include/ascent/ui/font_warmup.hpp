@@ -1,0 +1,15 @@
+#pragma once
+// The system's font configuration, read on another thread while Qt starts.
+//
+// Why: Qt reads fontconfig's configuration (some fifty XML files and the font caches, 6-7 ms here) the
+// first time a text is laid out, on the GUI thread, in the middle of drawing the first chart or window.
+// fontconfig keeps one configuration for the process and builds it safely from any thread, so reading it
+// beside Qt's own start-up takes that time off the GUI thread (an export of every example 2-3 ms shorter,
+// side by side). Qt then finds it read; where Qt gets there first, both read it and one copy is dropped.
+namespace ascent::ui {
+
+/// Starts reading the font configuration on a thread of its own and returns at once. Call once, first
+/// thing in main(), where the process will draw text.
+void startReadingFontConfiguration();
+
+} // namespace ascent::ui
