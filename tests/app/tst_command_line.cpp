@@ -58,6 +58,7 @@ private Q_SLOTS:
     void exportAllExamples();
     void exportChosenCharts();
     void exportOfABatchFails();
+    void exportOfAReportFails();
 
 private:
     QTemporaryDir m_dir;
@@ -279,6 +280,21 @@ void TestCommandLine::exportOfABatchFails()
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.contains("4.3") && r.err.contains("not a folder"), r.err.constData());
     QVERIFY(r.out.isEmpty());
+}
+
+// A report that cannot be written (written beside the drawing of the next example's charts) fails the
+// export the same way, naming the file; the files before it are written whole.
+void TestCommandLine::exportOfAReportFails()
+{
+    const QString out = m_dir.filePath(QStringLiteral("failing-report"));
+    QVERIFY(QDir().mkpath(QDir(out).filePath(QStringLiteral("4.2/report.txt"))));
+    const Run r = ascent({"--example", "all", "--export-charts", out, "--report", "json"});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.contains("report.txt"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
+    QVERIFY(QFileInfo(QDir(out).filePath(QStringLiteral("4.2/report.json"))).size() > 100);
+    QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

@@ -265,15 +265,28 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
             return e;
         }));
     }
-    return saveBytes(folder.filePath(QStringLiteral("report.json")),
-                     QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented), &m_error) &&
-           saveBytes(folder.filePath(QStringLiteral("report.txt")), Report::text(input).toUtf8(), &m_error);
+    // The reports are written beside the drawing as well: each file's commit waits for the disk (1-2 ms).
+    m_reports.push_back(QtConcurrent::run(
+        &m_encoders,
+        [json = QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented),
+         text = Report::text(input).toUtf8(), jsonPath = folder.filePath(QStringLiteral("report.json")),
+         textPath = folder.filePath(QStringLiteral("report.txt"))] {
+            QString e;
+            if (saveBytes(jsonPath, json, &e))
+                saveBytes(textPath, text, &e);
+            return e;
+        }));
+    return true;
 }
 
 bool ChartBatch::finish(QString* error)
 {
     while (!m_writing.empty())
         finishOne();
+    for (QFuture<QString>& report : m_reports)
+        if (const QString e = report.result(); m_error.isEmpty())
+            m_error = e;
+    m_reports.clear();
     if (!m_error.isEmpty() && error)
         *error = m_error;
     return m_error.isEmpty();

@@ -67,7 +67,8 @@ public:
 private:
     void finishOne();
     QThreadPool m_encoders;
-    std::deque<QFuture<QString>> m_writing;
+    std::deque<QFuture<QString>> m_writing;  ///< the PNG files, each of an image of m_ring
+    std::vector<QFuture<QString>> m_reports; ///< report.json and report.txt of each scenario
     std::vector<QImage> m_ring;
     std::size_t m_drawn = 0;
     QString m_error;
