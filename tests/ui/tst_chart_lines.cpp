@@ -21,6 +21,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QRegularExpression>
+#include <QScatterSeries>
 #include <QTextDocument>
 #include <QValueAxis>
 #include <QtTest>
@@ -104,15 +105,19 @@ class TestChartLines : public QObject {
 private Q_SLOTS:
     void initTestCase() { ui::Language::apply(QStringLiteral("en")); }
 
-    void drawnWithinHalfAPixel_data()
+    /// A row for every chart kind of each scenario named.
+    static void everyChartOf(std::initializer_list<const char*> names)
     {
         QTest::addColumn<QString>("name");
         QTest::addColumn<int>("kind");
-        for (const char* name :
-             {"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent"})
+        for (const char* name : names)
             for (ui::ChartKind kind : ui::allChartKinds())
                 QTest::addRow("%s %s", name, qPrintable(ui::chartFileName(kind)))
                     << QString(name) << int(kind);
+    }
+    void drawnWithinHalfAPixel_data()
+    {
+        everyChartOf({"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent"});
     }
     void drawnWithinHalfAPixel()
     {
@@ -326,6 +331,61 @@ private Q_SLOTS:
             }
         }
         ui::Language::apply(QStringLiteral("en"));
+    }
+
+    // The labels of marked points keep clear of each other and of every marked point (the label of one
+    // design point of Fig. 4-11 ran over the next one's cross, Saturn V's burnout labels over its points),
+    // at the export size and as narrow as a tab on a 1024 x 768 screen, in Czech, whose labels are the
+    // longer. Any other text in the plot (the masses, the velocities, the flow regimes' names) too.
+    void labelsKeepClear_data()
+    {
+        everyChartOf({"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent",
+                      "saturn-v", "v2-vertical"});
+    }
+    void labelsKeepClear()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        ui::Language::apply(QStringLiteral("cs"));
+        const auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
+        QStringList faults;
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            (void)ui::renderChart(*chart, size);
+            const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
+            std::vector<std::pair<QString, QRectF>> labels;
+            for (QGraphicsItem* child : chart->chart()->childItems())
+                if (const auto* label = dynamic_cast<const QGraphicsSimpleTextItem*>(child);
+                    label && label->isVisible() && !label->text().isEmpty())
+                    labels.emplace_back(label->text().simplified(),
+                                        label->mapRectToParent(label->boundingRect()));
+            for (std::size_t a = 0; a < labels.size(); ++a)
+                for (std::size_t b = a + 1; b < labels.size(); ++b)
+                    if (labels[a]
+                            .second.adjusted(1, 1, -1, -1)
+                            .intersects(labels[b].second.adjusted(1, 1, -1, -1)))
+                        faults << at + QStringLiteral("\"%1\" over \"%2\"")
+                                           .arg(labels[a].first, labels[b].first);
+            const QRectF plot = chart->chart()->plotArea();
+            for (QAbstractSeries* s : chart->chart()->series()) {
+                const auto* marks = qobject_cast<const QScatterSeries*>(s);
+                if (!marks || !marks->isVisible())
+                    continue;
+                for (const QPointF& v : marks->points()) {
+                    const QPointF mark = chart->chart()->mapToPosition(v, s);
+                    if (!plot.contains(mark))
+                        continue;
+                    for (const auto& [text, box] : labels)
+                        if (box.adjusted(-2, -2, 2, 2).contains(mark))
+                            faults << at + QStringLiteral("\"%1\" over the mark of %2 at %3, %4")
+                                               .arg(text, s->name())
+                                               .arg(v.x())
+                                               .arg(v.y());
+                }
+            }
+        }
+        ui::Language::apply(QStringLiteral("en"));
+        QVERIFY2(faults.isEmpty(), qPrintable(faults.join(QStringLiteral("; "))));
     }
 
     // Every name in a legend reads whole, inside the chart, clear of the plot and of the axes' texts: at the

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace ascent::ui {
@@ -92,8 +94,11 @@ Annotations::Annotations(QChart* chart)
 
 void Annotations::clear()
 {
-    for (Item& i : m_items)
+    for (Item& i : m_items) {
         delete i.text;
+        delete i.leader;
+        delete i.backdrop;
+    }
     m_items.clear();
 }
 
@@ -106,16 +111,160 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
     item->setFont(f);
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
-    m_items.push_back({item, value, series, side, text});
+    auto* leader = new QGraphicsLineItem(m_chart);
+    QColor ink = item->brush().color();
+    ink.setAlphaF(0.6);
+    leader->setPen(QPen(ink, 1.0));
+    leader->setZValue(19);
+    leader->setVisible(false);
+    auto* backdrop = new QGraphicsRectItem(m_chart);
+    backdrop->setPen(Qt::NoPen);
+    backdrop->setZValue(19.5);
+    backdrop->setVisible(false);
+    m_items.push_back({item, leader, backdrop, value, series, side, text});
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis))
             connect(v, &QValueAxis::rangeChanged, this, &Annotations::reposition, Qt::UniqueConnection);
-    reposition();
+    item->setVisible(false); // until reposition() places it, among the others
 }
+
+namespace {
+
+/// The part of the segment inside the rectangle (Liang-Barsky), none where it passes by.
+std::optional<QLineF> clipped(const QLineF& line, const QRectF& r)
+{
+    double t0 = 0.0, t1 = 1.0;
+    const QPointF a = line.p1(), d = line.p2() - line.p1();
+    const auto clip = [&](double p, double q) {
+        if (p == 0.0)
+            return q >= 0.0;
+        const double t = q / p;
+        if (p < 0.0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+        return t0 <= t1;
+    };
+    if (!clip(-d.x(), a.x() - r.left()) || !clip(d.x(), r.right() - a.x()) ||
+        !clip(-d.y(), a.y() - r.top()) || !clip(d.y(), r.bottom() - a.y()))
+        return std::nullopt;
+    return QLineF(a + d * t0, a + d * t1);
+}
+
+/// Where the chart's lines run in the plot, in cells of a few pixels: how much of them a rectangle covers.
+class LineInk {
+public:
+    LineInk(QChart* chart, const QRectF& area);
+    /// The cells with a line through them under the rectangle.
+    int under(const QRectF& r) const;
+
+private:
+    static constexpr double cell = 4.0;
+    void draw(QPointF a, QPointF b);
+    QRectF m_area;
+    int m_columns = 1, m_rows = 1;
+    std::vector<unsigned char> m_ink;
+    std::vector<int> m_sum; ///< summed-area table, (m_rows + 1) × (m_columns + 1)
+};
+
+LineInk::LineInk(QChart* chart, const QRectF& area)
+    : m_area(area)
+    , m_columns(std::max(1, int(std::ceil(area.width() / cell))))
+    , m_rows(std::max(1, int(std::ceil(area.height() / cell))))
+    , m_ink(std::size_t(m_columns) * std::size_t(m_rows), 0)
+{
+    for (QAbstractSeries* series : chart->series()) {
+        if (!series->isVisible() || (series->type() != QAbstractSeries::SeriesTypeLine &&
+                                     series->type() != QAbstractSeries::SeriesTypeSpline))
+            continue;
+        // Every sample, not the simplified line drawn (it may not be drawn yet); value axes map them
+        // affinely, so three points of the chart's own map are the whole map.
+        const QPointF origin = chart->mapToPosition(QPointF(0, 0), series);
+        const QPointF alongX = chart->mapToPosition(QPointF(1, 0), series) - origin;
+        const QPointF alongY = chart->mapToPosition(QPointF(0, 1), series) - origin;
+        const QList<QPointF> samples = sampledPoints(static_cast<QXYSeries*>(series));
+        QPointF previous;
+        bool joined = false; // to the previous sample (none before a gap)
+        for (const QPointF& v : samples) {
+            const QPointF p = origin + alongX * v.x() + alongY * v.y();
+            const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
+            if (finite && joined)
+                draw(previous, p);
+            previous = p;
+            joined = finite;
+        }
+    }
+    m_sum.assign(std::size_t(m_rows + 1) * std::size_t(m_columns + 1), 0);
+    const auto at = [this](int r, int c) -> int& {
+        return m_sum[std::size_t(r) * std::size_t(m_columns + 1) + std::size_t(c)];
+    };
+    for (int r = 0; r < m_rows; ++r)
+        for (int c = 0; c < m_columns; ++c)
+            at(r + 1, c + 1) = m_ink[std::size_t(r) * std::size_t(m_columns) + std::size_t(c)] +
+                               at(r, c + 1) + at(r + 1, c) - at(r, c);
+}
+
+void LineInk::draw(QPointF a, QPointF b)
+{
+    // Clipped to the plot first: a zoomed-in line may run thousands of pixels beyond it.
+    const std::optional<QLineF> inside = clipped(QLineF(a, b), m_area);
+    if (!inside)
+        return;
+    const QPointF from = inside->p1(), to = inside->p2();
+    const int steps = std::max(
+        1, int(std::ceil(std::max(std::abs(to.x() - from.x()), std::abs(to.y() - from.y())) / (cell / 2))));
+    for (int k = 0; k <= steps; ++k) {
+        const QPointF p = from + (to - from) * (double(k) / steps);
+        const int c = std::clamp(int((p.x() - m_area.left()) / cell), 0, m_columns - 1);
+        const int r = std::clamp(int((p.y() - m_area.top()) / cell), 0, m_rows - 1);
+        m_ink[std::size_t(r) * std::size_t(m_columns) + std::size_t(c)] = 1;
+    }
+}
+
+int LineInk::under(const QRectF& rect) const
+{
+    const auto column = [this](double x) {
+        return std::clamp(int(std::floor((x - m_area.left()) / cell)), 0, m_columns);
+    };
+    const auto row = [this](double y) {
+        return std::clamp(int(std::floor((y - m_area.top()) / cell)), 0, m_rows);
+    };
+    const int c0 = column(rect.left()), c1 = column(rect.right() + cell - 1e-9);
+    const int r0 = row(rect.top()), r1 = row(rect.bottom() + cell - 1e-9);
+    const auto at = [this](int r, int c) {
+        return m_sum[std::size_t(r) * std::size_t(m_columns + 1) + std::size_t(c)];
+    };
+    return at(r1, c1) - at(r0, c1) - at(r1, c0) + at(r0, c0);
+}
+
+/// A marked point: a label must not hide it.
+struct Mark {
+    QPointF at;
+    double radius;
+    bool under(const QRectF& r) const
+    {
+        const double dx = at.x() - std::clamp(at.x(), r.left(), r.right());
+        const double dy = at.y() - std::clamp(at.y(), r.top(), r.bottom());
+        return dx * dx + dy * dy < radius * radius;
+    }
+};
+
+} // namespace
 
 void Annotations::reposition()
 {
     const QRectF area = m_chart->plotArea();
+    // What a label keeps off, first to last: the labels placed before it, every marked point (its own
+    // too), the chart's lines; and it stays next to its point, on the side asked, as near as it can.
+    std::vector<Mark> marks;
+    for (QAbstractSeries* series : m_chart->series())
+        if (auto* scatter = qobject_cast<QScatterSeries*>(series); scatter && scatter->isVisible())
+            for (const QPointF& v : sampledPoints(scatter))
+                marks.push_back({m_chart->mapToPosition(v, scatter), scatter->markerSize() / 2.0 + 1.0});
+    for (const Item& i : m_items)
+        if (i.series)
+            marks.push_back({m_chart->mapToPosition(i.value, i.series), 4.0});
+    const LineInk ink(m_chart, area);
     std::vector<QRectF> placed;
     for (Item& i : m_items) {
         if (!i.series)
@@ -126,41 +275,85 @@ void Annotations::reposition()
             lines != i.text->text())
             i.text->setText(lines);
         const QRectF box = i.text->boundingRect();
-        QPointF pos = at + QPointF(8, -box.height() - 2);
-        // Left or right of the point as asked, unless the label fits only on the other side.
-        const bool left = (i.side & Qt::AlignLeft) ? at.x() - box.width() - 8 >= area.left() + 2
-                                                   : at.x() + 8 + box.width() > area.right() - 2 &&
-                                                         at.x() - box.width() - 8 >= area.left() + 2;
-        if (left)
-            pos.setX(at.x() - box.width() - 8);
-        if (i.side & Qt::AlignBottom)
-            pos.setY(at.y() + 4);
-        // Keep the label inside the plot area.
-        const double top = area.top() + 2, bottom = std::max(top, area.bottom() - box.height() - 2);
-        pos.setX(
-            std::clamp(pos.x(), area.left() + 2, std::max(area.left() + 2, area.right() - box.width() - 2)));
-        pos.setY(std::clamp(pos.y(), top, bottom));
         const bool visible = area.adjusted(-1, -1, 1, 1).contains(at);
-        // A label that would cover one already placed moves a line away from its point, up for a label above
-        // the point, down for one below; at the plot's edge the other way.
-        if (visible) {
-            const double step = (box.height() + 1) * ((i.side & Qt::AlignBottom) ? 1.0 : -1.0);
-            const QPointF start = pos;
-            auto covers = [&](QPointF p) {
-                const QRectF r(p, box.size());
-                return std::any_of(placed.begin(), placed.end(),
-                                   [&](const QRectF& q) { return q.intersects(r); });
-            };
-            for (int tries = 0; tries < 12 && covers(pos); ++tries) {
-                const double y = start.y() + step * ((tries / 2) + 1) * ((tries % 2) ? -1.0 : 1.0);
-                pos.setY(std::clamp(y, top, bottom));
-            }
-            if (covers(pos))
-                pos = start;
-            placed.emplace_back(pos, box.size());
-        }
-        i.text->setPos(pos);
         i.text->setVisible(visible);
+        i.leader->setVisible(false);
+        i.backdrop->setVisible(visible);
+        if (!visible)
+            continue;
+        // Beside the point (left or right, above, level or below), or over or under it; each of those moved
+        // a line or a few up or down.
+        double own = 4.0; // the marker drawn at the point, if any
+        for (const Mark& m : marks)
+            if (QLineF(m.at, at).length() < 1.0)
+                own = std::max(own, m.radius);
+        const double gap = std::max(8.0, own + 3.0);
+        // A label farther from its point than beside it is joined to it by a thin line, from the edge of the
+        // point's marker to the nearest point of the label; none (a null line) where the label is beside it.
+        const auto leader = [&](const QRectF& r) {
+            const QPointF nearest(std::clamp(at.x(), r.left(), r.right()),
+                                  std::clamp(at.y(), r.top(), r.bottom()));
+            const QLineF joint(at, nearest);
+            if (joint.length() <= gap + 6.0)
+                return QLineF();
+            return QLineF(joint.pointAt(std::min(0.5, (own + 1.0) / joint.length())), nearest);
+        };
+        const double right = at.x() + gap, left = at.x() - gap - box.width(),
+                     centre = at.x() - box.width() / 2;
+        const double above = at.y() - box.height() - 2, below = at.y() + 4, level = at.y() - box.height() / 2;
+        const double overY = at.y() - own - 2 - box.height(), underY = at.y() + own + 2;
+        const bool leftFirst = i.side & Qt::AlignLeft;
+        const bool belowFirst = i.side & Qt::AlignBottom;
+        const double near[2] = {leftFirst ? left : right, leftFirst ? right : left};
+        const double first = belowFirst ? below : above, second = belowFirst ? above : below;
+        const QPointF bases[] = {{near[0], first},
+                                 {near[0], level},
+                                 {near[0], second},
+                                 {near[1], first},
+                                 {near[1], level},
+                                 {near[1], second},
+                                 {centre, belowFirst ? underY : overY},
+                                 {centre, belowFirst ? overY : underY}};
+        const double top = area.top() + 2, bottom = std::max(top, area.bottom() - box.height() - 2);
+        const double leftmost = area.left() + 2,
+                     rightmost = std::max(leftmost, area.right() - box.width() - 2);
+        double best = std::numeric_limits<double>::infinity();
+        QPointF pos = bases[0];
+        for (int rank = 0; rank < int(std::size(bases)); ++rank)
+            for (const int shift : {0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5, 6, -6}) {
+                const QPointF wanted =
+                    bases[rank] + QPointF(0, shift * (box.height() + 1) * (belowFirst ? 1.0 : -1.0));
+                const QPointF p(std::clamp(wanted.x(), leftmost, rightmost),
+                                std::clamp(wanted.y(), top, bottom));
+                const QRectF r(p, box.size());
+                const QLineF joint = leader(r);
+                const double away = std::hypot(at.x() - std::clamp(at.x(), r.left(), r.right()),
+                                               at.y() - std::clamp(at.y(), r.top(), r.bottom()));
+                double cost = 3.0 * rank + 8.0 * std::abs(shift) + 1.5 * away +
+                              0.2 * QLineF(p, wanted).length() + 0.5 * ink.under(r);
+                for (const QRectF& q : placed) {
+                    if (q.intersects(r))
+                        cost += 1e6 + (q & r).width() * (q & r).height();
+                    if (!joint.isNull() && clipped(joint, q))
+                        cost += 1e4; // its line to the point would run through another label
+                }
+                for (const Mark& m : marks)
+                    cost += m.under(r) ? 1e5 : 0.0;
+                if (cost < best) {
+                    best = cost;
+                    pos = p;
+                }
+            }
+        placed.emplace_back(pos, box.size());
+        i.text->setPos(pos);
+        QColor paper = m_chart->backgroundBrush().color();
+        paper.setAlphaF(0.75);
+        i.backdrop->setBrush(paper);
+        i.backdrop->setRect(QRectF(pos, box.size()).adjusted(-1, 0, 1, 0));
+        if (const QLineF joint = leader(QRectF(pos, box.size())); !joint.isNull()) {
+            i.leader->setLine(joint);
+            i.leader->setVisible(true);
+        }
     }
 }
 

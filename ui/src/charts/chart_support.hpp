@@ -6,6 +6,8 @@
 #include <QChart>
 #include <QChartView>
 #include <QFontMetricsF>
+#include <QGraphicsLineItem>
+#include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
 #include <QObject>
@@ -29,14 +31,22 @@ class Annotations : public QObject {
 public:
     explicit Annotations(QChart* chart);
     void clear();
-    /// A label beside the point; `colour` where it stands on a coloured area (the title's colour otherwise).
+    /// A label beside the point, shown by the next reposition(); `side` is where it goes first (right and
+    /// above unless asked otherwise); `colour` where it stands on a coloured area (the title's colour
+    /// otherwise).
     void add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side = Qt::AlignRight,
              const QColor& colour = QColor());
+    /// Places every label next to its point for the plot as it is: clear of the labels placed before it and
+    /// of every marked point, over as little of the lines as it can, on the side asked where that is no
+    /// worse. Called again by the chart's plot area and axes when they change.
     void reposition();
 
 private:
     struct Item {
         QGraphicsSimpleTextItem* text;
+        QGraphicsLineItem* leader; ///< from the point to a label that found room only farther away
+        QGraphicsRectItem*
+            backdrop; ///< behind the text, in the chart's background colour: lines show through faintly
         QPointF value;
         QPointer<QAbstractSeries> series;
         Qt::Alignment side;
