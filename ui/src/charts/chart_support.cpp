@@ -7,6 +7,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLocale>
+#include <QPainter>
 #include <QPen>
 #include <QToolTip>
 
@@ -85,11 +86,36 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
     return lines.join(u'\n');
 }
 
+namespace {
+
+/// A label on a backdrop of the chart's background colour: a line under it shows through faintly.
+class Label : public QGraphicsSimpleTextItem {
+public:
+    using QGraphicsSimpleTextItem::QGraphicsSimpleTextItem;
+    void setPaper(const QColor& paper)
+    {
+        if (paper != m_paper) {
+            m_paper = paper;
+            update();
+        }
+    }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override
+    {
+        painter->fillRect(boundingRect(), m_paper);
+        QGraphicsSimpleTextItem::paint(painter, option, widget);
+    }
+
+private:
+    QColor m_paper = Qt::transparent;
+};
+
+} // namespace
+
 Annotations::Annotations(QChart* chart)
     : QObject(chart)
     , m_chart(chart)
 {
-    connect(chart, &QChart::plotAreaChanged, this, &Annotations::reposition);
+    connect(chart, &QChart::plotAreaChanged, this, &Annotations::follow);
 }
 
 void Annotations::clear()
@@ -97,34 +123,31 @@ void Annotations::clear()
     for (Item& i : m_items) {
         delete i.text;
         delete i.leader;
-        delete i.backdrop;
     }
     m_items.clear();
+    m_held = true; // until the chart has set its axes and calls reposition()
+}
+
+void Annotations::follow()
+{
+    if (!m_held)
+        reposition();
 }
 
 void Annotations::add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side,
                       const QColor& colour)
 {
-    auto* item = new QGraphicsSimpleTextItem(text, m_chart);
+    auto* item = new Label(m_chart);
     QFont f = item->font();
     f.setPointSizeF(f.pointSizeF() * 0.95);
     item->setFont(f);
+    item->setText(text); // laid out once, in its font
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
-    auto* leader = new QGraphicsLineItem(m_chart);
-    QColor ink = item->brush().color();
-    ink.setAlphaF(0.6);
-    leader->setPen(QPen(ink, 1.0));
-    leader->setZValue(19);
-    leader->setVisible(false);
-    auto* backdrop = new QGraphicsRectItem(m_chart);
-    backdrop->setPen(Qt::NoPen);
-    backdrop->setZValue(19.5);
-    backdrop->setVisible(false);
-    m_items.push_back({item, leader, backdrop, value, series, side, text});
+    m_items.push_back({item, nullptr, value, series, side, text});
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis))
-            connect(v, &QValueAxis::rangeChanged, this, &Annotations::reposition, Qt::UniqueConnection);
+            connect(v, &QValueAxis::rangeChanged, this, &Annotations::follow, Qt::UniqueConnection);
     item->setVisible(false); // until reposition() places it, among the others
 }
 
@@ -159,7 +182,7 @@ public:
     int under(const QRectF& r) const;
 
 private:
-    static constexpr double cell = 4.0;
+    static constexpr double cell = 6.0;
     void draw(QPointF a, QPointF b);
     QRectF m_area;
     int m_columns = 1, m_rows = 1;
@@ -177,12 +200,13 @@ LineInk::LineInk(QChart* chart, const QRectF& area)
         if (!series->isVisible() || (series->type() != QAbstractSeries::SeriesTypeLine &&
                                      series->type() != QAbstractSeries::SeriesTypeSpline))
             continue;
-        // Every sample, not the simplified line drawn (it may not be drawn yet); value axes map them
-        // affinely, so three points of the chart's own map are the whole map.
+        // The line as drawn (a few dozen points, within a fraction of a pixel of the samples; never one
+        // waiting to be drawn, see DeferredLines::placesLater). Value axes map them affinely, so three
+        // points of the chart's own map are the whole map.
         const QPointF origin = chart->mapToPosition(QPointF(0, 0), series);
         const QPointF alongX = chart->mapToPosition(QPointF(1, 0), series) - origin;
         const QPointF alongY = chart->mapToPosition(QPointF(0, 1), series) - origin;
-        const QList<QPointF> samples = sampledPoints(static_cast<QXYSeries*>(series));
+        const QList<QPointF> samples = static_cast<const QXYSeries*>(series)->points();
         QPointF previous;
         bool joined = false; // to the previous sample (none before a gap)
         for (const QPointF& v : samples) {
@@ -253,6 +277,9 @@ struct Mark {
 
 void Annotations::reposition()
 {
+    if (DeferredLines::placesLater(this))
+        return; // once the lines are drawn for the axes being set
+    m_held = false;
     const QRectF area = m_chart->plotArea();
     // What a label keeps off, first to last: the labels placed before it, every marked point (its own
     // too), the chart's lines; and it stays next to its point, on the side asked, as near as it can.
@@ -277,8 +304,8 @@ void Annotations::reposition()
         const QRectF box = i.text->boundingRect();
         const bool visible = area.adjusted(-1, -1, 1, 1).contains(at);
         i.text->setVisible(visible);
-        i.leader->setVisible(false);
-        i.backdrop->setVisible(visible);
+        if (i.leader)
+            i.leader->setVisible(false);
         if (!visible)
             continue;
         // Beside the point (left or right, above, level or below), or over or under it; each of those moved
@@ -348,9 +375,15 @@ void Annotations::reposition()
         i.text->setPos(pos);
         QColor paper = m_chart->backgroundBrush().color();
         paper.setAlphaF(0.75);
-        i.backdrop->setBrush(paper);
-        i.backdrop->setRect(QRectF(pos, box.size()).adjusted(-1, 0, 1, 0));
+        static_cast<Label*>(i.text)->setPaper(paper);
         if (const QLineF joint = leader(QRectF(pos, box.size())); !joint.isNull()) {
+            if (!i.leader) {
+                i.leader = new QGraphicsLineItem(m_chart);
+                QColor ink = i.text->brush().color();
+                ink.setAlphaF(0.6);
+                i.leader->setPen(QPen(ink, 1.0));
+                i.leader->setZValue(19);
+            }
             i.leader->setLine(joint);
             i.leader->setVisible(true);
         }
@@ -577,6 +610,22 @@ DeferredLines::~DeferredLines()
     for (const QPointer<QXYSeries>& series : m_series)
         if (series)
             drawSampled(series, true);
+    for (const QPointer<Annotations>& annotations : m_annotations)
+        if (annotations)
+            annotations->reposition();
+}
+
+bool DeferredLines::placesLater(Annotations* annotations)
+{
+    if (!s_current)
+        return false;
+    DeferredLines* outermost = s_current; // the last to end: every line is drawn then
+    while (outermost->m_outer)
+        outermost = outermost->m_outer;
+    if (std::none_of(outermost->m_annotations.begin(), outermost->m_annotations.end(),
+                     [annotations](const QPointer<Annotations>& a) { return a == annotations; }))
+        outermost->m_annotations.emplace_back(annotations);
+    return true;
 }
 
 bool DeferredLines::defers(const QXYSeries* series)

@@ -7,7 +7,6 @@
 #include <QChartView>
 #include <QFontMetricsF>
 #include <QGraphicsLineItem>
-#include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
 #include <QObject>
@@ -42,11 +41,13 @@ public:
     void reposition();
 
 private:
+    /// reposition() when the plot area or an axis changes, except between clear() and the chart's own
+    /// reposition() once it has set its axes.
+    void follow();
+    bool m_held = false;
     struct Item {
         QGraphicsSimpleTextItem* text;
-        QGraphicsLineItem* leader; ///< from the point to a label that found room only farther away
-        QGraphicsRectItem*
-            backdrop; ///< behind the text, in the chart's background colour: lines show through faintly
+        QGraphicsLineItem* leader; ///< to a label that found room only farther from its point; made then
         QPointF value;
         QPointer<QAbstractSeries> series;
         Qt::Alignment side;
@@ -94,12 +95,16 @@ public:
     ~DeferredLines();
     /// Whether the series waits for the end of a DeferredLines.
     static bool defers(const QXYSeries* series);
+    /// While one exists, the labels' reposition() waits for its end too (placed once, by the lines drawn):
+    /// true if it does.
+    static bool placesLater(Annotations* annotations);
 
 private:
     friend void setPoints(QXYSeries* series, const QList<QPointF>& points);
     static DeferredLines* s_current;
     DeferredLines* m_outer;
     std::vector<QPointer<QXYSeries>> m_series;
+    std::vector<QPointer<Annotations>> m_annotations;
 };
 
 /// A line series added to the chart and attached to the two axes.
