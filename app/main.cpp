@@ -38,8 +38,6 @@ int main(int argc, char** argv)
     ascent::ui::reserveHugePageHeap(); // before Qt allocates
     using namespace ascent;
     const bool widgets = app::CommandLine::needsWidgets(argc, argv);
-    if (widgets)
-        ui::startReadingFontConfiguration(); // while Qt starts
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);
     if (!opensWindow) {
         qInstallMessageHandler(quietMessages);
@@ -49,6 +47,8 @@ int main(int argc, char** argv)
         QTextStream(stderr) << "ascent: no display found; --report and --export-charts work without one\n";
         return 2;
     }
+    if (widgets)
+        ui::startReadingFontConfiguration(); // while Qt starts; after the last change to the environment
     std::unique_ptr<QCoreApplication> application =
         widgets ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     if (widgets)

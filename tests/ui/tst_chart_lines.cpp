@@ -22,6 +22,7 @@
 #include <QLineSeries>
 #include <QRegularExpression>
 #include <QScatterSeries>
+#include <QScopeGuard>
 #include <QTextDocument>
 #include <QValueAxis>
 #include <QtTest>
@@ -347,8 +348,12 @@ private Q_SLOTS:
         QFETCH(QString, name);
         QFETCH(int, kind);
         ui::Language::apply(QStringLiteral("cs"));
+        const auto english = qScopeGuard([] { ui::Language::apply(QStringLiteral("en")); });
         const auto chart = solvedChart(name, kind);
         QVERIFY(chart);
+        // Every chart that applies labels something (its marked points, its masses or velocities): a chart
+        // whose labels were never placed shows none and would pass the rest.
+        const bool applies = ui::chartApplies(ui::ChartKind(kind), model::solve(test::scenarioNamed(name)));
         QStringList faults;
         for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
             (void)ui::renderChart(*chart, size);
@@ -359,6 +364,8 @@ private Q_SLOTS:
                     label && label->isVisible() && !label->text().isEmpty())
                     labels.emplace_back(label->text().simplified(),
                                         label->mapRectToParent(label->boundingRect()));
+            if (applies && labels.empty())
+                faults << at + QStringLiteral("no label shown");
             for (std::size_t a = 0; a < labels.size(); ++a)
                 for (std::size_t b = a + 1; b < labels.size(); ++b)
                     if (labels[a]
@@ -384,7 +391,6 @@ private Q_SLOTS:
                 }
             }
         }
-        ui::Language::apply(QStringLiteral("en"));
         QVERIFY2(faults.isEmpty(), qPrintable(faults.join(QStringLiteral("; "))));
     }
 

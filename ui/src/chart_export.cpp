@@ -214,7 +214,8 @@ ChartBatch::~ChartBatch()
 
 void ChartBatch::finishOne()
 {
-    const QString e = m_writing.front().result();
+    const QString e = m_writing.front().done.result();
+    m_imagesWritten -= m_writing.front().image;
     m_writing.pop_front();
     if (m_error.isEmpty())
         m_error = e;
@@ -223,6 +224,8 @@ void ChartBatch::finishOne()
 bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
                      const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
+    while (!m_writing.empty() && m_writing.front().done.isFinished())
+        finishOne(); // a file of an earlier scenario that failed stops the batch here
     if (!m_error.isEmpty())
         return false;
     if (!prepareOutputFolder(dir, &m_error))
@@ -252,30 +255,35 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
             continue;
         }
         // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
-        while (m_writing.size() >= m_ring.size())
+        while (m_imagesWritten >= m_ring.size())
             finishOne();
         if (!m_error.isEmpty())
             return false;
         QImage& image = m_ring[m_drawn++ % m_ring.size()];
         renderChart(*chart, options.size, image);
         const QImage* source = &image; // untouched here until its future is finished
-        m_writing.push_back(QtConcurrent::run(&m_encoders, [source, path] {
-            QString e;
-            writeChartPng(*source, path, &e);
-            return e;
-        }));
+        m_writing.push_back({QtConcurrent::run(&m_encoders,
+                                               [source, path] {
+                                                   QString e;
+                                                   writeChartPng(*source, path, &e);
+                                                   return e;
+                                               }),
+                             true});
+        ++m_imagesWritten;
     }
     // The reports are written beside the drawing as well: each file's commit waits for the disk (1-2 ms).
-    m_reports.push_back(QtConcurrent::run(
-        &m_encoders,
-        [json = QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented),
-         text = Report::text(input).toUtf8(), jsonPath = folder.filePath(QStringLiteral("report.json")),
-         textPath = folder.filePath(QStringLiteral("report.txt"))] {
-            QString e;
-            if (saveBytes(jsonPath, json, &e))
-                saveBytes(textPath, text, &e);
-            return e;
-        }));
+    m_writing.push_back(
+        {QtConcurrent::run(&m_encoders,
+                           [json = QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented),
+                            text = Report::text(input).toUtf8(),
+                            jsonPath = folder.filePath(QStringLiteral("report.json")),
+                            textPath = folder.filePath(QStringLiteral("report.txt"))] {
+                               QString e;
+                               if (saveBytes(jsonPath, json, &e))
+                                   saveBytes(textPath, text, &e);
+                               return e;
+                           }),
+         false});
     return true;
 }
 
@@ -283,10 +291,6 @@ bool ChartBatch::finish(QString* error)
 {
     while (!m_writing.empty())
         finishOne();
-    for (QFuture<QString>& report : m_reports)
-        if (const QString e = report.result(); m_error.isEmpty())
-            m_error = e;
-    m_reports.clear();
     if (!m_error.isEmpty() && error)
         *error = m_error;
     return m_error.isEmpty();

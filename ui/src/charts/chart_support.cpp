@@ -144,7 +144,7 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
     item->setText(text); // laid out once, in its font
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
-    m_items.push_back({item, nullptr, value, series, side, text});
+    m_items.push_back({item, nullptr, value, series, side, text, colour.isValid()});
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis))
             connect(v, &QValueAxis::rangeChanged, this, &Annotations::follow, Qt::UniqueConnection);
@@ -211,7 +211,8 @@ LineInk::LineInk(QChart* chart, const QRectF& area)
         bool joined = false; // to the previous sample (none before a gap)
         for (const QPointF& v : samples) {
             const QPointF p = origin + alongX * v.x() + alongY * v.y();
-            const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
+            // Finite and within reach (a point millions of pixels away is off the plot either way).
+            const bool finite = std::abs(p.x()) < 1e9 && std::abs(p.y()) < 1e9;
             if (finite && joined)
                 draw(previous, p);
             previous = p;
@@ -294,8 +295,12 @@ void Annotations::reposition()
     const LineInk ink(m_chart, area);
     std::vector<QRectF> placed;
     for (Item& i : m_items) {
-        if (!i.series)
+        if (i.leader)
+            i.leader->setVisible(false);
+        if (!i.series) {
+            i.text->setVisible(false); // its series is gone
             continue;
+        }
         const QPointF at = m_chart->mapToPosition(i.value, i.series);
         // On two lines or more where the plot is narrower than the label (a narrow window, Czech).
         if (const QString lines = wrapped(i.whole, QFontMetricsF(i.text->font()), area.width() - 4);
@@ -304,8 +309,6 @@ void Annotations::reposition()
         const QRectF box = i.text->boundingRect();
         const bool visible = area.adjusted(-1, -1, 1, 1).contains(at);
         i.text->setVisible(visible);
-        if (i.leader)
-            i.leader->setVisible(false);
         if (!visible)
             continue;
         // Beside the point (left or right, above, level or below), or over or under it; each of those moved
@@ -375,7 +378,7 @@ void Annotations::reposition()
         i.text->setPos(pos);
         QColor paper = m_chart->backgroundBrush().color();
         paper.setAlphaF(0.75);
-        static_cast<Label*>(i.text)->setPaper(paper);
+        static_cast<Label*>(i.text)->setPaper(i.onColour ? QColor(Qt::transparent) : paper);
         if (const QLineF joint = leader(QRectF(pos, box.size())); !joint.isNull()) {
             if (!i.leader) {
                 i.leader = new QGraphicsLineItem(m_chart);

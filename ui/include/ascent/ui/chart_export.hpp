@@ -65,10 +65,15 @@ public:
     bool finish(QString* error);
 
 private:
+    /// Waits for the file written longest ago; its error becomes the batch's unless it has one already.
     void finishOne();
     QThreadPool m_encoders;
-    std::deque<QFuture<QString>> m_writing;  ///< the PNG files, each of an image of m_ring
-    std::vector<QFuture<QString>> m_reports; ///< report.json and report.txt of each scenario
+    struct Writing {
+        QFuture<QString> done; ///< the translated reason it failed, empty when written
+        bool image;            ///< a PNG file of an image of m_ring (else a scenario's reports)
+    };
+    std::deque<Writing> m_writing;   ///< in the order they were handed to the pool
+    std::size_t m_imagesWritten = 0; ///< how many of m_writing are PNG files
     std::vector<QImage> m_ring;
     std::size_t m_drawn = 0;
     QString m_error;
