@@ -293,7 +293,28 @@ void Annotations::reposition()
         if (i.series)
             marks.push_back({m_chart->mapToPosition(i.value, i.series), 4.0});
     const LineInk ink(m_chart, area);
-    std::vector<QRectF> placed;
+    // Each shown label's point and room; then the labels placed one after another in the order they were
+    // added and in the reverse order, and the order that covers less kept: the first label placed takes
+    // the best place, which may leave none for a later one.
+    struct Spot {
+        Item* item;
+        QPointF at;
+        QSizeF box;
+        double own; ///< the radius of the marker drawn at the point, if any
+        double gap; ///< from the point to a label beside it
+        /// The thin line from the edge of the point's marker to the nearest point of a label farther away
+        /// than beside it; a null line where the label is beside it.
+        QLineF leader(const QRectF& r) const
+        {
+            const QPointF nearest(std::clamp(at.x(), r.left(), r.right()),
+                                  std::clamp(at.y(), r.top(), r.bottom()));
+            const QLineF joint(at, nearest);
+            if (joint.length() <= gap + 6.0)
+                return QLineF();
+            return QLineF(joint.pointAt(std::min(0.5, (own + 1.0) / joint.length())), nearest);
+        }
+    };
+    std::vector<Spot> spots;
     for (Item& i : m_items) {
         if (i.leader)
             i.leader->setVisible(false);
@@ -306,34 +327,29 @@ void Annotations::reposition()
         if (const QString lines = wrapped(i.whole, QFontMetricsF(i.text->font()), area.width() - 4);
             lines != i.text->text())
             i.text->setText(lines);
-        const QRectF box = i.text->boundingRect();
         const bool visible = area.adjusted(-1, -1, 1, 1).contains(at);
         i.text->setVisible(visible);
         if (!visible)
             continue;
-        // Beside the point (left or right, above, level or below), or over or under it; each of those moved
-        // a line or a few up or down.
-        double own = 4.0; // the marker drawn at the point, if any
+        double own = 4.0;
         for (const Mark& m : marks)
             if (QLineF(m.at, at).length() < 1.0)
                 own = std::max(own, m.radius);
-        const double gap = std::max(8.0, own + 3.0);
-        // A label farther from its point than beside it is joined to it by a thin line, from the edge of the
-        // point's marker to the nearest point of the label; none (a null line) where the label is beside it.
-        const auto leader = [&](const QRectF& r) {
-            const QPointF nearest(std::clamp(at.x(), r.left(), r.right()),
-                                  std::clamp(at.y(), r.top(), r.bottom()));
-            const QLineF joint(at, nearest);
-            if (joint.length() <= gap + 6.0)
-                return QLineF();
-            return QLineF(joint.pointAt(std::min(0.5, (own + 1.0) / joint.length())), nearest);
-        };
-        const double right = at.x() + gap, left = at.x() - gap - box.width(),
+        spots.push_back({&i, at, i.text->boundingRect().size(), own, std::max(8.0, own + 3.0)});
+    }
+    const double top = area.top() + 2, leftmost = area.left() + 2;
+    // The best place for a label next to the ones placed, and what it costs.
+    const auto best = [&](const Spot& s, const std::vector<QRectF>& placed) {
+        const QSizeF box = s.box;
+        const QPointF at = s.at;
+        // Beside the point (left or right, above, level or below), or over or under it; each of those moved
+        // a line or a few up or down.
+        const double right = at.x() + s.gap, left = at.x() - s.gap - box.width(),
                      centre = at.x() - box.width() / 2;
         const double above = at.y() - box.height() - 2, below = at.y() + 4, level = at.y() - box.height() / 2;
-        const double overY = at.y() - own - 2 - box.height(), underY = at.y() + own + 2;
-        const bool leftFirst = i.side & Qt::AlignLeft;
-        const bool belowFirst = i.side & Qt::AlignBottom;
+        const double overY = at.y() - s.own - 2 - box.height(), underY = at.y() + s.own + 2;
+        const bool leftFirst = s.item->side & Qt::AlignLeft;
+        const bool belowFirst = s.item->side & Qt::AlignBottom;
         const double near[2] = {leftFirst ? left : right, leftFirst ? right : left};
         const double first = belowFirst ? below : above, second = belowFirst ? above : below;
         const QPointF bases[] = {{near[0], first},
@@ -344,19 +360,17 @@ void Annotations::reposition()
                                  {near[1], second},
                                  {centre, belowFirst ? underY : overY},
                                  {centre, belowFirst ? overY : underY}};
-        const double top = area.top() + 2, bottom = std::max(top, area.bottom() - box.height() - 2);
-        const double leftmost = area.left() + 2,
-                     rightmost = std::max(leftmost, area.right() - box.width() - 2);
-        double best = std::numeric_limits<double>::infinity();
-        QPointF pos = bases[0];
+        const double bottom = std::max(top, area.bottom() - box.height() - 2);
+        const double rightmost = std::max(leftmost, area.right() - box.width() - 2);
+        std::pair<double, QPointF> chosen{std::numeric_limits<double>::infinity(), bases[0]};
         for (int rank = 0; rank < int(std::size(bases)); ++rank)
             for (const int shift : {0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5, 6, -6}) {
                 const QPointF wanted =
                     bases[rank] + QPointF(0, shift * (box.height() + 1) * (belowFirst ? 1.0 : -1.0));
                 const QPointF p(std::clamp(wanted.x(), leftmost, rightmost),
                                 std::clamp(wanted.y(), top, bottom));
-                const QRectF r(p, box.size());
-                const QLineF joint = leader(r);
+                const QRectF r(p, box);
+                const QLineF joint = s.leader(r);
                 const double away = std::hypot(at.x() - std::clamp(at.x(), r.left(), r.right()),
                                                at.y() - std::clamp(at.y(), r.top(), r.bottom()));
                 double cost = 3.0 * rank + 8.0 * std::abs(shift) + 1.5 * away +
@@ -369,17 +383,35 @@ void Annotations::reposition()
                 }
                 for (const Mark& m : marks)
                     cost += m.under(r) ? 1e5 : 0.0;
-                if (cost < best) {
-                    best = cost;
-                    pos = p;
-                }
+                if (cost < chosen.first)
+                    chosen = {cost, p};
             }
-        placed.emplace_back(pos, box.size());
-        i.text->setPos(pos);
-        QColor paper = m_chart->backgroundBrush().color();
-        paper.setAlphaF(0.75);
+        return chosen;
+    };
+    const auto placeAll = [&](bool reversed) {
+        std::vector<QRectF> placed(spots.size());
+        std::vector<QRectF> before;
+        double total = 0.0;
+        for (std::size_t k = 0; k < spots.size(); ++k) {
+            const std::size_t n = reversed ? spots.size() - 1 - k : k;
+            const auto [cost, pos] = best(spots[n], before);
+            total += cost;
+            placed[n] = QRectF(pos, spots[n].box);
+            before.push_back(placed[n]);
+        }
+        return std::pair{total, placed};
+    };
+    auto [total, placed] = placeAll(false);
+    if (spots.size() > 1)
+        if (auto [reversedTotal, reversedPlaced] = placeAll(true); reversedTotal < total)
+            placed = std::move(reversedPlaced);
+    QColor paper = m_chart->backgroundBrush().color();
+    paper.setAlphaF(0.75);
+    for (std::size_t n = 0; n < spots.size(); ++n) {
+        Item& i = *spots[n].item;
+        i.text->setPos(placed[n].topLeft());
         static_cast<Label*>(i.text)->setPaper(i.onColour ? QColor(Qt::transparent) : paper);
-        if (const QLineF joint = leader(QRectF(pos, box.size())); !joint.isNull()) {
+        if (const QLineF joint = spots[n].leader(placed[n]); !joint.isNull()) {
             if (!i.leader) {
                 i.leader = new QGraphicsLineItem(m_chart);
                 QColor ink = i.text->brush().color();
