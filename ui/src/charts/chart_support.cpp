@@ -88,25 +88,29 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
 
 namespace {
 
-/// A label on a backdrop of the chart's background colour: a line under it shows through faintly.
+/// A label on a backdrop of its chart's background colour, as that is when painted (a palette changes it):
+/// a line under it shows through faintly.
 class Label : public QGraphicsSimpleTextItem {
 public:
-    using QGraphicsSimpleTextItem::QGraphicsSimpleTextItem;
-    void setPaper(const QColor& paper)
+    Label(QChart* chart, bool backdrop)
+        : QGraphicsSimpleTextItem(chart)
+        , m_chart(chart)
+        , m_backdrop(backdrop)
     {
-        if (paper != m_paper) {
-            m_paper = paper;
-            update();
-        }
     }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override
     {
-        painter->fillRect(boundingRect(), m_paper);
+        if (m_backdrop) {
+            QColor paper = m_chart->backgroundBrush().color();
+            paper.setAlphaF(0.75);
+            painter->fillRect(boundingRect(), paper);
+        }
         QGraphicsSimpleTextItem::paint(painter, option, widget);
     }
 
 private:
-    QColor m_paper = Qt::transparent;
+    QChart* m_chart;
+    bool m_backdrop;
 };
 
 } // namespace
@@ -137,14 +141,15 @@ void Annotations::follow()
 void Annotations::add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side,
                       const QColor& colour)
 {
-    auto* item = new Label(m_chart);
+    auto* item =
+        new Label(m_chart, !colour.isValid()); // one in a colour of its own stands on a coloured area
     QFont f = item->font();
     f.setPointSizeF(f.pointSizeF() * 0.95);
     item->setFont(f);
     item->setText(text); // laid out once, in its font
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
-    m_items.push_back({item, nullptr, value, series, side, text, colour.isValid()});
+    m_items.push_back({item, nullptr, value, series, side, text});
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis))
             connect(v, &QValueAxis::rangeChanged, this, &Annotations::follow, Qt::UniqueConnection);
@@ -405,12 +410,9 @@ void Annotations::reposition()
     if (spots.size() > 1)
         if (auto [reversedTotal, reversedPlaced] = placeAll(true); reversedTotal < total)
             placed = std::move(reversedPlaced);
-    QColor paper = m_chart->backgroundBrush().color();
-    paper.setAlphaF(0.75);
     for (std::size_t n = 0; n < spots.size(); ++n) {
         Item& i = *spots[n].item;
         i.text->setPos(placed[n].topLeft());
-        static_cast<Label*>(i.text)->setPaper(i.onColour ? QColor(Qt::transparent) : paper);
         if (const QLineF joint = spots[n].leader(placed[n]); !joint.isNull()) {
             if (!i.leader) {
                 i.leader = new QGraphicsLineItem(m_chart);

@@ -52,7 +52,6 @@ private:
         QPointer<QAbstractSeries> series;
         Qt::Alignment side;
         QString whole; ///< the text on one line
-        bool onColour; ///< in a colour of its own, on a coloured area: no backdrop
     };
     QChart* m_chart;
     std::vector<Item> m_items;
