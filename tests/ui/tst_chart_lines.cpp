@@ -355,16 +355,24 @@ private Q_SLOTS:
         // whose labels were never placed shows none and would pass the rest.
         const bool applies = ui::chartApplies(ui::ChartKind(kind), model::solve(test::scenarioNamed(name)));
         QStringList faults;
-        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+        // Laid out at each size, and zoomed in at the export size: the labels follow the axes.
+        for (const auto& [size, zoomed] :
+             {std::pair{QSize(1200, 800), false}, std::pair{QSize(450, 610), false},
+              std::pair{QSize(1200, 800), true}}) {
             (void)ui::renderChart(*chart, size);
-            const QString at = QStringLiteral("%1 x %2: ").arg(size.width()).arg(size.height());
+            if (zoomed)
+                chart->chart()->zoom(1.6);
+            const QString at = QStringLiteral("%1 x %2%3: ")
+                                   .arg(size.width())
+                                   .arg(size.height())
+                                   .arg(zoomed ? " zoomed" : "");
             std::vector<std::pair<QString, QRectF>> labels;
             for (QGraphicsItem* child : chart->chart()->childItems())
                 if (const auto* label = dynamic_cast<const QGraphicsSimpleTextItem*>(child);
                     label && label->isVisible() && !label->text().isEmpty())
                     labels.emplace_back(label->text().simplified(),
                                         label->mapRectToParent(label->boundingRect()));
-            if (applies && labels.empty())
+            if (applies && !zoomed && labels.empty())
                 faults << at + QStringLiteral("no label shown");
             for (std::size_t a = 0; a < labels.size(); ++a)
                 for (std::size_t b = a + 1; b < labels.size(); ++b)
