@@ -116,6 +116,13 @@ private Q_SLOTS:
                 QTest::addRow("%s %s", name, qPrintable(ui::chartFileName(kind)))
                     << QString(name) << int(kind);
     }
+    /// A row for each scenario named.
+    static void scenarios(std::initializer_list<const char*> names)
+    {
+        QTest::addColumn<QString>("name");
+        for (const char* name : names)
+            QTest::addRow("%s", name) << QString(name);
+    }
     void drawnWithinHalfAPixel_data()
     {
         everyChartOf({"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent"});
@@ -534,12 +541,7 @@ private Q_SLOTS:
     // digits (Qt Charts wrote Saturn V's 2 160 000 kg as "2,16E+06") and lies inside its segment, or beside
     // the bar where the segment is too thin (Qt Charts put the number over its edges), none over another; at
     // the export size the textbook's masses are all written.
-    void massesOnTheirSegments_data()
-    {
-        QTest::addColumn<QString>("name");
-        for (const char* name : {"4.1", "4.2", "4.3", "saturn-v", "lifting-ascent"})
-            QTest::addRow("%s", name) << QString(name);
-    }
+    void massesOnTheirSegments_data() { scenarios({"4.1", "4.2", "4.3", "saturn-v", "lifting-ascent"}); }
     void massesOnTheirSegments()
     {
         QFETCH(QString, name);
@@ -604,12 +606,7 @@ private Q_SLOTS:
     // The velocities of the losses' bars: each its bar's to 0.1 m/s in the locale's digits (Qt Charts wrote
     // six significant digits: "563,817" beside "5 937,16"), written beside the end of its own bar: read from
     // the picture, the pixels just before the label are its bar's colour.
-    void lossesValuesBesideTheirBars_data()
-    {
-        QTest::addColumn<QString>("name");
-        for (const char* name : {"4.2", "gravity-turn", "lifting-ascent"})
-            QTest::addRow("%s", name) << QString(name);
-    }
+    void lossesValuesBesideTheirBars_data() { scenarios({"4.2", "gravity-turn", "lifting-ascent"}); }
     void lossesValuesBesideTheirBars()
     {
         QFETCH(QString, name);

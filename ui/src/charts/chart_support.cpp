@@ -267,16 +267,17 @@ int LineInk::under(const QRectF& rect) const
     return at(r1, c1) - at(r0, c1) - at(r1, c0) + at(r0, c0);
 }
 
+/// The point of the rectangle nearest to p (p itself inside it).
+QPointF nearestIn(const QRectF& r, QPointF p)
+{
+    return {std::clamp(p.x(), r.left(), r.right()), std::clamp(p.y(), r.top(), r.bottom())};
+}
+
 /// A marked point: a label must not hide it.
 struct Mark {
     QPointF at;
     double radius;
-    bool under(const QRectF& r) const
-    {
-        const double dx = at.x() - std::clamp(at.x(), r.left(), r.right());
-        const double dy = at.y() - std::clamp(at.y(), r.top(), r.bottom());
-        return dx * dx + dy * dy < radius * radius;
-    }
+    bool under(const QRectF& r) const { return QLineF(at, nearestIn(r, at)).length() < radius; }
 };
 
 } // namespace
@@ -311,8 +312,7 @@ void Annotations::reposition()
         /// than beside it; a null line where the label is beside it.
         QLineF leader(const QRectF& r) const
         {
-            const QPointF nearest(std::clamp(at.x(), r.left(), r.right()),
-                                  std::clamp(at.y(), r.top(), r.bottom()));
+            const QPointF nearest = nearestIn(r, at);
             const QLineF joint(at, nearest);
             if (joint.length() <= gap + 6.0)
                 return QLineF();
@@ -376,8 +376,7 @@ void Annotations::reposition()
                                 std::clamp(wanted.y(), top, bottom));
                 const QRectF r(p, box);
                 const QLineF joint = s.leader(r);
-                const double away = std::hypot(at.x() - std::clamp(at.x(), r.left(), r.right()),
-                                               at.y() - std::clamp(at.y(), r.top(), r.bottom()));
+                const double away = QLineF(at, nearestIn(r, at)).length();
                 double cost = 3.0 * rank + 8.0 * std::abs(shift) + 1.5 * away +
                               0.2 * QLineF(p, wanted).length() + 0.5 * ink.under(r);
                 for (const QRectF& q : placed) {
