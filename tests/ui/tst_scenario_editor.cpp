@@ -164,6 +164,75 @@ private Q_SLOTS:
         QCOMPARE(doc->undoStack()->count(), 1);
     }
 
+    /// Every number of the derived table whole in its column and every row whole in the table, as Qt would
+    /// size them afresh, whatever happened since the table was sized: numbers grown or shrunk by an edit, the
+    /// numbers of an invalid input (italic), another language or font, another stage.
+    void derivedTableFitsItsNumbers()
+    {
+        open("4.2"); // the masses of its stages given: the payload scales the launch mass
+        QTableWidget* table = editor->derivedTable();
+        const QAbstractItemView* view = table; // its size hints are public there
+        const auto fits = [&](const char* after) {
+            for (int c = 0; c < table->columnCount(); ++c) {
+                const int need =
+                    std::max(view->sizeHintForColumn(c), table->horizontalHeader()->sectionSizeHint(c));
+                QVERIFY2(table->columnWidth(c) == need,
+                         qPrintable(QStringLiteral("%1: column %2 is %3 px, sized afresh %4")
+                                        .arg(QLatin1String(after))
+                                        .arg(c)
+                                        .arg(table->columnWidth(c))
+                                        .arg(need)));
+            }
+            for (int r = 0; r < table->rowCount(); ++r) {
+                const int need =
+                    std::max(view->sizeHintForRow(r), table->verticalHeader()->sectionSizeHint(r));
+                QVERIFY2(table->rowHeight(r) == need,
+                         qPrintable(QStringLiteral("%1: row %2 is %3 px, sized afresh %4")
+                                        .arg(QLatin1String(after))
+                                        .arg(r)
+                                        .arg(table->rowHeight(r))
+                                        .arg(need)));
+            }
+            QVERIFY2(table->height() >= 2 * table->frameWidth() + table->horizontalHeader()->height() +
+                                            table->verticalHeader()->length(),
+                     after);
+        };
+        fits("opened");
+        QLineEdit* payload = editor->fieldEdit(QStringLiteral("payload_mass"));
+        const auto widths = [&] {
+            QList<int> w;
+            for (int c = 0; c < table->columnCount(); ++c)
+                w << table->columnWidth(c);
+            return w;
+        };
+        const QList<int> before = widths();
+        typeInto(payload, QStringLiteral("45678"));
+        QVERIFY(doc->solution().ok());
+        fits("a payload of five digits");
+        QVERIFY2(widths() != before, "numbers of other widths"); // the apogee falls from 1 603 km
+        typeInto(payload, QStringLiteral("200"));
+        fits("the payload back at 200");
+        typeInto(payload, QStringLiteral("-5"));
+        QVERIFY(!doc->solution().ok());
+        fits("invalid input, the last valid numbers in italics");
+        typeInto(payload, QStringLiteral("200"));
+        QVERIFY(doc->solution().ok());
+        fits("valid again");
+        QLocale::setDefault(QLocale(QLocale::Czech));
+        QEvent change(QEvent::LanguageChange);
+        QApplication::sendEvent(editor.get(), &change);
+        fits("in Czech");
+        QFont larger = editor->font();
+        larger.setPointSizeF(larger.pointSizeF() * 1.5);
+        editor->setFont(larger);
+        fits("a larger font");
+        QPushButton* add = button(*editor, QStringLiteral("Add stage"));
+        QVERIFY(add);
+        add->click();
+        QCOMPARE(table->columnCount(), 1 + int(doc->scenario().stages.size()));
+        fits("a stage added");
+    }
+
     void invalidStructuralRatioIsMarked()
     {
         open("4.1");

@@ -1379,7 +1379,11 @@ void ScenarioEditor::updateDerived()
     auto put = [&](int row, int column, const std::optional<double>& value, int decimals) {
         texts[std::size_t(row * columns + column)] = value ? formatNumber(*value, decimals) : QString();
     };
-    bool changed = false;
+    // A new cell, another font or new row names change the table's shape: its rows are fitted again. New
+    // numbers change at most the widths of the columns: sized again where a column's widest number is
+    // another width (fitting the rows measured every row name and cell, 0.3 ms of each edit).
+    bool reshaped =
+        m_derivedTable->property("ascentSized").isNull() || m_derivedWidths.size() != std::size_t(columns);
     auto apply = [&] {
         const QBrush brush = stale ? palette().brush(QPalette::Disabled, QPalette::Text)
                                    : palette().brush(QPalette::Active, QPalette::Text);
@@ -1391,23 +1395,33 @@ void ScenarioEditor::updateDerived()
                     item->setFlags(Qt::ItemIsEnabled);
                     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
                     m_derivedTable->setItem(row, column, item);
-                    changed = true;
+                    reshaped = true;
                 }
                 const QString& text = texts[std::size_t(row * columns + column)];
-                if (item->text() != text) {
+                if (item->text() != text)
                     item->setText(text);
-                    changed = true;
-                }
                 if (item->font().italic() != stale) {
                     QFont font = item->font();
                     font.setItalic(stale);
                     item->setFont(font);
                     item->setForeground(brush);
-                    changed = true;
+                    reshaped = true;
                 }
             }
-        if (changed || m_derivedTable->property("ascentSized").isNull()) {
+        QFont font = m_derivedTable->font();
+        font.setItalic(stale);
+        const QFontMetricsF metrics(font);
+        std::vector<double> widths(std::size_t(columns), 0.0);
+        for (int row = 0; row < derivedRows; ++row)
+            for (int column = 0; column < columns; ++column) {
+                double& widest = widths[std::size_t(column)];
+                widest =
+                    std::max(widest, metrics.horizontalAdvance(texts[std::size_t(row * columns + column)]));
+            }
+        if (reshaped || widths != m_derivedWidths)
             m_derivedTable->resizeColumnsToContents();
+        m_derivedWidths = std::move(widths);
+        if (reshaped) {
             m_derivedTable->setProperty("ascentSized", true);
             fitHeight(m_derivedTable);
         }
@@ -1926,6 +1940,7 @@ void ScenarioEditor::retranslateUi()
     for (const auto& [row, name] : rows)
         derivedNames << derivedRowName(m_derivedTable, name);
     m_derivedTable->setVerticalHeaderLabels(derivedNames);
+    m_derivedTable->setProperty("ascentSized", QVariant()); // the rows fitted to the names again
 
     for (int row = 0; row < int(m_rows.size()); ++row)
         updateRow(row, true);
@@ -1941,6 +1956,10 @@ void ScenarioEditor::changeEvent(QEvent* event)
         m_updating = wasUpdating;
         updateDerived();
         updateMessages();
+    } else if ((event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) &&
+               m_derivedTable) {
+        m_derivedTable->setProperty("ascentSized", QVariant()); // its rows and columns fitted again
+        updateDerived();
     }
     QWidget::changeEvent(event);
 }

@@ -210,6 +210,7 @@ private:
     QGroupBox* m_derivedGroup = nullptr;
     QLabel* m_staleLabel = nullptr;
     QTableWidget* m_derivedTable = nullptr;
+    std::vector<double> m_derivedWidths; ///< the widest number of each column when it was sized
     QLabel* m_messages = nullptr;
 
     QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
