@@ -164,10 +164,11 @@ private Q_SLOTS:
         QCOMPARE(doc->undoStack()->count(), 1);
     }
 
-    /// Every number of the derived table whole in its column and every row whole in the table, as Qt would
-    /// size them afresh, whatever happened since the table was sized: numbers grown or shrunk by an edit, the
-    /// numbers of an invalid input (italic), another language or font, another stage.
-    void derivedTableFitsItsNumbers()
+    /// Every number of the derived table whole in its column and every row of the editor's tables whole in
+    /// its table, as Qt would size them afresh, whatever happened since they were sized: numbers grown or
+    /// shrunk by an edit, the numbers of an invalid input (italic), another language or font, a stage added
+    /// and taken back.
+    void tablesFitTheirContents()
     {
         open("4.2"); // the masses of its stages given: the payload scales the launch mass
         QTableWidget* table = editor->derivedTable();
@@ -196,6 +197,20 @@ private Q_SLOTS:
             QVERIFY2(table->height() >= 2 * table->frameWidth() + table->horizontalHeader()->height() +
                                             table->verticalHeader()->length(),
                      after);
+            // The stage tables too: every row whole in view, as tall as Qt would make it afresh.
+            for (QTableWidget* stages : {editor->stageTable(), editor->airTable(), editor->liftTable()}) {
+                const QAbstractItemView* v = stages;
+                QCOMPARE(stages->rowCount(), int(doc->scenario().stages.size()));
+                for (int r = 0; r < stages->rowCount(); ++r)
+                    QVERIFY2(stages->rowHeight(r) ==
+                                 std::max(v->sizeHintForRow(r), stages->verticalHeader()->sectionSizeHint(r)),
+                             qPrintable(QStringLiteral("%1: %2, row %3")
+                                            .arg(QLatin1String(after), stages->accessibleName())
+                                            .arg(r)));
+                QVERIFY2(
+                    stages->verticalHeader()->length() <= stages->viewport()->height(),
+                    qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(after), stages->accessibleName())));
+            }
         };
         fits("opened");
         QLineEdit* payload = editor->fieldEdit(QStringLiteral("payload_mass"));
@@ -231,6 +246,9 @@ private Q_SLOTS:
         add->click();
         QCOMPARE(table->columnCount(), 1 + int(doc->scenario().stages.size()));
         fits("a stage added");
+        doc->undoStack()->undo();
+        QCOMPARE(table->columnCount(), 1 + int(doc->scenario().stages.size()));
+        fits("the stage taken back");
     }
 
     void invalidStructuralRatioIsMarked()

@@ -906,9 +906,14 @@ void ScenarioEditor::refresh(bool force)
     m_up->setEnabled(selected > 0);
     m_down->setEnabled(selected >= 0 && selected + 1 < int(s.stages.size()));
     m_add->setEnabled(int(s.stages.size()) < model::maxStages);
-    fitHeight(m_stageTable);
-    fitHeight(m_airTable);
-    fitHeight(m_liftTable);
+    // Their rows are as tall whatever the numbers: fitted when there are others (headers wrapped anew are
+    // fitted by fitColumns).
+    if (force || m_stageRowsFitted != int(m_rows.size())) {
+        fitHeight(m_stageTable);
+        fitHeight(m_airTable);
+        fitHeight(m_liftTable);
+        m_stageRowsFitted = int(m_rows.size());
+    }
     m_updating = false;
 }
 
@@ -1958,8 +1963,11 @@ void ScenarioEditor::changeEvent(QEvent* event)
         updateMessages();
     } else if ((event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) &&
                m_derivedTable) {
-        m_derivedTable->setProperty("ascentSized", QVariant()); // its rows and columns fitted again
+        // Every table's rows and columns fitted again, in the new font.
+        m_derivedTable->setProperty("ascentSized", QVariant());
         updateDerived();
+        for (QTableWidget* table : {m_stageTable, m_airTable, m_liftTable})
+            fitColumns(table);
     }
     QWidget::changeEvent(event);
 }

@@ -211,6 +211,7 @@ private:
     QLabel* m_staleLabel = nullptr;
     QTableWidget* m_derivedTable = nullptr;
     std::vector<double> m_derivedWidths; ///< the widest number of each column when it was sized
+    int m_stageRowsFitted = -1;          ///< the stage tables' rows when their heights were fitted
     QLabel* m_messages = nullptr;
 
     QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
