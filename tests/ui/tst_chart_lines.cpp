@@ -15,6 +15,7 @@
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QDir>
+#include <QGraphicsLineItem>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLegend>
@@ -341,10 +342,11 @@ private Q_SLOTS:
         ui::Language::apply(QStringLiteral("en"));
     }
 
-    // The labels of marked points keep clear of each other and of every marked point (the label of one
-    // design point of Fig. 4-11 ran over the next one's cross, Saturn V's burnout labels over its points),
-    // at the export size and as narrow as a tab on a 1024 x 768 screen, in Czech, whose labels are the
-    // longer. Any other text in the plot (the masses, the velocities, the flow regimes' names) too.
+    // The labels of marked points keep clear of each other, of every marked point and of the lines from the
+    // other labels to their points (the label of one design point of Fig. 4-11 ran over the next one's
+    // cross, Saturn V's burnout labels over its points, and the line of its first burnout's label under the
+    // second's), at the export size and as narrow as a tab on a 1024 x 768 screen, in Czech, whose labels
+    // are the longer. Any other text in the plot (the masses, the velocities, the flow regimes' names) too.
     void labelsKeepClear_data()
     {
         everyChartOf({"4.1", "4.2", "4.3", "sounding-rocket-drag", "gravity-turn", "lifting-ascent",
@@ -388,6 +390,24 @@ private Q_SLOTS:
                             .intersects(labels[b].second.adjusted(1, 1, -1, -1)))
                         faults << at + QStringLiteral("\"%1\" over \"%2\"")
                                            .arg(labels[a].first, labels[b].first);
+            // A label's line to its point (where it found room only farther away) runs past the other labels.
+            for (QGraphicsItem* child : chart->chart()->childItems()) {
+                const auto* leader = dynamic_cast<const QGraphicsLineItem*>(child);
+                if (!leader || !leader->isVisible())
+                    continue;
+                const QLineF line(leader->mapToParent(leader->line().p1()),
+                                  leader->mapToParent(leader->line().p2()));
+                for (const auto& [text, box] : labels) {
+                    if (box.adjusted(-1, -1, 1, 1).contains(line.p2()))
+                        continue; // its own label, where it ends
+                    const QRectF inside = box.adjusted(1, 1, -1, -1);
+                    bool crosses = false;
+                    for (int k = 0; k <= 64 && !crosses; ++k)
+                        crosses = inside.contains(line.pointAt(k / 64.0));
+                    if (crosses)
+                        faults << at + QStringLiteral("a label's line through \"%1\"").arg(text);
+                }
+            }
             const QRectF plot = chart->chart()->plotArea();
             for (QAbstractSeries* s : chart->chart()->series()) {
                 const auto* marks = qobject_cast<const QScatterSeries*>(s);

@@ -289,7 +289,8 @@ void Annotations::reposition()
     m_held = false;
     const QRectF area = m_chart->plotArea();
     // What a label keeps off, first to last: the labels placed before it, every marked point (its own
-    // too), the chart's lines; and it stays next to its point, on the side asked, as near as it can.
+    // too), the lines from the labels before it to their points and theirs through it, the chart's lines; and
+    // it stays next to its point, on the side asked, as near as it can.
     std::vector<Mark> marks;
     for (QAbstractSeries* series : m_chart->series())
         if (auto* scatter = qobject_cast<QScatterSeries*>(series); scatter && scatter->isVisible())
@@ -344,7 +345,8 @@ void Annotations::reposition()
     }
     const double top = area.top() + 2, leftmost = area.left() + 2;
     // The best place for a label next to the ones placed, and what it costs.
-    const auto best = [&](const Spot& s, const std::vector<QRectF>& placed) {
+    const auto best = [&](const Spot& s, const std::vector<QRectF>& placed,
+                          const std::vector<QLineF>& lines) {
         const QSizeF box = s.box;
         const QPointF at = s.at;
         // Beside the point (left or right, above, level or below), or over or under it; each of those moved
@@ -385,6 +387,9 @@ void Annotations::reposition()
                     if (!joint.isNull() && clipped(joint, q))
                         cost += 1e4; // its line to the point would run through another label
                 }
+                for (const QLineF& line : lines)
+                    if (clipped(line, r))
+                        cost += 1e4; // over the line of another label to its point
                 for (const Mark& m : marks)
                     cost += m.under(r) ? 1e5 : 0.0;
                 if (cost < chosen.first)
@@ -395,13 +400,16 @@ void Annotations::reposition()
     const auto placeAll = [&](bool reversed) {
         std::vector<QRectF> placed(spots.size());
         std::vector<QRectF> before;
+        std::vector<QLineF> lines; // of the labels before that found room only farther from their points
         double total = 0.0;
         for (std::size_t k = 0; k < spots.size(); ++k) {
             const std::size_t n = reversed ? spots.size() - 1 - k : k;
-            const auto [cost, pos] = best(spots[n], before);
+            const auto [cost, pos] = best(spots[n], before, lines);
             total += cost;
             placed[n] = QRectF(pos, spots[n].box);
             before.push_back(placed[n]);
+            if (const QLineF joint = spots[n].leader(placed[n]); !joint.isNull())
+                lines.push_back(joint);
         }
         return std::pair{total, placed};
     };
@@ -409,6 +417,53 @@ void Annotations::reposition()
     if (spots.size() > 1)
         if (auto [reversedTotal, reversedPlaced] = placeAll(true); reversedTotal < total)
             placed = std::move(reversedPlaced);
+    // Then each label placed again among all the others, a few rounds while one moves: one placed early
+    // took its place before the later ones were there (a line from it to its point could run through a
+    // label put beside the next point). What two labels cost each other is counted for either, so no move
+    // makes the whole worse. A label still in another's way (over its line) is tried again with that one:
+    // the first placed where it would go without the other, then the other; kept where the two cost less.
+    constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    const auto bestAmongOthers = [&](std::size_t n, std::size_t without) {
+        std::vector<QRectF> others;
+        std::vector<QLineF> lines;
+        for (std::size_t m = 0; m < spots.size(); ++m) {
+            if (m == n || m == without)
+                continue;
+            others.push_back(placed[m]);
+            if (const QLineF joint = spots[m].leader(placed[m]); !joint.isNull())
+                lines.push_back(joint);
+        }
+        return best(spots[n], others, lines);
+    };
+    for (int round = 0; round < 3 && spots.size() > 1; ++round) {
+        bool moved = false;
+        for (std::size_t n = 0; n < spots.size(); ++n) {
+            const auto [cost, pos] = bestAmongOthers(n, none);
+            if (pos != placed[n].topLeft()) {
+                placed[n].moveTopLeft(pos);
+                moved = true;
+            }
+            if (cost < 1e4)
+                continue;
+            for (std::size_t m = 0; m < spots.size(); ++m) {
+                if (m == n)
+                    continue;
+                const double before = bestAmongOthers(n, none).first + bestAmongOthers(m, none).first;
+                const QRectF keptN = placed[n], keptM = placed[m];
+                placed[n].moveTopLeft(bestAmongOthers(n, m).second);
+                placed[m].moveTopLeft(bestAmongOthers(m, none).second);
+                placed[n].moveTopLeft(bestAmongOthers(n, none).second);
+                if (bestAmongOthers(n, none).first + bestAmongOthers(m, none).first < before) {
+                    moved = true;
+                    break;
+                }
+                placed[n] = keptN;
+                placed[m] = keptM;
+            }
+        }
+        if (!moved)
+            break;
+    }
     for (std::size_t n = 0; n < spots.size(); ++n) {
         Item& i = *spots[n].item;
         i.text->setPos(placed[n].topLeft());
