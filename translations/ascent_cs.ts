@@ -1049,6 +1049,10 @@
         <source>Example %1</source>
         <translation>Příklad %1</translation>
     </message>
+    <message>
+        <source>angle of attack α</source>
+        <translation>úhel náběhu α</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -3346,6 +3350,14 @@
     <message>
         <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
         <translation>Počáteční a finální hmotnost jednotlivých subraket, jejich hmotnostní, dopravní a konstrukční číslo</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 při %2</translation>
+    </message>
+    <message>
+        <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
     </message>
 </context>
 </TS>

@@ -1048,6 +1048,10 @@
         <source>Example %1</source>
         <translation>Example %1</translation>
     </message>
+    <message>
+        <source>angle of attack α</source>
+        <translation>angle of attack α</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -3344,6 +3348,14 @@
     <message>
         <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
         <translation>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 at %2</translation>
+    </message>
+    <message>
+        <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <translation>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</translation>
     </message>
 </context>
 </TS>

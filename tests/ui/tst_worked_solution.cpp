@@ -1,6 +1,7 @@
 // WorkedSolutionView: the book's steps with equation numbers and the numbers in the reader's format, the
 // textbook check with its errata, the stale banner, live re-rendering and the HTML and PDF export.
 #include "file_size_limit.hpp"
+#include "scenario_test_support.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -122,6 +123,45 @@ private Q_SLOTS:
         QVERIFY(text.contains(QStringLiteral("(4.65)")));
         QVERIFY(text.contains(QStringLiteral("(4.88)")));
         QVERIFY(text.contains(QStringLiteral("1,602,891 m"))); // the apogee (4.110)
+    }
+
+    // With drag the numerical flight is the primary model, and its burnout velocity, altitude and apogee are
+    // the solution's headline numbers; the steps are the closed form's and put its numbers into its formulas
+    // (they showed the numbers with drag as results of the formulas for a flight without air, and the energy
+    // method's check 10 km off the apogee above it). The numerical flight's numbers are named beside them.
+    void numericalScenarioWorksTheClosedForm()
+    {
+        ScenarioDocument doc;
+        doc.setScenario(test::scenarioNamed(QStringLiteral("sounding-rocket-drag")), QStringLiteral("open"));
+        const model::Solution& s = doc.solution();
+        QCOMPARE(s.primaryModel, model::FlightModel::Numerical);
+        QVERIFY(s.closedForm && s.closedForm->burnoutVelocity && s.burnoutVelocity);
+        QVERIFY(*s.closedForm->burnoutVelocity - *s.burnoutVelocity > 50.0); // drag takes about 79 m/s
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        const auto solution = text.indexOf(QStringLiteral("Solution\n"));
+        QVERIFY(solution > 0);
+        const QString steps = text.mid(solution);
+        const auto result = [](double v, int decimals, const char* unit) {
+            return QStringLiteral("= ") + plain(ui::formatNumber(v, decimals)) + QLatin1Char(' ') +
+                   QLatin1String(unit);
+        };
+        // The closed form of Example 4.1, which the scenario is with air: the book's numbers.
+        for (const QString& closed : {result(1052.035, 3, "m/s"), result(23795.2, 1, "m"),
+                                      result(80225.11, 2, "m"), result(185.2777, 4, "s")})
+            QVERIFY2(steps.contains(closed), qPrintable(closed + QStringLiteral(" not in ") + steps));
+        // No step ends in a number of the flight with drag.
+        for (double numerical : {*s.burnoutVelocity, *s.burnoutAltitude, *s.apogeeAltitude, *s.apogeeTime})
+            for (int decimals = 0; decimals <= 4; ++decimals)
+                QVERIFY2(!steps.contains(QStringLiteral("= ") + plain(ui::formatNumber(numerical, decimals))),
+                         qPrintable(plain(ui::formatNumber(numerical, decimals))));
+        // Before the steps: what the numerical flight takes into account and gives.
+        const QString note = text.left(solution);
+        QVERIFY2(note.contains(QStringLiteral("(drag)")) && note.contains(QStringLiteral("(4.55, 4.56)")),
+                 qPrintable(note));
+        QVERIFY2(note.contains(plain(ui::formatNumber(*s.burnoutVelocity, 4))) &&
+                     note.contains(plain(ui::formatNumber(*s.apogeeAltitude, 2))),
+                 qPrintable(note));
     }
 
     void example43Staging()

@@ -400,6 +400,25 @@ QJsonObject Report::json(const ReportInput& in)
     return o;
 }
 
+QStringList Report::numericalReasons(const model::ModelFeatures& f, std::optional<double> angleOfAttackDeg)
+{
+    QStringList why;
+    if (f.drag)
+        why << tr("drag");
+    if (f.inverseSquareGravity)
+        why << tr("inverse-square gravity");
+    if (f.altitudeThrust)
+        why << tr("thrust with altitude");
+    if (f.pitchOver)
+        why << tr("gravity turn");
+    if (f.angleOfAttack)
+        why << (angleOfAttackDeg ? tr("angle of attack α = %1°").arg(formatNumber(*angleOfAttackDeg, 2))
+                                 : tr("angle of attack α"));
+    if (f.lift)
+        why << tr("lift");
+    return why;
+}
+
 QString Report::text(const ReportInput& in)
 {
     const Solution& s = in.solution;
@@ -427,19 +446,7 @@ QString Report::text(const ReportInput& in)
                                                                     : tr("none"))
       << '\n';
     if (s.primaryModel == FlightModel::Numerical) {
-        QStringList why;
-        if (s.features.drag)
-            why << tr("drag");
-        if (s.features.inverseSquareGravity)
-            why << tr("inverse-square gravity");
-        if (s.features.altitudeThrust)
-            why << tr("thrust with altitude");
-        if (s.features.pitchOver)
-            why << tr("gravity turn");
-        if (s.features.angleOfAttack)
-            why << tr("angle of attack α = %1°").arg(formatNumber(*in.scenario.angleOfAttackDeg, 2));
-        if (s.features.lift)
-            why << tr("lift");
+        const QStringList why = numericalReasons(s.features, in.scenario.angleOfAttackDeg);
         t << tr("Values from the numerical trajectory (%1)").arg(why.join(QStringLiteral(", "))) << '\n';
     } else if (s.timed) {
         t << tr("Values from the closed form: vertical flight, constant g, no air") << '\n';

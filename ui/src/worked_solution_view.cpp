@@ -696,15 +696,59 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
                rows, 3);
 }
 
-void solutionBody(Page& page, const Solution& s, const std::optional<std::string>& exampleId)
+/// The solution as the book's closed form has it: its headline numbers are the numerical flight's where
+/// that is the primary model (drag, a gravity turn, ...), and the steps put them into the formulas of a
+/// vertical flight without air.
+Solution closedFormOf(const Solution& s)
 {
+    Solution c = s;
+    if (s.primaryModel == model::FlightModel::Numerical && s.closedForm) {
+        c.burnoutTime = s.closedForm->burnoutTime;
+        c.burnoutVelocity = s.closedForm->burnoutVelocity;
+        c.burnoutAltitude = s.closedForm->burnoutAltitude;
+        c.apogeeAltitude = s.closedForm->apogeeAltitude;
+        c.apogeeTime = s.closedForm->apogeeTime;
+        c.losses = s.closedForm->losses;
+    }
+    return c;
+}
+
+/// Where the numerical flight is the primary model: what it takes into account and gives, beside the steps.
+void numericalNote(Page& page, const Solution& s)
+{
+    if (s.primaryModel != model::FlightModel::Numerical || !s.numerical)
+        return;
+    QStringList gives;
+    if (s.burnoutVelocity)
+        gives << sym("V", "f") + QStringLiteral(" = ") + qty(*s.burnoutVelocity, "m/s");
+    if (s.burnoutAltitude)
+        gives << sym("h", "f") + QStringLiteral(" = ") + qty(*s.burnoutAltitude, "m");
+    if (s.apogeeAltitude && s.apogeeTime)
+        gives << WorkedSolutionView::tr("%1 at %2")
+                     .arg(sym("h", "max") + QStringLiteral(" = ") + qty(*s.apogeeAltitude, "m"),
+                          sym("t", "max") + QStringLiteral(" = ") + qty(*s.apogeeTime, "s"));
+    page.paragraph(
+        WorkedSolutionView::tr(
+            "The steps below are the book's closed form: a vertical flight in constant gravity "
+            "g<sub>0</sub>, "
+            "without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) "
+            "takes "
+            "into account; it gives %2. The report, the status bar and the charts of the flight show those.")
+            .arg(Report::numericalReasons(s.features).join(QStringLiteral(", ")).toHtmlEscaped(),
+                 gives.join(QStringLiteral(", "))));
+}
+
+void solutionBody(Page& page, const Solution& solved, const std::optional<std::string>& exampleId)
+{
+    const Solution s = closedFormOf(solved);
     givenData(page, s);
+    numericalNote(page, solved);
     if (s.stages.size() == 1)
         singleStage(page, s);
     else
         multiStage(page, s);
     if (exampleId)
-        textbookCheck(page, *exampleId, s);
+        textbookCheck(page, *exampleId, solved);
 }
 
 } // namespace

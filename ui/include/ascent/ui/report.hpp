@@ -39,6 +39,10 @@ public:
     /// The scenario's title as shown: its title in the current language where the file gives one
     /// (Scenario::titles), else scenarioTitle(title).
     static QString scenarioTitle(const model::Scenario& scenario);
+    /// What makes the numerical trajectory the primary model ("drag", "gravity turn", ...), in the current
+    /// language; the angle of attack with its value where that is given.
+    static QStringList numericalReasons(const model::ModelFeatures& features,
+                                        std::optional<double> angleOfAttackDeg = std::nullopt);
 };
 
 } // namespace ascent::ui
