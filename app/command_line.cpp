@@ -96,6 +96,33 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         out.job.emplace().kind = Job::Kind::Version;
         return out;
     }
+    // An option given twice, or one that another excludes, is refused rather than silently dropped.
+    for (const QCommandLineOption* o : {&list, &example, &scenario, &report, &exportCharts, &screenshot,
+                                        &size, &format, &charts, &language})
+        if (p.values(*o).size() > 1) {
+            out.error = tr("--%1: given more than once").arg(o->names().constFirst());
+            return out;
+        }
+    if (p.isSet(list))
+        for (const QCommandLineOption* o :
+             {&example, &scenario, &report, &exportCharts, &screenshot, &size, &format, &charts})
+            if (p.isSet(*o)) {
+                out.error = tr("--list-examples goes only with --language, not with --%1")
+                                .arg(o->names().constFirst());
+                return out;
+            }
+    if (p.isSet(screenshot)) {
+        for (const QCommandLineOption* o : {&report, &exportCharts, &charts})
+            if (p.isSet(*o)) {
+                out.error = tr("--screenshot and --%1 exclude each other").arg(o->names().constFirst());
+                return out;
+            }
+        if (p.isSet(format)) {
+            out.error = tr("--format goes only with --export-charts; a screenshot is PNG, or BMP for a "
+                           "file name ending in .bmp");
+            return out;
+        }
+    }
     Job job;
     if (p.isSet(language)) {
         job.language = p.value(language);

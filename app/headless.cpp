@@ -2,11 +2,13 @@
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
+#include <ascent/ui/atomic_file.hpp>
 #include <ascent/ui/chart_export.hpp>
 #include <ascent/ui/messages.hpp>
 #include <ascent/ui/report.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
+#include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
@@ -67,6 +69,22 @@ int listExamples()
 
 } // namespace
 
+int checkScreenshotInput(const Job& job)
+{
+    if (job.scenarioPath.isEmpty())
+        return 0; // an example, or the scenario the window starts with
+    QString error;
+    const auto loaded = load(job, {}, error);
+    if (!loaded)
+        return Headless::fail(error);
+    const model::Solution solution = model::solve(loaded->scenario);
+    if (!solution.ok())
+        return Headless::fail(ui::Messages::describe(solution.errors.front()));
+    for (const QString& w : loaded->warnings)
+        QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
+    return 0;
+}
+
 int saveScreenshot(QWidget& window, const Job& job)
 {
     window.setAttribute(Qt::WA_DontShowOnScreen, true);
@@ -76,8 +94,15 @@ int saveScreenshot(QWidget& window, const Job& job)
     const QImage image = window.grab().toImage();
     // PNG unless the file name asks for another format Qt writes (ascent-bench uses BMP: no compression).
     const QByteArray format = QFileInfo(job.screenshotPath).suffix().toLower() == u"bmp" ? "BMP" : "PNG";
-    if (image.isNull() || !image.save(job.screenshotPath, format.constData()))
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (image.isNull() || !image.save(&buffer, format.constData()))
         return Headless::fail(Headless::tr("%1: cannot be written").arg(job.screenshotPath));
+    // Like every export: into a temporary file renamed over the old one once whole (a full disk keeps it).
+    QString error;
+    if (!ui::AtomicFile::write(job.screenshotPath, bytes, &error))
+        return Headless::fail(error);
     return 0;
 }
 

@@ -8,7 +8,12 @@ namespace ascent::app {
 
 int runHeadless(const Job& job);
 
-/// Renders the window at job.size into job.screenshotPath (PNG).
+/// For --screenshot: 0 when the scenario file of the job reads and solves (its warnings on stderr), else
+/// the exit status after the one error line. The window would show the error in a message box and wait.
+int checkScreenshotInput(const Job& job);
+
+/// Renders the window at job.size into job.screenshotPath (PNG, or BMP for a .bmp name), through a
+/// temporary file.
 int saveScreenshot(QWidget& window, const Job& job);
 
 } // namespace ascent::app

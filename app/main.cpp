@@ -81,6 +81,10 @@ int main(int argc, char** argv)
         std::_Exit(status);
     }
 
+    if (job.kind == app::Job::Kind::Screenshot)
+        if (const int status = app::checkScreenshotInput(job))
+            return status;
+
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
     QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));
     QApplication::setWindowIcon(

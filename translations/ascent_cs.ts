@@ -7,6 +7,18 @@
         <source>%1: cannot be saved: %2</source>
         <translation>%1: nelze uložit: %2</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je plný</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>diskový limit (kvóta) je vyčerpán</translation>
+    </message>
+    <message>
+        <source>the file would exceed the size limit of the process or file system</source>
+        <translation>soubor by překročil limit velikosti procesu nebo souborového systému</translation>
+    </message>
 </context>
 <context>
     <name>ChartExport</name>
@@ -164,6 +176,22 @@
     <message>
         <source>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</source>
         <translation>Zapsat grafy, které se ke vstupu hodí (nebo ty z --charts), do složky SLOŽKA bez otevření okna a skončit.</translation>
+    </message>
+    <message>
+        <source>--%1: given more than once</source>
+        <translation>--%1: zadáno víckrát</translation>
+    </message>
+    <message>
+        <source>--list-examples goes only with --language, not with --%1</source>
+        <translation>--list-examples lze použít jen s --language, ne s --%1</translation>
+    </message>
+    <message>
+        <source>--screenshot and --%1 exclude each other</source>
+        <translation>--screenshot a --%1 se navzájem vylučují</translation>
+    </message>
+    <message>
+        <source>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</source>
+        <translation>--format lze použít jen s --export-charts; snímek okna je PNG, nebo BMP pro název souboru končící .bmp</translation>
     </message>
 </context>
 <context>
@@ -1175,6 +1203,22 @@
     <message>
         <source>has a title with no language code</source>
         <translation>má název bez kódu jazyka</translation>
+    </message>
+    <message>
+        <source>standard input: cannot be read: %1</source>
+        <translation>standardní vstup: nelze přečíst: %1</translation>
+    </message>
+    <message>
+        <source>standard input: larger than %1 KiB</source>
+        <translation>standardní vstup: větší než %1 KiB</translation>
+    </message>
+    <message>
+        <source>standard input</source>
+        <translation>standardní vstup</translation>
+    </message>
+    <message>
+        <source>%1: is not a regular file (a pipe or a device); &apos;-&apos; reads standard input</source>
+        <translation>%1: není běžný soubor (je to roura nebo zařízení); &apos;-&apos; čte standardní vstup</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,18 @@
         <source>%1: cannot be saved: %2</source>
         <translation>%1: cannot be saved: %2</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>the disk is full</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>the disk quota is used up</translation>
+    </message>
+    <message>
+        <source>the file would exceed the size limit of the process or file system</source>
+        <translation>the file would exceed the size limit of the process or file system</translation>
+    </message>
 </context>
 <context>
     <name>ChartExport</name>
@@ -164,6 +176,22 @@
     <message>
         <source>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</source>
         <translation>Write the charts that apply (or those of --charts) into DIR without a window, then exit.</translation>
+    </message>
+    <message>
+        <source>--%1: given more than once</source>
+        <translation>--%1: given more than once</translation>
+    </message>
+    <message>
+        <source>--list-examples goes only with --language, not with --%1</source>
+        <translation>--list-examples goes only with --language, not with --%1</translation>
+    </message>
+    <message>
+        <source>--screenshot and --%1 exclude each other</source>
+        <translation>--screenshot and --%1 exclude each other</translation>
+    </message>
+    <message>
+        <source>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</source>
+        <translation>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</translation>
     </message>
 </context>
 <context>
@@ -1174,6 +1202,22 @@
     <message>
         <source>has a title with no language code</source>
         <translation>has a title with no language code</translation>
+    </message>
+    <message>
+        <source>standard input: cannot be read: %1</source>
+        <translation>standard input: cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>standard input: larger than %1 KiB</source>
+        <translation>standard input: larger than %1 KiB</translation>
+    </message>
+    <message>
+        <source>standard input</source>
+        <translation>standard input</translation>
+    </message>
+    <message>
+        <source>%1: is not a regular file (a pipe or a device); '-' reads standard input</source>
+        <translation>%1: is not a regular file (a pipe or a device); '-' reads standard input</translation>
     </message>
 </context>
 <context>

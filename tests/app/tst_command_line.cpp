@@ -9,6 +9,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "../ui/file_size_limit.hpp"
+
+#include <sys/stat.h>
+
 namespace {
 struct Run {
     int exitCode = -1;
@@ -16,9 +20,11 @@ struct Run {
     QByteArray err;
 };
 
-Run ascent(const QStringList& arguments)
+Run runAscent(const QStringList& arguments, const QString& standardInput = {})
 {
     QProcess p;
+    if (!standardInput.isEmpty())
+        p.setStandardInputFile(standardInput);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
@@ -59,6 +65,11 @@ private Q_SLOTS:
     void exportChosenCharts();
     void exportOfABatchFails();
     void exportOfAReportFails();
+    void screenshot();
+    void screenshotOfBadInput_data();
+    void screenshotOfBadInput();
+    void screenshotIntoAFullDiskKeepsTheOldFile();
+    void scenarioFromStandardInput();
 
 private:
     QTemporaryDir m_dir;
@@ -66,7 +77,7 @@ private:
 
 void TestCommandLine::listExamples()
 {
-    const Run r = ascent({"--list-examples"});
+    const Run r = runAscent({"--list-examples"});
     QCOMPARE(r.exitCode, 0);
     const QList<QByteArray> lines = r.out.trimmed().split('\n');
     QCOMPARE(lines.size(), 3);
@@ -100,7 +111,7 @@ void TestCommandLine::jsonReport()
     QFETCH(QString, example);
     QFETCH(QString, key);
     QFETCH(double, expected);
-    const Run r = ascent({"--example", example, "--report", "json"});
+    const Run r = runAscent({"--example", example, "--report", "json"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.err.isEmpty());
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
@@ -117,7 +128,7 @@ void TestCommandLine::jsonReport()
 
 void TestCommandLine::textbookRowsInReport()
 {
-    const Run r = ascent({"--example", "4.1", "--report", "json"});
+    const Run r = runAscent({"--example", "4.1", "--report", "json"});
     const QJsonArray rows = QJsonDocument::fromJson(r.out).object().value("textbook").toArray();
     QCOMPARE(rows.size(), 8);
     int disagreeing = 0;
@@ -136,7 +147,7 @@ void TestCommandLine::textbookRowsInReport()
 
 void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow()
 {
-    const Run r = ascent({"--example", "4.3", "--report", "json"});
+    const Run r = runAscent({"--example", "4.3", "--report", "json"});
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QVERIFY(!o.contains("burnout_altitude"));
     QVERIFY(!o.contains("apogee_time"));
@@ -152,7 +163,7 @@ void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow()
 
 void TestCommandLine::textReport()
 {
-    const Run r = ascent({"--example", "4.2", "--report", "text", "--language", "en"});
+    const Run r = runAscent({"--example", "4.2", "--report", "text", "--language", "en"});
     QCOMPARE(r.exitCode, 0);
     const QString text = QString::fromUtf8(r.out);
     QVERIFY(text.contains("Erratum"));
@@ -163,8 +174,8 @@ void TestCommandLine::textReport()
 void TestCommandLine::scenarioFileEqualsExample()
 {
     const QString path = QStringLiteral(ASCENT_SOURCE_DIR) + "/examples/example-4.1.json";
-    const Run file = ascent({"--scenario", path, "--report", "json"});
-    const Run example = ascent({"--example", "4.1", "--report", "json"});
+    const Run file = runAscent({"--scenario", path, "--report", "json"});
+    const Run example = runAscent({"--example", "4.1", "--report", "json"});
     QCOMPARE(file.exitCode, 0);
     const QJsonObject a = QJsonDocument::fromJson(file.out).object();
     const QJsonObject b = QJsonDocument::fromJson(example.out).object();
@@ -198,6 +209,16 @@ void TestCommandLine::invalidInput_data()
     row("format gif", {"--example", "4.1", "--export-charts", "out", "--format", "gif"}, {}, "--format");
     row("unknown chart", {"--example", "4.1", "--export-charts", "out", "--charts", "pie"}, {},
         "unknown chart 'pie'");
+    // Options that exclude each other, or given twice, are refused rather than one silently dropped.
+    row("example twice", {"--example", "4.1", "--example", "4.2", "--report", "json"}, {},
+        "--example: given more than once");
+    row("list with example", {"--list-examples", "--example", "4.1"}, {}, "--list-examples goes only");
+    row("screenshot with report", {"--example", "4.1", "--report", "json", "--screenshot", "x.png"}, {},
+        "--screenshot and --report exclude each other");
+    row("screenshot with export", {"--example", "4.1", "--export-charts", "out", "--screenshot", "x.png"}, {},
+        "--screenshot and --export-charts exclude each other");
+    row("screenshot with format", {"--example", "4.1", "--screenshot", "x.png", "--format", "svg"}, {},
+        "--format goes only with --export-charts");
 }
 
 void TestCommandLine::invalidInput()
@@ -207,7 +228,7 @@ void TestCommandLine::invalidInput()
     QFETCH(QString, mustSay);
     if (!file.isEmpty())
         arguments = {"--scenario", writeFile(m_dir, "bad.json", file), "--report", "json"};
-    const Run r = ascent(arguments);
+    const Run r = runAscent(arguments);
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.out.isEmpty());
     const QString err = QString::fromUtf8(r.err);
@@ -217,12 +238,12 @@ void TestCommandLine::invalidInput()
 
 void TestCommandLine::helpAndVersion()
 {
-    const Run help = ascent({"--help"});
+    const Run help = runAscent({"--help"});
     QCOMPARE(help.exitCode, 0);
     for (const char* option : {"--list-examples", "--example", "--scenario", "--report", "--export-charts",
                                "--size", "--format", "--language"})
         QVERIFY2(help.out.contains(option), option);
-    const Run version = ascent({"--version"});
+    const Run version = runAscent({"--version"});
     QCOMPARE(version.exitCode, 0);
     QVERIFY(version.out.startsWith("ascent "));
 }
@@ -230,7 +251,7 @@ void TestCommandLine::helpAndVersion()
 void TestCommandLine::exportCharts()
 {
     const QString out = m_dir.filePath("charts");
-    const Run r = ascent({"--example", "4.2", "--export-charts", out, "--size", "800x600"});
+    const Run r = runAscent({"--example", "4.2", "--export-charts", out, "--size", "800x600"});
     QCOMPARE(r.exitCode, 0);
     for (const char* name : {"velocity-altitude", "payload-ratio-map", "staging", "mass-budget"}) {
         const QImage image(QDir(out).filePath(QString::fromLatin1(name) + ".png"));
@@ -238,14 +259,14 @@ void TestCommandLine::exportCharts()
     }
     QVERIFY(QFile::exists(QDir(out).filePath("report.json")));
     // An output path that is a file, not a folder.
-    const Run bad = ascent({"--example", "4.2", "--export-charts", QDir(out).filePath("report.json")});
+    const Run bad = runAscent({"--example", "4.2", "--export-charts", QDir(out).filePath("report.json")});
     QCOMPARE(bad.exitCode, 2);
 }
 
 void TestCommandLine::exportChosenCharts()
 {
     const QString out = m_dir.filePath("chosen");
-    const Run r = ascent(
+    const Run r = runAscent(
         {"--example", "4.1", "--export-charts", out, "--charts", "staging,mass-budget", "--format", "svg"});
     QCOMPARE(r.exitCode, 0);
     QStringList files = QDir(out).entryList(QDir::Files);
@@ -256,7 +277,7 @@ void TestCommandLine::exportChosenCharts()
 void TestCommandLine::exportAllExamples()
 {
     const QString out = m_dir.filePath("all");
-    const Run r = ascent({"--example", "all", "--export-charts", out, "--format", "csv"});
+    const Run r = runAscent({"--example", "all", "--export-charts", out, "--format", "csv"});
     QCOMPARE(r.exitCode, 0);
     for (const char* id : {"4.1", "4.2", "4.3"}) {
         QVERIFY(QFile::exists(QDir(out).filePath(QString::fromLatin1(id) + "/payload-ratio-map.csv")));
@@ -275,7 +296,7 @@ void TestCommandLine::exportOfABatchFails()
     const QString out = m_dir.filePath(QStringLiteral("failing"));
     QVERIFY(QDir().mkpath(out));
     writeFile(m_dir, QStringLiteral("failing/4.3"), "not a folder");
-    const Run r = ascent({"--example", "all", "--export-charts", out, "--report", "json"});
+    const Run r = runAscent({"--example", "all", "--export-charts", out, "--report", "json"});
     QCOMPARE(r.exitCode, 2);
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.contains("4.3") && r.err.contains("not a folder"), r.err.constData());
@@ -288,13 +309,100 @@ void TestCommandLine::exportOfAReportFails()
 {
     const QString out = m_dir.filePath(QStringLiteral("failing-report"));
     QVERIFY(QDir().mkpath(QDir(out).filePath(QStringLiteral("4.2/report.txt"))));
-    const Run r = ascent({"--example", "all", "--export-charts", out, "--report", "json"});
+    const Run r = runAscent({"--example", "all", "--export-charts", out, "--report", "json"});
     QCOMPARE(r.exitCode, 2);
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.contains("report.txt"), r.err.constData());
     QVERIFY(r.out.isEmpty());
     QVERIFY(QFileInfo(QDir(out).filePath(QStringLiteral("4.2/report.json"))).size() > 100);
     QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
+}
+
+void TestCommandLine::screenshot()
+{
+    const QString png = m_dir.filePath(QStringLiteral("window.png"));
+    const Run r = runAscent({"--example", "4.2", "--screenshot", png, "--size", "900x640"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(QImage(png).size(), QSize(900, 640));
+    // Only the PNG: no temporary file is left beside it.
+    QCOMPARE(QDir(m_dir.path()).entryList({QStringLiteral("window.png*")}, QDir::Files),
+             QStringList{QStringLiteral("window.png")});
+}
+
+void TestCommandLine::screenshotOfBadInput_data()
+{
+    QTest::addColumn<QByteArray>("file");
+    QTest::addColumn<QString>("mustSay");
+    QTest::addRow("syntax error") << QByteArray("{\n  \"payload_mass\": 100,") << "line 2, column";
+    QTest::addRow("wrong type") << QByteArray(R"({"payload_mass": "heavy", "stages": []})") << "payload_mass";
+    QTest::addRow("does not lift off") << QByteArray(R"({"payload_mass": 100, "launch_mass": 4000,
+            "stages": [{"structural_ratio": 0.2, "isp": 1200, "mass_flow": 30}]})")
+                                       << "does not lift off";
+    QTest::addRow("missing file") << QByteArray() << "no such file";
+    QTest::addRow("folder") << QByteArray("folder") << "is a folder";
+    QTest::addRow("pipe") << QByteArray("pipe") << "is not a regular file";
+}
+
+// A scenario file that cannot be read or solved: one line on stderr and status 2 at once, as for a report;
+// the window would have shown the error in a message box and waited for it to be closed. The old
+// screenshot stays as it was.
+void TestCommandLine::screenshotOfBadInput()
+{
+    QFETCH(QByteArray, file);
+    QFETCH(QString, mustSay);
+    QString scenario = m_dir.filePath(QStringLiteral("missing.json"));
+    if (file == "folder") {
+        scenario = m_dir.filePath(QStringLiteral("a-folder.json"));
+        QVERIFY(QDir().mkpath(scenario));
+    } else if (file == "pipe") {
+        scenario = m_dir.filePath(QStringLiteral("a-pipe.json"));
+        QFile::remove(scenario);
+        QCOMPARE(::mkfifo(QFile::encodeName(scenario).constData(), 0600), 0);
+    } else if (!file.isEmpty()) {
+        scenario = writeFile(m_dir, QStringLiteral("bad-for-screenshot.json"), file);
+    }
+    const QString png = writeFile(m_dir, QStringLiteral("old.png"), "old picture");
+    const Run r = runAscent({"--scenario", scenario, "--screenshot", png});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(QString::fromUtf8(r.err).contains(mustSay), r.err.constData());
+    QFile old(png);
+    QVERIFY(old.open(QIODevice::ReadOnly));
+    QCOMPARE(old.readAll(), QByteArray("old picture"));
+}
+
+// No room for the PNG: the old file is kept whole, and the message says why (Qt says "Unknown error").
+void TestCommandLine::screenshotIntoAFullDiskKeepsTheOldFile()
+{
+    const QString png = writeFile(m_dir, QStringLiteral("kept.png"), "old picture");
+    const Run r = ascent::test::withFileSizeLimit(16 * 1024, [&] {
+        return runAscent({"--example", "4.1", "--screenshot", png});
+    });
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.contains("kept.png") && r.err.contains("size limit"), r.err.constData());
+    QFile old(png);
+    QVERIFY(old.open(QIODevice::ReadOnly));
+    QCOMPARE(old.readAll(), QByteArray("old picture"));
+    QCOMPARE(QDir(m_dir.path()).entryList({QStringLiteral("kept.png*")}, QDir::Files),
+             QStringList{QStringLiteral("kept.png")});
+}
+
+// "-" reads the scenario from standard input, for pipes in scripts; the report is the file's.
+void TestCommandLine::scenarioFromStandardInput()
+{
+    const QString file = QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.json");
+    const Run piped = runAscent({"--scenario", "-", "--report", "json"}, file);
+    const Run named = runAscent({"--scenario", file, "--report", "json"});
+    QCOMPARE(piped.exitCode, 0);
+    QVERIFY(!piped.out.isEmpty());
+    QCOMPARE(piped.out, named.out);
+    const Run bad =
+        runAscent({"--scenario", "-", "--report", "json"}, writeFile(m_dir, "not-json.txt", "not json"));
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.startsWith("ascent: standard input: "), bad.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

@@ -3,23 +3,40 @@
 #include <QDir>
 #include <QSaveFile>
 
+#include <cerrno>
+
 namespace ascent::ui {
 
 bool AtomicFile::write(const QString& path, const QByteArray& bytes, QString* error)
 {
     QSaveFile file(path);
-    auto fail = [&](const QString& reason) {
+    // After a short write Qt 6.4 often says only "Unknown error"; the system's errno names the cause.
+    auto reason = [&file](int systemError) {
+        switch (systemError) {
+        case ENOSPC:
+            return tr("the disk is full");
+        case EDQUOT:
+            return tr("the disk quota is used up");
+        case EFBIG:
+            return tr("the file would exceed the size limit of the process or file system");
+        default:
+            return file.errorString();
+        }
+    };
+    auto fail = [&](int systemError) {
+        const QString why = reason(systemError);
         file.cancelWriting();
         if (error)
-            *error = tr("%1: cannot be saved: %2").arg(QDir::toNativeSeparators(path), reason);
+            *error = tr("%1: cannot be saved: %2").arg(QDir::toNativeSeparators(path), why);
         return false;
     };
+    errno = 0;
     if (!file.open(QIODevice::WriteOnly))
-        return fail(file.errorString());
+        return fail(errno);
     if (file.write(bytes) != bytes.size() || !file.flush() || file.size() != bytes.size())
-        return fail(file.errorString());
+        return fail(errno);
     if (!file.commit())
-        return fail(file.errorString());
+        return fail(errno);
     return true;
 }
 

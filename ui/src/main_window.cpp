@@ -374,7 +374,8 @@ bool MainWindow::openFile(const QString& path)
         QMessageBox::warning(this, tr("Cannot open the scenario"), error);
         return false;
     }
-    addRecentFile(path);
+    if (path != u"-")
+        addRecentFile(path);
     showAnApplicableChart();
     const QStringList warnings = m_document->readWarnings();
     statusBar()->showMessage(

@@ -175,7 +175,8 @@ bool ScenarioDocument::open(const QString& path, QString* error)
             *error = read.error;
         return false;
     }
-    reset(*read.scenario, QFileInfo(path).absoluteFilePath(), read.warnings);
+    // Read from standard input ("-"), the scenario has no file of its own yet: Save asks for one.
+    reset(*read.scenario, path == u"-" ? QString() : QFileInfo(path).absoluteFilePath(), read.warnings);
     return true;
 }
 

@@ -297,6 +297,22 @@ ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes)
 ScenarioReadResult ScenarioFile::read(const QString& path)
 {
     ScenarioReadResult r;
+    if (path == u"-") { // standard input, for scripts: ascent --scenario - --report json < file
+        QFile in;
+        if (!in.open(stdin, QIODevice::ReadOnly)) {
+            r.error = tr("standard input: cannot be read: %1").arg(in.errorString());
+            return r;
+        }
+        const QByteArray bytes = in.read(maxScenarioFileSize + 1);
+        if (bytes.size() > maxScenarioFileSize) {
+            r.error = tr("standard input: larger than %1 KiB").arg(maxScenarioFileSize / 1024);
+            return r;
+        }
+        r = parse(bytes);
+        if (!r.error.isEmpty())
+            r.error = tr("%1: %2").arg(tr("standard input"), r.error);
+        return r;
+    }
     QFileInfo info(path);
     if (!info.exists()) {
         r.error = tr("%1: no such file").arg(path);
@@ -304,6 +320,11 @@ ScenarioReadResult ScenarioFile::read(const QString& path)
     }
     if (info.isDir()) {
         r.error = tr("%1: is a folder, not a scenario file").arg(path);
+        return r;
+    }
+    if (!info.isFile()) {
+        // A pipe would block until something writes into it, a device might never end.
+        r.error = tr("%1: is not a regular file (a pipe or a device); '-' reads standard input").arg(path);
         return r;
     }
     if (info.size() > maxScenarioFileSize) {
