@@ -1081,6 +1081,10 @@
         <source>angle of attack α</source>
         <translation>úhel náběhu α</translation>
     </message>
+    <message>
+        <source>mass of the stages without the payload</source>
+        <translation>hmotnost stupňů bez užitečného zatížení</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -2903,6 +2907,10 @@
         <comment>tab</comment>
         <translation>Průběh letu</translation>
     </message>
+    <message>
+        <source>m_2 + … = %1 kg split optimally: V_f = %2 m/s</source>
+        <translation>m_2 + … = %1 kg optimálně rozděleno: V_f = %2 m/s</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
@@ -2957,6 +2965,22 @@
     <message>
         <source>optimal split</source>
         <translation>optimální rozdělení</translation>
+    </message>
+    <message>
+        <source>given: m_2 + … = %1 kg, V_f = %2 m/s</source>
+        <translation>zadáno: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>optimum: m_2 + … = %1 kg, V_f = %2 m/s</source>
+        <translation>optimum: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>V_f, upper stages in the given proportions (4.13)</source>
+        <translation>V_f, horní stupně v zadaném poměru (4.13)</translation>
+    </message>
+    <message>
+        <source>V_f, upper stages split optimally</source>
+        <translation>V_f, horní stupně rozděleny optimálně</translation>
     </message>
 </context>
 <context>

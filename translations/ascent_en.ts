@@ -1080,6 +1080,10 @@
         <source>angle of attack α</source>
         <translation>angle of attack α</translation>
     </message>
+    <message>
+        <source>mass of the stages without the payload</source>
+        <translation>mass of the stages without the payload</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -2901,6 +2905,10 @@
         <comment>tab</comment>
         <translation>Flight history</translation>
     </message>
+    <message>
+        <source>m_2 + … = %1 kg split optimally: V_f = %2 m/s</source>
+        <translation>m_2 + … = %1 kg split optimally: V_f = %2 m/s</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
@@ -2955,6 +2963,22 @@
     <message>
         <source>optimal split</source>
         <translation>optimal split</translation>
+    </message>
+    <message>
+        <source>given: m_2 + … = %1 kg, V_f = %2 m/s</source>
+        <translation>given: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>optimum: m_2 + … = %1 kg, V_f = %2 m/s</source>
+        <translation>optimum: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+    </message>
+    <message>
+        <source>V_f, upper stages in the given proportions (4.13)</source>
+        <translation>V_f, upper stages in the given proportions (4.13)</translation>
+    </message>
+    <message>
+        <source>V_f, upper stages split optimally</source>
+        <translation>V_f, upper stages split optimally</translation>
     </message>
 </context>
 <context>

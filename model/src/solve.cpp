@@ -330,8 +330,9 @@ bool allFinite(const Solution& s)
         ok = ok && std::isfinite(x);
     for (double x : s.curves.altitude)
         ok = ok && std::isfinite(x);
-    for (const StagingPoint& p : s.stagingCurve)
-        ok = ok && std::isfinite(p.idealVelocity);
+    for (const auto* curve : {&s.stagingCurve, &s.optimalUpperStagingCurve})
+        for (const StagingPoint& p : *curve)
+            ok = ok && std::isfinite(p.idealVelocity) && std::isfinite(p.upperStagesMass);
     if (s.optimalStaging)
         ok = ok && std::isfinite(s.optimalStaging->idealVelocity);
     if (s.losses)
@@ -463,6 +464,10 @@ Solution solve(const Scenario& sc, const SolveOptions& options)
     if (n >= 2) {
         s.optimalStaging = optimalStaging(v);
         s.stagingCurve = stagingSweep(v, std::clamp(sc.samples, 2, 100'000));
+        // A smooth curve whose samples crowd where it rises steeply: 250 draw it within half a pixel at
+        // the export size and cost a quarter of what the samples of the other curves would (it doubled
+        // the closed-form solve of three stages).
+        s.optimalUpperStagingCurve = optimalUpperStagingSweep(v, std::clamp(sc.samples, 2, 250));
     }
 
     if (s.timed) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 
 namespace ascent::model {
@@ -176,6 +177,62 @@ std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples)
             above = launch;
         }
         out.push_back({x, dv});
+    }
+    return out;
+}
+
+std::vector<StagingPoint> optimalUpperStagingSweep(const Vehicle& v, int samples)
+{
+    std::vector<StagingPoint> out;
+    const std::size_t n = v.stages.size();
+    if (n < 3 || samples < 2 || !(v.payloadMass > 0.0))
+        return out;
+    const double total = subRocketLaunchMasses(v).front() - v.payloadMass; // Σ m_i
+    std::vector<double> c(n), eps(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        c[i] = v.stages[i].isp;
+        eps[i] = structuralRatioOf(v.stages[i]);
+    }
+    // For the upper stages alone, as in optimalStaging(): at the multiplier p stage i's sub-rocket grows by
+    // g_i(p) = (1 − ε_i)(c_i p − 1)/ε_i (a stage of no mass below g_i = 1); their mass is mPL (Π g_i − 1).
+    auto growth = [&](std::size_t i, double p) {
+        return std::max((1.0 - eps[i]) * (c[i] * p - 1.0) / eps[i], 1.0);
+    };
+    auto upperLaunch = [&](double p) {
+        double m = v.payloadMass;
+        for (std::size_t i = 1; i < n; ++i)
+            m *= growth(i, p);
+        return m;
+    };
+    double pLow = std::numeric_limits<double>::infinity(); // below it every upper stage has no mass
+    for (std::size_t i = 1; i < n; ++i)
+        pLow = std::min(pLow, 1.0 / (c[i] * (1.0 - eps[i])));
+    if (!std::isfinite(pLow) || !(pLow > 0.0))
+        return out;
+    // pHigh: the upper stages take the whole stage mass (the first has none).
+    const double whole = v.payloadMass + total;
+    double lo = pLow, hi = 2.0 * pLow;
+    while (upperLaunch(hi) < whole && hi < 1e300)
+        hi *= 2.0;
+    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (upperLaunch(mid) < whole ? lo : hi) = mid;
+    }
+    const double pHigh = 0.5 * (lo + hi);
+    out.reserve(static_cast<std::size_t>(samples));
+    for (int k = 0; k < samples; ++k) {
+        const double p = pLow + (pHigh - pLow) * (k + 0.5) / samples;
+        double above = v.payloadMass, dv = 0.0;
+        for (std::size_t i = n; i-- > 1;) {
+            const double launch = above * growth(i, p);
+            dv += c[i] * std::log(launch / (above + eps[i] * (launch - above))); // (4.8), μ_i
+            above = launch;
+        }
+        const double first = whole - above; // the first stage takes the rest
+        if (!(first > 0.0))
+            break;
+        dv += c[0] * std::log(whole / (whole - (1.0 - eps[0]) * first));
+        out.push_back({above - v.payloadMass, dv});
     }
     return out;
 }

@@ -33,6 +33,7 @@ private Q_SLOTS:
     void figure411Point();
     void sweepPeaksAtOptimum();
     void sweepEqualsBuiltVehicles();
+    void optimalUpperSweepAgainstGrid();
 };
 
 void TestStaging::example43Optimum()
@@ -173,6 +174,67 @@ void TestStaging::sweepEqualsBuiltVehicles()
         const Vehicle built = withStageMasses(v, {26500 - x, x * 5000 / 6500, x * 1500 / 6500});
         ASCENT_COMPARE_NEAR(p.idealVelocity, idealVelocity(built), 1e-12);
     }
+}
+
+// The curve of the upper stages split optimally, against a grid search of that split at each of its masses;
+// its top is the optimum of the whole vehicle, and it never lies below the curve of the given proportions.
+void TestStaging::optimalUpperSweepAgainstGrid()
+{
+    const Vehicle v{100.0, {stage(20000, 0.12, 2700), stage(5000, 0.1, 3200), stage(1500, 0.15, 4200)}};
+    const double total = 26500;
+    const auto curve = optimalUpperStagingSweep(v, 1000);
+    QCOMPARE(int(curve.size()), 1000);
+    const auto given = stagingSweep(v, 1000);
+    for (std::size_t k = 0; k < curve.size(); k += 37) {
+        const double upper = curve[k].upperStagesMass;
+        QVERIFY(upper > 0.0 && upper < total);
+        QVERIFY(k == 0 || upper > curve[k - 1].upperStagesMass);
+        double best = 0.0;                // the split of `upper` between stages 2 and 3, on a grid of 4000
+        for (int j = 0; j <= 4000; ++j) { // an upper stage of no mass included
+            const double m2 = upper * j / 4000;
+            best = std::max(best, idealVelocity(withStageMasses(v, {total - upper, m2, upper - m2})));
+        }
+        QVERIFY2(
+            curve[k].idealVelocity >= best - 1e-9 && curve[k].idealVelocity - best < 0.01,
+            qPrintable(
+                QStringLiteral("%1 kg: %2 against %3").arg(upper).arg(curve[k].idealVelocity).arg(best)));
+        // The given proportions at the same mass (the nearest sample) are a split too, so never better.
+        const auto near = std::min_element(given.begin(), given.end(), [upper](auto a, auto b) {
+            return std::abs(a.upperStagesMass - upper) < std::abs(b.upperStagesMass - upper);
+        });
+        const double proportions =
+            idealVelocity(withStageMasses(v, {total - upper, upper * 5000 / 6500, upper * 1500 / 6500}));
+        QVERIFY(curve[k].idealVelocity >= proportions - 1e-9);
+        QVERIFY(std::abs(near->upperStagesMass - upper) < total / 1000);
+    }
+    const auto opt = optimalStaging(v);
+    const auto top = std::max_element(curve.begin(), curve.end(),
+                                      [](auto a, auto b) { return a.idealVelocity < b.idealVelocity; });
+    QVERIFY(top->idealVelocity <= opt->idealVelocity + 1e-9);
+    QVERIFY(opt->idealVelocity - top->idealVelocity < 1e-3);
+    ASCENT_COMPARE_NEAR(top->upperStagesMass, opt->stageMasses[1] + opt->stageMasses[2], 1e-2);
+    // solve() keeps 250 samples of it: their polyline passes within 0.1 % of the curve's span of 1000 (a
+    // pixel of a chart 800 px high is 0.15 %).
+    const auto coarse = optimalUpperStagingSweep(v, 250);
+    const double span = top->idealVelocity - curve.front().idealVelocity;
+    for (const StagingPoint& p : curve) {
+        const auto after =
+            std::lower_bound(coarse.begin() + 1, coarse.end() - 1, p.upperStagesMass,
+                             [](const StagingPoint& a, double m) { return a.upperStagesMass < m; });
+        const auto before = after - 1;
+        const double t = std::clamp((p.upperStagesMass - before->upperStagesMass) /
+                                        (after->upperStagesMass - before->upperStagesMass),
+                                    0.0, 1.0);
+        const double drawn = before->idealVelocity + t * (after->idealVelocity - before->idealVelocity);
+        if (p.upperStagesMass >= coarse.front().upperStagesMass &&
+            p.upperStagesMass <= coarse.back().upperStagesMass)
+            QVERIFY2(
+                std::abs(drawn - p.idealVelocity) < 1e-3 * span,
+                qPrintable(
+                    QStringLiteral("%1 kg: %2 m/s off").arg(p.upperStagesMass).arg(drawn - p.idealVelocity)));
+    }
+    QVERIFY(optimalUpperStagingSweep(Vehicle{100.0, {stage(20000, 0.12, 2700), stage(5000, 0.1, 3200)}}, 100)
+                .empty());
 }
 
 QTEST_APPLESS_MAIN(TestStaging)

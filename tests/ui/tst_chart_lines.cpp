@@ -8,6 +8,7 @@
 #include <ascent/ui/chart_export.hpp>
 #include <ascent/ui/charts/losses_chart.hpp>
 #include <ascent/ui/charts/mass_budget_chart.hpp>
+#include <ascent/ui/charts/staging_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
 
@@ -285,6 +286,56 @@ private Q_SLOTS:
                 qPrintable(at + QStringLiteral(": ") + shortened(massLegend).join(QStringLiteral(", "))));
         }
         ui::Language::apply(QStringLiteral("en"));
+    }
+
+    // A label of an axis at the right starts a few pixels after the end of its tick mark: read off the
+    // picture along the tick's row, ink (the tick), then paper, then ink (the number). Flush with the tick,
+    // "80" read as "-80" beside a real "-20".
+    void rightAxisLabelsClearOfTheirTicks_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("kind");
+        QTest::addRow("flight conditions")
+            << QStringLiteral("gravity-turn") << int(ui::ChartKind::FlightConditions);
+        QTest::addRow("V(t), h(t)") << QStringLiteral("4.2") << int(ui::ChartKind::VelocityAltitude);
+    }
+    void rightAxisLabelsClearOfTheirTicks()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
+        const QImage image = ui::renderChart(*chart, QSize(1200, 800));
+        const QRegularExpression number(QStringLiteral("^[−\\-]?[0-9][0-9 \u00a0.,]*$"));
+        const double right = chart->chart()->plotArea().right();
+        const QRgb paper = image.pixel(image.width() - 2, 2);
+        auto ink = [&](int x, int y) { return qGray(image.pixel(x, y)) < qGray(paper) - 60; };
+        int checked = 0;
+        for (QGraphicsItem* item : chart->scene()->items()) {
+            auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+            if (!text || !text->isVisible() || !number.match(text->toPlainText().trimmed()).hasMatch())
+                continue;
+            const QRectF box = text->sceneBoundingRect();
+            if (box.left() < right || box.height() > 40)
+                continue; // not a label of a right-hand axis
+            const int y = int(std::lround(box.center().y()));
+            // Along the row from 12 px before the label: the tick's ink, then at least 2 px of paper.
+            int x = int(box.left()) - 12;
+            while (x < box.right() && !ink(x, y))
+                ++x;
+            QVERIFY2(x < box.left(),
+                     qPrintable(QStringLiteral("no tick before \"%1\"").arg(text->toPlainText())));
+            while (x < box.right() && ink(x, y))
+                ++x;
+            int gap = 0;
+            while (x < box.right() && !ink(x, y))
+                ++x, ++gap;
+            QVERIFY2(
+                gap >= 2,
+                qPrintable(QStringLiteral("\"%1\": %2 px after its tick").arg(text->toPlainText()).arg(gap)));
+            ++checked;
+        }
+        QVERIFY(checked >= 5);
     }
 
     // A legend moved beside the plot must not cost the axes their numbers: in a chart as narrow as on a
@@ -732,6 +783,45 @@ private Q_SLOTS:
             }
             QCOMPARE(differing, 0);
         }
+    }
+
+    // The given split lies on the curve of the given proportions, the optimum at the top of the curve of
+    // the optimal split of the upper stages (with three or more; of the one curve with two), both in the
+    // chart's own pixels. Saturn V's optimum was drawn 310 m/s above its only curve, whose upper stages kept
+    // their given proportions.
+    void markedSplitsOnTheirCurves_data() { scenarios({"4.2", "4.3", "saturn-v"}); }
+    void markedSplitsOnTheirCurves()
+    {
+        QFETCH(QString, name);
+        const auto made = solvedChart(name, int(ui::ChartKind::Staging));
+        auto* chart = qobject_cast<ui::StagingChart*>(made.get());
+        QVERIFY(chart);
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        QChart* c = chart->chart();
+        const bool many = name == u"saturn-v";
+        QCOMPARE(chart->optimalUpperSweep()->isVisible(), many);
+        QLineSeries* optimal = many ? chart->optimalUpperSweep() : chart->sweep();
+        auto pixelsFrom = [c](QLineSeries* curve, QPointF point) {
+            const QPointF p = c->mapToPosition(point, curve);
+            const QList<QPointF> drawn = curve->points();
+            double best = std::numeric_limits<double>::infinity();
+            for (qsizetype k = 1; k < drawn.size(); ++k)
+                best = std::min(best, distanceToSegment(p, c->mapToPosition(drawn[k - 1], curve),
+                                                        c->mapToPosition(drawn[k], curve)));
+            return best;
+        };
+        QCOMPARE(chart->givenSplit()->count(), 1);
+        QCOMPARE(chart->optimum()->count(), 1);
+        const QPointF given = chart->givenSplit()->at(0), optimum = chart->optimum()->at(0);
+        QVERIFY2(pixelsFrom(chart->sweep(), given) < 1.0,
+                 qPrintable(QString::number(pixelsFrom(chart->sweep(), given))));
+        QVERIFY2(pixelsFrom(optimal, optimum) < 1.0,
+                 qPrintable(QString::number(pixelsFrom(optimal, optimum))));
+        // The top of every curve drawn: no point of any lies above the optimum by more than half a pixel.
+        const double top = c->mapToPosition(optimum, optimal).y();
+        for (QLineSeries* curve : {chart->sweep(), chart->optimalUpperSweep()})
+            for (const QPointF& p : curve->points())
+                QVERIFY(c->mapToPosition(p, curve).y() > top - 0.5);
     }
 
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.

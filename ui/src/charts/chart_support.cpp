@@ -543,7 +543,10 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     axis->setTickType(QValueAxis::TicksDynamic);
     axis->setTickAnchor(0.0);
     axis->setTickInterval(step);
-    axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+    // On an axis at the right a label starts where its tick mark ends: "80" read as "-80". A no-break space
+    // keeps them apart (Qt Charts keeps what surrounds the conversion, localized numbers or not).
+    const bool right = axis->alignment() == Qt::AlignRight;
+    axis->setLabelFormat((right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals));
     axis->setRange(first, last);
 }
 

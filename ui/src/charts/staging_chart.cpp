@@ -23,6 +23,8 @@ StagingChart::StagingChart(QWidget* parent)
     c->addAxis(m_velocityAxis, Qt::AlignLeft);
     m_sweep = new QLineSeries;
     m_sweep->setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 2.4));
+    m_optimalUpper = new QLineSeries;
+    m_optimalUpper->setPen(QPen(QColor(0x1a, 0x9a, 0x3a), 1.8));
     m_single = new QLineSeries;
     QPen single(QColor(0x70, 0x70, 0x70), 1.8);
     single.setStyle(Qt::DashLine);
@@ -35,13 +37,18 @@ StagingChart::StagingChart(QWidget* parent)
     m_optimum->setMarkerShape(QScatterSeries::MarkerShapeStar);
     m_optimum->setMarkerSize(20);
     m_optimum->setColor(QColor(0x1a, 0x9a, 0x3a));
-    for (QXYSeries* s : std::initializer_list<QXYSeries*>{m_sweep, m_single, m_given, m_optimum}) {
+    for (QXYSeries* s :
+         std::initializer_list<QXYSeries*>{m_sweep, m_optimalUpper, m_single, m_given, m_optimum}) {
         c->addSeries(s);
         s->attachAxis(m_massAxis);
         s->attachAxis(m_velocityAxis);
     }
     attachTooltip(m_sweep, [](QPointF p) {
         return SolutionChart::tr("m_2 = %1 kg: V_f = %2 m/s")
+            .arg(formatNumber(p.x(), 1), formatNumber(p.y(), 1));
+    });
+    attachTooltip(m_optimalUpper, [](QPointF p) {
+        return SolutionChart::tr("m_2 + … = %1 kg split optimally: V_f = %2 m/s")
             .arg(formatNumber(p.x(), 1), formatNumber(p.y(), 1));
     });
     c->legend()->setAlignment(Qt::AlignBottom);
@@ -66,6 +73,12 @@ void StagingChart::redraw()
     for (const StagingPoint& p : s.stagingCurve)
         sweep.append({p.upperStagesMass, p.idealVelocity});
     setPoints(m_sweep, sweep);
+    QList<QPointF> optimalUpper;
+    optimalUpper.reserve(qsizetype(s.optimalUpperStagingCurve.size()));
+    for (const StagingPoint& p : s.optimalUpperStagingCurve)
+        optimalUpper.append({p.upperStagesMass, p.idealVelocity});
+    setPoints(m_optimalUpper, optimalUpper);
+    m_optimalUpper->setVisible(!optimalUpper.isEmpty());
     const double total =
         std::accumulate(s.stages.begin(), s.stages.end(), 0.0,
                         [](double a, const StageResult& r) { return a + r.ratios.stageMass; });
@@ -84,15 +97,17 @@ void StagingChart::redraw()
     m_optimum->replace(optimum);
     m_single->replace(single);
     m_single->setVisible(!single.isEmpty());
+    const bool many = s.stages.size() > 2; // the mass is that of all the stages above the first
     if (!given.isEmpty())
-        m_annotations->add(given.front(), m_given,
-                           tr("given: m_2 = %1 kg, V_f = %2 m/s")
-                               .arg(formatNumber(given.front().x(), 1), formatNumber(given.front().y(), 1)),
-                           Qt::AlignBottom);
+        m_annotations->add(
+            given.front(), m_given,
+            (many ? tr("given: m_2 + … = %1 kg, V_f = %2 m/s") : tr("given: m_2 = %1 kg, V_f = %2 m/s"))
+                .arg(formatNumber(given.front().x(), 1), formatNumber(given.front().y(), 1)),
+            Qt::AlignBottom);
     if (!optimum.isEmpty())
         m_annotations->add(
             optimum.front(), m_optimum,
-            tr("optimum: m_2 = %1 kg, V_f = %2 m/s")
+            (many ? tr("optimum: m_2 + … = %1 kg, V_f = %2 m/s") : tr("optimum: m_2 = %1 kg, V_f = %2 m/s"))
                 .arg(formatNumber(optimum.front().x(), 1), formatNumber(optimum.front().y(), 1)));
     if (!single.isEmpty())
         m_annotations->add(single.back(), m_single,
@@ -102,6 +117,8 @@ void StagingChart::redraw()
         double lo = sweep.front().y(), hi = lo;
         for (const QPointF& p : sweep)
             lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+        for (const QPointF& p : optimalUpper)
+            hi = std::max(hi, p.y());
         if (!single.isEmpty())
             lo = std::min(lo, single.front().y());
         fitAxis(m_massAxis, 0.0, total, true);
@@ -121,6 +138,14 @@ ChartTable StagingChart::table() const
     for (const StagingPoint& p : m_solution.stagingCurve)
         x.push_back(p.upperStagesMass), y.push_back(p.idealVelocity);
     t.columns = {x, y};
+    if (!m_solution.optimalUpperStagingCurve.empty()) {
+        t.headers << QStringLiteral("m_upper optimal [kg]") << QStringLiteral("V_f optimal [m/s]");
+        std::vector<double> xo, yo;
+        for (const StagingPoint& p : m_solution.optimalUpperStagingCurve)
+            xo.push_back(p.upperStagesMass), yo.push_back(p.idealVelocity);
+        t.columns.push_back(xo);
+        t.columns.push_back(yo);
+    }
     return t;
 }
 
@@ -139,7 +164,9 @@ void StagingChart::retranslate()
     else
         setAxisTitle(m_massAxis, tr("mass of the second stage m_2 [kg]"), QStringLiteral("m_2 [kg]"));
     setAxisTitle(m_velocityAxis, tr("ideal velocity V_f [m/s]"), QStringLiteral("V_f [m/s]"));
-    m_sweep->setName(tr("V_f of the split (4.13)"));
+    m_sweep->setName(m_solution.stages.size() > 2 ? tr("V_f, upper stages in the given proportions (4.13)")
+                                                  : tr("V_f of the split (4.13)"));
+    m_optimalUpper->setName(tr("V_f, upper stages split optimally"));
     m_single->setName(tr("one stage of the same masses"));
     m_given->setName(tr("given split"));
     m_optimum->setName(tr("optimal split"));

@@ -104,7 +104,8 @@ struct Solution {
 
     std::optional<double> singleStageIdealVelocity; ///< the same masses as one stage (shared Isp and ε)
     std::optional<StagingOptimum> optimalStaging;   ///< two or more stages
-    std::vector<StagingPoint> stagingCurve;         ///< two or more stages
+    std::vector<StagingPoint> stagingCurve;         ///< two or more stages; upper ones in given proportions
+    std::vector<StagingPoint> optimalUpperStagingCurve; ///< three or more: upper ones split optimally (≤ 250)
 
     FlightCurves curves; ///< closed form; stages[i] burnout values are closed form too (numerical->stages)
     bool operator==(const Solution&) const = default;

@@ -40,6 +40,12 @@ struct StagingPoint {
 /// ε and Isp per stage; the upper stages keep their proportions). Two or more stages.
 std::vector<StagingPoint> stagingSweep(const Vehicle& vehicle, int samples);
 
+/// Three or more stages: the best ideal velocity for each mass of the stages above the first, that mass split
+/// optimally between them (same launch mass, ε and Isp per stage); its highest point is optimalStaging().
+/// Computed along the Lagrange multiplier p of the upper stages, uniformly spaced, so each point costs what
+/// one of stagingSweep() does; the masses are spaced unevenly (closer where the curve rises steeply).
+std::vector<StagingPoint> optimalUpperStagingSweep(const Vehicle& vehicle, int samples);
+
 /// The vehicle with the given stage masses, each stage keeping its ε, Isp and mass flow.
 Vehicle withStageMasses(const Vehicle& vehicle, const std::vector<double>& stageMasses);
 
