@@ -166,17 +166,31 @@ TextbookCheck checkTextbook(const std::string& id, const Solution& s)
             printed("propellant_fraction", "m̂_P", "4.75", "1 f", "", "0.784", one.propellantFraction));
         out.push_back(printed("existence_sum", "m̂_E + m̂_P + m̂_PL", "4.74", "1 g", "", "1",
                               one.emptyFraction + one.propellantFraction + one.payloadFraction));
+        // Part 2 up to where the extracted chapter breaks off (step 2 d): the split the book chooses.
+        out.push_back(printed("stages_mass", "m_1 + m_2", "4.73", "2 a", "kg", "9800",
+                              st[0].ratios.stageMass + st[1].ratios.stageMass));
+        out.push_back(printed("stage_mass", "m_2", "", "2 a", "kg", "3300", st[1].ratios.stageMass));
+        out.push_back(printed("stage_mass", "m_1", "", "2 a", "kg", "6500", st[0].ratios.stageMass));
+        out.push_back(
+            printed("stage_launch_mass", "m_01", "4.88", "2 b", "kg", "10000", st[0].ratios.launchMass));
+        out.push_back(
+            printed("stage_launch_mass", "m_02", "4.88", "2 b", "kg", "3500", st[1].ratios.launchMass));
+        out.push_back(
+            printed("stage_payload_mass", "m_PL1", "4.88", "2 c", "kg", "3500", st[0].budget.payloadMass));
+        out.push_back(
+            printed("stage_payload_mass", "m_PL2", "4.88", "2 c", "kg", "200", st[1].budget.payloadMass));
         auto& done = c.completed;
         done.push_back({"payload_ratio", "λ", "4.81", "", one.payloadRatio});
         for (std::size_t i = 0; i < 2; ++i) {
+            // The book numbers the lower stages' μ_i, λ_i and the top stage's μ_n, λ_n apart.
+            const bool top = i == 1;
             const std::string k = std::to_string(i + 1);
-            done.push_back({"stage_mass", "m_" + k, "4.88", "kg", st[i].ratios.stageMass});
-            done.push_back({"stage_launch_mass", "m_0" + k, "4.88", "kg", st[i].ratios.launchMass});
-            done.push_back({"stage_payload_mass", "m_PL" + k, "4.88", "kg", st[i].budget.payloadMass});
-            done.push_back({"stage_empty_mass", "m_E" + k, "4.82", "kg", st[i].budget.emptyMass});
+            done.push_back(
+                {"stage_empty_mass", "m_E" + k, top ? "4.94" : "4.93", "kg", st[i].budget.emptyMass});
             done.push_back({"stage_propellant_mass", "m_P" + k, "4.73", "kg", st[i].budget.propellantMass});
-            done.push_back({"stage_mass_ratio", "μ_" + k, "4.89", "", st[i].ratios.massRatio});
-            done.push_back({"stage_payload_ratio", "λ_" + k, "4.90", "", st[i].ratios.payloadRatio});
+            done.push_back({"stage_mass_ratio", "μ_" + k, top ? "4.90" : "4.89", "", st[i].ratios.massRatio});
+            done.push_back(
+                {"stage_payload_ratio", "λ_" + k, top ? "4.92" : "4.91", "", st[i].ratios.payloadRatio});
         }
         done.push_back({"ideal_velocity", "V_f", "4.13", "m/s", s.idealVelocity});
         done.push_back(

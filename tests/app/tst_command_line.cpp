@@ -134,7 +134,7 @@ void TestCommandLine::textbookRowsInReport()
     int disagreeing = 0;
     for (const QJsonValue& v : rows) {
         const QJsonObject row = v.toObject();
-        for (const char* k : {"quantity", "equation", "printed", "computed", "agrees"})
+        for (const char* k : {"quantity", "equation", "printed", "computed", "agrees", "erratum"})
             QVERIFY2(row.contains(k), k);
         if (!row.value("agrees").toBool()) {
             ++disagreeing;
@@ -169,6 +169,11 @@ void TestCommandLine::textReport()
     QVERIFY(text.contains("Erratum"));
     QVERIFY(text.contains("m/s"));
     QVERIFY(text.contains("130,786.848") || text.contains("130786.848"));
+    // Example 4.3's split as the book chooses it, with no empty brackets where the book cites no equation.
+    const QString split = QString::fromUtf8(runAscent({"--example", "4.3", "--report", "text"}).out);
+    QVERIFY2(split.contains("2 a) m_2 stage mass: 3,300 / 3,300.000 kg  agrees"), qPrintable(split));
+    QVERIFY(split.contains("μ_2 (4.90) mass ratio of the stage"));
+    QVERIFY(!split.contains("()"));
 }
 
 void TestCommandLine::scenarioFileEqualsExample()

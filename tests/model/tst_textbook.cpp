@@ -75,6 +75,13 @@ void TestTextbook::printedValues_data()
     row("4.3 1f) mP", "4.3", "m_P", "4.73", "7840", 7840.0);
     row("4.3 1f) m̂P", "4.3", "m̂_P", "4.75", "0.784", 0.784);
     row("4.3 1g) existence equation", "4.3", "m̂_E + m̂_P + m̂_PL", "4.74", "1", 1.0);
+    row("4.3 2a) m1 + m2", "4.3", "m_1 + m_2", "4.73", "9800", 9800.0);
+    row("4.3 2a) m2 as chosen", "4.3", "m_2", "", "3300", 3300.0);
+    row("4.3 2a) m1", "4.3", "m_1", "", "6500", 6500.0);
+    row("4.3 2b) m01", "4.3", "m_01", "4.88", "10000", 10000.0);
+    row("4.3 2b) m02", "4.3", "m_02", "4.88", "3500", 3500.0);
+    row("4.3 2c) m_PL1", "4.3", "m_PL1", "4.88", "3500", 3500.0);
+    row("4.3 2c) m_PL2", "4.3", "m_PL2", "4.88", "200", 200.0);
 }
 
 void TestTextbook::printedValues()
@@ -98,40 +105,41 @@ void TestTextbook::completedValues_data()
 {
     QTest::addColumn<QString>("example");
     QTest::addColumn<QString>("symbol");
+    QTest::addColumn<QString>("equation");
     QTest::addColumn<double>("independent");
-    auto row = [](const char* ex, const char* sym, double value) {
-        QTest::addRow("%s %s", ex, sym) << QString(ex) << QString::fromUtf8(sym) << value;
+    auto row = [](const char* ex, const char* sym, const char* eq, double value) {
+        QTest::addRow("%s %s", ex, sym) << QString(ex) << QString::fromUtf8(sym) << QString(eq) << value;
     };
-    row("4.1", "t_max", 185.2776717);
-    row("4.2", "h_max", 1602890.936);
-    row("4.2", "t_max", 605.42187);
-    row("4.3", "λ", 1.0 / 49.0);
-    row("4.3", "m_1", 6500.0);
-    row("4.3", "m_2", 3300.0);
-    row("4.3", "m_02", 3500.0);
-    row("4.3", "m_PL1", 3500.0);
-    row("4.3", "m_E1", 1300.0);
-    row("4.3", "m_P1", 5200.0);
-    row("4.3", "m_E2", 660.0);
-    row("4.3", "m_P2", 2640.0);
-    row("4.3", "μ_1", 10000.0 / 4800.0);
-    row("4.3", "μ_2", 3500.0 / 860.0);
-    row("4.3", "λ_1", 3500.0 / 6500.0);
-    row("4.3", "λ_2", 200.0 / 3300.0);
-    row("4.3", "V_f", 6412.6651);
-    row("4.3", "m_2,opt", 1214.2136);
-    row("4.3", "V_f,opt", 6966.6853);
+    row("4.1", "t_max", "4.108", 185.2776717);
+    row("4.2", "h_max", "4.110", 1602890.936);
+    row("4.2", "t_max", "4.105", 605.42187);
+    // The book's numbers: μ_i (4.89) and λ_i (4.91) for the lower stages, μ_n (4.90) and λ_n (4.92) for the
+    // top one, m_Ei from ε_i (4.93) and ε_n (4.94).
+    row("4.3", "λ", "4.81", 1.0 / 49.0);
+    row("4.3", "m_E1", "4.93", 1300.0);
+    row("4.3", "m_P1", "4.73", 5200.0);
+    row("4.3", "m_E2", "4.94", 660.0);
+    row("4.3", "m_P2", "4.73", 2640.0);
+    row("4.3", "μ_1", "4.89", 10000.0 / 4800.0);
+    row("4.3", "μ_2", "4.90", 3500.0 / 860.0);
+    row("4.3", "λ_1", "4.91", 3500.0 / 6500.0);
+    row("4.3", "λ_2", "4.92", 200.0 / 3300.0);
+    row("4.3", "V_f", "4.13", 6412.6651);
+    row("4.3", "m_2,opt", "", 1214.2136);
+    row("4.3", "V_f,opt", "4.13", 6966.6853);
 }
 
 void TestTextbook::completedValues()
 {
     QFETCH(QString, example);
     QFETCH(QString, symbol);
+    QFETCH(QString, equation);
     QFETCH(double, independent);
     const auto e = textbookExample(example.toStdString());
     const TextbookCheck check = checkTextbook(e->id, solve(e->scenario));
     for (const CompletedValue& c : check.completed)
         if (QString::fromStdString(c.symbol) == symbol) {
+            QCOMPARE(QString::fromStdString(c.equation), equation);
             ASCENT_COMPARE_NEAR(c.computed, independent, 1e-7);
             return;
         }
@@ -140,8 +148,8 @@ void TestTextbook::completedValues()
 
 void TestTextbook::everyPrintedValueIsChecked()
 {
-    // 8 values in 4.1, 13 in 4.2, 7 in 4.3: the rows above cover every one of them.
-    const int expected[] = {8, 13, 7};
+    // 8 values in 4.1, 13 in 4.2, 14 in 4.3: the rows above cover every one of them.
+    const int expected[] = {8, 13, 14};
     int k = 0;
     for (const TextbookExample& e : textbookExamples()) {
         const Solution s = solve(e.scenario);

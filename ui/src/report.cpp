@@ -19,6 +19,18 @@ void put(QJsonObject& o, const char* key, const std::optional<double>& x)
         o.insert(QLatin1String(key), *x);
 }
 
+/// " (4.88)", or nothing for a value the book gives without an equation.
+QString equationInBrackets(const std::string& equation)
+{
+    return equation.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(equation));
+}
+
+/// " kg", or nothing for a pure number.
+QString withUnit(const std::string& unit)
+{
+    return unit.empty() ? QString() : u' ' + QString::fromStdString(unit);
+}
+
 QJsonArray array(const std::vector<double>& xs)
 {
     QJsonArray a;
@@ -270,6 +282,7 @@ QString Report::quantityName(const std::string& key)
         {"existence_sum", QT_TR_NOOP("existence equation")},
         {"payload_ratio", QT_TR_NOOP("payload ratio")},
         {"stage_mass", QT_TR_NOOP("stage mass")},
+        {"stages_mass", QT_TR_NOOP("mass of the stages without the payload")},
         {"stage_empty_mass", QT_TR_NOOP("empty mass of the stage")},
         {"stage_propellant_mass", QT_TR_NOOP("propellant mass of the stage")},
         {"stage_mass_ratio", QT_TR_NOOP("mass ratio of the stage")},
@@ -380,8 +393,9 @@ QJsonObject Report::json(const ReportInput& in)
                             {QStringLiteral("printed_text"), QString::fromStdString(p.printed)},
                             {QStringLiteral("computed"), p.computed},
                             {QStringLiteral("agrees"), p.agrees}};
-            if (p.erratum != Erratum::None)
-                row.insert(QLatin1String("erratum"), erratumKey(p.erratum));
+            // Every row has every key: null where the book is right.
+            row.insert(QLatin1String("erratum"),
+                       p.erratum != Erratum::None ? QJsonValue(erratumKey(p.erratum)) : QJsonValue());
             printed.append(row);
         }
         o.insert(QLatin1String("textbook"), printed);
@@ -596,19 +610,19 @@ QString Report::text(const ReportInput& in)
             double printedValue = 0.0;
             parseNumber(QString::fromStdString(p.printed), printedValue, QLocale::c());
             const int decimals = decimalsOf(p.printed);
-            t << "  " << QString::fromStdString(p.step) << ") " << QString::fromStdString(p.symbol) << " ("
-              << QString::fromStdString(p.equation) << ") " << quantityName(p.quantity) << ": "
+            t << "  " << QString::fromStdString(p.step) << ") " << QString::fromStdString(p.symbol)
+              << equationInBrackets(p.equation) << ' ' << quantityName(p.quantity) << ": "
               << formatNumber(printedValue, decimals) << " / " << formatNumber(p.computed, decimals + 3)
-              << ' ' << QString::fromStdString(p.unit) << "  " << (p.agrees ? tr("agrees") : tr("DISAGREES"))
-              << '\n';
+              << withUnit(p.unit) << "  " << (p.agrees ? tr("agrees") : tr("DISAGREES")) << '\n';
             if (p.erratum != Erratum::None)
                 t << "    " << erratumText(p.erratum) << '\n';
         }
         if (!check.completed.empty()) {
             t << '\n' << tr("Not printed in the book, computed here") << '\n';
             for (const CompletedValue& c : check.completed)
-                t << "  " << QString::fromStdString(c.symbol) << ' ' << quantityName(c.quantity) << ": "
-                  << formatSignificant(c.computed, 8) << ' ' << QString::fromStdString(c.unit) << '\n';
+                t << "  " << QString::fromStdString(c.symbol) << equationInBrackets(c.equation) << ' '
+                  << quantityName(c.quantity) << ": " << formatSignificant(c.computed, 8) << withUnit(c.unit)
+                  << '\n';
         }
     }
     for (const QString& w : in.warnings)

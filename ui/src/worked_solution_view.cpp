@@ -667,11 +667,14 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
         const QString unit =
             p.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(p.unit);
         page.raw(
-            QStringLiteral("<tr%1><td>%2)</td><td>%3</td><td>%4</td><td>(%5)</td><td align=\"right\">%6</td>"
+            QStringLiteral("<tr%1><td>%2)</td><td>%3</td><td>%4</td><td>%5</td><td align=\"right\">%6</td>"
                            "<td align=\"right\">%7</td><td>%8</td></tr>\n")
                 .arg(bg, QString::fromStdString(p.step).toHtmlEscaped(),
                      Report::quantityName(p.quantity).toHtmlEscaped(), symbolHtml(p.symbol),
-                     QString::fromStdString(p.equation).toHtmlEscaped(), printedInLocale(p.printed) + unit,
+                     p.equation.empty()
+                         ? QString()
+                         : QStringLiteral("(%1)").arg(QString::fromStdString(p.equation)).toHtmlEscaped(),
+                     printedInLocale(p.printed) + unit,
                      formatNumber(p.computed, decimalsOf(p.printed) + 3) + unit,
                      p.agrees ? WorkedSolutionView::tr("✓ yes") : WorkedSolutionView::tr("✗ no")));
         if (erratum)
