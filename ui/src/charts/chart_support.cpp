@@ -413,9 +413,11 @@ void Annotations::reposition()
         }
         return std::pair{total, placed};
     };
-    auto [total, placed] = placeAll(false);
+    // Not a structured binding: clang 14 does not let the lambdas below capture one.
+    auto forward = placeAll(false);
+    std::vector<QRectF> placed = std::move(forward.second);
     if (spots.size() > 1)
-        if (auto [reversedTotal, reversedPlaced] = placeAll(true); reversedTotal < total)
+        if (auto [reversedTotal, reversedPlaced] = placeAll(true); reversedTotal < forward.first)
             placed = std::move(reversedPlaced);
     // Then each label placed again among all the others, a few rounds while one moves: one placed early
     // took its place before the later ones were there (a line from it to its point could run through a
