@@ -140,6 +140,9 @@ int runHeadless(const Job& job)
             return Headless::fail(ui::Messages::describe(solution.errors.front()));
         for (const QString& w : loaded->warnings)
             QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
+        for (const model::Issue& w : solution.warnings)
+            QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(ui::Messages::describe(w))
+                                << '\n';
         solved.push_back({std::move(*loaded), std::move(solution)});
     }
 

@@ -427,6 +427,18 @@
         <source>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</source>
         <translation>vyžaduje gravitační obrat (pitch_over): vertikální let drží α = 0</translation>
     </message>
+    <message>
+        <source>gives I_sp = F / ṁ_P = %1 m/s, more than the largest %2 m/s: the thrust is too large for the mass flow, or the mass flow too small</source>
+        <translation>dává I_sp = F / ṁ_P = %1 m/s, víc než největší přípustných %2 m/s: tah je na tuto spotřebu příliš velký, nebo spotřeba příliš malá</translation>
+    </message>
+    <message>
+        <source>gives the thrust F = I_sp · ṁ_P = %1 N, more than the largest %2 N: the mass flow is too large</source>
+        <translation>dává tah F = I_sp · ṁ_P = %1 N, víc než největší přípustných %2 N: spotřeba je příliš velká</translation>
+    </message>
+    <message>
+        <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
+        <translation>nemá účinek: v čase t = %1 s raketa nestoupá (padá zpět nebo už dopadla), let proto zůstává svislý</translation>
+    </message>
 </context>
 <context>
     <name>QuickReference</name>

@@ -426,6 +426,18 @@
         <source>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</source>
         <translation>needs a gravity turn (pitch_over): the vertical flight keeps α = 0</translation>
     </message>
+    <message>
+        <source>gives I_sp = F / ṁ_P = %1 m/s, more than the largest %2 m/s: the thrust is too large for the mass flow, or the mass flow too small</source>
+        <translation>gives I_sp = F / ṁ_P = %1 m/s, more than the largest %2 m/s: the thrust is too large for the mass flow, or the mass flow too small</translation>
+    </message>
+    <message>
+        <source>gives the thrust F = I_sp · ṁ_P = %1 N, more than the largest %2 N: the mass flow is too large</source>
+        <translation>gives the thrust F = I_sp · ṁ_P = %1 N, more than the largest %2 N: the mass flow is too large</translation>
+    </message>
+    <message>
+        <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
+        <translation>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</translation>
+    </message>
 </context>
 <context>
     <name>QuickReference</name>

@@ -135,18 +135,23 @@ bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& is
         return false;
     }
     out.massFlow = in.massFlow;
-    if (in.isp) {
-        out.isp = *in.isp;
-    } else if (in.ispSeconds) {
-        out.isp = *in.ispSeconds * standardGravity; // Isp[m/s] = Isp[s] · g0
+    if (in.isp || in.ispSeconds) {
+        out.isp = in.isp ? *in.isp : *in.ispSeconds * standardGravity; // Isp[m/s] = Isp[s] · g0
+        if (in.massFlow && out.isp * *in.massFlow > maxThrust) {       // F = Isp · ṁ (4.65)
+            issues.push_back(
+                {stageField(i, "mass_flow"), Rule::DerivedThrustAtMost, out.isp * *in.massFlow, maxThrust});
+            return false;
+        }
     } else {
         if (!in.massFlow) {
             issues.push_back({stageField(i, "mass_flow"), Rule::MassFlowRequired, 0.0, 0.0});
             return false;
         }
         out.isp = *in.thrust / *in.massFlow; // (4.65)
-        if (!checkNumber(issues, stageField(i, "thrust"), out.isp, Rule::Positive, maxExhaustVelocity))
+        if (out.isp > maxExhaustVelocity) {
+            issues.push_back({stageField(i, "thrust"), Rule::DerivedIspAtMost, out.isp, maxExhaustVelocity});
             return false;
+        }
     }
     return true;
 }
@@ -381,7 +386,8 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
     if (sc.gravity == GravityModel::InverseSquare)
         checkNumber(issues, "earth_radius", sc.earthRadius, Rule::Positive, 1e9);
     if (sc.pitchOver) {
-        checkNumber(issues, "pitch_over.time", sc.pitchOver->time, Rule::NonNegative, 1e7);
+        // At rest on the pad there is no velocity to turn (and dγ/dt = −g cos γ / V has no value there).
+        checkNumber(issues, "pitch_over.time", sc.pitchOver->time, Rule::Positive, 1e7);
         checkNumber(issues, "pitch_over.flight_path_angle_deg", sc.pitchOver->flightPathAngleDeg,
                     Rule::Positive, 90.0);
     }
@@ -492,6 +498,8 @@ Solution solve(const Scenario& sc, const SolveOptions& options)
         s.apogeeTime = numerical.apogeeTime;
         s.losses = numerical.losses;
     }
+    if (sc.pitchOver && s.numerical && !s.numerical->pitchOverTime)
+        s.warnings.push_back({"pitch_over.time", Rule::PitchOverNotFlown, sc.pitchOver->time, 0.0});
     if (!allFinite(s)) // a safety net: extreme but valid inputs must still never show NaN or inf
         s.errors.push_back({"stages", Rule::Finite, 0.0, 0.0});
     return s;

@@ -287,17 +287,20 @@ void TestTrajectory::gravityTurnBendsDownrange()
 
 void TestTrajectory::pitchOverNeedsMotion()
 {
-    // On the pad (t = 0, V = 0) there is no velocity to turn; after the apogee of a vertical flight the
-    // rocket falls back and the kick does not happen either. A kick to 90° keeps the flight vertical.
-    for (double time : {0.0, 1000.0}) {
+    // On the pad (t = 0, V = 0) there is no velocity to turn: refused (see pitchOverValidation). After the
+    // apogee of a vertical flight the rocket falls back and the kick does not happen either: the flight
+    // stays vertical and a warning says so. A kick to 90° keeps the flight vertical.
+    {
         Scenario sc = example("4.2");
-        sc.pitchOver = PitchOver{time, 45.0};
+        sc.pitchOver = PitchOver{1000.0, 45.0};
         const Solution s = solve(sc);
         QVERIFY(s.ok());
         QCOMPARE(s.primaryModel, FlightModel::Numerical);
         QVERIFY(!s.numerical->pitchOverTime);
         QVERIFY(!eventOf(*s.numerical, TrajectoryEventKind::PitchOver));
         ASCENT_COMPARE_NEAR(*s.apogeeAltitude, *s.closedForm->apogeeAltitude, 1e-10);
+        QCOMPARE(s.warnings.size(), std::size_t(1));
+        QCOMPARE(s.warnings.front().rule, Rule::PitchOverNotFlown);
     }
     Scenario sc = example("4.1");
     sc.pitchOver = PitchOver{5.0, 90.0};
@@ -553,10 +556,10 @@ void TestTrajectory::pitchOverValidation_data()
     QTest::addColumn<Rule>("rule");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     QTest::addRow("valid") << 10.0 << 80.0 << QString() << Rule::Finite;
-    QTest::addRow("at lift-off") << 0.0 << 80.0 << QString() << Rule::Finite;
+    QTest::addRow("at lift-off") << 0.0 << 80.0 << "pitch_over.time" << Rule::Positive;
     QTest::addRow("after the last burnout") << 500.0 << 45.0 << QString() << Rule::Finite;
     QTest::addRow("straight up") << 10.0 << 90.0 << QString() << Rule::Finite;
-    QTest::addRow("negative time") << -1.0 << 80.0 << "pitch_over.time" << Rule::NonNegative;
+    QTest::addRow("negative time") << -1.0 << 80.0 << "pitch_over.time" << Rule::Positive;
     QTest::addRow("time NaN") << nan << 80.0 << "pitch_over.time" << Rule::Finite;
     QTest::addRow("time infinite") << std::numeric_limits<double>::infinity() << 80.0 << "pitch_over.time"
                                    << Rule::Finite;

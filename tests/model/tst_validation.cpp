@@ -20,6 +20,7 @@ private Q_SLOTS:
     void rules();
     void liftScenariosThatAreValid();
     void examplesAreValid();
+    void pitchOverThatCannotTurnWarns();
     void randomScenariosStayFinite();
 };
 
@@ -91,6 +92,16 @@ void TestValidation::rules_data()
     QTest::addRow("drag table not increasing") << s << "stages[0].drag_coefficient[1][0]" << Rule::Increasing;
     s = ex("4.1"), s.pitchOver = PitchOver{10, 120};
     QTest::addRow("pitch-over angle above 90°") << s << "pitch_over.flight_path_angle_deg" << Rule::AtMost;
+    s = ex("4.1"), s.pitchOver = PitchOver{0, 80}; // at rest there is nothing to turn: it was ignored
+    QTest::addRow("pitch-over at lift-off") << s << "pitch_over.time" << Rule::Positive;
+    // Thrust and Isp that each pass their bounds but give the other out of bounds (4.65): named for what
+    // they give, not as the bound of the key typed (a thrust "at most 100000" was Isp's bound).
+    s = ex("4.2"), s.stages[0].massFlow = 1e-3;
+    QTest::addRow("thrust for the mass flow gives Isp too large")
+        << s << "stages[0].thrust" << Rule::DerivedIspAtMost;
+    s = ex("4.1"), s.stages[0].massFlow = 1e8;
+    QTest::addRow("Isp by a huge mass flow gives thrust too large")
+        << s << "stages[0].mass_flow" << Rule::DerivedThrustAtMost;
 
     // Lift: a stage of Example 4.1 with the polar's C_D0 and S, flown through a gravity turn.
     Scenario lift = ex("4.1");
@@ -165,6 +176,25 @@ void TestValidation::liftScenariosThatAreValid()
         const Solution solution = solve(s);
         QVERIFY2(solution.ok(), solution.errors.empty() ? "" : solution.errors.front().field.c_str());
     }
+}
+
+// A pitch-over after the rocket has fallen back (a vertical flight's apogee of Example 4.1 is at 185 s) turns
+// nothing: the solve goes on, vertical, and says so in a warning naming the field; before the apogee no
+// warning.
+void TestValidation::pitchOverThatCannotTurnWarns()
+{
+    Scenario s = textbookExample("4.1")->scenario;
+    s.pitchOver = PitchOver{250, 80};
+    const Solution late = solve(s);
+    QVERIFY(late.ok());
+    QCOMPARE(late.warnings.size(), std::size_t(1));
+    QCOMPARE(late.warnings.front().field, std::string("pitch_over.time"));
+    QCOMPARE(late.warnings.front().rule, Rule::PitchOverNotFlown);
+    QVERIFY(late.numerical && !late.numerical->pitchOverTime);
+    s.pitchOver = PitchOver{100, 80};
+    const Solution early = solve(s);
+    QVERIFY(early.ok() && early.warnings.empty());
+    QVERIFY(early.numerical && early.numerical->pitchOverTime);
 }
 
 void TestValidation::examplesAreValid()

@@ -50,6 +50,12 @@ void TestMessages::english_data()
     row("lift without C_D0", {"stages[0].drag_coefficient", Rule::LiftKeyMissing, 0, 0},
         {"drag coefficient C_D of stage 1", "lift and polar keys"});
     row("α without a turn", {"angle_of_attack_deg", Rule::NeedsPitchOver, 5, 0}, {"pitch_over"});
+    row("pitch-over falling", {"pitch_over.time", Rule::PitchOverNotFlown, 250, 0},
+        {"pitch_over.time", "250", "not climbing"});
+    row("Isp from thrust", {"stages[0].thrust", Rule::DerivedIspAtMost, 6e8, 1e5},
+        {"thrust F of stage 1", "I_sp = F / ṁ_P", "600,000,000", "100,000"});
+    row("thrust from Isp", {"stages[0].mass_flow", Rule::DerivedThrustAtMost, 1.2e11, 1e10},
+        {"mass flow", "F = I_sp · ṁ_P", "10,000,000,000"});
     row("k named", {"stages[0].induced_drag_factor", Rule::NonNegative, -1, 0}, {"induced-drag factor k"});
     row("slope named", {"stages[0].lift_curve_slope", Rule::Finite, 0, 0}, {"lift-curve slope C_L^α"});
     row("A named", {"stages[0].hypersonic_lift_constant", Rule::Finite, 0, 0},
@@ -69,7 +75,7 @@ void TestMessages::english()
 
 void TestMessages::everyRuleHasWords()
 {
-    for (int r = int(Rule::Finite); r <= int(Rule::NeedsPitchOver); ++r)
+    for (int r = int(Rule::Finite); r <= int(Rule::DerivedThrustAtMost); ++r)
         QVERIFY2(!ui::Messages::rule({"x", Rule(r), 1, 2}).isEmpty(), qPrintable(QString::number(r)));
 }
 

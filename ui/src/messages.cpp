@@ -152,6 +152,18 @@ QString Messages::rule(const model::Issue& i)
         return tr("is needed with the stage's lift and polar keys");
     case Rule::NeedsPitchOver:
         return tr("needs a gravity turn (pitch_over): the vertical flight keeps α = 0");
+    case Rule::DerivedIspAtMost:
+        return tr("gives I_sp = F / ṁ_P = %1 m/s, more than the largest %2 m/s: the thrust is too large for "
+                  "the mass flow, or the mass flow too small")
+            .arg(number(i.value), number(i.limit));
+    case Rule::DerivedThrustAtMost:
+        return tr("gives the thrust F = I_sp · ṁ_P = %1 N, more than the largest %2 N: the mass flow is too "
+                  "large")
+            .arg(number(i.value), number(i.limit));
+    case Rule::PitchOverNotFlown:
+        return tr("has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so "
+                  "the flight stays vertical")
+            .arg(number(i.value));
     }
     return {};
 }

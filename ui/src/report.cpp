@@ -19,6 +19,16 @@ void put(QJsonObject& o, const char* key, const std::optional<double>& x)
         o.insert(QLatin1String(key), *x);
 }
 
+/// What reading the file and solving the scenario found worth saying: a key ignored, a pitch-over that
+/// could not turn the flight.
+QStringList allWarnings(const ReportInput& in)
+{
+    QStringList out = in.warnings;
+    for (const model::Issue& issue : in.solution.warnings)
+        out << Messages::describe(issue);
+    return out;
+}
+
 /// " (4.88)", or nothing for a value the book gives without an equation.
 QString equationInBrackets(const std::string& equation)
 {
@@ -409,8 +419,8 @@ QJsonObject Report::json(const ReportInput& in)
         if (!completed.isEmpty())
             o.insert(QLatin1String("textbook_completion"), completed);
     }
-    if (!in.warnings.isEmpty())
-        o.insert(QLatin1String("warnings"), QJsonArray::fromStringList(in.warnings));
+    if (const QStringList warnings = allWarnings(in); !warnings.isEmpty())
+        o.insert(QLatin1String("warnings"), QJsonArray::fromStringList(warnings));
     return o;
 }
 
@@ -625,7 +635,7 @@ QString Report::text(const ReportInput& in)
                   << '\n';
         }
     }
-    for (const QString& w : in.warnings)
+    for (const QString& w : allWarnings(in))
         t << '\n' << tr("Warning: %1").arg(w);
     return out;
 }

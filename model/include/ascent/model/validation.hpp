@@ -28,6 +28,9 @@ enum class Rule {
     PolarConflict,              ///< both induced_drag_factor and optimal_lift_coefficient were given
     LiftKeyMissing,             ///< a key the stage's other lift or polar keys need (the field names it)
     NeedsPitchOver,             ///< an angle of attack needs a gravity turn: the vertical flight has none
+    PitchOverNotFlown,   ///< a warning: at the pitch-over time the rocket does not climb (value = time)
+    DerivedIspAtMost,    ///< thrust / mass flow = Isp (value) above maxExhaustVelocity (limit)
+    DerivedThrustAtMost, ///< Isp · mass flow = thrust (value) above maxThrust (limit)
 };
 
 /// One broken rule: the field path (JSON-style, e.g. "stages[1].structural_ratio"), the rule, the offending
