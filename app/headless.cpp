@@ -59,6 +59,16 @@ std::optional<Loaded> load(const Job& job, const QString& exampleId, QString& er
     return l;
 }
 
+/// A message about a value, after the name of the file it is in (as the file's syntax errors are); an
+/// example's as it is.
+QString inFile(const Job& job, const QString& exampleId, const QString& message)
+{
+    if (!exampleId.isEmpty() || job.scenarioPath.isEmpty())
+        return message;
+    return QStringLiteral("%1: %2").arg(
+        job.scenarioPath == u"-" ? ui::ScenarioFile::tr("standard input") : job.scenarioPath, message);
+}
+
 int listExamples()
 {
     QTextStream out(stdout);
@@ -79,7 +89,7 @@ int checkScreenshotInput(const Job& job)
         return Headless::fail(error);
     const model::Solution solution = model::solve(loaded->scenario);
     if (!solution.ok())
-        return Headless::fail(ui::Messages::describe(solution.errors.front()));
+        return Headless::fail(inFile(job, {}, ui::Messages::describe(solution.errors.front())));
     for (const QString& w : loaded->warnings)
         QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
     return 0;
@@ -137,11 +147,12 @@ int runHeadless(const Job& job)
             return Headless::fail(error);
         model::Solution solution = model::solve(loaded->scenario);
         if (!solution.ok())
-            return Headless::fail(ui::Messages::describe(solution.errors.front()));
+            return Headless::fail(inFile(job, id, ui::Messages::describe(solution.errors.front())));
         for (const QString& w : loaded->warnings)
             QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
         for (const model::Issue& w : solution.warnings)
-            QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(ui::Messages::describe(w))
+            QTextStream(stderr) << "ascent: "
+                                << Headless::tr("warning: %1").arg(inFile(job, id, ui::Messages::describe(w)))
                                 << '\n';
         solved.push_back({std::move(*loaded), std::move(solution)});
     }

@@ -2648,7 +2648,7 @@
     </message>
     <message>
         <source>none (vacuum)</source>
-        <translation>žádný (vakuum)</translation>
+        <translation>žádná (vakuum)</translation>
     </message>
     <message>
         <source>US Standard Atmosphere 1976</source>

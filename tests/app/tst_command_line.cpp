@@ -231,6 +231,7 @@ void TestCommandLine::invalidInput()
     QFETCH(QStringList, arguments);
     QFETCH(QByteArray, file);
     QFETCH(QString, mustSay);
+    const QString path = m_dir.filePath("bad.json");
     if (!file.isEmpty())
         arguments = {"--scenario", writeFile(m_dir, "bad.json", file), "--report", "json"};
     const Run r = runAscent(arguments);
@@ -239,6 +240,9 @@ void TestCommandLine::invalidInput()
     const QString err = QString::fromUtf8(r.err);
     QCOMPARE(err.count(u'\n'), 1);
     QVERIFY2(err.contains(mustSay), qPrintable(err));
+    // An error in a file names the file first, a syntax error as a value out of range.
+    if (!file.isEmpty())
+        QVERIFY2(err.startsWith(QStringLiteral("ascent: ") + path + QStringLiteral(": ")), qPrintable(err));
 }
 
 void TestCommandLine::helpAndVersion()

@@ -180,6 +180,12 @@ void TestLanguage::czechRoundTripOfNumbers()
     QCOMPARE(typed, 0.25);
     QVERIFY(ui::parseNumber(QStringLiteral("0.25"), typed)); // a dot typed in Czech is accepted too
     QCOMPARE(typed, 0.25);
+    // A value that rounds to zero is zero, without a sign (a loss of -1e-12 m/s read "-0,000").
+    QCOMPARE(ui::formatNumber(-1e-12, 3), QStringLiteral("0,000"));
+    QCOMPARE(ui::formatNumber(-0.0, 1), QStringLiteral("0,0"));
+    QCOMPARE(ui::formatNumber(-0.0004, 3), QStringLiteral("0,000"));
+    QCOMPARE(ui::formatNumber(-0.0006, 3), QStringLiteral("-0,001"));
+    QCOMPARE(ui::formatNumber(-0.4, 0), QStringLiteral("0"));
     ui::Language::apply(QStringLiteral("en"));
 }
 

@@ -1,5 +1,6 @@
 #include "ascent/ui/number_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ascent::ui {
@@ -8,8 +9,9 @@ QString formatNumber(double value, int decimals, const QLocale& locale)
 {
     if (!std::isfinite(value))
         return QStringLiteral("—");
-    if (value == 0.0)
-        value = 0.0; // no "-0"
+    // No "-0" nor "-0.000": a value that rounds to zero is written as zero.
+    if (std::abs(value) < 0.5 * std::pow(10.0, -std::clamp(decimals, 0, 300)))
+        value = 0.0;
     return locale.toString(value, 'f', decimals);
 }
 
