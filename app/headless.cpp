@@ -128,12 +128,6 @@ int runHeadless(const Job& job)
     else
         ids << job.exampleId; // empty for a scenario file
 
-    if (job.kind == Job::Kind::ExportCharts) {
-        QString error;
-        if (!ui::prepareOutputFolder(job.exportDir, &error))
-            return Headless::fail(error);
-    }
-
     // Solve everything first: an invalid input prints nothing on stdout and writes no file.
     struct Solved {
         Loaded loaded;
@@ -162,6 +156,10 @@ int runHeadless(const Job& job)
         inputs.push_back({s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings});
 
     if (job.kind == Job::Kind::ExportCharts) {
+        // Only now: an invalid input leaves no folder behind.
+        QString error;
+        if (!ui::prepareOutputFolder(job.exportDir, &error))
+            return Headless::fail(error);
         const ui::ExportOptions options{job.size, job.format, job.charts};
         const auto folder = [&job](const ui::ReportInput& input) {
             return job.exampleId == u"all"
@@ -173,7 +171,6 @@ int runHeadless(const Job& job)
         for (const ui::ReportInput& input : inputs)
             if (!batch.add(input, folder(input), options))
                 break;
-        QString error;
         if (!batch.finish(&error))
             return Headless::fail(error);
     }

@@ -243,6 +243,12 @@ void TestCommandLine::invalidInput()
     // An error in a file names the file first, a syntax error as a value out of range.
     if (!file.isEmpty())
         QVERIFY2(err.startsWith(QStringLiteral("ascent: ") + path + QStringLiteral(": ")), qPrintable(err));
+    // Nor does an export of it leave a folder behind.
+    if (!file.isEmpty()) {
+        const QString out = m_dir.filePath(QStringLiteral("not-made"));
+        QCOMPARE(runAscent({"--scenario", path, "--export-charts", out}).exitCode, 2);
+        QVERIFY(!QFileInfo::exists(out));
+    }
 }
 
 void TestCommandLine::helpAndVersion()
