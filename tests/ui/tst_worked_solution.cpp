@@ -12,10 +12,15 @@
 #include <ascent/ui/scenario_document.hpp>
 #include <ascent/ui/worked_solution_view.hpp>
 
+#include <QAbstractTextDocumentLayout>
 #include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QTextBlock>
+#include <QTextCursor>
+#include <QTextLayout>
+#include <QTextTable>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -129,6 +134,32 @@ private Q_SLOTS:
     // the solution's headline numbers; the steps are the closed form's and put its numbers into its formulas
     // (they showed the numbers with drag as results of the formulas for a flight without air, and the energy
     // method's check 10 km off the apogee above it). The numerical flight's numbers are named beside them.
+    // In a page as narrow as the tab of an 800 x 600 window the tables' headers and numbers keep to one
+    // line each (they broke as "stupe|ň" and "1 5|68"); the table scrolls sideways instead.
+    void tableNumbersNeverBroken()
+    {
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.2"));
+        WorkedSolutionView view(&doc);
+        QTextDocument* page = view.document();
+        page->setTextWidth(300);
+        (void)page->documentLayout()->documentSize(); // lay it out
+        int cells = 0;
+        for (QTextBlock b = page->begin(); b.isValid(); b = b.next()) {
+            QTextCursor at(b);
+            QTextTable* table = at.currentTable();
+            if (!table || b.text().trimmed().isEmpty())
+                continue;
+            const QTextTableCell cell = table->cellAt(at);
+            // Headers (the first row) and numbers (right-aligned) only: the names of quantities may wrap.
+            if (cell.row() != 0 && !(b.blockFormat().alignment() & Qt::AlignRight))
+                continue;
+            ++cells;
+            QVERIFY2(b.layout()->lineCount() == 1, qPrintable(b.text()));
+        }
+        QVERIFY2(cells > 40, qPrintable(QString::number(cells)));
+    }
+
     void numericalScenarioWorksTheClosedForm()
     {
         ScenarioDocument doc;

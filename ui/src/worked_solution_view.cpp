@@ -121,20 +121,23 @@ public:
         m_html += QStringLiteral("</p>\n");
     }
 
-    /// A table with a header row.
     /// A table with a header row; the first `textColumns` columns are words (left), the others numbers.
+    /// Headers and numbers are never broken across lines ("stupe|ň", "1 5|68" in a narrow window): a table
+    /// wider than the page scrolls instead.
     void table(const QStringList& headers, const std::vector<QStringList>& rows, int textColumns = 0)
     {
         m_html += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" "
                                  "style=\"margin-left:28px; border-color:#999999;\">\n<tr>");
         for (const QString& h : headers)
-            m_html += QStringLiteral("<th bgcolor=\"#eeeeee\">") + h + QStringLiteral("</th>");
+            m_html += QStringLiteral("<th bgcolor=\"#eeeeee\" style=\"white-space:nowrap;\">") + h +
+                      QStringLiteral("</th>");
         m_html += QStringLiteral("</tr>\n");
         for (const QStringList& row : rows) {
             m_html += QStringLiteral("<tr>");
             for (int c = 0; c < int(row.size()); ++c)
                 m_html +=
-                    (c < textColumns ? QStringLiteral("<td>") : QStringLiteral("<td align=\"right\">")) +
+                    (c < textColumns ? QStringLiteral("<td>")
+                                     : QStringLiteral("<td align=\"right\" style=\"white-space:nowrap;\">")) +
                     row[c] + QStringLiteral("</td>");
             m_html += QStringLiteral("</tr>\n");
         }
@@ -657,7 +660,7 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
                                WorkedSolutionView::tr("printed"), WorkedSolutionView::tr("computed"),
                                WorkedSolutionView::tr("agrees")};
     for (const QString& h : headers)
-        page.raw(QStringLiteral("<th bgcolor=\"#eeeeee\">%1</th>").arg(h));
+        page.raw(QStringLiteral("<th bgcolor=\"#eeeeee\" style=\"white-space:nowrap;\">%1</th>").arg(h));
     page.raw(QStringLiteral("</tr>\n"));
     for (const model::PrintedValue& p : check.printed) {
         const bool erratum = p.erratum != model::Erratum::None;
@@ -667,8 +670,11 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
         const QString unit =
             p.unit.empty() ? QString() : QStringLiteral("&nbsp;") + QString::fromStdString(p.unit);
         page.raw(
-            QStringLiteral("<tr%1><td>%2)</td><td>%3</td><td>%4</td><td>%5</td><td align=\"right\">%6</td>"
-                           "<td align=\"right\">%7</td><td>%8</td></tr>\n")
+            QStringLiteral("<tr%1><td style=\"white-space:nowrap;\">%2)</td><td>%3</td><td>%4</td>"
+                           "<td style=\"white-space:nowrap;\">%5</td>"
+                           "<td align=\"right\" style=\"white-space:nowrap;\">%6</td>"
+                           "<td align=\"right\" style=\"white-space:nowrap;\">%7</td>"
+                           "<td style=\"white-space:nowrap;\">%8</td></tr>\n")
                 .arg(bg, QString::fromStdString(p.step).toHtmlEscaped(),
                      Report::quantityName(p.quantity).toHtmlEscaped(), symbolHtml(p.symbol),
                      p.equation.empty()
