@@ -2080,6 +2080,14 @@
         <source>design point</source>
         <translation>návrhový bod</translation>
     </message>
+    <message>
+        <source>the book&apos;s point: V_f = %1 m/s at I_sp = %2 m/s</source>
+        <translation>bod z učebnice: V_f = %1 m/s při I_sp = %2 m/s</translation>
+    </message>
+    <message>
+        <source>Fig. 4-11 of the book</source>
+        <translation>obr. 4-11 učebnice</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::ScenarioDocument</name>

@@ -2079,6 +2079,14 @@
         <source>design point</source>
         <translation>design point</translation>
     </message>
+    <message>
+        <source>the book's point: V_f = %1 m/s at I_sp = %2 m/s</source>
+        <translation>the book's point: V_f = %1 m/s at I_sp = %2 m/s</translation>
+    </message>
+    <message>
+        <source>Fig. 4-11 of the book</source>
+        <translation>Fig. 4-11 of the book</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::ScenarioDocument</name>

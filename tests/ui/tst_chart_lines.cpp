@@ -8,6 +8,7 @@
 #include <ascent/ui/chart_export.hpp>
 #include <ascent/ui/charts/losses_chart.hpp>
 #include <ascent/ui/charts/mass_budget_chart.hpp>
+#include <ascent/ui/charts/payload_ratio_map_chart.hpp>
 #include <ascent/ui/charts/staging_chart.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/scenario_file.hpp>
@@ -822,6 +823,41 @@ private Q_SLOTS:
         for (QLineSeries* curve : {chart->sweep(), chart->optimalUpperSweep()})
             for (const QPointF& p : curve->points())
                 QVERIFY(c->mapToPosition(p, curve).y() > top - 0.5);
+    }
+
+    // The point the book marks in Fig. 4-11, ε = 0.1 and λ = 0.05: on the ε = 0.1 curve in the chart's
+    // pixels, labelled with the book's 5 837.73 m/s (3 000 ln 7, worked out here by hand: μ = 1.05 / 0.15);
+    // gone with a family without ε = 0.1.
+    void bookPointOfFigure411()
+    {
+        const auto made = solvedChart(QStringLiteral("4.1"), int(ui::ChartKind::PayloadRatioMap));
+        auto* map = qobject_cast<ui::PayloadRatioMapChart*>(made.get());
+        QVERIFY(map);
+        (void)ui::renderChart(*map, QSize(1200, 800));
+        QCOMPARE(map->bookPoint()->count(), 1);
+        QVERIFY(map->bookPoint()->isVisible());
+        const QPointF book = map->bookPoint()->at(0);
+        QCOMPARE(book.x(), 0.05);
+        QVERIFY(std::abs(3000.0 * book.y() - 3000.0 * std::log(1.05 / 0.15)) < 1e-9);
+        QLineSeries* tenth = map->familySeries()[1];
+        QCOMPARE(map->family()[1], 0.1);
+        QChart* c = map->chart();
+        const QPointF at = c->mapToPosition(book, map->bookPoint());
+        const QList<QPointF> drawn = tenth->points();
+        double nearest = 1e9;
+        for (qsizetype k = 1; k < drawn.size(); ++k)
+            nearest = std::min(nearest, distanceToSegment(at, c->mapToPosition(drawn[k - 1], tenth),
+                                                          c->mapToPosition(drawn[k], tenth)));
+        QVERIFY2(nearest < 0.5, qPrintable(QString::number(nearest)));
+        bool labelled = false;
+        for (QGraphicsItem* item : map->scene()->items())
+            if (auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item))
+                labelled =
+                    labelled || (text->isVisible() && text->text().contains(QStringLiteral("5,837.73 m/s")));
+        QVERIFY(labelled);
+        map->setFamily({0.05, 0.2}, 0.5);
+        (void)ui::renderChart(*map, QSize(1200, 800));
+        QVERIFY(!map->bookPoint()->isVisible());
     }
 
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.

@@ -56,6 +56,11 @@ PayloadRatioMapChart::PayloadRatioMapChart(QWidget* parent)
     m_design->setMarkerSize(16);
     m_design->setBrush(crossImage(Qt::black, 16));
     m_design->setPen(Qt::NoPen);
+    m_book = new QScatterSeries;
+    m_book->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+    m_book->setMarkerSize(11);
+    m_book->setBrush(Qt::white);
+    m_book->setPen(QPen(QColor(0x50, 0x50, 0x50), 2.0));
     m_annotations = new Annotations(c);
     c->legend()->setAlignment(Qt::AlignRight);
     rebuildFamily();
@@ -79,8 +84,9 @@ void PayloadRatioMapChart::rebuildFamily()
     for (QLineSeries* s : m_curves)
         chart()->removeSeries(s), delete s;
     m_curves.clear();
-    if (chart()->series().contains(m_design))
-        chart()->removeSeries(m_design);
+    for (QScatterSeries* marks : {m_design, m_book})
+        if (chart()->series().contains(marks))
+            chart()->removeSeries(marks);
     for (std::size_t k = 0; k < m_family.size(); ++k) {
         auto* s = new QLineSeries;
         QPen pen(
@@ -99,9 +105,11 @@ void PayloadRatioMapChart::rebuildFamily()
         m_curves.push_back(s);
     }
     m_familyEnd = m_maxPayloadRatio;
-    chart()->addSeries(m_design);
-    m_design->attachAxis(m_lambdaAxis);
-    m_design->attachAxis(m_ratioAxis);
+    for (QScatterSeries* marks : {m_book, m_design}) {
+        chart()->addSeries(marks);
+        marks->attachAxis(m_lambdaAxis);
+        marks->attachAxis(m_ratioAxis);
+    }
     retranslate();
 }
 
@@ -156,6 +164,21 @@ void PayloadRatioMapChart::redraw()
         }
     }
     m_design->replace(points);
+    // The point the book marks: ε = 0.1, λ = 0.05, so μ = 7 and V_f = 3 000 ln 7 = 5 837.73 m/s (4.87).
+    constexpr double bookEps = 0.1, bookLambda = 0.05, bookIsp = 3000.0;
+    const bool bookShown =
+        lambdaEnd >= bookLambda &&
+        std::any_of(m_family.begin(), m_family.end(), [](double e) { return std::abs(e - bookEps) < 1e-9; });
+    QList<QPointF> book;
+    if (bookShown)
+        book.append({bookLambda, finalVelocityPerIsp(bookLambda, bookEps)});
+    m_book->replace(book);
+    m_book->setVisible(bookShown);
+    if (bookShown)
+        m_annotations->add(book.front(), m_book,
+                           tr("the book's point: V_f = %1 m/s at I_sp = %2 m/s")
+                               .arg(formatNumber(bookIsp * book.front().y(), 2), formatNumber(bookIsp, 0)),
+                           Qt::AlignRight | Qt::AlignBottom);
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const StageResult& st = s.stages[i];
         const QString who = s.stages.size() > 1 ? tr("stage %1: ").arg(i + 1) : QString();
@@ -200,6 +223,7 @@ void PayloadRatioMapChart::retranslate()
     for (std::size_t k = 0; k < m_curves.size(); ++k)
         m_curves[k]->setName(tr("ε = %1").arg(formatNumber(m_family[k], 3)));
     m_design->setName(tr("design point"));
+    m_book->setName(tr("Fig. 4-11 of the book"));
     if (!m_solution.stages.empty() && !isStale())
         redraw();
 }

@@ -1,6 +1,6 @@
 #pragma once
 // V_f / I_sp over the payload ratio λ for a family of structural ratios ε (4.87, Fig. 4-11), with the design
-// point of every stage marked by a cross.
+// point of every stage marked by a cross, and the point the book marks in its figure (ε = 0.1, λ = 0.05).
 #include "ascent/ui/charts/solution_chart.hpp"
 
 #include <QLineSeries>
@@ -25,6 +25,8 @@ public:
     double maxPayloadRatio() const { return m_maxPayloadRatio; }
     const std::vector<QLineSeries*>& familySeries() const { return m_curves; }
     QScatterSeries* designPoints() const { return m_design; }
+    /// The book's point of Fig. 4-11, shown while the family has ε = 0.1.
+    QScatterSeries* bookPoint() const { return m_book; }
 
 protected:
     void showSolution(const model::Solution& solution) override;
@@ -43,6 +45,7 @@ private:
     std::vector<QLineSeries*> m_curves;
     std::vector<QLineSeries*> m_stageCurves; ///< the curve through each design point
     QScatterSeries* m_design;
+    QScatterSeries* m_book;
     Annotations* m_annotations;
 };
 
