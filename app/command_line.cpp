@@ -103,6 +103,10 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             out.error = tr("--%1: given more than once").arg(o->names().constFirst());
             return out;
         }
+    if (p.isSet(list) && !p.positionalArguments().isEmpty()) {
+        out.error = tr("--list-examples goes only with --language, not with a scenario file");
+        return out;
+    }
     if (p.isSet(list))
         for (const QCommandLineOption* o :
              {&example, &scenario, &report, &exportCharts, &screenshot, &size, &format, &charts})

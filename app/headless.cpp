@@ -92,6 +92,10 @@ int checkScreenshotInput(const Job& job)
         return Headless::fail(inFile(job, {}, ui::Messages::describe(solution.errors.front())));
     for (const QString& w : loaded->warnings)
         QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
+    for (const model::Issue& w : solution.warnings)
+        QTextStream(stderr) << "ascent: "
+                            << Headless::tr("warning: %1").arg(inFile(job, {}, ui::Messages::describe(w)))
+                            << '\n';
     return 0;
 }
 

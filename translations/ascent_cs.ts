@@ -193,6 +193,10 @@
         <source>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</source>
         <translation>--format lze použít jen s --export-charts; snímek okna je PNG, nebo BMP pro název souboru končící .bmp</translation>
     </message>
+    <message>
+        <source>--list-examples goes only with --language, not with a scenario file</source>
+        <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>

@@ -193,6 +193,10 @@
         <source>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</source>
         <translation>--format goes only with --export-charts; a screenshot is PNG, or BMP for a file name ending in .bmp</translation>
     </message>
+    <message>
+        <source>--list-examples goes only with --language, not with a scenario file</source>
+        <translation>--list-examples goes only with --language, not with a scenario file</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>

@@ -218,6 +218,7 @@ void TestCommandLine::invalidInput_data()
     row("example twice", {"--example", "4.1", "--example", "4.2", "--report", "json"}, {},
         "--example: given more than once");
     row("list with example", {"--list-examples", "--example", "4.1"}, {}, "--list-examples goes only");
+    row("list with a file", {"--list-examples", "some.json"}, {}, "--list-examples goes only");
     row("screenshot with report", {"--example", "4.1", "--report", "json", "--screenshot", "x.png"}, {},
         "--screenshot and --report exclude each other");
     row("screenshot with export", {"--example", "4.1", "--export-charts", "out", "--screenshot", "x.png"}, {},
@@ -414,6 +415,12 @@ void TestCommandLine::scenarioFromStandardInput()
     QCOMPARE(piped.exitCode, 0);
     QVERIFY(!piped.out.isEmpty());
     QCOMPARE(piped.out, named.out);
+    // A screenshot reads it once to check it and the window opens what was read (a second read found
+    // nothing, and the window's message box waited for ever).
+    const QString png = m_dir.filePath(QStringLiteral("piped.png"));
+    const Run shot = runAscent({"--scenario", "-", "--screenshot", png, "--size", "900x640"}, file);
+    QCOMPARE(shot.exitCode, 0);
+    QCOMPARE(QImage(png).size(), QSize(900, 640));
     const Run bad =
         runAscent({"--scenario", "-", "--report", "json"}, writeFile(m_dir, "not-json.txt", "not json"));
     QCOMPARE(bad.exitCode, 2);

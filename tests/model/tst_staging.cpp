@@ -205,7 +205,13 @@ void TestStaging::optimalUpperSweepAgainstGrid()
         const double proportions =
             idealVelocity(withStageMasses(v, {total - upper, upper * 5000 / 6500, upper * 1500 / 6500}));
         QVERIFY(curve[k].idealVelocity >= proportions - 1e-9);
-        QVERIFY(std::abs(near->upperStagesMass - upper) < total / 1000);
+        // The curve of the given proportions at its nearest sample (26.5 kg apart at most) lies no higher,
+        // give or take what 26.5 kg moves it.
+        const double slope =
+            std::abs((near + 1 < given.end() ? (near + 1)->idealVelocity : near->idealVelocity) -
+                     (near > given.begin() ? (near - 1)->idealVelocity : near->idealVelocity));
+        QVERIFY2(near->idealVelocity <= curve[k].idealVelocity + slope + 1e-9,
+                 qPrintable(QStringLiteral("%1 kg").arg(upper)));
     }
     const auto opt = optimalStaging(v);
     const auto top = std::max_element(curve.begin(), curve.end(),

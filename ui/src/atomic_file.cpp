@@ -33,8 +33,10 @@ bool AtomicFile::write(const QString& path, const QByteArray& bytes, QString* er
     errno = 0;
     if (!file.open(QIODevice::WriteOnly))
         return fail(errno);
+    errno = 0;
     if (file.write(bytes) != bytes.size() || !file.flush() || file.size() != bytes.size())
         return fail(errno);
+    errno = 0;
     if (!file.commit())
         return fail(errno);
     return true;

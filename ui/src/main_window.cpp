@@ -9,6 +9,7 @@
 #include "ascent/ui/report.hpp"
 #include "ascent/ui/scenario_document.hpp"
 #include "ascent/ui/scenario_editor.hpp"
+#include "ascent/ui/scenario_file.hpp"
 #include "ascent/ui/worked_solution_view.hpp"
 
 #include <ascent/model/textbook.hpp>
@@ -378,8 +379,11 @@ bool MainWindow::openFile(const QString& path)
         addRecentFile(path);
     showAnApplicableChart();
     const QStringList warnings = m_document->readWarnings();
-    statusBar()->showMessage(
-        warnings.isEmpty() ? tr("Opened %1").arg(QFileInfo(path).fileName()) : warnings.join(u"; "), 8000);
+    statusBar()->showMessage(warnings.isEmpty() ? tr("Opened %1")
+                                                      .arg(path == u"-" ? ScenarioFile::tr("standard input")
+                                                                        : QFileInfo(path).fileName())
+                                                : warnings.join(u"; "),
+                             8000);
     return true;
 }
 

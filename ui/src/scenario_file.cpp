@@ -3,6 +3,7 @@
 #include "ascent/ui/atomic_file.hpp"
 
 #include <QFile>
+
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,6 +11,7 @@
 #include <QJsonParseError>
 #include <QSet>
 #include <QStringDecoder>
+#include <optional>
 
 #include <cmath>
 
@@ -298,12 +300,17 @@ ScenarioReadResult ScenarioFile::read(const QString& path)
 {
     ScenarioReadResult r;
     if (path == u"-") { // standard input, for scripts: ascent --scenario - --report json < file
-        QFile in;
-        if (!in.open(stdin, QIODevice::ReadOnly)) {
-            r.error = tr("standard input: cannot be read: %1").arg(in.errorString());
-            return r;
+        // Read once a process: a screenshot checks the input, then the window opens it.
+        static std::optional<QByteArray> once;
+        if (!once) {
+            QFile in;
+            if (!in.open(stdin, QIODevice::ReadOnly)) {
+                r.error = tr("standard input: cannot be read: %1").arg(in.errorString());
+                return r;
+            }
+            once = in.read(maxScenarioFileSize + 1);
         }
-        const QByteArray bytes = in.read(maxScenarioFileSize + 1);
+        const QByteArray& bytes = *once;
         if (bytes.size() > maxScenarioFileSize) {
             r.error = tr("standard input: larger than %1 KiB").arg(maxScenarioFileSize / 1024);
             return r;
