@@ -69,6 +69,18 @@ QString inFile(const Job& job, const QString& exampleId, const QString& message)
         job.scenarioPath == u"-" ? ui::ScenarioFile::tr("standard input") : job.scenarioPath, message);
 }
 
+/// What reading the file and solving found worth saying, a line each on stderr.
+void printWarnings(const Job& job, const QString& exampleId, const Loaded& loaded,
+                   const model::Solution& solution)
+{
+    for (const QString& w : loaded.warnings)
+        QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
+    for (const model::Issue& w : solution.warnings)
+        QTextStream(stderr)
+            << "ascent: "
+            << Headless::tr("warning: %1").arg(inFile(job, exampleId, ui::Messages::describe(w))) << '\n';
+}
+
 int listExamples()
 {
     QTextStream out(stdout);
@@ -90,12 +102,7 @@ int checkScreenshotInput(const Job& job)
     const model::Solution solution = model::solve(loaded->scenario);
     if (!solution.ok())
         return Headless::fail(inFile(job, {}, ui::Messages::describe(solution.errors.front())));
-    for (const QString& w : loaded->warnings)
-        QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
-    for (const model::Issue& w : solution.warnings)
-        QTextStream(stderr) << "ascent: "
-                            << Headless::tr("warning: %1").arg(inFile(job, {}, ui::Messages::describe(w)))
-                            << '\n';
+    printWarnings(job, {}, *loaded, solution);
     return 0;
 }
 
@@ -146,12 +153,7 @@ int runHeadless(const Job& job)
         model::Solution solution = model::solve(loaded->scenario);
         if (!solution.ok())
             return Headless::fail(inFile(job, id, ui::Messages::describe(solution.errors.front())));
-        for (const QString& w : loaded->warnings)
-            QTextStream(stderr) << "ascent: " << Headless::tr("warning: %1").arg(w) << '\n';
-        for (const model::Issue& w : solution.warnings)
-            QTextStream(stderr) << "ascent: "
-                                << Headless::tr("warning: %1").arg(inFile(job, id, ui::Messages::describe(w)))
-                                << '\n';
+        printWarnings(job, id, *loaded, solution);
         solved.push_back({std::move(*loaded), std::move(solution)});
     }
 
