@@ -362,6 +362,49 @@ private Q_SLOTS:
         QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
     }
 
+    // Every text of a chart is laid out without OpenType shaping (unshaped() in chart_support.hpp: a tenth
+    // of an export was HarfBuzz), which is right only for texts with no combining mark, and changes their
+    // width by a kerning pair's at most. In Czech, with the longer texts and their diacritics.
+    void everyTextUnshaped_data() { drawnWithinHalfAPixel_data(); }
+    void everyTextUnshaped()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const auto chart = solvedChartIn(QStringLiteral("cs"), name, kind);
+        QVERIFY(chart);
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        int texts = 0;
+        for (QGraphicsItem* item : chart->scene()->items()) {
+            QString text;
+            QFont font;
+            if (const auto* simple = dynamic_cast<const QGraphicsSimpleTextItem*>(item)) {
+                text = simple->text();
+                font = simple->font();
+            } else if (const auto* rich = dynamic_cast<const QGraphicsTextItem*>(item)) {
+                text = rich->toPlainText();
+                font = rich->font();
+            } else {
+                continue;
+            }
+            if (!item->isVisible() || text.trimmed().isEmpty())
+                continue;
+            ++texts;
+            QVERIFY2(font.styleStrategy() & QFont::PreferNoShaping, qPrintable(text));
+            for (const QChar c : text)
+                QVERIFY2(!c.isMark(),
+                         qPrintable(QStringLiteral("%1: U+%2").arg(text).arg(c.unicode(), 4, 16)));
+            QFont shaped = font;
+            shaped.setStyleStrategy(QFont::PreferDefault);
+            for (const QString& line : text.split(u'\n')) {
+                const double plain = QFontMetricsF(font).horizontalAdvance(line);
+                const double full = QFontMetricsF(shaped).horizontalAdvance(line);
+                QVERIFY2(std::abs(plain - full) <= 0.02 * full + 1.0,
+                         qPrintable(QStringLiteral("%1: %2 against %3 px").arg(line).arg(plain).arg(full)));
+            }
+        }
+        QVERIFY(texts >= 3); // a title and an axis's numbers at least
+    }
+
     // The labels beside marked points (burnouts, q_max, the optimum) stay inside the plot, at the export size
     // and as narrow as a tab on a 1024 x 768 screen, in Czech, whose labels are the longer: a label wider
     // than the plot goes on two lines.

@@ -86,6 +86,12 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
     return lines.join(u'\n');
 }
 
+QFont unshaped(QFont font)
+{
+    font.setStyleStrategy(QFont::StyleStrategy(font.styleStrategy() | QFont::PreferNoShaping));
+    return font;
+}
+
 namespace {
 
 /// A label on a backdrop of its chart's background colour, as that is when painted (a palette changes it):
@@ -143,7 +149,7 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
 {
     auto* item =
         new Label(m_chart, !colour.isValid()); // one in a colour of its own stands on a coloured area
-    QFont f = item->font();
+    QFont f = unshaped(item->font());
     f.setPointSizeF(f.pointSizeF() * 0.95);
     item->setFont(f);
     item->setText(text); // laid out once, in its font

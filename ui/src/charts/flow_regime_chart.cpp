@@ -213,7 +213,7 @@ void FlowRegimeChart::redraw()
     m_bandLabels.clear();
     for (const Band& b : m_bands) {
         auto* item = new QGraphicsSimpleTextItem(categoryName(b.strip, b.category), chart());
-        QFont f = item->font();
+        QFont f = unshaped(item->font());
         f.setPointSizeF(f.pointSizeF() * 0.95);
         item->setFont(f);
         item->setBrush(QColor(0x20, 0x20, 0x20)); // on the light colours of the bands, whatever the theme

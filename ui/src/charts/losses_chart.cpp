@@ -135,7 +135,7 @@ void LossesChart::placeValueLabels()
             const QPointF end =
                 chart()->mapToPosition(QPointF(v, i - half + (double(j) + 0.5) * half), m_series);
             const QPointF start = chart()->mapToPosition(QPointF(0.0, 0.0), m_series);
-            label->setFont(sets[j]->labelFont());
+            label->setFont(unshaped(sets[j]->labelFont()));
             label->setText(tr("%1 m/s").arg(formatNumber(v, 1, chart()->locale())));
             const QSizeF size = label->boundingRect().size();
             QPointF at(end.x() + 4.0, end.y() - size.height() / 2.0);

@@ -86,7 +86,7 @@ void MassBudgetChart::placeSegmentLabels()
             if (!(mass > 0.0) || !plot.adjusted(-1, -1, 1, 1).contains(segment))
                 continue; // nothing to write, or zoomed out of sight
             const bool whole = std::abs(mass - std::round(mass)) < 0.05;
-            label->setFont(sets[k]->labelFont());
+            label->setFont(unshaped(sets[k]->labelFont()));
             label->setText(formatNumber(mass, whole ? 0 : 1, chart()->locale())); // as its axes
             const QSizeF size = label->boundingRect().size();
             if (size.height() + 2.0 <= segment.height() && size.width() + 4.0 <= segment.width()) {

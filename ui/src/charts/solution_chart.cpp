@@ -595,7 +595,11 @@ void SolutionChart::applyPalette()
     c->legend()->setLabelColor(text);
     // A legend too long for its row (nine entries on a 1024 × 768 screen) elides its names: whole on hover.
     c->legend()->setShowToolTips(true);
+    c->setTitleFont(unshaped(c->titleFont())); // see unshaped(): no HarfBuzz for a chart's texts
+    c->legend()->setFont(unshaped(c->legend()->font()));
     for (QAbstractAxis* axis : c->axes()) {
+        axis->setLabelsFont(unshaped(axis->labelsFont()));
+        axis->setTitleFont(unshaped(axis->titleFont()));
         axis->setTitleBrush(text);
         axis->setGridLineColor(grid);
         if (axis->property("ascentOwnColour").toBool())
