@@ -279,11 +279,23 @@ QPointF nearestIn(const QRectF& r, QPointF p)
     return {std::clamp(p.x(), r.left(), r.right()), std::clamp(p.y(), r.top(), r.bottom())};
 }
 
+/// The distance between two points. Not QLineF::length: its std::hypot guards against overflow that no
+/// pixel distance reaches, and was half the time of placing a chart's labels.
+double distance(QPointF a, QPointF b)
+{
+    const QPointF d = b - a;
+    return std::sqrt(d.x() * d.x() + d.y() * d.y());
+}
+
 /// A marked point: a label must not hide it.
 struct Mark {
     QPointF at;
     double radius;
-    bool under(const QRectF& r) const { return QLineF(at, nearestIn(r, at)).length() < radius; }
+    bool under(const QRectF& r) const
+    {
+        const QPointF d = nearestIn(r, at) - at;
+        return d.x() * d.x() + d.y() * d.y() < radius * radius;
+    }
 };
 
 } // namespace
@@ -317,13 +329,14 @@ void Annotations::reposition()
         double gap; ///< from the point to a label beside it
         /// The thin line from the edge of the point's marker to the nearest point of a label farther away
         /// than beside it; a null line where the label is beside it.
-        QLineF leader(const QRectF& r) const
+        QLineF leader(const QRectF& r) const { return leader(nearestIn(r, at)); }
+        /// The same, given the label's point nearest to this one.
+        QLineF leader(QPointF nearest) const
         {
-            const QPointF nearest = nearestIn(r, at);
-            const QLineF joint(at, nearest);
-            if (joint.length() <= gap + 6.0)
+            const double length = distance(at, nearest);
+            if (length <= gap + 6.0)
                 return QLineF();
-            return QLineF(joint.pointAt(std::min(0.5, (own + 1.0) / joint.length())), nearest);
+            return QLineF(QLineF(at, nearest).pointAt(std::min(0.5, (own + 1.0) / length)), nearest);
         }
     };
     std::vector<Spot> spots;
@@ -345,7 +358,7 @@ void Annotations::reposition()
             continue;
         double own = 4.0;
         for (const Mark& m : marks)
-            if (QLineF(m.at, at).length() < 1.0)
+            if (distance(m.at, at) < 1.0)
                 own = std::max(own, m.radius);
         spots.push_back({&i, at, i.text->boundingRect().size(), own, std::max(8.0, own + 3.0)});
     }
@@ -383,10 +396,10 @@ void Annotations::reposition()
                 const QPointF p(std::clamp(wanted.x(), leftmost, rightmost),
                                 std::clamp(wanted.y(), top, bottom));
                 const QRectF r(p, box);
-                const QLineF joint = s.leader(r);
-                const double away = QLineF(at, nearestIn(r, at)).length();
-                double cost = 3.0 * rank + 8.0 * std::abs(shift) + 1.5 * away +
-                              0.2 * QLineF(p, wanted).length() + 0.5 * ink.under(r);
+                const QPointF nearest = nearestIn(r, at);
+                const QLineF joint = s.leader(nearest);
+                double cost = 3.0 * rank + 8.0 * std::abs(shift) + 1.5 * distance(at, nearest) +
+                              0.2 * distance(p, wanted) + 0.5 * ink.under(r);
                 for (const QRectF& q : placed) {
                     if (q.intersects(r))
                         cost += 1e6 + (q & r).width() * (q & r).height();
