@@ -31,6 +31,18 @@ bool CommandLine::wantsWindow(int argc, char** argv)
     return true;
 }
 
+QString CommandLine::noDisplayMessage()
+{
+    return tr("no display found; --report and --export-charts work without one");
+}
+
+// Qt's own help options: Debian's Czech translation of Qt has these two in older words, so they are
+// translated here (the version option's is there).
+[[maybe_unused]] constexpr const char* qtHelpOptionTexts[] = {
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Displays help on commandline options."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Displays help including Qt specific options."),
+};
+
 QString CommandLine::languageArgument(int argc, char** argv)
 {
     for (int i = 1; i < argc; ++i) {

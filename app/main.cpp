@@ -39,19 +39,20 @@ int main(int argc, char** argv)
     using namespace ascent;
     const bool widgets = app::CommandLine::needsWidgets(argc, argv);
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);
+    // A window without a display to open it on: the command line is still read first, so that a mistyped
+    // option is named as such rather than taken for a window.
+    const bool noDisplay = opensWindow && !hasDisplay();
     if (!opensWindow) {
         qInstallMessageHandler(quietMessages);
         if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM", "offscreen"); // exports draw without a display
-    } else if (!hasDisplay()) {
-        QTextStream(stderr) << "ascent: no display found; --report and --export-charts work without one\n";
-        return 2;
     }
-    if (widgets)
+    const bool gui = widgets && !noDisplay;
+    if (gui)
         ui::startReadingFontConfiguration(); // while Qt starts; after the last change to the environment
     std::unique_ptr<QCoreApplication> application =
-        widgets ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
-    if (widgets)
+        gui ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    if (gui)
         ui::AppStyle::install();
     QCoreApplication::setOrganizationName(QStringLiteral("Ascent"));
     QCoreApplication::setApplicationName(QStringLiteral("ascent"));
@@ -72,6 +73,10 @@ int main(int argc, char** argv)
     if (!parsed.output.isEmpty()) {
         QTextStream(stdout) << parsed.output;
         return 0;
+    }
+    if (noDisplay) {
+        QTextStream(stderr) << "ascent: " << app::CommandLine::noDisplayMessage() << '\n';
+        return 2;
     }
     if (job.kind != app::Job::Kind::Window && job.kind != app::Job::Kind::Screenshot) {
         const int status = app::runHeadless(job);

@@ -197,6 +197,10 @@
         <source>--list-examples goes only with --language, not with a scenario file</source>
         <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
     </message>
+    <message>
+        <source>no display found; --report and --export-charts work without one</source>
+        <translation>nenalezen žádný displej; --report a --export-charts fungují i bez něj</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>
@@ -442,6 +446,17 @@
     <message>
         <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
         <translation>nemá účinek: v čase t = %1 s raketa nestoupá (padá zpět nebo už dopadla), let proto zůstává svislý</translation>
+    </message>
+</context>
+<context>
+    <name>QCommandLineParser</name>
+    <message>
+        <source>Displays help on commandline options.</source>
+        <translation>Zobrazit nápovědu k volbám příkazového řádku.</translation>
+    </message>
+    <message>
+        <source>Displays help including Qt specific options.</source>
+        <translation>Zobrazit nápovědu včetně voleb specifických pro Qt.</translation>
     </message>
 </context>
 <context>

@@ -197,6 +197,10 @@
         <source>--list-examples goes only with --language, not with a scenario file</source>
         <translation>--list-examples goes only with --language, not with a scenario file</translation>
     </message>
+    <message>
+        <source>no display found; --report and --export-charts work without one</source>
+        <translation>no display found; --report and --export-charts work without one</translation>
+    </message>
 </context>
 <context>
     <name>Headless</name>
@@ -441,6 +445,17 @@
     <message>
         <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
         <translation>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</translation>
+    </message>
+</context>
+<context>
+    <name>QCommandLineParser</name>
+    <message>
+        <source>Displays help on commandline options.</source>
+        <translation>Displays help on commandline options.</translation>
+    </message>
+    <message>
+        <source>Displays help including Qt specific options.</source>
+        <translation>Displays help including Qt specific options.</translation>
     </message>
 </context>
 <context>

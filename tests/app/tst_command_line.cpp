@@ -20,13 +20,19 @@ struct Run {
     QByteArray err;
 };
 
-Run runAscent(const QStringList& arguments, const QString& standardInput = {})
+enum class Platform { Offscreen, NoDisplay };
+
+Run runAscent(const QStringList& arguments, const QString& standardInput = {},
+              Platform platform = Platform::Offscreen)
 {
     QProcess p;
     if (!standardInput.isEmpty())
         p.setStandardInputFile(standardInput);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    if (platform == Platform::NoDisplay)
+        for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+            env.remove(QString::fromLatin1(name));
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir::tempPath() + QStringLiteral("/ascent-test-config"));
     p.setProcessEnvironment(env);
@@ -60,6 +66,7 @@ private Q_SLOTS:
     void invalidInput_data();
     void invalidInput();
     void helpAndVersion();
+    void withoutADisplay();
     void exportCharts();
     void exportAllExamples();
     void exportChosenCharts();
@@ -262,6 +269,31 @@ void TestCommandLine::helpAndVersion()
     const Run version = runAscent({"--version"});
     QCOMPARE(version.exitCode, 0);
     QVERIFY(version.out.startsWith("ascent "));
+    // In Czech every option is described in Czech, Qt's own (-h, --help-all, -v) too.
+    const Run czech = runAscent({"--language", "cs", "--help"});
+    QCOMPARE(czech.exitCode, 0);
+    QVERIFY(czech.out.contains("Volby:"));
+    for (const QByteArray& line : czech.out.split('\n'))
+        QVERIFY2(!line.contains("Displays"), line.constData());
+}
+
+// Without a display the window cannot open, but the command line is read first: a mistyped option is
+// named as one (it was taken for a window and answered with "no display found").
+void TestCommandLine::withoutADisplay()
+{
+    const Run typo = runAscent({"--exampel", "4.1"}, {}, Platform::NoDisplay);
+    QCOMPARE(typo.exitCode, 2);
+    QCOMPARE(typo.err.count('\n'), 1);
+    QVERIFY2(typo.err.contains("exampel") && !typo.err.contains("display"), typo.err.constData());
+    const Run window = runAscent({"--example", "4.1"}, {}, Platform::NoDisplay);
+    QCOMPARE(window.exitCode, 2);
+    QCOMPARE(window.err.count('\n'), 1);
+    QVERIFY2(window.err.contains("no display found"), window.err.constData());
+    const Run czech = runAscent({"--language", "cs"}, {}, Platform::NoDisplay);
+    QCOMPARE(czech.exitCode, 2);
+    QVERIFY2(czech.err.contains("displej"), czech.err.constData());
+    // What works without a display still does.
+    QCOMPARE(runAscent({"--example", "4.1", "--report", "json"}, {}, Platform::NoDisplay).exitCode, 0);
 }
 
 void TestCommandLine::exportCharts()
