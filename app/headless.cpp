@@ -4,6 +4,7 @@
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/atomic_file.hpp>
 #include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/main_window.hpp>
 #include <ascent/ui/messages.hpp>
 #include <ascent/ui/report.hpp>
 #include <ascent/ui/scenario_file.hpp>
@@ -13,9 +14,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
-#include <QPixmap>
 #include <QTextStream>
-#include <QWidget>
 
 #include <cstdio>
 
@@ -106,13 +105,9 @@ int checkScreenshotInput(const Job& job)
     return 0;
 }
 
-int saveScreenshot(QWidget& window, const Job& job)
+int saveScreenshot(ui::MainWindow& window, const Job& job)
 {
-    window.setAttribute(Qt::WA_DontShowOnScreen, true);
-    window.resize(job.size);
-    window.show();
-    QCoreApplication::processEvents();
-    const QImage image = window.grab().toImage();
+    const QImage image = window.picture(job.size);
     // PNG unless the file name asks for another format Qt writes (ascent-bench uses BMP: no compression).
     const QByteArray format = QFileInfo(job.screenshotPath).suffix().toLower() == u"bmp" ? "BMP" : "PNG";
     QByteArray bytes;

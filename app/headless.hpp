@@ -2,7 +2,9 @@
 // Runs a job without a window: list the examples, print a report, export charts. Returns the exit status.
 #include "command_line.hpp"
 
-class QWidget;
+namespace ascent::ui {
+class MainWindow;
+}
 
 namespace ascent::app {
 
@@ -13,7 +15,7 @@ int runHeadless(const Job& job);
 int checkScreenshotInput(const Job& job);
 
 /// Renders the window at job.size into job.screenshotPath (PNG, or BMP for a .bmp name), through a
-/// temporary file.
-int saveScreenshot(QWidget& window, const Job& job);
+/// temporary file, once it has settled (MainWindow::picture).
+int saveScreenshot(ui::MainWindow& window, const Job& job);
 
 } // namespace ascent::app

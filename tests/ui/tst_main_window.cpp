@@ -22,6 +22,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -79,6 +80,7 @@ private Q_SLOTS:
     void figure411CurvesReachEveryDesignPoint();
     void legendFollowsTheWindowsWidth();
     void legendInRowsWhereNeitherPlaceFits();
+    void pictureIsSettled();
     void axisTitlesFollowTheWindowsWidth();
 
 private:
@@ -392,6 +394,29 @@ void TestMainWindow::legendInRowsWhereNeitherPlaceFits()
     QTRY_VERIFY(legend->isAttachedToChart() && legend->alignment() == Qt::AlignBottom);
     QTRY_COMPARE(losses->chart()->plotArea().height(), plotHeight);
     QCOMPARE(legendProblems(*losses), QString());
+}
+
+// What --screenshot writes is the window once its charts have placed their legends and fitted their titles:
+// at 800 x 600 in Czech Fig. 4-11's six names and two marks go in rows below the plot, whole, and no title
+// ends in "..." (after one round of the event loop the names were cut to nothing beside their squares).
+void TestMainWindow::pictureIsSettled()
+{
+    ui::Language::apply(QStringLiteral("cs"));
+    const auto english = qScopeGuard([] { ui::Language::apply(QStringLiteral("en")); });
+    ui::MainWindow window;
+    QVERIFY(window.openExample(QStringLiteral("4.1")));
+    ui::SolutionChart* map = test::showChart(window, ui::ChartKind::PayloadRatioMap);
+    QVERIFY(map);
+    const QImage picture = window.picture(QSize(800, 600));
+    QCOMPARE(picture.size(), QSize(800, 600));
+    QVERIFY(!map->chart()->legend()->isAttachedToChart());
+    QCOMPARE(legendProblems(*map), QString());
+    QStringList shortened; // the title on lines, the axis titles short or whole: none cut off with "..."
+    for (const QGraphicsItem* item : map->scene()->items())
+        if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item);
+            text && text->isVisible() && text->toPlainText().endsWith(QStringLiteral("...")))
+            shortened << text->toPlainText();
+    QCOMPARE(shortened.join(QStringLiteral(" | ")), QString());
 }
 
 // The four axes of q, M, γ and L in a narrow window: every title shown is whole (short ones, or none where

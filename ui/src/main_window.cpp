@@ -25,6 +25,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QImage>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -102,6 +103,18 @@ QAction* MainWindow::action(const char* name) const
 SolutionChart* MainWindow::currentChart() const
 {
     return qobject_cast<SolutionChart*>(m_tabs->currentWidget());
+}
+
+QImage MainWindow::picture(QSize size)
+{
+    setAttribute(Qt::WA_DontShowOnScreen, true);
+    resize(size);
+    show();
+    // A chart places its legend from the event loop after a layout, which may ask for another layout; each
+    // round handles what the last one posted. A round with nothing to do costs microseconds.
+    for (int round = 0; round < 30; ++round)
+        QCoreApplication::processEvents();
+    return grab().toImage();
 }
 
 void MainWindow::createActions()

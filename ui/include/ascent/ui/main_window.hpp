@@ -38,6 +38,9 @@ public:
     bool openExample(const QString& id);
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
     SolutionChart* currentChart() const;
+    /// The whole window at that size, drawn offscreen once what the event loop places has settled (legends
+    /// in rows, shortened titles: a few rounds of the loop after a resize); what --screenshot writes.
+    QImage picture(QSize size);
 
     // Actions, for tests and shortcuts.
     QAction* action(const char* name) const;
