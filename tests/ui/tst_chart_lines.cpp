@@ -362,6 +362,43 @@ private Q_SLOTS:
         QVERIFY2(shortened.isEmpty(), qPrintable(shortened.join(QStringLiteral(", "))));
     }
 
+    // A marked point (burnout, apogee, impact, optimum) is drawn whole: one on the edge of the plot had half
+    // its marker cut off by the axis (the closed form's apogee on x = 0, an impact on h = 0, the zero-lift
+    // drag on C_L = 0, q_max early in the flight), at the export size and as narrow as a tab on a 1024 x 768
+    // screen.
+    void marksDrawnWhole_data() { drawnWithinHalfAPixel_data(); }
+    void marksDrawnWhole()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        const auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
+        for (const QSize size : {QSize(1200, 800), QSize(450, 610)}) {
+            (void)ui::renderChart(*chart, size);
+            const QRectF plot = chart->chart()->plotArea();
+            for (QAbstractSeries* series : chart->chart()->series()) {
+                const auto* marks = qobject_cast<QScatterSeries*>(series);
+                if (!marks || !marks->isVisible())
+                    continue;
+                const double r = marks->markerSize() / 2.0 - 1.0; // its outline may touch the edge
+                for (const QPointF& v : marks->points()) {
+                    const QPointF at = chart->chart()->mapToPosition(v, series);
+                    QVERIFY2(plot.adjusted(r, r, -r, -r).contains(at),
+                             qPrintable(QStringLiteral("%1 x %2: %3 at (%4, %5) px, plot %6..%7 x %8..%9")
+                                            .arg(size.width())
+                                            .arg(size.height())
+                                            .arg(marks->name())
+                                            .arg(at.x())
+                                            .arg(at.y())
+                                            .arg(plot.left())
+                                            .arg(plot.right())
+                                            .arg(plot.top())
+                                            .arg(plot.bottom())));
+                }
+            }
+        }
+    }
+
     // Every text of a chart is laid out without OpenType shaping (unshaped() in chart_support.hpp: a tenth
     // of an export was HarfBuzz), which is right only for texts with no combining mark, and changes their
     // width by a kerning pair's at most. In Czech, with the longer texts and their diacritics.

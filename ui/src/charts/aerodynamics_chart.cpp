@@ -254,6 +254,7 @@ void AerodynamicsChart::redraw()
     fitAxis(m_dragAxis, 0.0, dragMax * 1.05, true);
     fitAxis(m_liftAxis, 0.0, liftMax * 1.02, true);
     fitAxis(m_ratioAxis, 0.0, p.maxLiftToDrag * 1.05, true);
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

@@ -526,6 +526,7 @@ TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* c)
 namespace {
 
 constexpr const char* niceStepProperty = "ascentNiceStep";
+constexpr const char* fittedRangeProperty = "ascentFittedRange"; ///< the range fitAxis set, as a QPointF
 constexpr const char* decimalsProperty = "ascentDecimals";
 
 /// The nice step (1, 2 or 5 × 10^k) after a nice step.
@@ -569,6 +570,52 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     const bool right = axis->alignment() == Qt::AlignRight;
     axis->setLabelFormat((right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals));
     axis->setRange(first, last);
+    axis->setProperty(fittedRangeProperty, QPointF(first, last));
+}
+
+void makeRoomForMarks(QChart* chart)
+{
+    // Only a range as fitAxis set it: not one zoomed into, nor one given its room already.
+    const auto fitted = [](const QAbstractAxis* a) {
+        const auto* axis = qobject_cast<const QValueAxis*>(a);
+        return axis && axis->property(fittedRangeProperty).toPointF() == QPointF(axis->min(), axis->max());
+    };
+    // Which ends of the plot have a marker that a plot as small as a narrow tab's (300 px) would cut.
+    constexpr double smallPlot = 300.0;
+    bool low[2] = {false, false}, high[2] = {false, false}; // [horizontal, vertical]
+    for (QAbstractSeries* s : chart->series()) {
+        auto* marks = qobject_cast<QScatterSeries*>(s);
+        if (!marks || !marks->isVisible())
+            continue;
+        const double reach = (marks->markerSize() / 2.0 + 1.0) / smallPlot; // of the axis's range
+        for (QAbstractAxis* a : marks->attachedAxes()) {
+            if (!fitted(a))
+                continue;
+            const auto* axis = static_cast<const QValueAxis*>(a);
+            const int o = axis->orientation() == Qt::Horizontal ? 0 : 1;
+            const double lo = axis->min(), span = axis->max() - axis->min();
+            for (const QPointF& p : sampledPoints(marks)) {
+                const double f = ((o == 0 ? p.x() : p.y()) - lo) / span;
+                low[o] = low[o] || (f >= 0.0 && f < reach);
+                high[o] = high[o] || (f <= 1.0 && f > 1.0 - reach);
+            }
+        }
+    }
+    // Every axis along that edge gets the same share of room, so that two axes beside each other keep their
+    // zeros level.
+    constexpr double room = 0.035;
+    for (QAbstractAxis* a : chart->axes()) {
+        if (!fitted(a))
+            continue;
+        auto* axis = static_cast<QValueAxis*>(a);
+        const int o = axis->orientation() == Qt::Horizontal ? 0 : 1;
+        const double lo = axis->min(), hi = axis->max(), margin = room * (hi - lo);
+        // The end not widened a hair past its tick: Qt Charts draws the grid line of a tick on the plot's
+        // edge or not as rounding falls, which differs with what the chart drew before.
+        const double hair = 1e-9 * (hi - lo);
+        if (low[o] || high[o])
+            axis->setRange(lo - (low[o] ? margin : hair), hi + (high[o] ? margin : hair));
+    }
 }
 
 void spaceTicks(QChart* chart)

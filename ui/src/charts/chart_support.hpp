@@ -125,6 +125,14 @@ QScatterSeries* addMarkers(QChart* chart, QAbstractAxis* x, QAbstractAxis* y,
 /// marker that has a label of its own).
 void showSeries(QChart* chart, QAbstractSeries* series, bool visible, bool inLegend = true);
 
+/// Widens the value axes of the chart as fitAxis left them by a little (3.5 % of their ranges) past an edge
+/// of the plot that a marked point (of a visible scatter series) lies so near that a narrow plot would cut
+/// its marker (an impact on h = 0, the closed form's apogee on x = 0: cut in half), as a plot leaves margins.
+/// Every axis along that edge gets the same share, so that axes beside each other keep their zeros level;
+/// the ticks stay where they are, so the margin has no number. Call after the chart's last fitAxis, once
+/// its marks are set.
+void makeRoomForMarks(QChart* chart);
+
 /// Sets an axis's title, and the short one (its symbol and unit: "q [kPa]") it shows where Qt Charts would
 /// shorten the title to fit a narrow chart (see SolutionChart::fitAxisTitles).
 void setAxisTitle(QAbstractAxis* axis, const QString& title, const QString& shortTitle);

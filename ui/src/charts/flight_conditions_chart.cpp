@@ -157,6 +157,7 @@ void FlightConditionsChart::redraw()
     fitAxis(m_machAxis, 0.0, machMax > 0.0 ? machMax * 1.04 : 1.0, true);
     fitAxis(m_angleAxis, angleMin, angleMax, true);
     fitAxis(m_liftAxis, liftMin * 1.05, liftMax > liftMin ? liftMax * 1.05 : 1.0, true);
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

@@ -147,6 +147,7 @@ void FlightHistoryChart::redraw()
     fitAxis(m_timeAxis, 0.0, tMax > 0.0 ? tMax : 1.0, true);
     fitAxis(m_velocityAxis, vMin, vMax * 1.04, true);
     fitAxis(m_altitudeAxis, hMin, hMax * 1.04, true);
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

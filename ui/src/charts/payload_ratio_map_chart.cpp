@@ -189,6 +189,7 @@ void PayloadRatioMapChart::redraw()
                                     formatNumber(st.idealVelocity, 1)));
     }
     fitAxis(m_ratioAxis, 0.0, maxY, true);
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

@@ -127,6 +127,7 @@ void StagingChart::redraw()
         fitAxis(m_massAxis, 0.0, 1.0, true);
         fitAxis(m_velocityAxis, 0.0, 1.0, true);
     }
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

@@ -56,6 +56,8 @@ TrajectoryChart::TrajectoryChart(QWidget* parent)
                        ? tr("t = %1 s, h = %2 km").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 3))
                        : tr("x = %1 km, h = %2 km").arg(formatNumber(p.x(), 2), formatNumber(p.y(), 3));
         });
+    // The line of the edge of space runs across the whole plot, zoomed or not.
+    connect(m_xAxis, &QValueAxis::rangeChanged, this, &TrajectoryChart::spanKarmanLine);
     c->legend()->setAlignment(Qt::AlignBottom);
     m_annotations = new Annotations(c);
     retranslate();
@@ -133,9 +135,7 @@ void TrajectoryChart::redraw()
 
     const double karman = karmanLineAltitude / 1000.0;
     const bool showKarman = hMax >= 0.8 * karman;
-    setPoints(m_karman, showKarman ? QList<QPointF>{{0.0, karman}, {std::max(xMax, 1e-3) * 1.02, karman}}
-                                   : QList<QPointF>{});
-    showSeries(c, m_karman, showKarman);
+    showSeries(c, m_karman, showKarman); // across the x axis's range, once it is set (spanKarmanLine)
 
     const bool several = s.numerical && s.numerical->stages.size() > 1;
     for (std::size_t i = 0; i < std::size_t(burnouts.size()); ++i)
@@ -176,7 +176,17 @@ void TrajectoryChart::redraw()
 
     fitAxis(m_xAxis, 0.0, xMax > 0.0 ? xMax : 1.0, true);
     fitAxis(m_altitudeAxis, hMin, std::max(hMax, showKarman ? karman : 0.0) * 1.04, true);
+    makeRoomForMarks(c); // the closed form's apogee on x = 0, the impact on h = 0
+    spanKarmanLine();
     m_annotations->reposition();
+}
+
+void TrajectoryChart::spanKarmanLine()
+{
+    const double karman = karmanLineAltitude / 1000.0;
+    setPoints(m_karman, m_karman->isVisible()
+                            ? QList<QPointF>{{m_xAxis->min(), karman}, {m_xAxis->max(), karman}}
+                            : QList<QPointF>{});
 }
 
 ChartTable TrajectoryChart::table() const

@@ -162,6 +162,7 @@ void VelocityAltitudeChart::redraw()
         for (QValueAxis* axis : {m_timeAxis, m_velocityAxis, m_altitudeAxis})
             fitAxis(axis, 0.0, 1.0, true);
     }
+    makeRoomForMarks(chart());
     m_annotations->reposition();
 }
 

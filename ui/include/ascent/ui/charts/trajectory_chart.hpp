@@ -35,6 +35,8 @@ private:
     void redraw();
     /// The horizontal coordinate of a point: downrange [km], or time [s] for a vertical flight.
     double across(double time, double downrange) const;
+    /// The line of the edge of space (100 km) from one end of the x axis to the other.
+    void spanKarmanLine();
 
     model::Solution m_solution;
     bool m_vertical = true;
