@@ -20,8 +20,10 @@
 #include <QAbstractSeries>
 #include <QImage>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QSet>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QXYSeries>
 #include <QtTest>
 
@@ -142,6 +144,32 @@ private Q_SLOTS:
         ASCENT_COMPARE_NEAR(numericalTop, s.numerical->burnout->velocity, 1e-9);
         QVERIFY(numericalTop < closedTop - 10.0);
         QCOMPARE(ui::sampledPoints(history.numericalVelocity()).back().x(), s.numerical->curves.time.back());
+    }
+
+    // The edge of space, h = 100 km, is a line from one end of the x axis to the other, after a zoom out and
+    // back too (it stopped at 1.02 times the flight's range, short of the axis's rounded end).
+    void edgeOfSpaceSpansThePlot()
+    {
+        ui::TrajectoryChart trajectory;
+        trajectory.setSolution(solved(QStringLiteral("gravity-turn")));
+        (void)ui::renderChart(trajectory, QSize(1200, 800));
+        QLineSeries* edge = nullptr;
+        for (QAbstractSeries* s : trajectory.chart()->series())
+            if (s->name().startsWith(QStringLiteral("edge of space")))
+                edge = qobject_cast<QLineSeries*>(s);
+        QVERIFY(edge && edge->isVisible());
+        const auto* x = qobject_cast<QValueAxis*>(trajectory.chart()->axes(Qt::Horizontal).value(0));
+        QVERIFY(x);
+        const auto spans = [&] {
+            const QList<QPointF> line = ui::sampledPoints(edge);
+            return line.size() == 2 && line[0].x() <= x->min() && line[1].x() >= x->max() &&
+                   line[0].y() == 100.0 && line[1].y() == 100.0;
+        };
+        QVERIFY(spans());
+        trajectory.chart()->zoom(0.5);
+        QVERIFY(spans());
+        trajectory.resetZoom();
+        QVERIFY(spans());
     }
 
     void maxDynamicPressureMarked_data() { addFlights(); }
