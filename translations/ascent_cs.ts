@@ -769,10 +769,6 @@
         <translation>ideální charakteristická rychlost při optimálním rozdělení</translation>
     </message>
     <message>
-        <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
-        <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; 61465 m dává právě tento chybný vztah.</translation>
-    </message>
-    <message>
         <source>Ascent report</source>
         <translation>Protokol Ascent</translation>
     </message>
@@ -1073,10 +1069,6 @@
         <translation>bez dopadu během %1 h pasivního letu</translation>
     </message>
     <message>
-        <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
-        <translation>Chyba v učebnici: uvedeno 80255 m s jednou chybnou číslicí; energetická metoda dává přesně 80225 m jako (4.109).</translation>
-    </message>
-    <message>
         <source>angle of attack α = %1°</source>
         <translation>úhel náběhu α = %1°</translation>
     </message>
@@ -1115,6 +1107,22 @@
     <message>
         <source>mass of the stages without the payload</source>
         <translation>hmotnost stupňů bez užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>velocity during the burn</source>
+        <translation>rychlost během hoření</translation>
+    </message>
+    <message>
+        <source>Erratum: the book prints %1 m, one digit wrong; the energy method gives exactly the %2 m of (4.109).</source>
+        <translation>Chyba v učebnici: uvedeno %1 m s jednou chybnou číslicí; energetická metoda dává přesně %2 m jako (4.109).</translation>
+    </message>
+    <message>
+        <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
+        <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; %1 m dává právě tento chybný vztah.</translation>
+    </message>
+    <message>
+        <source>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</source>
+        <translation>Chyba v učebnici: krok %1) počítá %2 %3 podle (%4), což je jiná rovnice; správně je to (%5).</translation>
     </message>
 </context>
 <context>

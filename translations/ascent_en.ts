@@ -768,10 +768,6 @@
         <translation>ideal velocity of the optimal split</translation>
     </message>
     <message>
-        <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</source>
-        <translation>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed formula gives.</translation>
-    </message>
-    <message>
         <source>Ascent report</source>
         <translation>Ascent report</translation>
     </message>
@@ -1072,10 +1068,6 @@
         <translation>no impact within %1 h of coasting</translation>
     </message>
     <message>
-        <source>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</source>
-        <translation>Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the 80225 m of (4.109).</translation>
-    </message>
-    <message>
         <source>angle of attack α = %1°</source>
         <translation>angle of attack α = %1°</translation>
     </message>
@@ -1114,6 +1106,22 @@
     <message>
         <source>mass of the stages without the payload</source>
         <translation>mass of the stages without the payload</translation>
+    </message>
+    <message>
+        <source>velocity during the burn</source>
+        <translation>velocity during the burn</translation>
+    </message>
+    <message>
+        <source>Erratum: the book prints %1 m, one digit wrong; the energy method gives exactly the %2 m of (4.109).</source>
+        <translation>Erratum: the book prints %1 m, one digit wrong; the energy method gives exactly the %2 m of (4.109).</translation>
+    </message>
+    <message>
+        <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
+        <translation>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</translation>
+    </message>
+    <message>
+        <source>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</source>
+        <translation>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</translation>
     </message>
 </context>
 <context>

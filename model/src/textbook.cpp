@@ -128,6 +128,8 @@ TextbookCheck checkTextbook(const std::string& id, const Solution& s)
         out.push_back(printed("apogee_altitude_energy", "h_max", "4.110", "k", "m", "80255",
                               s.apogeeAltitude.value_or(0.0), Erratum::WrongDigit));
         c.completed.push_back({"apogee_time", "t_max", "4.108", "s", s.apogeeTime.value_or(0.0)});
+        // Step g) computes V(t) "by (4.95)", which is μ_i of a stage; V(t) is (4.96).
+        c.miscited.push_back({"g", "velocity_during_burn", "V(t)", "4.95", "4.96"});
     } else if (id == "4.2" && st.size() == 2 && s.timed) {
         out.push_back(printed("stage_isp", "I_sp1", "4.65", "a", "m/s", "3000", st[0].isp));
         out.push_back(printed("stage_isp", "I_sp2", "4.65", "a", "m/s", "2300", st[1].isp));

@@ -150,6 +150,16 @@ void TestCommandLine::textbookRowsInReport()
         }
     }
     QCOMPARE(disagreeing, 1);
+    // Step g) cites (4.95) for V(t), which is (4.96) (the chapter numbers (4.95) twice, neither V(t)).
+    const QJsonArray miscited =
+        QJsonDocument::fromJson(r.out).object().value("textbook_miscited_equations").toArray();
+    QCOMPARE(miscited.size(), 1);
+    const QJsonObject g = miscited.first().toObject();
+    QCOMPARE(g.value("step").toString(), QStringLiteral("g"));
+    QCOMPARE(g.value("cited").toString(), QStringLiteral("4.95"));
+    QCOMPARE(g.value("equation").toString(), QStringLiteral("4.96"));
+    const Run other = runAscent({"--example", "4.2", "--report", "json"});
+    QVERIFY(!QJsonDocument::fromJson(other.out).object().contains("textbook_miscited_equations"));
 }
 
 void TestCommandLine::timeQuantitiesOmittedWithoutMassFlow()

@@ -102,6 +102,13 @@ private Q_SLOTS:
         const QString text = seen(view);
         QVERIFY(text.contains(QStringLiteral("Textbook check")));
         QVERIFY(text.contains(ui::Report::erratumText(model::Erratum::WrongDigit)));
+        // The erratum's numbers as every number here: with thousands separators (it read "80255 m").
+        QVERIFY(ui::Report::erratumText(model::Erratum::WrongDigit).contains(QStringLiteral("80,255 m")));
+        QVERIFY(ui::Report::erratumText(model::Erratum::WrongDigit).contains(QStringLiteral("80,225 m")));
+        // Step g) cites (4.95) for V(t); the check says it is (4.96), the number its step here gives.
+        QVERIFY(
+            text.contains(QStringLiteral("step g) computes the velocity during the burn V(t) by (4.95)")));
+        QVERIFY(text.contains(QStringLiteral("it is (4.96)")));
         QVERIFY(text.contains(QStringLiteral("80,255 m")));     // printed, wrong
         QVERIFY(text.contains(QStringLiteral("80,225.109 m"))); // computed
         QVERIFY(text.contains(QStringLiteral("Not printed in the book")));

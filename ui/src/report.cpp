@@ -278,6 +278,7 @@ QString Report::quantityName(const std::string& key)
         {"apogee_altitude", QT_TR_NOOP("apogee (absolute ceiling)")},
         {"apogee_altitude_energy", QT_TR_NOOP("apogee by the energy method")},
         {"apogee_time", QT_TR_NOOP("time of apogee")},
+        {"velocity_during_burn", QT_TR_NOOP("velocity during the burn")},
         {"stage_isp", QT_TR_NOOP("specific impulse of the stage")},
         {"stage_burn_time", QT_TR_NOOP("burn time of the stage")},
         {"stage_payload_mass", QT_TR_NOOP("payload of the sub-rocket")},
@@ -314,15 +315,23 @@ QString Report::erratumText(Erratum e)
     case Erratum::None:
         return {};
     case Erratum::WrongDigit:
-        return tr("Erratum: the book prints 80255 m, one digit wrong; the energy method gives exactly the "
-                  "80225 m of (4.109).");
+        return tr("Erratum: the book prints %1 m, one digit wrong; the energy method gives exactly the "
+                  "%2 m of (4.109).")
+            .arg(formatNumber(80255.0, 0), formatNumber(80225.0, 0));
     case Erratum::MissingInitialVelocityTerm:
-        return tr(
-            "Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from "
-            "the velocity it starts with, and misplaces a bracket in step m); 61465 m is what that flawed "
-            "formula gives.");
+        return tr("Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains "
+                  "from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that "
+                  "flawed formula gives.")
+            .arg(formatNumber(61465.0, 0));
     }
     return {};
+}
+
+QString Report::miscitedText(const model::MiscitedEquation& m)
+{
+    return tr("Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).")
+        .arg(QString::fromStdString(m.step), quantityName(m.quantity), QString::fromStdString(m.symbol),
+             QString::fromStdString(m.cited), QString::fromStdString(m.equation));
 }
 
 QJsonObject Report::json(const ReportInput& in)
@@ -418,6 +427,15 @@ QJsonObject Report::json(const ReportInput& in)
                                          {QStringLiteral("computed"), c.computed}});
         if (!completed.isEmpty())
             o.insert(QLatin1String("textbook_completion"), completed);
+        QJsonArray miscited;
+        for (const MiscitedEquation& m : check.miscited)
+            miscited.append(QJsonObject{{QStringLiteral("step"), QString::fromStdString(m.step)},
+                                        {QStringLiteral("quantity"), QString::fromStdString(m.quantity)},
+                                        {QStringLiteral("symbol"), QString::fromStdString(m.symbol)},
+                                        {QStringLiteral("cited"), QString::fromStdString(m.cited)},
+                                        {QStringLiteral("equation"), QString::fromStdString(m.equation)}});
+        if (!miscited.isEmpty())
+            o.insert(QLatin1String("textbook_miscited_equations"), miscited);
     }
     if (const QStringList warnings = allWarnings(in); !warnings.isEmpty())
         o.insert(QLatin1String("warnings"), QJsonArray::fromStringList(warnings));
@@ -627,6 +645,8 @@ QString Report::text(const ReportInput& in)
             if (p.erratum != Erratum::None)
                 t << "    " << erratumText(p.erratum) << '\n';
         }
+        for (const MiscitedEquation& m : check.miscited)
+            t << "  " << miscitedText(m) << '\n';
         if (!check.completed.empty()) {
             t << '\n' << tr("Not printed in the book, computed here") << '\n';
             for (const CompletedValue& c : check.completed)

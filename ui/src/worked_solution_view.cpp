@@ -687,6 +687,9 @@ void textbookCheck(Page& page, const std::string& id, const Solution& s)
             page.raw(QStringLiteral("<tr%1><td colspan=\"7\">%2</td></tr>\n")
                          .arg(bg, Report::erratumText(p.erratum).toHtmlEscaped()));
     }
+    for (const model::MiscitedEquation& m : check.miscited)
+        page.raw(QStringLiteral("<tr bgcolor=\"#fff3cd\"><td colspan=\"7\">%1</td></tr>\n")
+                     .arg(Report::miscitedText(m).toHtmlEscaped()));
     page.raw(QStringLiteral("</table>\n"));
     if (check.completed.empty())
         return;

@@ -39,9 +39,20 @@ struct CompletedValue {
     double computed = 0.0;
 };
 
+/// An equation a step of the book's example cites by the wrong number (the chapter numbers two equations
+/// twice: its (4.95) and (4.96) are also the derivation's dh and h(t)).
+struct MiscitedEquation {
+    std::string step;     ///< "g"
+    std::string quantity; ///< what the step computes, a key as PrintedValue's: "velocity_during_burn"
+    std::string symbol;   ///< "V(t)"
+    std::string cited;    ///< the number the book gives: "4.95"
+    std::string equation; ///< the equation it means: "4.96"
+};
+
 struct TextbookCheck {
     std::vector<PrintedValue> printed;
     std::vector<CompletedValue> completed;
+    std::vector<MiscitedEquation> miscited;
 };
 
 struct TextbookExample {

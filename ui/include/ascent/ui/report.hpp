@@ -31,6 +31,8 @@ public:
     static QString quantityName(const std::string& key);
     /// One sentence on why the book's printed value is wrong.
     static QString erratumText(model::Erratum erratum);
+    /// One sentence on an equation the book cites by the wrong number.
+    static QString miscitedText(const model::MiscitedEquation& m);
     /// The example's title in the current language.
     static QString exampleTitle(const std::string& id);
     /// A scenario's own title as shown: a textbook example's stored one ("Example 4.2", model data) in the
