@@ -5,6 +5,7 @@
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
+#include <ascent/ui/language.hpp>
 #include <ascent/ui/number_format.hpp>
 #include <ascent/ui/scenario_document.hpp>
 #include <ascent/ui/scenario_editor.hpp>
@@ -324,6 +325,34 @@ private Q_SLOTS:
         QCOMPARE(eps->text(), typed); // as typed, not rewritten
         QCOMPARE(doc->undoStack()->count(), 1);
         QCOMPARE(derived(*editor, QStringLiteral("ε,"), 1), ui::formatNumber(0.25, 5, locale));
+    }
+
+    /// A derived row's name goes on lines between its words, never inside its formula: beside an operator
+    /// ("F / (m_0 | g_0)" read on two lines), inside brackets or between a symbol and its unit; in both
+    /// languages, Czech's names the longer.
+    void derivedRowNamesKeepFormulasWhole()
+    {
+        for (const char* language : {"cs", "en"}) {
+            ui::Language::apply(QString::fromLatin1(language));
+            open("4.2");
+            QTableWidget* table = editor->derivedTable();
+            int broken = 0;
+            for (int r = 0; r < table->rowCount(); ++r) {
+                const QStringList lines = table->verticalHeaderItem(r)->text().split(u'\n');
+                broken += lines.size() > 1;
+                for (const QString& line : lines) {
+                    const QString where =
+                        QStringLiteral("%1: \"%2\" in \"%3\"")
+                            .arg(QLatin1String(language), line, table->verticalHeaderItem(r)->text());
+                    QVERIFY2(line.count(u'(') == line.count(u')'), qPrintable(where));
+                    for (const QString op : {QStringLiteral("/"), QStringLiteral("=")})
+                        QVERIFY2(!line.startsWith(op) && !line.endsWith(op), qPrintable(where));
+                    QVERIFY2(!(line.size() > 1 && line[0] == u'(' && line[1].isLetter()), qPrintable(where));
+                }
+            }
+            QVERIFY(broken > 0); // long names do go on lines
+        }
+        ui::Language::apply(QStringLiteral("en"));
     }
 
     void languageChangeReformatsNumbers()

@@ -281,11 +281,35 @@ int headerPadding(const QTableWidget* table, int column)
     return std::max(0, header->sectionSizeHint(column) - widest);
 }
 
-/// The text broken into lines at spaces, each at most `room` wide where the words allow.
+/// The words of a text, a formula in it one of them: no break beside an operator ("m_E / m_0", "μ = …"),
+/// inside brackets ("(m_0 g_0)", "(4.8, 4.13)") nor before a unit's ("m_0 (kg)"; an equation's may go on).
+QStringList unbreakableWords(const QString& text)
+{
+    static const QStringList operators = {QStringLiteral("/"), QStringLiteral("="), QStringLiteral("+"),
+                                          QStringLiteral("−"), QStringLiteral("-"), QStringLiteral("·"),
+                                          QStringLiteral("×")};
+    QStringList words;
+    int depth = 0; // of brackets open at the end of the last word
+    bool glue = false;
+    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts)) {
+        const bool isOperator = operators.contains(word);
+        const bool unit = word.size() > 1 && word[0] == u'(' && !word[1].isDigit();
+        if (!words.isEmpty() && (glue || isOperator || unit || depth > 0))
+            words.back() += u' ' + word;
+        else
+            words << word;
+        depth = std::max(0, depth + int(word.count(u'(')) - int(word.count(u')')));
+        glue = isOperator;
+    }
+    return words;
+}
+
+/// The text broken into lines at spaces, each at most `room` wide where the words allow; a formula in it
+/// stays on one line (unbreakableWords).
 QString wrapped(const QString& text, const QFontMetrics& metrics, int room)
 {
     QStringList lines;
-    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts)) {
+    for (const QString& word : unbreakableWords(text)) {
         if (!lines.isEmpty() && metrics.horizontalAdvance(lines.back() + u' ' + word) <= room)
             lines.back() += u' ' + word;
         else
@@ -319,7 +343,7 @@ ColumnNeed columnNeed(const QTableWidget* table, int column)
     const QFontMetrics metrics = table->horizontalHeader()->fontMetrics();
     need.padding = headerPadding(table, column);
     const QString text = headerText(table, column);
-    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts))
+    for (const QString& word : unbreakableWords(text))
         need.least = std::max(need.least, need.padding + metrics.horizontalAdvance(word));
     need.best = std::max(need.least, need.padding + metrics.horizontalAdvance(text));
     return need;
