@@ -283,6 +283,8 @@ int headerPadding(const QTableWidget* table, int column)
 
 /// The words of a text, a formula in it one of them: no break beside an operator ("m_E / m_0", "μ = …"),
 /// inside brackets ("(m_0 g_0)", "(4.8, 4.13)") nor before a unit's ("m_0 (kg)"; an equation's may go on).
+/// For the derived rows' names; the stage tables' headers break at every space, since their narrowest is the
+/// editor's, and the window's, least width ("ṁ_P (kg/s)" on two lines keeps it within 800 px).
 QStringList unbreakableWords(const QString& text)
 {
     static const QStringList operators = {QStringLiteral("/"), QStringLiteral("="), QStringLiteral("+"),
@@ -304,12 +306,11 @@ QStringList unbreakableWords(const QString& text)
     return words;
 }
 
-/// The text broken into lines at spaces, each at most `room` wide where the words allow; a formula in it
-/// stays on one line (unbreakableWords).
-QString wrapped(const QString& text, const QFontMetrics& metrics, int room)
+/// The words broken into lines, each at most `room` wide where the words allow.
+QString wrapped(const QStringList& words, const QFontMetrics& metrics, int room)
 {
     QStringList lines;
-    for (const QString& word : unbreakableWords(text)) {
+    for (const QString& word : words) {
         if (!lines.isEmpty() && metrics.horizontalAdvance(lines.back() + u' ' + word) <= room)
             lines.back() += u' ' + word;
         else
@@ -323,7 +324,8 @@ QString wrapped(const QString& text, const QFontMetrics& metrics, int room)
 QString derivedRowName(const QTableWidget* table, const QString& text)
 {
     const QFontMetrics metrics = table->verticalHeader()->fontMetrics();
-    return wrapped(text, metrics, 28 * metrics.averageCharWidth());
+    // Its formula stays on one line (unbreakableWords).
+    return wrapped(unbreakableWords(text), metrics, 28 * metrics.averageCharWidth());
 }
 
 /// What a column needs: at least its cells' minimum and its header's longest word, at best its header on
@@ -343,7 +345,7 @@ ColumnNeed columnNeed(const QTableWidget* table, int column)
     const QFontMetrics metrics = table->horizontalHeader()->fontMetrics();
     need.padding = headerPadding(table, column);
     const QString text = headerText(table, column);
-    for (const QString& word : unbreakableWords(text))
+    for (const QString& word : text.split(u' ', Qt::SkipEmptyParts))
         need.least = std::max(need.least, need.padding + metrics.horizontalAdvance(word));
     need.best = std::max(need.least, need.padding + metrics.horizontalAdvance(text));
     return need;
@@ -393,7 +395,9 @@ void fitColumns(QTableWidget* table)
             header->resizeSection(c, width);
         if (QTableWidgetItem* item = table->horizontalHeaderItem(c)) {
             const QString text = headerText(table, c);
-            const QString shown = width >= need.best ? text : wrapped(text, metrics, width - need.padding);
+            const QString shown = width >= need.best ? text
+                                                     : wrapped(text.split(u' ', Qt::SkipEmptyParts), metrics,
+                                                               width - need.padding);
             if (item->text() != shown)
                 item->setText(shown);
         }
