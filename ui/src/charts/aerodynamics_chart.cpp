@@ -202,6 +202,7 @@ void AerodynamicsChart::showSolution(const Solution& solution)
 
 void AerodynamicsChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const double optimum = optimalLiftCoefficient(m_zeroLiftDrag, m_inducedDragFactor).value_or(0.0);
     m_polar = samplePolar(m_zeroLiftDrag, m_inducedDragFactor, liftRange * optimum, polarSamples);
     const PolarCurve& p = m_polar;
@@ -254,7 +255,7 @@ void AerodynamicsChart::redraw()
     fitAxis(m_dragAxis, 0.0, dragMax * 1.05, true);
     fitAxis(m_liftAxis, 0.0, liftMax * 1.02, true);
     fitAxis(m_ratioAxis, 0.0, p.maxLiftToDrag * 1.05, true);
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 

@@ -526,7 +526,6 @@ TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* c)
 namespace {
 
 constexpr const char* niceStepProperty = "ascentNiceStep";
-constexpr const char* fittedRangeProperty = "ascentFittedRange"; ///< the range fitAxis set, as a QPointF
 constexpr const char* decimalsProperty = "ascentDecimals";
 
 /// The nice step (1, 2 or 5 × 10^k) after a nice step.
@@ -539,7 +538,7 @@ double nextNiceStep(double step)
 
 } // namespace
 
-void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
+QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
 {
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
         lo = 0;
@@ -569,31 +568,52 @@ void fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     // keeps them apart (Qt Charts keeps what surrounds the conversion, localized numbers or not).
     const bool right = axis->alignment() == Qt::AlignRight;
     axis->setLabelFormat((right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals));
-    axis->setRange(first, last);
-    axis->setProperty(fittedRangeProperty, QPointF(first, last));
+    if (FittedAxes* fitted = FittedAxes::s_current;
+        fitted && !fitted->m_applied && fitted->m_chart && fitted->m_chart->axes().contains(axis))
+        fitted->m_ranges.emplace_back(axis, QPointF(first, last));
+    else
+        axis->setRange(first, last);
+    return {first, last};
 }
 
-void makeRoomForMarks(QChart* chart)
+FittedAxes* FittedAxes::s_current = nullptr;
+
+FittedAxes::FittedAxes(QChart* chart)
+    : m_outer(s_current)
+    , m_chart(chart)
 {
-    // Only a range as fitAxis set it: not one zoomed into, nor one given its room already.
-    const auto fitted = [](const QAbstractAxis* a) {
-        const auto* axis = qobject_cast<const QValueAxis*>(a);
-        return axis && axis->property(fittedRangeProperty).toPointF() == QPointF(axis->min(), axis->max());
+    s_current = this;
+}
+
+FittedAxes::~FittedAxes()
+{
+    apply();
+    s_current = m_outer;
+}
+
+void FittedAxes::apply()
+{
+    if (m_applied)
+        return;
+    m_applied = true;
+    const auto fitted = [this](const QAbstractAxis* axis) {
+        return std::find_if(m_ranges.begin(), m_ranges.end(),
+                            [axis](const auto& r) { return r.first == axis; });
     };
     // Which ends of the plot have a marker that a plot as small as a narrow tab's (300 px) would cut.
     constexpr double smallPlot = 300.0;
     bool low[2] = {false, false}, high[2] = {false, false}; // [horizontal, vertical]
-    for (QAbstractSeries* s : chart->series()) {
+    for (QAbstractSeries* s : m_chart->series()) {
         auto* marks = qobject_cast<QScatterSeries*>(s);
         if (!marks || !marks->isVisible())
             continue;
         const double reach = (marks->markerSize() / 2.0 + 1.0) / smallPlot; // of the axis's range
-        for (QAbstractAxis* a : marks->attachedAxes()) {
-            if (!fitted(a))
+        for (QAbstractAxis* axis : marks->attachedAxes()) {
+            const auto range = fitted(axis);
+            if (range == m_ranges.end() || !range->first)
                 continue;
-            const auto* axis = static_cast<const QValueAxis*>(a);
             const int o = axis->orientation() == Qt::Horizontal ? 0 : 1;
-            const double lo = axis->min(), span = axis->max() - axis->min();
+            const double lo = range->second.x(), span = range->second.y() - range->second.x();
             for (const QPointF& p : sampledPoints(marks)) {
                 const double f = ((o == 0 ? p.x() : p.y()) - lo) / span;
                 low[o] = low[o] || (f >= 0.0 && f < reach);
@@ -602,20 +622,20 @@ void makeRoomForMarks(QChart* chart)
         }
     }
     // Every axis along that edge gets the same share of room, so that two axes beside each other keep their
-    // zeros level.
+    // zeros level. The end not widened a hair past its tick: Qt Charts draws the grid line of a tick on the
+    // plot's edge or not as rounding falls, which differs with what the chart drew before.
     constexpr double room = 0.035;
-    for (QAbstractAxis* a : chart->axes()) {
-        if (!fitted(a))
+    for (const auto& [axis, range] : m_ranges) {
+        if (!axis)
             continue;
-        auto* axis = static_cast<QValueAxis*>(a);
         const int o = axis->orientation() == Qt::Horizontal ? 0 : 1;
-        const double lo = axis->min(), hi = axis->max(), margin = room * (hi - lo);
-        // The end not widened a hair past its tick: Qt Charts draws the grid line of a tick on the plot's
-        // edge or not as rounding falls, which differs with what the chart drew before.
-        const double hair = 1e-9 * (hi - lo);
+        const double lo = range.x(), hi = range.y(), margin = room * (hi - lo), hair = 1e-9 * (hi - lo);
         if (low[o] || high[o])
             axis->setRange(lo - (low[o] ? margin : hair), hi + (high[o] ? margin : hair));
+        else
+            axis->setRange(lo, hi);
     }
+    m_ranges.clear();
 }
 
 void spaceTicks(QChart* chart)

@@ -75,6 +75,7 @@ void FlightConditionsChart::showSolution(const Solution& solution)
 
 void FlightConditionsChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     m_annotations->clear();
     QList<QPointF> q, mach, angle, peaks, lift;
@@ -157,7 +158,7 @@ void FlightConditionsChart::redraw()
     fitAxis(m_machAxis, 0.0, machMax > 0.0 ? machMax * 1.04 : 1.0, true);
     fitAxis(m_angleAxis, angleMin, angleMax, true);
     fitAxis(m_liftAxis, liftMin * 1.05, liftMax > liftMin ? liftMax * 1.05 : 1.0, true);
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 

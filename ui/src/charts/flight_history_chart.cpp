@@ -69,6 +69,7 @@ void FlightHistoryChart::showSolution(const Solution& solution)
 
 void FlightHistoryChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     m_annotations->clear();
     QList<QPointF> v, h, cv, ch, burnouts, closedBurnout, apogee, closedApogee;
@@ -147,7 +148,7 @@ void FlightHistoryChart::redraw()
     fitAxis(m_timeAxis, 0.0, tMax > 0.0 ? tMax : 1.0, true);
     fitAxis(m_velocityAxis, vMin, vMax * 1.04, true);
     fitAxis(m_altitudeAxis, hMin, hMax * 1.04, true);
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 

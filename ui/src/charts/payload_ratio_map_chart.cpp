@@ -121,6 +121,7 @@ void PayloadRatioMapChart::showSolution(const Solution& solution)
 
 void PayloadRatioMapChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     for (QLineSeries* c : m_stageCurves)
         chart()->removeSeries(c), delete c;
@@ -136,8 +137,7 @@ void PayloadRatioMapChart::redraw()
     }
     // The curves run to the end of the λ axis, which a design point beyond the family's range extends: a
     // point at λ = 0.54 sits on its ε curve, not beyond its end. Sampled again only when that end moves.
-    fitAxis(m_lambdaAxis, 0.0, maxLambda, true);
-    const double lambdaEnd = m_lambdaAxis->max();
+    const double lambdaEnd = fitAxis(m_lambdaAxis, 0.0, maxLambda, true).y();
     if (lambdaEnd != m_familyEnd) {
         for (std::size_t k = 0; k < m_curves.size(); ++k)
             setPoints(m_curves[k], sampleCurve(m_family[k], lambdaEnd, m_samples));
@@ -189,7 +189,7 @@ void PayloadRatioMapChart::redraw()
                                     formatNumber(st.idealVelocity, 1)));
     }
     fitAxis(m_ratioAxis, 0.0, maxY, true);
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 

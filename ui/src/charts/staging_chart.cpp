@@ -66,6 +66,7 @@ void StagingChart::showSolution(const Solution& solution)
 
 void StagingChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     m_annotations->clear();
     QList<QPointF> sweep;
@@ -127,7 +128,7 @@ void StagingChart::redraw()
         fitAxis(m_massAxis, 0.0, 1.0, true);
         fitAxis(m_velocityAxis, 0.0, 1.0, true);
     }
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 

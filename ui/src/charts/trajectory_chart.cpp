@@ -79,6 +79,7 @@ void TrajectoryChart::showSolution(const Solution& solution)
 
 void TrajectoryChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     m_annotations->clear();
     QList<QPointF> numerical, closed, burnouts, pitchOver, apogee, impact, closedApogee;
@@ -176,7 +177,7 @@ void TrajectoryChart::redraw()
 
     fitAxis(m_xAxis, 0.0, xMax > 0.0 ? xMax : 1.0, true);
     fitAxis(m_altitudeAxis, hMin, std::max(hMax, showKarman ? karman : 0.0) * 1.04, true);
-    makeRoomForMarks(c); // the closed form's apogee on x = 0, the impact on h = 0
+    fitted.apply(); // the closed form's apogee on x = 0, the impact on h = 0
     spanKarmanLine();
     m_annotations->reposition();
 }

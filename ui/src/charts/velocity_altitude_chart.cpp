@@ -100,6 +100,7 @@ void VelocityAltitudeChart::showSolution(const Solution& solution)
 
 void VelocityAltitudeChart::redraw()
 {
+    FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = m_solution;
     const FlightCurves& c = s.curves;
     ensurePhases(s.stages.size());
@@ -162,7 +163,7 @@ void VelocityAltitudeChart::redraw()
         for (QValueAxis* axis : {m_timeAxis, m_velocityAxis, m_altitudeAxis})
             fitAxis(axis, 0.0, 1.0, true);
     }
-    makeRoomForMarks(chart());
+    fitted.apply();
     m_annotations->reposition();
 }
 
