@@ -10,11 +10,30 @@
 
 namespace ascent::app {
 
+namespace {
+/// The options that take a value as the next argument (as the parser reads them): "--scenario --report"
+/// opens a file named "--report".
+bool takesValue(const char* a)
+{
+    for (const char* o : {"--example", "--scenario", "--report", "--export-charts", "--screenshot", "--size",
+                          "--format", "--charts", "--language", "-platform", "--platform", "-display",
+                          "--display", "-style", "--style", "-qwindowgeometry", "--qwindowgeometry"})
+        if (!std::strcmp(a, o))
+            return true;
+    return false;
+}
+} // namespace
+
 bool CommandLine::needsWidgets(int argc, char** argv)
 {
-    for (int i = 1; i < argc; ++i)
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--"))
+            break;
         if (!std::strncmp(argv[i], "--export-charts", 15) || !std::strncmp(argv[i], "--screenshot", 12))
             return true; // charts are widgets, even offscreen
+        if (takesValue(argv[i]))
+            ++i; // its value, not an option
+    }
     return wantsWindow(argc, argv);
 }
 
@@ -22,6 +41,17 @@ bool CommandLine::wantsWindow(int argc, char** argv)
 {
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
+        if (!std::strcmp(a, "--"))
+            break; // the rest are file names
+        if (takesValue(a)) {
+            // Its value is not an option; the option itself may be one that runs without the window.
+            const bool headless = !std::strcmp(a, "--export-charts") || !std::strcmp(a, "--report") ||
+                                  !std::strcmp(a, "--screenshot");
+            if (headless)
+                return false;
+            ++i;
+            continue;
+        }
         if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
             !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--list-examples", 15) ||
             !std::strcmp(a, "--help") || !std::strcmp(a, "-h") || !std::strcmp(a, "--version") ||

@@ -15,6 +15,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 namespace {
@@ -26,8 +27,14 @@ void quietMessages(QtMsgType type, const QMessageLogContext& context, const QStr
         QTextStream(stderr) << qFormatLogMessage(type, context, message) << '\n';
 }
 
-bool hasDisplay()
+/// A display in the environment, or a platform or display named on the command line (Qt's -platform,
+/// -display).
+bool hasDisplay(int argc, char** argv)
 {
+    for (int i = 1; i < argc; ++i)
+        for (const char* option : {"-platform", "--platform", "-display", "--display"})
+            if (!std::strcmp(argv[i], option))
+                return true;
     return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
            qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
 }
@@ -41,7 +48,7 @@ int main(int argc, char** argv)
     const bool opensWindow = app::CommandLine::wantsWindow(argc, argv);
     // A window without a display to open it on: the command line is still read first, so that a mistyped
     // option is named as such rather than taken for a window.
-    const bool noDisplay = opensWindow && !hasDisplay();
+    const bool noDisplay = opensWindow && !hasDisplay(argc, argv);
     if (!opensWindow) {
         qInstallMessageHandler(quietMessages);
         if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
@@ -75,6 +82,13 @@ int main(int argc, char** argv)
         return 0;
     }
     if (noDisplay) {
+        QTextStream(stderr) << "ascent: " << app::CommandLine::noDisplayMessage() << '\n';
+        return 2;
+    }
+    // The raw peek above and the parser agree on what opens the window (CommandLine::wantsWindow skips the
+    // values of options); should they ever not, an error rather than widgets without a QApplication.
+    if ((job.kind == app::Job::Kind::Window || job.kind == app::Job::Kind::Screenshot) &&
+        !qobject_cast<QApplication*>(application.get())) {
         QTextStream(stderr) << "ascent: " << app::CommandLine::noDisplayMessage() << '\n';
         return 2;
     }

@@ -302,6 +302,21 @@ void TestCommandLine::withoutADisplay()
     const Run czech = runAscent({"--language", "cs"}, {}, Platform::NoDisplay);
     QCOMPARE(czech.exitCode, 2);
     QVERIFY2(czech.err.contains("displej"), czech.err.constData());
+    // An option's value that looks like an option is its value, as the parser reads it: "--scenario
+    // --report" opens the window on a file named "--report" (Qt aborted: widgets without a QApplication).
+    const Run value = runAscent({"--scenario", "--report"}, {}, Platform::NoDisplay);
+    QCOMPARE(value.exitCode, 2);
+    QVERIFY2(value.err.contains("no display found"), value.err.constData());
+    const Run shot = runAscent({"--scenario", "-h", "--screenshot", m_dir.filePath("value.png")});
+    QCOMPARE(shot.exitCode, 2);
+    QCOMPARE(shot.err.count('\n'), 1);
+    QVERIFY2(shot.err.contains("-h: no such file"), shot.err.constData());
+    // Qt's -platform names a display.
+    QCOMPARE(runAscent({"-platform", "offscreen", "--example", "4.1", "--screenshot",
+                        m_dir.filePath("platform.png")},
+                       {}, Platform::NoDisplay)
+                 .exitCode,
+             0);
     // What works without a display still does.
     QCOMPARE(runAscent({"--example", "4.1", "--report", "json"}, {}, Platform::NoDisplay).exitCode, 0);
 }

@@ -18,6 +18,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -332,6 +333,7 @@ private Q_SLOTS:
     /// languages, Czech's names the longer.
     void derivedRowNamesKeepFormulasWhole()
     {
+        const auto english = qScopeGuard([] { ui::Language::apply(QStringLiteral("en")); });
         for (const char* language : {"cs", "en"}) {
             ui::Language::apply(QString::fromLatin1(language));
             open("4.2");
@@ -352,7 +354,6 @@ private Q_SLOTS:
             }
             QVERIFY(broken > 0); // long names do go on lines
         }
-        ui::Language::apply(QStringLiteral("en"));
     }
 
     void languageChangeReformatsNumbers()

@@ -568,11 +568,19 @@ QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     // keeps them apart (Qt Charts keeps what surrounds the conversion, localized numbers or not).
     const bool right = axis->alignment() == Qt::AlignRight;
     axis->setLabelFormat((right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals));
-    if (FittedAxes* fitted = FittedAxes::s_current;
-        fitted && !fitted->m_applied && fitted->m_chart && fitted->m_chart->axes().contains(axis))
-        fitted->m_ranges.emplace_back(axis, QPointF(first, last));
-    else
-        axis->setRange(first, last);
+    // The range waits for the FittedAxes of the axis's chart, where one is open (the innermost).
+    for (FittedAxes* fitted = FittedAxes::s_current; fitted; fitted = fitted->m_outer) {
+        if (fitted->m_applied || !fitted->m_chart || !fitted->m_chart->axes().contains(axis))
+            continue;
+        const auto kept = std::find_if(fitted->m_ranges.begin(), fitted->m_ranges.end(),
+                                       [axis](const auto& r) { return r.first == axis; });
+        if (kept != fitted->m_ranges.end())
+            kept->second = QPointF(first, last); // fitted again: the last fit counts
+        else
+            fitted->m_ranges.emplace_back(axis, QPointF(first, last));
+        return {first, last};
+    }
+    axis->setRange(first, last);
     return {first, last};
 }
 
@@ -655,11 +663,14 @@ void spaceTicks(QChart* chart)
         const QFontMetricsF metrics(axis->labelsFont());
         double room = 2.0 * metrics.height();
         if (horizontal) {
-            // The longest label is at one end of the range (the largest magnitude, or a minus sign).
+            // The longest label is at one end of the ticks (the largest magnitude, or a minus sign): the
+            // outermost ticks, not the range's ends, which a margin for marks moves off them ("-0").
             const int decimals = axis->property(decimalsProperty).toInt();
+            const double firstTick = std::ceil(axis->min() / nice - 1e-9) * nice;
+            const double lastTick = std::floor(axis->max() / nice + 1e-9) * nice;
             room = metrics.height() +
-                   std::max(metrics.horizontalAdvance(locale.toString(axis->min(), 'f', decimals)),
-                            metrics.horizontalAdvance(locale.toString(axis->max(), 'f', decimals)));
+                   std::max(metrics.horizontalAdvance(locale.toString(firstTick, 'f', decimals)),
+                            metrics.horizontalAdvance(locale.toString(lastTick, 'f', decimals)));
         }
         double step = nice;
         for (int k = 0; k < 30 && step / span * length < room; ++k)

@@ -39,8 +39,8 @@ struct CompletedValue {
     double computed = 0.0;
 };
 
-/// An equation a step of the book's example cites by the wrong number (the chapter numbers two equations
-/// twice: its (4.95) and (4.96) are also the derivation's dh and h(t)).
+/// An equation a step of the book's example cites by the wrong number (the chapter gives two numbers twice:
+/// (4.95) is μ_i of a stage and the derivation's dh, (4.96) V(t) and the derivation's h(t)).
 struct MiscitedEquation {
     std::string step;     ///< "g"
     std::string quantity; ///< what the step computes, a key as PrintedValue's: "velocity_during_burn"
