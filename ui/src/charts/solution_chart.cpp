@@ -530,8 +530,11 @@ void SolutionChart::settleLayout()
         if (!layoutSettled())
             continue;
         // A title or label put anew is laid out by the next pass (Qt Charts asks for no layout at once).
-        const bool changed = fitChartTitle() | fitAxisTitles() | (isVisible() && fitLabels());
-        if (changed)
+        // Each is looked at, whatever the one before found (no short cut).
+        const bool title = fitChartTitle();
+        const bool axisTitles = fitAxisTitles();
+        const bool labels = isVisible() && fitLabels();
+        if (title || axisTitles || labels)
             chart()->layout()->invalidate();
         else if (layoutSettled())
             break;
