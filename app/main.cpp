@@ -81,12 +81,9 @@ int main(int argc, char** argv)
         QTextStream(stdout) << parsed.output;
         return 0;
     }
-    if (noDisplay) {
-        QTextStream(stderr) << "ascent: " << app::CommandLine::noDisplayMessage() << '\n';
-        return 2;
-    }
-    // The raw peek above and the parser agree on what opens the window (CommandLine::wantsWindow skips the
-    // values of options); should they ever not, an error rather than widgets without a QApplication.
+    // A window job without a QApplication: no display (noDisplay), or, should the raw peek above ever read
+    // the command line otherwise than the parser (CommandLine::wantsWindow skips the values of options), an
+    // error rather than widgets without a QApplication.
     if ((job.kind == app::Job::Kind::Window || job.kind == app::Job::Kind::Screenshot) &&
         !qobject_cast<QApplication*>(application.get())) {
         QTextStream(stderr) << "ascent: " << app::CommandLine::noDisplayMessage() << '\n';
