@@ -3315,10 +3315,6 @@
         <translation>Jednostupňová raketa týchž hmotností</translation>
     </message>
     <message>
-        <source>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</source>
-        <translation>rozdělení téže hmotnosti stupňů, které maximalizuje ΔV (Lagrangeovy multiplikátory):</translation>
-    </message>
-    <message>
         <source>Optimal split between the stages</source>
         <translation>Optimální rozdělení mezi stupně</translation>
     </message>
@@ -3473,6 +3469,114 @@
     <message>
         <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
         <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
+    </message>
+    <message>
+        <source>1. The same rocket as a single stage</source>
+        <translation>1. Táž raketa jako jeden stupeň</translation>
+    </message>
+    <message>
+        <source>Mass ratio from the payload fraction</source>
+        <translation>Hmotnostní číslo z bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Final velocity in terms of ε and the payload fraction</source>
+        <translation>Finální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Final velocity of the single stage</source>
+        <translation>Finální rychlost jednoho stupně</translation>
+    </message>
+    <message>
+        <source>Launch mass</source>
+        <translation>Vzletová hmotnost</translation>
+    </message>
+    <message>
+        <source>Empty mass and empty fraction</source>
+        <translation>Prázdná hmotnost a bezrozměrová prázdná hmotnost</translation>
+    </message>
+    <message>
+        <source>Propellant mass and propellant fraction</source>
+        <translation>Hmotnost pohonných látek a jejich bezrozměrová hmotnost</translation>
+    </message>
+    <message>
+        <source>Existence equation, a check of the masses</source>
+        <translation>Rovnice existence jako kontrola hmotností</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket add up.</source>
+        <translation>Bezrozměrové hmotnosti dávají dohromady 1: hmotnosti souhlasí.</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket do not add up.</source>
+        <translation>Bezrozměrové hmotnosti nedávají dohromady 1: hmotnosti nesouhlasí.</translation>
+    </message>
+    <message numerus="yes">
+        <source>2. The same masses in %n stages</source>
+        <translation>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupně</numerusform>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the scenario chooses %1; then %2</source>
+        <translation>scénář volí %1; pak %2</translation>
+    </message>
+    <message>
+        <source>Split of the stage mass</source>
+        <translation>Rozdělení hmotnosti na stupně</translation>
+    </message>
+    <message>
+        <source>Launch mass of each sub-rocket</source>
+        <translation>Počáteční hmotnost každé subrakety</translation>
+    </message>
+    <message>
+        <source>Empty mass of each stage</source>
+        <translation>Prázdná hmotnost každého stupně</translation>
+    </message>
+    <message>
+        <source>Propellant mass of each stage</source>
+        <translation>Hmotnost pohonných látek každého stupně</translation>
+    </message>
+    <message>
+        <source>Mass ratio and payload ratio of each sub-rocket</source>
+        <translation>Hmotnostní číslo a dopravní číslo každé subrakety</translation>
+    </message>
+    <message numerus="yes">
+        <source>Final velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Finální rychlost %n stupně</numerusform>
+            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
+            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>One stage against %n stages</source>
+        <translation>
+            <numerusform>Jeden stupeň proti %n stupni</numerusform>
+            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
+            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % more.</source>
+        <translation>
+            <numerusform>Tytéž hmotnosti v %n stupni dosáhnou o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % vyšší rychlosti.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % less.</source>
+        <translation>
+            <numerusform>Tytéž hmotnosti v %n stupni dosáhnou o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % nižší rychlosti.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
+        <translation>rozdělení téže hmotnosti stupňů, které maximalizuje %1 (Lagrangeovy multiplikátory):</translation>
     </message>
 </context>
 </TS>

@@ -3313,10 +3313,6 @@
         <translation>The same masses as a single stage</translation>
     </message>
     <message>
-        <source>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</source>
-        <translation>the split of the same stage mass that maximises ΔV (Lagrange multipliers):</translation>
-    </message>
-    <message>
         <source>Optimal split between the stages</source>
         <translation>Optimal split between the stages</translation>
     </message>
@@ -3471,6 +3467,109 @@
     <message>
         <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
         <translation>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</translation>
+    </message>
+    <message>
+        <source>1. The same rocket as a single stage</source>
+        <translation>1. The same rocket as a single stage</translation>
+    </message>
+    <message>
+        <source>Mass ratio from the payload fraction</source>
+        <translation>Mass ratio from the payload fraction</translation>
+    </message>
+    <message>
+        <source>Final velocity in terms of ε and the payload fraction</source>
+        <translation>Final velocity in terms of ε and the payload fraction</translation>
+    </message>
+    <message>
+        <source>Final velocity of the single stage</source>
+        <translation>Final velocity of the single stage</translation>
+    </message>
+    <message>
+        <source>Launch mass</source>
+        <translation>Launch mass</translation>
+    </message>
+    <message>
+        <source>Empty mass and empty fraction</source>
+        <translation>Empty mass and empty fraction</translation>
+    </message>
+    <message>
+        <source>Propellant mass and propellant fraction</source>
+        <translation>Propellant mass and propellant fraction</translation>
+    </message>
+    <message>
+        <source>Existence equation, a check of the masses</source>
+        <translation>Existence equation, a check of the masses</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket add up.</source>
+        <translation>The masses of the rocket add up.</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket do not add up.</source>
+        <translation>The masses of the rocket do not add up.</translation>
+    </message>
+    <message numerus="yes">
+        <source>2. The same masses in %n stages</source>
+        <translation>
+            <numerusform>2. The same masses in %n stages</numerusform>
+            <numerusform>2. The same masses in %n stages</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the scenario chooses %1; then %2</source>
+        <translation>the scenario chooses %1; then %2</translation>
+    </message>
+    <message>
+        <source>Split of the stage mass</source>
+        <translation>Split of the stage mass</translation>
+    </message>
+    <message>
+        <source>Launch mass of each sub-rocket</source>
+        <translation>Launch mass of each sub-rocket</translation>
+    </message>
+    <message>
+        <source>Empty mass of each stage</source>
+        <translation>Empty mass of each stage</translation>
+    </message>
+    <message>
+        <source>Propellant mass of each stage</source>
+        <translation>Propellant mass of each stage</translation>
+    </message>
+    <message>
+        <source>Mass ratio and payload ratio of each sub-rocket</source>
+        <translation>Mass ratio and payload ratio of each sub-rocket</translation>
+    </message>
+    <message numerus="yes">
+        <source>Final velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Final velocity of the %n stages together</numerusform>
+            <numerusform>Final velocity of the %n stages together</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>One stage against %n stages</source>
+        <translation>
+            <numerusform>One stage against %n stages</numerusform>
+            <numerusform>One stage against %n stages</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % more.</source>
+        <translation>
+            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
+            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % less.</source>
+        <translation>
+            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
+            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
+        <translation>the split of the same stage mass that maximises %1 (Lagrange multipliers):</translation>
     </message>
 </context>
 </TS>

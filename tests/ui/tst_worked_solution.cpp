@@ -16,6 +16,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QGlyphRun>
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QTextCursor>
@@ -23,6 +24,9 @@
 #include <QTextTable>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <map>
+#include <set>
 
 using namespace ascent;
 using ascent::ui::ScenarioDocument;
@@ -167,6 +171,60 @@ private Q_SLOTS:
         QVERIFY2(cells > 40, qPrintable(QString::number(cells)));
     }
 
+    void tableColumnsLineUp_data()
+    {
+        QTest::addColumn<QString>("example");
+        QTest::addColumn<QLocale>("locale");
+        QTest::addRow("4.1 english") << QStringLiteral("4.1") << QLocale(QLocale::English);
+        QTest::addRow("4.2 czech") << QStringLiteral("4.2") << QLocale(QLocale::Czech);
+    }
+
+    void tableColumnsLineUp()
+    {
+        // The tables of V(t) and h(t): every number of a column has as many decimals as the others, so that
+        // they line up at the separator (they read "31.36" over "5.22667"), and the largest keeps its digits.
+        QFETCH(QString, example);
+        QFETCH(QLocale, locale);
+        QLocale::setDefault(locale);
+        ScenarioDocument doc;
+        doc.openExample(example);
+        WorkedSolutionView view(&doc);
+        const QString point = locale.decimalPoint();
+        int tables = 0;
+        QTextTable* seen = nullptr;
+        std::map<std::pair<QTextTable*, int>, std::set<qsizetype>> decimals;
+        std::map<std::pair<QTextTable*, int>, int> numbers;
+        for (QTextBlock b = view.document()->begin(); b.isValid(); b = b.next()) {
+            QTextCursor at(b);
+            QTextTable* table = at.currentTable();
+            if (!table)
+                continue;
+            const QTextTableCell cell = table->cellAt(at);
+            const QString header = table->cellAt(0, cell.column()).firstCursorPosition().block().text();
+            // The curve tables: their headers are t [s], V [m/s], h [m] (and the stage).
+            if (cell.row() == 0 || !table->cellAt(0, 0).firstCursorPosition().block().text().startsWith(u't'))
+                continue;
+            if (table != seen) {
+                seen = table;
+                ++tables;
+            }
+            const QString text = b.text();
+            if (header.contains(QStringLiteral("[")) && !text.isEmpty()) {
+                const qsizetype at = text.indexOf(point);
+                decimals[{table, cell.column()}].insert(at < 0 ? 0 : text.size() - at - point.size());
+                ++numbers[{table, cell.column()}];
+            }
+        }
+        QVERIFY2(tables >= 2, qPrintable(QString::number(tables)));
+        for (const auto& [column, found] : decimals) {
+            QVERIFY2(
+                found.size() == 1,
+                qPrintable(
+                    QStringLiteral("column %1: %2 different decimals").arg(column.second).arg(found.size())));
+            QVERIFY(numbers[column] >= 4);
+        }
+    }
+
     void numericalScenarioWorksTheClosedForm()
     {
         ScenarioDocument doc;
@@ -214,6 +272,88 @@ private Q_SLOTS:
         QVERIFY2(text.contains(QStringLiteral("6,966.685 m/s")), qPrintable(text)); // the optimum
         QVERIFY(text.contains(QStringLiteral("1,214.214 kg")));
         QVERIFY(!text.contains(QStringLiteral("Erratum")));
+    }
+
+    void example43FollowsTheBooksSteps()
+    {
+        // Each value the book prints for Example 4.3 is in the step the book prints it in: part 1 (one stage)
+        // a)–g), part 2 (two stages) a)–d). A teacher reads the book and the app side by side.
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.3"));
+        WorkedSolutionView view(&doc);
+        const QString text = seen(view);
+        const qsizetype one = text.indexOf(QStringLiteral("\n1. The same rocket as a single stage"));
+        const qsizetype two = text.indexOf(QStringLiteral("\n2. The same masses in 2 stages"));
+        const qsizetype check = text.indexOf(QStringLiteral("\nTextbook check"));
+        QVERIFY2(one >= 0 && two > one && check > two, qPrintable(text));
+        const auto stepOf = [&](const QString& step) {
+            const QStringList partAndLetter = step.split(QLatin1Char(' '));
+            const qsizetype begin = partAndLetter[0] == u"1" ? one : two,
+                            end = partAndLetter[0] == u"1" ? two : check;
+            const QString part = text.mid(begin, end - begin);
+            const qsizetype at = part.indexOf(QStringLiteral("\n") + partAndLetter[1] + QStringLiteral(") "));
+            if (at < 0)
+                return QString();
+            static const QRegularExpression next(QStringLiteral("\\n[a-z]\\) "));
+            const qsizetype after = part.indexOf(next, at + 1);
+            return part.mid(at, after < 0 ? -1 : after - at);
+        };
+        const model::TextbookCheck c = model::checkTextbook("4.3", doc.solution());
+        QVERIFY(c.printed.size() >= 10);
+        QLocale english(QLocale::English);
+        static const QRegularExpression number(QStringLiteral("\\d[\\d,]*(\\.\\d+)?"));
+        for (const model::PrintedValue& p : c.printed) {
+            const QString step = stepOf(QString::fromStdString(p.step));
+            QVERIFY2(!step.isEmpty(), p.step.c_str());
+            const QString printed = QString::fromStdString(p.printed);
+            const double unit =
+                std::pow(10.0, -(printed.contains(u'.') ? printed.size() - printed.indexOf(u'.') - 1 : 0));
+            bool found = false;
+            for (const QRegularExpressionMatch& m : number.globalMatch(step))
+                found = found || std::abs(english.toDouble(m.captured()) - printed.toDouble()) <= unit;
+            QVERIFY2(found, qPrintable(QStringLiteral("%1 = %2 not in step %3:%4")
+                                           .arg(QString::fromStdString(p.symbol), printed,
+                                                QString::fromStdString(p.step), step)));
+        }
+        // Without gravity the final velocity is V_f, the book's name for it, also for the stages together.
+        QVERIFY(stepOf(QStringLiteral("2 g")).contains(QStringLiteral("Vf = ")));
+        QVERIFY(stepOf(QStringLiteral("2 h")).contains(QStringLiteral("39.5 % more")));
+    }
+
+    void hatsSitOnTheirLetters()
+    {
+        // m̂_E, m̂_P, m̂_PL (4.75) are m with a combining circumflex: each glyph of a line is drawn within that
+        // line (Qt 6.4's shaping put the hat a whole line up, over the line before).
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.3"));
+        WorkedSolutionView view(&doc);
+        view.resize(900, 700);
+        QTextDocument* page = view.document();
+        page->setTextWidth(880);
+        (void)page->documentLayout()->documentSize();
+        int marks = 0;
+        for (QTextBlock b = page->begin(); b.isValid(); b = b.next()) {
+            QTextLayout* layout = b.layout();
+            for (int l = 0; l < layout->lineCount(); ++l) {
+                const QTextLine line = layout->lineAt(l);
+                const QString text = b.text().mid(line.textStart(), line.textLength());
+                if (!text.contains(QChar(0x0302)))
+                    continue;
+                marks += int(text.count(QChar(0x0302)));
+                for (const QGlyphRun& run : layout->glyphRuns(line.textStart(), line.textLength())) {
+                    const QRectF drawn = run.boundingRect();
+                    QVERIFY2(drawn.top() >= line.y() - 1.0 &&
+                                 drawn.bottom() <= line.y() + line.height() + 1.0,
+                             qPrintable(QStringLiteral("%1: glyphs %2..%3, line %4..%5")
+                                            .arg(text)
+                                            .arg(drawn.top())
+                                            .arg(drawn.bottom())
+                                            .arg(line.y())
+                                            .arg(line.y() + line.height())));
+                }
+            }
+        }
+        QVERIFY2(marks >= 6, qPrintable(QString::number(marks)));
     }
 
     void invalidInputShowsTheStaleBanner()

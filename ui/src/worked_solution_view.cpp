@@ -7,15 +7,16 @@
 #include "ascent/ui/report.hpp"
 #include "ascent/ui/scenario_document.hpp"
 
+#include <ascent/model/mass_budget.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/units.hpp>
 
 #include <QBuffer>
 #include <QDir>
 #include <QEvent>
+#include <QFont>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QRegularExpression>
 #include <QScrollBar>
 #include <QTextDocument>
 
@@ -65,11 +66,9 @@ QString sym(const char* base, const char* subscript)
 /// the subscript.
 QString symbolHtml(const std::string& symbol)
 {
-    // m̂_X is m_X / m_0 (4.75); written out, since a combining circumflex over a subscripted letter renders
-    // badly in rich text.
-    QString s = QString::fromStdString(symbol);
-    static const QRegularExpression hat(QStringLiteral("m\u0302_(\\w+)"));
-    s.replace(hat, QStringLiteral("m_\\1 / m_0"));
+    // m̂_X (m_X / m_0, 4.75) keeps its hat: the page is laid out without shaping (pageFont), where it sits on
+    // the m.
+    const QString s = QString::fromStdString(symbol);
     QString out;
     bool inSub = false;
     for (const QChar c : s) {
@@ -105,6 +104,12 @@ public:
     }
     void paragraph(const QString& html) { m_html += QStringLiteral("<p>") + html + QStringLiteral("</p>\n"); }
     void raw(const QString& html) { m_html += html; }
+    /// A numbered part of the solution ("1. One stage"): its steps are lettered from a) again, as the book's.
+    void part(const QString& title)
+    {
+        heading(title, 4);
+        m_step = 0;
+    }
 
     /// One step: its title and equation numbers, then the equation, the substitution and the result.
     void step(const QString& title, const QString& equations, const QStringList& lines)
@@ -163,6 +168,45 @@ std::vector<std::size_t> samplesOf(const model::FlightCurves& c, int phase, int 
     std::vector<std::size_t> out;
     for (int j = 0; j < count; ++j)
         out.push_back(in[std::size_t(j) * (in.size() - 1) / std::size_t(count - 1)]);
+    return out;
+}
+
+/// Samples of curves as a table's rows, each column with the same decimals so that its numbers line up at
+/// the decimal separator: as many as its largest number needs for `significant` digits. A stage column
+/// (the phase's number) goes second where `stageColumn` is set.
+std::vector<QStringList> curveRows(const std::vector<std::pair<std::size_t, int>>& samples,
+                                   const std::vector<std::pair<const std::vector<double>*, int>>& columns,
+                                   bool stageColumn = false)
+{
+    std::vector<int> decimals;
+    for (const auto& [values, significant] : columns) {
+        double largest = 0.0;
+        for (const auto& sample : samples)
+            if (sample.first < values->size() && std::isfinite((*values)[sample.first]))
+                largest = std::max(largest, std::abs((*values)[sample.first]));
+        const int digitsBeforePoint = largest >= 1.0 ? int(std::floor(std::log10(largest))) + 1 : 1;
+        decimals.push_back(std::clamp(significant - digitsBeforePoint, 0, 9));
+    }
+    std::vector<QStringList> rows;
+    for (const auto& [k, phase] : samples) {
+        QStringList row;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            const std::vector<double>& values = *columns[c].first;
+            row << (k < values.size() ? formatNumber(values[k], decimals[c]) : QStringLiteral("—"));
+            if (c == 0 && stageColumn)
+                row << QString::number(phase + 1);
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+/// The samples of one phase, each with that phase.
+std::vector<std::pair<std::size_t, int>> phaseSamples(const model::FlightCurves& c, int phase, int count)
+{
+    std::vector<std::pair<std::size_t, int>> out;
+    for (std::size_t k : samplesOf(c, phase, count))
+        out.emplace_back(k, phase);
     return out;
 }
 
@@ -286,10 +330,9 @@ void singleStage(Page& page, const Solution& s)
                QStringLiteral(
                    "= (%1 / %2) [(%3 − %2 · t) ln ((%3 − %2 · t) / %3) + %2 · t] − ½ · %4 · t<sup>2</sup>")
                    .arg(qty(r.isp, "m/s"), qty(*r.massFlow, "kg/s"), qty(m0, "kg"), qty(g, "m/s²", 6))});
-    std::vector<QStringList> rows;
-    for (std::size_t k : samplesOf(s.curves, 0, 7))
-        rows.push_back(
-            {num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
+    const std::vector<std::pair<const std::vector<double>*, int>> tVh{
+        {&s.curves.time, 6}, {&s.curves.velocity, 7}, {&s.curves.altitude, 7}};
+    std::vector<QStringList> rows = curveRows(phaseSamples(s.curves, 0, 7), tVh);
     page.table(
         {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")},
         rows);
@@ -310,10 +353,7 @@ void singleStage(Page& page, const Solution& s)
              QStringLiteral(") − ½ ") + g0 + QStringLiteral(" (t − ") + tf + QStringLiteral(")<sup>2</sup>"),
          QStringLiteral("= %1 + %2 · (t − %3) − ½ · %4 · (t − %3)<sup>2</sup>")
              .arg(qty(hfv, "m"), qty(vf, "m/s"), qty(tfv, "s"), qty(g, "m/s²", 6))});
-    rows.clear();
-    for (std::size_t k : samplesOf(s.curves, -1, 7))
-        rows.push_back(
-            {num(s.curves.time[k], 6), num(s.curves.velocity[k], 7), num(s.curves.altitude[k], 7)});
+    rows = curveRows(phaseSamples(s.curves, -1, 7), tVh);
     page.table(
         {WorkedSolutionView::tr("t [s]"), WorkedSolutionView::tr("V [m/s]"), WorkedSolutionView::tr("h [m]")},
         rows);
@@ -399,21 +439,28 @@ void subRocketMasses(Page& page, const Solution& s)
         QStringLiteral("4.73, 4.88–4.94"), launch);
 }
 
-void idealVelocityAndStaging(Page& page, const Solution& s)
+void optimalSplit(Page& page, const Solution& s);
+
+/// The ideal velocity of the stages together (4.13): `velocity` = Σ I_sp,i ln μ_i, the numbers, the result.
+QStringList stagesVelocity(const Solution& s, const QString& velocity)
 {
-    const int n = int(s.stages.size());
     QString sum, numbers;
-    for (int i = 1; i <= n; ++i) {
-        const StageResult& r = s.stages[std::size_t(i - 1)];
-        if (i > 1) {
+    for (std::size_t i = 0; i < s.stages.size(); ++i) {
+        const StageResult& r = s.stages[i];
+        if (i > 0) {
             sum += QStringLiteral(" + ");
             numbers += QStringLiteral(" + ");
         }
-        sum += indexed("I", "sp", i) + QStringLiteral(" ln ") + indexed("μ", "", i);
+        sum += indexed("I", "sp", int(i) + 1) + QStringLiteral(" ln ") + indexed("μ", "", int(i) + 1);
         numbers += QStringLiteral("%1 · ln %2").arg(qty(r.isp, "m/s"), num(r.ratios.massRatio, 6));
     }
-    QStringList lines{QStringLiteral("ΔV = ") + sum, QStringLiteral("= ") + numbers,
-                      QStringLiteral("= <b>%1</b>").arg(qty(s.idealVelocity, "m/s"))};
+    return {velocity + QStringLiteral(" = ") + sum, QStringLiteral("= ") + numbers,
+            QStringLiteral("= <b>%1</b>").arg(qty(s.idealVelocity, "m/s"))};
+}
+
+void idealVelocityAndStaging(Page& page, const Solution& s)
+{
+    QStringList lines = stagesVelocity(s, QStringLiteral("ΔV"));
     if (s.losses && s.burnoutVelocity && s.gravity != model::GravityModel::None)
         lines << WorkedSolutionView::tr("the gravity loss is ΔV − V<sub>f</sub> = %1 (4.72)")
                      .arg(qty(s.losses->gravity, "m/s"));
@@ -427,11 +474,21 @@ void idealVelocityAndStaging(Page& page, const Solution& s)
                        sym("m", "0") + QStringLiteral("]"),
                    QStringLiteral("= <b>%1</b>").arg(qty(*s.singleStageIdealVelocity, "m/s"))});
     }
+    optimalSplit(page, s);
+}
+
+/// Beyond the book: the split of the same stage mass with the greatest ideal velocity.
+void optimalSplit(Page& page, const Solution& s)
+{
     if (s.optimalStaging) {
         const model::StagingOptimum& o = *s.optimalStaging;
         QStringList lines;
+        // Without gravity the ideal velocity is the final one, V_f as the book names it.
+        const bool noGravity = s.gravity == model::GravityModel::None;
+        const QString velocity = noGravity ? sym("V", "f") : QStringLiteral("ΔV");
         lines << WorkedSolutionView::tr(
-            "the split of the same stage mass that maximises ΔV (Lagrange multipliers):");
+                     "the split of the same stage mass that maximises %1 (Lagrange multipliers):")
+                     .arg(velocity);
         for (std::size_t i = 0; i < o.stageMasses.size(); ++i) {
             QString line = indexed("m", "", int(i) + 1) + QStringLiteral(" = ") + qty(o.stageMasses[i], "kg");
             if (i < o.massRatios.size())
@@ -442,9 +499,185 @@ void idealVelocityAndStaging(Page& page, const Solution& s)
                         num(o.payloadRatios[i], 6);
             lines << line;
         }
-        lines << QStringLiteral("ΔV<sub>opt</sub> = <b>%1</b>").arg(qty(o.idealVelocity, "m/s"));
+        lines << (noGravity ? sym("V", "f,opt") : QStringLiteral("ΔV<sub>opt</sub>")) +
+                     QStringLiteral(" = <b>%1</b>").arg(qty(o.idealVelocity, "m/s"));
         page.step(WorkedSolutionView::tr("Optimal split between the stages"), QStringLiteral("4.13"), lines);
     }
+}
+
+/// Example 4.3's steps: the same launch mass, payload, ε and Isp as one stage (part 1, a–g), then split
+/// into the scenario's stages (part 2), and the two final velocities compared.
+void comparedWithOneStage(Page& page, const Solution& s)
+{
+    const int n = int(s.stages.size());
+    const StageResult& bottom = s.stages.front();
+    double emptyMass = 0.0, propellantMass = 0.0;
+    for (const StageResult& r : s.stages) {
+        emptyMass += r.budget.emptyMass;
+        propellantMass += r.budget.propellantMass;
+    }
+    const model::MassRatios one = model::ratiosOf({emptyMass, propellantMass, s.vehicle.payloadMass});
+    const double eps = bottom.ratios.structuralRatio, isp = bottom.isp, mPLv = s.vehicle.payloadMass;
+    const double m0v = one.launchMass;
+    const QString m0 = sym("m", "0"), mPL = sym("m", "PL"), mE = sym("m", "E"), mP = sym("m", "P");
+    const QString hatPL = sym("m̂", "PL"), hatE = sym("m̂", "E"), hatP = sym("m̂", "P");
+    const QString Isp = sym("I", "sp");
+    // Without gravity the ideal velocity is the final velocity, V_f as the book writes it; with gravity but
+    // no burn times the loss is unknown and the velocity is the ideal ΔV.
+    const bool noGravity = s.gravity == model::GravityModel::None;
+    const QString V1 = noGravity ? sym("V", "f,1") : QStringLiteral("ΔV<sub>1</sub>");
+    const QString Vn = noGravity ? sym("V", "f") : QStringLiteral("ΔV");
+
+    page.part(WorkedSolutionView::tr("1. The same rocket as a single stage"));
+    page.step(WorkedSolutionView::tr("Mass ratio from the payload fraction"),
+              QStringLiteral("4.75, 4.81, 4.86"),
+              {hatPL + QStringLiteral(" = ") + mPL + QStringLiteral(" / ") + m0 +
+                   QStringLiteral(" = %1 / %2 = %3")
+                       .arg(qty(mPLv, "kg"), qty(m0v, "kg"), num(one.payloadFraction, 6)),
+               QStringLiteral("λ = ") + hatPL + QStringLiteral(" / (1 − ") + hatPL +
+                   QStringLiteral(") = %1").arg(num(one.payloadRatio, 6)),
+               QStringLiteral("μ = (1 + λ) / (ε + λ) = 1 / [ε + (1 − ε) ") + hatPL +
+                   QStringLiteral("] = 1 / [%1 + (1 − %1) · %2] = <b>%3</b>")
+                       .arg(num(eps, 6), num(one.payloadFraction, 6), num(one.massRatio, 6))});
+    page.step(WorkedSolutionView::tr("Final velocity in terms of ε and the payload fraction"),
+              QStringLiteral("4.87"),
+              {V1 + QStringLiteral(" = ") + Isp + QStringLiteral(" ln μ = ") + Isp +
+               QStringLiteral(" ln {1 / [ε + (1 − ε) ") + hatPL + QStringLiteral("]} = −") + Isp +
+               QStringLiteral(" ln [ε + (1 − ε) ") + hatPL + QStringLiteral("]")});
+    page.step(WorkedSolutionView::tr("Final velocity of the single stage"), QStringLiteral("4.87"),
+              {V1 + QStringLiteral(" = −%1 · ln [%2 + (1 − %2) · %3]")
+                        .arg(qty(isp, "m/s"), num(eps, 6), num(one.payloadFraction, 6)),
+               QStringLiteral("= <b>%1</b>").arg(qty(*s.singleStageIdealVelocity, "m/s"))});
+    page.step(WorkedSolutionView::tr("Launch mass"), QStringLiteral("4.75"),
+              {m0 + QStringLiteral(" = ") + mPL + QStringLiteral(" / ") + hatPL +
+               QStringLiteral(" = %1 / %2 = <b>%3</b>")
+                   .arg(qty(mPLv, "kg"), num(one.payloadFraction, 6), qty(m0v, "kg"))});
+    page.step(WorkedSolutionView::tr("Empty mass and empty fraction"), QStringLiteral("4.82, 4.75"),
+              {mE + QStringLiteral(" = ε (") + m0 + minus + mPL +
+                   QStringLiteral(") = %1 · (%2 − %3) = <b>%4</b>")
+                       .arg(num(eps, 6), qty(m0v, "kg"), qty(mPLv, "kg"), qty(emptyMass, "kg")),
+               hatE + QStringLiteral(" = ") + mE + QStringLiteral(" / ") + m0 +
+                   QStringLiteral(" = %1 / %2 = <b>%3</b>")
+                       .arg(qty(emptyMass, "kg"), qty(m0v, "kg"), num(one.emptyFraction, 6))});
+    page.step(WorkedSolutionView::tr("Propellant mass and propellant fraction"), QStringLiteral("4.73, 4.75"),
+              {mP + QStringLiteral(" = ") + m0 + minus + mE + minus + mPL +
+                   QStringLiteral(" = %1 − %2 − %3 = <b>%4</b>")
+                       .arg(qty(m0v, "kg"), qty(emptyMass, "kg"), qty(mPLv, "kg"), qty(propellantMass, "kg")),
+               hatP + QStringLiteral(" = ") + mP + QStringLiteral(" / ") + m0 +
+                   QStringLiteral(" = %1 / %2 = <b>%3</b>")
+                       .arg(qty(propellantMass, "kg"), qty(m0v, "kg"), num(one.propellantFraction, 6))});
+    const double sum = one.emptyFraction + one.propellantFraction + one.payloadFraction;
+    page.step(WorkedSolutionView::tr("Existence equation, a check of the masses"), QStringLiteral("4.74"),
+              {hatE + QStringLiteral(" + ") + hatP + QStringLiteral(" + ") + hatPL +
+                   QStringLiteral(" = %1 + %2 + %3 = <b>%4</b>")
+                       .arg(num(one.emptyFraction, 6), num(one.propellantFraction, 6),
+                            num(one.payloadFraction, 6), num(sum, 9)),
+               std::abs(sum - 1.0) <= 1e-9
+                   ? WorkedSolutionView::tr("The masses of the rocket add up.")
+                   : WorkedSolutionView::tr("The masses of the rocket do not add up.")});
+
+    page.part(WorkedSolutionView::tr("2. The same masses in %n stages", nullptr, n));
+    QString split = indexed("m", "", 1), splitNumbers = qty(s.stages[0].ratios.stageMass, "kg");
+    for (int i = 2; i <= n; ++i) {
+        split += QStringLiteral(" + ") + indexed("m", "", i);
+        splitNumbers += QStringLiteral(" + ") + qty(s.stages[std::size_t(i - 1)].ratios.stageMass, "kg");
+    }
+    QStringList splitLines{m0 + minus + mPL +
+                               QStringLiteral(" = %1 − %2 = <b>%3</b>")
+                                   .arg(qty(m0v, "kg"), qty(mPLv, "kg"), qty(one.stageMass, "kg")),
+                           split + QStringLiteral(" = ") + splitNumbers};
+    if (n == 2)
+        splitLines
+            << WorkedSolutionView::tr("the scenario chooses %1; then %2")
+                   .arg(indexed("m", "", 2) + QStringLiteral(" = ") + qty(s.stages[1].ratios.stageMass, "kg"),
+                        indexed("m", "", 1) + QStringLiteral(" = ") + qty(one.stageMass, "kg") + minus +
+                            qty(s.stages[1].ratios.stageMass, "kg") +
+                            QStringLiteral(" = <b>%1</b>").arg(qty(s.stages[0].ratios.stageMass, "kg")));
+    page.step(WorkedSolutionView::tr("Split of the stage mass"), QStringLiteral("4.73"), splitLines);
+
+    QStringList launch;
+    for (int i = 1; i <= n; ++i) {
+        const StageResult& r = s.stages[std::size_t(i - 1)];
+        if (i == 1)
+            launch << indexed("m", "0", 1) + QStringLiteral(" = ") + m0 +
+                          QStringLiteral(" = <b>%1</b>").arg(qty(r.ratios.launchMass, "kg"));
+        else
+            launch << indexed("m", "0", i) + QStringLiteral(" = ") + indexed("m", "0", i - 1) + minus +
+                          indexed("m", "", i - 1) +
+                          QStringLiteral(" = %1 − %2 = <b>%3</b>")
+                              .arg(qty(s.stages[std::size_t(i - 2)].ratios.launchMass, "kg"),
+                                   qty(s.stages[std::size_t(i - 2)].ratios.stageMass, "kg"),
+                                   qty(r.ratios.launchMass, "kg"));
+    }
+    page.step(WorkedSolutionView::tr("Launch mass of each sub-rocket"), QStringLiteral("4.88"), launch);
+
+    QStringList payload;
+    for (int i = 1; i <= n; ++i) {
+        const StageResult& r = s.stages[std::size_t(i - 1)];
+        QString line = indexed("m", "PL", i) + QStringLiteral(" = ") + mPL;
+        QString numbers = qty(mPLv, "kg");
+        for (int k = i + 1; k <= n; ++k) {
+            line += QStringLiteral(" + ") + indexed("m", "", k);
+            numbers += QStringLiteral(" + ") + qty(s.stages[std::size_t(k - 1)].ratios.stageMass, "kg");
+        }
+        line += i < n ? QStringLiteral(" = ") + numbers : QString();
+        line += QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.payloadMass, "kg"));
+        if (i < n)
+            line += QStringLiteral(" ≡ ") + indexed("m", "0", i + 1);
+        payload << line;
+    }
+    page.step(WorkedSolutionView::tr("Payload of each sub-rocket: everything above its stage"),
+              QStringLiteral("4.88"), payload);
+
+    // The empty masses by ε (4.82; the book's 4.93 for the lower stages, 4.94 for the top one), then the
+    // propellant as the rest of each stage (4.73).
+    QStringList empty, propellant;
+    for (int i = 1; i <= n; ++i) {
+        const StageResult& r = s.stages[std::size_t(i - 1)];
+        empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) + QStringLiteral(" ") +
+                     indexed("m", "", i) +
+                     QStringLiteral(" = %1 · %2 = <b>%3</b>")
+                         .arg(num(r.ratios.structuralRatio, 6), qty(r.ratios.stageMass, "kg"),
+                              qty(r.budget.emptyMass, "kg"));
+        propellant << indexed("m", "P", i) + QStringLiteral(" = ") + indexed("m", "", i) + minus +
+                          indexed("m", "E", i) +
+                          QStringLiteral(" = %1 − %2 = <b>%3</b>")
+                              .arg(qty(r.ratios.stageMass, "kg"), qty(r.budget.emptyMass, "kg"),
+                                   qty(r.budget.propellantMass, "kg"));
+    }
+    page.step(WorkedSolutionView::tr("Empty mass of each stage"), QStringLiteral("4.82, 4.93, 4.94"), empty);
+    page.step(WorkedSolutionView::tr("Propellant mass of each stage"), QStringLiteral("4.73"), propellant);
+
+    QStringList ratios;
+    for (int i = 1; i <= n; ++i) {
+        const StageResult& r = s.stages[std::size_t(i - 1)];
+        ratios << indexed("μ", "", i) + QStringLiteral(" = ") + indexed("m", "0", i) +
+                      QStringLiteral(" / (") + indexed("m", "0", i) + minus + indexed("m", "P", i) +
+                      QStringLiteral(") = %1 / %2 = <b>%3</b>, ")
+                          .arg(qty(r.ratios.launchMass, "kg"), qty(r.ratios.burnoutMass, "kg"),
+                               num(r.ratios.massRatio, 6)) +
+                      indexed("λ", "", i) + QStringLiteral(" = ") + indexed("m", "PL", i) +
+                      QStringLiteral(" / ") + indexed("m", "", i) +
+                      QStringLiteral(" = %1").arg(num(r.ratios.payloadRatio, 6));
+    }
+    ratios << WorkedSolutionView::tr(
+        "check: μ<sub>i</sub> = (1 + λ<sub>i</sub>) / (ε<sub>i</sub> + λ<sub>i</sub>) (4.95)");
+    page.step(WorkedSolutionView::tr("Mass ratio and payload ratio of each sub-rocket"),
+              QStringLiteral("4.89–4.92"), ratios);
+
+    page.step(WorkedSolutionView::tr("Final velocity of the %n stages together", nullptr, n),
+              QStringLiteral("4.13"), stagesVelocity(s, Vn));
+    const double gain = s.idealVelocity / *s.singleStageIdealVelocity;
+    page.step(
+        WorkedSolutionView::tr("One stage against %n stages", nullptr, n), QString(),
+        {Vn + QStringLiteral(" / ") + V1 +
+             QStringLiteral(" = %1 / %2 = <b>%3</b>")
+                 .arg(qty(s.idealVelocity, "m/s"), qty(*s.singleStageIdealVelocity, "m/s"), num(gain, 5)),
+         gain >= 1.0 ? WorkedSolutionView::tr("The same masses in %n stages reach %1 % more.", nullptr, n)
+                           .arg(formatNumber(100.0 * (gain - 1.0), 1))
+                     : WorkedSolutionView::tr("The same masses in %n stages reach %1 % less.", nullptr, n)
+                           .arg(formatNumber(100.0 * (1.0 - gain), 1))});
+    optimalSplit(page, s);
 }
 
 void multiStage(Page& page, const Solution& s)
@@ -457,6 +690,10 @@ void multiStage(Page& page, const Solution& s)
         s.timed && std::all_of(s.stages.begin(), s.stages.end(), [](const StageResult& r) {
             return r.massFlow && r.burnTime && r.burnoutVelocity && r.burnoutAltitude && r.thrust;
         });
+    if (!timed && s.singleStageIdealVelocity) {
+        comparedWithOneStage(page, s);
+        return;
+    }
     if (!timed) {
         QStringList empty;
         for (int i = 1; i <= n; ++i) {
@@ -526,10 +763,11 @@ void multiStage(Page& page, const Solution& s)
                             qty(*r.burnTime, "s")),
                    QStringLiteral("= <b>%1</b>").arg(qty(*r.burnoutVelocity, "m/s"))});
     }
-    std::vector<QStringList> rows;
+    std::vector<std::pair<std::size_t, int>> powered;
     for (int i = 0; i < n; ++i)
-        for (std::size_t k : samplesOf(s.curves, i, 4))
-            rows.push_back({num(s.curves.time[k], 6), QString::number(i + 1), num(s.curves.velocity[k], 7)});
+        for (const auto& sample : phaseSamples(s.curves, i, 4))
+            powered.push_back(sample);
+    std::vector<QStringList> rows = curveRows(powered, {{&s.curves.time, 6}, {&s.curves.velocity, 7}}, true);
     page.step(WorkedSolutionView::tr("Velocity during the powered flight"), QString(),
               {WorkedSolutionView::tr("from the formulas above:")});
     page.table(
@@ -586,10 +824,7 @@ void multiStage(Page& page, const Solution& s)
         page.step(WorkedSolutionView::tr("Burnout altitude of stage %1").arg(i), QStringLiteral("4.103"),
                   burnout);
     }
-    rows.clear();
-    for (int i = 0; i < n; ++i)
-        for (std::size_t k : samplesOf(s.curves, i, 4))
-            rows.push_back({num(s.curves.time[k], 6), QString::number(i + 1), num(s.curves.altitude[k], 7)});
+    rows = curveRows(powered, {{&s.curves.time, 6}, {&s.curves.altitude, 7}}, true);
     page.step(WorkedSolutionView::tr("Altitude during the powered flight"), QString(),
               {WorkedSolutionView::tr("from the formulas above:")});
     page.table(
@@ -763,6 +998,15 @@ void solutionBody(Page& page, const Solution& solved, const std::optional<std::s
         textbookCheck(page, *exampleId, solved);
 }
 
+/// The page's font laid out without OpenType shaping: Qt 6.4 shapes a combining mark in rich text (the hat of
+/// m̂_PL, (4.75)) a whole line above the letter it belongs to; without shaping it sits on the letter. The
+/// page's Latin, Czech and Greek text needs nothing else of shaping.
+QFont pageFont(QFont font)
+{
+    font.setStyleStrategy(QFont::StyleStrategy(font.styleStrategy() | QFont::PreferNoShaping));
+    return font;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------------------
@@ -773,6 +1017,7 @@ WorkedSolutionView::WorkedSolutionView(ScenarioDocument* document, QWidget* pare
 {
     setOpenLinks(false);
     setAccessibleName(tr("Worked solution"));
+    QTextBrowser::document()->setDefaultFont(pageFont(font()));
     if (m_document)
         connect(m_document, &ScenarioDocument::solutionChanged, this, &WorkedSolutionView::rerender);
     rerender();
@@ -877,6 +1122,7 @@ bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QStr
         pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
         pdf.setCreator(QStringLiteral("Ascent"));
         QTextDocument document;
+        document.setDefaultFont(pageFont(document.defaultFont()));
         document.setHtml(html);
         pdf.setTitle(document.metaInformation(QTextDocument::DocumentTitle)); // a PDF viewer's window title
         document.print(&pdf);
@@ -918,6 +1164,8 @@ void WorkedSolutionView::changeEvent(QEvent* event)
         rerender();
     }
     QTextBrowser::changeEvent(event);
+    if (event->type() == QEvent::FontChange) // QTextEdit has just given the page the widget's font
+        document()->setDefaultFont(pageFont(font()));
 }
 
 } // namespace ascent::ui
