@@ -2,6 +2,7 @@
 // textbook check with its errata, the stale banner, live re-rendering and the HTML and PDF export.
 #include "file_size_limit.hpp"
 #include "scenario_test_support.hpp"
+#include "text_layout_support.hpp"
 #include "tolerance.hpp"
 
 #include <ascent/model/solution.hpp>
@@ -327,32 +328,9 @@ private Q_SLOTS:
         ScenarioDocument doc;
         doc.openExample(QStringLiteral("4.3"));
         WorkedSolutionView view(&doc);
-        view.resize(900, 700);
-        QTextDocument* page = view.document();
-        page->setTextWidth(880);
-        (void)page->documentLayout()->documentSize();
         int marks = 0;
-        for (QTextBlock b = page->begin(); b.isValid(); b = b.next()) {
-            QTextLayout* layout = b.layout();
-            for (int l = 0; l < layout->lineCount(); ++l) {
-                const QTextLine line = layout->lineAt(l);
-                const QString text = b.text().mid(line.textStart(), line.textLength());
-                if (!text.contains(QChar(0x0302)))
-                    continue;
-                marks += int(text.count(QChar(0x0302)));
-                for (const QGlyphRun& run : layout->glyphRuns(line.textStart(), line.textLength())) {
-                    const QRectF drawn = run.boundingRect();
-                    QVERIFY2(drawn.top() >= line.y() - 1.0 &&
-                                 drawn.bottom() <= line.y() + line.height() + 1.0,
-                             qPrintable(QStringLiteral("%1: glyphs %2..%3, line %4..%5")
-                                            .arg(text)
-                                            .arg(drawn.top())
-                                            .arg(drawn.bottom())
-                                            .arg(line.y())
-                                            .arg(line.y() + line.height())));
-                }
-            }
-        }
+        const QString off = hatDrawnOffItsLine(view.document(), 880, marks);
+        QVERIFY2(off.isEmpty(), qPrintable(off));
         QVERIFY2(marks >= 6, qPrintable(QString::number(marks)));
     }
 

@@ -6,6 +6,7 @@
 #include "ascent/ui/number_format.hpp"
 #include "ascent/ui/report.hpp"
 #include "ascent/ui/scenario_document.hpp"
+#include "unshaped_font.hpp"
 
 #include <ascent/model/mass_budget.hpp>
 #include <ascent/model/textbook.hpp>
@@ -998,15 +999,6 @@ void solutionBody(Page& page, const Solution& solved, const std::optional<std::s
         textbookCheck(page, *exampleId, solved);
 }
 
-/// The page's font laid out without OpenType shaping: Qt 6.4 shapes a combining mark in rich text (the hat of
-/// m̂_PL, (4.75)) a whole line above the letter it belongs to; without shaping it sits on the letter. The
-/// page's Latin, Czech and Greek text needs nothing else of shaping.
-QFont pageFont(QFont font)
-{
-    font.setStyleStrategy(QFont::StyleStrategy(font.styleStrategy() | QFont::PreferNoShaping));
-    return font;
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------------------------------------
@@ -1017,7 +1009,7 @@ WorkedSolutionView::WorkedSolutionView(ScenarioDocument* document, QWidget* pare
 {
     setOpenLinks(false);
     setAccessibleName(tr("Worked solution"));
-    QTextBrowser::document()->setDefaultFont(pageFont(font()));
+    QTextBrowser::document()->setDefaultFont(unshaped(font()));
     if (m_document)
         connect(m_document, &ScenarioDocument::solutionChanged, this, &WorkedSolutionView::rerender);
     rerender();
@@ -1122,7 +1114,7 @@ bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QStr
         pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
         pdf.setCreator(QStringLiteral("Ascent"));
         QTextDocument document;
-        document.setDefaultFont(pageFont(document.defaultFont()));
+        document.setDefaultFont(unshaped(document.defaultFont()));
         document.setHtml(html);
         pdf.setTitle(document.metaInformation(QTextDocument::DocumentTitle)); // a PDF viewer's window title
         document.print(&pdf);
@@ -1165,7 +1157,7 @@ void WorkedSolutionView::changeEvent(QEvent* event)
     }
     QTextBrowser::changeEvent(event);
     if (event->type() == QEvent::FontChange) // QTextEdit has just given the page the widget's font
-        document()->setDefaultFont(pageFont(font()));
+        document()->setDefaultFont(unshaped(font()));
 }
 
 } // namespace ascent::ui

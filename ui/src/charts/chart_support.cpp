@@ -86,12 +86,6 @@ QString wrapped(const QString& text, const QFontMetricsF& metrics, double width)
     return lines.join(u'\n');
 }
 
-QFont unshaped(QFont font)
-{
-    font.setStyleStrategy(QFont::StyleStrategy(font.styleStrategy() | QFont::PreferNoShaping));
-    return font;
-}
-
 namespace {
 
 /// A label on a backdrop of its chart's background colour, as that is when painted (a palette changes it):

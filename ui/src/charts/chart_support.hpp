@@ -1,5 +1,7 @@
 #pragma once
 // Pieces the charts share: labelled markers that follow zoom and resize, hover tooltips, axis set-up.
+#include "../unshaped_font.hpp"
+
 #include <ascent/model/solution.hpp>
 
 #include <QAbstractSeries>
@@ -24,12 +26,6 @@ namespace ascent::ui {
 /// its quantities (none inside brackets, which hold equation numbers), and a quantity wider than that before
 /// an equation in it. A word wider than `width` stays whole.
 QString wrapped(const QString& text, const QFontMetricsF& metrics, double width);
-
-/// The font as every text of a chart has it: laid out without OpenType shaping. A chart's texts are Latin,
-/// Greek and symbols in precomposed letters, for which shaping changes nothing but its cost: HarfBuzz was a
-/// tenth of a batch export's instructions (texts are laid out anew for every range and layout Qt Charts
-/// computes). Kerning stays (the font's kerning table); no text of a chart has a combining mark.
-QFont unshaped(QFont font);
 
 /// Text labels anchored at data points of a series; they move with the plot area and the axes.
 class Annotations : public QObject {
