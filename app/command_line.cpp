@@ -4,6 +4,7 @@
 #include <ascent/ui/charts/solution_chart.hpp>
 
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QRegularExpression>
 
 #include <cstring>
@@ -15,9 +16,10 @@ namespace {
 /// opens a file named "--report".
 bool takesValue(const char* a)
 {
-    for (const char* o : {"--example", "--scenario", "--report", "--export-charts", "--screenshot", "--size",
-                          "--format", "--charts", "--language", "-platform", "--platform", "-display",
-                          "--display", "-style", "--style", "-qwindowgeometry", "--qwindowgeometry"})
+    for (const char* o :
+         {"--example", "--scenario", "--report", "--export-charts", "--screenshot", "--worked-solution",
+          "--size", "--format", "--charts", "--language", "-platform", "--platform", "-display", "--display",
+          "-style", "--style", "-qwindowgeometry", "--qwindowgeometry"})
         if (!std::strcmp(a, o))
             return true;
     return false;
@@ -31,6 +33,8 @@ bool CommandLine::needsWidgets(int argc, char** argv)
             break;
         if (!std::strncmp(argv[i], "--export-charts", 15) || !std::strncmp(argv[i], "--screenshot", 12))
             return true; // charts are widgets, even offscreen
+        if (!std::strncmp(argv[i], "--worked-solution", 17))
+            return true; // the page's text is laid out in fonts, which need a QGuiApplication
         if (takesValue(argv[i]))
             ++i; // its value, not an option
     }
@@ -46,16 +50,16 @@ bool CommandLine::wantsWindow(int argc, char** argv)
         if (takesValue(a)) {
             // Its value is not an option; the option itself may be one that runs without the window.
             const bool headless = !std::strcmp(a, "--export-charts") || !std::strcmp(a, "--report") ||
-                                  !std::strcmp(a, "--screenshot");
+                                  !std::strcmp(a, "--screenshot") || !std::strcmp(a, "--worked-solution");
             if (headless)
                 return false;
             ++i;
             continue;
         }
         if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
-            !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--list-examples", 15) ||
-            !std::strcmp(a, "--help") || !std::strcmp(a, "-h") || !std::strcmp(a, "--version") ||
-            !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
+            !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--worked-solution", 17) ||
+            !std::strncmp(a, "--list-examples", 15) || !std::strcmp(a, "--help") || !std::strcmp(a, "-h") ||
+            !std::strcmp(a, "--version") || !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
             return false;
     }
     return true;
@@ -63,7 +67,7 @@ bool CommandLine::wantsWindow(int argc, char** argv)
 
 QString CommandLine::noDisplayMessage()
 {
-    return tr("no display found; --report and --export-charts work without one");
+    return tr("no display found; --report, --export-charts and --worked-solution work without one");
 }
 
 // Qt's own help options: Debian's Czech translation of Qt has these two in older words, so they are
@@ -115,11 +119,17 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     const QCommandLineOption screenshot(
         QStringList{QStringLiteral("screenshot")},
         tr("Render the whole window offscreen into the PNG file FILE, then exit."), tr("FILE"));
+    const QCommandLineOption workedSolution(
+        QStringList{QStringLiteral("worked-solution")},
+        tr("Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), "
+           "then exit; also with --report and --export-charts."),
+        tr("FILE"));
     const QCommandLineOption charts(QStringList{QStringLiteral("charts")},
                                     tr("Export only these charts, by file name, separated by commas "
                                        "(e.g. velocity-altitude,staging)."),
                                     tr("NAMES"));
-    p.addOptions({list, example, scenario, report, exportCharts, screenshot, size, format, charts, language});
+    p.addOptions({list, example, scenario, report, exportCharts, workedSolution, screenshot, size, format,
+                  charts, language});
     p.addPositionalArgument(QStringLiteral("file"), tr("A scenario file to open."), tr("[file]"));
 
     ParseOutcome out;
@@ -139,8 +149,8 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         return out;
     }
     // An option given twice, or one that another excludes, is refused rather than silently dropped.
-    for (const QCommandLineOption* o : {&list, &example, &scenario, &report, &exportCharts, &screenshot,
-                                        &size, &format, &charts, &language})
+    for (const QCommandLineOption* o : {&list, &example, &scenario, &report, &exportCharts, &workedSolution,
+                                        &screenshot, &size, &format, &charts, &language})
         if (p.values(*o).size() > 1) {
             out.error = tr("--%1: given more than once").arg(o->names().constFirst());
             return out;
@@ -150,15 +160,15 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         return out;
     }
     if (p.isSet(list))
-        for (const QCommandLineOption* o :
-             {&example, &scenario, &report, &exportCharts, &screenshot, &size, &format, &charts})
+        for (const QCommandLineOption* o : {&example, &scenario, &report, &exportCharts, &workedSolution,
+                                            &screenshot, &size, &format, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--list-examples goes only with --language, not with --%1")
                                 .arg(o->names().constFirst());
                 return out;
             }
     if (p.isSet(screenshot)) {
-        for (const QCommandLineOption* o : {&report, &exportCharts, &charts})
+        for (const QCommandLineOption* o : {&report, &exportCharts, &workedSolution, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--screenshot and --%1 exclude each other").arg(o->names().constFirst());
                 return out;
@@ -208,6 +218,10 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             out.error = tr("--example all goes only with --export-charts");
             return out;
         }
+        if (all && p.isSet(workedSolution)) {
+            out.error = tr("--worked-solution writes the page of one example or scenario, not of all");
+            return out;
+        }
     }
     if (p.isSet(size)) {
         static const QRegularExpression wxh(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
@@ -251,6 +265,15 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             return out;
         }
     }
+    if (p.isSet(workedSolution)) {
+        job.workedSolutionPath = p.value(workedSolution);
+        const QString suffix = QFileInfo(job.workedSolutionPath).suffix().toLower();
+        if (suffix != u"html" && suffix != u"htm" && suffix != u"pdf") {
+            out.error = tr("--worked-solution: the file's name must end in .html, .htm or .pdf, not '%1'")
+                            .arg(job.workedSolutionPath);
+            return out;
+        }
+    }
     const bool hasInput = !job.exampleId.isEmpty() || !job.scenarioPath.isEmpty();
     if (p.isSet(screenshot)) {
         job.screenshotPath = p.value(screenshot);
@@ -273,6 +296,12 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             return out;
         }
         job.kind = Job::Kind::Report;
+    } else if (p.isSet(workedSolution)) {
+        if (!hasInput) {
+            out.error = tr("--worked-solution needs --example or --scenario");
+            return out;
+        }
+        job.kind = Job::Kind::WorkedSolution;
     } else if ((p.isSet(size) || p.isSet(format))) {
         out.error = tr("--size and --format go only with --export-charts or --screenshot");
         return out;

@@ -10,13 +10,15 @@
 namespace ascent::app {
 
 struct Job {
-    enum class Kind { Window, ListExamples, Report, ExportCharts, Screenshot, Help, Version };
+    enum class Kind { Window, ListExamples, Report, ExportCharts, WorkedSolution, Screenshot, Help, Version };
     Kind kind = Kind::Window;
     QString exampleId;                      ///< "4.1", "4.2", "4.3" or "all"
     QString scenarioPath;                   ///< --scenario FILE, or the positional file
     QString reportFormat;                   ///< "json" | "text" (empty: no report)
     QString exportDir;                      ///< --export-charts DIR
     QString screenshotPath;                 ///< --screenshot FILE (PNG of the whole window, offscreen)
+    QString workedSolutionPath;             ///< --worked-solution FILE (.html, .htm or .pdf); also with
+                                            ///< --report and --export-charts
     QSize size{1200, 800};                  ///< --size WxH
     QString format = QStringLiteral("png"); ///< --format png|svg|csv
     QStringList charts;                     ///< --charts NAME,… (chart file names); empty: every chart

@@ -8,6 +8,7 @@
 #include <ascent/ui/messages.hpp>
 #include <ascent/ui/report.hpp>
 #include <ascent/ui/scenario_file.hpp>
+#include <ascent/ui/worked_solution_view.hpp>
 
 #include <QBuffer>
 #include <QDir>
@@ -173,6 +174,17 @@ int runHeadless(const Job& job)
             if (!batch.add(input, folder(input), options))
                 break;
         if (!batch.finish(&error))
+            return Headless::fail(error);
+    }
+    if (!job.workedSolutionPath.isEmpty()) {
+        // One input: the parser refuses --worked-solution with --example all.
+        const ui::ReportInput& input = inputs.front();
+        const QString html = ui::WorkedSolutionView::html(
+            {input.solution, nullptr, input.exampleId, ui::Report::scenarioTitle(input.scenario)});
+        QString error;
+        const bool pdf = QFileInfo(job.workedSolutionPath).suffix().toLower() == u"pdf";
+        if (!(pdf ? ui::WorkedSolutionView::writePdf(html, job.workedSolutionPath, &error)
+                  : ui::WorkedSolutionView::writeHtml(html, job.workedSolutionPath, &error)))
             return Headless::fail(error);
     }
     for (const ui::ReportInput& input : inputs) {

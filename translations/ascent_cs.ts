@@ -198,8 +198,24 @@
         <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
     </message>
     <message>
-        <source>no display found; --report and --export-charts work without one</source>
-        <translation>nenalezen žádný displej; --report a --export-charts fungují i bez něj</translation>
+        <source>no display found; --report, --export-charts and --worked-solution work without one</source>
+        <translation>nenalezen žádný displej; --report, --export-charts a --worked-solution fungují i bez něj</translation>
+    </message>
+    <message>
+        <source>Write the worked solution into FILE, as HTML or PDF by its name&apos;s end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
+        <translation>Zapsat řešení krok za krokem do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
+    </message>
+    <message>
+        <source>--worked-solution writes the page of one example or scenario, not of all</source>
+        <translation>--worked-solution zapisuje řešení jednoho příkladu nebo scénáře, ne všech</translation>
+    </message>
+    <message>
+        <source>--worked-solution: the file&apos;s name must end in .html, .htm or .pdf, not &apos;%1&apos;</source>
+        <translation>--worked-solution: název souboru musí končit na .html, .htm nebo .pdf, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--worked-solution needs --example or --scenario</source>
+        <translation>--worked-solution vyžaduje --example nebo --scenario</translation>
     </message>
 </context>
 <context>

@@ -198,8 +198,24 @@
         <translation>--list-examples goes only with --language, not with a scenario file</translation>
     </message>
     <message>
-        <source>no display found; --report and --export-charts work without one</source>
-        <translation>no display found; --report and --export-charts work without one</translation>
+        <source>no display found; --report, --export-charts and --worked-solution work without one</source>
+        <translation>no display found; --report, --export-charts and --worked-solution work without one</translation>
+    </message>
+    <message>
+        <source>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
+        <translation>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</translation>
+    </message>
+    <message>
+        <source>--worked-solution writes the page of one example or scenario, not of all</source>
+        <translation>--worked-solution writes the page of one example or scenario, not of all</translation>
+    </message>
+    <message>
+        <source>--worked-solution: the file's name must end in .html, .htm or .pdf, not '%1'</source>
+        <translation>--worked-solution: the file's name must end in .html, .htm or .pdf, not '%1'</translation>
+    </message>
+    <message>
+        <source>--worked-solution needs --example or --scenario</source>
+        <translation>--worked-solution needs --example or --scenario</translation>
     </message>
 </context>
 <context>

@@ -72,6 +72,7 @@ private Q_SLOTS:
     void exportChosenCharts();
     void exportOfABatchFails();
     void exportOfAReportFails();
+    void workedSolution();
     void screenshot();
     void screenshotOfBadInput_data();
     void screenshotOfBadInput();
@@ -242,6 +243,15 @@ void TestCommandLine::invalidInput_data()
         "--screenshot and --export-charts exclude each other");
     row("screenshot with format", {"--example", "4.1", "--screenshot", "x.png", "--format", "svg"}, {},
         "--format goes only with --export-charts");
+    row("worked solution as text", {"--example", "4.1", "--worked-solution", "x.txt"}, {},
+        "end in .html, .htm or .pdf");
+    row("worked solution of all",
+        {"--example", "all", "--export-charts", "out", "--worked-solution", "x.html"}, {}, "not of all");
+    row("worked solution without input", {"--worked-solution", "x.html"}, {},
+        "needs --example or --scenario");
+    row("worked solution with screenshot",
+        {"--example", "4.1", "--worked-solution", "x.html", "--screenshot", "x.png"}, {},
+        "--screenshot and --worked-solution exclude each other");
 }
 
 void TestCommandLine::invalidInput()
@@ -274,7 +284,7 @@ void TestCommandLine::helpAndVersion()
     const Run help = runAscent({"--help"});
     QCOMPARE(help.exitCode, 0);
     for (const char* option : {"--list-examples", "--example", "--scenario", "--report", "--export-charts",
-                               "--size", "--format", "--language"})
+                               "--worked-solution", "--size", "--format", "--language"})
         QVERIFY2(help.out.contains(option), option);
     const Run version = runAscent({"--version"});
     QCOMPARE(version.exitCode, 0);
@@ -389,6 +399,39 @@ void TestCommandLine::exportOfAReportFails()
     QVERIFY(r.out.isEmpty());
     QVERIFY(QFileInfo(QDir(out).filePath(QStringLiteral("4.2/report.json"))).size() > 100);
     QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
+}
+
+void TestCommandLine::workedSolution()
+{
+    // The page of the Solution tab, for a handout: HTML or PDF by the file's name, in the language asked for,
+    // without a display; beside a report on stdout or a chart export.
+    const QString html = m_dir.filePath("solution.html");
+    const Run page = runAscent({"--example", "4.3", "--worked-solution", html}, {}, Platform::NoDisplay);
+    QCOMPARE(page.exitCode, 0);
+    QVERIFY(page.out.isEmpty() && page.err.isEmpty());
+    QFile file(html);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(file.readAll());
+    for (const char* seen : {"1. The same rocket as a single stage", "Textbook check", "6,412.665"})
+        QVERIFY2(text.contains(QString::fromUtf8(seen)), seen);
+
+    const QString pdf = m_dir.filePath("reseni.pdf");
+    const Run czech =
+        runAscent({"--language", "cs", "--example", "4.1", "--report", "json", "--worked-solution", pdf});
+    QCOMPARE(czech.exitCode, 0);
+    QVERIFY(QJsonDocument::fromJson(czech.out).isObject());
+    QFile written(pdf);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    const QByteArray bytes = written.readAll();
+    QVERIFY(bytes.startsWith("%PDF-"));
+    QVERIFY(bytes.size() > 10000);
+
+    // A file that cannot be written is named, and nothing else is left half done.
+    const Run bad =
+        runAscent({"--example", "4.1", "--worked-solution", m_dir.filePath("no/such/dir/x.html")});
+    QCOMPARE(bad.exitCode, 2);
+    QCOMPARE(bad.err.count('\n'), 1);
+    QVERIFY2(bad.err.contains("x.html: cannot be saved"), bad.err.constData());
 }
 
 void TestCommandLine::screenshot()
