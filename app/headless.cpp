@@ -15,6 +15,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
+#include <QTemporaryFile>
 #include <QTextStream>
 
 #include <cstdio>
@@ -32,6 +33,30 @@ public:
         return 2;
     }
 };
+
+/// Whether the worked solution can be written where the job asks, checked before anything is written: an
+/// export whose page then failed would leave its charts without it. The page's folder exists and takes a
+/// file, or is the export's folder, which the export makes.
+bool solutionPathUsable(const Job& job, QString& error)
+{
+    const QFileInfo file(job.workedSolutionPath);
+    const QString shown = QDir::toNativeSeparators(job.workedSolutionPath);
+    if (file.isDir()) {
+        error = Headless::tr("%1: is a folder, not a file").arg(shown);
+        return false;
+    }
+    const QDir folder = file.absoluteDir();
+    if (!folder.exists()) {
+        if (job.kind == Job::Kind::ExportCharts &&
+            QDir::cleanPath(QDir(job.exportDir).absolutePath()) == QDir::cleanPath(folder.absolutePath()))
+            return true;
+    } else if (QTemporaryFile probe(folder.filePath(QStringLiteral(".ascent-write-test-XXXXXX")));
+               probe.open()) {
+        return true;
+    }
+    error = Headless::tr("%1: cannot be saved: its folder does not exist or is not writable").arg(shown);
+    return false;
+}
 
 struct Loaded {
     model::Scenario scenario;
@@ -157,6 +182,9 @@ int runHeadless(const Job& job)
     for (const Solved& s : solved)
         inputs.push_back({s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings});
 
+    if (!job.workedSolutionPath.isEmpty())
+        if (QString error; !solutionPathUsable(job, error))
+            return Headless::fail(error);
     if (job.kind == Job::Kind::ExportCharts) {
         // Only now: an invalid input leaves no folder behind.
         QString error;

@@ -203,11 +203,11 @@
     </message>
     <message>
         <source>Write the worked solution into FILE, as HTML or PDF by its name&apos;s end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
-        <translation>Zapsat řešení krok za krokem do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
+        <translation>Zapsat postup řešení do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
     <message>
         <source>--worked-solution writes the page of one example or scenario, not of all</source>
-        <translation>--worked-solution zapisuje řešení jednoho příkladu nebo scénáře, ne všech</translation>
+        <translation>--worked-solution zapisuje postup řešení jednoho příkladu nebo scénáře, ne všech</translation>
     </message>
     <message>
         <source>--worked-solution: the file&apos;s name must end in .html, .htm or .pdf, not &apos;%1&apos;</source>
@@ -227,6 +227,14 @@
     <message>
         <source>warning: %1</source>
         <translation>varování: %1</translation>
+    </message>
+    <message>
+        <source>%1: is a folder, not a file</source>
+        <translation>%1: je složka, ne soubor</translation>
+    </message>
+    <message>
+        <source>%1: cannot be saved: its folder does not exist or is not writable</source>
+        <translation>%1: nelze uložit: jeho složka neexistuje nebo do ní nelze zapisovat</translation>
     </message>
 </context>
 <context>
@@ -3577,22 +3585,38 @@
     <message numerus="yes">
         <source>The same masses in %n stages reach %1 % more.</source>
         <translation>
-            <numerusform>Tytéž hmotnosti v %n stupni dosáhnou o %1 % vyšší rychlosti.</numerusform>
-            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % vyšší rychlosti.</numerusform>
-            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>The same masses in %n stages reach %1 % less.</source>
         <translation>
-            <numerusform>Tytéž hmotnosti v %n stupni dosáhnou o %1 % nižší rychlosti.</numerusform>
-            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % nižší rychlosti.</numerusform>
-            <numerusform>Tytéž hmotnosti rozdělené do %n stupňů dosáhnou o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
         </translation>
     </message>
     <message>
         <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
         <translation>rozdělení téže hmotnosti stupňů, které maximalizuje %1 (Lagrangeovy multiplikátory):</translation>
+    </message>
+    <message>
+        <source>Ideal velocity in terms of ε and the payload fraction</source>
+        <translation>Ideální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the single stage</source>
+        <translation>Ideální rychlost jednoho stupně</translation>
+    </message>
+    <message numerus="yes">
+        <source>Ideal velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Ideální rychlost %n stupně</numerusform>
+            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
+            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

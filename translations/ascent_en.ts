@@ -228,6 +228,14 @@
         <source>warning: %1</source>
         <translation>warning: %1</translation>
     </message>
+    <message>
+        <source>%1: is a folder, not a file</source>
+        <translation>%1: is a folder, not a file</translation>
+    </message>
+    <message>
+        <source>%1: cannot be saved: its folder does not exist or is not writable</source>
+        <translation>%1: cannot be saved: its folder does not exist or is not writable</translation>
+    </message>
 </context>
 <context>
     <name>Messages</name>
@@ -3586,6 +3594,19 @@
     <message>
         <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
         <translation>the split of the same stage mass that maximises %1 (Lagrange multipliers):</translation>
+    </message>
+    <message>
+        <source>Ideal velocity in terms of ε and the payload fraction</source>
+        <translation>Ideal velocity in terms of ε and the payload fraction</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the single stage</source>
+        <translation>Ideal velocity of the single stage</translation>
+    </message>
+    <message numerus="yes">
+        <source>Ideal velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Ideal velocity of the %n stages together</numerusform><numerusform>Ideal velocity of the %n stages together</numerusform></translation>
     </message>
 </context>
 </TS>

@@ -158,7 +158,7 @@ TextbookCheck checkTextbook(const std::string& id, const Solution& s)
         const double emptyMass = st[0].budget.emptyMass + st[1].budget.emptyMass;
         const double propellantMass = st[0].budget.propellantMass + st[1].budget.propellantMass;
         const MassRatios one = ratiosOf({emptyMass, propellantMass, s.vehicle.payloadMass});
-        out.push_back(printed("single_stage_ideal_velocity", "V_f", "4.87", "1 c", "m/s", "4597",
+        out.push_back(printed("single_stage_ideal_velocity", "V_f,1", "4.87", "1 c", "m/s", "4597",
                               *s.singleStageIdealVelocity));
         out.push_back(printed("launch_mass", "m_0", "4.75", "1 d", "kg", "10000", one.launchMass));
         out.push_back(printed("empty_mass", "m_E", "4.82", "1 e", "kg", "1960", emptyMass));

@@ -403,6 +403,11 @@ void TestCommandLine::exportOfAReportFails()
 
 void TestCommandLine::workedSolution()
 {
+    const auto writeFolder = [this](const char* name) {
+        const QString path = m_dir.filePath(QString::fromLatin1(name));
+        QDir().mkpath(path);
+        return path;
+    };
     // The page of the Solution tab, for a handout: HTML or PDF by the file's name, in the language asked for,
     // without a display; beside a report on stdout or a chart export.
     const QString html = m_dir.filePath("solution.html");
@@ -425,6 +430,24 @@ void TestCommandLine::workedSolution()
     const QByteArray bytes = written.readAll();
     QVERIFY(bytes.startsWith("%PDF-"));
     QVERIFY(bytes.size() > 10000);
+
+    // Beside a chart export, into the folder the export makes.
+    const QString charts = m_dir.filePath("with-solution");
+    const Run both = runAscent({"--example", "4.2", "--export-charts", charts, "--worked-solution",
+                                QDir(charts).filePath("solution.html")});
+    QCOMPARE(both.exitCode, 0);
+    QVERIFY(QFileInfo::exists(QDir(charts).filePath("solution.html")));
+    QVERIFY(QFileInfo::exists(QDir(charts).filePath("staging.png")));
+    // A page that cannot be written is found out before any chart is: no folder is left behind.
+    const QString none = m_dir.filePath("not-exported");
+    const Run early = runAscent({"--example", "4.1", "--export-charts", none, "--worked-solution",
+                                 m_dir.filePath("missing/solution.pdf")});
+    QCOMPARE(early.exitCode, 2);
+    QVERIFY2(early.err.contains("solution.pdf: cannot be saved"), early.err.constData());
+    QVERIFY(!QFileInfo::exists(none));
+    const Run folder = runAscent({"--example", "4.1", "--worked-solution", writeFolder("a-folder.html")});
+    QCOMPARE(folder.exitCode, 2);
+    QVERIFY2(folder.err.contains("is a folder"), folder.err.constData());
 
     // A file that cannot be written is named, and nothing else is left half done.
     const Run bad =

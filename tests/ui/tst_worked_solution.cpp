@@ -194,7 +194,7 @@ private Q_SLOTS:
         int tables = 0;
         QTextTable* seen = nullptr;
         std::map<std::pair<QTextTable*, int>, std::set<qsizetype>> decimals;
-        std::map<std::pair<QTextTable*, int>, int> numbers;
+        std::map<std::pair<QTextTable*, int>, int> numbers, longest, wantedDigits;
         for (QTextBlock b = view.document()->begin(); b.isValid(); b = b.next()) {
             QTextCursor at(b);
             QTextTable* table = at.currentTable();
@@ -214,6 +214,15 @@ private Q_SLOTS:
                 const qsizetype at = text.indexOf(point);
                 decimals[{table, cell.column()}].insert(at < 0 ? 0 : text.size() - at - point.size());
                 ++numbers[{table, cell.column()}];
+                // Its largest number keeps its significant digits: 6 for the time, 7 for V and h.
+                QString digits = text;
+                digits.remove(QRegularExpression(QStringLiteral("[^0-9]")));
+                while (digits.startsWith(u'0'))
+                    digits.remove(0, 1);
+                const int wanted = header.startsWith(u't') ? 6 : 7;
+                auto& most = longest[{table, cell.column()}];
+                most = std::max(most, int(digits.size()));
+                wantedDigits[{table, cell.column()}] = wanted;
             }
         }
         QVERIFY2(tables >= 2, qPrintable(QString::number(tables)));
@@ -223,6 +232,10 @@ private Q_SLOTS:
                 qPrintable(
                     QStringLiteral("column %1: %2 different decimals").arg(column.second).arg(found.size())));
             QVERIFY(numbers[column] >= 4);
+            QVERIFY2(longest[column] == wantedDigits[column],
+                     qPrintable(QStringLiteral("column %1: %2 significant digits")
+                                    .arg(column.second)
+                                    .arg(longest[column])));
         }
     }
 
@@ -299,23 +312,52 @@ private Q_SLOTS:
             const qsizetype after = part.indexOf(next, at + 1);
             return part.mid(at, after < 0 ? -1 : after - at);
         };
+        // The step's results, in bold on the page: a printed value is one of them (1 g's "1" is the sum, not
+        // 0.784 beside it).
+        const QString html =
+            WorkedSolutionView::html({doc.solution(), nullptr, std::string("4.3"), QString()});
+        const qsizetype htmlOne = html.indexOf(QStringLiteral("<h4>1. ")),
+                        htmlTwo = html.indexOf(QStringLiteral("<h4>2. "));
+        QVERIFY(htmlOne >= 0 && htmlTwo > htmlOne);
+        const auto resultsOf = [&](const QString& step) {
+            const QStringList partAndLetter = step.split(QLatin1Char(' '));
+            const QString part =
+                partAndLetter[0] == u"1" ? html.mid(htmlOne, htmlTwo - htmlOne) : html.mid(htmlTwo);
+            const qsizetype at =
+                part.indexOf(QStringLiteral("<b>") + partAndLetter[1] + QStringLiteral(")</b>"));
+            static const QRegularExpression nextStep(QStringLiteral("<b>[a-z]\\)</b>|<h[1-4]>"));
+            const qsizetype after = at < 0 ? -1 : part.indexOf(nextStep, at + 1);
+            const QString chunk = at < 0 ? QString() : part.mid(at, after < 0 ? -1 : after - at);
+            static const QRegularExpression bold(QStringLiteral("<b>(.*?)</b>"));
+            static const QRegularExpression tag(QStringLiteral("<[^>]+>"));
+            QStringList results;
+            for (const QRegularExpressionMatch& m : bold.globalMatch(chunk)) {
+                QString text = m.captured(1);
+                text.remove(tag).replace(QStringLiteral("&nbsp;"), QStringLiteral(" "));
+                if (!text.endsWith(u')'))
+                    results << text;
+            }
+            return results;
+        };
         const model::TextbookCheck c = model::checkTextbook("4.3", doc.solution());
         QVERIFY(c.printed.size() >= 10);
         QLocale english(QLocale::English);
         static const QRegularExpression number(QStringLiteral("\\d[\\d,]*(\\.\\d+)?"));
         for (const model::PrintedValue& p : c.printed) {
-            const QString step = stepOf(QString::fromStdString(p.step));
-            QVERIFY2(!step.isEmpty(), p.step.c_str());
+            QVERIFY2(!stepOf(QString::fromStdString(p.step)).isEmpty(), p.step.c_str());
+            const QStringList results = resultsOf(QString::fromStdString(p.step));
             const QString printed = QString::fromStdString(p.printed);
             const double unit =
                 std::pow(10.0, -(printed.contains(u'.') ? printed.size() - printed.indexOf(u'.') - 1 : 0));
             bool found = false;
-            for (const QRegularExpressionMatch& m : number.globalMatch(step))
-                found = found || std::abs(english.toDouble(m.captured()) - printed.toDouble()) <= unit;
-            QVERIFY2(found, qPrintable(QStringLiteral("%1 = %2 not in step %3:%4")
+            for (const QString& result : results)
+                for (const QRegularExpressionMatch& m : number.globalMatch(result))
+                    found = found || std::abs(english.toDouble(m.captured()) - printed.toDouble()) <= unit;
+            QVERIFY2(found, qPrintable(QStringLiteral("%1 = %2 not a result of step %3: %4")
                                            .arg(QString::fromStdString(p.symbol), printed,
-                                                QString::fromStdString(p.step), step)));
+                                                QString::fromStdString(p.step), results.join(u'|'))));
         }
+        QCOMPARE(resultsOf(QStringLiteral("1 g")), QStringList{QStringLiteral("1")});
         // Without gravity the final velocity is V_f, the book's name for it, also for the stages together.
         QVERIFY(stepOf(QStringLiteral("2 g")).contains(QStringLiteral("Vf = ")));
         QVERIFY(stepOf(QStringLiteral("2 h")).contains(QStringLiteral("39.5 % more")));

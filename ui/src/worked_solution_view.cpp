@@ -540,19 +540,30 @@ void comparedWithOneStage(Page& page, const Solution& s)
                QStringLiteral("μ = (1 + λ) / (ε + λ) = 1 / [ε + (1 − ε) ") + hatPL +
                    QStringLiteral("] = 1 / [%1 + (1 − %1) · %2] = <b>%3</b>")
                        .arg(num(eps, 6), num(one.payloadFraction, 6), num(one.massRatio, 6))});
-    page.step(WorkedSolutionView::tr("Final velocity in terms of ε and the payload fraction"),
+    page.step(noGravity ? WorkedSolutionView::tr("Final velocity in terms of ε and the payload fraction")
+                        : WorkedSolutionView::tr("Ideal velocity in terms of ε and the payload fraction"),
               QStringLiteral("4.87"),
               {V1 + QStringLiteral(" = ") + Isp + QStringLiteral(" ln μ = ") + Isp +
                QStringLiteral(" ln {1 / [ε + (1 − ε) ") + hatPL + QStringLiteral("]} = −") + Isp +
                QStringLiteral(" ln [ε + (1 − ε) ") + hatPL + QStringLiteral("]")});
-    page.step(WorkedSolutionView::tr("Final velocity of the single stage"), QStringLiteral("4.87"),
+    page.step(noGravity ? WorkedSolutionView::tr("Final velocity of the single stage")
+                        : WorkedSolutionView::tr("Ideal velocity of the single stage"),
+              QStringLiteral("4.87"),
               {V1 + QStringLiteral(" = −%1 · ln [%2 + (1 − %2) · %3]")
                         .arg(qty(isp, "m/s"), num(eps, 6), num(one.payloadFraction, 6)),
                QStringLiteral("= <b>%1</b>").arg(qty(*s.singleStageIdealVelocity, "m/s"))});
-    page.step(WorkedSolutionView::tr("Launch mass"), QStringLiteral("4.75"),
-              {m0 + QStringLiteral(" = ") + mPL + QStringLiteral(" / ") + hatPL +
-               QStringLiteral(" = %1 / %2 = <b>%3</b>")
-                   .arg(qty(mPLv, "kg"), num(one.payloadFraction, 6), qty(m0v, "kg"))});
+    // The book has the launch mass from the payload and its fraction; without a payload that is 0 / 0, and
+    // the masses of the stages give it (4.73), as they give it in any case here.
+    const QString stagesSum = mE + QStringLiteral(" + ") + mP + QStringLiteral(" + ") + mPL +
+                        QStringLiteral(" = %1 + %2 + %3 = ")
+                            .arg(qty(emptyMass, "kg"), qty(propellantMass, "kg"), qty(mPLv, "kg"));
+    page.step(WorkedSolutionView::tr("Launch mass"),
+              mPLv > 0.0 ? QStringLiteral("4.75") : QStringLiteral("4.73"),
+              mPLv > 0.0 ? QStringList{m0 + QStringLiteral(" = ") + mPL + QStringLiteral(" / ") + hatPL +
+                                       QStringLiteral(" = %1 / %2 = <b>%3</b>")
+                                           .arg(qty(mPLv, "kg"), num(one.payloadFraction, 6), qty(m0v, "kg"))}
+                         : QStringList{m0 + QStringLiteral(" = ") + stagesSum +
+                                       QStringLiteral("<b>%1</b>").arg(qty(m0v, "kg"))});
     page.step(WorkedSolutionView::tr("Empty mass and empty fraction"), QStringLiteral("4.82, 4.75"),
               {mE + QStringLiteral(" = ε (") + m0 + minus + mPL +
                    QStringLiteral(") = %1 · (%2 − %3) = <b>%4</b>")
@@ -583,14 +594,17 @@ void comparedWithOneStage(Page& page, const Solution& s)
         split += QStringLiteral(" + ") + indexed("m", "", i);
         splitNumbers += QStringLiteral(" + ") + qty(s.stages[std::size_t(i - 1)].ratios.stageMass, "kg");
     }
-    QStringList splitLines{m0 + minus + mPL +
-                               QStringLiteral(" = %1 − %2 = <b>%3</b>")
-                                   .arg(qty(m0v, "kg"), qty(mPLv, "kg"), qty(one.stageMass, "kg")),
-                           split + QStringLiteral(" = ") + splitNumbers};
+    QStringList splitLines{
+        m0 + minus + mPL +
+            QStringLiteral(" = %1 − %2 = <b>%3</b>")
+                .arg(qty(m0v, "kg"), qty(mPLv, "kg"), qty(one.stageMass, "kg")),
+        split + QStringLiteral(" = ") + splitNumbers +
+            (n == 2 ? QString() : QStringLiteral(" = <b>%1</b>").arg(qty(one.stageMass, "kg")))};
     if (n == 2)
         splitLines
             << WorkedSolutionView::tr("the scenario chooses %1; then %2")
-                   .arg(indexed("m", "", 2) + QStringLiteral(" = ") + qty(s.stages[1].ratios.stageMass, "kg"),
+                   .arg(QStringLiteral("<b>") + indexed("m", "", 2) + QStringLiteral(" = ") +
+                            qty(s.stages[1].ratios.stageMass, "kg") + QStringLiteral("</b>"),
                         indexed("m", "", 1) + QStringLiteral(" = ") + qty(one.stageMass, "kg") + minus +
                             qty(s.stages[1].ratios.stageMass, "kg") +
                             QStringLiteral(" = <b>%1</b>").arg(qty(s.stages[0].ratios.stageMass, "kg")));
@@ -610,7 +624,7 @@ void comparedWithOneStage(Page& page, const Solution& s)
                                    qty(s.stages[std::size_t(i - 2)].ratios.stageMass, "kg"),
                                    qty(r.ratios.launchMass, "kg"));
     }
-    page.step(WorkedSolutionView::tr("Launch mass of each sub-rocket"), QStringLiteral("4.88"), launch);
+    page.step(WorkedSolutionView::tr("Launch mass of each sub-rocket"), QStringLiteral("4.73, 4.88"), launch);
 
     QStringList payload;
     for (int i = 1; i <= n; ++i) {
@@ -666,7 +680,8 @@ void comparedWithOneStage(Page& page, const Solution& s)
     page.step(WorkedSolutionView::tr("Mass ratio and payload ratio of each sub-rocket"),
               QStringLiteral("4.89–4.92"), ratios);
 
-    page.step(WorkedSolutionView::tr("Final velocity of the %n stages together", nullptr, n),
+    page.step(noGravity ? WorkedSolutionView::tr("Final velocity of the %n stages together", nullptr, n)
+                        : WorkedSolutionView::tr("Ideal velocity of the %n stages together", nullptr, n),
               QStringLiteral("4.13"), stagesVelocity(s, Vn));
     const double gain = s.idealVelocity / *s.singleStageIdealVelocity;
     page.step(
