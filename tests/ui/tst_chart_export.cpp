@@ -21,6 +21,7 @@
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QValueAxis>
 
 using namespace ascent;
 
@@ -43,6 +44,7 @@ private Q_SLOTS:
     void batchWritesWhatEachExampleAloneWrites();
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
+    void gridLinesArePixelsOnTheTicks();
     void unwritableFolderFails();
 
 private:
@@ -405,7 +407,7 @@ void TestChartExport::gridFollowsThePaletteOpaquely()
         QCOMPARE(chart->chart()->backgroundBrush().color(), palette.color(QPalette::Base));
         int gridded = 0;
         for (QAbstractAxis* axis : chart->chart()->axes()) {
-            if (!axis->isGridLineVisible())
+            if (!axis->isGridLineVisible() && !axis->property("ascentOwnGrid").toBool())
                 continue;
             ++gridded;
             const QColor grid = axis->gridLineColor();
@@ -418,6 +420,64 @@ void TestChartExport::gridFollowsThePaletteOpaquely()
                 qPrintable(grid.name()));
         }
         QVERIFY(gridded > 0);
+    }
+}
+
+// The grid of the value axes (GridItem): a line one pixel wide at every tick of the time axis and of the
+// velocity axis, where the axis maps the tick (through its series), before and after a zoom.
+void TestChartExport::gridLinesArePixelsOnTheTicks()
+{
+    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+    chart->setSolution(model::solve(model::textbookExample("4.1")->scenario));
+    QChart* c = chart->chart();
+    for (const bool zoomed : {false, true}) {
+        if (zoomed)
+            c->zoomIn(c->plotArea().adjusted(100, 50, -300, -150));
+        const QImage image = ui::renderChart(*chart, QSize(1200, 800));
+        const QRectF plot = c->plotArea();
+        int checked = 0;
+        for (QAbstractAxis* a : c->axes()) {
+            auto* axis = qobject_cast<QValueAxis*>(a);
+            if (!axis || !axis->property("ascentOwnGrid").toBool())
+                continue;
+            QVERIFY(!axis->isGridLineVisible()); // Qt Charts' own lines are not drawn as well
+            QAbstractSeries* series = nullptr;
+            for (QAbstractSeries* s : c->series())
+                if (s->attachedAxes().contains(axis) && s->isVisible())
+                    series = s;
+            QVERIFY(series);
+            const QRgb grid = axis->gridLineColor().rgb();
+            const bool vertical = axis->orientation() == Qt::Vertical;
+            const double step = axis->tickInterval();
+            QVERIFY(step > 0);
+            for (double v = std::ceil(axis->min() / step) * step; v <= axis->max(); v += step) {
+                const QPointF at = c->mapToPosition(vertical ? QPointF(0, v) : QPointF(v, 0), series);
+                const int place = int(std::floor(vertical ? at.y() : at.x()));
+                if (place <= int(vertical ? plot.top() : plot.left()) + 1 ||
+                    place >= int(vertical ? plot.bottom() : plot.right()) - 2)
+                    continue; // on the plot's edge, under the axis line
+                // Along the line most pixels are the grid's (curves, marks and labels cross it); beside it
+                // few.
+                const auto share = [&](int line) {
+                    int same = 0, all = 0;
+                    const int from = int(vertical ? plot.left() : plot.top()) + 2;
+                    const int to = int(vertical ? plot.right() : plot.bottom()) - 2;
+                    for (int k = from; k < to; ++k, ++all)
+                        same += (vertical ? image.pixel(k, line) : image.pixel(line, k)) == grid;
+                    return double(same) / all;
+                };
+                QVERIFY2(share(place) > 0.8 && share(place - 1) < 0.2 && share(place + 1) < 0.2,
+                         qPrintable(QStringLiteral("%1 axis, tick %2 at %3: %4 %5 %6")
+                                        .arg(vertical ? u'y' : u'x')
+                                        .arg(v)
+                                        .arg(place)
+                                        .arg(share(place - 1))
+                                        .arg(share(place))
+                                        .arg(share(place + 1))));
+                ++checked;
+            }
+        }
+        QVERIFY2(checked >= 8, qPrintable(QString::number(checked)));
     }
 }
 

@@ -10,6 +10,7 @@
 #include <QPainter>
 #include <QPen>
 #include <QToolTip>
+#include <QVarLengthArray>
 
 #include <algorithm>
 #include <cmath>
@@ -576,6 +577,125 @@ QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     }
     axis->setRange(first, last);
     return {first, last};
+}
+
+namespace {
+constexpr const char* ownGridProperty = "ascentOwnGrid";
+
+/// The values of an axis's ticks within its range, as Qt Charts places them: from the anchor in steps of the
+/// interval (dynamic ticks), or the count spread evenly over the range (fixed ticks).
+std::vector<double> tickValues(const QValueAxis* axis)
+{
+    const double min = axis->min(), max = axis->max();
+    std::vector<double> ticks;
+    if (!std::isfinite(min) || !std::isfinite(max) || !(max > min))
+        return ticks;
+    const double hair = 1e-9 * (max - min);
+    if (axis->tickType() == QValueAxis::TicksDynamic) {
+        const double step = axis->tickInterval(), anchor = axis->tickAnchor();
+        if (!(step > 0.0) || (max - min) / step > 1000.0)
+            return ticks;
+        for (double k = std::ceil((min - anchor - hair) / step);; ++k) {
+            const double v = anchor + k * step;
+            if (v > max + hair)
+                break;
+            ticks.push_back(v);
+        }
+    } else {
+        const int count = std::max(2, axis->tickCount());
+        for (int i = 0; i < count; ++i)
+            ticks.push_back(min + (max - min) * i / (count - 1));
+    }
+    return ticks;
+}
+} // namespace
+
+GridItem::GridItem(QChart* chart)
+    : QGraphicsItem(chart)
+    , m_chart(chart)
+{
+    setZValue(2.0); // Qt Charts' own grid's: above the plot area's background, below the axes and series
+    setAcceptedMouseButtons(Qt::NoButton);
+    setAcceptHoverEvents(false);
+}
+
+QRectF GridItem::boundingRect() const
+{
+    return m_chart->plotArea().adjusted(-1.0, -1.0, 1.0, 1.0);
+}
+
+void GridItem::replot()
+{
+    prepareGeometryChange();
+    update();
+}
+
+QList<QRect> GridItem::lines(const QValueAxis* axis) const
+{
+    QList<QRect> out;
+    const QRectF plot = m_chart->plotArea();
+    if (plot.isEmpty() || !axis->isVisible())
+        return out;
+    // The pixels the plot area covers, and for each tick the row (column) it falls in.
+    const int left = int(std::floor(plot.left())), right = int(std::ceil(plot.right())) - 1;
+    const int top = int(std::floor(plot.top())), bottom = int(std::ceil(plot.bottom())) - 1;
+    const double min = axis->min(), max = axis->max();
+    const bool vertical = axis->orientation() == Qt::Vertical;
+    for (const double v : tickValues(axis)) {
+        const double f = (v - min) / (max - min);
+        if (vertical) {
+            const int y = std::clamp(int(std::floor(plot.bottom() - f * plot.height())), top, bottom);
+            out.append(QRect(QPoint(left, y), QPoint(right, y)));
+        } else {
+            const int x = std::clamp(int(std::floor(plot.left() + f * plot.width())), left, right);
+            out.append(QRect(QPoint(x, top), QPoint(x, bottom)));
+        }
+    }
+    return out;
+}
+
+void GridItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
+{
+    // Lines of whole pixels, one pixel wide, without antialiasing: the raster engine's integer line path.
+    painter->save();
+    painter->setRenderHint(QPainter::Antialiasing, false);
+    QVarLengthArray<QLine, 64> drawn;
+    for (QAbstractAxis* a : m_chart->axes()) {
+        auto* axis = qobject_cast<QValueAxis*>(a);
+        if (!axis || !axis->property(ownGridProperty).toBool())
+            continue;
+        drawn.clear();
+        for (const QRect& line : lines(axis))
+            drawn.append(QLine(line.topLeft(), line.bottomRight()));
+        painter->setPen(QPen(axis->gridLineColor(), 0.0)); // cosmetic: one pixel at any transform
+        painter->drawLines(drawn.constData(), int(drawn.size()));
+    }
+    painter->restore();
+}
+
+GridItem* ownGrid(QChart* chart, GridItem* item)
+{
+    if (!item) {
+        item = new GridItem(chart);
+        QObject::connect(chart, &QChart::plotAreaChanged, chart, [item] { item->replot(); });
+    }
+    for (QAbstractAxis* a : chart->axes()) {
+        auto* axis = qobject_cast<QValueAxis*>(a);
+        if (!axis || !axis->isGridLineVisible())
+            continue;
+        axis->setGridLineVisible(false);
+        axis->setProperty(ownGridProperty, true);
+        const auto redraw = [item] { item->update(); };
+        QObject::connect(axis, &QValueAxis::rangeChanged, chart, redraw);
+        QObject::connect(axis, &QValueAxis::tickIntervalChanged, chart, redraw);
+        QObject::connect(axis, &QValueAxis::tickAnchorChanged, chart, redraw);
+        QObject::connect(axis, &QValueAxis::tickTypeChanged, chart, redraw);
+        QObject::connect(axis, &QValueAxis::tickCountChanged, chart, redraw);
+        QObject::connect(axis, &QAbstractAxis::gridLinePenChanged, chart, redraw);
+        QObject::connect(axis, &QAbstractAxis::gridLineColorChanged, chart, redraw);
+        QObject::connect(axis, &QAbstractAxis::visibleChanged, chart, redraw);
+    }
+    return item;
 }
 
 FittedAxes* FittedAxes::s_current = nullptr;

@@ -105,6 +105,27 @@ private:
 /// width and a line along a horizontal axis, two lines along a vertical one).
 void spaceTicks(QChart* chart);
 
+/// The grid of a chart's value axes, drawn by one item in one pass. Qt Charts makes an item of every grid
+/// line (about 30 a chart) and draws each antialiased across the two pixel rows of its fractional place: 5 %
+/// of a batch export's instructions. Here each line is one pixel wide on the pixel grid, in the axis's grid
+/// pen. ownGrid() takes over the grid of every value axis of `chart` that shows one (Qt's is switched off;
+/// the axis keeps its grid pen and gets the property "ascentOwnGrid"), making the item the first time; it
+/// returns the item, which follows the axes' ranges, ticks and pens and the plot area.
+class GridItem : public QGraphicsItem {
+public:
+    explicit GridItem(QChart* chart);
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    /// After the plot area moved or resized.
+    void replot();
+
+private:
+    /// The pixels of `axis`'s lines: a row or column of pixels each, the one its tick falls in.
+    QList<QRect> lines(const QValueAxis* axis) const;
+    QChart* m_chart;
+};
+GridItem* ownGrid(QChart* chart, GridItem* item);
+
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
 /// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on
 /// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line

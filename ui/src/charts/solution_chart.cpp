@@ -568,6 +568,7 @@ void SolutionChart::setSolution(const model::Solution& solution)
     m_stale = !solution.ok();
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
+    m_grid = ownGrid(chart(), m_grid); // the grid of the value axes the chart has by now
     if (!m_stale) {
         unfitTexts(); // another solution's numbers may leave room for the whole titles: looked at afresh
         {

@@ -124,6 +124,7 @@ private:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void placeLegendLater();
 
+    class GridItem* m_grid = nullptr; ///< the value axes' grid (chart_support.hpp), owned by the chart
     bool m_stale = false;
     bool m_spacing = false;                       ///< spaceTicks waits (within an update) or is at work
     bool m_legendQueued = false;                  ///< placeLegend will run from the event loop
