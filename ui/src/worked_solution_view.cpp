@@ -555,8 +555,8 @@ void comparedWithOneStage(Page& page, const Solution& s)
     // The book has the launch mass from the payload and its fraction; without a payload that is 0 / 0, and
     // the masses of the stages give it (4.73), as they give it in any case here.
     const QString stagesSum = mE + QStringLiteral(" + ") + mP + QStringLiteral(" + ") + mPL +
-                        QStringLiteral(" = %1 + %2 + %3 = ")
-                            .arg(qty(emptyMass, "kg"), qty(propellantMass, "kg"), qty(mPLv, "kg"));
+                              QStringLiteral(" = %1 + %2 + %3 = ")
+                                  .arg(qty(emptyMass, "kg"), qty(propellantMass, "kg"), qty(mPLv, "kg"));
     page.step(WorkedSolutionView::tr("Launch mass"),
               mPLv > 0.0 ? QStringLiteral("4.75") : QStringLiteral("4.73"),
               mPLv > 0.0 ? QStringList{m0 + QStringLiteral(" = ") + mPL + QStringLiteral(" / ") + hatPL +
