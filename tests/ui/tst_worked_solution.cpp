@@ -376,6 +376,19 @@ private Q_SLOTS:
         QVERIFY2(marks >= 6, qPrintable(QString::number(marks)));
     }
 
+    void printedPageDrawsHatsOnTheirLetters()
+    {
+        // The PDF's page is laid out as the screen's: m̂ with its hat on the m (see hatsSitOnTheirLetters).
+        ScenarioDocument doc;
+        doc.openExample(QStringLiteral("4.3"));
+        const auto page = WorkedSolutionView::printedPage(
+            WorkedSolutionView::html({doc.solution(), nullptr, std::string("4.3"), {}}));
+        int marks = 0;
+        const QString off = hatDrawnOffItsLine(page.get(), 500, marks);
+        QVERIFY2(off.isEmpty(), qPrintable(off));
+        QVERIFY2(marks >= 6, qPrintable(QString::number(marks)));
+    }
+
     void invalidInputShowsTheStaleBanner()
     {
         ScenarioDocument doc;

@@ -1115,6 +1115,14 @@ bool WorkedSolutionView::writeHtml(const QString& html, const QString& path, QSt
     return AtomicFile::write(path, document.toHtml().toUtf8(), error);
 }
 
+std::unique_ptr<QTextDocument> WorkedSolutionView::printedPage(const QString& html)
+{
+    auto document = std::make_unique<QTextDocument>();
+    document->setDefaultFont(unshaped(document->defaultFont()));
+    document->setHtml(html);
+    return document;
+}
+
 bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QString* error)
 {
     // Drawn into memory first and saved like every other file: an export that fails leaves the old PDF as
@@ -1128,11 +1136,9 @@ bool WorkedSolutionView::writePdf(const QString& html, const QString& path, QStr
         pdf.setPageSize(QPageSize(QPageSize::A4));
         pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
         pdf.setCreator(QStringLiteral("Ascent"));
-        QTextDocument document;
-        document.setDefaultFont(unshaped(document.defaultFont()));
-        document.setHtml(html);
-        pdf.setTitle(document.metaInformation(QTextDocument::DocumentTitle)); // a PDF viewer's window title
-        document.print(&pdf);
+        const std::unique_ptr<QTextDocument> document = printedPage(html);
+        pdf.setTitle(document->metaInformation(QTextDocument::DocumentTitle)); // a PDF viewer's window title
+        document->print(&pdf);
     }
     if (bytes.isEmpty()) {
         if (error)

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QTextBrowser>
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -45,6 +46,9 @@ public:
     /// The same for a page not on screen (headless).
     static bool writeHtml(const QString& html, const QString& path, QString* error = nullptr);
     static bool writePdf(const QString& html, const QString& path, QString* error = nullptr);
+    /// The page as the document a PDF is printed from: laid out without shaping, as on screen
+    /// (unshaped_font.hpp: the hats of m̂).
+    static std::unique_ptr<QTextDocument> printedPage(const QString& html);
 
 public Q_SLOTS:
     /// Renders again from the document (or the last input): after a change of language or number format.
