@@ -3343,10 +3343,6 @@
         <translation>Optimální rozdělení mezi stupně</translation>
     </message>
     <message>
-        <source>Empty and propellant mass of each stage</source>
-        <translation>Prázdná hmotnost a hmotnost pohonných látek jednotlivých stupňů</translation>
-    </message>
-    <message>
         <source>Specific impulse of each stage</source>
         <translation>Specifický impuls jednotlivých stupňů</translation>
     </message>

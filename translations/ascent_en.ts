@@ -3341,10 +3341,6 @@
         <translation>Optimal split between the stages</translation>
     </message>
     <message>
-        <source>Empty and propellant mass of each stage</source>
-        <translation>Empty and propellant mass of each stage</translation>
-    </message>
-    <message>
         <source>Specific impulse of each stage</source>
         <translation>Specific impulse of each stage</translation>
     </message>
@@ -3606,7 +3602,9 @@
     <message numerus="yes">
         <source>Ideal velocity of the %n stages together</source>
         <translation>
-            <numerusform>Ideal velocity of the %n stages together</numerusform><numerusform>Ideal velocity of the %n stages together</numerusform></translation>
+            <numerusform>Ideal velocity of the %n stages together</numerusform>
+            <numerusform>Ideal velocity of the %n stages together</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -461,7 +461,9 @@ QStringList stagesVelocity(const Solution& s, const QString& velocity)
 
 void idealVelocityAndStaging(Page& page, const Solution& s)
 {
-    QStringList lines = stagesVelocity(s, QStringLiteral("ΔV"));
+    // Without gravity the ideal velocity is the final one, V_f as the book names it (and optimalSplit).
+    QStringList lines =
+        stagesVelocity(s, s.gravity == model::GravityModel::None ? sym("V", "f") : QStringLiteral("ΔV"));
     if (s.losses && s.burnoutVelocity && s.gravity != model::GravityModel::None)
         lines << WorkedSolutionView::tr("the gravity loss is ΔV − V<sub>f</sub> = %1 (4.72)")
                      .arg(qty(s.losses->gravity, "m/s"));
@@ -504,6 +506,29 @@ void optimalSplit(Page& page, const Solution& s)
                      QStringLiteral(" = <b>%1</b>").arg(qty(o.idealVelocity, "m/s"));
         page.step(WorkedSolutionView::tr("Optimal split between the stages"), QStringLiteral("4.13"), lines);
     }
+}
+
+/// The empty mass of each stage by its ε (4.82; the book's 4.93 for the lower stages, 4.94 for the top one),
+/// then its propellant as the rest of the stage (4.73): two steps.
+void emptyAndPropellantMasses(Page& page, const Solution& s)
+{
+    const int n = int(s.stages.size());
+    QStringList empty, propellant;
+    for (int i = 1; i <= n; ++i) {
+        const StageResult& r = s.stages[std::size_t(i - 1)];
+        empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) + QStringLiteral(" ") +
+                     indexed("m", "", i) +
+                     QStringLiteral(" = %1 · %2 = <b>%3</b>")
+                         .arg(num(r.ratios.structuralRatio, 6), qty(r.ratios.stageMass, "kg"),
+                              qty(r.budget.emptyMass, "kg"));
+        propellant << indexed("m", "P", i) + QStringLiteral(" = ") + indexed("m", "", i) + minus +
+                          indexed("m", "E", i) +
+                          QStringLiteral(" = %1 − %2 = <b>%3</b>")
+                              .arg(qty(r.ratios.stageMass, "kg"), qty(r.budget.emptyMass, "kg"),
+                                   qty(r.budget.propellantMass, "kg"));
+    }
+    page.step(WorkedSolutionView::tr("Empty mass of each stage"), QStringLiteral("4.82, 4.93, 4.94"), empty);
+    page.step(WorkedSolutionView::tr("Propellant mass of each stage"), QStringLiteral("4.73"), propellant);
 }
 
 /// Example 4.3's steps: the same launch mass, payload, ε and Isp as one stage (part 1, a–g), then split
@@ -644,24 +669,7 @@ void comparedWithOneStage(Page& page, const Solution& s)
     page.step(WorkedSolutionView::tr("Payload of each sub-rocket: everything above its stage"),
               QStringLiteral("4.88"), payload);
 
-    // The empty masses by ε (4.82; the book's 4.93 for the lower stages, 4.94 for the top one), then the
-    // propellant as the rest of each stage (4.73).
-    QStringList empty, propellant;
-    for (int i = 1; i <= n; ++i) {
-        const StageResult& r = s.stages[std::size_t(i - 1)];
-        empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) + QStringLiteral(" ") +
-                     indexed("m", "", i) +
-                     QStringLiteral(" = %1 · %2 = <b>%3</b>")
-                         .arg(num(r.ratios.structuralRatio, 6), qty(r.ratios.stageMass, "kg"),
-                              qty(r.budget.emptyMass, "kg"));
-        propellant << indexed("m", "P", i) + QStringLiteral(" = ") + indexed("m", "", i) + minus +
-                          indexed("m", "E", i) +
-                          QStringLiteral(" = %1 − %2 = <b>%3</b>")
-                              .arg(qty(r.ratios.stageMass, "kg"), qty(r.budget.emptyMass, "kg"),
-                                   qty(r.budget.propellantMass, "kg"));
-    }
-    page.step(WorkedSolutionView::tr("Empty mass of each stage"), QStringLiteral("4.82, 4.93, 4.94"), empty);
-    page.step(WorkedSolutionView::tr("Propellant mass of each stage"), QStringLiteral("4.73"), propellant);
+    emptyAndPropellantMasses(page, s);
 
     QStringList ratios;
     for (int i = 1; i <= n; ++i) {
@@ -711,20 +719,7 @@ void multiStage(Page& page, const Solution& s)
         return;
     }
     if (!timed) {
-        QStringList empty;
-        for (int i = 1; i <= n; ++i) {
-            const StageResult& r = s.stages[std::size_t(i - 1)];
-            empty << indexed("m", "E", i) + QStringLiteral(" = ") + indexed("ε", "", i) +
-                         QStringLiteral(" ") + indexed("m", "", i) +
-                         QStringLiteral(" = %1 · %2 = <b>%3</b>, ")
-                             .arg(num(r.ratios.structuralRatio, 6), qty(r.ratios.stageMass, "kg"),
-                                  qty(r.budget.emptyMass, "kg")) +
-                         indexed("m", "P", i) + QStringLiteral(" = ") + indexed("m", "", i) + minus +
-                         indexed("m", "E", i) +
-                         QStringLiteral(" = <b>%1</b>").arg(qty(r.budget.propellantMass, "kg"));
-        }
-        page.step(WorkedSolutionView::tr("Empty and propellant mass of each stage"),
-                  QStringLiteral("4.82, 4.73"), empty);
+        emptyAndPropellantMasses(page, s);
         subRocketMasses(page, s);
         idealVelocityAndStaging(page, s);
         return;
