@@ -4,6 +4,7 @@
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/atomic_file.hpp>
 #include <ascent/ui/chart_export.hpp>
+#include <ascent/ui/font_warmup.hpp>
 #include <ascent/ui/main_window.hpp>
 #include <ascent/ui/messages.hpp>
 #include <ascent/ui/report.hpp>
@@ -207,6 +208,7 @@ int runHeadless(const Job& job)
     if (!job.workedSolutionPath.isEmpty()) {
         // One input: the parser refuses --worked-solution with --example all.
         const ui::ReportInput& input = inputs.front();
+        ui::finishReadingFontConfiguration(); // before the page's first text (see font_warmup.hpp)
         const QString html = ui::WorkedSolutionView::html(
             {input.solution, nullptr, input.exampleId, ui::Report::scenarioTitle(input.scenario)});
         QString error;

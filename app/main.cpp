@@ -100,6 +100,8 @@ int main(int argc, char** argv)
     if (job.kind == app::Job::Kind::Screenshot)
         if (const int status = app::checkScreenshotInput(job))
             return status;
+    // The window's first text would read the font configuration again beside the thread (font_warmup.hpp).
+    ui::finishReadingFontConfiguration();
 
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
     QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));
