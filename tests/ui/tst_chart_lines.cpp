@@ -940,6 +940,52 @@ private Q_SLOTS:
         QVERIFY(!map->bookPoint()->isVisible());
     }
 
+    // A design point near the end of the λ axis widens the axis past its last tick (room for its marker):
+    // every curve of Fig. 4-11 still runs to the axis's end, and still follows (4.87) there, V_f / I_sp =
+    // ln((1 + λ) / (ε + λ)) worked out here from the logarithm, not by the chart's sampler.
+    void mapCurvesReachTheLambdaAxisEnd()
+    {
+        model::Scenario scenario;
+        scenario.payloadMass = 98.5 * 1000.0; // λ = 98.5 against a 1 000 kg stage
+        model::StageInput stage;
+        stage.emptyMass = 200.0; // ε = 0.2: a curve of its own beside the family's
+        stage.propellantMass = 800.0;
+        stage.isp = 3000.0;
+        scenario.stages.push_back(stage);
+        const model::Solution solution = model::solve(scenario);
+        QVERIFY(solution.ok());
+        auto chart = ui::makeChart(ui::ChartKind::PayloadRatioMap);
+        auto* map = qobject_cast<ui::PayloadRatioMapChart*>(chart.get());
+        QVERIFY(map);
+        map->setFamily({0.1, 0.3}, 0.5);
+        chart->setSolution(solution);
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        const auto* lambda = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal).constFirst());
+        QVERIFY(lambda);
+        QVERIFY2(lambda->max() > 100.0, qPrintable(QString::number(lambda->max()))); // widened past 100
+        const double eps[] = {0.1, 0.3, 0.2};
+        int curves = 0;
+        for (QAbstractSeries* series : chart->chart()->series()) {
+            auto* line = qobject_cast<QLineSeries*>(series);
+            if (!line || !line->isVisible() || ui::sampledPoints(line).size() < 10)
+                continue;
+            ++curves;
+            const QPointF end = ui::sampledPoints(line).constLast();
+            QVERIFY2(std::abs(end.x() - lambda->max()) < 1e-9 * lambda->max(),
+                     qPrintable(QStringLiteral("%1 ends at λ = %2 of %3")
+                                    .arg(line->name())
+                                    .arg(end.x())
+                                    .arg(lambda->max())));
+            QVERIFY(line->points().constLast() == end); // drawn to there, not only sampled
+            const double x = end.x();
+            QVERIFY2(std::any_of(
+                         std::begin(eps), std::end(eps),
+                         [&](double e) { return std::abs(end.y() - std::log((1.0 + x) / (e + x))) < 1e-12; }),
+                     qPrintable(QString::number(end.y(), 'g', 17)));
+        }
+        QCOMPARE(curves, 3); // ε = 0.1 and 0.3 of the family, the stage's 0.2
+    }
+
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.
     void csvHasEverySample()
     {

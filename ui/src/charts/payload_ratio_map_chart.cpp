@@ -17,6 +17,8 @@ namespace ascent::ui {
 using namespace ascent::model;
 
 namespace {
+constexpr const char* stageEpsilonProperty = "ascentStageEpsilon"; // ε of a stage's own curve
+
 /// A cross as the marker image of a scatter series (Qt Charts has no cross shape).
 QImage crossImage(QColor color, int size)
 {
@@ -159,6 +161,7 @@ void PayloadRatioMapChart::redraw()
             chart()->addSeries(curve);
             curve->attachAxis(m_lambdaAxis);
             curve->attachAxis(m_ratioAxis);
+            curve->setProperty(stageEpsilonProperty, r.structuralRatio);
             setPoints(curve, sampleCurve(r.structuralRatio, lambdaEnd, m_samples));
             m_stageCurves.push_back(curve);
         }
@@ -190,6 +193,16 @@ void PayloadRatioMapChart::redraw()
     }
     fitAxis(m_ratioAxis, 0.0, maxY, true);
     fitted.apply();
+    // A design point near the λ axis's end widens it past its last tick (FittedAxes' room for a marker):
+    // the curves run on to the axis's end there too, rather than stopping short of it.
+    if (const double axisEnd = m_lambdaAxis->max(); axisEnd > lambdaEnd * (1.0 + 1e-9)) {
+        for (std::size_t k = 0; k < m_curves.size(); ++k)
+            setPoints(m_curves[k], sampleCurve(m_family[k], axisEnd, m_samples));
+        m_familyEnd = axisEnd;
+        for (QLineSeries* curve : m_stageCurves)
+            setPoints(curve,
+                      sampleCurve(curve->property(stageEpsilonProperty).toDouble(), axisEnd, m_samples));
+    }
     m_annotations->reposition();
 }
 
