@@ -1,10 +1,11 @@
-// The application style: Fusion's group box frames and scroll bars drawn opaque in the same places, and
-// every other style left alone.
+// The application style: Fusion's group box frames and scroll bars drawn opaque in the same places, its
+// line edits' panels copied from a cache as Fusion draws them, and every other style left alone.
 #include <ascent/ui/app_style.hpp>
 
 #include <QApplication>
 #include <QGroupBox>
 #include <QImage>
+#include <QLineEdit>
 #include <QPainter>
 #include <QScrollBar>
 #include <QSet>
@@ -21,6 +22,7 @@ class TestAppStyle : public QObject {
 private Q_SLOTS:
     void groupBoxFrameWhereFusionDrawsIt();
     void scrollBarHandleWhereFusionPutsIt();
+    void lineEditPanelAsFusionDrawsIt();
     void otherStylesUntouched_data();
     void otherStylesUntouched();
 };
@@ -135,6 +137,64 @@ void TestAppStyle::scrollBarHandleWhereFusionPutsIt()
             }
         QVERIFY(colours.size() > 4);
     }
+}
+
+void TestAppStyle::lineEditPanelAsFusionDrawsIt()
+{
+    const std::unique_ptr<QStyle> fusion(QStyleFactory::create("fusion"));
+    ui::AppStyle app(QStyleFactory::create("fusion"));
+    QLineEdit edit;
+    QPalette red = edit.palette();
+    red.setColor(QPalette::Base, QColor(255, 220, 220));
+    red.setColor(QPalette::Highlight, QColor(200, 0, 0));
+    const auto draw = [&](const QStyle& style, QStyle::State state, const QPalette& palette, QSize size) {
+        QImage image(size + QSize(6, 6), QImage::Format_ARGB32_Premultiplied);
+        image.fill(QColor(90, 140, 200)); // the panel's rounded corners show what is under them
+        QPainter painter(&image);
+        QStyleOptionFrame option;
+        option.initFrom(&edit);
+        option.rect = QRect(QPoint(3, 3), size);
+        option.state = state;
+        option.palette = palette;
+        option.lineWidth = 1;
+        style.drawPrimitive(QStyle::PE_PanelLineEdit, &option, &painter, &edit);
+        return image;
+    };
+    const auto farthest = [](const QImage& a, const QImage& b) {
+        int worst = 0;
+        for (int y = 0; y < a.height(); ++y)
+            for (int x = 0; x < a.width(); ++x) {
+                const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+                worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                                  std::abs(qBlue(p) - qBlue(q))});
+            }
+        return worst;
+    };
+    const QStyle::State enabled = QStyle::State_Enabled | QStyle::State_Active;
+    int compared = 0;
+    for (const QPalette& palette : {edit.palette(), red})
+        for (const QStyle::State state :
+             {enabled, enabled | QStyle::State_HasFocus, QStyle::State(QStyle::State_Active),
+              enabled | QStyle::State_ReadOnly})
+            for (const QSize size : {QSize(260, 24), QSize(80, 30)}) {
+                const QImage fusionDrawn = draw(*fusion, state, palette, size);
+                const QImage first = draw(app, state, palette, size); // drawn into the cache
+                const QImage again = draw(app, state, palette, size); // copied from it
+                QCOMPARE(again, first);
+                // A pixmap laid over the background rounds once more than a drawing on it: a level at most.
+                QVERIFY2(farthest(first, fusionDrawn) <= 1,
+                         qPrintable(QStringLiteral("state %1, %2 × %3: %4 levels apart")
+                                        .arg(uint(state))
+                                        .arg(size.width())
+                                        .arg(size.height())
+                                        .arg(farthest(first, fusionDrawn))));
+                ++compared;
+            }
+    QCOMPARE(compared, 16);
+    // Another palette or state is another drawing, not the cached one.
+    QVERIFY(draw(app, enabled, red, QSize(260, 24)) != draw(app, enabled, edit.palette(), QSize(260, 24)));
+    QVERIFY(draw(app, enabled | QStyle::State_HasFocus, edit.palette(), QSize(260, 24)) !=
+            draw(app, enabled, edit.palette(), QSize(260, 24)));
 }
 
 void TestAppStyle::otherStylesUntouched_data()

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QGroupBox>
 #include <QPainter>
+#include <QPixmap>
 #include <QStyleFactory>
 #include <QStyleOption>
 
@@ -27,11 +28,44 @@ void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter
     if (frame.width() <= 0 || frame.height() <= 0)
         return;
     const QColor window = option->palette.color(QPalette::Window);
+    const QColor outline = opaqueBlend(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0);
+    // Whole pixels as solid fills (memory fills), and only the four corners as antialiased paths, each the
+    // corner of a small rounded rectangle clipped to its 3 × 3 pixels. The antialiased rasteriser costs by
+    // the area a path spans, not by the pixels it covers: a group box's rounded rectangle, filled or only
+    // outlined, cost 1.5-2 M instructions (callgrind; a live edit's window paints four).
+    const QRect outer = frame.adjusted(-0.5, -0.5, 0.5, 0.5).toRect(); // the pixels the outline runs through
+    const int l = outer.left(), t = outer.top(), r = outer.right(), b = outer.bottom();
     painter->save();
+    painter->fillRect(outer.adjusted(1, 1, -1, -1), opaqueBlend(Qt::black, window, 3.0 / 255.0));
+    if (r - l >= 6 && b - t >= 6) {
+        painter->fillRect(QRect(QPoint(l + 3, t), QPoint(r - 3, t)), outline);
+        painter->fillRect(QRect(QPoint(l + 3, b), QPoint(r - 3, b)), outline);
+        painter->fillRect(QRect(QPoint(l, t + 3), QPoint(l, b - 3)), outline);
+        painter->fillRect(QRect(QPoint(r, t + 3), QPoint(r, b - 3)), outline);
+    }
     painter->setRenderHint(QPainter::Antialiasing, true);
-    painter->setPen(QPen(opaqueBlend(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0), 1.0));
-    painter->setBrush(opaqueBlend(Qt::black, window, 3.0 / 255.0));
-    painter->drawRoundedRect(frame, 2.0, 2.0);
+    painter->setPen(QPen(outline, 1.0));
+    painter->setBrush(Qt::NoBrush);
+    const QRectF corner(0.0, 0.0, 8.0, 8.0); // a rounded rectangle big enough for one corner
+    const struct {
+        QPoint pixels;  // the corner's 3 × 3 pixels, top left
+        QPointF origin; // where the small rectangle goes
+    } corners[] = {
+        {{l, t}, frame.topLeft()},
+        {{r - 2, t}, frame.topRight() - QPointF(corner.width(), 0.0)},
+        {{l, b - 2}, frame.bottomLeft() - QPointF(0.0, corner.height())},
+        {{r - 2, b - 2}, frame.bottomRight() - QPointF(corner.width(), corner.height())},
+    };
+    if (r - l >= 6 && b - t >= 6) {
+        for (const auto& c : corners) {
+            painter->save();
+            painter->setClipRect(QRect(c.pixels, QSize(3, 3)), Qt::IntersectClip);
+            painter->drawRoundedRect(corner.translated(c.origin), 2.0, 2.0);
+            painter->restore();
+        }
+    } else {
+        painter->drawRoundedRect(frame, 2.0, 2.0); // too small for corners of their own
+    }
     painter->restore();
 }
 
@@ -124,7 +158,54 @@ void AppStyle::drawPrimitive(PrimitiveElement element, const QStyleOption* optio
         drawGroupBoxFrame(this, option, painter, widget);
         return;
     }
+    if (element == PE_PanelLineEdit && replacesFusion() && drawCachedPanel(element, option, painter, widget))
+        return;
     QProxyStyle::drawPrimitive(element, option, painter, widget);
+}
+
+bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* option, QPainter* painter,
+                               const QWidget* widget) const
+{
+    const auto* frame = qstyleoption_cast<const QStyleOptionFrame*>(option);
+    const QSize size = option->rect.size();
+    // Short ones only (a translucent pixmap taller than 96 lines would go to the thread pool, see the
+    // header), and only where the pixmap lands on whole device pixels unscaled.
+    if (!frame || size.isEmpty() || size.height() > 96 || size.width() > 4096 || !painter->device() ||
+        painter->transform().type() > QTransform::TxTranslate)
+        return false;
+    const double dpr = painter->device()->devicePixelRatioF();
+    // What Fusion's drawing depends on: the size, the state, the palette, the frame's width and features,
+    // the direction, and whether the line edit is a spin box's (Fusion draws none there).
+    constexpr auto relevant = State_Enabled | State_HasFocus | State_MouseOver | State_ReadOnly |
+                              State_Sunken | State_Active | State_Window;
+    const bool inSpinBox =
+        widget && widget->parentWidget() && widget->parentWidget()->inherits("QAbstractSpinBox");
+    const PanelKey key{int(element),
+                       size,
+                       uint(option->state & relevant),
+                       option->palette.cacheKey(),
+                       frame->lineWidth,
+                       uint(frame->features),
+                       int(option->direction),
+                       inSpinBox,
+                       dpr};
+    auto cached = m_panels.constFind(key);
+    if (cached == m_panels.constEnd()) {
+        QPixmap pixmap((QSizeF(size) * dpr).toSize());
+        pixmap.setDevicePixelRatio(dpr);
+        pixmap.fill(Qt::transparent);
+        QPainter p(&pixmap);
+        QStyleOptionFrame at = *frame;
+        at.rect = QRect(QPoint(0, 0), size);
+        QProxyStyle::drawPrimitive(element, &at, &p, widget);
+        p.end();
+        if (m_panels.size() >= 512) // sizes come and go as a window is resized: a bound, not a history
+            m_panels.clear();
+        cached = m_panels.insert(key, pixmap);
+    }
+    const QPixmap& pixmap = cached.value();
+    painter->drawPixmap(option->rect.topLeft(), pixmap);
+    return true;
 }
 
 void AppStyle::drawComplexControl(ComplexControl control, const QStyleOptionComplex* option,
