@@ -112,8 +112,13 @@ int main(int argc, char** argv)
         window.openFile(job.scenarioPath);
     else if (!job.exampleId.isEmpty())
         window.openExample(job.exampleId);
-    if (job.kind == app::Job::Kind::Screenshot)
-        return app::saveScreenshot(window, job);
+    if (job.kind == app::Job::Kind::Screenshot) {
+        // Out as an export leaves, once the file is committed: the window never closed, so there are no
+        // settings to save, and tearing the window and Qt down piece by piece took a tenth of the run.
+        const int status = app::saveScreenshot(window, job);
+        std::fflush(nullptr);
+        std::_Exit(status);
+    }
     window.show();
     return QApplication::exec();
 }
