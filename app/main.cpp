@@ -59,6 +59,11 @@ int main(int argc, char** argv)
         ui::startReadingFontConfiguration(); // while Qt starts; after the last change to the environment
     std::unique_ptr<QCoreApplication> application =
         gui ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    // On every way out of main the font thread ends before the application does: Qt's font database, torn
+    // down with it, frees fontconfig's configuration (see font_warmup.hpp).
+    struct FontThreadJoin {
+        ~FontThreadJoin() { ui::finishReadingFontConfiguration(); }
+    } fontThreadJoin;
     if (gui)
         ui::AppStyle::install();
     QCoreApplication::setOrganizationName(QStringLiteral("Ascent"));

@@ -147,16 +147,26 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
     QPalette red = edit.palette();
     red.setColor(QPalette::Base, QColor(255, 220, 220));
     red.setColor(QPalette::Highlight, QColor(200, 0, 0));
-    const auto draw = [&](const QStyle& style, QStyle::State state, const QPalette& palette, QSize size) {
-        QImage image(size + QSize(6, 6), QImage::Format_ARGB32_Premultiplied);
+    red.setColor(QPalette::Inactive, QPalette::Base, QColor(220, 255, 220)); // another colour group
+    struct Case {
+        QStyle::State state;
+        QPalette::ColorGroup group;
+        QSize size;
+        double dpr;
+        int lineWidth;
+    };
+    const auto draw = [&](const QStyle& style, const Case& c, const QPalette& palette) {
+        QImage image((QSizeF(c.size + QSize(6, 6)) * c.dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
+        image.setDevicePixelRatio(c.dpr);
         image.fill(QColor(90, 140, 200)); // the panel's rounded corners show what is under them
         QPainter painter(&image);
         QStyleOptionFrame option;
         option.initFrom(&edit);
-        option.rect = QRect(QPoint(3, 3), size);
-        option.state = state;
+        option.rect = QRect(QPoint(3, 3), c.size);
+        option.state = c.state;
         option.palette = palette;
-        option.lineWidth = 1;
+        option.palette.setCurrentColorGroup(c.group);
+        option.lineWidth = c.lineWidth;
         style.drawPrimitive(QStyle::PE_PanelLineEdit, &option, &painter, &edit);
         return image;
     };
@@ -170,31 +180,41 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
             }
         return worst;
     };
-    const QStyle::State enabled = QStyle::State_Enabled | QStyle::State_Active;
-    int compared = 0;
+    const QStyle::State on = QStyle::State_Enabled | QStyle::State_Active;
+    std::vector<Case> cases;
+    for (const QSize size : {QSize(260, 24), QSize(80, 30)})
+        for (const double dpr : {1.0, 2.0, 1.5}) { // 1.5: drawn by Fusion itself, not from the cache
+            cases.push_back({on, QPalette::Active, size, dpr, 1});
+            cases.push_back({on | QStyle::State_HasFocus, QPalette::Active, size, dpr, 1});
+            cases.push_back({QStyle::State_Active, QPalette::Disabled, size, dpr, 1});
+            cases.push_back({on | QStyle::State_ReadOnly, QPalette::Active, size, dpr, 1});
+            cases.push_back({QStyle::State_Enabled, QPalette::Inactive, size, dpr, 1});
+            cases.push_back({on, QPalette::Active, size, dpr, 0}); // no frame: not cached
+        }
     for (const QPalette& palette : {edit.palette(), red})
-        for (const QStyle::State state :
-             {enabled, enabled | QStyle::State_HasFocus, QStyle::State(QStyle::State_Active),
-              enabled | QStyle::State_ReadOnly})
-            for (const QSize size : {QSize(260, 24), QSize(80, 30)}) {
-                const QImage fusionDrawn = draw(*fusion, state, palette, size);
-                const QImage first = draw(app, state, palette, size); // drawn into the cache
-                const QImage again = draw(app, state, palette, size); // copied from it
-                QCOMPARE(again, first);
-                // A pixmap laid over the background rounds once more than a drawing on it: a level at most.
-                QVERIFY2(farthest(first, fusionDrawn) <= 1,
-                         qPrintable(QStringLiteral("state %1, %2 × %3: %4 levels apart")
-                                        .arg(uint(state))
-                                        .arg(size.width())
-                                        .arg(size.height())
-                                        .arg(farthest(first, fusionDrawn))));
-                ++compared;
-            }
-    QCOMPARE(compared, 16);
-    // Another palette or state is another drawing, not the cached one.
-    QVERIFY(draw(app, enabled, red, QSize(260, 24)) != draw(app, enabled, edit.palette(), QSize(260, 24)));
-    QVERIFY(draw(app, enabled | QStyle::State_HasFocus, edit.palette(), QSize(260, 24)) !=
-            draw(app, enabled, edit.palette(), QSize(260, 24)));
+        for (const Case& c : cases) {
+            const QImage fusionDrawn = draw(*fusion, c, palette);
+            const QImage first = draw(app, c, palette); // drawn into the cache
+            const QImage again = draw(app, c, palette); // copied from it
+            QCOMPARE(again, first);
+            // A pixmap laid over the background rounds once more than a drawing on it: a level at most.
+            QVERIFY2(farthest(first, fusionDrawn) <= 1,
+                     qPrintable(QStringLiteral("state %1, group %2, %3 × %4 at %5: %6 levels apart")
+                                    .arg(uint(c.state))
+                                    .arg(int(c.group))
+                                    .arg(c.size.width())
+                                    .arg(c.size.height())
+                                    .arg(c.dpr)
+                                    .arg(farthest(first, fusionDrawn))));
+        }
+    // Another palette, colour group or state is another drawing, not the cached one.
+    const Case plain{on, QPalette::Active, QSize(260, 24), 1.0, 1};
+    Case inactive = plain, focused = plain;
+    inactive.group = QPalette::Inactive;
+    focused.state |= QStyle::State_HasFocus;
+    QVERIFY(draw(app, plain, red) != draw(app, plain, edit.palette()));
+    QVERIFY(draw(app, inactive, red) != draw(app, plain, red));
+    QVERIFY(draw(app, focused, edit.palette()) != draw(app, plain, edit.palette()));
 }
 
 void TestAppStyle::otherStylesUntouched_data()

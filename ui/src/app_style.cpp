@@ -7,6 +7,8 @@
 #include <QStyleFactory>
 #include <QStyleOption>
 
+#include <cmath>
+
 namespace ascent::ui {
 
 namespace {
@@ -35,7 +37,22 @@ void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter
     // outlined, cost 1.5-2 M instructions (callgrind; a live edit's window paints four).
     const QRect outer = frame.adjusted(-0.5, -0.5, 0.5, 0.5).toRect(); // the pixels the outline runs through
     const int l = outer.left(), t = outer.top(), r = outer.right(), b = outer.bottom();
+    // Whole logical pixels are whole device pixels only at a whole device pixel ratio and a translation by
+    // whole pixels; elsewhere (125 %, 150 % screens) the fills and corners would round apart: one path.
+    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
+    const QTransform& m = painter->transform();
+    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
+    const bool onPixels =
+        m.type() <= QTransform::TxTranslate && whole(dpr) && whole(m.dx() * dpr) && whole(m.dy() * dpr);
     painter->save();
+    if (!onPixels) {
+        painter->setRenderHint(QPainter::Antialiasing, true);
+        painter->setPen(QPen(outline, 1.0));
+        painter->setBrush(opaqueBlend(Qt::black, window, 3.0 / 255.0));
+        painter->drawRoundedRect(frame, 2.0, 2.0);
+        painter->restore();
+        return;
+    }
     painter->fillRect(outer.adjusted(1, 1, -1, -1), opaqueBlend(Qt::black, window, 3.0 / 255.0));
     if (r - l >= 6 && b - t >= 6) {
         painter->fillRect(QRect(QPoint(l + 3, t), QPoint(r - 3, t)), outline);
@@ -168,26 +185,28 @@ bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* opt
 {
     const auto* frame = qstyleoption_cast<const QStyleOptionFrame*>(option);
     const QSize size = option->rect.size();
-    // Short ones only (a translucent pixmap taller than 96 lines would go to the thread pool, see the
-    // header), and only where the pixmap lands on whole device pixels unscaled.
-    if (!frame || size.isEmpty() || size.height() > 96 || size.width() > 4096 || !painter->device() ||
-        painter->transform().type() > QTransform::TxTranslate)
+    // With a frame only (without, the panel is one opaque fill, cheaper than a copy), short (a translucent
+    // pixmap taller than 96 lines would go to the thread pool, see the header), and only where the pixmap
+    // lands on whole device pixels unscaled: a whole device pixel ratio, a translation by whole pixels.
+    if (!frame || frame->lineWidth <= 0 || size.isEmpty() || size.height() > 96 || size.width() > 4096 ||
+        !painter->device())
         return false;
     const double dpr = painter->device()->devicePixelRatioF();
-    // What Fusion's drawing depends on: the size, the state, the palette, the frame's width and features,
-    // the direction, and whether the line edit is a spin box's (Fusion draws none there).
-    constexpr auto relevant = State_Enabled | State_HasFocus | State_MouseOver | State_ReadOnly |
-                              State_Sunken | State_Active | State_Window;
-    const bool inSpinBox =
-        widget && widget->parentWidget() && widget->parentWidget()->inherits("QAbstractSpinBox");
+    const QTransform& t = painter->transform();
+    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
+    if (t.type() > QTransform::TxTranslate || !whole(dpr) || !whole(t.dx() * dpr) || !whole(t.dy() * dpr))
+        return false;
+    // What the drawing depends on: the size, the focus and enabled state, the palette and the colour group
+    // it draws with (kept apart from its cache key), the frame's width and features, the direction.
+    constexpr auto relevant = State_Enabled | State_HasFocus | State_Active | State_ReadOnly;
     const PanelKey key{int(element),
                        size,
                        uint(option->state & relevant),
                        option->palette.cacheKey(),
+                       int(option->palette.currentColorGroup()),
                        frame->lineWidth,
                        uint(frame->features),
                        int(option->direction),
-                       inSpinBox,
                        dpr};
     auto cached = m_panels.constFind(key);
     if (cached == m_panels.constEnd()) {
@@ -199,8 +218,13 @@ bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* opt
         at.rect = QRect(QPoint(0, 0), size);
         QProxyStyle::drawPrimitive(element, &at, &p, widget);
         p.end();
-        if (m_panels.size() >= 512) // sizes come and go as a window is resized: a bound, not a history
+        // Sizes come and go as a window is resized: a bound of a few megabytes, not a history.
+        const qint64 bytes = qint64(pixmap.width()) * pixmap.height() * 4;
+        if (m_panelBytes + bytes > 8 * 1024 * 1024) {
             m_panels.clear();
+            m_panelBytes = 0;
+        }
+        m_panelBytes += bytes;
         cached = m_panels.insert(key, pixmap);
     }
     const QPixmap& pixmap = cached.value();

@@ -11,6 +11,7 @@
 #include <QPen>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ascent::ui {
 
@@ -137,17 +138,10 @@ void PayloadRatioMapChart::redraw()
         maxLambda = std::max(maxLambda, std::min(r.payloadRatio * 1.1, 100.0));
         maxY = std::max(maxY, points.back().y());
     }
-    // The curves run to the end of the λ axis, which a design point beyond the family's range extends: a
-    // point at λ = 0.54 sits on its ε curve, not beyond its end. Sampled again only when that end moves.
     const double lambdaEnd = fitAxis(m_lambdaAxis, 0.0, maxLambda, true).y();
-    if (lambdaEnd != m_familyEnd) {
-        for (std::size_t k = 0; k < m_curves.size(); ++k)
-            setPoints(m_curves[k], sampleCurve(m_family[k], lambdaEnd, m_samples));
-        m_familyEnd = lambdaEnd;
-    }
-    for (const QLineSeries* c : m_curves)
-        for (const QPointF& p : sampledPoints(c))
-            maxY = std::max(maxY, std::min(p.y(), 6.0));
+    // Each curve is highest at λ = 0, V_f / I_sp = ln(1 / ε) (4.87); the plot shows up to 6 of it.
+    for (const double e : m_family)
+        maxY = std::max(maxY, std::min(-std::log(e), 6.0));
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const MassRatios& r = s.stages[i].ratios;
         if (std::none_of(m_family.begin(), m_family.end(),
@@ -162,8 +156,7 @@ void PayloadRatioMapChart::redraw()
             curve->attachAxis(m_lambdaAxis);
             curve->attachAxis(m_ratioAxis);
             curve->setProperty(stageEpsilonProperty, r.structuralRatio);
-            setPoints(curve, sampleCurve(r.structuralRatio, lambdaEnd, m_samples));
-            m_stageCurves.push_back(curve);
+            m_stageCurves.push_back(curve); // sampled once the λ axis has its range, below
         }
     }
     m_design->replace(points);
@@ -193,16 +186,18 @@ void PayloadRatioMapChart::redraw()
     }
     fitAxis(m_ratioAxis, 0.0, maxY, true);
     fitted.apply();
-    // A design point near the λ axis's end widens it past its last tick (FittedAxes' room for a marker):
-    // the curves run on to the axis's end there too, rather than stopping short of it.
-    if (const double axisEnd = m_lambdaAxis->max(); axisEnd > lambdaEnd * (1.0 + 1e-9)) {
+    // The curves run to the end of the λ axis as it is now: one a design point beyond the family's range
+    // extends (a point at λ = 0.54 sits on its ε curve, not beyond its end), and the room FittedAxes leaves
+    // past the last tick for a marker near it. The family is sampled again only when that end moves.
+    const double widened = m_lambdaAxis->max(); // past the tick by the room, or by a hair (FittedAxes)
+    const double axisEnd = widened > lambdaEnd * (1.0 + 1e-6) ? widened : lambdaEnd;
+    if (axisEnd != m_familyEnd) {
         for (std::size_t k = 0; k < m_curves.size(); ++k)
             setPoints(m_curves[k], sampleCurve(m_family[k], axisEnd, m_samples));
         m_familyEnd = axisEnd;
-        for (QLineSeries* curve : m_stageCurves)
-            setPoints(curve,
-                      sampleCurve(curve->property(stageEpsilonProperty).toDouble(), axisEnd, m_samples));
     }
+    for (QLineSeries* curve : m_stageCurves)
+        setPoints(curve, sampleCurve(curve->property(stageEpsilonProperty).toDouble(), axisEnd, m_samples));
     m_annotations->reposition();
 }
 

@@ -34,11 +34,11 @@ public:
 
 private:
     bool replacesFusion() const;
-    /// A line edit's panel as the base style draws it, drawn once into a pixmap kept by size, state, palette
-    /// and frame, and copied from there: Fusion strokes it with antialiased paths, which
-    /// the rasteriser costs by the area they span (190 k instructions a field, 32 fields in the editor, a
-    /// sixth of a live edit's whole-window paint; callgrind). False where it draws nothing (the base style
-    /// then draws as usual).
+    /// A line edit's framed panel as the base style draws it, drawn once into a pixmap kept by size, state,
+    /// palette and frame, and copied from there: Fusion strokes the frame with antialiased paths, which the
+    /// rasteriser costs by the area they span (190 k instructions a field, 32 fields in the editor, a sixth
+    /// of a live edit's whole-window paint; callgrind). False where it does not draw (no frame, a tall
+    /// panel, a scaled painter, a fractional device pixel ratio): the base style then draws as usual.
     bool drawCachedPanel(PrimitiveElement element, const QStyleOption* option, QPainter* painter,
                          const QWidget* widget) const;
     struct PanelKey {
@@ -46,19 +46,20 @@ private:
         QSize size;
         uint state;
         qint64 palette;
+        int colourGroup;
         int lineWidth;
         uint features;
         int direction;
-        bool inSpinBox;
         double dpr;
         bool operator==(const PanelKey&) const = default;
     };
     friend size_t qHash(const PanelKey& k, size_t seed)
     {
-        return qHashMulti(seed, k.element, k.size.width(), k.size.height(), k.state, k.palette, k.lineWidth,
-                          k.features, k.direction, k.inSpinBox, k.dpr);
+        return qHashMulti(seed, k.element, k.size.width(), k.size.height(), k.state, k.palette, k.colourGroup,
+                          k.lineWidth, k.features, k.direction, k.dpr);
     }
     mutable QHash<PanelKey, QPixmap> m_panels; // GUI thread only, as every drawing of a widget
+    mutable qint64 m_panelBytes = 0;
 };
 
 } // namespace ascent::ui

@@ -15,7 +15,8 @@ namespace ascent::ui {
 void startReadingFontConfiguration();
 
 /// Returns when the configuration is read: at once when it is, or when no reading was started. Call before
-/// the first text is laid out or the first font is resolved.
+/// the first text is laid out or the first font is resolved, from the thread that started the reading (the
+/// GUI thread; the two are not safe to call from different threads at once).
 void finishReadingFontConfiguration();
 
 } // namespace ascent::ui
