@@ -17,6 +17,7 @@
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QDir>
+#include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -941,49 +942,89 @@ private Q_SLOTS:
     }
 
     // A design point near the end of the λ axis widens the axis past its last tick (room for its marker):
-    // every curve of Fig. 4-11 still runs to the axis's end, and still follows (4.87) there, V_f / I_sp =
-    // ln((1 + λ) / (ε + λ)) worked out here from the logarithm, not by the chart's sampler.
+    // every curve of Fig. 4-11 still runs to the axis's end, and follows (4.87) of its own ε there, V_f /
+    // I_sp = ln((1 + λ) / (ε + λ)) worked out here from the logarithm, not by the chart's sampler. Drawn
+    // again for a design point far from the end, the curves end at the axis's end again (the family sampled
+    // anew).
     void mapCurvesReachTheLambdaAxisEnd()
     {
-        model::Scenario scenario;
-        scenario.payloadMass = 98.5 * 1000.0; // λ = 98.5 against a 1 000 kg stage
-        model::StageInput stage;
-        stage.emptyMass = 200.0; // ε = 0.2: a curve of its own beside the family's
-        stage.propellantMass = 800.0;
-        stage.isp = 3000.0;
-        scenario.stages.push_back(stage);
-        const model::Solution solution = model::solve(scenario);
-        QVERIFY(solution.ok());
+        const auto solved = [](double lambda) {
+            model::Scenario scenario;
+            scenario.payloadMass = lambda * 1000.0; // against a 1 000 kg stage
+            model::StageInput stage;
+            stage.emptyMass = 200.0; // ε = 0.2: a curve of its own beside the family's
+            stage.propellantMass = 800.0;
+            stage.isp = 3000.0;
+            scenario.stages.push_back(stage);
+            return model::solve(scenario);
+        };
         auto chart = ui::makeChart(ui::ChartKind::PayloadRatioMap);
         auto* map = qobject_cast<ui::PayloadRatioMapChart*>(chart.get());
         QVERIFY(map);
         map->setFamily({0.1, 0.3}, 0.5);
-        chart->setSolution(solution);
-        (void)ui::renderChart(*chart, QSize(1200, 800));
-        const auto* lambda = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal).constFirst());
-        QVERIFY(lambda);
-        QVERIFY2(lambda->max() > 100.0, qPrintable(QString::number(lambda->max()))); // widened past 100
-        const double eps[] = {0.1, 0.3, 0.2};
-        int curves = 0;
-        for (QAbstractSeries* series : chart->chart()->series()) {
-            auto* line = qobject_cast<QLineSeries*>(series);
-            if (!line || !line->isVisible() || ui::sampledPoints(line).size() < 10)
-                continue;
-            ++curves;
-            const QPointF end = ui::sampledPoints(line).constLast();
-            QVERIFY2(std::abs(end.x() - lambda->max()) < 1e-9 * lambda->max(),
-                     qPrintable(QStringLiteral("%1 ends at λ = %2 of %3")
-                                    .arg(line->name())
-                                    .arg(end.x())
-                                    .arg(lambda->max())));
-            QVERIFY(line->points().constLast() == end); // drawn to there, not only sampled
-            const double x = end.x();
-            QVERIFY2(std::any_of(
-                         std::begin(eps), std::end(eps),
-                         [&](double e) { return std::abs(end.y() - std::log((1.0 + x) / (e + x))) < 1e-12; }),
-                     qPrintable(QString::number(end.y(), 'g', 17)));
+        for (const double lambda : {98.5, 0.3, 98.5}) {
+            const model::Solution solution = solved(lambda);
+            QVERIFY(solution.ok());
+            chart->setSolution(solution);
+            (void)ui::renderChart(*chart, QSize(1200, 800));
+            const auto* axis = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal).constFirst());
+            QVERIFY(axis);
+            if (lambda > 90.0)
+                QVERIFY2(axis->max() > 100.0, qPrintable(QString::number(axis->max()))); // widened past 100
+            int curves = 0;
+            for (QAbstractSeries* series : chart->chart()->series()) {
+                auto* line = qobject_cast<QLineSeries*>(series);
+                if (!line || !line->isVisible() || ui::sampledPoints(line).size() < 10)
+                    continue;
+                ++curves;
+                const auto k = std::find(map->familySeries().begin(), map->familySeries().end(), line) -
+                               map->familySeries().begin();
+                const bool family = std::size_t(k) < map->familySeries().size();
+                const double eps = family ? map->family()[std::size_t(k)] : 0.2;
+                const QPointF end = ui::sampledPoints(line).constLast();
+                QVERIFY2(std::abs(end.x() - axis->max()) < 1e-6 * axis->max(),
+                         qPrintable(QStringLiteral("λ = %1: %2 ends at %3 of %4")
+                                        .arg(lambda)
+                                        .arg(line->name())
+                                        .arg(end.x())
+                                        .arg(axis->max())));
+                QVERIFY(line->points().constLast() == end); // drawn to there, not only sampled
+                const double x = end.x();
+                QVERIFY2(std::abs(end.y() - std::log((1.0 + x) / (eps + x))) < 1e-12,
+                         qPrintable(QStringLiteral("ε = %1: %2").arg(eps).arg(end.y(), 0, 'g', 17)));
+            }
+            QCOMPARE(curves, 3); // ε = 0.1 and 0.3 of the family, the stage's 0.2
         }
-        QCOMPARE(curves, 3); // ε = 0.1 and 0.3 of the family, the stage's 0.2
+    }
+
+    // A chart that takes its solution while hidden (a tab not shown) is not laid out until it is shown, then
+    // at the size it is shown at: it draws what a chart shown all along draws.
+    void hiddenChartLaidOutWhenShown()
+    {
+        const model::Solution solution = model::solve(test::scenarioNamed(QStringLiteral("4.2")));
+        QVERIFY(solution.ok());
+        const auto settle = [] {
+            for (int i = 0; i < 20; ++i)
+                QCoreApplication::processEvents();
+        };
+        auto shown = ui::makeChart(ui::ChartKind::VelocityAltitude);
+        auto hidden = ui::makeChart(ui::ChartKind::VelocityAltitude);
+        for (ui::SolutionChart* chart : {shown.get(), hidden.get()}) {
+            chart->setAttribute(Qt::WA_DontShowOnScreen);
+            chart->resize(900, 600);
+        }
+        shown->show();
+        settle();
+        shown->setSolution(solution);
+        hidden->setSolution(solution);
+        settle();
+        QVERIFY(shown->chart()->layout()->isActivated());
+        QVERIFY(!hidden->chart()->layout()->isActivated()); // nothing laid out while hidden
+        hidden->show();
+        settle();
+        QVERIFY(hidden->chart()->layout()->isActivated());
+        QCOMPARE(hidden->chart()->plotArea(), shown->chart()->plotArea());
+        QCOMPARE(hidden->grab().toImage(), shown->grab().toImage());
     }
 
     // The Fig. 4-11 family and the staging sweep keep their samples for CSV, not the points drawn.

@@ -168,6 +168,14 @@ SolutionChart::SolutionChart(QWidget* parent)
 
 bool SolutionChart::eventFilter(QObject* watched, QEvent* event)
 {
+    if (event->type() == QEvent::LayoutRequest && !isVisible() &&
+        (watched == chart() || watched == chart()->legend())) {
+        // A hidden chart is laid out when it is shown (showEvent), at the size it is shown at: a window's
+        // start laid each hidden tab's chart out at 640 × 480 with its axes and legend, a sixth of the
+        // start's instructions, for a layout that the first showing does again.
+        m_layoutWaits = true;
+        return true;
+    }
     if (event->type() == QEvent::LayoutRequest && isVisible())
         placeLegendLater();
     return QChartView::eventFilter(watched, event);
@@ -485,6 +493,11 @@ SolutionChart::~SolutionChart()
 void SolutionChart::showEvent(QShowEvent* event)
 {
     QChartView::showEvent(event);
+    if (m_layoutWaits) { // the layouts asked for while hidden (eventFilter)
+        m_layoutWaits = false;
+        QCoreApplication::postEvent(chart()->legend(), new QEvent(QEvent::LayoutRequest));
+        QCoreApplication::postEvent(chart(), new QEvent(QEvent::LayoutRequest));
+    }
     // Hidden, a chart is laid out at whatever size its tab had (a first start lays hidden tabs out at 640
     // px); its ticks and legend are placed for the size it is shown at.
     spaceTicks();
