@@ -126,9 +126,9 @@ private:
 
     class GridItem* m_grid = nullptr; ///< the value axes' grid (chart_support.hpp), owned by the chart
     bool m_stale = false;
-    bool m_spacing = false;                       ///< spaceTicks waits (within an update) or is at work
-    bool m_layoutWaits = false; ///< a layout request of the chart held back while the view is hidden
-    bool m_legendQueued = false;                  ///< placeLegend will run from the event loop
+    bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
+    bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden
+    bool m_legendQueued = false; ///< placeLegend will run from the event loop
     Qt::Alignment m_legendHome = Qt::AlignBottom; ///< where the chart itself puts its legend: below or right
     enum class LegendPlace { Home, Other, Rows };
     LegendPlace m_legendPlace = LegendPlace::Home; ///< where placeLegend put the legend
