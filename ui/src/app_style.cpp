@@ -16,6 +16,17 @@ namespace {
 // Fusion's layout constant for the space above a group box frame (qfusionstyle.cpp).
 constexpr int groupBoxTopMargin = 3;
 
+/// Whether the painter's whole logical pixels are whole device pixels: a whole device pixel ratio and a
+/// translation by whole pixels. Elsewhere (125 %, 150 % screens, a scaled painter) fills and copies of whole
+/// pixels would round apart from what is drawn beside them.
+bool onDevicePixels(const QPainter* painter)
+{
+    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
+    const QTransform& m = painter->transform();
+    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
+    return m.type() <= QTransform::TxTranslate && whole(dpr) && whole(m.dx() * dpr) && whole(m.dy() * dpr);
+}
+
 /// Fusion's group box frame: a 1 px rounded outline of #757575 at 20 % and an inside darkened by 1 %
 /// (the colours of its nine-patch pixmap), drawn opaque.
 void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter* painter,
@@ -37,15 +48,8 @@ void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter
     // outlined, cost 1.5-2 M instructions (callgrind; a live edit's window paints four).
     const QRect outer = frame.adjusted(-0.5, -0.5, 0.5, 0.5).toRect(); // the pixels the outline runs through
     const int l = outer.left(), t = outer.top(), r = outer.right(), b = outer.bottom();
-    // Whole logical pixels are whole device pixels only at a whole device pixel ratio and a translation by
-    // whole pixels; elsewhere (125 %, 150 % screens) the fills and corners would round apart: one path.
-    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
-    const QTransform& m = painter->transform();
-    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
-    const bool onPixels =
-        m.type() <= QTransform::TxTranslate && whole(dpr) && whole(m.dx() * dpr) && whole(m.dy() * dpr);
     painter->save();
-    if (!onPixels) {
+    if (!onDevicePixels(painter)) { // one path, as before
         painter->setRenderHint(QPainter::Antialiasing, true);
         painter->setPen(QPen(outline, 1.0));
         painter->setBrush(opaqueBlend(Qt::black, window, 3.0 / 255.0));
@@ -189,13 +193,9 @@ bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* opt
     // pixmap taller than 96 lines would go to the thread pool, see the header), and only where the pixmap
     // lands on whole device pixels unscaled: a whole device pixel ratio, a translation by whole pixels.
     if (!frame || frame->lineWidth <= 0 || size.isEmpty() || size.height() > 96 || size.width() > 4096 ||
-        !painter->device())
+        !painter->device() || !onDevicePixels(painter))
         return false;
     const double dpr = painter->device()->devicePixelRatioF();
-    const QTransform& t = painter->transform();
-    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
-    if (t.type() > QTransform::TxTranslate || !whole(dpr) || !whole(t.dx() * dpr) || !whole(t.dy() * dpr))
-        return false;
     // What the drawing depends on: the size, the focus and enabled state, the palette and the colour group
     // it draws with (kept apart from its cache key), the frame's width and features, the direction.
     constexpr auto relevant = State_Enabled | State_HasFocus | State_Active | State_ReadOnly;
