@@ -498,8 +498,8 @@ void SolutionChart::showEvent(QShowEvent* event)
         QCoreApplication::postEvent(chart()->legend(), new QEvent(QEvent::LayoutRequest));
         QCoreApplication::postEvent(chart(), new QEvent(QEvent::LayoutRequest));
     }
-    // Hidden, a chart is laid out at whatever size its tab had (a first start lays hidden tabs out at 640
-    // px); its ticks and legend are placed for the size it is shown at.
+    // Its ticks and legend are placed for the size it is shown at: a hidden chart is laid out only where
+    // something asks for it at once (an export, settleLayout), at whatever size its tab had.
     spaceTicks();
     placeLegendLater();
 }
