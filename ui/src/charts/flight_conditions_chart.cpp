@@ -70,7 +70,7 @@ void FlightConditionsChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
-    retranslate();
+    setTexts();
 }
 
 void FlightConditionsChart::redraw()
@@ -183,6 +183,13 @@ ChartTable FlightConditionsChart::table() const
 
 void FlightConditionsChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+void FlightConditionsChart::setTexts()
+{
     chart()->setLocale(QLocale());
     const Solution& s = m_solution;
     QString title;
@@ -217,8 +224,6 @@ void FlightConditionsChart::retranslate()
     m_mach->setName(tr("Mach number M"));
     m_angle->setName(tr("flight-path angle γ"));
     m_maxPressure->setName(tr("maximum dynamic pressure q_max"));
-    if (!s.stages.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

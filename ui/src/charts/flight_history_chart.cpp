@@ -64,7 +64,7 @@ void FlightHistoryChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
-    retranslate();
+    setTexts();
 }
 
 void FlightHistoryChart::redraw()
@@ -170,6 +170,13 @@ ChartTable FlightHistoryChart::table() const
 
 void FlightHistoryChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+void FlightHistoryChart::setTexts()
+{
     chart()->setLocale(QLocale());
     const Solution& s = m_solution;
     QString title;
@@ -194,8 +201,6 @@ void FlightHistoryChart::retranslate()
     m_closedBurnout->setName(tr("burnout, closed form"));
     m_apogee->setName(tr("apogee h_max"));
     m_closedApogee->setName(tr("apogee, closed form"));
-    if (!s.stages.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

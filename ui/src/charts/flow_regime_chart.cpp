@@ -158,7 +158,7 @@ void FlowRegimeChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
-    retranslate();
+    setTexts();
 }
 
 void FlowRegimeChart::redraw()
@@ -313,6 +313,13 @@ ChartTable FlowRegimeChart::table() const
 
 void FlowRegimeChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+void FlowRegimeChart::setTexts()
+{
     chart()->setLocale(QLocale());
     const Solution& s = m_solution;
     const bool noAir = s.numerical && !s.numerical->curves.time.empty() &&
@@ -341,8 +348,6 @@ void FlowRegimeChart::retranslate()
     area(Strip::SpeedBand, notDefined)->setName(tr("not defined"));
     area(Strip::FlowRegime, notDefined)->setName(tr("not defined"));
     m_events->setName(tr("events: burnout, pitch-over, apogee"));
-    if (!s.stages.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

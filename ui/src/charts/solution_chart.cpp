@@ -594,7 +594,7 @@ void SolutionChart::setSolution(const model::Solution& solution)
         spaceTicks();
     }
     if (m_stale != wasStale)
-        retranslate(); // the title says whether the picture is stale
+        setTexts(); // the title says whether the picture is stale
 }
 
 void SolutionChart::applyPalette()

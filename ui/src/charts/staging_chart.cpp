@@ -61,7 +61,7 @@ void StagingChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
-    retranslate(); // the title says whether staging applies
+    setTexts(); // the title says whether staging applies
 }
 
 void StagingChart::redraw()
@@ -153,6 +153,13 @@ ChartTable StagingChart::table() const
 
 void StagingChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+void StagingChart::setTexts()
+{
     chart()->setLocale(QLocale());
     QString title = m_solution.stages.size() >= 2
                         ? tr("Ideal velocity versus the split between the stages (same m_0, ε and I_sp)")
@@ -172,8 +179,6 @@ void StagingChart::retranslate()
     m_single->setName(tr("one stage of the same masses"));
     m_given->setName(tr("given split"));
     m_optimum->setName(tr("optimal split"));
-    if (!m_solution.stages.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

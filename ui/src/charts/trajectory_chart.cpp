@@ -74,7 +74,7 @@ void TrajectoryChart::showSolution(const Solution& solution)
     m_solution = solution;
     m_vertical = !solution.numerical || isVerticalFlight(*solution.numerical);
     redraw();
-    retranslate(); // the title and the axis say which kind of flight it is
+    setTexts(); // the title and the axis say which kind of flight it is
 }
 
 void TrajectoryChart::redraw()
@@ -206,6 +206,13 @@ ChartTable TrajectoryChart::table() const
 
 void TrajectoryChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.stages.empty() && !isStale())
+        redraw();
+}
+
+void TrajectoryChart::setTexts()
+{
     chart()->setLocale(QLocale());
     const Solution& s = m_solution;
     QString title;
@@ -235,8 +242,6 @@ void TrajectoryChart::retranslate()
     m_apogee->setName(tr("apogee h_max"));
     m_impact->setName(tr("impact"));
     m_closedApogee->setName(tr("apogee, closed form"));
-    if (!s.stages.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

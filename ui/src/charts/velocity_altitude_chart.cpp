@@ -88,7 +88,7 @@ void VelocityAltitudeChart::ensurePhases(std::size_t stages)
         s->attachAxis(m_timeAxis);
         s->attachAxis(s == m_burnouts ? m_velocityAxis : m_altitudeAxis);
     }
-    retranslate();
+    setTexts(); // the new series' names (retranslate() would draw again)
 }
 
 void VelocityAltitudeChart::showSolution(const Solution& solution)
@@ -201,6 +201,13 @@ QString VelocityAltitudeChart::titleText() const
 
 void VelocityAltitudeChart::retranslate()
 {
+    setTexts();
+    if (!m_solution.curves.time.empty() && !isStale())
+        redraw();
+}
+
+void VelocityAltitudeChart::setTexts()
+{
     chart()->setLocale(QLocale());
     chart()->setTitle(titleText());
     setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
@@ -216,8 +223,6 @@ void VelocityAltitudeChart::retranslate()
     m_burnouts->setName(tr("burnout"));
     m_burnoutAltitudes->setName(tr("burnout altitude"));
     m_apogee->setName(tr("apogee h_max"));
-    if (!m_solution.curves.time.empty() && !isStale())
-        redraw();
 }
 
 } // namespace ascent::ui

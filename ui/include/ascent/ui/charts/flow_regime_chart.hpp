@@ -43,6 +43,7 @@ public:
 
 protected:
     void showSolution(const model::Solution& solution) override;
+    void setTexts() override;
 
 private:
     struct Area {

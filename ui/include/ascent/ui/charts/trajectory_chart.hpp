@@ -30,6 +30,7 @@ public:
 
 protected:
     void showSolution(const model::Solution& solution) override;
+    void setTexts() override;
 
 private:
     void redraw();

@@ -26,6 +26,7 @@ public:
 
 protected:
     void showSolution(const model::Solution& solution) override;
+    void setTexts() override;
 
 private:
     void ensurePhases(std::size_t stages);
