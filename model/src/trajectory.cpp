@@ -12,6 +12,8 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <utility>
 
 namespace ascent::model {
 
@@ -116,6 +118,8 @@ private:
     Peaks m_ascent{&m_out.maxDynamicPressure, &m_out.maxAcceleration, &m_out.maxLift};
     Peaks m_descent{&m_out.descentMaxDynamicPressure, &m_out.descentMaxAcceleration, &m_out.descentMaxLift};
     bool m_descending = false; ///< past the first apogee
+    /// The last point updatePeaks looked at and the forces there: the next step starts at it.
+    std::optional<std::pair<FlightState, FlightForces>> m_peakEnd;
 };
 
 NumericalFlight Flight::fly()
@@ -227,6 +231,7 @@ void Flight::addEvent(TrajectoryEventKind kind, int stage, double t, const Fligh
 bool Flight::integrate(FlightPhase phase, double tEnd)
 {
     m_equations.emplace_back(m_scenario, m_vehicle, phase);
+    m_peakEnd.reset(); // forces of other equations
     const std::size_t phaseIndex = m_equations.size() - 1;
     const EquationsOfMotion& eom = m_equations.back();
     if (!(tEnd > m_t))
@@ -371,16 +376,25 @@ void Flight::updatePeaks(const DenseStepper& dense, const EquationsOfMotion& eom
         else
             dense.calc_state(times[k], states[k]);
     }
-    auto dynamicPressureAt = [&](const FlightState& x) { return eom.forces(x).dynamicPressure; };
-    auto accelerationAt = [&](const FlightState& x) {
-        const FlightForces f = eom.forces(x);
+    // The forces at the five points once, for all three peaks: each peak had evaluated them anew, 15
+    // evaluations a step where 4 give the same numbers (two fifths of a flight's work, by callgrind).
+    // The first point is where the step before ended: its forces are kept from then (and dropped when a new
+    // stretch, with other equations, begins).
+    FlightForces forces[points];
+    for (int k = 0; k < points; ++k)
+        forces[k] =
+            k == 0 && m_peakEnd && m_peakEnd->first == states[0] ? m_peakEnd->second : eom.forces(states[k]);
+    m_peakEnd.emplace(states[points - 1], forces[points - 1]);
+    auto dynamicPressureOf = [](const FlightForces& f) { return f.dynamicPressure; };
+    auto accelerationOf = [](const FlightForces& f) {
         return std::hypot(f.acceleration, f.normalAcceleration); // |a| exactly where the normal part is 0
     };
-    auto liftAt = [&](const FlightState& x) { return std::abs(eom.forces(x).lift); };
-    auto refine = [&](FlightPeak& peak, const auto& f) {
+    auto liftOf = [](const FlightForces& f) { return std::abs(f.lift); };
+    auto refine = [&](FlightPeak& peak, const auto& of) {
+        const auto f = [&](const FlightState& x) { return of(eom.forces(x)); };
         double values[points];
         for (int k = 0; k < points; ++k)
-            values[k] = f(states[k]);
+            values[k] = of(forces[k]);
         const int best = int(std::max_element(values, values + points) - values);
         double value = values[best], time = times[best], altitude = states[best][fs::Altitude];
         const bool inside = best > 0 && best < points - 1;
@@ -410,9 +424,9 @@ void Flight::updatePeaks(const DenseStepper& dense, const EquationsOfMotion& eom
         if (!peaks.started || value > peak.value)
             peak = {value, time, altitude};
     };
-    refine(*peaks.dynamicPressure, dynamicPressureAt);
-    refine(*peaks.acceleration, accelerationAt);
-    refine(*peaks.lift, liftAt);
+    refine(*peaks.dynamicPressure, dynamicPressureOf);
+    refine(*peaks.acceleration, accelerationOf);
+    refine(*peaks.lift, liftOf);
     peaks.started = true;
 }
 
