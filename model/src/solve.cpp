@@ -242,7 +242,7 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
         st.ignitionTime = state.time;
         const double tau = *st.burnTime;
-        AscentState next{state.time + tau, burnVelocity(burn, state, tau), burnAltitude(burn, state, tau)};
+        const AscentState next = burnState(burn, state, tau);
         st.burnoutTime = next.time;
         st.burnoutVelocity = next.velocity;
         st.burnoutAltitude = next.altitude;
@@ -298,9 +298,9 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         if (stage < n) {
             const StageResult& st = s.stages[stage];
             const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
-            const double tau = std::clamp(t - start.time, 0.0, *st.burnTime);
-            v = burnVelocity(burn, start, tau);
-            h = burnAltitude(burn, start, tau);
+            const AscentState now = burnState(burn, start, std::clamp(t - start.time, 0.0, *st.burnTime));
+            v = now.velocity;
+            h = now.altitude;
         } else {
             v = coastVelocity(start, g, t - start.time);
             h = coastAltitude(start, g, t - start.time);

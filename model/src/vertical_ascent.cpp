@@ -17,6 +17,15 @@ double burnAltitude(const Burn& b, const AscentState& s, double tau)
     return s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau;
 }
 
+AscentState burnState(const Burn& b, const AscentState& s, double tau)
+{
+    const double mass = b.launchMass - b.massFlow * tau;
+    const double ln = std::log(b.launchMass / mass); // ln(m0 / m) in (4.96) and −ln(m / m0) in (4.102)
+    const double thrustTerm = b.isp / b.massFlow * (b.massFlow * tau - mass * ln);
+    return {s.time + tau, s.velocity + b.isp * ln - b.gravity * tau,
+            s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau};
+}
+
 double burnoutVelocity(double isp, double mu, double burnoutMass, double massFlow, double g)
 {
     return isp * std::log(mu) - g * (burnoutMass / massFlow) * (mu - 1.0);

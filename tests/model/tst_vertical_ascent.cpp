@@ -53,6 +53,7 @@ private Q_SLOTS:
     void burnoutMatchesIntegration_data();
     void burnoutMatchesIntegration();
     void curvesMatchIntegration();
+    void burnStateIsBothFormulas();
     void apogeeEnergyMethodEqualsClosedForm();
     void apogeeTimeMatchesCoasting();
     void noGravityBurnoutIsIdealVelocity();
@@ -106,6 +107,20 @@ void TestVerticalAscent::curvesMatchIntegration()
         ++checked;
     }
     QVERIFY(checked > 3);
+}
+
+void TestVerticalAscent::burnStateIsBothFormulas()
+{
+    // One logarithm for both (4.96) and (4.102): the same numbers as each formula alone, from the ignition to
+    // the burnout, from rest and from a moving start; and the time moves on by τ.
+    const Burn burn{4000.0, 40.0, 1200.0, 9.80665};
+    for (const AscentState start : {AscentState{}, AscentState{12.5, 830.0, 21'000.0}})
+        for (const double tau : {0.0, 1e-6, 3.0, 40.0, 55.5, 75.0}) {
+            const AscentState now = burnState(burn, start, tau);
+            QCOMPARE(now.time, start.time + tau);
+            ASCENT_COMPARE_NEAR(now.velocity, burnVelocity(burn, start, tau), 1e-13);
+            QVERIFY(ascent::test::near(now.altitude, burnAltitude(burn, start, tau), 1e-13, 1e-9));
+        }
 }
 
 void TestVerticalAscent::apogeeEnergyMethodEqualsClosedForm()

@@ -26,6 +26,10 @@ double burnVelocity(const Burn& burn, const AscentState& start, double tau);
 /// Example 4.2 l; see the erratum).
 double burnAltitude(const Burn& burn, const AscentState& start, double tau);
 
+/// The state τ after ignition: time, burnVelocity and burnAltitude at once, from one logarithm
+/// ln(m0 / m) for both (the closed form's curves take one a sample; the two calls took two).
+AscentState burnState(const Burn& burn, const AscentState& start, double tau);
+
 /// Burnout velocity of one stage from rest, (4.100): V_f = Isp ln μ − g (mf/ṁP)(μ − 1).
 double burnoutVelocity(double isp, double massRatio, double burnoutMass, double massFlow, double gravity);
 
