@@ -17,6 +17,9 @@
 #include <QDomDocument>
 #include <QFontMetricsF>
 #include <QImage>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
 #include <QRandomGenerator>
 #include <QSet>
 #include <QTemporaryDir>
@@ -45,6 +48,7 @@ private Q_SLOTS:
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
     void gridLinesArePixelsOnTheTicks();
+    void dashedLinesDrawnInTheirPen();
     void unwritableFolderFails();
 
 private:
@@ -478,6 +482,76 @@ void TestChartExport::gridLinesArePixelsOnTheTicks()
             }
         }
         QVERIFY2(checked >= 8, qPrintable(QString::number(checked)));
+    }
+}
+
+// A dashed line is drawn by the chart's DashedLines, not by Qt Charts (chart_support.hpp): in its pen's
+// colour where the series runs, with gaps between the dashes, also after a zoom; a solid line of the same
+// chart, drawn by Qt Charts, is inked all along. The series keeps a pen of no style as wide, its legend
+// marker the colour.
+void TestChartExport::dashedLinesDrawnInTheirPen()
+{
+    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario)); // coasting is dashed
+    QChart* c = chart->chart();
+    // The share of points along the middle of a line whose pixel is its pen's colour.
+    const auto inked = [c](const QImage& image, QLineSeries* line, const QColor& colour) {
+        const QList<QPointF> points = line->points();
+        std::vector<QPointF> at;
+        for (const QPointF& v : points)
+            at.push_back(c->mapToPosition(v, line));
+        std::vector<double> along{0.0};
+        for (std::size_t k = 1; k < at.size(); ++k)
+            along.push_back(along.back() + QLineF(at[k - 1], at[k]).length());
+        int on = 0, all = 0;
+        const QRectF plot = c->plotArea().adjusted(4, 4, -4, -4);
+        for (int n = 0; n < 600; ++n) {
+            const double s = along.back() * (0.1 + 0.8 * n / 599.0); // clear of the marks at its ends
+            const std::size_t k =
+                std::size_t(std::upper_bound(along.begin(), along.end(), s) - along.begin());
+            if (k == 0 || k >= at.size())
+                continue;
+            const double f = (s - along[k - 1]) / std::max(1e-9, along[k] - along[k - 1]);
+            const QPointF p = at[k - 1] + (at[k] - at[k - 1]) * f;
+            if (!plot.contains(p))
+                continue;
+            const QColor px = image.pixelColor(int(std::floor(p.x())), int(std::floor(p.y())));
+            on += std::abs(px.red() - colour.red()) + std::abs(px.green() - colour.green()) +
+                      std::abs(px.blue() - colour.blue()) <
+                  90;
+            ++all;
+        }
+        return all > 100 ? double(on) / all : -1.0;
+    };
+    for (const bool zoomed : {false, true}) {
+        if (zoomed)
+            c->zoomIn(c->plotArea().adjusted(200, 50, -100, -150));
+        const QImage image = ui::renderChart(*chart, QSize(1200, 800));
+        int dashed = 0, solid = 0;
+        for (QAbstractSeries* s : c->series()) {
+            auto* line = qobject_cast<QLineSeries*>(s);
+            if (!line || !line->isVisible() || line->points().size() < 2)
+                continue;
+            const QPen drawn = ui::drawnPen(line);
+            const double share = inked(image, line, drawn.color());
+            if (share < 0.0)
+                continue; // too little of it in the plot
+            const QString what = QStringLiteral("%1%2: %3 inked")
+                                     .arg(line->name(), zoomed ? QStringLiteral(" (zoomed)") : QString())
+                                     .arg(share);
+            if (drawn.style() == Qt::SolidLine) {
+                QVERIFY2(share > 0.97, qPrintable(what));
+                ++solid;
+                continue;
+            }
+            QCOMPARE(line->pen().style(), Qt::NoPen);
+            QCOMPARE(line->pen().widthF(), drawn.widthF());
+            for (QLegendMarker* m : c->legend()->markers(line))
+                QCOMPARE(m->brush().color(), drawn.color());
+            QVERIFY2(share > 0.5 && share < 0.95, qPrintable(what)); // dashes, and gaps between them
+            ++dashed;
+        }
+        QVERIFY(dashed >= 2 && (zoomed || solid >= 2)); // zoomed in on the coast, past the burns
     }
 }
 

@@ -7,7 +7,9 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLocale>
+#include <QPaintEngine>
 #include <QPainter>
+#include <QPainterPath>
 #include <QPen>
 #include <QToolTip>
 #include <QVarLengthArray>
@@ -944,8 +946,163 @@ bool DeferredLines::defers(const QXYSeries* series)
     return false;
 }
 
+namespace {
+constexpr const char* dashedPenProperty = "ascentDashedPen";
+constexpr const char* dashesFollowedProperty = "ascentDashesFollowed";
+
+/// The pen a series drawn by DashedLines keeps: none, as wide as the one drawn (Qt Charts makes a line's
+/// hover shape as wide as its pen, whatever its style, and draws nothing with it: an SVG gets one empty
+/// path).
+QPen clearPenFor(QPen pen)
+{
+    pen.setStyle(Qt::NoPen);
+    return pen;
+}
+
+/// The chart's DashedLines, made the first time.
+DashedLines* dashedLinesOf(QChart* chart)
+{
+    for (QGraphicsItem* child : chart->childItems())
+        if (auto* item = dynamic_cast<DashedLines*>(child))
+            return item;
+    return new DashedLines(chart);
+}
+
+/// Hands a dashed or dotted line series of a chart to its DashedLines (again when it was given another such
+/// pen since), and gives one given a solid pen since back to Qt Charts.
+void handOverDashes(QXYSeries* series)
+{
+    auto* line = qobject_cast<QLineSeries*>(series);
+    if (!line || line->type() != QAbstractSeries::SeriesTypeLine || !line->chart())
+        return;
+    const QPen pen = line->pen();
+    const QVariant kept = line->property(dashedPenProperty);
+    if (kept.isValid() && pen == clearPenFor(kept.value<QPen>()))
+        return; // handed over, and not given another pen since
+    if (pen.style() == Qt::SolidLine || pen.style() == Qt::NoPen) {
+        if (kept.isValid()) { // a solid pen since: Qt Charts draws it, the marker takes its colour again
+            line->setProperty(dashedPenProperty, QVariant());
+            for (QLegendMarker* m : line->chart()->legend()->markers(line))
+                m->setBrush(QBrush(pen.color()));
+        }
+        return;
+    }
+    dashedLinesOf(line->chart())->take(line, pen);
+}
+} // namespace
+
+QPen drawnPen(const QXYSeries* series)
+{
+    const QVariant kept = series->property(dashedPenProperty);
+    return kept.isValid() ? kept.value<QPen>() : series->pen();
+}
+
+DashedLines::DashedLines(QChart* chart)
+    : QGraphicsItem(chart)
+    , m_chart(chart)
+{
+    // Above the grid and the axes (Qt Charts' 2 and 3), below every series (4): markers stay on top.
+    setZValue(3.5);
+    setAcceptedMouseButtons(Qt::NoButton);
+    setAcceptHoverEvents(false);
+    QObject::connect(chart, &QChart::plotAreaChanged, chart, [this] {
+        prepareGeometryChange();
+        update();
+    });
+}
+
+QRectF DashedLines::boundingRect() const
+{
+    return m_chart->plotArea().adjusted(-4.0, -4.0, 4.0, 4.0);
+}
+
+void DashedLines::take(QLineSeries* series, const QPen& pen)
+{
+    series->setProperty(dashedPenProperty, QVariant::fromValue(pen));
+    series->setPen(clearPenFor(pen));
+    for (QLegendMarker* m : m_chart->legend()->markers(series))
+        m->setBrush(QBrush(pen.color())); // as Qt Charts colours a line's marker: by its pen
+    const auto redraw = [this] { update(); };
+    if (!series->property(dashesFollowedProperty).toBool()) {
+        series->setProperty(dashesFollowedProperty, true);
+        QObject::connect(series, &QXYSeries::pointsReplaced, series, redraw);
+        QObject::connect(series, &QXYSeries::pointsRemoved, series, redraw);
+        QObject::connect(series, &QXYSeries::pointAdded, series, redraw);
+        QObject::connect(series, &QAbstractSeries::visibleChanged, series, redraw);
+        QObject::connect(series, &QObject::destroyed, m_chart, redraw);
+    }
+    for (QAbstractAxis* axis : series->attachedAxes())
+        if (auto* v = qobject_cast<QValueAxis*>(axis); v && !v->property(dashesFollowedProperty).toBool()) {
+            v->setProperty(dashesFollowedProperty, true);
+            QObject::connect(v, &QValueAxis::rangeChanged, m_chart, redraw);
+        }
+    update();
+}
+
+void DashedLines::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
+{
+    const QRectF plot = m_chart->plotArea();
+    painter->save();
+    painter->setClipRect(plot.adjusted(-1.0, -1.0, 1.0, 1.0)); // as Qt Charts clips a line
+    painter->setBrush(Qt::NoBrush);
+    QVarLengthArray<QLineF, 256> segments;
+    for (QAbstractSeries* s : m_chart->series()) {
+        const QVariant kept = s->property(dashedPenProperty);
+        if (!kept.isValid() || !s->isVisible() || s->type() != QAbstractSeries::SeriesTypeLine)
+            continue;
+        auto* line = static_cast<QLineSeries*>(s);
+        const QList<QPointF> points = line->points(); // as Qt Charts would draw them (see setPoints)
+        if (points.size() < 2)
+            continue;
+        // Value axes map affinely: three points of the chart's own map are all of it (see LineInk).
+        const QPointF origin = m_chart->mapToPosition(QPointF(0, 0), line);
+        const QPointF alongX = m_chart->mapToPosition(QPointF(1, 0), line) - origin;
+        const QPointF alongY = m_chart->mapToPosition(QPointF(0, 1), line) - origin;
+        const QRectF reach = plot.adjusted(-8.0, -8.0, 8.0, 8.0);
+        segments.clear();
+        QPointF previous;
+        bool joined = false; // to the previous point (none before a gap)
+        for (const QPointF& v : points) {
+            const QPointF p = origin + alongX * v.x() + alongY * v.y();
+            const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
+            if (finite && joined) {
+                QLineF segment(previous, p);
+                // A zoomed-in line may run millions of pixels past the plot: only its part near the plot.
+                const bool far = std::abs(previous.x()) > 1e5 || std::abs(previous.y()) > 1e5 ||
+                                 std::abs(p.x()) > 1e5 || std::abs(p.y()) > 1e5;
+                if (far) {
+                    if (const std::optional<QLineF> near = clipped(segment, reach))
+                        segments.append(*near);
+                } else {
+                    segments.append(segment);
+                }
+            }
+            previous = p;
+            joined = finite;
+        }
+        if (segments.isEmpty())
+            continue;
+        painter->setPen(kept.value<QPen>());
+        if (painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster) {
+            painter->drawLines(segments.constData(), int(segments.size()));
+            continue;
+        }
+        // An SVG or a printer gets one path, as Qt Charts draws it: a viewer would start the pattern of each
+        // line anew.
+        QPainterPath path;
+        for (const QLineF& segment : segments) {
+            if (path.elementCount() == 0 || path.currentPosition() != segment.p1())
+                path.moveTo(segment.p1());
+            path.lineTo(segment.p2());
+        }
+        painter->drawPath(path);
+    }
+    painter->restore();
+}
+
 void setPoints(QXYSeries* series, const QList<QPointF>& points)
 {
+    handOverDashes(series);
     series->setProperty(sampledProperty, QVariant::fromValue(points));
     if (!series->property(followsAxesProperty).toBool() && !series->attachedAxes().isEmpty()) {
         series->setProperty(followsAxesProperty, true);

@@ -130,8 +130,30 @@ GridItem* ownGrid(QChart* chart, GridItem* item);
 /// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on
 /// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line
 /// twice per change of data or axes (once for its hover shape), which was most of a chart's drawing time.
-/// Attach the series to its axes first.
+/// A dashed or dotted line of a chart is drawn by the chart's DashedLines item instead of by Qt Charts
+/// (see there). Add the series to its chart and attach it to its axes first.
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
+
+/// Draws a chart's dashed and dotted lines, each as its segments in one QPainter::drawLines call. Qt Charts
+/// draws such a line as one path, whose dashes Qt's raster engine strokes into one outline and fills with
+/// its antialiasing rasteriser, which costs by the area the outline spans: 1.5 to 2.2 M instructions a
+/// line across a plot, a tenth of a live edit's frame with a coasting phase. Given lines, the engine
+/// rasterises dash by dash, the pattern running on from segment to segment. The series keeps a pen of no
+/// style and its width (Qt Charts draws nothing with it; its hover shape stays as wide) and its legend
+/// marker the colour; drawnPen() gives the pen drawn. setPoints() hands a dashed line over,
+/// making the item the first time; the item follows the series' points and visibility, the axes and the
+/// plot area.
+class DashedLines : public QGraphicsItem {
+public:
+    explicit DashedLines(QChart* chart);
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    /// Draws the series from now on, with `pen` (its own until now).
+    void take(QLineSeries* series, const QPen& pen);
+
+private:
+    QChart* m_chart;
+};
 
 /// While one exists (GUI thread), setPoints() only keeps the samples and empties the series; the lines are
 /// drawn when it ends, once, for the axes as they are then. A chart's update sets its points first and fits

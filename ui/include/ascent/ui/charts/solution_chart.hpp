@@ -5,6 +5,7 @@
 
 #include <QAbstractAxis>
 #include <QChartView>
+#include <QPen>
 #include <QPointer>
 #include <QSet>
 #include <QString>
@@ -42,6 +43,11 @@ QString chartTabTitle(ChartKind kind);
 /// Every point given to a series of a chart, before a line is simplified for drawing (the series holds
 /// only the points that show at its axes' scale; see setPoints in chart_support.hpp).
 QList<QPointF> sampledPoints(const QXYSeries* series);
+
+/// The pen a line of a chart is drawn with: the series's own, or the dashed or dotted one it was given, for
+/// a line drawn dash by dash by the chart (the series then holds a pen of no style and the same width; see
+/// setPoints in chart_support.hpp).
+QPen drawnPen(const QXYSeries* series);
 
 /// A table of the chart's data for CSV: one column per header; rows of equal length.
 struct ChartTable {
