@@ -523,6 +523,40 @@ void TestChartExport::dashedLinesDrawnInTheirPen()
         }
         return all > 100 ? double(on) / all : -1.0;
     };
+    // The lengths of the dashes along the middle of a line, in pixels, but the first and the last (cut by
+    // where the look starts and ends): every half pixel, whether its pixel is the pen's colour.
+    const auto dashLengths = [c](const QImage& image, QLineSeries* line, const QColor& colour) {
+        std::vector<QPointF> at;
+        for (const QPointF& v : line->points())
+            at.push_back(c->mapToPosition(v, line));
+        const QRectF plot = c->plotArea().adjusted(4, 4, -4, -4);
+        std::vector<double> runs;
+        double run = 0.0;
+        bool started = false; // the first run is cut
+        for (std::size_t k = 1; k < at.size(); ++k) {
+            const QLineF segment(at[k - 1], at[k]);
+            for (double s = 0.0; s < segment.length(); s += 0.5) {
+                const QPointF p = segment.pointAt(s / segment.length());
+                if (!plot.contains(p)) {
+                    run = 0.0, started = false;
+                    continue;
+                }
+                const QColor px = image.pixelColor(int(std::floor(p.x())), int(std::floor(p.y())));
+                const bool on = std::abs(px.red() - colour.red()) + std::abs(px.green() - colour.green()) +
+                                    std::abs(px.blue() - colour.blue()) <
+                                90;
+                if (on) {
+                    run += 0.5;
+                } else if (run > 0.0) {
+                    if (started)
+                        runs.push_back(run);
+                    started = true;
+                    run = 0.0;
+                }
+            }
+        }
+        return runs; // the last, still open, left out
+    };
     for (const bool zoomed : {false, true}) {
         if (zoomed)
             c->zoomIn(c->plotArea().adjusted(200, 50, -100, -150));
@@ -549,6 +583,21 @@ void TestChartExport::dashedLinesDrawnInTheirPen()
             for (QLegendMarker* m : c->legend()->markers(line))
                 QCOMPARE(m->brush().color(), drawn.color());
             QVERIFY2(share > 0.5 && share < 0.95, qPrintable(what)); // dashes, and gaps between them
+            // Of one length all along, as the pattern runs on from segment to segment (Qt's raster engine
+            // starts it anew every sixteen lines of a dashed pen: uneven dashes on a long curve).
+            std::vector<double> lengths = dashLengths(image, line, drawn.color());
+            QVERIFY2(lengths.size() >= 10, qPrintable(what));
+            std::sort(lengths.begin(), lengths.end());
+            const double median = lengths[lengths.size() / 2];
+            // None longer than a dash; a few shorter where another line or a label crosses it.
+            const auto shorter = std::count_if(lengths.begin(), lengths.end(),
+                                               [median](double l) { return l < 0.6 * median; });
+            QVERIFY2(lengths.back() < 1.5 * median && shorter * 10 <= qsizetype(lengths.size()),
+                     qPrintable(QStringLiteral("%1; dashes %2 to %3 px, median %4")
+                                    .arg(what)
+                                    .arg(lengths.front())
+                                    .arg(lengths.back())
+                                    .arg(median)));
             ++dashed;
         }
         QVERIFY(dashed >= 2 && (zoomed || solid >= 2)); // zoomed in on the coast, past the burns

@@ -1047,9 +1047,78 @@ void DashedLines::take(QLineSeries* series, const QPen& pen)
     update();
 }
 
+namespace {
+
+/// The dashes of a line through `segments` in the pattern of `pen` (its dash pattern and offset, in pen
+/// widths), as solid pieces, each within `reach`: the pattern runs on from segment to segment, and along the
+/// parts of a segment outside `reach` too, so that a line panned past the plot keeps its dashes in place.
+/// Qt's raster engine rasterises a dashed pen's lines sixteen at a time, each batch starting the pattern
+/// anew (a long curve got uneven dashes); solid pieces it rasterises one by one, at the cost of a solid line.
+QVarLengthArray<QLineF, 512> dashesOf(const QVarLengthArray<QLineF, 256>& segments, const QPen& pen,
+                                      const QRectF& reach)
+{
+    QVarLengthArray<QLineF, 512> dashes;
+    const double width = pen.widthF() > 0.0 ? pen.widthF() : 1.0;
+    QVarLengthArray<double, 8> lengths; // on, off, on, off … in pixels
+    double period = 0.0;
+    for (const double d : pen.dashPattern()) {
+        lengths.append(std::max(0.0, d) * width);
+        period += lengths.back();
+    }
+    if (lengths.size() < 2 || !(period > 0.0)) { // no pattern to follow: the line whole
+        for (const QLineF& segment : segments)
+            if (const std::optional<QLineF> near = clipped(segment, reach))
+                dashes.append(*near);
+        return dashes;
+    }
+    double phase = std::fmod(std::max(0.0, pen.dashOffset()) * width, period); // into the pattern
+    for (const QLineF& segment : segments) {
+        const double length = segment.length();
+        if (!(length > 0.0))
+            continue;
+        // The part of the segment within reach, as fractions of it.
+        double from = 0.0, to = 0.0;
+        if (const std::optional<QLineF> near = clipped(segment, reach)) {
+            const QPointF d = segment.p2() - segment.p1();
+            const double d2 = d.x() * d.x() + d.y() * d.y();
+            const auto along = [&](QPointF p) {
+                const QPointF v = p - segment.p1();
+                return std::clamp((v.x() * d.x() + v.y() * d.y()) / d2, 0.0, 1.0);
+            };
+            from = along(near->p1()) * length;
+            to = along(near->p2()) * length;
+        }
+        double at = from, into = std::fmod(phase + from, period);
+        while (at < to) {
+            qsizetype k = 0;
+            double start = 0.0; // where element k of the pattern starts
+            while (k + 1 < lengths.size() && start + lengths[k] <= into)
+                start += lengths[k++];
+            const double step = std::min(start + lengths[k] - into, to - at);
+            if (!(step > 0.0)) { // at an element's end by rounding: on to the next
+                into = k + 1 < lengths.size() ? start + lengths[k] : 0.0;
+                continue;
+            }
+            if (k % 2 == 0)
+                dashes.append(QLineF(segment.pointAt(at / length), segment.pointAt((at + step) / length)));
+            at += step;
+            into += step;
+            if (into >= period)
+                into -= period;
+        }
+        phase = std::fmod(phase + length, period);
+    }
+    return dashes;
+}
+
+} // namespace
+
 void DashedLines::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
 {
     const QRectF plot = m_chart->plotArea();
+    // What is drawn reaches a little past the plot's clip: no dash begins or ends at its edge.
+    const QRectF reach = plot.adjusted(-8.0, -8.0, 8.0, 8.0);
+    const bool raster = painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster;
     painter->save();
     painter->setClipRect(plot.adjusted(-1.0, -1.0, 1.0, 1.0)); // as Qt Charts clips a line
     painter->setBrush(Qt::NoBrush);
@@ -1066,43 +1135,40 @@ void DashedLines::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWid
         const QPointF origin = m_chart->mapToPosition(QPointF(0, 0), line);
         const QPointF alongX = m_chart->mapToPosition(QPointF(1, 0), line) - origin;
         const QPointF alongY = m_chart->mapToPosition(QPointF(0, 1), line) - origin;
-        const QRectF reach = plot.adjusted(-8.0, -8.0, 8.0, 8.0);
         segments.clear();
         QPointF previous;
         bool joined = false; // to the previous point (none before a gap)
         for (const QPointF& v : points) {
             const QPointF p = origin + alongX * v.x() + alongY * v.y();
             const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
-            if (finite && joined) {
-                QLineF segment(previous, p);
-                // A zoomed-in line may run millions of pixels past the plot: only its part near the plot.
-                const bool far = std::abs(previous.x()) > 1e5 || std::abs(previous.y()) > 1e5 ||
-                                 std::abs(p.x()) > 1e5 || std::abs(p.y()) > 1e5;
-                if (far) {
-                    if (const std::optional<QLineF> near = clipped(segment, reach))
-                        segments.append(*near);
-                } else {
-                    segments.append(segment);
-                }
-            }
+            if (finite && joined)
+                segments.append(QLineF(previous, p));
             previous = p;
             joined = finite;
         }
         if (segments.isEmpty())
             continue;
-        painter->setPen(kept.value<QPen>());
-        if (painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster) {
-            painter->drawLines(segments.constData(), int(segments.size()));
+        const QPen pen = kept.value<QPen>();
+        if (raster) {
+            const QVarLengthArray<QLineF, 512> dashes = dashesOf(segments, pen, reach);
+            QPen solid = pen;
+            solid.setStyle(Qt::SolidLine);
+            painter->setPen(solid);
+            painter->drawLines(dashes.constData(), int(dashes.size()));
             continue;
         }
-        // An SVG or a printer gets one path, as Qt Charts draws it: a viewer would start the pattern of each
-        // line anew.
+        // An SVG or a printer gets one path in the dashed pen, as Qt Charts draws it (a zoomed-in line only
+        // near the plot).
         QPainterPath path;
         for (const QLineF& segment : segments) {
-            if (path.elementCount() == 0 || path.currentPosition() != segment.p1())
-                path.moveTo(segment.p1());
-            path.lineTo(segment.p2());
+            const std::optional<QLineF> near = clipped(segment, reach);
+            if (!near)
+                continue;
+            if (path.elementCount() == 0 || path.currentPosition() != near->p1())
+                path.moveTo(near->p1());
+            path.lineTo(near->p2());
         }
+        painter->setPen(pen);
         painter->drawPath(path);
     }
     painter->restore();
