@@ -135,15 +135,23 @@ int checkScreenshotInput(const Job& job)
 int saveScreenshot(ui::MainWindow& window, const Job& job)
 {
     const QImage image = window.picture(job.size);
-    // PNG unless the file name asks for another format Qt writes (ascent-bench uses BMP: no compression).
-    const QByteArray format = QFileInfo(job.screenshotPath).suffix().toLower() == u"bmp" ? "BMP" : "PNG";
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (image.isNull() || !image.save(&buffer, format.constData()))
+    if (image.isNull())
         return Headless::fail(Headless::tr("%1: cannot be written").arg(job.screenshotPath));
     // Like every export: into a temporary file renamed over the old one once whole (a full disk keeps it).
     QString error;
+    if (QFileInfo(job.screenshotPath).suffix().toLower() != u"bmp") {
+        // PNG by the charts' encoder: the window is opaque, so RGB. Qt's PNG writer took 560 M instructions
+        // for a 1400 × 900 window (callgrind), more than the window's whole start.
+        if (!ui::writeChartPng(image.convertToFormat(QImage::Format_RGB32), job.screenshotPath, &error))
+            return Headless::fail(error);
+        return 0;
+    }
+    // BMP where the file name asks for it (ascent-bench: no compression at all).
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "BMP"))
+        return Headless::fail(Headless::tr("%1: cannot be written").arg(job.screenshotPath));
     if (!ui::AtomicFile::write(job.screenshotPath, bytes, &error))
         return Headless::fail(error);
     return 0;

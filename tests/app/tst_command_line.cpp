@@ -467,6 +467,11 @@ void TestCommandLine::screenshot()
     // Only the PNG: no temporary file is left beside it.
     QCOMPARE(QDir(m_dir.path()).entryList({QStringLiteral("window.png*")}, QDir::Files),
              QStringList{QStringLiteral("window.png")});
+    // The PNG (the charts' encoder) holds the picture Qt's BMP writer writes, pixel for pixel.
+    const QString bmp = m_dir.filePath(QStringLiteral("window.bmp"));
+    QCOMPARE(runAscent({"--example", "4.2", "--screenshot", bmp, "--size", "900x640"}).exitCode, 0);
+    QCOMPARE(QImage(png).convertToFormat(QImage::Format_RGB32),
+             QImage(bmp).convertToFormat(QImage::Format_RGB32));
 }
 
 void TestCommandLine::screenshotOfBadInput_data()
