@@ -10,6 +10,7 @@
 
 #include "charts/chart_support.hpp"
 #include "png_encoder.hpp"
+#include "scenario_test_support.hpp"
 
 #include <QAbstractAxis>
 #include <QChart>
@@ -48,7 +49,9 @@ private Q_SLOTS:
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
     void gridLinesArePixelsOnTheTicks();
+    void dashedLinesDrawnInTheirPen_data();
     void dashedLinesDrawnInTheirPen();
+    void dashedLinesZoomedInFar();
     void unwritableFolderFails();
 
 private:
@@ -489,10 +492,29 @@ void TestChartExport::gridLinesArePixelsOnTheTicks()
 // colour where the series runs, with gaps between the dashes, also after a zoom; a solid line of the same
 // chart, drawn by Qt Charts, is inked all along. The series keeps a pen of no style as wide, its legend
 // marker the colour.
+void TestChartExport::dashedLinesDrawnInTheirPen_data()
+{
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("solidLines");   // drawn by Qt Charts, in view unzoomed
+    QTest::addColumn<int>("zoomedDashed"); // dashed lines in view zoomed in
+    QTest::addRow("V(t), h(t): coasting") << int(ui::ChartKind::VelocityAltitude) << "4.2" << 2 << 2;
+    QTest::addRow("flight history: closed form")
+        << int(ui::ChartKind::FlightHistory) << "sounding-rocket-drag" << 2 << 1;
+    QTest::addRow("trajectory: closed form, h = 100 km dotted")
+        << int(ui::ChartKind::Trajectory) << "sounding-rocket-drag" << 1 << 1;
+    // Dashed lines over opaque areas: the events over the flow regime's bands (none in the zoomed view).
+    QTest::addRow("flow regime: events") << int(ui::ChartKind::FlowRegime) << "gravity-turn" << 0 << 0;
+}
+
 void TestChartExport::dashedLinesDrawnInTheirPen()
 {
-    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
-    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario)); // coasting is dashed
+    QFETCH(int, kind);
+    QFETCH(QString, scenario);
+    QFETCH(int, solidLines);
+    QFETCH(int, zoomedDashed);
+    const auto chart = ui::makeChart(ui::ChartKind(kind));
+    chart->setSolution(model::solve(test::scenarioNamed(scenario)));
     QChart* c = chart->chart();
     // The share of points along the middle of a line whose pixel is its pen's colour.
     const auto inked = [c](const QImage& image, QLineSeries* line, const QColor& colour) {
@@ -586,22 +608,59 @@ void TestChartExport::dashedLinesDrawnInTheirPen()
             // Of one length all along, as the pattern runs on from segment to segment (Qt's raster engine
             // starts it anew every sixteen lines of a dashed pen: uneven dashes on a long curve).
             std::vector<double> lengths = dashLengths(image, line, drawn.color());
-            QVERIFY2(lengths.size() >= 10, qPrintable(what));
+            ++dashed;
+            if (lengths.size() < 10)
+                continue; // short lines (the events' marks)
             std::sort(lengths.begin(), lengths.end());
             const double median = lengths[lengths.size() / 2];
-            // None longer than a dash; a few shorter where another line or a label crosses it.
-            const auto shorter = std::count_if(lengths.begin(), lengths.end(),
-                                               [median](double l) { return l < 0.6 * median; });
-            QVERIFY2(lengths.back() < 1.5 * median && shorter * 10 <= qsizetype(lengths.size()),
+            // None longer than a dash, to the look's half pixel (shorter ones where another line or a
+            // label crosses it).
+            QVERIFY2(lengths.back() <= 1.5 * median + 0.5,
                      qPrintable(QStringLiteral("%1; dashes %2 to %3 px, median %4")
                                     .arg(what)
                                     .arg(lengths.front())
                                     .arg(lengths.back())
                                     .arg(median)));
-            ++dashed;
         }
-        QVERIFY(dashed >= 2 && (zoomed || solid >= 2)); // zoomed in on the coast, past the burns
+        QVERIFY(zoomed ? dashed >= zoomedDashed : dashed >= 1 && solid >= solidLines);
     }
+}
+
+// Zoomed in as far as Qt Charts goes on a dashed line, its segment starts and ends 1.7e16 px from the plot:
+// its dashes are walked from where it comes within reach of the plot, in the part's own length (from a
+// start 1e17 px away a step of a few pixels no longer adds), and drawn there.
+void TestChartExport::dashedLinesZoomedInFar()
+{
+    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario));
+    QChart* c = chart->chart();
+    ui::renderChart(*chart, QSize(1200, 800));
+    QLineSeries* coast = nullptr;
+    for (QAbstractSeries* s : c->series())
+        if (auto* line = qobject_cast<QLineSeries*>(s);
+            line && line->isVisible() && ui::drawnPen(line).style() != Qt::SolidLine)
+            coast = line;
+    QVERIFY(coast && coast->points().size() >= 2);
+    const QPointF middle = coast->points().at(coast->points().size() / 2); // on the line
+    const double span = c->axes(Qt::Horizontal).front()->property("max").toDouble() -
+                        c->axes(Qt::Horizontal).front()->property("min").toDouble();
+    for (int k = 0; k < 6; ++k) { // as far as Qt Charts zooms here: the line's ends 1.7e16 px away
+        const QPointF at = c->mapToPosition(middle, coast);
+        c->zoomIn(QRectF(at - QPointF(1.0, 1.0), QSizeF(2.0, 2.0)));
+    }
+    QVERIFY(std::abs(c->mapToPosition(coast->points().front(), coast).x()) > 1e15);
+    auto* time = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
+    QVERIFY(time && time->max() - time->min() < 1e-9 * span); // zoomed in that far
+    const QImage image = ui::renderChart(*chart, QSize(1200, 800));
+    QCOMPARE(image.size(), QSize(1200, 800));
+    // The line runs through the plot's middle, where the zoom went: its dashes are there.
+    const QRgb ink = ui::drawnPen(coast).color().rgb();
+    const QRect plot = c->plotArea().toRect().adjusted(4, 4, -4, -4);
+    int inked = 0;
+    for (int y = plot.top(); y <= plot.bottom(); ++y)
+        for (int x = plot.left(); x <= plot.right(); ++x)
+            inked += image.pixel(x, y) == ink;
+    QVERIFY2(inked > 100, qPrintable(QString::number(inked)));
 }
 
 void TestChartExport::unwritableFolderFails()

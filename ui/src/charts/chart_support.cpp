@@ -1009,7 +1009,8 @@ DashedLines::DashedLines(QChart* chart)
     : QGraphicsItem(chart)
     , m_chart(chart)
 {
-    // Above the grid and the axes (Qt Charts' 2 and 3), below every series (4): markers stay on top.
+    // Above the grid and the axes (Qt Charts' 2 and 3), below every series (4): markers stay on top (see
+    // take()).
     setZValue(3.5);
     setAcceptedMouseButtons(Qt::NoButton);
     setAcceptHoverEvents(false);
@@ -1038,7 +1039,16 @@ void DashedLines::take(QLineSeries* series, const QPen& pen)
         QObject::connect(series, &QXYSeries::pointAdded, series, redraw);
         QObject::connect(series, &QAbstractSeries::visibleChanged, series, redraw);
         QObject::connect(series, &QObject::destroyed, m_chart, redraw);
+        // A pen set later: handed over again, or back to Qt Charts for a solid one.
+        QObject::connect(series, &QXYSeries::penChanged, series, [series] { handOverDashes(series); });
     }
+    // Above every series where the chart has areas (the flow regime's bands: the event lines go over them,
+    // as Qt Charts drew a line added after them); else below them, so that the marks stay on top of it.
+    const QList<QAbstractSeries*> all = m_chart->series(); // a copy: one list for both ends
+    const bool areas = std::any_of(all.begin(), all.end(), [](const QAbstractSeries* s) {
+        return s->type() == QAbstractSeries::SeriesTypeArea;
+    });
+    setZValue(areas ? 4.5 : 3.5);
     for (QAbstractAxis* axis : series->attachedAxes())
         if (auto* v = qobject_cast<QValueAxis*>(axis); v && !v->property(dashesFollowedProperty).toBool()) {
             v->setProperty(dashesFollowedProperty, true);
@@ -1071,36 +1081,42 @@ QVarLengthArray<QLineF, 512> dashesOf(const QVarLengthArray<QLineF, 256>& segmen
                 dashes.append(*near);
         return dashes;
     }
-    double phase = std::fmod(std::max(0.0, pen.dashOffset()) * width, period); // into the pattern
+    double phase = std::fmod(pen.dashOffset() * width, period); // into the pattern
+    if (phase < 0.0)
+        phase += period;
+    // Within reach of the plot a line has a few hundred dashes; a pattern of specks along a line zoomed in
+    // far could have millions: Qt draws such a line whole, and here the segments after this many are.
+    constexpr qsizetype maxDashes = 100'000;
     for (const QLineF& segment : segments) {
         const double length = segment.length();
         if (!(length > 0.0))
             continue;
-        // The part of the segment within reach, as fractions of it.
-        double from = 0.0, to = 0.0;
-        if (const std::optional<QLineF> near = clipped(segment, reach)) {
-            const QPointF d = segment.p2() - segment.p1();
-            const double d2 = d.x() * d.x() + d.y() * d.y();
-            const auto along = [&](QPointF p) {
-                const QPointF v = p - segment.p1();
-                return std::clamp((v.x() * d.x() + v.y() * d.y()) / d2, 0.0, 1.0);
-            };
-            from = along(near->p1()) * length;
-            to = along(near->p2()) * length;
+        // The part of the segment within reach, walked in its own length from its start (a zoomed-in
+        // segment may begin 1e17 px away, where a step of a few pixels no longer adds).
+        const std::optional<QLineF> near = clipped(segment, reach);
+        const double span = near ? near->length() : 0.0;
+        const double from = near ? QLineF(segment.p1(), near->p1()).length() : 0.0;
+        if (near && dashes.size() >= maxDashes) {
+            dashes.append(*near);
+            continue;
         }
-        double at = from, into = std::fmod(phase + from, period);
-        while (at < to) {
+        double at = 0.0, into = std::fmod(phase + from, period);
+        while (at < span) {
             qsizetype k = 0;
             double start = 0.0; // where element k of the pattern starts
             while (k + 1 < lengths.size() && start + lengths[k] <= into)
                 start += lengths[k++];
-            const double step = std::min(start + lengths[k] - into, to - at);
+            const double step = std::min(start + lengths[k] - into, span - at);
             if (!(step > 0.0)) { // at an element's end by rounding: on to the next
                 into = k + 1 < lengths.size() ? start + lengths[k] : 0.0;
                 continue;
             }
+            if (dashes.size() >= maxDashes) { // the rest of it whole
+                dashes.append(QLineF(near->pointAt(at / span), near->p2()));
+                break;
+            }
             if (k % 2 == 0)
-                dashes.append(QLineF(segment.pointAt(at / length), segment.pointAt((at + step) / length)));
+                dashes.append(QLineF(near->pointAt(at / span), near->pointAt((at + step) / span)));
             at += step;
             into += step;
             if (into >= period)
@@ -1157,11 +1173,14 @@ void DashedLines::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWid
             painter->drawLines(dashes.constData(), int(dashes.size()));
             continue;
         }
-        // An SVG or a printer gets one path in the dashed pen, as Qt Charts draws it (a zoomed-in line only
-        // near the plot).
+        // An SVG or a printer gets one path in the dashed pen, as Qt Charts draws it: the whole line, or
+        // where it runs far past the plot (zoomed in) its parts near the plot.
         QPainterPath path;
         for (const QLineF& segment : segments) {
-            const std::optional<QLineF> near = clipped(segment, reach);
+            const auto far = [](QPointF p) { return std::abs(p.x()) > 1e5 || std::abs(p.y()) > 1e5; };
+            std::optional<QLineF> near = segment;
+            if (far(segment.p1()) || far(segment.p2()))
+                near = clipped(segment, reach);
             if (!near)
                 continue;
             if (path.elementCount() == 0 || path.currentPosition() != near->p1())
