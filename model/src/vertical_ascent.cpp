@@ -4,19 +4,6 @@
 
 namespace ascent::model {
 
-double burnVelocity(const Burn& b, const AscentState& s, double tau)
-{
-    const double mass = b.launchMass - b.massFlow * tau;
-    return s.velocity + b.isp * std::log(b.launchMass / mass) - b.gravity * tau;
-}
-
-double burnAltitude(const Burn& b, const AscentState& s, double tau)
-{
-    const double mass = b.launchMass - b.massFlow * tau;
-    const double thrustTerm = b.isp / b.massFlow * (mass * std::log(mass / b.launchMass) + b.massFlow * tau);
-    return s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau;
-}
-
 AscentState burnState(const Burn& b, const AscentState& s, double tau)
 {
     const double mass = b.launchMass - b.massFlow * tau;
@@ -24,6 +11,16 @@ AscentState burnState(const Burn& b, const AscentState& s, double tau)
     const double thrustTerm = b.isp / b.massFlow * (b.massFlow * tau - mass * ln);
     return {s.time + tau, s.velocity + b.isp * ln - b.gravity * tau,
             s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau};
+}
+
+double burnVelocity(const Burn& b, const AscentState& s, double tau)
+{
+    return burnState(b, s, tau).velocity;
+}
+
+double burnAltitude(const Burn& b, const AscentState& s, double tau)
+{
+    return burnState(b, s, tau).altitude;
 }
 
 double burnoutVelocity(double isp, double mu, double burnoutMass, double massFlow, double g)

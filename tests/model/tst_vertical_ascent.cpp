@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <array>
+#include <cmath>
 
 using namespace ascent::model;
 
@@ -111,15 +112,22 @@ void TestVerticalAscent::curvesMatchIntegration()
 
 void TestVerticalAscent::burnStateIsBothFormulas()
 {
-    // One logarithm for both (4.96) and (4.102): the same numbers as each formula alone, from the ignition to
-    // the burnout, from rest and from a moving start; and the time moves on by τ.
+    // One logarithm for both (4.96) and (4.102): the same numbers as each formula as the book writes it,
+    // from the ignition to the burnout, from rest and from a moving start; and the time moves on by τ.
     const Burn burn{4000.0, 40.0, 1200.0, 9.80665};
     for (const AscentState start : {AscentState{}, AscentState{12.5, 830.0, 21'000.0}})
         for (const double tau : {0.0, 1e-6, 3.0, 40.0, 55.5, 75.0}) {
+            const double m0 = burn.launchMass, m = m0 - burn.massFlow * tau, g = burn.gravity;
+            const double velocity = start.velocity + burn.isp * std::log(m0 / m) - g * tau; // (4.96)
+            const double altitude = start.altitude + start.velocity * tau +
+                                    burn.isp / burn.massFlow * (m * std::log(m / m0) + burn.massFlow * tau) -
+                                    0.5 * g * tau * tau; // (4.102) with V0 τ
             const AscentState now = burnState(burn, start, tau);
             QCOMPARE(now.time, start.time + tau);
-            ASCENT_COMPARE_NEAR(now.velocity, burnVelocity(burn, start, tau), 1e-13);
-            QVERIFY(ascent::test::near(now.altitude, burnAltitude(burn, start, tau), 1e-13, 1e-9));
+            ASCENT_COMPARE_NEAR(now.velocity, velocity, 1e-13);
+            QVERIFY(ascent::test::near(now.altitude, altitude, 1e-13, 1e-9));
+            QCOMPARE(burnVelocity(burn, start, tau), now.velocity); // the parts of it
+            QCOMPARE(burnAltitude(burn, start, tau), now.altitude);
         }
 }
 

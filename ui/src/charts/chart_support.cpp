@@ -182,6 +182,29 @@ std::optional<QLineF> clipped(const QLineF& line, const QRectF& r)
     return QLineF(a + d * t0, a + d * t1);
 }
 
+/// The segments of a line series as drawn, in the chart's coordinates: between its points one after
+/// another (a few dozen, within a fraction of a pixel of the samples: see setPoints), none to or from a point
+/// that maps to `limit` pixels or farther, or to no number. Value axes map affinely, so three points of the
+/// chart's own map are the whole map.
+QVarLengthArray<QLineF, 256> pixelSegments(QChart* chart, QXYSeries* series, double limit)
+{
+    const QPointF origin = chart->mapToPosition(QPointF(0, 0), series);
+    const QPointF alongX = chart->mapToPosition(QPointF(1, 0), series) - origin;
+    const QPointF alongY = chart->mapToPosition(QPointF(0, 1), series) - origin;
+    QVarLengthArray<QLineF, 256> segments;
+    QPointF previous;
+    bool joined = false; // to the previous point (none before a gap)
+    for (const QPointF& v : series->points()) {
+        const QPointF p = origin + alongX * v.x() + alongY * v.y();
+        const bool within = std::abs(p.x()) < limit && std::abs(p.y()) < limit; // false for NaN
+        if (within && joined)
+            segments.append(QLineF(previous, p));
+        previous = p;
+        joined = within;
+    }
+    return segments;
+}
+
 /// Where the chart's lines run in the plot, in cells of a few pixels: how much of them a rectangle covers.
 class LineInk {
 public:
@@ -208,24 +231,10 @@ LineInk::LineInk(QChart* chart, const QRectF& area)
         if (!series->isVisible() || (series->type() != QAbstractSeries::SeriesTypeLine &&
                                      series->type() != QAbstractSeries::SeriesTypeSpline))
             continue;
-        // The line as drawn (a few dozen points, within a fraction of a pixel of the samples; never one
-        // waiting to be drawn, see DeferredLines::placesLater). Value axes map them affinely, so three
-        // points of the chart's own map are the whole map.
-        const QPointF origin = chart->mapToPosition(QPointF(0, 0), series);
-        const QPointF alongX = chart->mapToPosition(QPointF(1, 0), series) - origin;
-        const QPointF alongY = chart->mapToPosition(QPointF(0, 1), series) - origin;
-        const QList<QPointF> samples = static_cast<const QXYSeries*>(series)->points();
-        QPointF previous;
-        bool joined = false; // to the previous sample (none before a gap)
-        for (const QPointF& v : samples) {
-            const QPointF p = origin + alongX * v.x() + alongY * v.y();
-            // Finite and within reach (a point millions of pixels away is off the plot either way).
-            const bool finite = std::abs(p.x()) < 1e9 && std::abs(p.y()) < 1e9;
-            if (finite && joined)
-                draw(previous, p);
-            previous = p;
-            joined = finite;
-        }
+        // The line as drawn (never one waiting to be drawn, see DeferredLines::placesLater); a point
+        // millions of pixels away is off the plot either way.
+        for (const QLineF& segment : pixelSegments(chart, static_cast<QXYSeries*>(series), 1e9))
+            draw(segment.p1(), segment.p2());
     }
     m_sum.assign(std::size_t(m_rows + 1) * std::size_t(m_columns + 1), 0);
     const auto at = [this](int r, int c) -> int& {
@@ -1138,30 +1147,12 @@ void DashedLines::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWid
     painter->save();
     painter->setClipRect(plot.adjusted(-1.0, -1.0, 1.0, 1.0)); // as Qt Charts clips a line
     painter->setBrush(Qt::NoBrush);
-    QVarLengthArray<QLineF, 256> segments;
     for (QAbstractSeries* s : m_chart->series()) {
         const QVariant kept = s->property(dashedPenProperty);
         if (!kept.isValid() || !s->isVisible() || s->type() != QAbstractSeries::SeriesTypeLine)
             continue;
-        auto* line = static_cast<QLineSeries*>(s);
-        const QList<QPointF> points = line->points(); // as Qt Charts would draw them (see setPoints)
-        if (points.size() < 2)
-            continue;
-        // Value axes map affinely: three points of the chart's own map are all of it (see LineInk).
-        const QPointF origin = m_chart->mapToPosition(QPointF(0, 0), line);
-        const QPointF alongX = m_chart->mapToPosition(QPointF(1, 0), line) - origin;
-        const QPointF alongY = m_chart->mapToPosition(QPointF(0, 1), line) - origin;
-        segments.clear();
-        QPointF previous;
-        bool joined = false; // to the previous point (none before a gap)
-        for (const QPointF& v : points) {
-            const QPointF p = origin + alongX * v.x() + alongY * v.y();
-            const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
-            if (finite && joined)
-                segments.append(QLineF(previous, p));
-            previous = p;
-            joined = finite;
-        }
+        const QVarLengthArray<QLineF, 256> segments =
+            pixelSegments(m_chart, static_cast<QLineSeries*>(s), std::numeric_limits<double>::infinity());
         if (segments.isEmpty())
             continue;
         const QPen pen = kept.value<QPen>();

@@ -134,15 +134,15 @@ GridItem* ownGrid(QChart* chart, GridItem* item);
 /// (see there). Add the series to its chart and attach it to its axes first.
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
 
-/// Draws a chart's dashed and dotted lines, each as its segments in one QPainter::drawLines call. Qt Charts
-/// draws such a line as one path, whose dashes Qt's raster engine strokes into one outline and fills with
-/// its antialiasing rasteriser, which costs by the area the outline spans: 1.5 to 2.2 M instructions a
-/// line across a plot, a tenth of a live edit's frame with a coasting phase. Given lines, the engine
-/// rasterises dash by dash, the pattern running on from segment to segment. The series keeps a pen of no
-/// style and its width (Qt Charts draws nothing with it; its hover shape stays as wide) and its legend
-/// marker the colour; drawnPen() gives the pen drawn. setPoints() hands a dashed line over,
-/// making the item the first time; the item follows the series' points and visibility, the axes and the
-/// plot area.
+/// Draws a chart's dashed and dotted lines. Qt Charts draws such a line as one path, whose dashes Qt's
+/// raster engine strokes into one outline and fills with its antialiasing rasteriser, which costs by the
+/// area the outline spans: 1.5 to 2.2 M instructions a line across a plot, a tenth of a live edit's frame
+/// with a coasting phase. Here the dashes are cut along the line, the pattern running on from segment to
+/// segment, and drawn as solid lines, which the engine rasterises at a solid line's cost (an SVG or a
+/// printer gets the dashed path). The series keeps a pen of no style and its width (Qt Charts draws nothing
+/// with it; its hover shape stays as wide) and its legend marker the colour; drawnPen() gives the pen drawn.
+/// setPoints() hands a dashed line over, making the item the first time; the item follows the series'
+/// points, pen and visibility, the axes and the plot area.
 class DashedLines : public QGraphicsItem {
 public:
     explicit DashedLines(QChart* chart);

@@ -27,7 +27,7 @@ double burnVelocity(const Burn& burn, const AscentState& start, double tau);
 double burnAltitude(const Burn& burn, const AscentState& start, double tau);
 
 /// The state τ after ignition: time, burnVelocity and burnAltitude at once, from one logarithm
-/// ln(m0 / m) for both (the closed form's curves take one a sample; the two calls took two).
+/// ln(m0 / m) for both (the closed form's curves take one a sample). The two above are its parts.
 AscentState burnState(const Burn& burn, const AscentState& start, double tau);
 
 /// Burnout velocity of one stage from rest, (4.100): V_f = Isp ln μ − g (mf/ṁP)(μ − 1).

@@ -90,7 +90,7 @@ protected:
     virtual void showSolution(const model::Solution& solution) = 0;
     /// Puts the titles and names in the current language for the solution drawn, and draws nothing: what a
     /// chart whose retranslate() also draws its solution again overrides (its showSolution draws once and
-    /// then sets the texts; drawing twice was a tenth of a batch export's own work). By default
+    /// then sets the texts; the second drawing placed every label and set every line again). By default
     /// retranslate().
     virtual void setTexts() { retranslate(); }
     /// Called in a settled layout of a shown chart, after its axis titles are fitted: a chart whose own texts
