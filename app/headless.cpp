@@ -205,11 +205,16 @@ int runHeadless(const Job& job)
                        ? QDir(job.exportDir).filePath(QString::fromStdString(*input.exampleId))
                        : job.exportDir;
         };
-        // One batch: the PNG files of one example are written while the next is drawn.
-        ui::ChartBatch batch;
+        // One batch, drawn by two processes where it can be (see ChartBatch): each PNG file is written while
+        // the next chart is drawn.
+        std::vector<ui::BatchScenario> scenarios;
         for (const ui::ReportInput& input : inputs)
-            if (!batch.add(input, folder(input), options))
-                break;
+            scenarios.push_back({input, folder(input)});
+        // ASCENT_EXPORT_PROCESSES=1: all in this process (to compare the two ways, or to profile one).
+        const bool one = qEnvironmentVariableIntValue("ASCENT_EXPORT_PROCESSES") == 1;
+        ui::ChartBatch batch;
+        batch.addAll(scenarios, options,
+                     one ? ui::ChartBatch::Processes::One : ui::ChartBatch::Processes::TwoProcesses);
         if (!batch.finish(&error))
             return Headless::fail(error);
     }

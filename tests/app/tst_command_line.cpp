@@ -11,6 +11,8 @@
 
 #include "../ui/file_size_limit.hpp"
 
+#include <csignal>
+
 #include <sys/stat.h>
 
 namespace {
@@ -22,12 +24,10 @@ struct Run {
 
 enum class Platform { Offscreen, NoDisplay };
 
-Run runAscent(const QStringList& arguments, const QString& standardInput = {},
-              Platform platform = Platform::Offscreen)
+using Environment = QList<std::pair<QString, QString>>;
+
+QProcessEnvironment environment(Platform platform, const Environment& extra)
 {
-    QProcess p;
-    if (!standardInput.isEmpty())
-        p.setStandardInputFile(standardInput);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     if (platform == Platform::NoDisplay)
@@ -35,7 +35,18 @@ Run runAscent(const QStringList& arguments, const QString& standardInput = {},
             env.remove(QString::fromLatin1(name));
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir::tempPath() + QStringLiteral("/ascent-test-config"));
-    p.setProcessEnvironment(env);
+    for (const auto& [name, value] : extra)
+        env.insert(name, value);
+    return env;
+}
+
+Run runAscent(const QStringList& arguments, const QString& standardInput = {},
+              Platform platform = Platform::Offscreen, const Environment& extra = {})
+{
+    QProcess p;
+    if (!standardInput.isEmpty())
+        p.setStandardInputFile(standardInput);
+    p.setProcessEnvironment(environment(platform, extra));
     p.start(QStringLiteral(ASCENT_EXECUTABLE), arguments);
     if (!p.waitForFinished(60000))
         return {};
@@ -72,6 +83,10 @@ private Q_SLOTS:
     void exportChosenCharts();
     void exportOfABatchFails();
     void exportOfAReportFails();
+    void exportInTwoProcesses();
+    void exportInTwoProcessesFails_data();
+    void exportInTwoProcessesFails();
+    void exportOfAKilledCopyFails();
     void workedSolution();
     void screenshot();
     void screenshotOfBadInput_data();
@@ -399,6 +414,109 @@ void TestCommandLine::exportOfAReportFails()
     QVERIFY(r.out.isEmpty());
     QVERIFY(QFileInfo(QDir(out).filePath(QStringLiteral("4.2/report.json"))).size() > 100);
     QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
+}
+
+// An export of several kinds of chart is drawn by two processes (the second a copy of the first, made once
+// the first chart is drawn): the files are those drawn by one process, byte for byte, and the copy drew some.
+void TestCommandLine::exportInTwoProcesses()
+{
+    const QString two = m_dir.filePath(QStringLiteral("two-processes"));
+    const QString one = m_dir.filePath(QStringLiteral("one-process"));
+    const Environment debug{{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}};
+    const Run split = runAscent({"--example", "all", "--export-charts", two}, {}, Platform::Offscreen, debug);
+    QCOMPARE(split.exitCode, 0);
+    QVERIFY2(split.err.contains("the charts are drawn by two processes"), split.err.constData());
+    const qsizetype copyAt = split.err.indexOf("the copy drew ");
+    QVERIFY2(copyAt >= 0, split.err.constData());
+    const QByteArray copyDrew = split.err.mid(copyAt).split('\n').front();
+    QVERIFY2(copyDrew.contains("4.1/") && copyDrew.contains("4.3/"), copyDrew.constData());
+    const Run alone =
+        runAscent({"--example", "all", "--export-charts", one}, {}, Platform::Offscreen,
+                  {debug.front(), {QStringLiteral("ASCENT_EXPORT_PROCESSES"), QStringLiteral("1")}});
+    QCOMPARE(alone.exitCode, 0);
+    QVERIFY2(!alone.err.contains("two processes"), alone.err.constData());
+    int compared = 0;
+    for (const char* id : {"4.1", "4.2", "4.3"}) {
+        const QDir a(QDir(one).filePath(QString::fromLatin1(id))),
+            b(QDir(two).filePath(QString::fromLatin1(id)));
+        QCOMPARE(b.entryList(QDir::Files), a.entryList(QDir::Files));
+        for (const QString& name : a.entryList(QDir::Files)) {
+            QFile fa(a.filePath(name)), fb(b.filePath(name));
+            QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+            QVERIFY2(fa.readAll() == fb.readAll(), qPrintable(QStringLiteral("%1/%2").arg(id, name)));
+            ++compared;
+        }
+    }
+    QCOMPARE(compared, 16 + 6); // the charts that apply to the three examples and their reports
+}
+
+void TestCommandLine::exportInTwoProcessesFails_data()
+{
+    QTest::addColumn<QStringList>("blocked");
+    // The first kind the copy takes (in practice; either process may draw it): a folder in the way in every
+    // example's folder.
+    QTest::newRow("payload-ratio map")
+        << QStringList{"4.1/payload-ratio-map.png", "4.2/payload-ratio-map.png", "4.3/payload-ratio-map.png"};
+    // Drawn by the process that made the copy, after making it.
+    QTest::newRow("V(t), h(t) of 4.2") << QStringList{"4.2/velocity-altitude.png"};
+    // The last kind taken.
+    QTest::newRow("losses of 4.1") << QStringList{"4.1/losses.png"};
+}
+
+// A chart that cannot be written fails the export with one line naming it, whichever process drew it; every
+// file that was written is whole, and none is left half-written.
+void TestCommandLine::exportInTwoProcessesFails()
+{
+    QFETCH(QStringList, blocked);
+    const QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("out"));
+    for (const QString& path : blocked)
+        QVERIFY(QDir().mkpath(QDir(out).filePath(path)));
+    const Run r = runAscent({"--example", "all", "--export-charts", out, "--report", "json"});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count('\n'), 1);
+    const QString name = QFileInfo(blocked.front()).fileName();
+    QVERIFY2(r.err.contains(name.toUtf8()) && r.err.contains("cannot be saved"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
+    for (const char* id : {"4.1", "4.2", "4.3"}) {
+        const QDir folder(QDir(out).filePath(QString::fromLatin1(id)));
+        for (const QFileInfo& file : folder.entryInfoList(QDir::Files | QDir::Hidden)) {
+            QVERIFY2(file.suffix() == u"png" || file.suffix() == u"json" || file.suffix() == u"txt",
+                     qPrintable(file.filePath()));
+            if (file.suffix() == u"png")
+                QCOMPARE(QImage(file.filePath()).size(), QSize(1200, 800));
+        }
+    }
+}
+
+// The copy killed while it draws: the export fails with a line that says so, rather than leaving its charts
+// out unsaid. Large charts, so that it is still drawing when the kill comes.
+void TestCommandLine::exportOfAKilledCopyFails()
+{
+    QProcess p;
+    p.setProcessEnvironment(
+        environment(Platform::Offscreen, {{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}}));
+    p.start(QStringLiteral(ASCENT_EXECUTABLE),
+            {"--example", "all", "--export-charts", m_dir.filePath(QStringLiteral("killed")), "--size",
+             "4000x3000"});
+    p.setReadChannel(QProcess::StandardError);
+    QByteArray err;
+    qint64 copy = 0;
+    while (!copy && p.waitForReadyRead(30000)) {
+        err += p.readAllStandardError();
+        const qsizetype at = err.indexOf("drawn by two processes (");
+        const qsizetype end = err.indexOf(")", at);
+        if (at >= 0 && end > at) {
+            const QList<QByteArray> pids = err.mid(at, end - at).split('(').back().split(' ');
+            copy = pids.back().toLongLong();
+        }
+    }
+    QVERIFY2(copy > 0, err.constData());
+    QCOMPARE(::kill(pid_t(copy), SIGKILL), 0);
+    QVERIFY(p.waitForFinished(60000));
+    err += p.readAllStandardError();
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY2(err.contains("a process drawing the charts ended unexpectedly"), err.constData());
 }
 
 void TestCommandLine::workedSolution()

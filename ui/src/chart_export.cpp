@@ -8,6 +8,7 @@
 #include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QImage>
 #include <QJsonDocument>
 #include <QPainter>
@@ -18,7 +19,21 @@
 #include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <atomic>
 #include <deque>
+#include <utility>
+
+#if defined(Q_OS_LINUX)
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#endif
 
 namespace ascent::ui {
 
@@ -190,6 +205,15 @@ bool exported(ChartKind kind, const model::Solution& solution, const ExportOptio
 
 } // namespace
 
+/// The kind of chart each process takes next, and whether either has failed (then the other stops too). In
+/// memory the two share (an anonymous shared mapping made before the copy); lock-free atomics, which work
+/// across processes.
+struct ChartBatch::Shared {
+    std::atomic<std::size_t> nextKind{0};
+    std::atomic<bool> failed{false};
+};
+static_assert(std::atomic<std::size_t>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
+
 ChartBatch::ChartBatch()
 {
     // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
@@ -221,57 +245,66 @@ void ChartBatch::finishOne()
         m_error = e;
 }
 
-bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
-                     const std::vector<const SolutionChart*>& viewSettingsFrom)
+bool ChartBatch::goingOn()
 {
     while (!m_writing.empty() && m_writing.front().done.isFinished())
-        finishOne(); // a file of an earlier scenario that failed stops the batch here
+        finishOne(); // a file of an earlier chart that failed stops the batch here
+    if (!m_error.isEmpty() && m_shared)
+        m_shared->failed = true;
+    return m_error.isEmpty() && !(m_shared && m_shared->failed);
+}
+
+bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& folder,
+                      const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom,
+                      Drawn& drawn)
+{
+    // One chart of a kind draws every scenario of the batch (a chart drawn again draws what a new one would:
+    // tst_chart_lines), unless it keeps settings of its own beyond the solution.
+    std::unique_ptr<SolutionChart>& kept = m_charts[kind];
+    std::unique_ptr<SolutionChart> made; // for this scenario only
+    if (!kept) {
+        made = makeChart(kind);
+        if (!made->hasViewSettings())
+            kept = std::move(made);
+    }
+    SolutionChart* chart = made ? made.get() : kept.get();
+    for (const SolutionChart* from : viewSettingsFrom)
+        if (from && from->kind() == kind)
+            chart->copyViewSettings(*from);
+    chart->setSolution(input.solution);
+    drawn.path = folder.filePath(chartFileName(kind) + u'.' + options.format);
+    drawn.image = nullptr;
+    if (options.format != u"png")
+        return exportChart(*chart, drawn.path, options, &m_error);
+    // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
+    while (m_imagesWritten >= m_ring.size())
+        finishOne();
     if (!m_error.isEmpty())
         return false;
-    if (!prepareOutputFolder(dir, &m_error))
-        return false;
-    const QDir folder(dir);
-    for (ChartKind kind : allChartKinds()) {
-        if (!exported(kind, input.solution, options))
-            continue;
-        // One chart of a kind draws every example of the batch (a chart drawn again draws what a new one
-        // would: tst_chart_lines), unless it keeps settings of its own beyond the solution.
-        std::unique_ptr<SolutionChart>& kept = m_charts[kind];
-        std::unique_ptr<SolutionChart> made; // for this example only
-        if (!kept) {
-            made = makeChart(kind);
-            if (!made->hasViewSettings())
-                kept = std::move(made);
-        }
-        SolutionChart* chart = made ? made.get() : kept.get();
-        for (const SolutionChart* from : viewSettingsFrom)
-            if (from && from->kind() == kind)
-                chart->copyViewSettings(*from);
-        chart->setSolution(input.solution);
-        const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
-        if (options.format != u"png") {
-            if (!exportChart(*chart, path, options, &m_error))
-                return false;
-            continue;
-        }
-        // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
-        while (m_imagesWritten >= m_ring.size())
-            finishOne();
-        if (!m_error.isEmpty())
-            return false;
-        QImage& image = m_ring[m_drawn++ % m_ring.size()];
-        renderChart(*chart, options.size, image);
-        const QImage* source = &image; // untouched here until its future is finished
-        m_writing.push_back({QtConcurrent::run(&m_encoders,
-                                               [source, path] {
-                                                   QString e;
-                                                   writeChartPng(*source, path, &e);
-                                                   return e;
-                                               }),
-                             true});
-        ++m_imagesWritten;
-    }
-    // The reports are written beside the drawing as well: each file's commit waits for the disk (1-2 ms).
+    QImage& image = m_ring[m_drawn++ % m_ring.size()];
+    renderChart(*chart, options.size, image);
+    drawn.image = &image;
+    return true;
+}
+
+void ChartBatch::handOn(const Drawn& drawn)
+{
+    if (!drawn.image)
+        return; // written already
+    // The image is untouched here until its future is finished.
+    m_writing.push_back({QtConcurrent::run(&m_encoders,
+                                           [source = drawn.image, path = drawn.path] {
+                                               QString e;
+                                               writeChartPng(*source, path, &e);
+                                               return e;
+                                           }),
+                         true});
+    ++m_imagesWritten;
+}
+
+void ChartBatch::writeReports(const ReportInput& input, const QDir& folder)
+{
+    // Written beside the drawing as well: each file's commit waits for the disk (1-2 ms).
     m_writing.push_back(
         {QtConcurrent::run(&m_encoders,
                            [json = QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented),
@@ -284,13 +317,201 @@ bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportO
                                return e;
                            }),
          false});
+}
+
+bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
+                     const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    return addAll({{input, dir}}, options, Processes::One, viewSettingsFrom);
+}
+
+bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const ExportOptions& options,
+                        Processes processes, const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    if (!goingOn())
+        return false;
+    std::vector<QDir> folders;
+    for (const BatchScenario& s : scenarios) {
+        if (!prepareOutputFolder(s.dir, &m_error))
+            return false;
+        folders.emplace_back(s.dir);
+    }
+    // The kinds to draw, each with the scenarios it is drawn for, in the order of the window's tabs.
+    std::vector<std::pair<ChartKind, std::vector<std::size_t>>> kinds;
+    for (ChartKind kind : allChartKinds()) {
+        std::vector<std::size_t> drawnFor;
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+            if (exported(kind, scenarios[i].input.solution, options))
+                drawnFor.push_back(i);
+        if (!drawnFor.empty())
+            kinds.emplace_back(kind, std::move(drawnFor));
+    }
+    // A copy only where it has a kind to take; PNG only (the others are written as they are drawn, and the
+    // copy is made between the two).
+    bool copyAfterFirst =
+        processes == Processes::TwoProcesses && !m_shared && kinds.size() >= 2 && options.format == u"png";
+    std::size_t nextHere = 0;
+    const auto take = [&] { return m_shared ? m_shared->nextKind.fetch_add(1) : nextHere++; };
+    for (std::size_t k = take(); k < kinds.size(); k = take()) {
+        for (std::size_t i : kinds[k].second) {
+            if (!goingOn())
+                break;
+            Drawn drawn;
+            if (m_isCopy)
+                m_copyDrew << QDir(scenarios[i].dir).dirName() + u'/' + chartFileName(kinds[k].first);
+            if (!draw(kinds[k].first, scenarios[i].input, folders[i], options, viewSettingsFrom, drawn)) {
+                goingOn(); // tells the other process
+                break;
+            }
+            // The copy is made after the first chart is drawn, before anything is handed to the encoders
+            // (whose thread would make this process two threads).
+            if (std::exchange(copyAfterFirst, false)) {
+                startCopy(nextHere);
+                if (m_isCopy)
+                    break; // this chart and the rest of its kind are the other process's
+            }
+            handOn(drawn);
+        }
+    }
+    if (m_isCopy)
+        endCopy();
+    if (!goingOn())
+        return false;
+    for (std::size_t i = 0; i < scenarios.size(); ++i)
+        writeReports(scenarios[i].input, folders[i]);
     return true;
+}
+
+namespace {
+
+/// Whether a copy of this process made now by fork() could go on drawing (see ChartBatch).
+bool copyCanDraw()
+{
+#if defined(Q_OS_LINUX)
+    const QString platform = QGuiApplication::platformName();
+    if (platform != u"offscreen" && platform != u"minimal")
+        return false;
+    DIR* tasks = opendir("/proc/self/task");
+    if (!tasks)
+        return false;
+    int threads = 0;
+    while (const dirent* entry = readdir(tasks))
+        threads += entry->d_name[0] != '.';
+    closedir(tasks);
+    return threads == 1;
+#else
+    return false;
+#endif
+}
+
+} // namespace
+
+void ChartBatch::startCopy(std::size_t kindsTaken)
+{
+#if defined(Q_OS_LINUX)
+    if (!copyCanDraw())
+        return;
+    void* memory = mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (memory == MAP_FAILED)
+        return;
+    int ends[2];
+    if (pipe2(ends, O_CLOEXEC) != 0) {
+        munmap(memory, sizeof(Shared));
+        return;
+    }
+    auto* shared = new (memory) Shared;
+    shared->nextKind = kindsTaken;
+    std::fflush(nullptr); // output still buffered would be written by both
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) { // everything drawn here
+        close(ends[0]);
+        close(ends[1]);
+        munmap(memory, sizeof(Shared));
+        return;
+    }
+    m_shared = shared;
+    if (pid == 0) {
+        m_isCopy = true;
+        close(ends[0]);
+        m_copyPipe = ends[1];
+        // Ends with the process that made it, should that one be killed (its files are written whole or not
+        // at all either way).
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent)
+            _exit(1);
+    } else {
+        close(ends[1]);
+        m_copyPid = pid;
+        m_copyPipe = ends[0];
+        qDebug("ascent: the charts are drawn by two processes (%d and %d)", int(getpid()), int(pid));
+    }
+#else
+    Q_UNUSED(kindsTaken);
+#endif
+}
+
+void ChartBatch::endCopy()
+{
+#if defined(Q_OS_LINUX)
+    while (!m_writing.empty())
+        finishOne();
+    qDebug("ascent: the copy drew %s", qPrintable(m_copyDrew.join(QStringLiteral(", "))));
+    const QByteArray said = m_error.toUtf8();
+    for (qsizetype at = 0; at < said.size();) {
+        const ssize_t n = ::write(m_copyPipe, said.constData() + at, std::size_t(said.size() - at));
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        at += n;
+    }
+    // Out without tearing anything down: the objects are the other process's as well (see main).
+    _exit(m_error.isEmpty() ? 0 : 1);
+#else
+    std::abort(); // no copy is made here
+#endif
+}
+
+void ChartBatch::waitForCopy()
+{
+#if defined(Q_OS_LINUX)
+    if (m_copyPid < 0)
+        return;
+    QByteArray said;
+    char buffer[512];
+    for (;;) { // until the copy closes its end: it has ended
+        const ssize_t n = ::read(m_copyPipe, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        said.append(buffer, n);
+    }
+    close(m_copyPipe);
+    int status = 0;
+    while (waitpid(m_copyPid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const bool ended = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || !said.isEmpty());
+    if (m_error.isEmpty()) {
+        if (!said.isEmpty())
+            m_error = QString::fromUtf8(said);
+        else if (!ended)
+            m_error = ChartExport::tr(
+                "a process drawing the charts ended unexpectedly: some of them were not written");
+    }
+    munmap(m_shared, sizeof(Shared));
+    m_shared = nullptr;
+    m_copyPid = -1;
+    m_copyPipe = -1;
+#endif
 }
 
 bool ChartBatch::finish(QString* error)
 {
     while (!m_writing.empty())
         finishOne();
+    waitForCopy();
     if (!m_error.isEmpty() && error)
         *error = m_error;
     return m_error.isEmpty();

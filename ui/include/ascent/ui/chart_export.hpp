@@ -3,6 +3,7 @@
 #include "ascent/ui/charts/solution_chart.hpp"
 #include "ascent/ui/report.hpp"
 
+#include <QDir>
 #include <QFuture>
 #include <QImage>
 #include <QSize>
@@ -48,23 +49,63 @@ bool chartApplies(ChartKind kind, const model::Solution& solution);
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
-/// Exports of several scenarios, one after another, whose PNG files are encoded and written by a thread pool
-/// while the next chart is drawn, across scenarios (the headless --example all is one batch).
+/// One scenario of a batch and the folder its files go to.
+struct BatchScenario {
+    ReportInput input;
+    QString dir;
+};
+
+/// Exports of several scenarios whose PNG files are encoded and written by a thread pool while the next chart
+/// is drawn (the headless --example all is one batch). With addAll() and `TwoProcesses`, the charts are
+/// drawn by two processes on two cores: this one and a copy of it made with fork() once the first chart is
+/// drawn (its fonts, caches and Qt's set-up are shared, not made again); each takes the next kind of chart
+/// not yet taken (through memory the two share) and draws it for every scenario. The copy is made only
+/// where it can draw safely: this process runs a single thread at that point (a copy has only the calling
+/// thread, so a thread pool's workers would be missing and a lock another thread holds would never be
+/// released) and draws offscreen (no display connection shared). Otherwise everything is drawn here.
 class ChartBatch {
 public:
+    enum class Processes { One, TwoProcesses };
     ChartBatch();
     ChartBatch(const ChartBatch&) = delete;
     ChartBatch& operator=(const ChartBatch&) = delete;
-    /// Waits for the files still being written.
+    /// Waits for the files still being written, and for the copy.
     ~ChartBatch();
     /// Draws the charts of one scenario into `dir` as exportAll() describes; the last PNG files may still be
     /// being written on return. False once anything failed (the reason comes from finish()).
     bool add(const ReportInput& input, const QString& dir, const ExportOptions& options,
              const std::vector<const SolutionChart*>& viewSettingsFrom = {});
-    /// Waits for every file; false with the first translated reason when something was not written.
+    /// The same for several scenarios: their folders first, then the charts kind by kind (one chart of a
+    /// kind draws each scenario in turn), then the reports, written by this process.
+    bool addAll(const std::vector<BatchScenario>& scenarios, const ExportOptions& options,
+                Processes processes = Processes::One,
+                const std::vector<const SolutionChart*>& viewSettingsFrom = {});
+    /// Waits for every file, the copy's too; false with the first translated reason when something was not
+    /// written.
     bool finish(QString* error);
 
 private:
+    struct Shared; ///< what this process and its copy share: the next kind to take, whether one failed
+    /// A chart drawn: its file's path, and its image in m_ring for a PNG (null: the file is written).
+    struct Drawn {
+        const QImage* image = nullptr;
+        QString path;
+    };
+    /// Draws the chart of `kind` for one scenario: writes the file of an SVG or CSV, draws a PNG's image.
+    bool draw(ChartKind kind, const ReportInput& input, const QDir& folder, const ExportOptions& options,
+              const std::vector<const SolutionChart*>& viewSettingsFrom, Drawn& drawn);
+    /// Hands a drawn PNG to the encoders.
+    void handOn(const Drawn& drawn);
+    void writeReports(const ReportInput& input, const QDir& folder);
+    /// Makes the copy where it can draw safely (see the class), which takes kinds from `kindsTaken` on;
+    /// nothing otherwise.
+    void startCopy(std::size_t kindsTaken);
+    /// In the copy: waits for its files, tells this process its error, and ends the copy.
+    [[noreturn]] void endCopy();
+    /// In this process: waits for the copy to end; its error becomes the batch's unless it has one already.
+    void waitForCopy();
+    /// Files written so far collected; whether the batch goes on (no error here nor in the copy).
+    bool goingOn();
     /// Waits for the file written longest ago; its error becomes the batch's unless it has one already.
     void finishOne();
     QThreadPool m_encoders;
@@ -78,6 +119,11 @@ private:
     std::size_t m_drawn = 0;
     QString m_error;
     std::map<ChartKind, std::unique_ptr<SolutionChart>> m_charts; ///< one of each kind, drawn again
+    Shared* m_shared = nullptr;                                   ///< while there is a copy
+    bool m_isCopy = false;                                        ///< this process is the copy
+    int m_copyPid = -1;                                           ///< in the process that made the copy
+    int m_copyPipe = -1;    ///< the copy's error: written by the copy, read by the process that made it
+    QStringList m_copyDrew; ///< in the copy: folder/chart of what it drew (said with ASCENT_DEBUG)
 };
 
 /// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json
