@@ -416,8 +416,8 @@ void TestCommandLine::exportOfAReportFails()
     QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
 }
 
-// An export of several kinds of chart is drawn by two processes (the second a copy of the first, made once
-// the first chart is drawn): the files are those drawn by one process, byte for byte, and the copy drew some.
+// An export of several kinds of chart is drawn by two processes (the second a copy of the first, made before
+// the first chart): the files are those drawn by one process, byte for byte, and the copy drew some.
 void TestCommandLine::exportInTwoProcesses()
 {
     const QString two = m_dir.filePath(QStringLiteral("two-processes"));
@@ -429,7 +429,8 @@ void TestCommandLine::exportInTwoProcesses()
     const qsizetype copyAt = split.err.indexOf("the copy drew ");
     QVERIFY2(copyAt >= 0, split.err.constData());
     const QByteArray copyDrew = split.err.mid(copyAt).split('\n').front();
-    QVERIFY2(copyDrew.contains("4.1/") && copyDrew.contains("4.3/"), copyDrew.constData());
+    QVERIFY2(copyDrew.contains("4.1/") || copyDrew.contains("4.2/") || copyDrew.contains("4.3/"),
+             copyDrew.constData()); // which kinds depends on how the two are scheduled
     const Run alone =
         runAscent({"--example", "all", "--export-charts", one}, {}, Platform::Offscreen,
                   {debug.front(), {QStringLiteral("ASCENT_EXPORT_PROCESSES"), QStringLiteral("1")}});
@@ -453,11 +454,10 @@ void TestCommandLine::exportInTwoProcesses()
 void TestCommandLine::exportInTwoProcessesFails_data()
 {
     QTest::addColumn<QStringList>("blocked");
-    // The first kind the copy takes (in practice; either process may draw it): a folder in the way in every
-    // example's folder.
+    // A folder in the way in every example's folder (either process may draw the kind).
     QTest::newRow("payload-ratio map")
         << QStringList{"4.1/payload-ratio-map.png", "4.2/payload-ratio-map.png", "4.3/payload-ratio-map.png"};
-    // Drawn by the process that made the copy, after making it.
+    // The first kind, one example's.
     QTest::newRow("V(t), h(t) of 4.2") << QStringList{"4.2/velocity-altitude.png"};
     // The last kind taken.
     QTest::newRow("losses of 4.1") << QStringList{"4.1/losses.png"};

@@ -2,6 +2,8 @@
 
 #include "ascent/ui/atomic_file.hpp"
 
+#include "ascent/ui/font_warmup.hpp"
+
 #include "png_encoder.hpp"
 #include <ascent/model/aerodynamics.hpp>
 
@@ -255,8 +257,7 @@ bool ChartBatch::goingOn()
 }
 
 bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& folder,
-                      const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom,
-                      Drawn& drawn)
+                      const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
     // One chart of a kind draws every scenario of the batch (a chart drawn again draws what a new one would:
     // tst_chart_lines), unless it keeps settings of its own beyond the solution.
@@ -272,10 +273,9 @@ bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& fold
         if (from && from->kind() == kind)
             chart->copyViewSettings(*from);
     chart->setSolution(input.solution);
-    drawn.path = folder.filePath(chartFileName(kind) + u'.' + options.format);
-    drawn.image = nullptr;
+    const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
     if (options.format != u"png")
-        return exportChart(*chart, drawn.path, options, &m_error);
+        return exportChart(*chart, path, options, &m_error);
     // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
     while (m_imagesWritten >= m_ring.size())
         finishOne();
@@ -283,23 +283,16 @@ bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& fold
         return false;
     QImage& image = m_ring[m_drawn++ % m_ring.size()];
     renderChart(*chart, options.size, image);
-    drawn.image = &image;
-    return true;
-}
-
-void ChartBatch::handOn(const Drawn& drawn)
-{
-    if (!drawn.image)
-        return; // written already
-    // The image is untouched here until its future is finished.
+    const QImage* source = &image; // untouched here until its future is finished
     m_writing.push_back({QtConcurrent::run(&m_encoders,
-                                           [source = drawn.image, path = drawn.path] {
+                                           [source, path] {
                                                QString e;
                                                writeChartPng(*source, path, &e);
                                                return e;
                                            }),
                          true});
     ++m_imagesWritten;
+    return true;
 }
 
 void ChartBatch::writeReports(const ReportInput& input, const QDir& folder)
@@ -346,31 +339,25 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
         if (!drawnFor.empty())
             kinds.emplace_back(kind, std::move(drawnFor));
     }
-    // A copy only where it has a kind to take; PNG only (the others are written as they are drawn, and the
-    // copy is made between the two).
-    bool copyAfterFirst =
-        processes == Processes::TwoProcesses && !m_shared && kinds.size() >= 2 && options.format == u"png";
+    // A copy where it has a kind to take, made before the first chart. Made after it, the copy would share
+    // what the first chart set up (its fonts, Qt Charts' first use), but the other core would idle while it
+    // is drawn: 173 against 161 ms (median of 30 interleaved runs).
+    if (processes == Processes::TwoProcesses && !m_shared && kinds.size() >= 2) {
+        finishReadingFontConfiguration(); // its thread would keep the copy from being made
+        startCopy();
+    }
     std::size_t nextHere = 0;
     const auto take = [&] { return m_shared ? m_shared->nextKind.fetch_add(1) : nextHere++; };
     for (std::size_t k = take(); k < kinds.size(); k = take()) {
         for (std::size_t i : kinds[k].second) {
             if (!goingOn())
                 break;
-            Drawn drawn;
             if (m_isCopy)
                 m_copyDrew << QDir(scenarios[i].dir).dirName() + u'/' + chartFileName(kinds[k].first);
-            if (!draw(kinds[k].first, scenarios[i].input, folders[i], options, viewSettingsFrom, drawn)) {
+            if (!draw(kinds[k].first, scenarios[i].input, folders[i], options, viewSettingsFrom)) {
                 goingOn(); // tells the other process
                 break;
             }
-            // The copy is made after the first chart is drawn, before anything is handed to the encoders
-            // (whose thread would make this process two threads).
-            if (std::exchange(copyAfterFirst, false)) {
-                startCopy(nextHere);
-                if (m_isCopy)
-                    break; // this chart and the rest of its kind are the other process's
-            }
-            handOn(drawn);
         }
     }
     if (m_isCopy)
@@ -406,7 +393,7 @@ bool copyCanDraw()
 
 } // namespace
 
-void ChartBatch::startCopy(std::size_t kindsTaken)
+void ChartBatch::startCopy()
 {
 #if defined(Q_OS_LINUX)
     if (!copyCanDraw())
@@ -420,7 +407,6 @@ void ChartBatch::startCopy(std::size_t kindsTaken)
         return;
     }
     auto* shared = new (memory) Shared;
-    shared->nextKind = kindsTaken;
     std::fflush(nullptr); // output still buffered would be written by both
     const pid_t parent = getpid();
     const pid_t pid = fork();
@@ -446,8 +432,6 @@ void ChartBatch::startCopy(std::size_t kindsTaken)
         m_copyPipe = ends[0];
         qDebug("ascent: the charts are drawn by two processes (%d and %d)", int(getpid()), int(pid));
     }
-#else
-    Q_UNUSED(kindsTaken);
 #endif
 }
 

@@ -57,8 +57,8 @@ struct BatchScenario {
 
 /// Exports of several scenarios whose PNG files are encoded and written by a thread pool while the next chart
 /// is drawn (the headless --example all is one batch). With addAll() and `TwoProcesses`, the charts are
-/// drawn by two processes on two cores: this one and a copy of it made with fork() once the first chart is
-/// drawn (its fonts, caches and Qt's set-up are shared, not made again); each takes the next kind of chart
+/// drawn by two processes on two cores: this one and a copy of it made with fork() before the first chart
+/// (Qt's set-up and the font configuration are shared, not made again); each takes the next kind of chart
 /// not yet taken (through memory the two share) and draws it for every scenario. The copy is made only
 /// where it can draw safely: this process runs a single thread at that point (a copy has only the calling
 /// thread, so a thread pool's workers would be missing and a lock another thread holds would never be
@@ -86,20 +86,12 @@ public:
 
 private:
     struct Shared; ///< what this process and its copy share: the next kind to take, whether one failed
-    /// A chart drawn: its file's path, and its image in m_ring for a PNG (null: the file is written).
-    struct Drawn {
-        const QImage* image = nullptr;
-        QString path;
-    };
-    /// Draws the chart of `kind` for one scenario: writes the file of an SVG or CSV, draws a PNG's image.
+    /// Draws the chart of `kind` for one scenario and writes its file or hands it to the encoders.
     bool draw(ChartKind kind, const ReportInput& input, const QDir& folder, const ExportOptions& options,
-              const std::vector<const SolutionChart*>& viewSettingsFrom, Drawn& drawn);
-    /// Hands a drawn PNG to the encoders.
-    void handOn(const Drawn& drawn);
+              const std::vector<const SolutionChart*>& viewSettingsFrom);
     void writeReports(const ReportInput& input, const QDir& folder);
-    /// Makes the copy where it can draw safely (see the class), which takes kinds from `kindsTaken` on;
-    /// nothing otherwise.
-    void startCopy(std::size_t kindsTaken);
+    /// Makes the copy where it can draw safely (see the class); nothing otherwise.
+    void startCopy();
     /// In the copy: waits for its files, tells this process its error, and ends the copy.
     [[noreturn]] void endCopy();
     /// In this process: waits for the copy to end; its error becomes the batch's unless it has one already.
