@@ -27,6 +27,9 @@
 #include <QTest>
 #include <QValueAxis>
 
+#include <algorithm>
+#include <cstring>
+
 using namespace ascent;
 
 class TestChartExport : public QObject {
@@ -223,11 +226,14 @@ void TestChartExport::pngEncoderRoundTrips()
     QFETCH(QSize, size);
     QImage image(size, QImage::Format(format));
     // Every byte value in every channel, including alpha 0 and partial alpha, plus flat runs and steps.
-    for (int y = 0; y < size.height(); ++y)
+    // In the lower half every other row repeats the one above (the Up filter).
+    for (int row = 0; row < size.height(); ++row)
         for (int x = 0; x < size.width(); ++x) {
+            const int h = size.height() / 2;
+            const int y = row > h && (row - h) % 2 ? row - 1 : row;
             const int a = image.hasAlphaChannel() ? (x * 7 + y * 3) % 256 : 255;
             const int r = x < size.width() / 3 ? 255 : (x * 13 + y) % 256;
-            image.setPixelColor(x, y, QColor(r, (y * 11) % 256, (x ^ y) % 256, a));
+            image.setPixelColor(x, row, QColor(r, (y * 11) % 256, (x ^ y) % 256, a));
         }
     const QByteArray png = ui::encodeChartPng(image);
     QVERIFY(png.startsWith("\x89PNG\r\n\x1a\n"));
@@ -240,24 +246,41 @@ void TestChartExport::pngEncoderRoundTrips()
     QVERIFY(ui::encodeChartPng(QImage()).isEmpty());
 }
 
-// The SSSE3 Sub filter writes the bytes the pixel-by-pixel one writes, for every width and both layouts.
+// The vector Sub filters (SSSE3, AVX2: those the processor has) write the bytes the pixel-by-pixel one
+// writes, for every width and both layouts; a row the same as the one above is written with the Up filter, as
+// zeros.
 void TestChartExport::vectorFilterEqualsScalar()
 {
+    using ui::detail::FilterCode;
     QRandomGenerator random(7);
-    for (const bool alpha : {false, true})
-        for (int width : {1, 3, 4, 5, 7, 8, 64, 1201}) {
-            QImage image(width, 3, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
-            for (int y = 0; y < image.height(); ++y)
-                for (int x = 0; x < width; ++x)
-                    image.setPixel(x, y, alpha ? random.generate() : (random.generate() | 0xff000000u));
-            const std::size_t bytes = (1 + std::size_t(width) * (alpha ? 4 : 3)) * 3;
-            std::vector<unsigned char> vector(bytes + 16, 0xab), scalar(bytes + 16, 0xab);
-            ui::detail::subFilterRows(image, alpha, 0, 3, vector.data(), true);
-            ui::detail::subFilterRows(image, alpha, 0, 3, scalar.data(), false);
-            QVERIFY2(std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
-                     qPrintable(QStringLiteral("width %1, alpha %2").arg(width).arg(alpha)));
-            QCOMPARE(scalar[1], (unsigned char)(qRed(image.pixel(0, 0)))); // the first pixel minus zero
-        }
+    for (const FilterCode code : {FilterCode::Ssse3, FilterCode::Avx2}) {
+        if (int(code) > int(ui::detail::bestFilterCode()))
+            continue; // not on this processor
+        for (const bool alpha : {false, true})
+            for (int width : {1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 24, 25, 64, 1201}) {
+                QImage image(width, 4, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
+                for (int y = 0; y < 3; ++y)
+                    for (int x = 0; x < width; ++x)
+                        image.setPixel(x, y, alpha ? random.generate() : (random.generate() | 0xff000000u));
+                std::memcpy(image.scanLine(3), image.constScanLine(2), std::size_t(width) * 4);
+                const std::size_t rowBytes = 1 + std::size_t(width) * (alpha ? 4 : 3);
+                const std::size_t bytes = rowBytes * 4;
+                std::vector<unsigned char> vector(bytes + 16, 0xab), scalar(bytes + 16, 0xab);
+                ui::detail::filterRows(image, alpha, 0, 4, vector.data(), code);
+                ui::detail::filterRows(image, alpha, 0, 4, scalar.data(), FilterCode::Scalar);
+                QVERIFY2(
+                    std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
+                    qPrintable(
+                        QStringLiteral("code %1, width %2, alpha %3").arg(int(code)).arg(width).arg(alpha)));
+                QCOMPARE(scalar[0], (unsigned char)1);
+                QCOMPARE(scalar[1], (unsigned char)(qRed(image.pixel(0, 0)))); // the first pixel minus zero
+                // The fourth row repeats the third: filter byte 2 and zeros.
+                QCOMPARE(scalar[3 * rowBytes], (unsigned char)2);
+                QVERIFY(std::all_of(scalar.begin() + qsizetype(3 * rowBytes + 1),
+                                    scalar.begin() + qsizetype(bytes),
+                                    [](unsigned char b) { return b == 0; }));
+            }
+    }
 }
 
 void TestChartExport::exportAllWritesWhatApplies_data()

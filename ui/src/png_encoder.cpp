@@ -7,7 +7,9 @@
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace ascent::ui {
@@ -47,7 +49,7 @@ void appendChunk(QByteArray& out, const char (&type)[5], const char* data, std::
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-#define ASCENT_PNG_SSSE3 1
+#define ASCENT_PNG_X86 1
 /// Four pixels at a time: each minus the one to its left (bytes, wrapping), then B G R A reordered to R G B
 /// [A]. Stores 16 bytes for 12 without alpha: the caller leaves room behind the row.
 __attribute__((target("ssse3"))) std::size_t subRowSsse3(const QRgb* in, std::size_t width, bool alpha,
@@ -66,32 +68,74 @@ __attribute__((target("ssse3"))) std::size_t subRowSsse3(const QRgb* in, std::si
     }
     return x;
 }
+
+/// The same eight pixels at a time; the pixels to the left are loaded one pixel back (the first eight are
+/// left to the SSSE3 loop, whose left of the first pixel is zero). Stores 32 bytes for 24 without alpha.
+__attribute__((target("avx2"))) std::size_t subRowAvx2(const QRgb* in, std::size_t width, bool alpha,
+                                                       unsigned char* o)
+{
+    std::size_t x = subRowSsse3(in, std::min<std::size_t>(width, 8), alpha, o);
+    if (x < 8)
+        return x;
+    const std::size_t channels = alpha ? 4 : 3;
+    o += x * channels;
+    const __m256i order = alpha ? _mm256_setr_epi8(2, 1, 0, 3, 6, 5, 4, 7, 10, 9, 8, 11, 14, 13, 12, 15, 2, 1,
+                                                   0, 3, 6, 5, 4, 7, 10, 9, 8, 11, 14, 13, 12, 15)
+                                : _mm256_setr_epi8(2, 1, 0, 6, 5, 4, 10, 9, 8, 14, 13, 12, -1, -1, -1, -1, 2,
+                                                   1, 0, 6, 5, 4, 10, 9, 8, 14, 13, 12, -1, -1, -1, -1);
+    // Without alpha each lane holds 12 bytes: the first three and the fifth to seventh 32-bit words.
+    const __m256i pack = _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7);
+    for (; x + 8 <= width; x += 8, o += 8 * channels) {
+        const __m256i current = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + x));
+        const __m256i left = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + x - 1));
+        __m256i bytes = _mm256_shuffle_epi8(_mm256_sub_epi8(current, left), order);
+        if (!alpha)
+            bytes = _mm256_permutevar8x32_epi32(bytes, pack);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(o), bytes);
+    }
+    return x;
+}
 #endif
 
 } // namespace
 
 namespace detail {
 
-void subFilterRows(const QImage& image, bool alpha, int first, int last, unsigned char* out, bool vector)
+FilterCode bestFilterCode()
+{
+#ifdef ASCENT_PNG_X86
+    if (__builtin_cpu_supports("avx2"))
+        return FilterCode::Avx2;
+    if (__builtin_cpu_supports("ssse3"))
+        return FilterCode::Ssse3;
+#endif
+    return FilterCode::Scalar;
+}
+
+void filterRows(const QImage& image, bool alpha, int first, int last, unsigned char* out, FilterCode code)
 {
     const std::size_t width = static_cast<std::size_t>(image.width());
     const std::size_t channels = alpha ? 4 : 3;
     const std::size_t rowBytes = 1 + width * channels;
-#ifdef ASCENT_PNG_SSSE3
-    vector = vector && __builtin_cpu_supports("ssse3");
-#else
-    vector = false;
-#endif
     for (int y = first; y < last; ++y) {
         const auto* in = reinterpret_cast<const QRgb*>(image.constScanLine(y));
         unsigned char* o = out + rowBytes * static_cast<std::size_t>(y - first);
+        // A row the same as the one above (two fifths of a chart's rows: margins, bands, the plot between
+        // its lines): the Up filter makes it all zeros, found by a memory compare at a tenth of the Sub
+        // filter's cost.
+        if (y > 0 && std::memcmp(in, image.constScanLine(y - 1), width * sizeof(QRgb)) == 0) {
+            *o = 2;
+            std::memset(o + 1, 0, rowBytes - 1);
+            continue;
+        }
         *o++ = 1;
         std::size_t x = 0;
-#ifdef ASCENT_PNG_SSSE3
-        if (vector) {
+#ifdef ASCENT_PNG_X86
+        if (code == FilterCode::Avx2)
+            x = subRowAvx2(in, width, alpha, o);
+        else if (code == FilterCode::Ssse3)
             x = subRowSsse3(in, width, alpha, o);
-            o += x * channels;
-        }
+        o += x * channels;
 #endif
         QRgb left = x ? in[x - 1] : 0; // the pixel left of the first is zero in every channel
         for (; x < width; ++x) {
@@ -111,14 +155,15 @@ void subFilterRows(const QImage& image, bool alpha, int first, int last, unsigne
 namespace {
 
 /// Rows [first, last) of the image as PNG scanlines into `out`, sized to them (with room behind for the
-/// vector code's last store).
+/// vector code's last store: 8 bytes).
 void scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
 {
     const std::size_t rowBytes = 1 + std::size_t(image.width()) * (alpha ? 4 : 3);
     const std::size_t size = rowBytes * static_cast<std::size_t>(last - first);
     out.reserve(size + 16);
     out.resize(size);
-    detail::subFilterRows(image, alpha, first, last, out.data(), true);
+    static const detail::FilterCode code = detail::bestFilterCode();
+    detail::filterRows(image, alpha, first, last, out.data(), code);
 }
 
 /// What one thread keeps between images: the compressor's level-1 tables and a slice of scanlines (a
