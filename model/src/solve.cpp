@@ -274,9 +274,13 @@ void flyClosedForm(const Scenario& sc, Solution& s)
     times.reserve(std::size_t(samples) + n + 1);
     for (int k = 0; k < samples; ++k)
         times.push_back(end * k / (samples - 1));
+    // The samples are in order: the events' few times are sorted and merged in (a sort of the whole was 6 %
+    // of the solve).
+    const auto eventsAt = std::ptrdiff_t(times.size());
     for (const FlightEvent& e : s.curves.events)
         times.push_back(e.time);
-    std::sort(times.begin(), times.end());
+    std::sort(times.begin() + eventsAt, times.end());
+    std::inplace_merge(times.begin(), times.begin() + eventsAt, times.end());
     times.erase(
         std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a <= 1e-12 * end; }),
         times.end());
