@@ -29,6 +29,9 @@ using Environment = QList<std::pair<QString, QString>>;
 QProcessEnvironment environment(Platform platform, const Environment& extra)
 {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    // What a test sets itself, not from the shell it was started in.
+    for (const char* name : {"ASCENT_DEBUG", "ASCENT_EXPORT_PROCESSES"})
+        env.remove(QString::fromLatin1(name));
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     if (platform == Platform::NoDisplay)
         for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
@@ -86,6 +89,7 @@ private Q_SLOTS:
     void exportInTwoProcesses();
     void exportInTwoProcessesFails_data();
     void exportInTwoProcessesFails();
+    void exportOfAKilledCopyFails_data();
     void exportOfAKilledCopyFails();
     void workedSolution();
     void screenshot();
@@ -489,16 +493,32 @@ void TestCommandLine::exportInTwoProcessesFails()
     }
 }
 
+void TestCommandLine::exportOfAKilledCopyFails_data()
+{
+    QTest::addColumn<bool>("childSignalIgnored");
+    QTest::newRow("as usual") << false;
+    // SIGCHLD ignored (inherited through exec from some job runners): the copy is reaped unseen and its exit
+    // status is lost, so the export must not take its end for success.
+    QTest::newRow("SIGCHLD ignored") << true;
+}
+
 // The copy killed while it draws: the export fails with a line that says so, rather than leaving its charts
-// out unsaid. Large charts, so that it is still drawing when the kill comes.
+// out unsaid, and leaves no file half-written. Large charts, so that it is still drawing when the kill comes.
 void TestCommandLine::exportOfAKilledCopyFails()
 {
+    QFETCH(bool, childSignalIgnored);
+    const QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("killed"));
     QProcess p;
     p.setProcessEnvironment(
         environment(Platform::Offscreen, {{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}}));
-    p.start(QStringLiteral(ASCENT_EXECUTABLE),
-            {"--example", "all", "--export-charts", m_dir.filePath(QStringLiteral("killed")), "--size",
-             "4000x3000"});
+    const QStringList arguments{"--example", "all", "--export-charts", out, "--size", "4000x3000"};
+    if (childSignalIgnored) // perl: Debian's essential perl-base; dash will not ignore SIGCHLD
+        p.start(QStringLiteral("/usr/bin/perl"), QStringList{"-e", "$SIG{CHLD} = 'IGNORE'; exec @ARGV or die",
+                                                             QStringLiteral(ASCENT_EXECUTABLE)} +
+                                                     arguments);
+    else
+        p.start(QStringLiteral(ASCENT_EXECUTABLE), arguments);
     p.setReadChannel(QProcess::StandardError);
     QByteArray err;
     qint64 copy = 0;
@@ -515,8 +535,17 @@ void TestCommandLine::exportOfAKilledCopyFails()
     QCOMPARE(::kill(pid_t(copy), SIGKILL), 0);
     QVERIFY(p.waitForFinished(60000));
     err += p.readAllStandardError();
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
     QCOMPARE(p.exitCode(), 2);
     QVERIFY2(err.contains("a process drawing the charts ended unexpectedly"), err.constData());
+    for (const char* id : {"4.1", "4.2", "4.3"})
+        for (const QFileInfo& file :
+             QDir(QDir(out).filePath(QString::fromLatin1(id))).entryInfoList(QDir::Files | QDir::Hidden)) {
+            QVERIFY2(file.suffix() == u"png" || file.suffix() == u"json" || file.suffix() == u"txt",
+                     qPrintable(file.filePath()));
+            if (file.suffix() == u"png")
+                QCOMPARE(QImage(file.filePath()).size(), QSize(4000, 3000));
+        }
 }
 
 void TestCommandLine::workedSolution()

@@ -247,8 +247,8 @@ void TestChartExport::pngEncoderRoundTrips()
 }
 
 // The vector Sub filters (SSSE3, AVX2: those the processor has) write the bytes the pixel-by-pixel one
-// writes, for every width and both layouts; a row the same as the one above is written with the Up filter, as
-// zeros.
+// writes, for every width and both layouts, and nothing beyond the 16 bytes of room behind the last row; a
+// row the same as the one above is written with the Up filter, as zeros.
 void TestChartExport::vectorFilterEqualsScalar()
 {
     using ui::detail::FilterCode;
@@ -258,27 +258,32 @@ void TestChartExport::vectorFilterEqualsScalar()
             continue; // not on this processor
         for (const bool alpha : {false, true})
             for (int width : {1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 24, 25, 64, 1201}) {
-                QImage image(width, 4, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
-                for (int y = 0; y < 3; ++y)
+                // Rows 0-2 and 4 at random (the last with the Sub filter), row 3 the same as row 2.
+                QImage image(width, 5, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
+                for (int y : {0, 1, 2, 4})
                     for (int x = 0; x < width; ++x)
                         image.setPixel(x, y, alpha ? random.generate() : (random.generate() | 0xff000000u));
                 std::memcpy(image.scanLine(3), image.constScanLine(2), std::size_t(width) * 4);
                 const std::size_t rowBytes = 1 + std::size_t(width) * (alpha ? 4 : 3);
-                const std::size_t bytes = rowBytes * 4;
-                std::vector<unsigned char> vector(bytes + 16, 0xab), scalar(bytes + 16, 0xab);
-                ui::detail::filterRows(image, alpha, 0, 4, vector.data(), code);
-                ui::detail::filterRows(image, alpha, 0, 4, scalar.data(), FilterCode::Scalar);
-                QVERIFY2(
-                    std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
-                    qPrintable(
-                        QStringLiteral("code %1, width %2, alpha %3").arg(int(code)).arg(width).arg(alpha)));
+                const std::size_t bytes = rowBytes * 5;
+                std::vector<unsigned char> vector(bytes + 32, 0xab), scalar(bytes + 32, 0xab);
+                ui::detail::filterRows(image, alpha, 0, 5, vector.data(), code);
+                ui::detail::filterRows(image, alpha, 0, 5, scalar.data(), FilterCode::Scalar);
+                const QString what =
+                    QStringLiteral("code %1, width %2, alpha %3").arg(int(code)).arg(width).arg(alpha);
+                QVERIFY2(std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
+                         qPrintable(what));
+                QVERIFY2(std::all_of(vector.begin() + qsizetype(bytes + 16), vector.end(),
+                                     [](unsigned char b) { return b == 0xab; }),
+                         qPrintable(what));
                 QCOMPARE(scalar[0], (unsigned char)1);
                 QCOMPARE(scalar[1], (unsigned char)(qRed(image.pixel(0, 0)))); // the first pixel minus zero
                 // The fourth row repeats the third: filter byte 2 and zeros.
                 QCOMPARE(scalar[3 * rowBytes], (unsigned char)2);
                 QVERIFY(std::all_of(scalar.begin() + qsizetype(3 * rowBytes + 1),
-                                    scalar.begin() + qsizetype(bytes),
+                                    scalar.begin() + qsizetype(4 * rowBytes),
                                     [](unsigned char b) { return b == 0; }));
+                QCOMPARE(scalar[4 * rowBytes], (unsigned char)1);
             }
     }
 }

@@ -23,11 +23,13 @@
 
 #include <atomic>
 #include <deque>
+#include <string_view>
 #include <utility>
 
 #if defined(Q_OS_LINUX)
 #include <dirent.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -35,6 +37,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #endif
 
 namespace ascent::ui {
@@ -253,6 +256,9 @@ bool ChartBatch::goingOn()
         finishOne(); // a file of an earlier chart that failed stops the batch here
     if (!m_error.isEmpty() && m_shared)
         m_shared->failed = true;
+    // A copy that has ended without saying that it did its part (killed): this process stops too.
+    if (m_copyPid > 0 && !m_copyEnded && readCopy(false) && !m_copySaid.startsWith('+'))
+        m_shared->failed = true;
     return m_error.isEmpty() && !(m_shared && m_shared->failed);
 }
 
@@ -378,14 +384,31 @@ bool copyCanDraw()
     const QString platform = QGuiApplication::platformName();
     if (platform != u"offscreen" && platform != u"minimal")
         return false;
-    DIR* tasks = opendir("/proc/self/task");
-    if (!tasks)
+    if (QThread::idealThreadCount() < 2)
+        return false; // one core: a copy would only add its faults and its start
+
+    const auto entries = [](const char* folder, const auto& counts) {
+        DIR* dir = opendir(folder);
+        if (!dir)
+            return -1;
+        int n = 0;
+        while (const dirent* entry = readdir(dir))
+            n += entry->d_name[0] != '.' && counts(dirfd(dir), entry->d_name);
+        closedir(dir);
+        return n;
+    };
+    if (entries("/proc/self/task", [](int, const char*) { return true; }) != 1)
         return false;
-    int threads = 0;
-    while (const dirent* entry = readdir(tasks))
-        threads += entry->d_name[0] != '.';
-    closedir(tasks);
-    return threads == 1;
+    // No socket open either, but for standard input and output (streams the two may share as they share
+    // stderr): a connection (a platform theme's display or D-Bus) shared by the two would carry both one's
+    // and the other's messages.
+    return entries("/proc/self/fd", [](int at, const char* name) {
+               if (std::atoi(name) <= 2)
+                   return false;
+               char target[64];
+               const ssize_t n = readlinkat(at, name, target, sizeof target - 1);
+               return n > 0 && std::string_view(target, std::size_t(n)).starts_with("socket:");
+           }) == 0;
 #else
     return false;
 #endif
@@ -441,7 +464,9 @@ void ChartBatch::endCopy()
     while (!m_writing.empty())
         finishOne();
     qDebug("ascent: the copy drew %s", qPrintable(m_copyDrew.join(QStringLiteral(", "))));
-    const QByteArray said = m_error.toUtf8();
+    // '+' when its part is written, else '-' and the reason: the process that made it reads an end without
+    // either as the copy's death (its exit status may be gone: SIGCHLD ignored reaps it unseen).
+    const QByteArray said = (m_error.isEmpty() ? QByteArray("+") : "-" + m_error.toUtf8());
     for (qsizetype at = 0; at < said.size();) {
         const ssize_t n = ::write(m_copyPipe, said.constData() + at, std::size_t(said.size() - at));
         if (n < 0 && errno == EINTR)
@@ -457,37 +482,54 @@ void ChartBatch::endCopy()
 #endif
 }
 
+bool ChartBatch::readCopy(bool wait)
+{
+#if defined(Q_OS_LINUX)
+    for (;;) {
+        if (!wait) {
+            pollfd ready{m_copyPipe, POLLIN, 0};
+            if (poll(&ready, 1, 0) <= 0)
+                return false; // nothing yet
+        }
+        char buffer[512];
+        const ssize_t n = ::read(m_copyPipe, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) { // the copy's end closed (or the pipe failed): it has ended
+            m_copyEnded = true;
+            return true;
+        }
+        m_copySaid.append(buffer, n);
+    }
+#else
+    Q_UNUSED(wait);
+    return true;
+#endif
+}
+
 void ChartBatch::waitForCopy()
 {
 #if defined(Q_OS_LINUX)
     if (m_copyPid < 0)
         return;
-    QByteArray said;
-    char buffer[512];
-    for (;;) { // until the copy closes its end: it has ended
-        const ssize_t n = ::read(m_copyPipe, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        said.append(buffer, n);
-    }
+    if (!m_copyEnded)
+        readCopy(true);
     close(m_copyPipe);
-    int status = 0;
-    while (waitpid(m_copyPid, &status, 0) < 0 && errno == EINTR) {
+    // Reaped; its status says nothing its record does not (and is lost where SIGCHLD is ignored).
+    while (waitpid(m_copyPid, nullptr, 0) < 0 && errno == EINTR) {
     }
-    const bool ended = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || !said.isEmpty());
-    if (m_error.isEmpty()) {
-        if (!said.isEmpty())
-            m_error = QString::fromUtf8(said);
-        else if (!ended)
-            m_error = ChartExport::tr(
-                "a process drawing the charts ended unexpectedly: some of them were not written");
+    if (m_error.isEmpty() && !m_copySaid.startsWith('+')) {
+        m_error = m_copySaid.startsWith('-') && m_copySaid.size() > 1
+                      ? QString::fromUtf8(m_copySaid.mid(1))
+                      : ChartExport::tr(
+                            "a process drawing the charts ended unexpectedly: some of them were not written");
     }
     munmap(m_shared, sizeof(Shared));
     m_shared = nullptr;
     m_copyPid = -1;
     m_copyPipe = -1;
+    m_copyEnded = false;
+    m_copySaid.clear();
 #endif
 }
 

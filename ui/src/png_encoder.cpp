@@ -154,16 +154,16 @@ void filterRows(const QImage& image, bool alpha, int first, int last, unsigned c
 
 namespace {
 
-/// Rows [first, last) of the image as PNG scanlines into `out`, sized to them (with room behind for the
-/// vector code's last store: 8 bytes).
-void scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
+/// Rows [first, last) of the image as PNG scanlines into `out`; returns their size (`out` holds 16 bytes
+/// more, for the vector code's last store).
+std::size_t scanlines(const QImage& image, bool alpha, int first, int last, std::vector<unsigned char>& out)
 {
     const std::size_t rowBytes = 1 + std::size_t(image.width()) * (alpha ? 4 : 3);
     const std::size_t size = rowBytes * static_cast<std::size_t>(last - first);
-    out.reserve(size + 16);
-    out.resize(size);
+    out.resize(size + 16);
     static const detail::FilterCode code = detail::bestFilterCode();
     detail::filterRows(image, alpha, first, last, out.data(), code);
+    return size;
 }
 
 /// What one thread keeps between images: the compressor's level-1 tables and a slice of scanlines (a
@@ -217,9 +217,9 @@ QByteArray encodeChartPng(const QImage& image)
     const int rowsPerSlice = std::max(1, int(sliceBytes / rowBytes));
     for (int first = 0; first < source.height(); first += rowsPerSlice) {
         const int last = std::min(source.height(), first + rowsPerSlice);
-        scanlines(source, alpha, first, last, buffers.slice);
+        const std::size_t size = scanlines(source, alpha, first, last, buffers.slice);
         stream.next_in = buffers.slice.data();
-        stream.avail_in = static_cast<std::uint32_t>(buffers.slice.size());
+        stream.avail_in = static_cast<std::uint32_t>(size);
         stream.end_of_stream = last == source.height() ? 1 : 0;
         do {
             const qsizetype written = dataAt + qsizetype(stream.total_out);

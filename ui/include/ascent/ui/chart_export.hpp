@@ -94,6 +94,9 @@ private:
     void startCopy();
     /// In the copy: waits for its files, tells this process its error, and ends the copy.
     [[noreturn]] void endCopy();
+    /// In this process: reads what the copy has written so far, or with `wait` until it ends; whether it has
+    /// ended.
+    bool readCopy(bool wait);
     /// In this process: waits for the copy to end; its error becomes the batch's unless it has one already.
     void waitForCopy();
     /// Files written so far collected; whether the batch goes on (no error here nor in the copy).
@@ -114,8 +117,10 @@ private:
     Shared* m_shared = nullptr;                                   ///< while there is a copy
     bool m_isCopy = false;                                        ///< this process is the copy
     int m_copyPid = -1;                                           ///< in the process that made the copy
-    int m_copyPipe = -1;    ///< the copy's error: written by the copy, read by the process that made it
-    QStringList m_copyDrew; ///< in the copy: folder/chart of what it drew (said with ASCENT_DEBUG)
+    int m_copyPipe = -1;      ///< the copy's error: written by the copy, read by the process that made it
+    QStringList m_copyDrew;   ///< in the copy: folder/chart of what it drew (said with ASCENT_DEBUG)
+    bool m_copyEnded = false; ///< the copy's end of the pipe is closed: it has ended
+    QByteArray m_copySaid;    ///< what the copy wrote: '+', or '-' and the reason it failed
 };
 
 /// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json
