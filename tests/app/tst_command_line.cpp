@@ -8,12 +8,15 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include "../ui/file_size_limit.hpp"
 
 #include <csignal>
+#include <cstring>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 struct Run {
@@ -55,6 +58,30 @@ Run runAscent(const QStringList& arguments, const QString& standardInput = {},
         return {};
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
             p.readAllStandardError()};
+}
+
+/// Why `ascent` started from here would draw an export in one process (empty: it makes its copy): one core,
+/// or a socket beyond stdin, stdout and stderr that it would inherit (one left open by whatever runs the
+/// tests), as ChartBatch checks.
+QString whyNoCopy()
+{
+    if (QThread::idealThreadCount() < 2)
+        return QStringLiteral("one core");
+    for (const QString& fd : QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::System)) {
+        if (fd.toInt() <= 2)
+            continue;
+        char target[64] = {};
+        const QByteArray link = QFile::encodeName(QStringLiteral("/proc/self/fd/") + fd);
+        if (readlink(link.constData(), target, sizeof target - 1) <= 0 || std::strncmp(target, "socket:", 7))
+            continue;
+        QFile info(QStringLiteral("/proc/self/fdinfo/") + fd);
+        if (!info.open(QIODevice::ReadOnly))
+            continue;
+        for (const QByteArray& line : info.readAll().split('\n')) // flags in octal; O_CLOEXEC is 02000000
+            if (line.startsWith("flags:") && !(line.mid(6).trimmed().toUInt(nullptr, 8) & 02000000))
+                return QStringLiteral("descriptor %1, a socket, would be inherited").arg(fd);
+    }
+    return {};
 }
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes)
@@ -424,6 +451,8 @@ void TestCommandLine::exportOfAReportFails()
 // the first chart): the files are those drawn by one process, byte for byte, and the copy drew some.
 void TestCommandLine::exportInTwoProcesses()
 {
+    if (const QString why = whyNoCopy(); !why.isEmpty())
+        QSKIP(qPrintable(QStringLiteral("no copy is made here: ") + why));
     const QString two = m_dir.filePath(QStringLiteral("two-processes"));
     const QString one = m_dir.filePath(QStringLiteral("one-process"));
     const Environment debug{{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}};
@@ -507,6 +536,8 @@ void TestCommandLine::exportOfAKilledCopyFails_data()
 void TestCommandLine::exportOfAKilledCopyFails()
 {
     QFETCH(bool, childSignalIgnored);
+    if (const QString why = whyNoCopy(); !why.isEmpty())
+        QSKIP(qPrintable(QStringLiteral("no copy is made here: ") + why));
     const QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("killed"));
     QProcess p;
