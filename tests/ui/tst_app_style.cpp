@@ -1,16 +1,27 @@
 // The application style: Fusion's group box frames and scroll bars drawn opaque in the same places, its
 // line edits' panels copied from a cache as Fusion draws them, and every other style left alone.
 #include <ascent/ui/app_style.hpp>
+#include <ascent/ui/language.hpp>
+#include <ascent/ui/main_window.hpp>
 
+#include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
+#include <QFontMetricsF>
 #include <QGroupBox>
+#include <QHeaderView>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
 #include <QPainter>
 #include <QScrollBar>
 #include <QSet>
 #include <QStyleFactory>
 #include <QStyleOptionSlider>
+#include <QTabBar>
+#include <QTableWidget>
 #include <QTest>
 
 #include <memory>
@@ -25,6 +36,7 @@ private Q_SLOTS:
     void lineEditPanelAsFusionDrawsIt();
     void otherStylesUntouched_data();
     void otherStylesUntouched();
+    void windowTextsUnshaped(); // last: it installs the style on the application
 };
 
 namespace {
@@ -244,6 +256,78 @@ void TestAppStyle::otherStylesUntouched()
     }
     QCOMPARE(paint(ourBox), paint(plainBox));
     QCOMPARE(paint(ourBar), paint(plainBar));
+}
+
+// AppStyle::install() lays the widgets' texts out without OpenType shaping, as the charts' are
+// (unshaped_font.hpp). That holds only for texts without combining marks, whose width shaping does not
+// change: every text the window shows, in both languages, is checked for both.
+void TestAppStyle::windowTextsUnshaped()
+{
+    ui::AppStyle::install();
+    QVERIFY(QApplication::font().styleStrategy() & QFont::PreferNoShaping);
+    for (const char* language : {"en", "cs"}) {
+        ui::Language::apply(QString::fromLatin1(language));
+        ui::MainWindow window;
+        QVERIFY(window.openExample(QStringLiteral("4.2")));
+        window.setAttribute(Qt::WA_DontShowOnScreen);
+        window.resize(1400, 900);
+        window.show();
+        int texts = 0;
+        const auto check = [&texts](const QWidget* widget, QString text) {
+            text.remove(u'&'); // a mnemonic's marker is not drawn
+            if (text.trimmed().isEmpty() || Qt::mightBeRichText(text))
+                return;
+            ++texts;
+            const QFont font = widget->font();
+            QVERIFY2(font.styleStrategy() & QFont::PreferNoShaping, qPrintable(text));
+            for (const QChar c : text)
+                QVERIFY2(!c.isMark(),
+                         qPrintable(QStringLiteral("%1: U+%2").arg(text).arg(c.unicode(), 4, 16)));
+            QFont shaped = font;
+            shaped.setStyleStrategy(QFont::StyleStrategy(font.styleStrategy() & ~QFont::PreferNoShaping));
+            for (const QString& line : text.split(u'\n')) {
+                const double plain = QFontMetricsF(font).horizontalAdvance(line);
+                const double full = QFontMetricsF(shaped).horizontalAdvance(line);
+                QVERIFY2(std::abs(plain - full) <= 0.02 * full + 1.0,
+                         qPrintable(QStringLiteral("%1: %2 against %3 px").arg(line).arg(plain).arg(full)));
+            }
+        };
+        for (const QWidget* w : window.findChildren<QWidget*>()) {
+            if (const auto* label = qobject_cast<const QLabel*>(w))
+                check(w, label->text());
+            else if (const auto* button = qobject_cast<const QAbstractButton*>(w))
+                check(w, button->text());
+            else if (const auto* box = qobject_cast<const QGroupBox*>(w))
+                check(w, box->title());
+            else if (const auto* edit = qobject_cast<const QLineEdit*>(w)) {
+                check(w, edit->text());
+                check(w, edit->placeholderText());
+            } else if (const auto* tabs = qobject_cast<const QTabBar*>(w)) {
+                for (int i = 0; i < tabs->count(); ++i)
+                    check(w, tabs->tabText(i));
+            } else if (const auto* combo = qobject_cast<const QComboBox*>(w)) {
+                for (int i = 0; i < combo->count(); ++i)
+                    check(w, combo->itemText(i));
+            } else if (const auto* table = qobject_cast<const QTableWidget*>(w)) {
+                for (int r = 0; r < table->rowCount(); ++r)
+                    for (int c = 0; c < table->columnCount(); ++c)
+                        if (const QTableWidgetItem* item = table->item(r, c))
+                            check(w, item->text());
+                for (int c = 0; c < table->columnCount(); ++c)
+                    if (const QTableWidgetItem* item = table->horizontalHeaderItem(c))
+                        check(table->horizontalHeader(), item->text());
+            } else if (const auto* menu = qobject_cast<const QMenu*>(w)) {
+                for (const QAction* action : menu->actions())
+                    check(w, action->text());
+            } else if (const auto* bar = qobject_cast<const QMenuBar*>(w)) {
+                for (const QAction* action : bar->actions())
+                    check(w, action->text());
+            }
+            if (QTest::currentTestFailed())
+                return;
+        }
+        QVERIFY2(texts > 100, qPrintable(QString::number(texts)));
+    }
 }
 
 QTEST_MAIN(TestAppStyle)

@@ -1,5 +1,7 @@
 #include "ascent/ui/app_style.hpp"
 
+#include "unshaped_font.hpp"
+
 #include <QApplication>
 #include <QGroupBox>
 #include <QPainter>
@@ -248,6 +250,11 @@ void AppStyle::install()
 {
     // QProxyStyle without a base takes the application's style, chosen by the platform theme or -style.
     QApplication::setStyle(new AppStyle(QStyleFactory::create(QApplication::style()->name())));
+    // The widgets' texts laid out without OpenType shaping, as the charts' are (see unshaped()): labels,
+    // fields, tabs and tables are Latin, Czech and Greek without combining marks, for which HarfBuzz
+    // changes nothing but its cost. A whole-window paint laid some 67 texts out anew each frame: a live
+    // edit 11 % fewer instructions (callgrind).
+    QApplication::setFont(unshaped(QApplication::font()));
 }
 
 } // namespace ascent::ui

@@ -29,7 +29,8 @@ public:
     void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
                             const QWidget* widget = nullptr) const override;
 
-    /// Sets the style on the application; call once after QApplication exists.
+    /// Sets the style on the application, and its font unshaped (see unshaped_font.hpp); call once after
+    /// QApplication exists.
     static void install();
 
 private:
