@@ -4,6 +4,8 @@
 #include "ascent/model/trajectory.hpp"
 #include "ascent/model/vertical_ascent.hpp"
 
+#include "ascent/model/vector_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -427,6 +429,7 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
 
 Solution solve(const Scenario& sc, const SolveOptions& options)
 {
+    detail::clearUpperVectorState(); // see vector_state.hpp: the window's painting leaves them in use
     Solution s;
     s.gravity = sc.gravity;
     s.g0 = sc.g0;

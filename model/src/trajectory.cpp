@@ -4,6 +4,8 @@
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/staging.hpp"
 
+#include "ascent/model/vector_state.hpp"
+
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
@@ -673,6 +675,7 @@ void EquationsOfMotion::operator()(const FlightState& x, FlightState& dxdt, doub
 std::optional<NumericalFlight> flyNumerically(const Scenario& scenario, const Vehicle& vehicle,
                                               const TrajectoryOptions& options)
 {
+    detail::clearUpperVectorState(); // see vector_state.hpp: the window's painting leaves them in use
     if (vehicle.stages.empty())
         return std::nullopt;
     for (const Stage& s : vehicle.stages)
