@@ -62,7 +62,9 @@ struct BatchScenario {
 /// not yet taken (through memory the two share) and draws it for every scenario. The copy is made only
 /// where it can draw safely: this process runs a single thread at that point (a copy has only the calling
 /// thread, so a thread pool's workers would be missing and a lock another thread holds would never be
-/// released) and draws offscreen (no display connection shared). Otherwise everything is drawn here.
+/// released), draws offscreen, has no socket open but stdin, stdout and stderr (no display or D-Bus
+/// connection shared), and has two cores or more. Otherwise everything is drawn here. The copy ends by
+/// writing '+' or '-' and its error through a pipe: a copy that ends without either (killed) fails the batch.
 class ChartBatch {
 public:
     enum class Processes { One, TwoProcesses };
