@@ -57,7 +57,7 @@ void TestVectorState::solveStartsCleared()
         QSKIP("the processor has no AVX, or does not tell which state is in use");
     const model::Scenario s = model::textbookExample("4.2")->scenario;
     dirtyUpperHalves();
-    QVERIFY(upperHalvesInUse()); // the check sees what it should
+    QVERIFY(upperHalvesInUse());                                            // the check sees what it should
     const model::Solution solution = model::solve(s, {.numerical = false}); // the closed form alone
     QVERIFY(solution.ok());
     QVERIFY(!upperHalvesInUse());
