@@ -84,6 +84,22 @@ QString whyNoCopy()
     return {};
 }
 
+/// Whether the examples' folders of an export into `out` that failed hold only whole files: no temporary file
+/// left, and every PNG of the export's size (a warning names any other).
+bool onlyWholeFiles(const QString& out, QSize size)
+{
+    for (const char* id : {"4.1", "4.2", "4.3"})
+        for (const QFileInfo& file :
+             QDir(QDir(out).filePath(QString::fromLatin1(id))).entryInfoList(QDir::Files | QDir::Hidden)) {
+            const bool report = file.suffix() == u"json" || file.suffix() == u"txt";
+            if (!report && (file.suffix() != u"png" || QImage(file.filePath()).size() != size)) {
+                qWarning("not a whole file of the export: %s", qPrintable(file.filePath()));
+                return false;
+            }
+        }
+    return true;
+}
+
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes)
 {
     const QString path = dir.filePath(name);
@@ -511,15 +527,7 @@ void TestCommandLine::exportInTwoProcessesFails()
     const QString name = QFileInfo(blocked.front()).fileName();
     QVERIFY2(r.err.contains(name.toUtf8()) && r.err.contains("cannot be saved"), r.err.constData());
     QVERIFY(r.out.isEmpty());
-    for (const char* id : {"4.1", "4.2", "4.3"}) {
-        const QDir folder(QDir(out).filePath(QString::fromLatin1(id)));
-        for (const QFileInfo& file : folder.entryInfoList(QDir::Files | QDir::Hidden)) {
-            QVERIFY2(file.suffix() == u"png" || file.suffix() == u"json" || file.suffix() == u"txt",
-                     qPrintable(file.filePath()));
-            if (file.suffix() == u"png")
-                QCOMPARE(QImage(file.filePath()).size(), QSize(1200, 800));
-        }
-    }
+    QVERIFY(onlyWholeFiles(out, QSize(1200, 800)));
 }
 
 void TestCommandLine::exportOfAKilledCopyFails_data()
@@ -569,14 +577,7 @@ void TestCommandLine::exportOfAKilledCopyFails()
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);
     QCOMPARE(p.exitCode(), 2);
     QVERIFY2(err.contains("a process drawing the charts ended unexpectedly"), err.constData());
-    for (const char* id : {"4.1", "4.2", "4.3"})
-        for (const QFileInfo& file :
-             QDir(QDir(out).filePath(QString::fromLatin1(id))).entryInfoList(QDir::Files | QDir::Hidden)) {
-            QVERIFY2(file.suffix() == u"png" || file.suffix() == u"json" || file.suffix() == u"txt",
-                     qPrintable(file.filePath()));
-            if (file.suffix() == u"png")
-                QCOMPARE(QImage(file.filePath()).size(), QSize(4000, 3000));
-        }
+    QVERIFY(onlyWholeFiles(out, QSize(4000, 3000)));
 }
 
 void TestCommandLine::workedSolution()
