@@ -99,6 +99,23 @@ void paintCostByWidget(QWidget& window, QImage& frame)
     std::printf("# widgets painted alone: %zu, sum %.2f ms\n", costs.size(), total);
     for (std::size_t k = 0; k < std::min<std::size_t>(25, costs.size()); ++k)
         std::printf("#   %.3f ms  %s\n", costs[k].ms, qPrintable(costs[k].name));
+    // Overdraw: each widget that fills its own background writes its visible area once more (a memory
+    // fill, bound by the memory's bandwidth at this size).
+    long long filled = 0;
+    for (QWidget* w : widgets) {
+        const bool fills = w->autoFillBackground() || w->testAttribute(Qt::WA_StyledBackground);
+        if (!w->isVisible() || !fills || w->testAttribute(Qt::WA_OpaquePaintEvent) ||
+            w->testAttribute(Qt::WA_NoSystemBackground))
+            continue;
+        const QRect visible = w->visibleRegion().boundingRect();
+        filled += qint64(visible.width()) * visible.height();
+        std::printf("# fills its background: %s %s in %s, visible %dx%d\n", w->metaObject()->className(),
+                    qPrintable(w->objectName()),
+                    w->parentWidget() ? w->parentWidget()->metaObject()->className() : "", visible.width(),
+                    visible.height());
+    }
+    std::printf("# background fills: %.2f windows' area beside the window's own\n",
+                double(filled) / (double(window.width()) * window.height()));
 }
 
 void liveEdit(int iterations)

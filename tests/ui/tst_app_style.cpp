@@ -1,5 +1,6 @@
 // The application style: Fusion's group box frames and scroll bars drawn opaque in the same places, its
-// line edits' panels copied from a cache as Fusion draws them, and every other style left alone.
+// line edits' panels copied from a cache as Fusion draws them, item texts copied from a cache as the base
+// style draws them (in any style), and every other style's drawings otherwise left alone.
 #include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
@@ -34,6 +35,7 @@ private Q_SLOTS:
     void groupBoxFrameWhereFusionDrawsIt();
     void scrollBarHandleWhereFusionPutsIt();
     void lineEditPanelAsFusionDrawsIt();
+    void itemTextsAsTheBaseStyleDrawsThem();
     void otherStylesUntouched_data();
     void otherStylesUntouched();
     void windowTextsUnshaped(); // last: it installs the style on the application
@@ -50,6 +52,19 @@ QImage paint(QWidget& widget)
     QPainter painter(&image);
     widget.render(&painter, QPoint(), QRegion(), QWidget::DrawWindowBackground);
     return image;
+}
+
+/// The largest difference of a colour channel between two images of one size.
+int levelsApart(const QImage& a, const QImage& b)
+{
+    int worst = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                              std::abs(qBlue(p) - qBlue(q))});
+        }
+    return worst;
 }
 
 /// Rows and columns whose pixels differ from the window colour somewhere: the drawn frame's extent.
@@ -182,16 +197,6 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
         style.drawPrimitive(QStyle::PE_PanelLineEdit, &option, &painter, &edit);
         return image;
     };
-    const auto farthest = [](const QImage& a, const QImage& b) {
-        int worst = 0;
-        for (int y = 0; y < a.height(); ++y)
-            for (int x = 0; x < a.width(); ++x) {
-                const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-                worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
-                                  std::abs(qBlue(p) - qBlue(q))});
-            }
-        return worst;
-    };
     const QStyle::State on = QStyle::State_Enabled | QStyle::State_Active;
     std::vector<Case> cases;
     for (const QSize size : {QSize(260, 24), QSize(80, 30)})
@@ -210,14 +215,14 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
             const QImage again = draw(app, c, palette); // copied from it
             QCOMPARE(again, first);
             // A pixmap laid over the background rounds once more than a drawing on it: a level at most.
-            QVERIFY2(farthest(first, fusionDrawn) <= 1,
+            QVERIFY2(levelsApart(first, fusionDrawn) <= 1,
                      qPrintable(QStringLiteral("state %1, group %2, %3 × %4 at %5: %6 levels apart")
                                     .arg(uint(c.state))
                                     .arg(int(c.group))
                                     .arg(c.size.width())
                                     .arg(c.size.height())
                                     .arg(c.dpr)
-                                    .arg(farthest(first, fusionDrawn))));
+                                    .arg(levelsApart(first, fusionDrawn))));
         }
     // Another palette, colour group or state is another drawing, not the cached one.
     const Case plain{on, QPalette::Active, QSize(260, 24), 1.0, 1};
@@ -227,6 +232,87 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
     QVERIFY(draw(app, plain, red) != draw(app, plain, edit.palette()));
     QVERIFY(draw(app, inactive, red) != draw(app, plain, red));
     QVERIFY(draw(app, focused, edit.palette()) != draw(app, plain, edit.palette()));
+}
+
+void TestAppStyle::itemTextsAsTheBaseStyleDrawsThem()
+{
+    const std::unique_ptr<QStyle> fusion(QStyleFactory::create("fusion"));
+    ui::AppStyle app(QStyleFactory::create("fusion"));
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(45, 45, 48));
+    dark.setColor(QPalette::WindowText, QColor(230, 230, 230));
+    dark.setColor(QPalette::ButtonText, QColor(200, 220, 255));
+    dark.setColor(QPalette::Disabled, QPalette::WindowText, QColor(120, 120, 120));
+    struct Case {
+        QString text;
+        QRect rect;
+        int flags;
+    };
+    const int left = Qt::AlignLeft | Qt::AlignVCenter;
+    const std::vector<Case> cases{
+        {"Payload mass m_PL (kg)", QRect(7, 5, 180, 22), left},
+        {"Hmotnost užitečného zatížení ČŘŽ (kg)", QRect(7, 5, 260, 22), Qt::AlignCenter},
+        {"ε = 0.050, ṁ_P (kg/s), λ", QRect(7, 5, 200, 30), Qt::AlignRight | Qt::AlignBottom},
+        {"&Title", QRect(7, 5, 60, 22), left | Qt::TextShowMnemonic},
+        {"E&xamples", QRect(30, 5, 20, 16), // a menu bar's: past a rectangle narrower than the text
+         Qt::AlignCenter | Qt::TextShowMnemonic | Qt::TextDontClip | Qt::TextSingleLine},
+        {"cut short by its rectangle", QRect(7, 5, 70, 22), left},
+        {"two lines of a label that wraps its words", QRect(7, 3, 150, 40), left | Qt::TextWordWrap},
+        {"first line\nsecond line", QRect(7, 3, 150, 40), Qt::AlignLeft | Qt::AlignTop},
+    };
+    enum class Painter { Plain, Clipped, Scaled, Faded };
+    const auto draw = [](const QStyle& style, const Case& c, const QPalette& palette, bool enabled,
+                         QPalette::ColorRole role, QImage::Format format, Painter how) {
+        QImage image(300, 50, format);
+        image.fill(palette.color(QPalette::Window));
+        QPainter painter(&image);
+        painter.setPen(QColor(200, 30, 30)); // the text's colour where it has no role
+        if (how == Painter::Clipped)
+            painter.setClipRect(QRect(40, 0, 60, 18)); // through the middle of the glyphs
+        if (how == Painter::Scaled)
+            painter.scale(1.5, 1.5);
+        if (how == Painter::Faded)
+            painter.setOpacity(0.5);
+        style.drawItemText(&painter, c.rect, c.flags, palette, enabled, c.text, role);
+        return image;
+    };
+    int compared = 0;
+    for (const Painter how : {Painter::Plain, Painter::Clipped, Painter::Scaled, Painter::Faded})
+        for (const QImage::Format format : {QImage::Format_ARGB32_Premultiplied, QImage::Format_RGB32})
+            for (const QPalette& palette : {QPalette(), dark})
+                for (const bool enabled : {true, false})
+                    for (const QPalette::ColorRole role :
+                         {QPalette::NoRole, QPalette::WindowText, QPalette::ButtonText})
+                        for (const Case& c : cases) {
+                            const qsizetype held = app.cachedTexts();
+                            const QImage fusionDrawn = draw(*fusion, c, palette, enabled, role, format, how);
+                            const QImage first = draw(app, c, palette, enabled, role, format, how);
+                            const QImage again = draw(app, c, palette, enabled, role, format, how);
+                            const QString what =
+                                QStringLiteral("'%1', painter %2, format %3, %4 palette, %5, "
+                                               "role %6")
+                                    .arg(c.text)
+                                    .arg(int(how))
+                                    .arg(int(format))
+                                    .arg(palette == dark ? "dark" : "light")
+                                    .arg(enabled ? "enabled" : "disabled")
+                                    .arg(int(role));
+                            QVERIFY2(again == first, qPrintable(what));
+                            QVERIFY2(fusionDrawn != QImage(300, 50, format), qPrintable(what));
+                            if (how == Painter::Scaled || how == Painter::Faded) {
+                                // Drawn by Fusion itself: the very same pixels, and nothing kept.
+                                QVERIFY2(first == fusionDrawn, qPrintable(what));
+                                QCOMPARE(app.cachedTexts(), held);
+                                continue;
+                            }
+                            // Copied: a glyph's edge over the background rounds once more, a level at most.
+                            QVERIFY2(levelsApart(first, fusionDrawn) <= 1, qPrintable(what));
+                            QVERIFY2(app.cachedTexts() == held + 1 || app.cachedTexts() == held,
+                                     qPrintable(what));
+                            ++compared;
+                        }
+    QCOMPARE(compared, 2 * 2 * 2 * 2 * 3 * int(cases.size()));
+    QCOMPARE(app.cachedTexts(), 2 * 2 * 3 * qsizetype(cases.size())); // each kept once, by what it draws
 }
 
 void TestAppStyle::otherStylesUntouched_data()

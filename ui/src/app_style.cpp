@@ -3,12 +3,15 @@
 #include "unshaped_font.hpp"
 
 #include <QApplication>
+#include <QFontMetrics>
 #include <QGroupBox>
+#include <QPaintEngine>
 #include <QPainter>
 #include <QPixmap>
 #include <QStyleFactory>
 #include <QStyleOption>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ascent::ui {
@@ -27,6 +30,23 @@ bool onDevicePixels(const QPainter* painter)
     const QTransform& m = painter->transform();
     const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
     return m.type() <= QTransform::TxTranslate && whole(dpr) && whole(m.dx() * dpr) && whole(m.dy() * dpr);
+}
+
+/// The largest difference of a colour channel between two images of one size and format.
+int levelsApart(const QImage& a, const QImage& b)
+{
+    int worst = 0;
+    const int width = a.width(), height = a.height();
+    for (int y = 0; y < height; ++y) {
+        const auto* p = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+        const auto* q = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+        for (int x = 0; x < width; ++x)
+            if (p[x] != q[x])
+                worst =
+                    std::max({worst, std::abs(qRed(p[x]) - qRed(q[x])), std::abs(qGreen(p[x]) - qGreen(q[x])),
+                              std::abs(qBlue(p[x]) - qBlue(q[x])), std::abs(qAlpha(p[x]) - qAlpha(q[x]))});
+    }
+    return worst;
 }
 
 /// Fusion's group box frame: a 1 px rounded outline of #757575 at 20 % and an inside darkened by 1 %
@@ -244,6 +264,107 @@ void AppStyle::drawComplexControl(ComplexControl control, const QStyleOptionComp
         }
     }
     QProxyStyle::drawComplexControl(control, option, painter, widget);
+}
+
+void AppStyle::drawItemText(QPainter* painter, const QRect& rect, int flags, const QPalette& palette,
+                            bool enabled, const QString& text, QPalette::ColorRole textRole) const
+{
+    if (!drawCachedText(painter, rect, flags, palette, enabled, text, textRole))
+        QProxyStyle::drawItemText(painter, rect, flags, palette, enabled, text, textRole);
+}
+
+bool AppStyle::drawCachedText(QPainter* painter, const QRect& rect, int flags, const QPalette& palette,
+                              bool enabled, const QString& text, QPalette::ColorRole textRole) const
+{
+    if (text.isEmpty() || rect.isEmpty() || !painter->isActive())
+        return false;
+    const QPaintEngine* engine = painter->paintEngine();
+    if (!engine || engine->type() != QPaintEngine::Raster || !painter->device() || !onDevicePixels(painter) ||
+        painter->opacity() < 1.0 || painter->compositionMode() != QPainter::CompositionMode_SourceOver ||
+        painter->backgroundMode() != Qt::TransparentMode)
+        return false;
+    const QPen pen = painter->pen();
+    const QBrush colour = palette.brush(textRole == QPalette::NoRole ? QPalette::WindowText : textRole);
+    const QBrush disabled =
+        palette.brush(QPalette::Disabled, textRole == QPalette::NoRole ? QPalette::WindowText : textRole);
+    if (pen.brush().style() != Qt::SolidPattern || colour.style() != Qt::SolidPattern ||
+        disabled.style() != Qt::SolidPattern)
+        return false;
+    const QFont font = painter->font();
+    const double dpr = painter->device()->devicePixelRatioF();
+    const TextKey key{text,
+                      font,
+                      flags,
+                      rect.size(),
+                      quint64(pen.color().rgba64()),
+                      quint64(colour.color().rgba64()),
+                      quint64(disabled.color().rgba64()),
+                      int(textRole),
+                      enabled,
+                      int(painter->renderHints()),
+                      int(painter->layoutDirection()),
+                      dpr};
+    const CachedText* cached = m_texts.object(key);
+    if (!cached) {
+        const TextKind kind{font, key.pen, key.colour, key.disabledColour, key.hints, dpr};
+        const auto known = m_textsCopyExactly.constFind(kind);
+        if (known != m_textsCopyExactly.constEnd() && !known.value())
+            return false;
+        // Room for ink past the rectangle (accents above capitals, italic overhangs); short, as a translucent
+        // image taller than 96 lines would go to the thread pool (see the header).
+        const QFontMetrics metrics(font);
+        const int margin = metrics.height() / 2 + 2;
+        QRect area(QPoint(0, 0), rect.size()); // what the image covers, relative to the rectangle
+        if (flags & Qt::TextDontClip) // the text as far as it reaches past the rectangle (a menu bar's)
+            area |= metrics.boundingRect(area, flags, text);
+        area.adjust(-margin, -margin, margin, margin);
+        const QSize size = area.size();
+        if (size.height() > 96 || size.width() > 4096)
+            return false;
+        const auto drawOn = [&](QImage& image) {
+            QPainter p(&image);
+            p.setFont(font);
+            p.setPen(pen);
+            p.setRenderHints(painter->renderHints());
+            p.setLayoutDirection(painter->layoutDirection());
+            QProxyStyle::drawItemText(&p, QRect(-area.topLeft(), rect.size()), flags, palette, enabled, text,
+                                      textRole);
+        };
+        const auto blank = [&](QImage::Format format, const QColor& fill) {
+            QImage image((QSizeF(size) * dpr).toSize(), format);
+            image.setDevicePixelRatio(dpr);
+            image.fill(fill);
+            return image;
+        };
+        QImage image = blank(QImage::Format_ARGB32_Premultiplied, Qt::transparent);
+        drawOn(image);
+        if (known == m_textsCopyExactly.constEnd()) {
+            // Once for each font and colour: the copy against the drawing, over white, black and grey, opaque
+            // and not. A glyph's edge laid over a background through the image rounds once more than one
+            // drawn on it: a level at most, at a few pixels (2 in a whole window). Where the platform
+            // antialiases by subpixels or blends the glyphs with gamma correction (both only over an opaque
+            // background), they differ by far more, and the text stays drawn.
+            bool exact = true;
+            for (const QImage::Format format : {QImage::Format_RGB32, QImage::Format_ARGB32_Premultiplied})
+                for (const QColor under : {QColor(Qt::white), QColor(Qt::black), QColor(127, 127, 127)}) {
+                    QImage drawn = blank(format, under);
+                    drawOn(drawn);
+                    QImage copied = blank(format, under);
+                    QPainter(&copied).drawImage(QPoint(0, 0), image);
+                    exact = exact && levelsApart(drawn, copied) <= 1;
+                }
+            m_textsCopyExactly.insert(kind, exact);
+            if (!exact)
+                return false;
+        }
+        const auto bytes = qsizetype(image.sizeInBytes());
+        auto* entry = new CachedText{std::move(image), area.topLeft()};
+        cached = entry;
+        if (!m_texts.insert(key, entry, bytes)) // larger than the whole cache: deleted, drawn as usual
+            return false;
+    }
+    painter->drawImage(rect.topLeft() + cached->offset, cached->image);
+    return true;
 }
 
 void AppStyle::install()

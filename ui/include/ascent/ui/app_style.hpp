@@ -1,14 +1,19 @@
 #pragma once
 // The application's widget style: the platform's own, with two of Fusion's drawings replaced by opaque ones
 // of the same shape where Fusion is the style (the default without a desktop theme), and a third, the line
-// edits' panels, drawn by Fusion once and copied from a pixmap cache.
+// edits' panels, drawn by Fusion once and copied from a pixmap cache. Item texts (labels, tabs, group box
+// titles, header sections, buttons) are drawn once into an image and copied from there too, in any style,
+// where the copy is the drawing to a level of a colour channel (see drawCachedText).
 //
 // Why: Qt 6.4's raster engine hands every translucent or gradient fill taller than 96 scan lines to the
 // thread pool and waits for it. Fusion draws each group box through a translucent nine-patch pixmap and each
 // scroll bar with gradients, so on a two-core machine a group box cost 0.8 ms and a scroll bar 0.6 ms to
 // paint (measured alone at the editor's size), a third of a live-edit frame. The replacements keep Fusion's
 // geometry (the base style still lays everything out and draws the arrows) and its colours, mixed opaque.
+#include <QCache>
+#include <QFont>
 #include <QHash>
+#include <QImage>
 #include <QPixmap>
 #include <QProxyStyle>
 
@@ -28,6 +33,11 @@ public:
                        const QWidget* widget = nullptr) const override;
     void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
                             const QWidget* widget = nullptr) const override;
+    void drawItemText(QPainter* painter, const QRect& rect, int flags, const QPalette& palette, bool enabled,
+                      const QString& text, QPalette::ColorRole textRole = QPalette::NoRole) const override;
+
+    /// How many item texts the cache holds (for the tests and the benchmark).
+    qsizetype cachedTexts() const { return m_texts.size(); }
 
     /// Sets the style on the application, and its font unshaped (see unshaped_font.hpp); call once after
     /// QApplication exists.
@@ -61,6 +71,55 @@ private:
     }
     mutable QHash<PanelKey, QPixmap> m_panels; // GUI thread only, as every drawing of a widget
     mutable qint64 m_panelBytes = 0;
+
+    /// An item text as the base style draws it, drawn once into a transparent image (with a margin for ink
+    /// past the rectangle) and laid over the target from there: a text drawn glyph by glyph cost 20 µs here,
+    /// its copy 2 µs, and a live edit's window paints some 70 each frame. Raster painters only, on whole
+    /// device pixels, opaque and source-over, with a solid pen; false elsewhere, and for a font whose copy
+    /// differs from the drawing by more than a level (checked once for each font and colour: subpixel
+    /// antialiasing or a gamma-corrected blend differ on a transparent image), where the base style then
+    /// draws as usual.
+    bool drawCachedText(QPainter* painter, const QRect& rect, int flags, const QPalette& palette,
+                        bool enabled, const QString& text, QPalette::ColorRole textRole) const;
+    struct TextKey {
+        QString text;
+        QFont font; // compared and hashed by what it asks for: cheap, unlike QFont::key()
+        int flags;
+        QSize size;
+        quint64 pen;
+        quint64 colour;
+        quint64 disabledColour;
+        int role;
+        bool enabled;
+        int hints;
+        int direction;
+        double dpr;
+        bool operator==(const TextKey&) const = default;
+    };
+    friend size_t qHash(const TextKey& k, size_t seed)
+    {
+        return qHashMulti(seed, k.text, k.font, k.flags, k.size.width(), k.size.height(), k.pen, k.colour,
+                          k.disabledColour, k.role, k.enabled, k.hints, k.direction, k.dpr);
+    }
+    struct CachedText {
+        QImage image;
+        QPoint offset; // of the image's corner from the rectangle's
+    };
+    mutable QCache<TextKey, CachedText> m_texts{4 * 1024 * 1024}; // cost: bytes; the least recent go first
+    struct TextKind {
+        QFont font;
+        quint64 pen;
+        quint64 colour;
+        quint64 disabledColour;
+        int hints;
+        double dpr;
+        bool operator==(const TextKind&) const = default;
+    };
+    friend size_t qHash(const TextKind& k, size_t seed)
+    {
+        return qHashMulti(seed, k.font, k.pen, k.colour, k.disabledColour, k.hints, k.dpr);
+    }
+    mutable QHash<TextKind, bool> m_textsCopyExactly; // whether the copy is the drawing: checked once
 };
 
 } // namespace ascent::ui
