@@ -17,10 +17,13 @@
 #include <QDir>
 #include <QDomDocument>
 #include <QFontMetricsF>
+#include <QGraphicsScene>
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QPainter>
+#include <QPicture>
 #include <QRandomGenerator>
 #include <QSet>
 #include <QTemporaryDir>
@@ -52,6 +55,7 @@ private Q_SLOTS:
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
     void gridLinesArePixelsOnTheTicks();
+    void gridFilledAsItsLinesDraw();
     void dashedLinesDrawnInTheirPen_data();
     void dashedLinesDrawnInTheirPen();
     void dashedLinesZoomedInFar();
@@ -460,6 +464,46 @@ void TestChartExport::gridFollowsThePaletteOpaquely()
 
 // The grid of the value axes (GridItem): a line one pixel wide at every tick of the time axis and of the
 // velocity axis, where the axis maps the tick (through its series), before and after a zoom.
+// On a raster image unscaled the grid's lines are filled as rectangles of their pixels; recorded into a
+// picture and played back (SVG, printers) they are drawn as lines. The pixels are the same, faded or not.
+void TestChartExport::gridFilledAsItsLinesDraw()
+{
+    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario));
+    (void)ui::renderChart(*chart, QSize(1200, 800));
+    ui::GridItem* grid = nullptr;
+    for (QGraphicsItem* item : chart->scene()->items())
+        if (auto* g = dynamic_cast<ui::GridItem*>(item))
+            grid = g;
+    QVERIFY(grid);
+    for (const double opacity : {1.0, 0.35}) {
+        QImage filled(1200, 800, QImage::Format_RGB32), drawn = filled;
+        filled.fill(Qt::white);
+        drawn.fill(Qt::white);
+        {
+            QPainter painter(&filled);
+            painter.setOpacity(opacity);
+            grid->paint(&painter, nullptr, nullptr);
+        }
+        QPicture picture;
+        {
+            QPainter recorder(&picture);
+            grid->paint(&recorder, nullptr, nullptr);
+        }
+        {
+            QPainter painter(&drawn);
+            painter.setOpacity(opacity);
+            painter.drawPicture(0, 0, picture);
+        }
+        int gridPixels = 0;
+        for (int y = 0; y < filled.height(); ++y)
+            for (int x = 0; x < filled.width(); ++x)
+                gridPixels += filled.pixel(x, y) != QColor(Qt::white).rgb();
+        QVERIFY2(gridPixels > 5000, qPrintable(QString::number(gridPixels))); // some ten lines across
+        QCOMPARE(filled, drawn);
+    }
+}
+
 void TestChartExport::gridLinesArePixelsOnTheTicks()
 {
     const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);

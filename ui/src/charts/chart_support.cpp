@@ -675,7 +675,13 @@ QList<QRect> GridItem::lines(const QValueAxis* axis) const
 
 void GridItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
 {
-    // Lines of whole pixels, one pixel wide, without antialiasing: the raster engine's integer line path.
+    // Lines of whole pixels, one pixel wide, without antialiasing. On a raster device unscaled, each is the
+    // rectangle of its pixels filled: the same pixels as the integer line path, which blends a vertical
+    // line pixel by pixel as spans of one (0.38 ms of a live-edit frame for a chart's grid, perf).
+    const QTransform& m = painter->deviceTransform();
+    const bool rectangles =
+        painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster &&
+        m.type() <= QTransform::TxTranslate && m.dx() == std::round(m.dx()) && m.dy() == std::round(m.dy());
     painter->save();
     painter->setRenderHint(QPainter::Antialiasing, false);
     QVarLengthArray<QLine, 64> drawn;
@@ -683,10 +689,16 @@ void GridItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
         auto* axis = qobject_cast<QValueAxis*>(a);
         if (!axis || !axis->property(ownGridProperty).toBool())
             continue;
+        const QColor colour = axis->gridLineColor();
+        if (rectangles && colour.alpha() == 255) {
+            for (const QRect& line : lines(axis))
+                painter->fillRect(line, colour);
+            continue;
+        }
         drawn.clear();
         for (const QRect& line : lines(axis))
             drawn.append(QLine(line.topLeft(), line.bottomRight()));
-        painter->setPen(QPen(axis->gridLineColor(), 0.0)); // cosmetic: one pixel at any transform
+        painter->setPen(QPen(colour, 0.0)); // cosmetic: one pixel at any transform
         painter->drawLines(drawn.constData(), int(drawn.size()));
     }
     painter->restore();
