@@ -28,10 +28,12 @@
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QVBoxLayout>
 #include <QValueAxis>
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 
 using namespace ascent;
 
@@ -56,6 +58,8 @@ private Q_SLOTS:
     void gridFollowsThePaletteOpaquely();
     void gridLinesArePixelsOnTheTicks();
     void gridFilledAsItsLinesDraw();
+    void backdropAsQtChartsBackground_data();
+    void backdropAsQtChartsBackground();
     void dashedLinesDrawnInTheirPen_data();
     void dashedLinesDrawnInTheirPen();
     void dashedLinesZoomedInFar();
@@ -501,6 +505,90 @@ void TestChartExport::gridFilledAsItsLinesDraw()
                 gridPixels += filled.pixel(x, y) != QColor(Qt::white).rgb();
         QVERIFY2(gridPixels > 5000, qPrintable(QString::number(gridPixels))); // some ten lines across
         QCOMPARE(filled, drawn);
+    }
+}
+
+void TestChartExport::backdropAsQtChartsBackground_data()
+{
+    QTest::addColumn<int>("kind");
+    for (ui::ChartKind kind : ui::allChartKinds())
+        QTest::addRow("%s", qPrintable(ui::chartFileName(kind))) << int(kind);
+}
+
+// The chart's background is drawn by the backdrop item, Qt Charts' own hidden: the same pixels, drawn alone
+// (an export) and in a window, where the backdrop also writes the viewport's margin and the viewport does not
+// fill itself; in a light and a dark palette, faded (stale) or not.
+void TestChartExport::backdropAsQtChartsBackground()
+{
+    QFETCH(int, kind);
+    const model::Solution s = model::solve(model::textbookExample("4.2")->scenario);
+    QWidget window;
+    auto* layout = new QVBoxLayout(&window);
+    layout->setContentsMargins(5, 5, 5, 5);
+    auto inWindow = ui::makeChart(ui::ChartKind(kind));
+    auto alone = ui::makeChart(ui::ChartKind(kind));
+    layout->addWidget(inWindow.get());
+    window.resize(900, 600);
+    window.setAttribute(Qt::WA_DontShowOnScreen);
+    window.show();
+    const auto backdropOf = [](ui::SolutionChart& chart) {
+        ui::BackdropItem* found = nullptr;
+        for (QGraphicsItem* item : chart.scene()->items())
+            if (auto* b = dynamic_cast<ui::BackdropItem*>(item))
+                found = b;
+        return found;
+    };
+    // The picture Qt Charts' background gives: the viewport filled, the rounded rectangle over it.
+    const auto asQtCharts = [&](ui::SolutionChart& chart, const std::function<QImage()>& render) {
+        ui::BackdropItem* backdrop = backdropOf(chart);
+        const bool opaque = chart.viewport()->testAttribute(Qt::WA_OpaquePaintEvent);
+        backdrop->setVisible(false);
+        chart.chart()->setBackgroundVisible(true);
+        chart.viewport()->setAttribute(Qt::WA_OpaquePaintEvent, false);
+        const QImage image = render();
+        chart.viewport()->setAttribute(Qt::WA_OpaquePaintEvent, opaque);
+        chart.chart()->setBackgroundVisible(false);
+        backdrop->setVisible(true);
+        return image;
+    };
+    const auto renderWindow = [&window] {
+        QImage image(window.size(), QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::magenta); // whatever a pixel not drawn would show
+        QPainter painter(&image);
+        window.render(&painter);
+        return image;
+    };
+    const auto renderAlone = [&alone] { return ui::renderChart(*alone, QSize(800, 500)); };
+    QPalette dark = window.palette();
+    dark.setColor(QPalette::Window, QColor(50, 50, 52));
+    dark.setColor(QPalette::Base, QColor(30, 30, 30));
+    for (const bool darkPalette : {false, true}) {
+        if (darkPalette) {
+            window.setPalette(dark);
+            alone->setPalette(dark);
+        }
+        for (const bool stale : {false, true}) {
+            model::Solution shown = s;
+            if (stale)
+                shown.errors.push_back({"payload_mass", model::Rule::Finite, 0.0, 0.0}); // as a bad input's
+            inWindow->setSolution(shown);
+            alone->setSolution(shown);
+            QCOMPARE(inWindow->isStale(), stale);
+            QVERIFY(!inWindow->chart()->isBackgroundVisible());
+            ui::BackdropItem* backdrop = backdropOf(*inWindow);
+            QVERIFY(backdrop);
+            // In the window the backdrop writes the whole viewport, unless the fade must show its fill.
+            QCOMPARE(backdrop->coversViewport(), !stale);
+            QCOMPARE(inWindow->viewport()->testAttribute(Qt::WA_OpaquePaintEvent), !stale);
+            QVERIFY(!backdropOf(*alone)->coversViewport());
+            const QImage ours = renderWindow();
+            QCOMPARE(ours, asQtCharts(*inWindow, renderWindow));
+            const QRect chartArea(inWindow->mapTo(&window, QPoint(0, 0)), inWindow->size());
+            for (int y = chartArea.top(); y <= chartArea.bottom(); ++y)
+                for (int x = chartArea.left(); x <= chartArea.right(); ++x)
+                    QVERIFY(ours.pixel(x, y) != QColor(Qt::magenta).rgba());
+            QCOMPARE(renderAlone(), asQtCharts(*alone, renderAlone));
+        }
     }
 }
 

@@ -704,6 +704,116 @@ void GridItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
     painter->restore();
 }
 
+BackdropItem::BackdropItem(QChart* chart, QWidget* viewport)
+    : QGraphicsItem(chart)
+    , m_chart(chart)
+    , m_viewport(viewport)
+{
+    setZValue(-2.0); // below Qt Charts' background (-1), and so below its title (-1 too) and all else
+    setAcceptedMouseButtons(Qt::NoButton);
+    setAcceptHoverEvents(false);
+    chart->setBackgroundVisible(false);
+}
+
+QRectF BackdropItem::boundingRect() const
+{
+    return m_chart->rect();
+}
+
+void BackdropItem::setCoversViewport(bool covers)
+{
+    if (covers != m_covers) {
+        m_covers = covers;
+        update();
+    }
+}
+
+const QGraphicsRectItem* BackdropItem::qtBackground() const
+{
+    for (const QGraphicsItem* item : m_chart->childItems())
+        if (item != this && item->zValue() == -1.0)
+            if (const auto* rect = dynamic_cast<const QGraphicsRectItem*>(item))
+                return rect;
+    return nullptr;
+}
+
+void BackdropItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
+{
+    const QGraphicsRectItem* background = qtBackground();
+    const QRectF all = m_chart->rect(); // the viewport's, as QChartView keeps it
+    const QColor margin = m_viewport->palette().color(m_viewport->backgroundRole());
+    if (!background) {
+        if (m_covers)
+            painter->fillRect(all, margin);
+        return;
+    }
+    const QRectF r = background->rect();
+    const QBrush brush = m_chart->backgroundBrush();
+    const QPen pen = m_chart->backgroundPen();
+    const double radius = m_chart->backgroundRoundness();
+    const QTransform& m = painter->deviceTransform();
+    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
+    const auto whole = [](double v) { return v == std::round(v); };
+    const auto wholeRect = [&](const QRectF& q) {
+        return whole(q.left()) && whole(q.top()) && whole(q.width()) && whole(q.height());
+    };
+    const int corner = int(std::ceil(std::max(radius, 0.0))) + 1; // the square of pixels a rounding touches
+    const bool fills = painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster &&
+                       m.type() <= QTransform::TxTranslate && whole(m.dx()) && whole(m.dy()) && whole(dpr) &&
+                       painter->opacity() >= 1.0 &&
+                       painter->compositionMode() == QPainter::CompositionMode_SourceOver &&
+                       pen.style() == Qt::NoPen && brush.style() == Qt::SolidPattern && brush.isOpaque() &&
+                       margin.alpha() == 255 && wholeRect(r) && wholeRect(all) && all.contains(r) &&
+                       r.width() > 4 * corner && r.height() > 4 * corner;
+    painter->save();
+    if (!fills) {
+        if (m_covers)
+            painter->fillRect(all, margin);
+        painter->setPen(pen);
+        painter->setBrush(brush);
+        painter->drawRoundedRect(r, radius, radius); // as Qt Charts' ChartBackground draws it
+        painter->restore();
+        return;
+    }
+    const QRect outer = all.toRect(), in = r.toRect();
+    const QColor colour = brush.color();
+    if (m_covers) { // the margin: above, below, left and right of the background
+        painter->fillRect(QRect(outer.left(), outer.top(), outer.width(), in.top() - outer.top()), margin);
+        painter->fillRect(QRect(outer.left(), in.bottom() + 1, outer.width(), outer.bottom() - in.bottom()),
+                          margin);
+        painter->fillRect(QRect(outer.left(), in.top(), in.left() - outer.left(), in.height()), margin);
+        painter->fillRect(QRect(in.right() + 1, in.top(), outer.right() - in.right(), in.height()), margin);
+    }
+    // The inside but the corners' squares: a band across the whole height, and the two beside it.
+    painter->fillRect(QRect(in.left() + corner, in.top(), in.width() - 2 * corner, in.height()), colour);
+    painter->fillRect(QRect(in.left(), in.top() + corner, corner, in.height() - 2 * corner), colour);
+    painter->fillRect(QRect(in.right() + 1 - corner, in.top() + corner, corner, in.height() - 2 * corner),
+                      colour);
+    // Each corner: over the margin's colour (as the viewport's fill was), the corner of a smaller rounded
+    // rectangle with the same rounding, clipped to the corner's square. The antialiased rasteriser's
+    // coverage of a pixel depends on the outline through it, the same there as the whole rectangle's; it
+    // costs by the area the path spans.
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(brush);
+    const double span = 4.0 * corner;
+    const QPointF corners[] = {r.topLeft(), QPointF(r.right() - span, r.top()),
+                               QPointF(r.left(), r.bottom() - span),
+                               QPointF(r.right() - span, r.bottom() - span)};
+    const QRect squares[] = {QRect(in.left(), in.top(), corner, corner),
+                             QRect(in.right() + 1 - corner, in.top(), corner, corner),
+                             QRect(in.left(), in.bottom() + 1 - corner, corner, corner),
+                             QRect(in.right() + 1 - corner, in.bottom() + 1 - corner, corner, corner)};
+    for (int k = 0; k < 4; ++k) {
+        if (m_covers)
+            painter->fillRect(squares[k], margin);
+        painter->save();
+        painter->setClipRect(squares[k], Qt::IntersectClip);
+        painter->drawRoundedRect(QRectF(corners[k], QSizeF(span, span)), radius, radius);
+        painter->restore();
+    }
+    painter->restore();
+}
+
 GridItem* ownGrid(QChart* chart, GridItem* item)
 {
     if (!item) {

@@ -126,6 +126,30 @@ private:
 };
 GridItem* ownGrid(QChart* chart, GridItem* item);
 
+/// The chart's background, drawn in its place (below everything) by this item; Qt Charts' own is hidden,
+/// its rectangle still following the layout. The same rounded rectangle in the chart's background brush,
+/// its inside filled as rectangles (memory fills) and only its corners as the antialiased path.
+/// With setCoversViewport(true) it also fills the margin around it in `viewport`'s Window colour, so that it
+/// writes every pixel of the viewport: the view then sets Qt::WA_OpaquePaintEvent on the viewport, whose
+/// own fill and the background were two writes of each of the chart's pixels (740 k of them, 0.7 ms of a
+/// live-edit frame: memory bandwidth). Where the painter is not on whole device pixels, opaque and raster,
+/// it draws as Qt Charts does (and, covering, fills the margin and the inside alike first).
+class BackdropItem : public QGraphicsItem {
+public:
+    BackdropItem(QChart* chart, QWidget* viewport);
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    void setCoversViewport(bool covers);
+    bool coversViewport() const { return m_covers; }
+
+private:
+    /// Qt Charts' background item (hidden): its rectangle is the one to fill.
+    const QGraphicsRectItem* qtBackground() const;
+    QChart* m_chart;
+    QWidget* m_viewport;
+    bool m_covers = false;
+};
+
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
 /// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on
 /// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line

@@ -154,6 +154,8 @@ SolutionChart::SolutionChart(QWidget* parent)
     // tab is laid out so; the window's first start measured 2.5 times the texts).
     chart()->resize(size());
     setSceneRect(chart()->geometry());
+    m_backdrop = new BackdropItem(chart(), viewport()); // owned by the chart
+    coverViewport();
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
     // The legend is placed once the layouts of an event have settled: a window's first start lays its
     // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
@@ -593,8 +595,19 @@ void SolutionChart::setSolution(const model::Solution& solution)
         }
         spaceTicks();
     }
-    if (m_stale != wasStale)
+    if (m_stale != wasStale) {
         setTexts(); // the title says whether the picture is stale
+        coverViewport();
+    }
+}
+
+void SolutionChart::coverViewport()
+{
+    // In a window, not faded: the backdrop writes each of the viewport's pixels, which then does not fill
+    // itself first. A chart drawn alone (an export) or faded (the fade shows the fill through) keeps it.
+    const bool covers = !isWindow() && !m_stale;
+    m_backdrop->setCoversViewport(covers);
+    viewport()->setAttribute(Qt::WA_OpaquePaintEvent, covers);
 }
 
 void SolutionChart::applyPalette()
@@ -630,6 +643,8 @@ void SolutionChart::applyPalette()
 
 void SolutionChart::changeEvent(QEvent* event)
 {
+    if (event->type() == QEvent::ParentChange)
+        coverViewport();
     if (event->type() == QEvent::PaletteChange)
         applyPalette();
     if (event->type() == QEvent::LanguageChange)

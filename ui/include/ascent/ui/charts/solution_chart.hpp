@@ -135,7 +135,11 @@ private:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void placeLegendLater();
 
+    /// Whether the backdrop writes every pixel of the viewport (BackdropItem in chart_support.hpp).
+    void coverViewport();
+
     class GridItem* m_grid = nullptr; ///< the value axes' grid (chart_support.hpp), owned by the chart
+    class BackdropItem* m_backdrop = nullptr; ///< the chart's background, owned by the chart
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden
