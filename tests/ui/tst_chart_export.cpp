@@ -59,6 +59,8 @@ private Q_SLOTS:
     void gridLinesArePixelsOnTheTicks();
     void gridFilledAsItsLinesDraw();
     void backdropAsQtChartsBackground_data();
+    void redrawnAsDrawnAnew_data() { backdropAsQtChartsBackground_data(); }
+    void redrawnAsDrawnAnew();
     void backdropAsQtChartsBackground();
     void dashedLinesDrawnInTheirPen_data();
     void dashedLinesDrawnInTheirPen();
@@ -590,6 +592,20 @@ void TestChartExport::backdropAsQtChartsBackground()
             QCOMPARE(renderAlone(), asQtCharts(*alone, renderAlone));
         }
     }
+}
+
+// A chart that showed other solutions first (its labels and their leaders kept and used again) draws a
+// solution as a chart that shows only it.
+void TestChartExport::redrawnAsDrawnAnew()
+{
+    QFETCH(int, kind);
+    const auto solved = [](const char* id) { return model::solve(model::textbookExample(id)->scenario); };
+    auto fresh = ui::makeChart(ui::ChartKind(kind));
+    fresh->setSolution(solved("4.2"));
+    auto edited = ui::makeChart(ui::ChartKind(kind));
+    for (const char* id : {"4.2", "4.1", "4.3", "4.2"})
+        edited->setSolution(solved(id));
+    QCOMPARE(ui::renderChart(*edited, QSize(900, 600)), ui::renderChart(*fresh, QSize(900, 600)));
 }
 
 void TestChartExport::gridLinesArePixelsOnTheTicks()

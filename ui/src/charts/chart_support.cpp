@@ -101,6 +101,13 @@ public:
         , m_backdrop(backdrop)
     {
     }
+    void setBackdrop(bool backdrop)
+    {
+        if (backdrop != m_backdrop) {
+            m_backdrop = backdrop;
+            update();
+        }
+    }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override
     {
         if (m_backdrop) {
@@ -127,11 +134,16 @@ Annotations::Annotations(QChart* chart)
 
 void Annotations::clear()
 {
+    // Kept hidden for the next labels: a new text item cost 130 k instructions (callgrind), five of them
+    // in each live-edit frame of the velocity chart.
     for (Item& i : m_items) {
-        delete i.text;
-        delete i.leader;
+        i.text->setVisible(false);
+        if (i.leader)
+            i.leader->setVisible(false);
     }
     m_items.clear();
+    m_textsUsed = 0;
+    m_leadersUsed = 0;
     m_held = true; // until the chart has set its axes and calls reposition()
 }
 
@@ -144,11 +156,20 @@ void Annotations::follow()
 void Annotations::add(QPointF value, QAbstractSeries* series, const QString& text, Qt::Alignment side,
                       const QColor& colour)
 {
-    auto* item =
-        new Label(m_chart, !colour.isValid()); // one in a colour of its own stands on a coloured area
-    QFont f = unshaped(item->font());
+    const bool backdrop = !colour.isValid(); // one in a colour of its own stands on a coloured area
+    Label* item = nullptr;
+    if (m_textsUsed == m_texts.size()) {
+        item = new Label(m_chart, backdrop);
+        m_texts.push_back(item);
+    } else {
+        item = static_cast<Label*>(m_texts[m_textsUsed]); // made here, as a Label
+        item->setBackdrop(backdrop);
+    }
+    ++m_textsUsed;
+    QFont f = unshaped(QFont()); // a new text item's font
     f.setPointSizeF(f.pointSizeF() * 0.95);
-    item->setFont(f);
+    if (item->font() != f) // a kept one has it: setting it would lay its old text out again
+        item->setFont(f);
     item->setText(text); // laid out once, in its font
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
@@ -504,7 +525,9 @@ void Annotations::reposition()
         i.text->setPos(placed[n].topLeft());
         if (const QLineF joint = spots[n].leader(placed[n]); !joint.isNull()) {
             if (!i.leader) {
-                i.leader = new QGraphicsLineItem(m_chart);
+                if (m_leadersUsed == m_leaders.size())
+                    m_leaders.push_back(new QGraphicsLineItem(m_chart));
+                i.leader = m_leaders[m_leadersUsed++];
                 QColor ink = i.text->brush().color();
                 ink.setAlphaF(0.6);
                 i.leader->setPen(QPen(ink, 1.0));

@@ -57,6 +57,12 @@ private:
     };
     QChart* m_chart;
     std::vector<Item> m_items;
+    // Every label and leader made, in the order made (owned by the chart; hidden until used again), and how
+    // many are in use: they are used again in that order, so that they stack as a new chart's would.
+    std::vector<QGraphicsSimpleTextItem*> m_texts;
+    std::size_t m_textsUsed = 0;
+    std::vector<QGraphicsLineItem*> m_leaders;
+    std::size_t m_leadersUsed = 0;
 };
 
 /// Shows `describe(point)` as a tooltip while the pointer is over the series.

@@ -20,6 +20,7 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QKeyEvent>
 #include <QLegend>
@@ -155,6 +156,11 @@ SolutionChart::SolutionChart(QWidget* parent)
     chart()->resize(size());
     setSceneRect(chart()->geometry());
     m_backdrop = new BackdropItem(chart(), viewport()); // owned by the chart
+    // No BSP index: every solution moves, resizes or re-texts most of the chart's hundred-odd items, and
+    // each such change took the item out of the tree and put it back (a new label's text cost 165 k
+    // instructions; a live edit 13 % fewer in all without it, callgrind). A look-up goes through the
+    // items in a list instead, which for a hundred is nothing.
+    scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
     coverViewport();
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
     // The legend is placed once the layouts of an event have settled: a window's first start lays its
