@@ -36,6 +36,7 @@ private Q_SLOTS:
     void scrollBarHandleWhereFusionPutsIt();
     void lineEditPanelAsFusionDrawsIt();
     void itemTextsAsTheBaseStyleDrawsThem();
+    void tabShapesAsFusionDrawsThem();
     void otherStylesUntouched_data();
     void otherStylesUntouched();
     void windowTextsUnshaped(); // last: it installs the style on the application
@@ -232,6 +233,69 @@ void TestAppStyle::lineEditPanelAsFusionDrawsIt()
     QVERIFY(draw(app, plain, red) != draw(app, plain, edit.palette()));
     QVERIFY(draw(app, inactive, red) != draw(app, plain, red));
     QVERIFY(draw(app, focused, edit.palette()) != draw(app, plain, edit.palette()));
+}
+
+void TestAppStyle::tabShapesAsFusionDrawsThem()
+{
+    const std::unique_ptr<QStyle> fusion(QStyleFactory::create("fusion"));
+    ui::AppStyle app(QStyleFactory::create("fusion"));
+    QTabBar bar;
+    for (const char* name : {"V(t), h(t)", "Fig. 4-11", "Staging"})
+        bar.addTab(name);
+    const auto draw = [&](const QStyle& style, const QStyleOptionTab& tab, double dpr) {
+        QImage image((QSizeF(tab.rect.size() + QSize(20, 20)) * dpr).toSize(),
+                     QImage::Format_ARGB32_Premultiplied);
+        image.setDevicePixelRatio(dpr);
+        image.fill(QColor(230, 230, 235)); // what shows past the rounded corners
+        QPainter painter(&image);
+        painter.translate(10, 10);
+        style.drawControl(QStyle::CE_TabBarTabShape, &tab, &painter, &bar);
+        return image;
+    };
+    int cases = 0;
+    for (const QTabBar::Shape shape : {QTabBar::RoundedNorth, QTabBar::RoundedSouth})
+        for (const auto position : {QStyleOptionTab::Beginning, QStyleOptionTab::Middle, QStyleOptionTab::End,
+                                    QStyleOptionTab::OnlyOneTab})
+            for (const bool selected : {false, true})
+                for (const QStyle::State extra :
+                     {QStyle::State_None, QStyle::State_MouseOver, QStyle::State_HasFocus})
+                    for (const Qt::LayoutDirection direction : {Qt::LeftToRight, Qt::RightToLeft})
+                        for (const double dpr : {1.0, 2.0, 1.5}) {
+                            QStyleOptionTab tab;
+                            tab.initFrom(&bar);
+                            tab.rect = QRect(0, 0, 92, 26);
+                            tab.shape = shape;
+                            tab.position = position;
+                            tab.selectedPosition =
+                                selected ? QStyleOptionTab::NotAdjacent : QStyleOptionTab::PreviousIsSelected;
+                            tab.state = QStyle::State_Enabled | QStyle::State_Active | extra;
+                            if (selected)
+                                tab.state |= QStyle::State_Selected;
+                            tab.direction = direction;
+                            const qsizetype held = app.cachedPanels();
+                            const QImage fusionDrawn = draw(*fusion, tab, dpr);
+                            const QImage first = draw(app, tab, dpr);
+                            const QImage again = draw(app, tab, dpr);
+                            QCOMPARE(again, first);
+                            // Selected, south or at 1.5: drawn by Fusion itself, nothing kept; else kept
+                            // once, a level off at most.
+                            const bool direct = selected || shape != QTabBar::RoundedNorth || dpr == 1.5;
+                            QCOMPARE(app.cachedPanels(), held + (direct ? 0 : 1));
+                            const int apart = levelsApart(first, fusionDrawn);
+                            QVERIFY2(
+                                direct ? first == fusionDrawn : apart <= 1,
+                                qPrintable(QStringLiteral("shape %1, position %2, selected %3, state %4, "
+                                                          "direction %5, dpr %6: %7 levels apart")
+                                               .arg(int(shape))
+                                               .arg(int(position))
+                                               .arg(selected)
+                                               .arg(uint(extra))
+                                               .arg(int(direction))
+                                               .arg(dpr)
+                                               .arg(apart)));
+                            ++cases;
+                        }
+    QCOMPARE(cases, 2 * 4 * 2 * 3 * 2 * 3);
 }
 
 void TestAppStyle::itemTextsAsTheBaseStyleDrawsThem()

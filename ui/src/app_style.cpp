@@ -10,6 +10,7 @@
 #include <QPixmap>
 #include <QStyleFactory>
 #include <QStyleOption>
+#include <QTabBar>
 
 #include <algorithm>
 #include <cmath>
@@ -230,15 +231,25 @@ bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* opt
                        uint(frame->features),
                        int(option->direction),
                        dpr};
+    const QPixmap& pixmap = cachedPixmap(key, size, dpr, [&](QPainter& p) {
+        QStyleOptionFrame at = *frame;
+        at.rect = QRect(QPoint(0, 0), size);
+        QProxyStyle::drawPrimitive(element, &at, &p, widget);
+    });
+    painter->drawPixmap(option->rect.topLeft(), pixmap);
+    return true;
+}
+
+const QPixmap& AppStyle::cachedPixmap(const PanelKey& key, QSize size, double dpr,
+                                      const std::function<void(QPainter&)>& draw) const
+{
     auto cached = m_panels.constFind(key);
     if (cached == m_panels.constEnd()) {
         QPixmap pixmap((QSizeF(size) * dpr).toSize());
         pixmap.setDevicePixelRatio(dpr);
         pixmap.fill(Qt::transparent);
         QPainter p(&pixmap);
-        QStyleOptionFrame at = *frame;
-        at.rect = QRect(QPoint(0, 0), size);
-        QProxyStyle::drawPrimitive(element, &at, &p, widget);
+        draw(p);
         p.end();
         // Sizes come and go as a window is resized: a bound of a few megabytes, not a history.
         const qint64 bytes = qint64(pixmap.width()) * pixmap.height() * 4;
@@ -249,8 +260,49 @@ bool AppStyle::drawCachedPanel(PrimitiveElement element, const QStyleOption* opt
         m_panelBytes += bytes;
         cached = m_panels.insert(key, pixmap);
     }
-    const QPixmap& pixmap = cached.value();
-    painter->drawPixmap(option->rect.topLeft(), pixmap);
+    return cached.value();
+}
+
+void AppStyle::drawControl(ControlElement element, const QStyleOption* option, QPainter* painter,
+                           const QWidget* widget) const
+{
+    if (element == CE_TabBarTabShape && replacesFusion() && drawCachedTabShape(option, painter, widget))
+        return;
+    QProxyStyle::drawControl(element, option, painter, widget);
+}
+
+bool AppStyle::drawCachedTabShape(const QStyleOption* option, QPainter* painter, const QWidget* widget) const
+{
+    const auto* tab = qstyleoption_cast<const QStyleOptionTab*>(option);
+    constexpr int pad = 4; // room for what Fusion draws past the tab's rectangle
+    const QSize size = option->rect.size() + QSize(2 * pad, 2 * pad);
+    // Only unselected tabs of a bar above its pages (the window's): Fusion draws the selected tab over
+    // what is under it otherwise than a pixmap laid over it would (9 levels apart over a colour other than
+    // the window's), and a tab of another shape past the pixmap's margin (47 levels apart).
+    if (!tab || tab->shape != QTabBar::RoundedNorth || (option->state & State_Selected) ||
+        option->rect.isEmpty() || size.height() > 96 || size.width() > 4096 || !painter->device() ||
+        !onDevicePixels(painter))
+        return false;
+    const double dpr = painter->device()->devicePixelRatioF();
+    const quint64 detail = quint64(tab->shape) | quint64(tab->position) << 8 |
+                           quint64(tab->selectedPosition) << 16 | quint64(tab->documentMode) << 24 |
+                           quint64(uint(tab->cornerWidgets)) << 32 | quint64(uint(tab->row) & 0xff) << 40;
+    const PanelKey key{int(CE_TabBarTabShape) + 0x10000, // apart from the primitive elements
+                       option->rect.size(),
+                       uint(option->state),
+                       option->palette.cacheKey(),
+                       int(option->palette.currentColorGroup()),
+                       0,
+                       uint(tab->features),
+                       int(option->direction),
+                       dpr,
+                       detail};
+    const QPixmap& pixmap = cachedPixmap(key, size, dpr, [&](QPainter& p) {
+        QStyleOptionTab at = *tab;
+        at.rect = QRect(QPoint(pad, pad), option->rect.size());
+        QProxyStyle::drawControl(CE_TabBarTabShape, &at, &p, widget);
+    });
+    painter->drawPixmap(option->rect.topLeft() - QPoint(pad, pad), pixmap);
     return true;
 }
 

@@ -17,6 +17,8 @@
 #include <QPixmap>
 #include <QProxyStyle>
 
+#include <functional>
+
 namespace ascent::ui {
 
 /// `top` laid over `under` with the given opacity, as one opaque colour: what a translucent fill would show,
@@ -33,8 +35,13 @@ public:
                        const QWidget* widget = nullptr) const override;
     void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
                             const QWidget* widget = nullptr) const override;
+    void drawControl(ControlElement element, const QStyleOption* option, QPainter* painter,
+                     const QWidget* widget = nullptr) const override;
     void drawItemText(QPainter* painter, const QRect& rect, int flags, const QPalette& palette, bool enabled,
                       const QString& text, QPalette::ColorRole textRole = QPalette::NoRole) const override;
+
+    /// How many panels and tab shapes the cache holds (for the tests).
+    qsizetype cachedPanels() const { return m_panels.size(); }
 
     /// How many item texts the cache holds (for the tests and the benchmark).
     qsizetype cachedTexts() const { return m_texts.size(); }
@@ -52,6 +59,10 @@ private:
     /// panel, a scaled painter, a fractional device pixel ratio): the base style then draws as usual.
     bool drawCachedPanel(PrimitiveElement element, const QStyleOption* option, QPainter* painter,
                          const QWidget* widget) const;
+    /// A tab's shape (CE_TabBarTabShape) likewise, drawn by the base style into a pixmap a few pixels
+    /// larger than the tab (Fusion draws past its rectangle where tabs overlap): its outline and fill are
+    /// two antialiased rounded rectangles, 43 k instructions each (callgrind), eleven tabs in the window.
+    bool drawCachedTabShape(const QStyleOption* option, QPainter* painter, const QWidget* widget) const;
     struct PanelKey {
         int element;
         QSize size;
@@ -62,13 +73,18 @@ private:
         uint features;
         int direction;
         double dpr;
+        quint64 detail = 0; ///< a tab's shape, position, neighbours' positions, row, document mode
         bool operator==(const PanelKey&) const = default;
     };
     friend size_t qHash(const PanelKey& k, size_t seed)
     {
         return qHashMulti(seed, k.element, k.size.width(), k.size.height(), k.state, k.palette, k.colourGroup,
-                          k.lineWidth, k.features, k.direction, k.dpr);
+                          k.lineWidth, k.features, k.direction, k.dpr, k.detail);
     }
+    /// A pixmap for the key from the cache, drawn by `draw` into a transparent one of `size` (device
+    /// independent pixels) the first time; the cache is emptied past a few megabytes.
+    const QPixmap& cachedPixmap(const PanelKey& key, QSize size, double dpr,
+                                const std::function<void(QPainter&)>& draw) const;
     mutable QHash<PanelKey, QPixmap> m_panels; // GUI thread only, as every drawing of a widget
     mutable qint64 m_panelBytes = 0;
 
