@@ -377,6 +377,40 @@ void TestAppStyle::itemTextsAsTheBaseStyleDrawsThem()
                         }
     QCOMPARE(compared, 2 * 2 * 2 * 2 * 3 * int(cases.size()));
     QCOMPARE(app.cachedTexts(), 2 * 2 * 3 * qsizetype(cases.size())); // each kept once, by what it draws
+
+    // What else a drawing depends on: the device's resolution (the font is resolved for it: a text kept
+    // from a 96 dpi drawing is not the one at 192 dpi), a disabled text's etching in another style (its
+    // palette's Light), an unclipped text in a painter of the other direction.
+    const std::unique_ptr<QStyle> windows(QStyleFactory::create("windows"));
+    ui::AppStyle etching(QStyleFactory::create("windows"));
+    const auto drawAt = [](const QStyle& style, int dpi, const QPalette& palette, bool enabled, int flags,
+                           Qt::LayoutDirection direction) {
+        QImage image(400, 60, QImage::Format_ARGB32_Premultiplied);
+        image.setDotsPerMeterX(qRound(dpi / 0.0254));
+        image.setDotsPerMeterY(qRound(dpi / 0.0254));
+        image.fill(QColor(239, 239, 239));
+        QPainter painter(&image);
+        painter.setLayoutDirection(direction);
+        style.drawItemText(&painter, QRect(100, 8, 120, 40), flags, palette, enabled,
+                           QStringLiteral("Payload mass m_PL (kg)"), QPalette::WindowText);
+        return image;
+    };
+    QPalette light = QPalette(), red = light;
+    red.setColor(QPalette::Light, Qt::red);
+    for (const int dpi : {96, 192, 96}) {
+        const QImage drawn = drawAt(*fusion, dpi, light, true, left, Qt::LeftToRight);
+        QVERIFY2(levelsApart(drawAt(app, dpi, light, true, left, Qt::LeftToRight), drawn) <= 1,
+                 qPrintable(QString::number(dpi)));
+    }
+    for (const QPalette& palette : {light, red, light}) {
+        const QImage drawn = drawAt(*windows, 96, palette, false, left, Qt::LeftToRight);
+        QVERIFY(levelsApart(drawAt(etching, 96, palette, false, left, Qt::LeftToRight), drawn) <= 1);
+    }
+    for (const Qt::LayoutDirection direction : {Qt::LeftToRight, Qt::RightToLeft}) {
+        const int unclipped = Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip | Qt::TextSingleLine;
+        const QImage drawn = drawAt(*fusion, 96, light, true, unclipped, direction);
+        QVERIFY(levelsApart(drawAt(app, 96, light, true, unclipped, direction), drawn) <= 1);
+    }
 }
 
 void TestAppStyle::otherStylesUntouched_data()

@@ -590,6 +590,17 @@ void TestChartExport::backdropAsQtChartsBackground()
                 for (int x = chartArea.left(); x <= chartArea.right(); ++x)
                     QVERIFY(ours.pixel(x, y) != QColor(Qt::magenta).rgba());
             QCOMPARE(renderAlone(), asQtCharts(*alone, renderAlone));
+            // At a device pixel ratio of 2, as laid out just now.
+            const auto renderTwice = [&alone] {
+                QImage image(QSize(1600, 1000), QImage::Format_RGB32);
+                image.setDevicePixelRatio(2.0);
+                image.fill(Qt::white);
+                QPainter painter(&image);
+                painter.setRenderHint(QPainter::Antialiasing);
+                alone->render(&painter);
+                return image;
+            };
+            QCOMPARE(renderTwice(), asQtCharts(*alone, renderTwice));
         }
     }
 }
@@ -606,6 +617,17 @@ void TestChartExport::redrawnAsDrawnAnew()
     for (const char* id : {"4.2", "4.1", "4.3", "4.2"})
         edited->setSolution(solved(id));
     QCOMPARE(ui::renderChart(*edited, QSize(900, 600)), ui::renderChart(*fresh, QSize(900, 600)));
+    // As a batch export draws them: each example after the one before, at the export size.
+    auto batch = ui::makeChart(ui::ChartKind(kind));
+    for (const char* id : {"4.1", "4.2", "4.3"}) {
+        const model::Solution s = solved(id);
+        if (!ui::chartApplies(ui::ChartKind(kind), s))
+            continue;
+        batch->setSolution(s);
+        auto alone = ui::makeChart(ui::ChartKind(kind));
+        alone->setSolution(s);
+        QVERIFY2(ui::renderChart(*batch, QSize(1200, 800)) == ui::renderChart(*alone, QSize(1200, 800)), id);
+    }
 }
 
 void TestChartExport::gridLinesArePixelsOnTheTicks()

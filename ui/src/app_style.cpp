@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QFontMetrics>
 #include <QGroupBox>
+#include <QGuiApplication>
 #include <QPaintEngine>
 #include <QPainter>
 #include <QPixmap>
@@ -342,8 +343,17 @@ bool AppStyle::drawCachedText(QPainter* painter, const QRect& rect, int flags, c
     if (pen.brush().style() != Qt::SolidPattern || colour.style() != Qt::SolidPattern ||
         disabled.style() != Qt::SolidPattern)
         return false;
+    // A disabled text dithered over the painter's background (a style hint some styles give): not copied.
+    if (!enabled && proxy()->styleHint(SH_DitherDisabledText))
+        return false;
+    // An unclipped text is measured for the image in the application's direction: only where the painter's
+    // is the same (or left to the text, as a new painter's).
+    if ((flags & Qt::TextDontClip) && painter->layoutDirection() != Qt::LayoutDirectionAuto &&
+        painter->layoutDirection() != QGuiApplication::layoutDirection())
+        return false;
     const QFont font = painter->font();
-    const double dpr = painter->device()->devicePixelRatioF();
+    const QPaintDevice* device = painter->device();
+    const double dpr = device->devicePixelRatioF();
     const TextKey key{text,
                       font,
                       flags,
@@ -351,14 +361,18 @@ bool AppStyle::drawCachedText(QPainter* painter, const QRect& rect, int flags, c
                       quint64(pen.color().rgba64()),
                       quint64(colour.color().rgba64()),
                       quint64(disabled.color().rgba64()),
+                      quint64(palette.color(QPalette::Light).rgba64()), // a disabled text's etching
                       int(textRole),
                       enabled,
                       int(painter->renderHints()),
                       int(painter->layoutDirection()),
-                      dpr};
+                      dpr,
+                      device->logicalDpiX(),
+                      device->logicalDpiY()};
     const CachedText* cached = m_texts.object(key);
     if (!cached) {
-        const TextKind kind{font, key.pen, key.colour, key.disabledColour, key.hints, dpr};
+        const TextKind kind{font,      key.pen, key.colour, key.disabledColour,
+                            key.hints, dpr,     key.dpiX,   key.dpiY};
         const auto known = m_textsCopyExactly.constFind(kind);
         if (known != m_textsCopyExactly.constEnd() && !known.value())
             return false;
@@ -371,7 +385,9 @@ bool AppStyle::drawCachedText(QPainter* painter, const QRect& rect, int flags, c
             area |= metrics.boundingRect(area, flags, text);
         area.adjust(-margin, -margin, margin, margin);
         const QSize size = area.size();
-        if (size.height() > 96 || size.width() > 4096)
+        const QSize pixels = (QSizeF(size) * dpr).toSize();
+        if (pixels.height() > 96 || pixels.width() > 4096 ||
+            qint64(pixels.width()) * pixels.height() * 4 > m_texts.maxCost())
             return false;
         const auto drawOn = [&](QImage& image) {
             QPainter p(&image);
@@ -382,13 +398,19 @@ bool AppStyle::drawCachedText(QPainter* painter, const QRect& rect, int flags, c
             QProxyStyle::drawItemText(&p, QRect(-area.topLeft(), rect.size()), flags, palette, enabled, text,
                                       textRole);
         };
+        // The images at the target's logical resolution: the painter's font is resolved for it, and the text
+        // must be laid out in the image at the same size.
         const auto blank = [&](QImage::Format format, const QColor& fill) {
-            QImage image((QSizeF(size) * dpr).toSize(), format);
+            QImage image(pixels, format);
             image.setDevicePixelRatio(dpr);
+            image.setDotsPerMeterX(qRound(key.dpiX / 0.0254));
+            image.setDotsPerMeterY(qRound(key.dpiY / 0.0254));
             image.fill(fill);
             return image;
         };
         QImage image = blank(QImage::Format_ARGB32_Premultiplied, Qt::transparent);
+        if (image.logicalDpiX() != key.dpiX || image.logicalDpiY() != key.dpiY)
+            return false;
         drawOn(image);
         if (known == m_textsCopyExactly.constEnd()) {
             // Once for each font and colour: the copy against the drawing, over white, black and grey, opaque

@@ -736,6 +736,7 @@ BackdropItem::BackdropItem(QChart* chart, QWidget* viewport)
     setAcceptedMouseButtons(Qt::NoButton);
     setAcceptHoverEvents(false);
     chart->setBackgroundVisible(false);
+    QObject::connect(chart, &QGraphicsWidget::geometryChanged, chart, [this] { prepareGeometryChange(); });
 }
 
 QRectF BackdropItem::boundingRect() const
@@ -774,7 +775,8 @@ void BackdropItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
     const QBrush brush = m_chart->backgroundBrush();
     const QPen pen = m_chart->backgroundPen();
     const double radius = m_chart->backgroundRoundness();
-    const QTransform& m = painter->deviceTransform();
+    // Whole logical pixels on whole device pixels: unscaled but for a whole device pixel ratio.
+    const QTransform& m = painter->transform();
     const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
     const auto whole = [](double v) { return v == std::round(v); };
     const auto wholeRect = [&](const QRectF& q) {
@@ -790,8 +792,11 @@ void BackdropItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
                        r.width() > 4 * corner && r.height() > 4 * corner;
     painter->save();
     if (!fills) {
-        if (m_covers)
+        if (m_covers) { // every device pixel the viewport has, whole (antialiased, an edge's would be part)
+            painter->setRenderHint(QPainter::Antialiasing, false);
             painter->fillRect(all, margin);
+            painter->setRenderHint(QPainter::Antialiasing, true);
+        }
         painter->setPen(pen);
         painter->setBrush(brush);
         painter->drawRoundedRect(r, radius, radius); // as Qt Charts' ChartBackground draws it

@@ -609,9 +609,16 @@ void SolutionChart::setSolution(const model::Solution& solution)
 
 void SolutionChart::coverViewport()
 {
+    if (!m_backdrop)
+        return; // a change before the constructor made it
     // In a window, not faded: the backdrop writes each of the viewport's pixels, which then does not fill
     // itself first. A chart drawn alone (an export) or faded (the fade shows the fill through) keeps it.
-    const bool covers = !isWindow() && !m_stale;
+    // Only where the viewport's own fill is one opaque colour, and on whole device pixels (at 125 % a
+    // viewport's edge may fall within a device pixel, which the backdrop would leave partly as it was).
+    const QBrush fill = viewport()->palette().brush(viewport()->backgroundRole());
+    const double dpr = devicePixelRatioF();
+    const bool covers = !isWindow() && !m_stale && fill.style() == Qt::SolidPattern && fill.isOpaque() &&
+                        dpr == std::round(dpr);
     m_backdrop->setCoversViewport(covers);
     viewport()->setAttribute(Qt::WA_OpaquePaintEvent, covers);
 }
@@ -649,7 +656,7 @@ void SolutionChart::applyPalette()
 
 void SolutionChart::changeEvent(QEvent* event)
 {
-    if (event->type() == QEvent::ParentChange)
+    if (event->type() == QEvent::ParentChange || event->type() == QEvent::PaletteChange)
         coverViewport();
     if (event->type() == QEvent::PaletteChange)
         applyPalette();

@@ -105,17 +105,21 @@ private:
         quint64 pen;
         quint64 colour;
         quint64 disabledColour;
+        quint64 light;
         int role;
         bool enabled;
         int hints;
         int direction;
         double dpr;
+        int dpiX; // the device's logical resolution, which the font is resolved for
+        int dpiY;
         bool operator==(const TextKey&) const = default;
     };
     friend size_t qHash(const TextKey& k, size_t seed)
     {
         return qHashMulti(seed, k.text, k.font, k.flags, k.size.width(), k.size.height(), k.pen, k.colour,
-                          k.disabledColour, k.role, k.enabled, k.hints, k.direction, k.dpr);
+                          k.disabledColour, k.light, k.role, k.enabled, k.hints, k.direction, k.dpr, k.dpiX,
+                          k.dpiY);
     }
     struct CachedText {
         QImage image;
@@ -129,11 +133,13 @@ private:
         quint64 disabledColour;
         int hints;
         double dpr;
+        int dpiX;
+        int dpiY;
         bool operator==(const TextKind&) const = default;
     };
     friend size_t qHash(const TextKind& k, size_t seed)
     {
-        return qHashMulti(seed, k.font, k.pen, k.colour, k.disabledColour, k.hints, k.dpr);
+        return qHashMulti(seed, k.font, k.pen, k.colour, k.disabledColour, k.hints, k.dpr, k.dpiX, k.dpiY);
     }
     mutable QHash<TextKind, bool> m_textsCopyExactly; // whether the copy is the drawing: checked once
 };
