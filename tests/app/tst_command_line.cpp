@@ -493,7 +493,17 @@ void TestCommandLine::exportInTwoProcesses()
         for (const QString& name : a.entryList(QDir::Files)) {
             QFile fa(a.filePath(name)), fb(b.filePath(name));
             QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
-            QVERIFY2(fa.readAll() == fb.readAll(), qPrintable(QStringLiteral("%1/%2").arg(id, name)));
+            const bool same = fa.readAll() == fb.readAll();
+            if (!same) { // both files kept, to look at (seen once on 2026-12-17 under a loaded ctest -j2)
+                const QString stem = QDir::temp().filePath(QStringLiteral("two-processes-%1-").arg(id));
+                QFile::remove(stem + QStringLiteral("one-") + name);
+                QFile::remove(stem + QStringLiteral("two-") + name);
+                QFile::copy(a.filePath(name), stem + QStringLiteral("one-") + name);
+                QFile::copy(b.filePath(name), stem + QStringLiteral("two-") + name);
+                qWarning("kept: %s{one,two}-%s; the copy drew: %s", qPrintable(stem), qPrintable(name),
+                         copyDrew.constData());
+            }
+            QVERIFY2(same, qPrintable(QStringLiteral("%1/%2").arg(id, name)));
             ++compared;
         }
     }
