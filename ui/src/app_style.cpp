@@ -1,5 +1,6 @@
 #include "ascent/ui/app_style.hpp"
 
+#include "device_pixels.hpp"
 #include "unshaped_font.hpp"
 
 #include <QApplication>
@@ -22,17 +23,6 @@ namespace {
 
 // Fusion's layout constant for the space above a group box frame (qfusionstyle.cpp).
 constexpr int groupBoxTopMargin = 3;
-
-/// Whether the painter's whole logical pixels are whole device pixels: a whole device pixel ratio and a
-/// translation by whole pixels. Elsewhere (125 %, 150 % screens, a scaled painter) fills and copies of whole
-/// pixels would round apart from what is drawn beside them.
-bool onDevicePixels(const QPainter* painter)
-{
-    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
-    const QTransform& m = painter->transform();
-    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-9; };
-    return m.type() <= QTransform::TxTranslate && whole(dpr) && whole(m.dx() * dpr) && whole(m.dy() * dpr);
-}
 
 /// The largest difference of a colour channel between two images of one size and format.
 int levelsApart(const QImage& a, const QImage& b)

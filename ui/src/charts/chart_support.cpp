@@ -1,5 +1,7 @@
 #include "chart_support.hpp"
 
+#include "../device_pixels.hpp"
+
 #include "ascent/ui/charts/solution_chart.hpp"
 
 #include <QCursor>
@@ -701,10 +703,10 @@ void GridItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
     // Lines of whole pixels, one pixel wide, without antialiasing. On a raster device unscaled, each is the
     // rectangle of its pixels filled: the same pixels as the integer line path, which blends a vertical
     // line pixel by pixel as spans of one (0.38 ms of a live-edit frame for a chart's grid, perf).
-    const QTransform& m = painter->deviceTransform();
-    const bool rectangles =
-        painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster &&
-        m.type() <= QTransform::TxTranslate && m.dx() == std::round(m.dx()) && m.dy() == std::round(m.dy());
+    // At a device pixel ratio of 1 only: a cosmetic line is one device pixel wide, a rectangle one logical.
+    const bool rectangles = painter->paintEngine() &&
+                            painter->paintEngine()->type() == QPaintEngine::Raster &&
+                            onDevicePixels(painter) && painter->device()->devicePixelRatioF() == 1.0;
     painter->save();
     painter->setRenderHint(QPainter::Antialiasing, false);
     QVarLengthArray<QLine, 64> drawn;
@@ -775,17 +777,13 @@ void BackdropItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
     const QBrush brush = m_chart->backgroundBrush();
     const QPen pen = m_chart->backgroundPen();
     const double radius = m_chart->backgroundRoundness();
-    // Whole logical pixels on whole device pixels: unscaled but for a whole device pixel ratio.
-    const QTransform& m = painter->transform();
-    const double dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
     const auto whole = [](double v) { return v == std::round(v); };
     const auto wholeRect = [&](const QRectF& q) {
         return whole(q.left()) && whole(q.top()) && whole(q.width()) && whole(q.height());
     };
     const int corner = int(std::ceil(std::max(radius, 0.0))) + 1; // the square of pixels a rounding touches
     const bool fills = painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster &&
-                       m.type() <= QTransform::TxTranslate && whole(m.dx()) && whole(m.dy()) && whole(dpr) &&
-                       painter->opacity() >= 1.0 &&
+                       onDevicePixels(painter) && painter->opacity() >= 1.0 &&
                        painter->compositionMode() == QPainter::CompositionMode_SourceOver &&
                        pen.style() == Qt::NoPen && brush.style() == Qt::SolidPattern && brush.isOpaque() &&
                        margin.alpha() == 255 && wholeRect(r) && wholeRect(all) && all.contains(r) &&
