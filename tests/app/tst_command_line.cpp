@@ -494,7 +494,8 @@ void TestCommandLine::exportInTwoProcesses()
             QFile fa(a.filePath(name)), fb(b.filePath(name));
             QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
             const bool same = fa.readAll() == fb.readAll();
-            if (!same) { // both files kept, to look at (seen once on 2026-12-17 under a loaded ctest -j2)
+            if (!same) { // both files kept, to look at (igzip once chose a match by an address:
+                         // png_encoder.cpp)
                 const QString stem = QDir::temp().filePath(QStringLiteral("two-processes-%1-").arg(id));
                 QFile::remove(stem + QStringLiteral("one-") + name);
                 QFile::remove(stem + QStringLiteral("two-") + name);

@@ -32,8 +32,10 @@
 #include <QValueAxis>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <functional>
+#include <memory>
 
 using namespace ascent;
 
@@ -50,6 +52,7 @@ private Q_SLOTS:
     void pngEncoderRoundTrips_data();
     void pngEncoderRoundTrips();
     void vectorFilterEqualsScalar();
+    void pngSameWhereverTheStateLies();
     void exportAllWritesWhatApplies_data();
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
@@ -295,6 +298,39 @@ void TestChartExport::vectorFilterEqualsScalar()
                                     [](unsigned char b) { return b == 0; }));
                 QCOMPARE(scalar[4 * rowBytes], (unsigned char)1);
             }
+    }
+}
+
+// The same chart is the same file in every process: the encoder's bytes do not depend on where its
+// compressor state lies in memory. igzip 2.30, started without history, hashed the address of that state
+// (bits 16 and up) into its table, and one placement in about three hundred chose one match differently;
+// here the state is placed in 512 consecutive 64 KB blocks for each of six charts.
+void TestChartExport::pngSameWhereverTheStateLies()
+{
+    std::vector<QImage> charts;
+    for (const char* id : {"4.1", "4.2", "4.3"})
+        for (ui::ChartKind kind : {ui::ChartKind::MassBudget, ui::ChartKind::PayloadRatioMap}) {
+            const model::Solution s = model::solve(model::textbookExample(id)->scenario);
+            auto chart = ui::makeChart(kind);
+            chart->setSolution(s);
+            charts.push_back(ui::renderChart(*chart, QSize(1200, 800)));
+        }
+    constexpr std::size_t block = 64 * 1024, blocks = 512;
+    const std::size_t stateSize = ui::detail::compressorStateSize();
+    const auto memory = std::make_unique<std::byte[]>(blocks * block + stateSize + block);
+    const auto firstBlock = (reinterpret_cast<std::uintptr_t>(memory.get()) + block - 1) / block * block;
+    for (const QImage& image : charts) {
+        const QByteArray expected = ui::encodeChartPng(image);
+        QImage back;
+        QVERIFY(back.loadFromData(expected, "PNG"));
+        QCOMPARE(back.convertToFormat(QImage::Format_RGB32), image.convertToFormat(QImage::Format_RGB32));
+        for (std::size_t k = 0; k < blocks; ++k) {
+            // 16 bytes into the block, as new aligns it.
+            void* state = reinterpret_cast<void*>(firstBlock + k * block + 16);
+            QVERIFY2(
+                ui::detail::encodeChartPng(image, state) == expected,
+                qPrintable(QStringLiteral("chart %1, state in block %2").arg(&image - charts.data()).arg(k)));
+        }
     }
 }
 

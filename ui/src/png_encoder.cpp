@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 namespace ascent::ui {
@@ -166,19 +167,33 @@ std::size_t scanlines(const QImage& image, bool alpha, int first, int last, std:
     return size;
 }
 
-/// What one thread keeps between images: the compressor's level-1 tables and a slice of scanlines (a
-/// few dozen rows, so that it stays in the cache between filtering and compressing).
+/// What one thread keeps between images: the compressor's state (82 KB) and level-1 tables, and a slice
+/// of scanlines (a few dozen rows, so that it stays in the cache between filtering and compressing).
 struct Buffers {
+    std::unique_ptr<isal_zstream> stream = std::make_unique<isal_zstream>();
     std::vector<unsigned char> level = std::vector<unsigned char>(ISAL_DEF_LVL1_DEFAULT);
     std::vector<unsigned char> slice;
 };
+
+Buffers& threadBuffers()
+{
+    thread_local Buffers buffers;
+    return buffers;
+}
 
 constexpr std::size_t sliceBytes = 256 * 1024;
 constexpr qsizetype outputStep = 256 * 1024;
 
 } // namespace
 
-QByteArray encodeChartPng(const QImage& image)
+namespace detail {
+
+std::size_t compressorStateSize()
+{
+    return sizeof(isal_zstream);
+}
+
+QByteArray encodeChartPng(const QImage& image, void* compressorState)
 {
     if (image.isNull())
         return {};
@@ -187,7 +202,7 @@ QByteArray encodeChartPng(const QImage& image)
     const QImage source = image.format() == format ? image : image.convertToFormat(format);
     if (source.isNull())
         return {};
-    thread_local Buffers buffers;
+    Buffers& buffers = threadBuffers();
 
     QByteArray out;
     out.append("\x89PNG\r\n\x1a\n", 8);
@@ -204,25 +219,50 @@ QByteArray encodeChartPng(const QImage& image)
     out.append("\0\0\0\0IDAT", 8);
     const qsizetype dataAt = out.size();
 
+    // The zlib stream (RFC 1950) is framed here: its header (deflate, 32 KB window, fastest), the first
+    // scanline byte in a stored block of its own (RFC 1951, 3.2.4), the rest compressed by igzip as raw
+    // deflate with that byte as its history, and the Adler-32 of all.
+    //
+    // Why not igzip's own zlib stream: when it starts without history, igzip 2.30's level-1 body (x86,
+    // isal_deflate_icf_body_hash_hist_04) files its third byte under a hash computed from the address of
+    // the compressor's state instead of from the data (its `.write_first_byte` path hashes rcx, which
+    // still holds that address). The stream stays valid, but one match in a thousand charts was chosen
+    // differently from one process to the next: the same chart was not the same file. With history set,
+    // that path is never taken (tests/ui/tst_chart_export.cpp, pngSameWhereverTheStateLies).
+    out.append("\x78\x01", 2);
+    std::uint32_t adler = 1;
+
     // Level 1 of ISA-L's igzip: on 1200×800 charts it compressed in 0.6 ms what took libdeflate (level 2–4,
     // its fastest on such pictures) 4 ms and zlib 5 ms, for files a tenth larger than libdeflate's.
-    isal_zstream stream;
+    isal_zstream& stream = *static_cast<isal_zstream*>(compressorState);
     isal_deflate_init(&stream);
     stream.level = 1;
     stream.level_buf = buffers.level.data();
     stream.level_buf_size = static_cast<std::uint32_t>(buffers.level.size());
-    stream.gzip_flag = IGZIP_ZLIB;
+    stream.gzip_flag = IGZIP_DEFLATE;
     stream.flush = NO_FLUSH;
     const std::size_t rowBytes = 1 + std::size_t(source.width()) * (alpha ? 4 : 3);
     const int rowsPerSlice = std::max(1, int(sliceBytes / rowBytes));
+    qsizetype deflateAt = out.size();
     for (int first = 0; first < source.height(); first += rowsPerSlice) {
         const int last = std::min(source.height(), first + rowsPerSlice);
         const std::size_t size = scanlines(source, alpha, first, last, buffers.slice);
+        adler = isal_adler32(adler, buffers.slice.data(), size);
         stream.next_in = buffers.slice.data();
         stream.avail_in = static_cast<std::uint32_t>(size);
+        if (first == 0) {
+            // Not final, stored, padded to the byte; LEN 1 and NLEN, both little-endian; the byte.
+            const char stored[] = {0, 1, 0, char(0xfe), char(0xff), char(buffers.slice[0])};
+            out.append(stored, sizeof stored);
+            deflateAt = out.size();
+            if (isal_deflate_set_dict(&stream, buffers.slice.data(), 1) != COMP_OK)
+                return {};
+            ++stream.next_in;
+            --stream.avail_in;
+        }
         stream.end_of_stream = last == source.height() ? 1 : 0;
         do {
-            const qsizetype written = dataAt + qsizetype(stream.total_out);
+            const qsizetype written = deflateAt + qsizetype(stream.total_out);
             if (out.size() - written < outputStep / 4)
                 out.resize(written + outputStep); // the new bytes are left uninitialised
             stream.next_out = reinterpret_cast<std::uint8_t*>(out.data() + written);
@@ -231,12 +271,20 @@ QByteArray encodeChartPng(const QImage& image)
                 return {};
         } while (stream.avail_in > 0 || (stream.end_of_stream && stream.internal_state.state != ZSTATE_END));
     }
-    const qsizetype dataSize = qsizetype(stream.total_out);
-    out.resize(dataAt + dataSize);
+    out.resize(deflateAt + qsizetype(stream.total_out));
+    appendBigEndian(out, adler);
+    const qsizetype dataSize = out.size() - dataAt;
     writeBigEndian(out.data() + lengthAt, static_cast<std::uint32_t>(dataSize));
     appendBigEndian(out, crc32(out.constData() + lengthAt + 4, std::size_t(dataSize) + 4));
     appendChunk(out, "IEND", nullptr, 0);
     return out;
+}
+
+} // namespace detail
+
+QByteArray encodeChartPng(const QImage& image)
+{
+    return detail::encodeChartPng(image, threadBuffers().stream.get());
 }
 
 } // namespace ascent::ui

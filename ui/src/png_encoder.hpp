@@ -10,6 +10,8 @@
 #include <QByteArray>
 #include <QImage>
 
+#include <cstddef>
+
 namespace ascent::ui {
 
 /// The image as PNG bytes, or an empty array when memory runs out. A format with an alpha channel is
@@ -27,6 +29,11 @@ FilterCode bestFilterCode();
 /// with the Sub filter (filter byte 1, then each byte minus the one a pixel to its left, R G B [A]). `code`
 /// must be one the processor has (bestFilterCode() or below).
 void filterRows(const QImage& image, bool alpha, int first, int last, unsigned char* out, FilterCode code);
+/// The size of the compressor's state (ISA-L's isal_zstream).
+std::size_t compressorStateSize();
+/// encodeChartPng() with the compressor's state in `compressorState` (compressorStateSize() bytes, aligned
+/// as new aligns) instead of the thread's own: the same bytes wherever it lies.
+QByteArray encodeChartPng(const QImage& image, void* compressorState);
 } // namespace detail
 
 } // namespace ascent::ui
