@@ -1,5 +1,6 @@
 #include "ascent/model/solution.hpp"
 
+#include "ascent/model/logarithms.hpp"
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/trajectory.hpp"
 #include "ascent/model/vertical_ascent.hpp"
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <string>
 
 namespace ascent::model {
@@ -20,15 +22,35 @@ std::string stageField(std::size_t i, const char* key)
     return "stages[" + std::to_string(i) + "]." + key;
 }
 
+/// A field's name, spelt out only for an issue (a solve checks some thirty fields on every keystroke).
+struct FieldName {
+    FieldName(const char* key)
+        : key(key)
+    {
+    }
+    FieldName(const std::string& name)
+        : key(name.c_str())
+    {
+    }
+    FieldName(std::size_t stage, const char* key)
+        : key(key)
+        , stage(stage)
+    {
+    }
+    std::string spelt() const { return stage ? stageField(*stage, key) : std::string(key); }
+    const char* key;
+    std::optional<std::size_t> stage;
+};
+
 /// Checks an optional number: finite, in range. Returns whether it is usable.
-bool checkNumber(Issues& issues, const std::string& field, const std::optional<double>& value, Rule rule,
+bool checkNumber(Issues& issues, const FieldName& field, const std::optional<double>& value, Rule rule,
                  double maximum)
 {
     if (!value)
         return true;
     const double x = *value;
     if (!std::isfinite(x)) {
-        issues.push_back({field, Rule::Finite, 0.0, 0.0});
+        issues.push_back({field.spelt(), Rule::Finite, 0.0, 0.0});
         return false;
     }
     const bool ok = rule == Rule::Positive           ? x > 0.0
@@ -36,17 +58,17 @@ bool checkNumber(Issues& issues, const std::string& field, const std::optional<d
                     : rule == Rule::OpenUnitInterval ? (x > 0.0 && x < 1.0)
                                                      : true;
     if (!ok) {
-        issues.push_back({field, rule, x, 0.0});
+        issues.push_back({field.spelt(), rule, x, 0.0});
         return false;
     }
     if (x > maximum) {
-        issues.push_back({field, Rule::AtMost, x, maximum});
+        issues.push_back({field.spelt(), Rule::AtMost, x, maximum});
         return false;
     }
     return true;
 }
 
-bool checkNumber(Issues& issues, const std::string& field, double value, Rule rule, double maximum)
+bool checkNumber(Issues& issues, const FieldName& field, double value, Rule rule, double maximum)
 {
     return checkNumber(issues, field, std::optional<double>(value), rule, maximum);
 }
@@ -55,11 +77,10 @@ bool checkNumber(Issues& issues, const std::string& field, double value, Rule ru
 bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
 {
     const StageInput& in = sc.stages[i];
-    bool ok = checkNumber(issues, stageField(i, "empty_mass"), in.emptyMass, Rule::Positive, maxMass);
-    ok &= checkNumber(issues, stageField(i, "propellant_mass"), in.propellantMass, Rule::Positive, maxMass);
-    ok &= checkNumber(issues, stageField(i, "stage_mass"), in.stageMass, Rule::Positive, maxMass);
-    ok &= checkNumber(issues, stageField(i, "structural_ratio"), in.structuralRatio, Rule::OpenUnitInterval,
-                      1.0);
+    bool ok = checkNumber(issues, {i, "empty_mass"}, in.emptyMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, {i, "propellant_mass"}, in.propellantMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, {i, "stage_mass"}, in.stageMass, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, {i, "structural_ratio"}, in.structuralRatio, Rule::OpenUnitInterval, 1.0);
     if (!ok)
         return false;
 
@@ -119,11 +140,11 @@ bool resolveMasses(const Scenario& sc, std::size_t i, Stage& out, Issues& issues
 bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
 {
     const StageInput& in = sc.stages[i];
-    bool ok = checkNumber(issues, stageField(i, "isp"), in.isp, Rule::Positive, maxExhaustVelocity);
-    ok &= checkNumber(issues, stageField(i, "isp_seconds"), in.ispSeconds, Rule::Positive,
+    bool ok = checkNumber(issues, {i, "isp"}, in.isp, Rule::Positive, maxExhaustVelocity);
+    ok &= checkNumber(issues, {i, "isp_seconds"}, in.ispSeconds, Rule::Positive,
                       maxExhaustVelocity / standardGravity);
-    ok &= checkNumber(issues, stageField(i, "thrust"), in.thrust, Rule::Positive, maxThrust);
-    ok &= checkNumber(issues, stageField(i, "mass_flow"), in.massFlow, Rule::Positive, maxMass);
+    ok &= checkNumber(issues, {i, "thrust"}, in.thrust, Rule::Positive, maxThrust);
+    ok &= checkNumber(issues, {i, "mass_flow"}, in.massFlow, Rule::Positive, maxMass);
     if (!ok)
         return false;
     const int given = int(in.isp.has_value()) + int(in.ispSeconds.has_value()) + int(in.thrust.has_value());
@@ -162,15 +183,14 @@ bool resolvePropulsion(const Scenario& sc, std::size_t i, Stage& out, Issues& is
 bool checkLift(const StageInput& in, std::size_t i, Issues& issues)
 {
     constexpr double top = maxAerodynamicCoefficient;
-    bool ok = checkNumber(issues, stageField(i, "induced_drag_factor"), in.inducedDragFactor,
-                          Rule::NonNegative, top);
-    ok &= checkNumber(issues, stageField(i, "optimal_lift_coefficient"), in.optimalLiftCoefficient,
-                      Rule::Positive, top);
-    ok &= checkNumber(issues, stageField(i, "lift_curve_slope"), in.liftCurveSlope, Rule::NonNegative, top);
-    ok &= checkNumber(issues, stageField(i, "hypersonic_lift_constant"), in.hypersonicLiftConstant,
-                      Rule::NonNegative, top);
-    ok &= checkNumber(issues, stageField(i, "hypersonic_drag_constant"), in.hypersonicDragConstant,
-                      Rule::NonNegative, top);
+    bool ok = checkNumber(issues, {i, "induced_drag_factor"}, in.inducedDragFactor, Rule::NonNegative, top);
+    ok &=
+        checkNumber(issues, {i, "optimal_lift_coefficient"}, in.optimalLiftCoefficient, Rule::Positive, top);
+    ok &= checkNumber(issues, {i, "lift_curve_slope"}, in.liftCurveSlope, Rule::NonNegative, top);
+    ok &= checkNumber(issues, {i, "hypersonic_lift_constant"}, in.hypersonicLiftConstant, Rule::NonNegative,
+                      top);
+    ok &= checkNumber(issues, {i, "hypersonic_drag_constant"}, in.hypersonicDragConstant, Rule::NonNegative,
+                      top);
     if (!ok)
         return false;
     auto missing = [&](const char* key) {
@@ -201,10 +221,10 @@ bool checkLift(const StageInput& in, std::size_t i, Issues& issues)
 bool resolveAerodynamics(const Scenario& sc, std::size_t i, Stage& out, Issues& issues)
 {
     const StageInput& in = sc.stages[i];
-    bool ok = checkNumber(issues, stageField(i, "drag_coefficient"), in.dragCoefficient, Rule::NonNegative,
+    bool ok = checkNumber(issues, {i, "drag_coefficient"}, in.dragCoefficient, Rule::NonNegative,
                           maxAerodynamicCoefficient);
-    ok &= checkNumber(issues, stageField(i, "reference_area"), in.referenceArea, Rule::Positive, 1e4);
-    ok &= checkNumber(issues, stageField(i, "nozzle_exit_area"), in.nozzleExitArea, Rule::Positive, 1e4);
+    ok &= checkNumber(issues, {i, "reference_area"}, in.referenceArea, Rule::Positive, 1e4);
+    ok &= checkNumber(issues, {i, "nozzle_exit_area"}, in.nozzleExitArea, Rule::Positive, 1e4);
     for (std::size_t k = 0; k < in.dragTable.size(); ++k) {
         const std::string row = stageField(i, "drag_coefficient") + "[" + std::to_string(k) + "]";
         ok &= checkNumber(issues, row + "[0]", in.dragTable[k].mach, Rule::NonNegative, 100.0);
@@ -274,8 +294,12 @@ void flyClosedForm(const Scenario& sc, Solution& s)
     const int samples = std::clamp(sc.samples, 2, 1'000'000);
     std::vector<double> times;
     times.reserve(std::size_t(samples) + n + 1);
-    for (int k = 0; k < samples; ++k)
-        times.push_back(end * k / (samples - 1));
+    times.resize(std::size_t(samples));
+    double index = 0.0; // k as a double, counted: the loop is then vectorised
+    for (double& t : times) {
+        t = end * index / (samples - 1);
+        index += 1.0;
+    }
     // The samples are in order: the events' few times are sorted and merged in (a sort of the whole was 6 %
     // of the solve).
     const auto eventsAt = std::ptrdiff_t(times.size());
@@ -283,38 +307,55 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         times.push_back(e.time);
     std::sort(times.begin() + eventsAt, times.end());
     std::inplace_merge(times.begin(), times.begin() + eventsAt, times.end());
+    const double apart = 1e-12 * end;
     times.erase(
-        std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a <= 1e-12 * end; }),
+        std::unique(times.begin(), times.end(), [apart](double a, double b) { return b - a <= apart; }),
         times.end());
 
+    // Which phase each sample is in and its time since ignition; then the logarithms ln(m0 / m) of all the
+    // burning samples at once (logInPlace); then V and h.
+    const std::size_t count = times.size();
     auto& c = s.curves;
-    c.time.reserve(times.size());
-    c.velocity.reserve(times.size());
-    c.altitude.reserve(times.size());
-    c.phase.reserve(times.size());
-    AscentState start;
-    std::size_t stage = 0;
-    for (double t : times) {
-        while (stage < n && t > *s.stages[stage].burnoutTime + 1e-12 * end) {
-            start = {*s.stages[stage].burnoutTime, *s.stages[stage].burnoutVelocity,
-                     *s.stages[stage].burnoutAltitude};
+    c.time = std::move(times);
+    c.phase.resize(count);
+    c.velocity.resize(count);
+    c.altitude.resize(count);
+    // The state each phase starts from: rest, then each stage's burnout.
+    std::vector<AscentState> starts(n + 1);
+    for (std::size_t i = 0; i < n; ++i)
+        starts[i + 1] = {*s.stages[i].burnoutTime, *s.stages[i].burnoutVelocity,
+                         *s.stages[i].burnoutAltitude};
+    std::vector<double> since(count), ln(count);
+    std::size_t stage = 0, burning = 0; // the samples in order: those of the burns come first
+    for (std::size_t k = 0; k < count; ++k) {
+        const double t = c.time[k];
+        while (stage < n && t > *s.stages[stage].burnoutTime + 1e-12 * end)
             ++stage;
-        }
-        double v, h;
+        c.phase[k] = stage < n ? int(stage) : -1;
         if (stage < n) {
             const StageResult& st = s.stages[stage];
-            const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
-            const AscentState now = burnState(burn, start, std::clamp(t - start.time, 0.0, *st.burnTime));
-            v = now.velocity;
-            h = now.altitude;
+            since[k] = std::clamp(t - starts[stage].time, 0.0, *st.burnTime);
+            ln[k] = st.ratios.launchMass / (st.ratios.launchMass - *st.massFlow * since[k]);
+            burning = k + 1;
         } else {
-            v = coastVelocity(start, g, t - start.time);
-            h = coastAltitude(start, g, t - start.time);
+            since[k] = t - starts[n].time;
         }
-        c.time.push_back(t);
-        c.velocity.push_back(v);
-        c.altitude.push_back(h);
-        c.phase.push_back(stage < n ? int(stage) : -1);
+    }
+    logInPlace(std::span(ln).first(burning));
+    for (std::size_t k = 0; k < count; ++k) {
+        const int phase = c.phase[k];
+        const std::size_t last = phase >= 0 ? std::size_t(phase) : n;
+        const AscentState& start = starts[last];
+        if (phase >= 0) {
+            const StageResult& st = s.stages[last];
+            const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
+            const AscentState now = burnStateGivenLog(burn, start, since[k], ln[k]);
+            c.velocity[k] = now.velocity;
+            c.altitude[k] = now.altitude;
+        } else {
+            c.velocity[k] = coastVelocity(start, g, since[k]);
+            c.altitude[k] = coastAltitude(start, g, since[k]);
+        }
     }
 }
 

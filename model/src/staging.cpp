@@ -1,5 +1,6 @@
 #include "ascent/model/staging.hpp"
 
+#include "ascent/model/logarithms.hpp"
 #include "ascent/model/mass_budget.hpp"
 
 #include <algorithm>
@@ -40,6 +41,47 @@ double structuralRatioOf(const Stage& s)
 bool same(double a, double b)
 {
     return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
+}
+
+// The sweeps' loops over all samples, one stage at a time: plain arrays, so that they are vectorised, and
+// also compiled for AVX2 (the divisions four at a time), chosen when the program loads.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ASCENT_SAMPLE_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define ASCENT_SAMPLE_LOOP
+#endif
+
+/// A stage of mass a + b x_k on sub-rockets of launch mass above_k: the mass ratio of each,
+/// launch / (launch − (1 − ε) stage) (4.8), into ratio; above becomes the launch mass.
+ASCENT_SAMPLE_LOOP void stageRatios(const double* __restrict x, double* __restrict above,
+                                    double* __restrict ratio, std::size_t m, double a, double b, double burnt)
+{
+    for (std::size_t k = 0; k < m; ++k) {
+        const double stage = a + b * x[k];
+        const double launch = above[k] + stage;
+        ratio[k] = launch / (launch - burnt * stage);
+        above[k] = launch;
+    }
+}
+
+/// A stage whose sub-rocket grows by g_k = max(a p_k − b, 1) on sub-rockets of launch mass above_k: the
+/// mass ratio launch / (above + ε (launch − above)) (4.8), μ_i, into ratio; above becomes the launch mass.
+ASCENT_SAMPLE_LOOP void grownRatios(const double* __restrict p, double* __restrict above,
+                                    double* __restrict ratio, std::size_t m, double a, double b, double eps)
+{
+    for (std::size_t k = 0; k < m; ++k) {
+        const double g = a * p[k] - b;
+        const double launch = above[k] * (g < 1.0 ? 1.0 : g);
+        ratio[k] = launch / (above[k] + eps * (launch - above[k]));
+        above[k] = launch;
+    }
+}
+
+/// dv_k += c ln_k.
+ASCENT_SAMPLE_LOOP void addScaled(double* __restrict dv, const double* __restrict ln, std::size_t m, double c)
+{
+    for (std::size_t k = 0; k < m; ++k)
+        dv[k] += c * ln[k];
 }
 } // namespace
 
@@ -90,12 +132,12 @@ std::optional<StagingOptimum> optimalStaging(const Vehicle& v)
     }
     std::vector<bool> active(n, true);
     auto growth = [&](std::size_t i, double p) { return (1.0 - eps[i]) * (c[i] * p - 1.0) / eps[i]; };
-    auto excess = [&](double p) {
-        double s = -logRatio;
+    auto excess = [&](double p) { // Σ ln g_i as ln Π g_i: one logarithm a step (each g_i ≥ 1; ∞ is > 0 too)
+        double product = 1.0;
         for (std::size_t i = 0; i < n; ++i)
             if (active[i])
-                s += std::log(std::max(growth(i, p), 1.0));
-        return s;
+                product *= std::max(growth(i, p), 1.0);
+        return std::log(product) - logRatio;
     };
 
     double p = 0.0;
@@ -164,20 +206,23 @@ std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples)
         share[i] = i == 0 ? 1.0 : v.stages[i].stageMass() / upper;
         eps[i] = structuralRatioOf(v.stages[i]);
     }
-    out.reserve(static_cast<std::size_t>(samples));
     // The same sum as idealVelocity(withStageMasses(…)), (4.8) per sub-rocket, without building vehicles:
-    // this runs on every keystroke.
-    for (int k = 0; k < samples; ++k) {
-        const double x = total * (k + 0.5) / samples; // interior points: no stage of zero mass
-        double above = v.payloadMass, dv = 0.0;
-        for (std::size_t i = n; i-- > 0;) {
-            const double stage = i == 0 ? total - x : x * share[i];
-            const double launch = above + stage;
-            dv += v.stages[i].isp * std::log(launch / (launch - (1.0 - eps[i]) * stage));
-            above = launch;
-        }
-        out.push_back({x, dv});
+    // this runs on every keystroke. Stage by stage from the top, each over all samples, so that the
+    // logarithms are taken together (logInPlace).
+    const auto m = static_cast<std::size_t>(samples);
+    std::vector<double> x(m), above(m, v.payloadMass), ratio(m), dv(m, 0.0);
+    for (std::size_t k = 0; k < m; ++k)
+        x[k] = total * (double(k) + 0.5) / samples; // interior points: no stage of zero mass
+    for (std::size_t i = n; i-- > 0;) {
+        // The first stage has the rest, total − x (exactly, as 0 + share x is share x).
+        stageRatios(x.data(), above.data(), ratio.data(), m, i == 0 ? total : 0.0, i == 0 ? -1.0 : share[i],
+                    1.0 - eps[i]);
+        logInPlace(ratio);
+        addScaled(dv.data(), ratio.data(), m, v.stages[i].isp);
     }
+    out.resize(m);
+    for (std::size_t k = 0; k < m; ++k)
+        out[k] = {x[k], dv[k]};
     return out;
 }
 
@@ -195,9 +240,13 @@ std::vector<StagingPoint> optimalUpperStagingSweep(const Vehicle& v, int samples
     }
     // For the upper stages alone, as in optimalStaging(): at the multiplier p stage i's sub-rocket grows by
     // g_i(p) = (1 − ε_i)(c_i p − 1)/ε_i (a stage of no mass below g_i = 1); their mass is mPL (Π g_i − 1).
-    auto growth = [&](std::size_t i, double p) {
-        return std::max((1.0 - eps[i]) * (c[i] * p - 1.0) / eps[i], 1.0);
-    };
+    // As a p − b: a = (1 − ε) c / ε, b = (1 − ε) / ε (no division a sample).
+    std::vector<double> a(n), b(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        a[i] = (1.0 - eps[i]) * c[i] / eps[i];
+        b[i] = (1.0 - eps[i]) / eps[i];
+    }
+    auto growth = [&](std::size_t i, double p) { return std::max(a[i] * p - b[i], 1.0); };
     auto upperLaunch = [&](double p) {
         double m = v.payloadMass;
         for (std::size_t i = 1; i < n; ++i)
@@ -219,21 +268,26 @@ std::vector<StagingPoint> optimalUpperStagingSweep(const Vehicle& v, int samples
         (upperLaunch(mid) < whole ? lo : hi) = mid;
     }
     const double pHigh = 0.5 * (lo + hi);
-    out.reserve(static_cast<std::size_t>(samples));
-    for (int k = 0; k < samples; ++k) {
-        const double p = pLow + (pHigh - pLow) * (k + 0.5) / samples;
-        double above = v.payloadMass, dv = 0.0;
-        for (std::size_t i = n; i-- > 1;) {
-            const double launch = above * growth(i, p);
-            dv += c[i] * std::log(launch / (above + eps[i] * (launch - above))); // (4.8), μ_i
-            above = launch;
-        }
-        const double first = whole - above; // the first stage takes the rest
-        if (!(first > 0.0))
-            break;
-        dv += c[0] * std::log(whole / (whole - (1.0 - eps[0]) * first));
-        out.push_back({above - v.payloadMass, dv});
+    // Stage by stage from the top, each over all samples, the logarithms taken together (logInPlace).
+    const auto m = static_cast<std::size_t>(samples);
+    std::vector<double> p(m), above(m, v.payloadMass), ratio(m), dv(m, 0.0);
+    for (std::size_t k = 0; k < m; ++k)
+        p[k] = pLow + (pHigh - pLow) * (double(k) + 0.5) / samples;
+    for (std::size_t i = n; i-- > 1;) {
+        grownRatios(p.data(), above.data(), ratio.data(), m, a[i], b[i], eps[i]);
+        logInPlace(ratio);
+        addScaled(dv.data(), ratio.data(), m, c[i]);
     }
+    // The first stage takes the rest, while there is some.
+    std::size_t kept = 0;
+    while (kept < m && whole - above[kept] > 0.0)
+        ++kept;
+    for (std::size_t k = 0; k < kept; ++k)
+        ratio[k] = whole / (whole - (1.0 - eps[0]) * (whole - above[k]));
+    logInPlace(std::span(ratio).first(kept));
+    out.reserve(kept);
+    for (std::size_t k = 0; k < kept; ++k)
+        out.push_back({above[k] - v.payloadMass, dv[k] + c[0] * ratio[k]});
     return out;
 }
 

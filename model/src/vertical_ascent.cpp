@@ -6,11 +6,7 @@ namespace ascent::model {
 
 AscentState burnState(const Burn& b, const AscentState& s, double tau)
 {
-    const double mass = b.launchMass - b.massFlow * tau;
-    const double ln = std::log(b.launchMass / mass); // ln(m0 / m) in (4.96) and −ln(m / m0) in (4.102)
-    const double thrustTerm = b.isp / b.massFlow * (b.massFlow * tau - mass * ln);
-    return {s.time + tau, s.velocity + b.isp * ln - b.gravity * tau,
-            s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau};
+    return burnStateGivenLog(b, s, tau, std::log(b.launchMass / (b.launchMass - b.massFlow * tau)));
 }
 
 double burnVelocity(const Burn& b, const AscentState& s, double tau)
@@ -43,16 +39,6 @@ double apogeeAltitude(double isp, double mu, double burnoutMass, double massFlow
 double apogeeTime(double isp, double mu, double g)
 {
     return isp / g * std::log(mu);
-}
-
-double coastVelocity(const AscentState& b, double g, double dt)
-{
-    return b.velocity - g * dt;
-}
-
-double coastAltitude(const AscentState& b, double g, double dt)
-{
-    return b.altitude + b.velocity * dt - 0.5 * g * dt * dt;
 }
 
 double apogeeByEnergy(const AscentState& b, double g)

@@ -27,8 +27,20 @@ double burnVelocity(const Burn& burn, const AscentState& start, double tau);
 double burnAltitude(const Burn& burn, const AscentState& start, double tau);
 
 /// The state τ after ignition: time, burnVelocity and burnAltitude at once, from one logarithm
-/// ln(m0 / m) for both (the closed form's curves take one a sample). The two above are its parts.
+/// ln(m0 / m) for both. The two above are its parts.
 AscentState burnState(const Burn& burn, const AscentState& start, double tau);
+
+/// burnState with its logarithm given, taken with others at once (logInPlace): burnState(b, s, τ) is
+/// burnStateGivenLog(b, s, τ, ln(m0 / (m0 − ṁP τ))).
+/// (Inline, with the coasting flight below: the closed form's curves call them once a sample.)
+inline AscentState burnStateGivenLog(const Burn& b, const AscentState& s, double tau, double ln)
+{
+    const double mass = b.launchMass - b.massFlow * tau;
+    // ln = ln(m0 / m) in (4.96) and −ln(m / m0) in (4.102)
+    const double thrustTerm = b.isp / b.massFlow * (b.massFlow * tau - mass * ln);
+    return {s.time + tau, s.velocity + b.isp * ln - b.gravity * tau,
+            s.altitude + s.velocity * tau + thrustTerm - 0.5 * b.gravity * tau * tau};
+}
 
 /// Burnout velocity of one stage from rest, (4.100): V_f = Isp ln μ − g (mf/ṁP)(μ − 1).
 double burnoutVelocity(double isp, double massRatio, double burnoutMass, double massFlow, double gravity);
@@ -44,8 +56,14 @@ double apogeeAltitude(double isp, double massRatio, double burnoutMass, double m
 double apogeeTime(double isp, double massRatio, double gravity);
 
 /// Coasting flight after burnout, (4.105–4.107).
-double coastVelocity(const AscentState& burnout, double gravity, double sinceBurnout);
-double coastAltitude(const AscentState& burnout, double gravity, double sinceBurnout);
+inline double coastVelocity(const AscentState& b, double g, double dt)
+{
+    return b.velocity - g * dt;
+}
+inline double coastAltitude(const AscentState& b, double g, double dt)
+{
+    return b.altitude + b.velocity * dt - 0.5 * g * dt * dt;
+}
 
 /// Apogee by the energy method, (4.110): h_max = V_f² / (2 g) + h_f.
 double apogeeByEnergy(const AscentState& burnout, double gravity);
