@@ -303,8 +303,10 @@ void TestChartExport::vectorFilterEqualsScalar()
 
 // The same chart is the same file in every process: the encoder's bytes do not depend on where its
 // compressor state lies in memory. igzip 2.30, started without history, hashed the address of that state
-// (bits 16 and up) into its table, and one placement in about three hundred chose one match differently;
-// here the state is placed in 512 consecutive 64 KB blocks for each of six charts.
+// (bits 16 and up) into its table, and now and then a placement chose one match differently. Here the state
+// is placed in 1024 consecutive 64 KB blocks for each of six charts (the old framing failed 11 runs in 12
+// with 512 blocks, at blocks 20 to 477, as the process's addresses fell; each block doubles the odds). The
+// blocks overlap: each placement is a state of its own, begun where the last one was.
 void TestChartExport::pngSameWhereverTheStateLies()
 {
     std::vector<QImage> charts;
@@ -315,7 +317,7 @@ void TestChartExport::pngSameWhereverTheStateLies()
             chart->setSolution(s);
             charts.push_back(ui::renderChart(*chart, QSize(1200, 800)));
         }
-    constexpr std::size_t block = 64 * 1024, blocks = 512;
+    constexpr std::size_t block = 64 * 1024, blocks = 1024;
     const std::size_t stateSize = ui::detail::compressorStateSize();
     const auto memory = std::make_unique<std::byte[]>(blocks * block + stateSize + block);
     const auto firstBlock = (reinterpret_cast<std::uintptr_t>(memory.get()) + block - 1) / block * block;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <vector>
 
 namespace ascent::ui {
@@ -234,7 +235,7 @@ QByteArray encodeChartPng(const QImage& image, void* compressorState)
 
     // Level 1 of ISA-L's igzip: on 1200×800 charts it compressed in 0.6 ms what took libdeflate (level 2–4,
     // its fastest on such pictures) 4 ms and zlib 5 ms, for files a tenth larger than libdeflate's.
-    isal_zstream& stream = *static_cast<isal_zstream*>(compressorState);
+    isal_zstream& stream = *::new (compressorState) isal_zstream; // begins its lifetime there; set by init
     isal_deflate_init(&stream);
     stream.level = 1;
     stream.level_buf = buffers.level.data();
