@@ -143,6 +143,10 @@ void liveEdit(int iterations)
         doc->editField(
             QStringLiteral("payload_mass"), [payload](model::Scenario& s) { s.payloadMass = payload; },
             QStringLiteral("bench"));
+        // ASCENT_BENCH_EVENTS: also what the running app does next, the events the edit posted (a chart's
+        // layout, when something asks for one).
+        if (qEnvironmentVariableIsSet("ASCENT_BENCH_EVENTS"))
+            QCoreApplication::processEvents();
         const double edited = double(t.nsecsElapsed()) / 1e6;
         QPainter painter(&frame);
         window.render(&painter);

@@ -286,7 +286,7 @@ void AerodynamicsChart::retranslate()
         title += tr(" — the polar of stage %1").arg(m_sourceStage + 1);
     if (!m_inputValid)
         title += tr(" — C_D0 and k must be numbers greater than zero");
-    chart()->setTitle(title);
+    setChartTitle(title);
     setAxisTitle(m_dragAxis, tr("drag coefficient C_D"), QStringLiteral("C_D"));
     setAxisTitle(m_liftAxis, tr("lift coefficient C_L"), QStringLiteral("C_L"));
     setAxisTitle(m_ratioAxis, tr("lift-to-drag ratio C_L/C_D"), QStringLiteral("C_L/C_D"));

@@ -565,6 +565,7 @@ TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* c)
 namespace {
 
 constexpr const char* niceStepProperty = "ascentNiceStep";
+constexpr const char* widenedFromProperty = "ascentWidenedFrom"; // the nice step spaceTicks last spaced
 constexpr const char* decimalsProperty = "ascentDecimals";
 
 /// The nice step (1, 2 or 5 × 10^k) after a nice step.
@@ -600,13 +601,25 @@ QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
     const int decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
     axis->setProperty(niceStepProperty, step); // what spaceTicks widens from
     axis->setProperty(decimalsProperty, decimals);
-    axis->setTickType(QValueAxis::TicksDynamic);
-    axis->setTickAnchor(0.0);
-    axis->setTickInterval(step);
+    // Each set only when it changes: Qt Charts lays the whole chart out again (legend included, each text
+    // measured by laying it out) whenever a label format is set, even the same one; a live edit did so in
+    // every frame.
+    if (axis->tickType() != QValueAxis::TicksDynamic)
+        axis->setTickType(QValueAxis::TicksDynamic);
+    if (axis->tickAnchor() != 0.0)
+        axis->setTickAnchor(0.0);
+    // A step spaceTicks widened from this same nice step stays: spaceTicks looks at it again for the plot
+    // it gets (set to the nice step here and widened there, it changed twice in every frame of a live edit).
+    const bool widened =
+        axis->property(widenedFromProperty).toDouble() == step && axis->tickInterval() > step;
+    if (axis->tickInterval() != step && !widened)
+        axis->setTickInterval(step);
     // On an axis at the right a label starts where its tick mark ends: "80" read as "-80". A no-break space
     // keeps them apart (Qt Charts keeps what surrounds the conversion, localized numbers or not).
     const bool right = axis->alignment() == Qt::AlignRight;
-    axis->setLabelFormat((right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals));
+    const QString format = (right ? QStringLiteral("\u00a0%.%1f") : QStringLiteral("%.%1f")).arg(decimals);
+    if (axis->labelFormat() != format)
+        axis->setLabelFormat(format);
     // The range waits for the FittedAxes of the axis's chart, where one is open (the innermost).
     for (FittedAxes* fitted = FittedAxes::s_current; fitted; fitted = fitted->m_outer) {
         if (fitted->m_applied || !fitted->m_chart || !fitted->m_chart->axes().contains(axis))
@@ -956,6 +969,7 @@ void spaceTicks(QChart* chart)
         double step = nice;
         for (int k = 0; k < 30 && step / span * length < room; ++k)
             step = nextNiceStep(step);
+        axis->setProperty(widenedFromProperty, nice);
         if (step != axis->tickInterval())
             axis->setTickInterval(step);
     }

@@ -210,7 +210,7 @@ void FlightConditionsChart::setTexts()
         title = tr("Dynamic pressure q = ½ ρ V², Mach number M (4.30) and flight-path angle γ (4.56)");
     if (isStale())
         title += staleSuffix();
-    chart()->setTitle(title);
+    setChartTitle(title);
     setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
     if (m_pressureUnit == 1e6)
         setAxisTitle(m_pressureAxis, tr("dynamic pressure q [MPa]"), QStringLiteral("q [MPa]"));

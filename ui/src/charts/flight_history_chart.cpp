@@ -189,7 +189,7 @@ void FlightHistoryChart::setTexts()
         title = tr("Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)");
     if (isStale())
         title += staleSuffix();
-    chart()->setTitle(title);
+    setChartTitle(title);
     setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
     setAxisTitle(m_velocityAxis, tr("velocity V [m/s]"), QStringLiteral("V [m/s]"));
     setAxisTitle(m_altitudeAxis, tr("altitude h [km]"), QStringLiteral("h [km]"));

@@ -334,7 +334,7 @@ void FlowRegimeChart::setTexts()
         title = tr("Speed band by M (4.30) and flow regime by Kn_δ (4.34) along the flight");
     if (isStale())
         title += staleSuffix();
-    chart()->setTitle(title);
+    setChartTitle(title);
     m_timeAxis->setTitleText(tr("time t [s]"));
     for (const QString& label : m_stripAxis->categoriesLabels())
         m_stripAxis->remove(label);

@@ -219,7 +219,7 @@ void LossesChart::retranslate()
                      .arg(formatNumber(s.numerical->pressureThrustGain, 1));
     if (isStale())
         title += staleSuffix();
-    chart()->setTitle(title);
+    setChartTitle(title);
     m_categories->setCategories(categoryNames()); // their symbols where these are cut: fitLabels
     m_symbolsAt = QSizeF();
     setAxisTitle(m_velocityAxis, tr("velocity [m/s]"), QStringLiteral("ΔV [m/s]"));

@@ -154,7 +154,7 @@ void MassBudgetChart::retranslate()
     QString title = tr("Mass budget of the sub-rockets: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)");
     if (isStale())
         title += tr(" — stale: the input has an error");
-    chart()->setTitle(title);
+    setChartTitle(title);
     m_empty->setLabel(tr("empty mass m_E"));
     m_propellant->setLabel(tr("propellant m_P"));
     m_payload->setLabel(tr("payload m_PL (all above the stage)"));

@@ -226,7 +226,7 @@ void PayloadRatioMapChart::retranslate()
     QString title = tr("Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)");
     if (isStale())
         title += tr(" — stale: the input has an error");
-    chart()->setTitle(title);
+    setChartTitle(title);
     setAxisTitle(m_lambdaAxis, tr("payload ratio λ = m_PL / (m_E + m_P) [1]"), QStringLiteral("λ [1]"));
     m_ratioAxis->setTitleText(tr("V_f / I_sp [1]"));
     for (std::size_t k = 0; k < m_curves.size(); ++k)

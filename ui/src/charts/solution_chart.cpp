@@ -370,6 +370,12 @@ bool SolutionChart::fitAxisTitles()
     return !cut.isEmpty();
 }
 
+void SolutionChart::setChartTitle(const QString& title)
+{
+    if (chart()->title() != title)
+        chart()->setTitle(title);
+}
+
 void SolutionChart::unfitTexts()
 {
     for (const FullTitle& f : m_fullTitles)

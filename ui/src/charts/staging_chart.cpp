@@ -166,7 +166,7 @@ void StagingChart::setTexts()
                         : tr("Staging needs two or more stages");
     if (isStale())
         title += tr(" — stale: the input has an error");
-    chart()->setTitle(title);
+    setChartTitle(title);
     if (m_solution.stages.size() > 2)
         setAxisTitle(m_massAxis, tr("mass of the stages above the first [kg]"),
                      QStringLiteral("m_2 + … [kg]"));

@@ -227,7 +227,7 @@ void TrajectoryChart::setTexts()
         title = tr("Trajectory: altitude h over downrange x (4.49, 4.50)");
     if (isStale())
         title += staleSuffix();
-    chart()->setTitle(title);
+    setChartTitle(title);
     if (m_vertical)
         setAxisTitle(m_xAxis, tr("time t [s]"), QStringLiteral("t [s]"));
     else

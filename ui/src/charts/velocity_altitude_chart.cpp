@@ -95,7 +95,7 @@ void VelocityAltitudeChart::showSolution(const Solution& solution)
 {
     m_solution = solution;
     redraw();
-    chart()->setTitle(titleText());
+    setChartTitle(titleText());
 }
 
 void VelocityAltitudeChart::redraw()
@@ -209,7 +209,7 @@ void VelocityAltitudeChart::retranslate()
 void VelocityAltitudeChart::setTexts()
 {
     chart()->setLocale(QLocale());
-    chart()->setTitle(titleText());
+    setChartTitle(titleText());
     setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
     setAxisTitle(m_velocityAxis, tr("velocity V [m/s]"), QStringLiteral("V [m/s]"));
     setAxisTitle(m_altitudeAxis, tr("altitude h [km]"), QStringLiteral("h [km]"));

@@ -88,6 +88,10 @@ public:
 protected:
     /// Draws a valid solution.
     virtual void showSolution(const model::Solution& solution) = 0;
+    /// Sets the chart's title when it is another: Qt Charts lays the whole chart out again (the legend and
+    /// the axes, each text measured by laying it out) for every title set, the same one too; each chart set
+    /// its title with every solution, and so every frame of a live edit was laid out again.
+    void setChartTitle(const QString& title);
     /// Puts the titles and names in the current language for the solution drawn, and draws nothing: what a
     /// chart whose retranslate() also draws its solution again overrides (its showSolution draws once and
     /// then sets the texts; the second drawing placed every label and set every line again). By default
