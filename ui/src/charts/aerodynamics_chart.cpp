@@ -277,7 +277,7 @@ ChartTable AerodynamicsChart::table() const
 
 void AerodynamicsChart::retranslate()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     // The polar is not computed from the scenario, so an input error does not make it stale.
     chart()->setOpacity(1.0);
     QString title = tr("Analytic polar C_D = C_D0 + k C_L² (4.35) with C_D0 = %1, k = %2, and C_L/C_D (4.36)")

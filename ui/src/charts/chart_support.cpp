@@ -566,6 +566,7 @@ namespace {
 
 constexpr const char* niceStepProperty = "ascentNiceStep";
 constexpr const char* widenedFromProperty = "ascentWidenedFrom"; // the nice step spaceTicks last spaced
+constexpr const char* widenedToProperty = "ascentWidenedTo";     // and the step it set for it
 constexpr const char* decimalsProperty = "ascentDecimals";
 
 /// The nice step (1, 2 or 5 × 10^k) after a nice step.
@@ -610,8 +611,8 @@ QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
         axis->setTickAnchor(0.0);
     // A step spaceTicks widened from this same nice step stays: spaceTicks looks at it again for the plot
     // it gets (set to the nice step here and widened there, it changed twice in every frame of a live edit).
-    const bool widened =
-        axis->property(widenedFromProperty).toDouble() == step && axis->tickInterval() > step;
+    const bool widened = axis->property(widenedFromProperty).toDouble() == step &&
+                         axis->property(widenedToProperty).toDouble() == axis->tickInterval();
     if (axis->tickInterval() != step && !widened)
         axis->setTickInterval(step);
     // On an axis at the right a label starts where its tick mark ends: "80" read as "-80". A no-break space
@@ -970,6 +971,7 @@ void spaceTicks(QChart* chart)
         for (int k = 0; k < 30 && step / span * length < room; ++k)
             step = nextNiceStep(step);
         axis->setProperty(widenedFromProperty, nice);
+        axis->setProperty(widenedToProperty, step);
         if (step != axis->tickInterval())
             axis->setTickInterval(step);
     }

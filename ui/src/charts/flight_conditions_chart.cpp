@@ -190,7 +190,7 @@ void FlightConditionsChart::retranslate()
 
 void FlightConditionsChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     const Solution& s = m_solution;
     QString title;
     if (!s.numerical && !s.stages.empty())

@@ -177,7 +177,7 @@ void FlightHistoryChart::retranslate()
 
 void FlightHistoryChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     const Solution& s = m_solution;
     QString title;
     if (!s.numerical && !s.stages.empty())

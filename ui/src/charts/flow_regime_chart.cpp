@@ -320,7 +320,7 @@ void FlowRegimeChart::retranslate()
 
 void FlowRegimeChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     const Solution& s = m_solution;
     const bool noAir = s.numerical && !s.numerical->curves.time.empty() &&
                        std::none_of(s.numerical->curves.mach.begin(), s.numerical->curves.mach.end(),

@@ -202,7 +202,7 @@ bool LossesChart::fitLabels()
 
 void LossesChart::retranslate()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     const Solution& s = m_solution;
     QString title;
     if (!s.numerical && !s.stages.empty())

@@ -150,7 +150,7 @@ ChartTable MassBudgetChart::table() const
 
 void MassBudgetChart::retranslate()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     QString title = tr("Mass budget of the sub-rockets: m_0i = m_Ei + m_Pi + m_PLi (4.73, 4.88)");
     if (isStale())
         title += tr(" — stale: the input has an error");

@@ -222,7 +222,7 @@ ChartTable PayloadRatioMapChart::table() const
 
 void PayloadRatioMapChart::retranslate()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     QString title = tr("Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)");
     if (isStale())
         title += tr(" — stale: the input has an error");

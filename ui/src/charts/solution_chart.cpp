@@ -25,6 +25,7 @@
 #include <QKeyEvent>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QScopedValueRollback>
 #include <QSet>
 #include <QValueAxis>
@@ -376,6 +377,12 @@ void SolutionChart::setChartTitle(const QString& title)
         chart()->setTitle(title);
 }
 
+void SolutionChart::setChartLocale()
+{
+    if (chart()->locale() != QLocale())
+        chart()->setLocale(QLocale());
+}
+
 void SolutionChart::unfitTexts()
 {
     for (const FullTitle& f : m_fullTitles)
@@ -666,8 +673,10 @@ void SolutionChart::changeEvent(QEvent* event)
         coverViewport();
     if (event->type() == QEvent::PaletteChange)
         applyPalette();
-    if (event->type() == QEvent::LanguageChange)
+    if (event->type() == QEvent::LanguageChange) {
         retranslate();
+        spaceTicks(); // the labels' widths in the new language's numbers (a kept widened step included)
+    }
     QChartView::changeEvent(event);
 }
 

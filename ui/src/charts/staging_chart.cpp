@@ -160,7 +160,7 @@ void StagingChart::retranslate()
 
 void StagingChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     QString title = m_solution.stages.size() >= 2
                         ? tr("Ideal velocity versus the split between the stages (same m_0, ε and I_sp)")
                         : tr("Staging needs two or more stages");

@@ -213,7 +213,7 @@ void TrajectoryChart::retranslate()
 
 void TrajectoryChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     const Solution& s = m_solution;
     QString title;
     if (!s.numerical && s.curves.time.empty() && !s.stages.empty())

@@ -208,7 +208,7 @@ void VelocityAltitudeChart::retranslate()
 
 void VelocityAltitudeChart::setTexts()
 {
-    chart()->setLocale(QLocale());
+    setChartLocale();
     setChartTitle(titleText());
     setAxisTitle(m_timeAxis, tr("time t [s]"), QStringLiteral("t [s]"));
     setAxisTitle(m_velocityAxis, tr("velocity V [m/s]"), QStringLiteral("V [m/s]"));

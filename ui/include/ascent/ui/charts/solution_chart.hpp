@@ -92,6 +92,9 @@ protected:
     /// the axes, each text measured by laying it out) for every title set, the same one too; each chart set
     /// its title with every solution, and so every frame of a live edit was laid out again.
     void setChartTitle(const QString& title);
+    /// The same for the chart's locale (the application's, for the axes' numbers): Qt Charts lays the chart
+    /// out again for every locale set.
+    void setChartLocale();
     /// Puts the titles and names in the current language for the solution drawn, and draws nothing: what a
     /// chart whose retranslate() also draws its solution again overrides (its showSolution draws once and
     /// then sets the texts; the second drawing placed every label and set every line again). By default
