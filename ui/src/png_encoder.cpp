@@ -227,9 +227,10 @@ QByteArray encodeChartPng(const QImage& image, void* compressorState)
     // Why not igzip's own zlib stream: when it starts without history, igzip 2.30's level-1 body (x86,
     // isal_deflate_icf_body_hash_hist_04) files its third byte under a hash computed from the address of
     // the compressor's state instead of from the data (its `.write_first_byte` path hashes rcx, which
-    // still holds that address). The stream stays valid, but one match in a thousand charts was chosen
-    // differently from one process to the next: the same chart was not the same file. With history set,
-    // that path is never taken (tests/ui/tst_chart_export.cpp, pngSameWhereverTheStateLies).
+    // still holds that address). The stream stays valid, but now and then a match was chosen differently
+    // from one process to the next (one export of all examples in 40, here): the same chart was not the
+    // same file. With history set, that path is never taken (tests/ui/tst_chart_export.cpp,
+    // pngSameWhereverTheStateLies).
     out.append("\x78\x01", 2);
     std::uint32_t adler = 1;
 
