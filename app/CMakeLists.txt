@@ -2,3 +2,6 @@ qt_add_executable(ascent main.cpp command_line.cpp command_line.hpp headless.cpp
 target_link_libraries(ascent PRIVATE ascent_ui)
 target_compile_options(ascent PRIVATE -Wall -Wextra)
 set_target_properties(ascent PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE ON)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(ascent PRIVATE "LINKER:-z,now")
+endif()

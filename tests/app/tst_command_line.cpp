@@ -1,5 +1,6 @@
 // The `ascent` executable end to end: reports, exit codes, the one stderr line, headless export.
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
@@ -448,8 +449,9 @@ void TestCommandLine::exportOfABatchFails()
     QVERIFY(r.out.isEmpty());
 }
 
-// A report that cannot be written (written beside the drawing of the next example's charts) fails the
-// export the same way, naming the file; the files before it are written whole.
+// A report that cannot be written (the reports are written beside the drawing of the charts, from the
+// start) fails the export the same way, naming the file; every file written is whole, and no temporary
+// file is left.
 void TestCommandLine::exportOfAReportFails()
 {
     const QString out = m_dir.filePath(QStringLiteral("failing-report"));
@@ -460,7 +462,13 @@ void TestCommandLine::exportOfAReportFails()
     QVERIFY2(r.err.contains("report.txt"), r.err.constData());
     QVERIFY(r.out.isEmpty());
     QVERIFY(QFileInfo(QDir(out).filePath(QStringLiteral("4.2/report.json"))).size() > 100);
-    QCOMPARE(QImage(QDir(out).filePath(QStringLiteral("4.1/losses.png"))).size(), QSize(1200, 800));
+    QDirIterator files(out, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
+    while (files.hasNext()) {
+        const QString path = files.next();
+        QVERIFY2(path.endsWith(".png") || path.endsWith(".json") || path.endsWith(".txt"), qPrintable(path));
+        if (path.endsWith(".png"))
+            QVERIFY2(QImage(path).size() == QSize(1200, 800), qPrintable(path));
+    }
 }
 
 // An export of several kinds of chart is drawn by two processes (the second a copy of the first, made before

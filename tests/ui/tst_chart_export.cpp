@@ -620,14 +620,23 @@ void TestChartExport::backdropAsQtChartsBackground()
             // In the window the backdrop writes the whole viewport, unless the fade must show its fill.
             QCOMPARE(backdrop->coversViewport(), !stale);
             QCOMPARE(inWindow->viewport()->testAttribute(Qt::WA_OpaquePaintEvent), !stale);
-            QVERIFY(!backdropOf(*alone)->coversViewport());
             const QImage ours = renderWindow();
             QCOMPARE(ours, asQtCharts(*inWindow, renderWindow));
             const QRect chartArea(inWindow->mapTo(&window, QPoint(0, 0)), inWindow->size());
             for (int y = chartArea.top(); y <= chartArea.bottom(); ++y)
                 for (int x = chartArea.left(); x <= chartArea.right(); ++x)
                     QVERIFY(ours.pixel(x, y) != QColor(Qt::magenta).rgba());
-            QCOMPARE(renderAlone(), asQtCharts(*alone, renderAlone));
+            const QImage aloneImage = renderAlone();
+            QCOMPARE(aloneImage, asQtCharts(*alone, renderAlone));
+            // Drawn alone (an export) it writes every pixel too, its margin white, and so the image is not
+            // filled first (renderChart keeps an image of the size: one filled with magenta shows what is
+            // left), unless faded.
+            QCOMPARE(backdropOf(*alone)->coversViewport(), !stale);
+            QImage onMagenta(QSize(800, 500), QImage::Format_RGB32);
+            onMagenta.fill(Qt::magenta);
+            ui::renderChart(*alone, QSize(800, 500), onMagenta);
+            QCOMPARE(onMagenta, aloneImage);
+            QCOMPARE(aloneImage.pixel(0, 0), QColor(Qt::white).rgb());
             // At a device pixel ratio of 2, as laid out just now.
             const auto renderTwice = [&alone] {
                 QImage image(QSize(1600, 1000), QImage::Format_RGB32);

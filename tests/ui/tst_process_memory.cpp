@@ -8,6 +8,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <thread>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -52,6 +58,87 @@ private Q_SLOTS:
         if (!mode.open(QIODevice::ReadOnly) || mode.readAll().contains("[never]"))
             QSKIP("this kernel gives no transparent huge pages");
         QVERIFY2(hugeKibibytesAround(block.get() + size / 2) >= 2048, "the heap block is not in huge pages");
+    }
+
+    // Another thread allocates from the same heap (no arena of its own in fresh 4 KiB pages). Each test
+    // calls reserveHugePageHeap(), which does its work once.
+    void threadsAllocateFromTheHeap()
+    {
+        if (!ascent::ui::reserveHugePageHeap())
+            QSKIP("no glibc heap to advise here");
+        // The heap: from the start of the mapping named so to the program break (the part advised as huge
+        // pages is a mapping of its own, with no name).
+        const auto inHeap = [](const void* p) {
+            QFile maps(QStringLiteral("/proc/self/maps"));
+            if (!maps.open(QIODevice::ReadOnly))
+                return false;
+            const auto at = reinterpret_cast<quintptr>(p);
+            const auto end = reinterpret_cast<quintptr>(sbrk(0));
+            for (QByteArray line = maps.readLine(); !line.isEmpty(); line = maps.readLine())
+                if (line.trimmed().endsWith("[heap]"))
+                    return line.left(line.indexOf('-')).toULongLong(nullptr, 16) <= at && at < end;
+            return false;
+        };
+        void* fromThread = nullptr;
+        std::thread([&fromThread] { fromThread = std::malloc(64 * 1024); }).join();
+        QVERIFY(fromThread);
+        QVERIFY(inHeap(fromThread));
+        std::free(fromThread);
+    }
+
+    // After fork(), unshareHeap() copies what the two processes share of the heap at once: the copy's
+    // writes to blocks allocated before the fork then take no copy-on-write fault each (without it, one a
+    // page), and the other process's blocks keep their contents.
+    void unsharedHeapTakesNoFaults()
+    {
+        if (!ascent::ui::reserveHugePageHeap())
+            QSKIP("no glibc heap to advise here");
+        constexpr int count = 64;
+        constexpr std::size_t size = 16 * 1024; // four pages each
+        std::vector<char*> blocks;
+        for (int i = 0; i < count; ++i) {
+            blocks.push_back(static_cast<char*>(std::malloc(size)));
+            std::memset(blocks.back(), 1, size);
+        }
+        // The faults one process's writes to every block take, with or without unshareHeap() first.
+        const auto faultsInCopy = [&blocks](bool unshare) {
+            int ends[2];
+            if (pipe(ends) != 0)
+                return -1L;
+            const pid_t pid = fork();
+            if (pid == 0) {
+                if (unshare)
+                    ascent::ui::unshareHeap();
+                rusage before{}, after{};
+                getrusage(RUSAGE_SELF, &before);
+                for (char* b : blocks)
+                    std::memset(b, 2, size);
+                getrusage(RUSAGE_SELF, &after);
+                long faults = after.ru_minflt - before.ru_minflt;
+                for (char* b : blocks)
+                    for (std::size_t k = 0; k < size; k += 1024)
+                        if (b[k] != 2)
+                            faults = -2;
+                [[maybe_unused]] const auto written = write(ends[1], &faults, sizeof faults);
+                _exit(0);
+            }
+            close(ends[1]);
+            long faults = -1;
+            if (read(ends[0], &faults, sizeof faults) != sizeof faults)
+                faults = -1;
+            close(ends[0]);
+            waitpid(pid, nullptr, 0);
+            return faults;
+        };
+        const long shared = faultsInCopy(false);
+        const long unshared = faultsInCopy(true);
+        for (char* b : blocks) {
+            for (std::size_t k = 0; k < size; k += 1024)
+                QCOMPARE(b[k], char(1));
+            std::free(b);
+        }
+        QVERIFY2(shared >= count, qPrintable(QString::number(shared)));
+        QVERIFY2(unshared >= 0 && unshared < count / 8, qPrintable(QString::number(unshared)));
     }
 };
 

@@ -3,6 +3,7 @@
 #include "ascent/ui/atomic_file.hpp"
 
 #include "ascent/ui/font_warmup.hpp"
+#include "ascent/ui/process_memory.hpp"
 
 #include "png_encoder.hpp"
 #include <ascent/model/aerodynamics.hpp>
@@ -152,9 +153,11 @@ void renderChart(SolutionChart& chart, QSize size, QImage& image)
     if (image.size() != size || image.format() != QImage::Format_RGB32)
         image = QImage(size, QImage::Format_RGB32);
     QPainter painter(&image);
-    // White through the painter: its fill is a vectorised memory fill, QImage::fill converts pixel by pixel
-    // (60 against 200–340 µs a 1200 × 800 image, measured side by side).
-    painter.fillRect(image.rect(), Qt::white);
+    // White around the chart: drawn by the chart's backdrop with its background where it can, else filled
+    // first, through the painter (a vectorised memory fill; QImage::fill converts pixel by pixel, 60
+    // against 200–340 µs a 1200 × 800 image, measured side by side).
+    if (!chart.coverImage(Qt::white))
+        painter.fillRect(image.rect(), Qt::white);
     painter.setRenderHint(QPainter::Antialiasing);
     chart.render(&painter);
 }
@@ -221,14 +224,20 @@ static_assert(std::atomic<std::size_t>::is_always_lock_free && std::atomic<bool>
 
 ChartBatch::ChartBatch()
 {
-    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
-    // batch's own while the next one is drawn. Not the global pool: Qt's raster engine hands large
-    // translucent fills to it and waits, and the drawing would wait behind a whole PNG.
+    // PNG: each chart is drawn here (widgets live in this thread) and encoded by a pool of the batch's own
+    // while the next one is drawn. Not the global pool: Qt's raster engine hands large translucent fills
+    // to it and waits, and the drawing would wait behind a whole PNG.
     m_encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
+    // The files are written by another pool: a file is committed only once the disk has it (fdatasync,
+    // 0.5-3 ms here), and an encoder waiting for that held its image, so the drawing waited for the disk
+    // too (4-17 ms in an export of all examples, though the other process mostly had the core meanwhile).
+    // Its threads mostly wait, so a few more than the cores.
+    m_writers.setMaxThreadCount(3);
     // The images are reused from chart to chart: one for each encoder and the one drawn next, which is
     // never one still being encoded. Fresh memory is dear (a page fault per 4 KiB, see process_memory.hpp),
     // so the batch keeps no more of it than that.
     m_ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
+    m_ringEncoded.resize(m_ring.size());
 }
 
 ChartBatch::~ChartBatch()
@@ -243,8 +252,7 @@ ChartBatch::~ChartBatch()
 
 void ChartBatch::finishOne()
 {
-    const QString e = m_writing.front().done.result();
-    m_imagesWritten -= m_writing.front().image;
+    const QString e = m_writing.front().result();
     m_writing.pop_front();
     if (m_error.isEmpty())
         m_error = e;
@@ -252,7 +260,7 @@ void ChartBatch::finishOne()
 
 bool ChartBatch::goingOn()
 {
-    while (!m_writing.empty() && m_writing.front().done.isFinished())
+    while (!m_writing.empty() && m_writing.front().isFinished())
         finishOne(); // a file of an earlier chart that failed stops the batch here
     if (!m_error.isEmpty() && m_shared)
         m_shared->failed = true;
@@ -262,8 +270,9 @@ bool ChartBatch::goingOn()
     return m_error.isEmpty() && !(m_shared && m_shared->failed);
 }
 
-bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& folder,
-                      const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom)
+bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution,
+                      const QDir& folder, const ExportOptions& options,
+                      const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
     // One chart of a kind draws every scenario of the batch (a chart drawn again draws what a new one would:
     // tst_chart_lines), unless it keeps settings of its own beyond the solution.
@@ -278,44 +287,47 @@ bool ChartBatch::draw(ChartKind kind, const ReportInput& input, const QDir& fold
     for (const SolutionChart* from : viewSettingsFrom)
         if (from && from->kind() == kind)
             chart->copyViewSettings(*from);
-    chart->setSolution(input.solution);
+    chart->setSolution(solution);
     const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
     if (options.format != u"png")
         return exportChart(*chart, path, options, &m_error);
-    // The image drawn next was last drawn ring-size charts ago: free once fewer are being written.
-    while (m_imagesWritten >= m_ring.size())
-        finishOne();
-    if (!m_error.isEmpty())
+    // The image drawn next was last drawn ring-size charts ago: free once that one is encoded (its file
+    // may still be being written).
+    const std::size_t slot = m_drawn++ % m_ring.size();
+    m_ringEncoded[slot].waitForFinished(); // at once for a default-constructed future
+    if (!goingOn())
         return false;
-    QImage& image = m_ring[m_drawn++ % m_ring.size()];
+    QImage& image = m_ring[slot];
     renderChart(*chart, options.size, image);
-    const QImage* source = &image; // untouched here until its future is finished
-    m_writing.push_back({QtConcurrent::run(&m_encoders,
-                                           [source, path] {
-                                               QString e;
-                                               writeChartPng(*source, path, &e);
-                                               return e;
-                                           }),
-                         true});
-    ++m_imagesWritten;
+    const QImage* source = &image; // untouched here until its encoding is finished
+    m_ringEncoded[slot] = QtConcurrent::run(&m_encoders, [source] { return encodeChartPng(*source); });
+    m_writing.push_back(m_ringEncoded[slot].then(&m_writers, [path](const QByteArray& bytes) {
+        QString e;
+        if (bytes.isEmpty())
+            e = ChartExport::tr("%1: the image cannot be encoded").arg(path);
+        else
+            saveBytes(path, bytes, &e);
+        return e;
+    }));
     return true;
 }
 
-void ChartBatch::writeReports(const ReportInput& input, const QDir& folder)
+void ChartBatch::writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
+                              const QDir& folder)
 {
-    // Written beside the drawing as well: each file's commit waits for the disk (1-2 ms).
-    m_writing.push_back(
-        {QtConcurrent::run(&m_encoders,
-                           [json = QJsonDocument(Report::json(input)).toJson(QJsonDocument::Indented),
-                            text = Report::text(input).toUtf8(),
-                            jsonPath = folder.filePath(QStringLiteral("report.json")),
-                            textPath = folder.filePath(QStringLiteral("report.txt"))] {
-                               QString e;
-                               if (saveBytes(jsonPath, json, &e))
-                                   saveBytes(textPath, text, &e);
-                               return e;
-                           }),
-         false});
+    // Made and written beside the drawing as well, from copies of their own (the texts took 1-1.5 ms a
+    // scenario, and each file's commit waits for the disk): Report, the translators and QLocale are safe to
+    // use from another thread.
+    m_writing.push_back(QtConcurrent::run(
+        &m_writers, [scenario = input.scenario, solution = std::move(solution), exampleId = input.exampleId,
+                     warnings = input.warnings, jsonPath = folder.filePath(QStringLiteral("report.json")),
+                     textPath = folder.filePath(QStringLiteral("report.txt"))] {
+            const ReportInput own{scenario, *solution, exampleId, warnings};
+            QString e;
+            if (saveBytes(jsonPath, QJsonDocument(Report::json(own)).toJson(QJsonDocument::Indented), &e))
+                saveBytes(textPath, Report::text(own).toUtf8(), &e);
+            return e;
+        }));
 }
 
 bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
@@ -335,6 +347,10 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
             return false;
         folders.emplace_back(s.dir);
     }
+    // One copy of each solution that the charts drawing it share (not one a chart).
+    std::vector<std::shared_ptr<const model::Solution>> solutions;
+    for (const BatchScenario& s : scenarios)
+        solutions.push_back(std::make_shared<const model::Solution>(s.input.solution));
     // The kinds to draw, each with the scenarios it is drawn for, in the order of the window's tabs.
     std::vector<std::pair<ChartKind, std::vector<std::size_t>>> kinds;
     for (ChartKind kind : allChartKinds()) {
@@ -352,6 +368,11 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
         finishReadingFontConfiguration(); // its thread would keep the copy from being made
         startCopy();
     }
+    // The reports by this process, first: written while the charts are drawn (at the end, their commits
+    // were the last thing the export waited for).
+    if (!m_isCopy)
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+            writeReports(scenarios[i].input, solutions[i], folders[i]);
     std::size_t nextHere = 0;
     const auto take = [&] { return m_shared ? m_shared->nextKind.fetch_add(1) : nextHere++; };
     for (std::size_t k = take(); k < kinds.size(); k = take()) {
@@ -360,7 +381,7 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
                 break;
             if (m_isCopy)
                 m_copyDrew << QDir(scenarios[i].dir).dirName() + u'/' + chartFileName(kinds[k].first);
-            if (!draw(kinds[k].first, scenarios[i].input, folders[i], options, viewSettingsFrom)) {
+            if (!draw(kinds[k].first, solutions[i], folders[i], options, viewSettingsFrom)) {
                 goingOn(); // tells the other process
                 break;
             }
@@ -368,11 +389,7 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
     }
     if (m_isCopy)
         endCopy();
-    if (!goingOn())
-        return false;
-    for (std::size_t i = 0; i < scenarios.size(); ++i)
-        writeReports(scenarios[i].input, folders[i]);
-    return true;
+    return goingOn();
 }
 
 namespace {
@@ -440,6 +457,7 @@ void ChartBatch::startCopy()
         return;
     }
     m_shared = shared;
+    unshareHeap(); // in both
     if (pid == 0) {
         m_isCopy = true;
         close(ends[0]);

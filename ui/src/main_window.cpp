@@ -243,8 +243,8 @@ void MainWindow::updateChart(SolutionChart* c)
 {
     const model::Solution& s = m_document->solution();
     if (!s.ok() && m_document->hasValidSolution() && m_pendingCharts.count(c))
-        c->setSolution(m_document->lastValidSolution()); // draw the last valid picture it missed …
-    c->setSolution(s);                                   // … and mark it stale, or draw the new one
+        c->setSolution(m_document->sharedLastValidSolution()); // draw the last valid picture it missed …
+    c->setSolution(m_document->sharedSolution());              // … and mark it stale, or draw the new one
     m_pendingCharts.erase(c);
 }
 
@@ -519,8 +519,8 @@ void MainWindow::exportChart()
     // Export from a fresh chart so that the window's zoom and size do not change the file.
     auto copy = makeChart(chart->kind());
     copy->copyViewSettings(*chart);
-    copy->setSolution(m_document->hasValidSolution() ? m_document->lastValidSolution()
-                                                     : m_document->solution());
+    copy->setSolution(m_document->hasValidSolution() ? m_document->sharedLastValidSolution()
+                                                     : m_document->sharedSolution());
     QString error;
     if (!ui::exportChart(*copy, path, options, &error))
         QMessageBox::warning(this, tr("Export failed"), error);
@@ -567,8 +567,8 @@ void MainWindow::editPayloadRatioFamily()
     if (dialog.exec() != QDialog::Accepted)
         return;
     map->setFamily(dialog.structuralRatios(), dialog.maxPayloadRatio());
-    map->setSolution(m_document->hasValidSolution() ? m_document->lastValidSolution()
-                                                    : m_document->solution());
+    map->setSolution(m_document->hasValidSolution() ? m_document->sharedLastValidSolution()
+                                                    : m_document->sharedSolution());
     QSettings settings;
     QVariantList ratios;
     for (double e : map->family())

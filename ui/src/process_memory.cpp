@@ -1,5 +1,6 @@
 #include "ascent/ui/process_memory.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -12,30 +13,75 @@
 #define ASCENT_HUGE_HEAP 1
 #include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace ascent::ui {
 
+#ifdef ASCENT_HUGE_HEAP
+namespace {
+std::uintptr_t hugeHeapFrom = 0; ///< the first huge page of the heap, once advised
+void* volatile below = nullptr;  ///< the heap's top below it, kept to the end on purpose (volatile: an
+                                 ///< allocation never read is otherwise left out by the compiler)
+} // namespace
+#endif
+
 bool reserveHugePageHeap()
 {
 #ifdef ASCENT_HUGE_HEAP
-    constexpr std::size_t reserve = std::size_t(24) << 20;
-    constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
-    // Blocks up to 32 MiB (glibc's largest threshold) come from the heap rather than a fresh mapping each,
-    // and a free heap top is kept rather than given back, so the advised memory is what gets reused.
-    if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 128 << 20))
-        return false;
-    void* block = std::malloc(reserve);
-    if (!block)
-        return false;
-    const auto at = reinterpret_cast<std::uintptr_t>(block);
-    const std::uintptr_t from = (at + hugePage - 1) & ~(hugePage - 1);
-    const std::uintptr_t to = (at + reserve) & ~(hugePage - 1);
-    const bool advised = to > from && madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) == 0;
-    std::free(block);
+    static const bool advised = [] {
+        constexpr std::size_t reserve = std::size_t(24) << 20;
+        constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
+        // Blocks up to 32 MiB (glibc's largest threshold) come from the heap rather than a fresh mapping
+        // each, and a free heap top is kept rather than given back, so the advised memory is what gets
+        // reused.
+        if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 128 << 20))
+            return false;
+        // Every thread allocates from that heap too, not from an arena of its own in fresh 4 KiB pages
+        // (the PNG encoders' buffers and the font thread's configuration took 400-500 faults there).
+        mallopt(M_ARENA_MAX, 1);
+        void* block = std::malloc(reserve);
+        if (!block)
+            return false;
+        const auto at = reinterpret_cast<std::uintptr_t>(block);
+        const std::uintptr_t from = (at + hugePage - 1) & ~(hugePage - 1);
+        const std::uintptr_t to = (at + reserve) & ~(hugePage - 1);
+        const bool inHugePages =
+            to > from && madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) == 0;
+        std::free(block);
+        if (!inHugePages)
+            return false;
+        // The heap's top up to the first huge page is taken for good, so that what is allocated from now
+        // on lies in huge pages: the part below (up to 2 MiB, by where the heap begins) was the first to
+        // be handed out again, in 4 KiB pages, and an export's solving and first chart took up to 250 page
+        // faults there (8-10 µs each here). Never touched beyond its header, it costs no memory.
+        if (from > at)
+            below = std::malloc(from - at);
+        hugeHeapFrom = from;
+        return true;
+    }();
     return advised;
 #else
     return false;
+#endif
+}
+
+void unshareHeap()
+{
+#ifdef ASCENT_HUGE_HEAP
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23 // Linux 5.14
+#endif
+    if (!hugeHeapFrom)
+        return;
+    // The free top of the heap (keepcost) is untouched or given back: only what lies below it was shared,
+    // in whole huge pages (a part left would be split off into 4 KiB pages, a fault each).
+    constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
+    const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t used =
+        std::min(end & ~std::uintptr_t(4095), (end - mallinfo2().keepcost + hugePage - 1) & ~(hugePage - 1));
+    if (used > hugeHeapFrom) // an older kernel refuses the advice: the faults come as before
+        madvise(reinterpret_cast<void*>(hugeHeapFrom), used - hugeHeapFrom, MADV_POPULATE_WRITE);
 #endif
 }
 

@@ -93,8 +93,8 @@ bool ScenarioDocument::isDirty() const
 void ScenarioDocument::apply(const model::Scenario& scenario)
 {
     m_scenario = scenario;
-    m_solution = model::solve(m_scenario);
-    if (m_solution.ok()) {
+    m_solution = std::make_shared<const model::Solution>(model::solve(m_scenario));
+    if (m_solution->ok()) {
         m_lastValid = m_solution;
         m_hasValid = true;
     }
@@ -105,7 +105,7 @@ void ScenarioDocument::apply(const model::Scenario& scenario)
             break;
         }
     Q_EMIT scenarioChanged(m_scenario);
-    Q_EMIT solutionChanged(m_solution);
+    Q_EMIT solutionChanged(*m_solution);
 }
 
 void ScenarioDocument::setScenario(const model::Scenario& scenario, const QString& undoText)

@@ -768,6 +768,14 @@ void BackdropItem::setCoversViewport(bool covers)
     }
 }
 
+void BackdropItem::setMarginColour(std::optional<QColor> colour)
+{
+    if (colour != m_margin) {
+        m_margin = colour;
+        update();
+    }
+}
+
 const QGraphicsRectItem* BackdropItem::qtBackground() const
 {
     for (const QGraphicsItem* item : m_chart->childItems())
@@ -781,7 +789,7 @@ void BackdropItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
 {
     const QGraphicsRectItem* background = qtBackground();
     const QRectF all = m_chart->rect(); // the viewport's, as QChartView keeps it
-    const QColor margin = m_viewport->palette().color(m_viewport->backgroundRole());
+    const QColor margin = m_margin ? *m_margin : m_viewport->palette().color(m_viewport->backgroundRole());
     if (!background) {
         if (m_covers)
             painter->fillRect(all, margin);

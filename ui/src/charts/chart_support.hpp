@@ -18,6 +18,7 @@
 #include <QXYSeries>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace ascent::ui {
@@ -147,6 +148,9 @@ public:
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     void setCoversViewport(bool covers);
     bool coversViewport() const { return m_covers; }
+    /// The colour of the margin around the chart's background where it covers the viewport: the viewport's
+    /// own fill unless one is given (an export's white).
+    void setMarginColour(std::optional<QColor> colour);
 
 private:
     /// Qt Charts' background item (hidden): its rectangle is the one to fill.
@@ -154,6 +158,7 @@ private:
     QChart* m_chart;
     QWidget* m_viewport;
     bool m_covers = false;
+    std::optional<QColor> m_margin;
 };
 
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to

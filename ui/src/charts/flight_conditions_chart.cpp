@@ -66,9 +66,8 @@ FlightConditionsChart::FlightConditionsChart(QWidget* parent)
     applyPalette();
 }
 
-void FlightConditionsChart::showSolution(const Solution& solution)
+void FlightConditionsChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
     setTexts();
 }
@@ -76,7 +75,7 @@ void FlightConditionsChart::showSolution(const Solution& solution)
 void FlightConditionsChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     m_annotations->clear();
     QList<QPointF> q, mach, angle, peaks, lift;
     double tMax = 0.0, qMax = 0.0, machMax = 0.0, angleMin = 0.0, angleMax = 90.0, liftMin = 0.0,
@@ -168,8 +167,8 @@ ChartTable FlightConditionsChart::table() const
     t.headers = {QStringLiteral("t [s]"), QStringLiteral("q [Pa]"), tr("M (−1: no air)"),
                  QStringLiteral("γ [°]"), QStringLiteral("h [m]"),  QStringLiteral("L [N]"),
                  QStringLiteral("C_L")};
-    if (m_solution.numerical) {
-        const NumericalCurves& c = m_solution.numerical->curves;
+    if (shown().numerical) {
+        const NumericalCurves& c = shown().numerical->curves;
         std::vector<double> mach(c.mach.size());
         std::transform(c.mach.begin(), c.mach.end(), mach.begin(),
                        [](const std::optional<double>& m) { return m.value_or(-1.0); });
@@ -184,14 +183,14 @@ ChartTable FlightConditionsChart::table() const
 void FlightConditionsChart::retranslate()
 {
     setTexts();
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 
 void FlightConditionsChart::setTexts()
 {
     setChartLocale();
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     QString title;
     if (!s.numerical && !s.stages.empty())
         title = tr("Dynamic pressure, Mach number and flight-path angle: %1").arg(noNumericalFlightReason(s));

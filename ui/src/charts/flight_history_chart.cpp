@@ -60,9 +60,8 @@ FlightHistoryChart::FlightHistoryChart(QWidget* parent)
     applyPalette();
 }
 
-void FlightHistoryChart::showSolution(const Solution& solution)
+void FlightHistoryChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
     setTexts();
 }
@@ -70,7 +69,7 @@ void FlightHistoryChart::showSolution(const Solution& solution)
 void FlightHistoryChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     m_annotations->clear();
     QList<QPointF> v, h, cv, ch, burnouts, closedBurnout, apogee, closedApogee;
     double tMax = 0.0, vMin = 0.0, vMax = 0.0, hMin = 0.0, hMax = 0.0;
@@ -157,13 +156,13 @@ ChartTable FlightHistoryChart::table() const
     ChartTable t;
     t.headers = {tr("t [s], numerical"),   tr("V [m/s], numerical"),   tr("h [m], numerical"),
                  tr("t [s], closed form"), tr("V [m/s], closed form"), tr("h [m], closed form")};
-    if (m_solution.numerical) {
-        const NumericalCurves& c = m_solution.numerical->curves;
+    if (shown().numerical) {
+        const NumericalCurves& c = shown().numerical->curves;
         t.columns = {c.time, c.velocity, c.altitude};
     } else {
         t.columns.resize(3);
     }
-    const FlightCurves& c = m_solution.curves;
+    const FlightCurves& c = shown().curves;
     t.columns.insert(t.columns.end(), {c.time, c.velocity, c.altitude});
     return t;
 }
@@ -171,14 +170,14 @@ ChartTable FlightHistoryChart::table() const
 void FlightHistoryChart::retranslate()
 {
     setTexts();
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 
 void FlightHistoryChart::setTexts()
 {
     setChartLocale();
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     QString title;
     if (!s.numerical && !s.stages.empty())
         title =

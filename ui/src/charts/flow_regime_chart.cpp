@@ -154,16 +154,15 @@ QAreaSeries* FlowRegimeChart::area(Strip strip, int category) const
     return nullptr;
 }
 
-void FlowRegimeChart::showSolution(const Solution& solution)
+void FlowRegimeChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
     setTexts();
 }
 
 void FlowRegimeChart::redraw()
 {
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     m_annotations->clear();
     m_bands.clear();
     double tEnd = 1.0;
@@ -298,9 +297,9 @@ ChartTable FlowRegimeChart::table() const
            "defined)"),
         tr("Kn_δ (−1: not defined)"), tr("flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)")};
     t.columns.resize(5);
-    if (!m_solution.numerical)
+    if (!shown().numerical)
         return t;
-    const NumericalCurves& c = m_solution.numerical->curves;
+    const NumericalCurves& c = shown().numerical->curves;
     for (std::size_t k = 0; k < c.time.size(); ++k) {
         t.columns[0].push_back(c.time[k]);
         t.columns[1].push_back(c.mach[k].value_or(-1.0));
@@ -314,14 +313,14 @@ ChartTable FlowRegimeChart::table() const
 void FlowRegimeChart::retranslate()
 {
     setTexts();
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 
 void FlowRegimeChart::setTexts()
 {
     setChartLocale();
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     const bool noAir = s.numerical && !s.numerical->curves.time.empty() &&
                        std::none_of(s.numerical->curves.mach.begin(), s.numerical->curves.mach.end(),
                                     [](const std::optional<double>& m) { return m.has_value(); });

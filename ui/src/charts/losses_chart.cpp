@@ -94,16 +94,15 @@ void LossesChart::applyLabelColour()
     placeValueLabels(); // the values stand beside the bars, on the chart's background
 }
 
-void LossesChart::showSolution(const Solution& solution)
+void LossesChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     retranslate(); // draws too
 }
 
 void LossesChart::redraw()
 {
-    const auto numerical = numericalBars(m_solution);
-    const auto closed = closedFormBars(m_solution);
+    const auto numerical = numericalBars(shown());
+    const auto closed = closedFormBars(shown());
     fill(m_numerical, numerical);
     fill(m_closedForm, closed);
     // An empty set keeps its legend entry: the title says which model is missing.
@@ -155,8 +154,8 @@ ChartTable LossesChart::table() const
     t.headers = {tr("bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)"),
                  tr("numerical [m/s]"), tr("closed form [m/s]")};
     t.columns.resize(3);
-    const auto numerical = numericalBars(m_solution);
-    const auto closed = closedFormBars(m_solution);
+    const auto numerical = numericalBars(shown());
+    const auto closed = closedFormBars(shown());
     if (!numerical && !closed)
         return t;
     for (int k = 0; k < barCount; ++k)
@@ -203,7 +202,7 @@ bool LossesChart::fitLabels()
 void LossesChart::retranslate()
 {
     setChartLocale();
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     QString title;
     if (!s.numerical && !s.stages.empty())
         title = closedFormBars(s)

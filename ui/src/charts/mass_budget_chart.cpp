@@ -61,7 +61,7 @@ void MassBudgetChart::changeEvent(QEvent* event)
 void MassBudgetChart::placeSegmentLabels()
 {
     const QBarSet* const sets[] = {m_empty, m_propellant, m_payload};
-    const std::size_t count = m_solution.stages.size() * std::size(sets);
+    const std::size_t count = shown().stages.size() * std::size(sets);
     while (m_labels.size() < count) {
         auto* label = new QGraphicsSimpleTextItem(chart());
         label->setZValue(10.0); // above the bars
@@ -71,7 +71,7 @@ void MassBudgetChart::placeSegmentLabels()
         label->setVisible(false);
     const double half = m_series->barWidth() / 2.0;
     const QRectF plot = chart()->plotArea();
-    for (std::size_t i = 0; i < m_solution.stages.size(); ++i) {
+    for (std::size_t i = 0; i < shown().stages.size(); ++i) {
         double base = 0.0;
         QRectF besideAbove; // the last label put beside this bar, the one below the next
         const double nextBar = chart()->mapToPosition(QPointF(double(i + 1) - half, 0.0), m_series).x();
@@ -112,7 +112,6 @@ void MassBudgetChart::placeSegmentLabels()
 
 void MassBudgetChart::showSolution(const Solution& solution)
 {
-    m_solution = solution;
     QList<qreal> empty, propellant, payload;
     double top = 0.0;
     for (const StageResult& r : solution.stages) {
@@ -137,8 +136,8 @@ ChartTable MassBudgetChart::table() const
     t.headers = {QStringLiteral("stage"), QStringLiteral("m_E [kg]"), QStringLiteral("m_P [kg]"),
                  QStringLiteral("m_PL [kg]"), QStringLiteral("m_0 [kg]")};
     t.columns.resize(5);
-    for (std::size_t i = 0; i < m_solution.stages.size(); ++i) {
-        const StageResult& r = m_solution.stages[i];
+    for (std::size_t i = 0; i < shown().stages.size(); ++i) {
+        const StageResult& r = shown().stages[i];
         t.columns[0].push_back(double(i + 1));
         t.columns[1].push_back(r.budget.emptyMass);
         t.columns[2].push_back(r.budget.propellantMass);
@@ -161,7 +160,7 @@ void MassBudgetChart::retranslate()
     setAxisTitle(m_massAxis, tr("mass [kg]"), QStringLiteral("m [kg]"));
     m_categories->setTitleText(tr("sub-rocket"));
     QStringList names;
-    for (std::size_t i = 0; i < m_solution.stages.size(); ++i)
+    for (std::size_t i = 0; i < shown().stages.size(); ++i)
         names << tr("stage %1").arg(i + 1);
     m_categories->setCategories(names);
     placeSegmentLabels(); // in the locale's digits

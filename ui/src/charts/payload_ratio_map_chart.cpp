@@ -116,16 +116,15 @@ void PayloadRatioMapChart::rebuildFamily()
     retranslate();
 }
 
-void PayloadRatioMapChart::showSolution(const Solution& solution)
+void PayloadRatioMapChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
 }
 
 void PayloadRatioMapChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     for (QLineSeries* c : m_stageCurves)
         chart()->removeSeries(c), delete c;
     m_stageCurves.clear();
@@ -233,7 +232,7 @@ void PayloadRatioMapChart::retranslate()
         m_curves[k]->setName(tr("ε = %1").arg(formatNumber(m_family[k], 3)));
     m_design->setName(tr("design point"));
     m_book->setName(tr("Fig. 4-11 of the book"));
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 

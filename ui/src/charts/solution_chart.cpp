@@ -600,12 +600,26 @@ void SolutionChart::resetZoom()
 
 void SolutionChart::setSolution(const model::Solution& solution)
 {
+    setSolution(std::make_shared<const model::Solution>(solution));
+}
+
+const model::Solution& SolutionChart::shown() const
+{
+    static const model::Solution none;
+    return m_shown ? *m_shown : none;
+}
+
+void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
+{
+    Q_ASSERT(given);
+    const model::Solution& solution = *given;
     const bool wasStale = m_stale;
     m_stale = !solution.ok();
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
     m_grid = ownGrid(chart(), m_grid); // the grid of the value axes the chart has by now
     if (!m_stale) {
+        m_shown = std::move(given);
         unfitTexts(); // another solution's numbers may leave room for the whole titles: looked at afresh
         {
             const DeferredLines lines; // drawn once at the end, for the axes the solution gets
@@ -620,6 +634,13 @@ void SolutionChart::setSolution(const model::Solution& solution)
     }
 }
 
+bool SolutionChart::coverImage(const QColor& margin)
+{
+    m_imageMargin = margin;
+    coverViewport();
+    return m_backdrop && m_backdrop->isVisible() && m_backdrop->coversViewport();
+}
+
 void SolutionChart::coverViewport()
 {
     if (!m_backdrop)
@@ -630,8 +651,10 @@ void SolutionChart::coverViewport()
     // viewport's edge may fall within a device pixel, which the backdrop would leave partly as it was).
     const QBrush fill = viewport()->palette().brush(viewport()->backgroundRole());
     const double dpr = devicePixelRatioF();
-    const bool covers = !isWindow() && !m_stale && fill.style() == Qt::SolidPattern && fill.isOpaque() &&
-                        dpr == std::round(dpr);
+    const bool covers = m_imageMargin ? !m_stale && m_imageMargin->alpha() == 255
+                                      : !isWindow() && !m_stale && fill.style() == Qt::SolidPattern &&
+                                            fill.isOpaque() && dpr == std::round(dpr);
+    m_backdrop->setMarginColour(m_imageMargin);
     m_backdrop->setCoversViewport(covers);
     viewport()->setAttribute(Qt::WA_OpaquePaintEvent, covers);
 }

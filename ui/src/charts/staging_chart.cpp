@@ -57,9 +57,8 @@ StagingChart::StagingChart(QWidget* parent)
     applyPalette();
 }
 
-void StagingChart::showSolution(const Solution& solution)
+void StagingChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
     setTexts(); // the title says whether staging applies
 }
@@ -67,7 +66,7 @@ void StagingChart::showSolution(const Solution& solution)
 void StagingChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     m_annotations->clear();
     QList<QPointF> sweep;
     sweep.reserve(qsizetype(s.stagingCurve.size()));
@@ -137,13 +136,13 @@ ChartTable StagingChart::table() const
     ChartTable t;
     t.headers = {QStringLiteral("m_upper [kg]"), QStringLiteral("V_f [m/s]")};
     std::vector<double> x, y;
-    for (const StagingPoint& p : m_solution.stagingCurve)
+    for (const StagingPoint& p : shown().stagingCurve)
         x.push_back(p.upperStagesMass), y.push_back(p.idealVelocity);
     t.columns = {x, y};
-    if (!m_solution.optimalUpperStagingCurve.empty()) {
+    if (!shown().optimalUpperStagingCurve.empty()) {
         t.headers << QStringLiteral("m_upper optimal [kg]") << QStringLiteral("V_f optimal [m/s]");
         std::vector<double> xo, yo;
-        for (const StagingPoint& p : m_solution.optimalUpperStagingCurve)
+        for (const StagingPoint& p : shown().optimalUpperStagingCurve)
             xo.push_back(p.upperStagesMass), yo.push_back(p.idealVelocity);
         t.columns.push_back(xo);
         t.columns.push_back(yo);
@@ -154,27 +153,27 @@ ChartTable StagingChart::table() const
 void StagingChart::retranslate()
 {
     setTexts();
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 
 void StagingChart::setTexts()
 {
     setChartLocale();
-    QString title = m_solution.stages.size() >= 2
+    QString title = shown().stages.size() >= 2
                         ? tr("Ideal velocity versus the split between the stages (same m_0, ε and I_sp)")
                         : tr("Staging needs two or more stages");
     if (isStale())
         title += tr(" — stale: the input has an error");
     setChartTitle(title);
-    if (m_solution.stages.size() > 2)
+    if (shown().stages.size() > 2)
         setAxisTitle(m_massAxis, tr("mass of the stages above the first [kg]"),
                      QStringLiteral("m_2 + … [kg]"));
     else
         setAxisTitle(m_massAxis, tr("mass of the second stage m_2 [kg]"), QStringLiteral("m_2 [kg]"));
     setAxisTitle(m_velocityAxis, tr("ideal velocity V_f [m/s]"), QStringLiteral("V_f [m/s]"));
-    m_sweep->setName(m_solution.stages.size() > 2 ? tr("V_f, upper stages in the given proportions (4.13)")
-                                                  : tr("V_f of the split (4.13)"));
+    m_sweep->setName(shown().stages.size() > 2 ? tr("V_f, upper stages in the given proportions (4.13)")
+                                               : tr("V_f of the split (4.13)"));
     m_optimalUpper->setName(tr("V_f, upper stages split optimally"));
     m_single->setName(tr("one stage of the same masses"));
     m_given->setName(tr("given split"));

@@ -71,7 +71,6 @@ double TrajectoryChart::across(double time, double downrange) const
 
 void TrajectoryChart::showSolution(const Solution& solution)
 {
-    m_solution = solution;
     m_vertical = !solution.numerical || isVerticalFlight(*solution.numerical);
     redraw();
     setTexts(); // the title and the axis say which kind of flight it is
@@ -80,7 +79,7 @@ void TrajectoryChart::showSolution(const Solution& solution)
 void TrajectoryChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     m_annotations->clear();
     QList<QPointF> numerical, closed, burnouts, pitchOver, apogee, impact, closedApogee;
     double xMax = 0.0, hMax = 0.0, hMin = 0.0;
@@ -195,8 +194,8 @@ ChartTable TrajectoryChart::table() const
     ChartTable t;
     t.headers = {QStringLiteral("t [s]"), QStringLiteral("x [m]"), QStringLiteral("h [m]"),
                  QStringLiteral("V [m/s]"), QStringLiteral("γ [°]")};
-    if (m_solution.numerical) {
-        const NumericalCurves& c = m_solution.numerical->curves;
+    if (shown().numerical) {
+        const NumericalCurves& c = shown().numerical->curves;
         t.columns = {c.time, c.downrange, c.altitude, c.velocity, c.flightPathAngleDeg};
     } else {
         t.columns.resize(5);
@@ -207,14 +206,14 @@ ChartTable TrajectoryChart::table() const
 void TrajectoryChart::retranslate()
 {
     setTexts();
-    if (!m_solution.stages.empty() && !isStale())
+    if (!shown().stages.empty() && !isStale())
         redraw();
 }
 
 void TrajectoryChart::setTexts()
 {
     setChartLocale();
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     QString title;
     if (!s.numerical && s.curves.time.empty() && !s.stages.empty())
         title = tr("Trajectory: %1").arg(noNumericalFlightReason(s));

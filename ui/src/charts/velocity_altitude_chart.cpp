@@ -91,9 +91,8 @@ void VelocityAltitudeChart::ensurePhases(std::size_t stages)
     setTexts(); // the new series' names (retranslate() would draw again)
 }
 
-void VelocityAltitudeChart::showSolution(const Solution& solution)
+void VelocityAltitudeChart::showSolution(const Solution& /*solution: shown()*/)
 {
-    m_solution = solution;
     redraw();
     setChartTitle(titleText());
 }
@@ -101,7 +100,7 @@ void VelocityAltitudeChart::showSolution(const Solution& solution)
 void VelocityAltitudeChart::redraw()
 {
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
-    const Solution& s = m_solution;
+    const Solution& s = shown();
     const FlightCurves& c = s.curves;
     ensurePhases(s.stages.size());
     std::vector<QList<QPointF>> v(m_velocity.size()), h(m_altitude.size());
@@ -169,7 +168,7 @@ void VelocityAltitudeChart::redraw()
 
 ChartTable VelocityAltitudeChart::table() const
 {
-    const FlightCurves& c = m_solution.curves;
+    const FlightCurves& c = shown().curves;
     ChartTable t;
     t.headers = {QStringLiteral("t [s]"), QStringLiteral("V [m/s]"), QStringLiteral("h [m]"),
                  tr("stage (0 = coasting)")};
@@ -184,11 +183,11 @@ QString VelocityAltitudeChart::titleText() const
 {
     // These curves are the closed form, which is vertical and without air; say so where the scenario is not,
     // and where it turns, that the flight drawn here is not the one asked for.
-    const bool numerical = m_solution.primaryModel == model::FlightModel::Numerical;
+    const bool numerical = shown().primaryModel == model::FlightModel::Numerical;
     QString title =
-        !m_solution.stages.empty() && !m_solution.timed
+        !shown().stages.empty() && !shown().timed
             ? tr("Velocity V(t) and altitude h(t) need the mass flow ṁ_P of every stage")
-        : numerical && m_solution.features.pitchOver
+        : numerical && shown().features.pitchOver
             ? tr("Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is "
                  "a gravity turn (4.55, 4.56), see the Flight history tab")
         : numerical ? tr("Velocity V(t) and altitude h(t), closed form: vertical, no air, constant g_0 "
@@ -202,7 +201,7 @@ QString VelocityAltitudeChart::titleText() const
 void VelocityAltitudeChart::retranslate()
 {
     setTexts();
-    if (!m_solution.curves.time.empty() && !isStale())
+    if (!shown().curves.time.empty() && !isStale())
         redraw();
 }
 

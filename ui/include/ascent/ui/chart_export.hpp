@@ -33,7 +33,8 @@ bool prepareOutputFolder(const QString& dir, QString* error);
 /// Renders the chart at the given size into `path` (PNG, SVG) or writes its data (CSV).
 bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error);
 
-/// The chart drawn at the given size on white, as it is exported. Widgets: call from the GUI thread.
+/// The chart drawn at the given size on white, as it is exported. Widgets: call from the GUI thread. The
+/// chart is an export's from then on: its backdrop draws the margin white (SolutionChart::coverImage).
 QImage renderChart(SolutionChart& chart, QSize size);
 /// The same into `image`, which keeps its memory when it already has that size.
 void renderChart(SolutionChart& chart, QSize size, QImage& image);
@@ -78,7 +79,7 @@ public:
     bool add(const ReportInput& input, const QString& dir, const ExportOptions& options,
              const std::vector<const SolutionChart*>& viewSettingsFrom = {});
     /// The same for several scenarios: their folders first, then the charts kind by kind (one chart of a
-    /// kind draws each scenario in turn), then the reports, written by this process.
+    /// kind draws each scenario in turn), the reports written by this process meanwhile.
     bool addAll(const std::vector<BatchScenario>& scenarios, const ExportOptions& options,
                 Processes processes = Processes::One,
                 const std::vector<const SolutionChart*>& viewSettingsFrom = {});
@@ -89,9 +90,10 @@ public:
 private:
     struct Shared; ///< what this process and its copy share: the next kind to take, whether one failed
     /// Draws the chart of `kind` for one scenario and writes its file or hands it to the encoders.
-    bool draw(ChartKind kind, const ReportInput& input, const QDir& folder, const ExportOptions& options,
-              const std::vector<const SolutionChart*>& viewSettingsFrom);
-    void writeReports(const ReportInput& input, const QDir& folder);
+    bool draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution, const QDir& folder,
+              const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom);
+    void writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
+                      const QDir& folder);
     /// Makes the copy where it can draw safely (see the class); nothing otherwise.
     void startCopy();
     /// In the copy: waits for its files, tells this process its error, and ends the copy.
@@ -105,14 +107,13 @@ private:
     bool goingOn();
     /// Waits for the file written longest ago; its error becomes the batch's unless it has one already.
     void finishOne();
-    QThreadPool m_encoders;
-    struct Writing {
-        QFuture<QString> done; ///< the translated reason it failed, empty when written
-        bool image;            ///< a PNG file of an image of m_ring (else a scenario's reports)
-    };
-    std::deque<Writing> m_writing;   ///< in the order they were handed to the pool
-    std::size_t m_imagesWritten = 0; ///< how many of m_writing are PNG files
+    QThreadPool m_encoders; ///< PNG encoding, beside the drawing
+    QThreadPool m_writers;  ///< the files' writing and commits (waits for the disk, see the constructor)
+    /// Each file being written, in the order it was handed over: the translated reason it failed, empty
+    /// when written.
+    std::deque<QFuture<QString>> m_writing;
     std::vector<QImage> m_ring;
+    std::vector<QFuture<QByteArray>> m_ringEncoded; ///< each image's last encoding (its PNG bytes)
     std::size_t m_drawn = 0;
     QString m_error;
     std::map<ChartKind, std::unique_ptr<SolutionChart>> m_charts; ///< one of each kind, drawn again

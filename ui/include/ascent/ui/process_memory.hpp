@@ -13,4 +13,10 @@ namespace ascent::ui {
 /// heap was advised.
 bool reserveHugePageHeap();
 
+/// Right after fork(), in each of the two processes: the part of the heap in use (from the first huge page
+/// to the heap's free top) is copied for this process at once, one system call, rather than a page at a
+/// time at its next write (a copy-on-write fault each, 11 µs here; an export's two processes took 450 of
+/// them). Does nothing where reserveHugePageHeap() did nothing.
+void unshareHeap();
+
 } // namespace ascent::ui

@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -28,9 +29,13 @@ public:
 
     const model::Scenario& scenario() const { return m_scenario; }
     /// The solution of scenario(); it may carry errors.
-    const model::Solution& solution() const { return m_solution; }
+    const model::Solution& solution() const { return *m_solution; }
     /// The latest solution without errors, for views that show it as stale while the current one has errors.
-    const model::Solution& lastValidSolution() const { return m_lastValid; }
+    const model::Solution& lastValidSolution() const { return *m_lastValid; }
+    /// The same two, shared with the views that keep them: a solution is never changed once made, and a
+    /// copy of one (two dozen sampled curves) for each chart shown cost more than the chart's series.
+    std::shared_ptr<const model::Solution> sharedSolution() const { return m_solution; }
+    std::shared_ptr<const model::Solution> sharedLastValidSolution() const { return m_lastValid; }
     bool hasValidSolution() const { return m_hasValid; }
 
     QUndoStack* undoStack() const { return m_undo; }
@@ -75,8 +80,8 @@ private:
     void setFilePath(const QString& path);
 
     model::Scenario m_scenario;
-    model::Solution m_solution;
-    model::Solution m_lastValid;
+    std::shared_ptr<const model::Solution> m_solution = std::make_shared<const model::Solution>();
+    std::shared_ptr<const model::Solution> m_lastValid = m_solution;
     bool m_hasValid = false;
     std::optional<std::string> m_exampleId;
     QString m_filePath;

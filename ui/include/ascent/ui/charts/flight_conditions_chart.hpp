@@ -38,7 +38,6 @@ protected:
 private:
     void redraw();
 
-    model::Solution m_solution;
     bool m_air = false;
     bool m_turn = false;
     bool m_lifting = false;

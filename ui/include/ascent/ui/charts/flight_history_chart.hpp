@@ -31,7 +31,6 @@ protected:
 private:
     void redraw();
 
-    model::Solution m_solution;
     QValueAxis* m_timeAxis;
     QValueAxis* m_velocityAxis;
     QValueAxis* m_altitudeAxis;

@@ -58,7 +58,6 @@ private:
     void placeBandLabels();
     QString categoryName(Strip strip, int category) const;
 
-    model::Solution m_solution;
     std::vector<Band> m_bands;
     std::vector<Area> m_areas;
     QValueAxis* m_timeAxis;

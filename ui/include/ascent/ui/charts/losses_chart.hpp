@@ -47,7 +47,6 @@ private:
     static QStringList categorySymbols(); ///< the same by their symbols
     void applyLabelColour();
 
-    model::Solution m_solution;
     QHorizontalBarSeries* m_series;
     QBarSet* m_numerical;
     QBarSet* m_closedForm;

@@ -36,7 +36,6 @@ private:
     /// on a segment thinner than it), in the middle of its segment where it fits.
     void placeSegmentLabels();
 
-    model::Solution m_solution;
     std::vector<QGraphicsSimpleTextItem*> m_labels;
     QStackedBarSeries* m_series;
     QBarSet* m_empty;

@@ -35,7 +35,6 @@ private:
     void rebuildFamily();
     void redraw();
 
-    model::Solution m_solution;
     std::vector<double> m_family{0.05, 0.1, 0.15, 0.2, 0.25, 0.3};
     double m_maxPayloadRatio = 0.5;
     double m_familyEnd = 0.0; ///< the λ the family's curves are sampled to: the end of the λ axis

@@ -14,6 +14,7 @@
 #include <QXYSeries>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ascent::ui {
@@ -60,7 +61,10 @@ class SolutionChart : public QChartView {
 public:
     explicit SolutionChart(QWidget* parent = nullptr);
     ~SolutionChart() override;
-    /// Shows the solution. An invalid one keeps the last valid picture, marked as stale.
+    /// Shows the solution, which the chart keeps (shown()) while it is drawn. An invalid one keeps the last
+    /// valid picture, marked as stale.
+    void setSolution(std::shared_ptr<const model::Solution> solution);
+    /// The same with a copy of `solution`.
     void setSolution(const model::Solution& solution);
     virtual ChartKind kind() const = 0;
     /// The data drawn, for CSV export.
@@ -84,10 +88,17 @@ public:
     /// Lays the chart out for its size now, with its ticks spaced and its legend placed (which the window
     /// leaves to its event loop), until nothing moves: before it is drawn into an image.
     void settleLayout();
+    /// For a chart drawn into an image of its own (an export): its backdrop writes every pixel, the margin
+    /// around the chart's background in `margin`, where it can (not faded, `margin` opaque); whether it
+    /// does. Then the image needs no fill of its own first (a second fill of every pixel, 0.15 ms a
+    /// 1200 × 800 chart here).
+    bool coverImage(const QColor& margin);
 
 protected:
-    /// Draws a valid solution.
+    /// Draws a valid solution: the one shown() has from now on.
     virtual void showSolution(const model::Solution& solution) = 0;
+    /// The last valid solution given, which the chart draws (an empty one before the first).
+    const model::Solution& shown() const;
     /// Sets the chart's title when it is another: Qt Charts lays the whole chart out again (the legend and
     /// the axes, each text measured by laying it out) for every title set, the same one too; each chart set
     /// its title with every solution, and so every frame of a live edit was laid out again.
@@ -145,8 +156,10 @@ private:
     /// Whether the backdrop writes every pixel of the viewport (BackdropItem in chart_support.hpp).
     void coverViewport();
 
+    std::shared_ptr<const model::Solution> m_shown; ///< shared with the document, never changed
     class GridItem* m_grid = nullptr; ///< the value axes' grid (chart_support.hpp), owned by the chart
     class BackdropItem* m_backdrop = nullptr; ///< the chart's background, owned by the chart
+    std::optional<QColor> m_imageMargin;      ///< coverImage's margin colour
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden

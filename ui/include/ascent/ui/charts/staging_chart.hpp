@@ -35,7 +35,6 @@ protected:
 private:
     void redraw();
 
-    model::Solution m_solution;
     QValueAxis* m_massAxis;
     QValueAxis* m_velocityAxis;
     QLineSeries* m_sweep;

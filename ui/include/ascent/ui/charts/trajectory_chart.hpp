@@ -39,7 +39,6 @@ private:
     /// The line of the edge of space (100 km) from one end of the x axis to the other.
     void spanKarmanLine();
 
-    model::Solution m_solution;
     bool m_vertical = true;
     QValueAxis* m_xAxis;
     QValueAxis* m_altitudeAxis;

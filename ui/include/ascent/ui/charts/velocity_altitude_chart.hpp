@@ -33,7 +33,6 @@ private:
     QString titleText() const;
     void redraw();
 
-    model::Solution m_solution;
     QValueAxis* m_timeAxis;
     QValueAxis* m_velocityAxis;
     QValueAxis* m_altitudeAxis;
