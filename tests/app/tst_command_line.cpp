@@ -451,7 +451,7 @@ void TestCommandLine::exportOfABatchFails()
 
 // A report that cannot be written (the reports are written beside the drawing of the charts, from the
 // start) fails the export the same way, naming the file; every file written is whole, and no temporary
-// file is left.
+// file is left. How many charts were drawn by then depends on the timing: none may be.
 void TestCommandLine::exportOfAReportFails()
 {
     const QString out = m_dir.filePath(QStringLiteral("failing-report"));

@@ -107,8 +107,11 @@ private Q_SLOTS:
                 return -1L;
             const pid_t pid = fork();
             if (pid == 0) {
-                if (unshare)
-                    ascent::ui::unshareHeap();
+                if (unshare && !ascent::ui::unshareHeap()) {
+                    const long refused = -3; // the kernel has no MADV_POPULATE_WRITE
+                    [[maybe_unused]] const auto written = write(ends[1], &refused, sizeof refused);
+                    _exit(0);
+                }
                 rusage before{}, after{};
                 getrusage(RUSAGE_SELF, &before);
                 for (char* b : blocks)
@@ -137,6 +140,8 @@ private Q_SLOTS:
                 QCOMPARE(b[k], char(1));
             std::free(b);
         }
+        if (unshared == -3)
+            QSKIP("this kernel cannot populate a range at once (MADV_POPULATE_WRITE, Linux 5.14)");
         QVERIFY2(shared >= count, qPrintable(QString::number(shared)));
         QVERIFY2(unshared >= 0 && unshared < count / 8, qPrintable(QString::number(unshared)));
     }

@@ -37,26 +37,37 @@ bool reserveHugePageHeap()
         // reused.
         if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 128 << 20))
             return false;
-        // Every thread allocates from that heap too, not from an arena of its own in fresh 4 KiB pages
-        // (the PNG encoders' buffers and the font thread's configuration took 400-500 faults there).
-        mallopt(M_ARENA_MAX, 1);
+        const auto breakBefore = reinterpret_cast<std::uintptr_t>(sbrk(0));
         void* block = std::malloc(reserve);
         if (!block)
             return false;
         const auto at = reinterpret_cast<std::uintptr_t>(block);
+        // From the program break's heap, whose top it ends: glibc maps the block elsewhere where the break
+        // cannot grow.
+        const bool inHeap =
+            at + reserve > breakBefore && at + reserve <= reinterpret_cast<std::uintptr_t>(sbrk(0));
         const std::uintptr_t from = (at + hugePage - 1) & ~(hugePage - 1);
         const std::uintptr_t to = (at + reserve) & ~(hugePage - 1);
         const bool inHugePages =
-            to > from && madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) == 0;
+            inHeap && to > from && madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) == 0;
         std::free(block);
         if (!inHugePages)
             return false;
         // The heap's top up to the first huge page is taken for good, so that what is allocated from now
         // on lies in huge pages: the part below (up to 2 MiB, by where the heap begins) was the first to
         // be handed out again, in 4 KiB pages, and an export's solving and first chart took up to 250 page
-        // faults there (8-10 µs each here). Never touched beyond its header, it costs no memory.
-        if (from > at)
+        // faults there (8-10 µs each here). Never touched beyond its header, it costs no memory. (Where
+        // malloc finds room for it elsewhere, it is of no use and given back.)
+        if (from > at) {
             below = std::malloc(from - at);
+            if (reinterpret_cast<std::uintptr_t>(below) != at) {
+                std::free(below);
+                below = nullptr;
+            }
+        }
+        // Every thread allocates from that heap too, not from an arena of its own in fresh 4 KiB pages
+        // (the PNG encoders' buffers and the font thread's configuration took 400-500 faults there).
+        mallopt(M_ARENA_MAX, 1);
         hugeHeapFrom = from;
         return true;
     }();
@@ -66,22 +77,31 @@ bool reserveHugePageHeap()
 #endif
 }
 
-void unshareHeap()
+bool unshareHeap()
 {
 #ifdef ASCENT_HUGE_HEAP
+#if __GLIBC_PREREQ(2, 33) // mallinfo2
 #ifndef MADV_POPULATE_WRITE
 #define MADV_POPULATE_WRITE 23 // Linux 5.14
 #endif
     if (!hugeHeapFrom)
-        return;
-    // The free top of the heap (keepcost) is untouched or given back: only what lies below it was shared,
-    // in whole huge pages (a part left would be split off into 4 KiB pages, a fault each).
+        return false;
+    // The free top of the heap (keepcost) is untouched or given back: only what lies below it was shared.
+    // Up to the end of the huge page the top begins in: the rest of a huge page split by the copy would
+    // take a fault a page.
     constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
     const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
     const std::uintptr_t used =
         std::min(end & ~std::uintptr_t(4095), (end - mallinfo2().keepcost + hugePage - 1) & ~(hugePage - 1));
-    if (used > hugeHeapFrom) // an older kernel refuses the advice: the faults come as before
-        madvise(reinterpret_cast<void*>(hugeHeapFrom), used - hugeHeapFrom, MADV_POPULATE_WRITE);
+    if (used <= hugeHeapFrom)
+        return true; // nothing shared
+    // An older kernel (or a sandbox) refuses the advice: the faults come as before.
+    return madvise(reinterpret_cast<void*>(hugeHeapFrom), used - hugeHeapFrom, MADV_POPULATE_WRITE) == 0;
+#else
+    return false;
+#endif
+#else
+    return false;
 #endif
 }
 

@@ -16,7 +16,8 @@ bool reserveHugePageHeap();
 /// Right after fork(), in each of the two processes: the part of the heap in use (from the first huge page
 /// to the heap's free top) is copied for this process at once, one system call, rather than a page at a
 /// time at its next write (a copy-on-write fault each, 11 µs here; an export's two processes took 450 of
-/// them). Does nothing where reserveHugePageHeap() did nothing.
-void unshareHeap();
+/// them). Whether it was copied: false where reserveHugePageHeap() did nothing, or the kernel has no such
+/// call (Linux before 5.14), which changes nothing but the faults.
+bool unshareHeap();
 
 } // namespace ascent::ui
