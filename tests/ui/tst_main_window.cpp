@@ -69,6 +69,7 @@ private Q_SLOTS:
     void payloadEditMovesBurnout();
     void invalidStructuralRatioKeepsChartsFinite();
     void undoRestoresValueAndChart();
+    void hiddenChartShowsTheLastValidEdit();
     void example43ShowsOptimum();
     void openingLeavesNoEmptyChartOnShow();
     void everyTabInSight();
@@ -149,6 +150,27 @@ void TestMainWindow::undoRestoresValueAndChart()
     QCOMPARE(payload->text(), QStringLiteral("100"));
     m_window->action("redo")->trigger();
     ASCENT_COMPARE_NEAR(m_window->document()->scenario().payloadMass, 300.0, 1e-15);
+}
+
+// A chart on a hidden tab misses the edits made meanwhile: shown while the input has an error, it draws the
+// last valid solution (faded), that of the last good edit, not the one it drew before.
+void TestMainWindow::hiddenChartShowsTheLastValidEdit()
+{
+    ui::SolutionChart* budget = m_window->charts().at(3);
+    QCOMPARE(budget->kind(), ui::ChartKind::MassBudget);
+    QVERIFY(m_window->tabs()->currentWidget() != budget);
+    QLineEdit* payload = m_window->editor()->fieldEdit(QStringLiteral("payload_mass"));
+    typeInto(payload, QStringLiteral("250"));
+    QLineEdit* eps = m_window->editor()->fieldEdit(QStringLiteral("stages[0].structural_ratio"));
+    typeInto(eps, QStringLiteral("1.5"));
+    QVERIFY(!m_window->document()->solution().ok());
+    m_window->tabs()->setCurrentWidget(budget);
+    QVERIFY(budget->isStale());
+    const ui::ChartTable t = budget->table();
+    QCOMPARE(t.columns.at(3).size(), std::size_t(1));
+    QCOMPARE(t.columns.at(3).front(), 250.0); // m_PL of the last valid edit
+    QCOMPARE(t.columns.at(4).front(),
+             m_window->document()->lastValidSolution().stages.front().ratios.launchMass);
 }
 
 void TestMainWindow::example43ShowsOptimum()
