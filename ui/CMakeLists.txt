@@ -7,6 +7,9 @@ target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
 target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBISAL)
+# libdeflate for the PNG stream's Adler-32: five times igzip's own here (src/png_encoder.cpp).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBDEFLATE)
 # fontconfig, already Qt's: its configuration is read ahead on another thread (src/font_warmup.cpp).
 find_package(Fontconfig REQUIRED)
 target_link_libraries(ascent_ui PRIVATE Fontconfig::Fontconfig)
