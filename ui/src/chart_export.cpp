@@ -162,15 +162,24 @@ void renderChart(SolutionChart& chart, QSize size, QImage& image)
     chart.render(&painter);
 }
 
-bool writeChartPng(const QImage& image, const QString& path, QString* error)
+namespace {
+
+/// Writes a PNG file's bytes from encodeChartPng (empty: the image could not be encoded) atomically.
+bool savePng(const QByteArray& bytes, const QString& path, QString* error)
 {
-    const QByteArray bytes = encodeChartPng(image);
     if (bytes.isEmpty()) {
         if (error)
             *error = ChartExport::tr("%1: the image cannot be encoded").arg(path);
         return false;
     }
     return saveBytes(path, bytes, error);
+}
+
+} // namespace
+
+bool writeChartPng(const QImage& image, const QString& path, QString* error)
+{
+    return savePng(encodeChartPng(image), path, error);
 }
 
 bool chartApplies(ChartKind kind, const model::Solution& s)
@@ -303,10 +312,7 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
     m_ringEncoded[slot] = QtConcurrent::run(&m_encoders, [source] { return encodeChartPng(*source); });
     m_writing.push_back(m_ringEncoded[slot].then(&m_writers, [path](const QByteArray& bytes) {
         QString e;
-        if (bytes.isEmpty())
-            e = ChartExport::tr("%1: the image cannot be encoded").arg(path);
-        else
-            saveBytes(path, bytes, &e);
+        savePng(bytes, path, &e);
         return e;
     }));
     return true;
