@@ -309,7 +309,10 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
     QImage& image = m_ring[slot];
     renderChart(*chart, options.size, image);
     const QImage* source = &image; // untouched here until its encoding is finished
-    m_ringEncoded[slot] = QtConcurrent::run(&m_encoders, [source] { return encodeChartPng(*source); });
+    if (m_encodeHere)
+        m_ringEncoded[slot] = QtFuture::makeReadyFuture(encodeChartPng(*source));
+    else
+        m_ringEncoded[slot] = QtConcurrent::run(&m_encoders, [source] { return encodeChartPng(*source); });
     m_writing.push_back(m_ringEncoded[slot].then(&m_writers, [path](const QByteArray& bytes) {
         QString e;
         savePng(bytes, path, &e);
@@ -373,6 +376,15 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
     if (processes == Processes::TwoProcesses && !m_shared && kinds.size() >= 2) {
         finishReadingFontConfiguration(); // its thread would keep the copy from being made
         startCopy();
+        // Two processes keep both cores busy: each encodes its charts itself, between drawing them, in one
+        // image. An encoder beside the drawing took a second image, 4 MB of memory new to the process
+        // (a 2 MiB page costs 0.1 ms here, and up to 3 ms where the machine has not used that memory
+        // lately): 99 against 108 ms on such memory, the same otherwise (medians of 20 interleaved runs).
+        if (m_shared && m_drawn == 0) {
+            m_encodeHere = true;
+            m_ring.resize(1);
+            m_ringEncoded.resize(1);
+        }
     }
     // The reports by this process, first: written while the charts are drawn (at the end, their commits
     // were the last thing the export waited for).

@@ -115,6 +115,7 @@ private:
     std::vector<QImage> m_ring;
     std::vector<QFuture<QByteArray>> m_ringEncoded; ///< each image's last encoding (its PNG bytes)
     std::size_t m_drawn = 0;
+    bool m_encodeHere = false; ///< each image encoded by the drawing thread (see addAll), else by the pool
     QString m_error;
     std::map<ChartKind, std::unique_ptr<SolutionChart>> m_charts; ///< one of each kind, drawn again
     Shared* m_shared = nullptr;                                   ///< while there is a copy
