@@ -87,8 +87,9 @@ private Q_SLOTS:
     }
 
     // After fork(), unshareHeap() copies what the two processes share of the heap at once: the copy's
-    // writes to blocks allocated before the fork then take no copy-on-write fault each (without it, one a
-    // page), and the other process's blocks keep their contents.
+    // blocks allocated before the fork keep their bytes, its writes to them take no copy-on-write fault
+    // each (without it, one a page), its heap still grows, and the other process's blocks keep their
+    // contents.
     void unsharedHeapTakesNoFaults()
     {
         if (!ascent::ui::reserveHugePageHeap())
@@ -112,16 +113,29 @@ private Q_SLOTS:
                     [[maybe_unused]] const auto written = write(ends[1], &refused, sizeof refused);
                     _exit(0);
                 }
+                bool kept = true; // the bytes from before the fork, in this process's own pages
+                for (char* b : blocks)
+                    for (std::size_t k = 0; k < size; k += 1024)
+                        kept = kept && b[k] == 1;
                 rusage before{}, after{};
                 getrusage(RUSAGE_SELF, &before);
                 for (char* b : blocks)
                     std::memset(b, 2, size);
                 getrusage(RUSAGE_SELF, &after);
-                long faults = after.ru_minflt - before.ru_minflt;
+                long faults = kept ? after.ru_minflt - before.ru_minflt : -4;
                 for (char* b : blocks)
                     for (std::size_t k = 0; k < size; k += 1024)
                         if (b[k] != 2)
                             faults = -2;
+                // The heap still grows past what was copied (a block near glibc's largest threshold, so
+                // from the program break) and gives it back.
+                constexpr std::size_t large = std::size_t(30) << 20;
+                if (auto* more = static_cast<char*>(std::malloc(large))) {
+                    std::memset(more, 3, large);
+                    if (more[large - 1] != 3)
+                        faults = -5;
+                    std::free(more);
+                }
                 [[maybe_unused]] const auto written = write(ends[1], &faults, sizeof faults);
                 _exit(0);
             }

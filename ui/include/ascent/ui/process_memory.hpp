@@ -13,11 +13,12 @@ namespace ascent::ui {
 /// heap was advised.
 bool reserveHugePageHeap();
 
-/// Right after fork(), in each of the two processes: the part of the heap in use (from the first huge page
-/// to the heap's free top) is copied for this process at once, one system call, rather than a page at a
-/// time at its next write (a copy-on-write fault each, 11 µs here; an export's two processes took 450 of
-/// them). Whether it was copied: false where reserveHugePageHeap() did nothing, or the kernel has no such
-/// call (Linux before 5.14), which changes nothing but the faults.
+/// Right after fork(), in each of the two processes, before it starts a thread: the part of the heap in use
+/// (from the first huge page to the heap's free top) is copied for this process at once, into fresh huge
+/// pages moved over it (else with one MADV_POPULATE_WRITE call), rather than a page at a time at its next
+/// write (a copy-on-write fault each, 11 µs here; an export's two processes took 450 of them). Whether it
+/// was copied: false where reserveHugePageHeap() did nothing, or the kernel can do neither (MADV_POPULATE_
+/// WRITE came with Linux 5.14), which changes nothing but the faults.
 bool unshareHeap();
 
 } // namespace ascent::ui
