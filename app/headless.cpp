@@ -20,6 +20,7 @@
 #include <QTextStream>
 
 #include <cstdio>
+#include <memory>
 
 namespace ascent::app {
 
@@ -172,7 +173,7 @@ int runHeadless(const Job& job)
     // Solve everything first: an invalid input prints nothing on stdout and writes no file.
     struct Solved {
         Loaded loaded;
-        model::Solution solution;
+        std::shared_ptr<const model::Solution> solution; // shared as it is by the charts of an export
     };
     std::vector<Solved> solved;
     for (const QString& id : ids) {
@@ -180,16 +181,16 @@ int runHeadless(const Job& job)
         auto loaded = load(job, id, error);
         if (!loaded)
             return Headless::fail(error);
-        model::Solution solution = model::solve(loaded->scenario);
-        if (!solution.ok())
-            return Headless::fail(inFile(job, id, ui::Messages::describe(solution.errors.front())));
-        printWarnings(job, id, *loaded, solution);
+        auto solution = std::make_shared<const model::Solution>(model::solve(loaded->scenario));
+        if (!solution->ok())
+            return Headless::fail(inFile(job, id, ui::Messages::describe(solution->errors.front())));
+        printWarnings(job, id, *loaded, *solution);
         solved.push_back({std::move(*loaded), std::move(solution)});
     }
 
     std::vector<ui::ReportInput> inputs;
     for (const Solved& s : solved)
-        inputs.push_back({s.loaded.scenario, s.solution, s.loaded.exampleId, s.loaded.warnings});
+        inputs.push_back({s.loaded.scenario, *s.solution, s.loaded.exampleId, s.loaded.warnings});
 
     if (!job.workedSolutionPath.isEmpty())
         if (QString error; !solutionPathUsable(job, error))
@@ -208,8 +209,8 @@ int runHeadless(const Job& job)
         // One batch, drawn by two processes where it can be (see ChartBatch): each PNG file is written while
         // the next chart is drawn.
         std::vector<ui::BatchScenario> scenarios;
-        for (const ui::ReportInput& input : inputs)
-            scenarios.push_back({input, folder(input)});
+        for (std::size_t i = 0; i < inputs.size(); ++i)
+            scenarios.push_back({inputs[i], folder(inputs[i]), solved[i].solution});
         // ASCENT_EXPORT_PROCESSES=1: all in this process (to compare the two ways, or to profile one).
         const bool one = qEnvironmentVariableIntValue("ASCENT_EXPORT_PROCESSES") == 1;
         ui::ChartBatch batch;

@@ -359,7 +359,9 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
     // One copy of each solution that the charts drawing it share (not one a chart).
     std::vector<std::shared_ptr<const model::Solution>> solutions;
     for (const BatchScenario& s : scenarios)
-        solutions.push_back(std::make_shared<const model::Solution>(s.input.solution));
+        solutions.push_back(s.solution && s.solution.get() == &s.input.solution
+                                ? s.solution
+                                : std::make_shared<const model::Solution>(s.input.solution));
     // The kinds to draw, each with the scenarios it is drawn for, in the order of the window's tabs.
     std::vector<std::pair<ChartKind, std::vector<std::size_t>>> kinds;
     for (ChartKind kind : allChartKinds()) {

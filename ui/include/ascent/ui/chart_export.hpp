@@ -54,6 +54,8 @@ QString chartCsv(const SolutionChart& chart);
 struct BatchScenario {
     ReportInput input;
     QString dir;
+    /// input.solution where the caller keeps it so: shared by the charts as it is (else they share a copy).
+    std::shared_ptr<const model::Solution> solution = {};
 };
 
 /// Exports of several scenarios whose PNG files are encoded and written by a thread pool while the next chart
