@@ -41,6 +41,19 @@ bool CommandLine::needsWidgets(int argc, char** argv)
     return wantsWindow(argc, argv);
 }
 
+bool CommandLine::drawsWindow(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--"))
+            break;
+        if (!std::strncmp(argv[i], "--screenshot", 12))
+            return true;
+        if (takesValue(argv[i]))
+            ++i;
+    }
+    return wantsWindow(argc, argv);
+}
+
 bool CommandLine::wantsWindow(int argc, char** argv)
 {
     for (int i = 1; i < argc; ++i) {

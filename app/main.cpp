@@ -9,6 +9,8 @@
 #include <ascent/ui/process_memory.hpp>
 
 #include <QApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QIcon>
 #include <QSettings>
 #include <QTextStream>
@@ -16,6 +18,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#if defined(Q_OS_LINUX)
+#include <unistd.h>
+#endif
 #include <memory>
 
 namespace {
@@ -25,6 +30,26 @@ void quietMessages(QtMsgType type, const QMessageLogContext& context, const QStr
 {
     if (type == QtFatalMsg || qEnvironmentVariableIsSet("ASCENT_DEBUG"))
         QTextStream(stderr) << qFormatLogMessage(type, context, message) << '\n';
+}
+
+/// The folder that holds only Qt's offscreen platform plugin (a link to the system's, made by the build
+/// beside the program and installed with it), or empty. Qt reads the metadata of every platform plugin in
+/// its folders before it loads one (eight files on Debian 12): 1.5 ms of an export of all examples (84 ms,
+/// medians of 30 interleaved runs).
+QString offscreenPluginFolder()
+{
+#if defined(Q_OS_LINUX) && defined(ASCENT_QT_PLUGINS_FROM_BIN)
+    char exe[4096];
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe);
+    if (n <= 0 || n == ssize_t(sizeof exe))
+        return {};
+    const QString bin = QFileInfo(QString::fromLocal8Bit(exe, n)).absolutePath();
+    for (const QString& folder : {bin + QStringLiteral("/qt-plugins"),
+                                  QDir::cleanPath(bin + QStringLiteral("/" ASCENT_QT_PLUGINS_FROM_BIN))})
+        if (QFileInfo::exists(folder + QStringLiteral("/platforms/libqoffscreen.so"))) // leads to the plugin
+            return folder;
+#endif
+    return {};
 }
 
 /// A display in the environment, or a platform or display named on the command line (Qt's -platform,
@@ -55,6 +80,14 @@ int main(int argc, char** argv)
             qputenv("QT_QPA_PLATFORM", "offscreen"); // exports draw without a display
     }
     const bool gui = widgets && !noDisplay;
+    // A headless run that draws (charts, a worked solution) needs no plugin but the offscreen platform; the
+    // window's screenshot takes its icons from the image plugins. Where the user points Qt to plugins of
+    // their own, Qt looks for them as always.
+    if (gui && !app::CommandLine::drawsWindow(argc, argv) && qgetenv("QT_QPA_PLATFORM") == "offscreen" &&
+        !qEnvironmentVariableIsSet("QT_PLUGIN_PATH") &&
+        !qEnvironmentVariableIsSet("QT_QPA_PLATFORM_PLUGIN_PATH"))
+        if (const QString folder = offscreenPluginFolder(); !folder.isEmpty())
+            QCoreApplication::setLibraryPaths({folder});
     if (gui)
         ui::startReadingFontConfiguration(); // while Qt starts; after the last change to the environment
     std::unique_ptr<QCoreApplication> application =

@@ -28,6 +28,11 @@ set_target_properties(ascent PROPERTIES INSTALL_RPATH "")
 install(TARGETS ascent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ascent
                        BUNDLE DESTINATION . COMPONENT ascent)
 
+# The link to Qt's offscreen platform plugin, a folder of its own (see app/CMakeLists.txt).
+if(ASCENT_OFFSCREEN_LINK)
+  install(FILES ${ASCENT_OFFSCREEN_LINK} DESTINATION ${ASCENT_QT_PLUGINS_DIR}/platforms COMPONENT ascent)
+endif()
+
 install(FILES resources/ascent.desktop DESTINATION ${ascent_datadir}/applications COMPONENT ascent)
 install(FILES resources/ascent.xml DESTINATION ${ascent_datadir}/mime/packages COMPONENT ascent)
 install(FILES ${ascent_generated}/${ASCENT_APPSTREAM_ID}.metainfo.xml

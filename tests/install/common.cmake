@@ -61,6 +61,29 @@ function(ascent_check_program program)
   if(json_error)
     message(FATAL_ERROR "--example 4.1 --report json: not a report with ideal_velocity (${json_error})")
   endif()
+  # A headless export loads Qt's offscreen platform from the program's own folder, which holds only a link
+  # to it (app/main.cpp): Qt, asked to say where it looks, names that folder and, as it always does, the
+  # program's, but not the system's folder of plugins.
+  set(charts "${WORK_DIR}/charts")
+  file(REMOVE_RECURSE "${charts}")
+  ascent_run("${program} --export-charts" ERROR said
+             COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen QT_DEBUG_PLUGINS=1 ASCENT_DEBUG=1
+                     "${program}" --example 4.1 --export-charts "${charts}" --charts mass-budget)
+  ascent_png_size("${charts}/mass-budget.png" width height)
+  get_filename_component(bin "${program}" DIRECTORY)
+  string(REGEX MATCHALL "checking directory path \"[^\"]*/platforms\"" looked "${said}")
+  set(own FALSE)
+  foreach(entry IN LISTS looked)
+    string(REGEX REPLACE "^checking directory path \"(.*)/platforms\"$" "\\1" folder "${entry}")
+    if(folder MATCHES "/ascent/qt-plugins$")
+      set(own TRUE)
+    elseif(NOT folder STREQUAL bin)
+      message(FATAL_ERROR "the export looked for Qt's platforms in ${folder}, not only in its own folder")
+    endif()
+  endforeach()
+  if(NOT own)
+    message(FATAL_ERROR "the export did not look for Qt's platforms in its own folder:\n${said}")
+  endif()
   foreach(scenario IN LISTS ARGN)
     ascent_run("${program} --scenario ${scenario} --report json" OUTPUT report
                COMMAND "${program}" --scenario "${scenario}" --report json)
