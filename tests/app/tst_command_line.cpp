@@ -292,6 +292,11 @@ void TestCommandLine::invalidInput_data()
     row("unknown report format", {"--example", "4.1", "--report", "xml"}, {}, "--report");
     row("missing file", {"--scenario", "/nonexistent/scenario.json", "--report", "json"}, {}, "no such file");
     row("size 0x0", {"--example", "4.1", "--export-charts", "out", "--size", "0x0"}, {}, "--size");
+    // WIDTHxHEIGHT, one to five ASCII digits each side, nothing else.
+    for (const char* size : {"800x", "x600", "800x600x2", "800 x600", "+800x600", "123456x600", "800X600",
+                             "\u0668\u0660\u0660x600", "15x600", "800x10001"})
+        row(qPrintable(QStringLiteral("size ") + QString::fromUtf8(size)),
+            {"--example", "4.1", "--export-charts", "out", "--size", QString::fromUtf8(size)}, {}, "--size");
     row("format gif", {"--example", "4.1", "--export-charts", "out", "--format", "gif"}, {}, "--format");
     row("unknown chart", {"--example", "4.1", "--export-charts", "out", "--charts", "pie"}, {},
         "unknown chart 'pie'");
