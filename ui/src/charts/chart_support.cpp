@@ -1001,21 +1001,26 @@ constexpr qsizetype simplifyFrom = 64;
 QList<QPointF> simplified(const QList<QPointF>& p, double tx, double ty)
 {
     const qsizetype n = p.size();
-    std::vector<bool> keep(std::size_t(n), false);
-    keep.front() = keep.back() = true;
+    // In those units once: each point is looked at again at every level of the search (the same quotients,
+    // bit for bit, without a division each time).
+    std::vector<QPointF> u(static_cast<std::size_t>(n));
+    for (qsizetype i = 0; i < n; ++i)
+        u[std::size_t(i)] = QPointF(p[i].x() / tx, p[i].y() / ty);
+    std::vector<char> keep(static_cast<std::size_t>(n), 0);
+    keep.front() = keep.back() = 1;
     std::vector<std::pair<qsizetype, qsizetype>> open{{0, n - 1}};
     while (!open.empty()) {
         const auto [a, b] = open.back();
         open.pop_back();
         if (b - a < 2)
             continue;
-        const double ax = p[a].x() / tx, ay = p[a].y() / ty;
-        const double dx = p[b].x() / tx - ax, dy = p[b].y() / ty - ay;
+        const double ax = u[std::size_t(a)].x(), ay = u[std::size_t(a)].y();
+        const double dx = u[std::size_t(b)].x() - ax, dy = u[std::size_t(b)].y() - ay;
         const double length2 = dx * dx + dy * dy;
         double worst = 0.0;
         qsizetype at = a;
         for (qsizetype i = a + 1; i < b; ++i) {
-            const double px = p[i].x() / tx - ax, py = p[i].y() / ty - ay;
+            const double px = u[std::size_t(i)].x() - ax, py = u[std::size_t(i)].y() - ay;
             const double t = length2 > 0.0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
             const double ex = px - t * dx, ey = py - t * dy;
             const double d2 = ex * ex + ey * ey;
@@ -1025,12 +1030,13 @@ QList<QPointF> simplified(const QList<QPointF>& p, double tx, double ty)
             }
         }
         if (worst > 1.0) {
-            keep[std::size_t(at)] = true;
+            keep[std::size_t(at)] = 1;
             open.push_back({a, at});
             open.push_back({at, b});
         }
     }
     QList<QPointF> out;
+    out.reserve(qsizetype(std::count(keep.begin(), keep.end(), char(1))));
     for (qsizetype i = 0; i < n; ++i)
         if (keep[std::size_t(i)])
             out.append(p[i]);
