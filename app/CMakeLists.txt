@@ -15,6 +15,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT TARGET Qt6::QOffscreenIntegrationP
 endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND TARGET Qt6::QOffscreenIntegrationPlugin)
   get_target_property(ascent_offscreen_plugin Qt6::QOffscreenIntegrationPlugin LOCATION)
+  set(ASCENT_OFFSCREEN_PLUGIN ${ascent_offscreen_plugin} CACHE INTERNAL "Qt's offscreen platform plugin")
   set(ASCENT_OFFSCREEN_LINK ${CMAKE_CURRENT_BINARY_DIR}/qt-plugins/platforms/libqoffscreen.so
       CACHE INTERNAL "the link to Qt's offscreen platform plugin beside the program")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/qt-plugins/platforms)

@@ -22,6 +22,7 @@
 #include <unistd.h>
 #endif
 #include <memory>
+#include <string_view>
 
 namespace {
 /// Headless runs keep stderr for their own one-line messages: Qt's diagnostics (a missing runtime folder,
@@ -52,6 +53,31 @@ QString offscreenPluginFolder()
     return {};
 }
 
+/// Whether the run can do with Qt's offscreen platform plugin alone: it draws headless but not the window
+/// (whose screenshot takes its icons from the image plugins), on the offscreen platform, and neither the
+/// environment nor Qt's options on the command line ask for a plugin of another kind or from elsewhere.
+bool onlyOffscreenPlugin(int argc, char** argv)
+{
+    if (ascent::app::CommandLine::drawsWindow(argc, argv) || qgetenv("QT_QPA_PLATFORM") != "offscreen")
+        return false;
+    for (const char* variable : {"QT_PLUGIN_PATH", "QT_QPA_PLATFORM_PLUGIN_PATH", "QT_QPA_PLATFORMTHEME",
+                                 "QT_STYLE_OVERRIDE", "QT_QPA_GENERIC_PLUGINS"})
+        if (qEnvironmentVariableIsSet(variable))
+            return false;
+    // Qt's own options, with one dash or two, a value after them or after '='.
+    for (int i = 1; i < argc && std::strcmp(argv[i], "--") != 0; ++i) {
+        const char* a = argv[i];
+        if (a[0] != '-')
+            continue;
+        a += a[1] == '-' ? 2 : 1;
+        const std::string_view name(a, std::strcspn(a, "="));
+        for (std::string_view option : {"platform", "platformpluginpath", "platformtheme", "plugin", "style"})
+            if (name == option)
+                return false;
+    }
+    return true;
+}
+
 /// A display in the environment, or a platform or display named on the command line (Qt's -platform,
 /// -display).
 bool hasDisplay(int argc, char** argv)
@@ -80,12 +106,8 @@ int main(int argc, char** argv)
             qputenv("QT_QPA_PLATFORM", "offscreen"); // exports draw without a display
     }
     const bool gui = widgets && !noDisplay;
-    // A headless run that draws (charts, a worked solution) needs no plugin but the offscreen platform; the
-    // window's screenshot takes its icons from the image plugins. Where the user points Qt to plugins of
-    // their own, Qt looks for them as always.
-    if (gui && !app::CommandLine::drawsWindow(argc, argv) && qgetenv("QT_QPA_PLATFORM") == "offscreen" &&
-        !qEnvironmentVariableIsSet("QT_PLUGIN_PATH") &&
-        !qEnvironmentVariableIsSet("QT_QPA_PLATFORM_PLUGIN_PATH"))
+    // A headless run that draws (charts, a worked solution) needs no plugin but the offscreen platform.
+    if (gui && onlyOffscreenPlugin(argc, argv))
         if (const QString folder = offscreenPluginFolder(); !folder.isEmpty())
             QCoreApplication::setLibraryPaths({folder});
     if (gui)

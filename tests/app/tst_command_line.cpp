@@ -128,6 +128,7 @@ private Q_SLOTS:
     void exportCharts();
     void exportAllExamples();
     void exportChosenCharts();
+    void exportOnAnotherPlatform();
     void exportOfABatchFails();
     void exportOfAReportFails();
     void exportInTwoProcesses();
@@ -412,6 +413,18 @@ void TestCommandLine::exportCharts()
     // An output path that is a file, not a folder.
     const Run bad = runAscent({"--example", "4.2", "--export-charts", QDir(out).filePath("report.json")});
     QCOMPARE(bad.exitCode, 2);
+}
+
+// A headless export looks for Qt's offscreen platform plugin alone (see main.cpp), unless Qt is asked for
+// another: here on the command line, over the environment's offscreen. Also the least --size, written with
+// leading zeros.
+void TestCommandLine::exportOnAnotherPlatform()
+{
+    const QString out = m_dir.filePath("minimal");
+    const Run r = runAscent({"-platform", "minimal", "--example", "4.1", "--export-charts", out, "--charts",
+                             "mass-budget", "--size", "016x0016"});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(QImage(QDir(out).filePath("mass-budget.png")).size(), QSize(16, 16));
 }
 
 void TestCommandLine::exportChosenCharts()

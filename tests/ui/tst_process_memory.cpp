@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QtTest>
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -101,18 +102,26 @@ private Q_SLOTS:
             blocks.push_back(static_cast<char*>(std::malloc(size)));
             std::memset(blocks.back(), 1, size);
         }
-        // The faults one process's writes to every block take, with or without unshareHeap() first.
+        // The faults one process's writes to every block take, with or without unshareHeap() first, and the
+        // huge pages of its own around the first block after it.
+        struct Copy {
+            long faults = -1;
+            long hugeKibibytes = -1;
+        };
         const auto faultsInCopy = [&blocks](bool unshare) {
+            Copy result;
             int ends[2];
             if (pipe(ends) != 0)
-                return -1L;
+                return result;
             const pid_t pid = fork();
             if (pid == 0) {
+                Copy said;
                 if (unshare && !ascent::ui::unshareHeap()) {
-                    const long refused = -3; // the kernel has no MADV_POPULATE_WRITE
-                    [[maybe_unused]] const auto written = write(ends[1], &refused, sizeof refused);
+                    said.faults = -3; // the kernel can do neither
+                    [[maybe_unused]] const auto written = write(ends[1], &said, sizeof said);
                     _exit(0);
                 }
+                said.hugeKibibytes = hugeKibibytesAround(blocks.front());
                 bool kept = true; // the bytes from before the fork, in this process's own pages
                 for (char* b : blocks)
                     for (std::size_t k = 0; k < size; k += 1024)
@@ -122,42 +131,53 @@ private Q_SLOTS:
                 for (char* b : blocks)
                     std::memset(b, 2, size);
                 getrusage(RUSAGE_SELF, &after);
-                long faults = kept ? after.ru_minflt - before.ru_minflt : -4;
+                said.faults = kept ? after.ru_minflt - before.ru_minflt : -4;
                 for (char* b : blocks)
                     for (std::size_t k = 0; k < size; k += 1024)
                         if (b[k] != 2)
-                            faults = -2;
-                // The heap still grows past what was copied (a block near glibc's largest threshold, so
-                // from the program break) and gives it back.
+                            said.faults = -2;
+                // The heap still grows from the program break past what was copied (a block below glibc's
+                // largest threshold) and gives it back.
                 constexpr std::size_t large = std::size_t(30) << 20;
-                if (auto* more = static_cast<char*>(std::malloc(large))) {
+                const auto breakBefore = reinterpret_cast<std::uintptr_t>(sbrk(0));
+                auto* more = static_cast<char*>(std::malloc(large));
+                const auto breakAfter = reinterpret_cast<std::uintptr_t>(sbrk(0));
+                const auto at = reinterpret_cast<std::uintptr_t>(more);
+                if (!more || breakAfter <= breakBefore || at + large > breakAfter)
+                    said.faults = -5;
+                if (more) {
                     std::memset(more, 3, large);
                     if (more[large - 1] != 3)
-                        faults = -5;
+                        said.faults = -5;
                     std::free(more);
                 }
-                [[maybe_unused]] const auto written = write(ends[1], &faults, sizeof faults);
+                [[maybe_unused]] const auto written = write(ends[1], &said, sizeof said);
                 _exit(0);
             }
             close(ends[1]);
-            long faults = -1;
-            if (read(ends[0], &faults, sizeof faults) != sizeof faults)
-                faults = -1;
+            if (read(ends[0], &result, sizeof result) != sizeof result)
+                result = Copy{};
             close(ends[0]);
             waitpid(pid, nullptr, 0);
-            return faults;
+            return result;
         };
-        const long shared = faultsInCopy(false);
-        const long unshared = faultsInCopy(true);
+        // Where the kernel gave the heap huge pages, the copy has huge pages of its own (not the shared
+        // ones split into 4 KiB copies).
+        const bool hugeHeap = hugeKibibytesAround(blocks.front()) > 0;
+        const Copy shared = faultsInCopy(false);
+        const Copy unshared = faultsInCopy(true);
         for (char* b : blocks) {
             for (std::size_t k = 0; k < size; k += 1024)
                 QCOMPARE(b[k], char(1));
             std::free(b);
         }
-        if (unshared == -3)
-            QSKIP("this kernel cannot populate a range at once (MADV_POPULATE_WRITE, Linux 5.14)");
-        QVERIFY2(shared >= count, qPrintable(QString::number(shared)));
-        QVERIFY2(unshared >= 0 && unshared < count / 8, qPrintable(QString::number(unshared)));
+        if (unshared.faults == -3)
+            QSKIP("this kernel cannot copy a range at once (mremap, MADV_POPULATE_WRITE of Linux 5.14)");
+        QVERIFY2(shared.faults >= count, qPrintable(QString::number(shared.faults)));
+        QVERIFY2(unshared.faults >= 0 && unshared.faults < count / 8,
+                 qPrintable(QString::number(unshared.faults)));
+        if (hugeHeap)
+            QVERIFY2(unshared.hugeKibibytes >= 2048, qPrintable(QString::number(unshared.hugeKibibytes)));
     }
 };
 

@@ -378,11 +378,12 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
     if (processes == Processes::TwoProcesses && !m_shared && kinds.size() >= 2) {
         finishReadingFontConfiguration(); // its thread would keep the copy from being made
         startCopy();
-        // Two processes keep both cores busy: each encodes its charts itself, between drawing them, in one
-        // image. An encoder beside the drawing took a second image, 4 MB of memory new to the process
+        // Two processes keep two cores busy: there each encodes its charts itself, between drawing them, in
+        // one image. An encoder beside the drawing took a second image, 4 MB of memory new to the process
         // (a 2 MiB page costs 0.1 ms here, and up to 3 ms where the machine has not used that memory
         // lately): 99 against 108 ms on such memory, the same otherwise (medians of 20 interleaved runs).
-        if (m_shared && m_drawn == 0) {
+        // With more cores the encoders have cores of their own.
+        if (m_shared && m_drawn == 0 && QThread::idealThreadCount() <= 2) {
             m_encodeHere = true;
             m_ring.resize(1);
             m_ringEncoded.resize(1);

@@ -15,6 +15,9 @@
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23 // Linux 5.14
+#endif
 #endif
 
 namespace ascent::ui {
@@ -29,7 +32,7 @@ void* volatile below = nullptr;  ///< the heap's top below it, kept to the end o
 /// otherwise be split on the first write and copied 4 KiB at a time: a copy-on-write fault each, or 512 in
 /// one MADV_POPULATE_WRITE call (2.3-2.4 ms a 2 MiB page here, against 0.5-0.8 ms this way where the fresh
 /// page's memory is warm, and about the same as before where the host must back it first). No other thread
-/// may touch the range meanwhile. False where any step failed (the range is then untouched).
+/// may touch the range meanwhile. False where any step failed (the range then holds its bytes as before).
 bool copyIntoFreshHugePages(std::uintptr_t from, std::size_t length)
 {
     constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
@@ -45,11 +48,22 @@ bool copyIntoFreshHugePages(std::uintptr_t from, std::size_t length)
     if (base + hugePage > aligned)
         munmap(reinterpret_cast<void*>(aligned + length), base + hugePage - aligned);
     auto* to = reinterpret_cast<void*>(aligned);
-    if (madvise(to, length, MADV_HUGEPAGE) == 0) {
+    // Its pages made at once, in the kernel: huge ones where it gives them, else 512 a 2 MiB, still
+    // without a fault each.
+    if (madvise(to, length, MADV_HUGEPAGE) == 0 && madvise(to, length, MADV_POPULATE_WRITE) == 0) {
         std::memcpy(to, reinterpret_cast<const void*>(from), length);
-        if (mremap(to, length, length, MREMAP_MAYMOVE | MREMAP_FIXED, reinterpret_cast<void*>(from)) !=
-            MAP_FAILED)
+        auto* range = reinterpret_cast<void*>(from);
+        if (mremap(to, length, length, MREMAP_MAYMOVE | MREMAP_FIXED, range) != MAP_FAILED)
             return true;
+        // The kernel unmaps the range before it moves the pages there: where the move then failed (out
+        // of memory), the heap has a hole, which gets its bytes back in pages of its own.
+        if (madvise(range, length, MADV_NORMAL) != 0) {
+            if (mmap(range, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) !=
+                range)
+                std::abort(); // no heap to go on with
+            madvise(range, length, MADV_HUGEPAGE);
+            std::memcpy(range, to, length);
+        }
     }
     munmap(to, length);
     return false;
@@ -112,9 +126,6 @@ bool unshareHeap()
 {
 #ifdef ASCENT_HUGE_HEAP
 #if __GLIBC_PREREQ(2, 33) // mallinfo2
-#ifndef MADV_POPULATE_WRITE
-#define MADV_POPULATE_WRITE 23 // Linux 5.14
-#endif
     if (!hugeHeapFrom)
         return false;
     // The free top of the heap (keepcost) is untouched or given back: only what lies below it was shared.
