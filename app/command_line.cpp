@@ -7,6 +7,8 @@
 #include <QFileInfo>
 
 #include <cstring>
+#include <initializer_list>
+#include <string_view>
 
 namespace ascent::app {
 
@@ -37,34 +39,35 @@ int pixels(QStringView digits)
     }
     return n;
 }
+
+/// Whether an option among the raw arguments begins with one of `prefixes` (so "--screenshot=x.png" too);
+/// the values of options are skipped, and everything after "--".
+bool anyOption(int argc, char** argv, std::initializer_list<std::string_view> prefixes)
+{
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--"))
+            break;
+        for (std::string_view prefix : prefixes)
+            if (std::string_view(argv[i]).starts_with(prefix))
+                return true;
+        if (takesValue(argv[i]))
+            ++i; // its value, not an option
+    }
+    return false;
+}
 } // namespace
 
 bool CommandLine::needsWidgets(int argc, char** argv)
 {
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--"))
-            break;
-        if (!std::strncmp(argv[i], "--export-charts", 15) || !std::strncmp(argv[i], "--screenshot", 12))
-            return true; // charts are widgets, even offscreen
-        if (!std::strncmp(argv[i], "--worked-solution", 17))
-            return true; // the page's text is laid out in fonts, which need a QGuiApplication
-        if (takesValue(argv[i]))
-            ++i; // its value, not an option
-    }
-    return wantsWindow(argc, argv);
+    // Charts are widgets, even offscreen; a worked solution's text is laid out in fonts, which need a
+    // QGuiApplication.
+    return anyOption(argc, argv, {"--export-charts", "--screenshot", "--worked-solution"}) ||
+           wantsWindow(argc, argv);
 }
 
 bool CommandLine::drawsWindow(int argc, char** argv)
 {
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--"))
-            break;
-        if (!std::strncmp(argv[i], "--screenshot", 12))
-            return true;
-        if (takesValue(argv[i]))
-            ++i;
-    }
-    return wantsWindow(argc, argv);
+    return anyOption(argc, argv, {"--screenshot"}) || wantsWindow(argc, argv);
 }
 
 bool CommandLine::wantsWindow(int argc, char** argv)

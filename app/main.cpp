@@ -35,8 +35,8 @@ void quietMessages(QtMsgType type, const QMessageLogContext& context, const QStr
 
 /// The folder that holds only Qt's offscreen platform plugin (a link to the system's, made by the build
 /// beside the program and installed with it), or empty. Qt reads the metadata of every platform plugin in
-/// its folders before it loads one (eight files on Debian 12): 1.5 ms of an export of all examples (84 ms,
-/// medians of 30 interleaved runs).
+/// its folders before it loads one (eight files on Debian 12): 1.5 ms of an export of all examples (82.8 ->
+/// 81.3 ms, medians of 40 interleaved runs).
 QString offscreenPluginFolder()
 {
 #if defined(Q_OS_LINUX) && defined(ASCENT_QT_PLUGINS_FROM_BIN)
