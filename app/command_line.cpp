@@ -65,11 +65,6 @@ bool CommandLine::needsWidgets(int argc, char** argv)
            wantsWindow(argc, argv);
 }
 
-bool CommandLine::drawsWindow(int argc, char** argv)
-{
-    return anyOption(argc, argv, {"--screenshot"}) || wantsWindow(argc, argv);
-}
-
 bool CommandLine::wantsWindow(int argc, char** argv)
 {
     for (int i = 1; i < argc; ++i) {

@@ -40,8 +40,6 @@ public:
     static QString languageArgument(int argc, char** argv);
     /// Peeks at raw arguments: does this run open the window (no headless option given)?
     static bool wantsWindow(int argc, char** argv);
-    /// Peeks at raw arguments: does this run draw the window, on a screen or into a screenshot?
-    static bool drawsWindow(int argc, char** argv);
     /// Why the window cannot open without a display, and what works without one.
     static QString noDisplayMessage();
 };

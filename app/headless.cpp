@@ -4,7 +4,6 @@
 #include <ascent/model/textbook.hpp>
 #include <ascent/ui/atomic_file.hpp>
 #include <ascent/ui/chart_export.hpp>
-#include <ascent/ui/font_warmup.hpp>
 #include <ascent/ui/main_window.hpp>
 #include <ascent/ui/messages.hpp>
 #include <ascent/ui/report.hpp>
@@ -206,23 +205,18 @@ int runHeadless(const Job& job)
                        ? QDir(job.exportDir).filePath(QString::fromStdString(*input.exampleId))
                        : job.exportDir;
         };
-        // One batch, drawn by two processes where it can be (see ChartBatch): each PNG file is written while
-        // the next chart is drawn.
+        // One batch: each PNG file is written while the next chart is drawn.
         std::vector<ui::BatchScenario> scenarios;
         for (std::size_t i = 0; i < inputs.size(); ++i)
             scenarios.push_back({inputs[i], folder(inputs[i]), solved[i].solution});
-        // ASCENT_EXPORT_PROCESSES=1: all in this process (to compare the two ways, or to profile one).
-        const bool one = qEnvironmentVariableIntValue("ASCENT_EXPORT_PROCESSES") == 1;
         ui::ChartBatch batch;
-        batch.addAll(scenarios, options,
-                     one ? ui::ChartBatch::Processes::One : ui::ChartBatch::Processes::TwoProcesses);
+        batch.addAll(scenarios, options);
         if (!batch.finish(&error))
             return Headless::fail(error);
     }
     if (!job.workedSolutionPath.isEmpty()) {
         // One input: the parser refuses --worked-solution with --example all.
         const ui::ReportInput& input = inputs.front();
-        ui::finishReadingFontConfiguration(); // before the page's first text (see font_warmup.hpp)
         const QString html = ui::WorkedSolutionView::html(
             {input.solution, nullptr, input.exampleId, ui::Report::scenarioTitle(input.scenario)});
         QString error;

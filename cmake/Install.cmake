@@ -28,18 +28,6 @@ set_target_properties(ascent PROPERTIES INSTALL_RPATH "")
 install(TARGETS ascent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ascent
                        BUNDLE DESTINATION . COMPONENT ascent)
 
-# The link to Qt's offscreen platform plugin, a folder of its own (see app/CMakeLists.txt). Relative, as
-# Debian's policy asks of a link within one top-level folder, so made when the prefix is known.
-if(ASCENT_OFFSCREEN_LINK)
-  install(CODE "
-    set(ascent_platforms \"\${CMAKE_INSTALL_PREFIX}/${ASCENT_QT_PLUGINS_DIR}/platforms\")
-    file(RELATIVE_PATH ascent_target \"\${ascent_platforms}\" \"${ASCENT_OFFSCREEN_PLUGIN}\")
-    file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${ascent_platforms}\")
-    message(STATUS \"Installing: \$ENV{DESTDIR}\${ascent_platforms}/libqoffscreen.so -> \${ascent_target}\")
-    file(CREATE_LINK \"\${ascent_target}\" \"\$ENV{DESTDIR}\${ascent_platforms}/libqoffscreen.so\" SYMBOLIC)
-    " COMPONENT ascent)
-endif()
-
 install(FILES resources/ascent.desktop DESTINATION ${ascent_datadir}/applications COMPONENT ascent)
 install(FILES resources/ascent.xml DESTINATION ${ascent_datadir}/mime/packages COMPONENT ascent)
 install(FILES ${ascent_generated}/${ASCENT_APPSTREAM_ID}.metainfo.xml
@@ -64,6 +52,4 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/ascent-install-facts.cmake @ONLY CON
 set(VERSION "@PROJECT_VERSION@")
 set(APPSTREAM_ID "@ASCENT_APPSTREAM_ID@")
 set(ICON_SIZES "@ASCENT_ICON_SIZES@")
-set(QT_PLUGINS_DIR "@ASCENT_QT_PLUGINS_DIR@")
-set(OFFSCREEN_PLUGIN "@ASCENT_OFFSCREEN_PLUGIN@")
 ]])

@@ -6,6 +6,3 @@ target_include_directories(ascent_model PUBLIC include)
 target_link_libraries(ascent_model PUBLIC Eigen3::Eigen Boost::headers)
 target_compile_options(ascent_model PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(ascent_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The vector logarithm as written, in every compiler: GCC fuses a multiply and an add of its own accord
-# (-ffp-contract=fast), clang does not, and the two builds' last bits differed.
-set_source_files_properties(src/logarithms.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -8,7 +8,7 @@ ascent_build="${ASCENT_BUILD_DIR:-$ascent_root/build}"
 ascent_packages=(
   cmake make g++ pkg-config
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  qt6-translations-l10n libgl-dev libisal-dev libdeflate-dev libfontconfig-dev libeigen3-dev libboost-dev fonts-dejavu-core
+  qt6-translations-l10n libgl-dev libdeflate-dev libeigen3-dev libboost-dev fonts-dejavu-core
   # tests/install: the validators of the installed files, and what cpack -G DEB needs (dpkg-shlibdeps, file)
   desktop-file-utils appstream shared-mime-info groff-base man-db dpkg-dev file
 )

@@ -38,10 +38,6 @@
         <source>%1: the image cannot be encoded</source>
         <translation>%1: obrázek nelze zakódovat</translation>
     </message>
-    <message>
-        <source>a process drawing the charts ended unexpectedly: some of them were not written</source>
-        <translation>proces kreslící grafy neočekávaně skončil: některé grafy nebyly zapsány</translation>
-    </message>
 </context>
 <context>
     <name>CommandLine</name>

@@ -38,10 +38,6 @@
         <source>%1: the image cannot be encoded</source>
         <translation>%1: the image cannot be encoded</translation>
     </message>
-    <message>
-        <source>a process drawing the charts ended unexpectedly: some of them were not written</source>
-        <translation>a process drawing the charts ended unexpectedly: some of them were not written</translation>
-    </message>
 </context>
 <context>
     <name>CommandLine</name>

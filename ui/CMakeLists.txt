@@ -3,16 +3,10 @@ file(GLOB ascent_ui_sources CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp include/asce
 add_library(ascent_ui STATIC ${ascent_ui_sources})
 target_include_directories(ascent_ui PUBLIC include)
 target_link_libraries(ascent_ui PUBLIC ascent_model Qt6::Widgets Qt6::Concurrent Qt6::Charts Qt6::Svg)
-# ISA-L's igzip for the chart export's PNG encoder (see src/png_encoder.hpp).
+# libdeflate compresses the exported charts' PNG files (src/png_encoder.hpp).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
-target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBISAL)
-# libdeflate for the PNG stream's Adler-32: five times igzip's own here (src/png_encoder.cpp).
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(ascent_ui PRIVATE PkgConfig::LIBDEFLATE)
-# fontconfig, already Qt's: its configuration is read ahead on another thread (src/font_warmup.cpp).
-find_package(Fontconfig REQUIRED)
-target_link_libraries(ascent_ui PRIVATE Fontconfig::Fontconfig)
 target_compile_options(ascent_ui PRIVATE -Wall -Wextra)
 target_compile_definitions(ascent_ui PUBLIC QT_NO_KEYWORDS ASCENT_VERSION="${PROJECT_VERSION}")
 

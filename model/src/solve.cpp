@@ -1,11 +1,11 @@
 #include "ascent/model/solution.hpp"
 
-#include "ascent/model/logarithms.hpp"
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/trajectory.hpp"
 #include "ascent/model/vertical_ascent.hpp"
 
-#include "ascent/model/vector_state.hpp"
+#include <Eigen/Core>
+
 
 #include <algorithm>
 #include <cmath>
@@ -313,7 +313,7 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         times.end());
 
     // Which phase each sample is in and its time since ignition; then the logarithms ln(m0 / m) of all the
-    // burning samples at once (logInPlace); then V and h.
+    // burning samples as one array (Eigen vectorises them); then V and h.
     const std::size_t count = times.size();
     auto& c = s.curves;
     c.time = std::move(times);
@@ -325,7 +325,8 @@ void flyClosedForm(const Scenario& sc, Solution& s)
     for (std::size_t i = 0; i < n; ++i)
         starts[i + 1] = {*s.stages[i].burnoutTime, *s.stages[i].burnoutVelocity,
                          *s.stages[i].burnoutAltitude};
-    std::vector<double> since(count), ln(count);
+    std::vector<double> since(count);
+    Eigen::ArrayXd ln(Eigen::Index(count), 1);
     std::size_t stage = 0, burning = 0; // the samples in order: those of the burns come first
     for (std::size_t k = 0; k < count; ++k) {
         const double t = c.time[k];
@@ -335,13 +336,13 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         if (stage < n) {
             const StageResult& st = s.stages[stage];
             since[k] = std::clamp(t - starts[stage].time, 0.0, *st.burnTime);
-            ln[k] = st.ratios.launchMass / (st.ratios.launchMass - *st.massFlow * since[k]);
+            ln[Eigen::Index(k)] = st.ratios.launchMass / (st.ratios.launchMass - *st.massFlow * since[k]);
             burning = k + 1;
         } else {
             since[k] = t - starts[n].time;
         }
     }
-    logInPlace(std::span(ln).first(burning));
+    ln.head(Eigen::Index(burning)) = ln.head(Eigen::Index(burning)).log();
     for (std::size_t k = 0; k < count; ++k) {
         const int phase = c.phase[k];
         const std::size_t last = phase >= 0 ? std::size_t(phase) : n;
@@ -349,7 +350,7 @@ void flyClosedForm(const Scenario& sc, Solution& s)
         if (phase >= 0) {
             const StageResult& st = s.stages[last];
             const Burn burn{st.ratios.launchMass, *st.massFlow, st.isp, g};
-            const AscentState now = burnStateGivenLog(burn, start, since[k], ln[k]);
+            const AscentState now = burnStateGivenLog(burn, start, since[k], ln[Eigen::Index(k)]);
             c.velocity[k] = now.velocity;
             c.altitude[k] = now.altitude;
         } else {
@@ -470,7 +471,6 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
 
 Solution solve(const Scenario& sc, const SolveOptions& options)
 {
-    detail::clearUpperVectorState(); // see vector_state.hpp: the window's painting leaves them in use
     Solution s;
     s.gravity = sc.gravity;
     s.g0 = sc.g0;

@@ -1,7 +1,8 @@
 #include "ascent/model/staging.hpp"
 
-#include "ascent/model/logarithms.hpp"
 #include "ascent/model/mass_budget.hpp"
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -43,46 +44,6 @@ bool same(double a, double b)
     return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
 
-// The sweeps' loops over all samples, one stage at a time: plain arrays, so that they are vectorised, and
-// also compiled for AVX2 (the divisions four at a time), chosen when the program loads.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define ASCENT_SAMPLE_LOOP __attribute__((target_clones("avx2", "default")))
-#else
-#define ASCENT_SAMPLE_LOOP
-#endif
-
-/// A stage of mass a + b x_k on sub-rockets of launch mass above_k: the mass ratio of each,
-/// launch / (launch − (1 − ε) stage) (4.8), into ratio; above becomes the launch mass.
-ASCENT_SAMPLE_LOOP void stageRatios(const double* __restrict x, double* __restrict above,
-                                    double* __restrict ratio, std::size_t m, double a, double b, double burnt)
-{
-    for (std::size_t k = 0; k < m; ++k) {
-        const double stage = a + b * x[k];
-        const double launch = above[k] + stage;
-        ratio[k] = launch / (launch - burnt * stage);
-        above[k] = launch;
-    }
-}
-
-/// A stage whose sub-rocket grows by g_k = max(a p_k − b, 1) on sub-rockets of launch mass above_k: the
-/// mass ratio launch / (above + ε (launch − above)) (4.8), μ_i, into ratio; above becomes the launch mass.
-ASCENT_SAMPLE_LOOP void grownRatios(const double* __restrict p, double* __restrict above,
-                                    double* __restrict ratio, std::size_t m, double a, double b, double eps)
-{
-    for (std::size_t k = 0; k < m; ++k) {
-        const double g = a * p[k] - b;
-        const double launch = above[k] * (g < 1.0 ? 1.0 : g);
-        ratio[k] = launch / (above[k] + eps * (launch - above[k]));
-        above[k] = launch;
-    }
-}
-
-/// dv_k += c ln_k.
-ASCENT_SAMPLE_LOOP void addScaled(double* __restrict dv, const double* __restrict ln, std::size_t m, double c)
-{
-    for (std::size_t k = 0; k < m; ++k)
-        dv[k] += c * ln[k];
-}
 } // namespace
 
 std::optional<Vehicle> singleStageEquivalent(const Vehicle& v)
@@ -207,22 +168,22 @@ std::vector<StagingPoint> stagingSweep(const Vehicle& v, int samples)
         eps[i] = structuralRatioOf(v.stages[i]);
     }
     // The same sum as idealVelocity(withStageMasses(…)), (4.8) per sub-rocket, without building vehicles:
-    // this runs on every keystroke. Stage by stage from the top, each over all samples, so that the
-    // logarithms are taken together (logInPlace).
-    const auto m = static_cast<std::size_t>(samples);
-    std::vector<double> x(m), above(m, v.payloadMass), ratio(m), dv(m, 0.0);
-    for (std::size_t k = 0; k < m; ++k)
-        x[k] = total * (double(k) + 0.5) / samples; // interior points: no stage of zero mass
+    // this runs on every keystroke. Stage by stage from the top, each over all samples as one array
+    // expression (Eigen vectorises the divisions and the logarithms).
+    const Eigen::Index m = samples;
+    // Interior points: no stage of zero mass.
+    const Eigen::ArrayXd x = total * (Eigen::ArrayXd::LinSpaced(m, 0.0, double(m - 1)) + 0.5) / samples;
+    Eigen::ArrayXd above = Eigen::ArrayXd::Constant(m, v.payloadMass), dv = Eigen::ArrayXd::Zero(m);
     for (std::size_t i = n; i-- > 0;) {
-        // The first stage has the rest, total − x (exactly, as 0 + share x is share x).
-        stageRatios(x.data(), above.data(), ratio.data(), m, i == 0 ? total : 0.0, i == 0 ? -1.0 : share[i],
-                    1.0 - eps[i]);
-        logInPlace(ratio);
-        addScaled(dv.data(), ratio.data(), m, v.stages[i].isp);
+        // The first stage has the rest, total − x.
+        const Eigen::ArrayXd stage = i == 0 ? Eigen::ArrayXd(total - x) : Eigen::ArrayXd(share[i] * x);
+        const Eigen::ArrayXd launch = above + stage;
+        dv += v.stages[i].isp * (launch / (launch - (1.0 - eps[i]) * stage)).log(); // (4.8)
+        above = launch;
     }
-    out.resize(m);
-    for (std::size_t k = 0; k < m; ++k)
-        out[k] = {x[k], dv[k]};
+    out.resize(std::size_t(m));
+    for (Eigen::Index k = 0; k < m; ++k)
+        out[std::size_t(k)] = {x[k], dv[k]};
     return out;
 }
 
@@ -268,26 +229,23 @@ std::vector<StagingPoint> optimalUpperStagingSweep(const Vehicle& v, int samples
         (upperLaunch(mid) < whole ? lo : hi) = mid;
     }
     const double pHigh = 0.5 * (lo + hi);
-    // Stage by stage from the top, each over all samples, the logarithms taken together (logInPlace).
-    const auto m = static_cast<std::size_t>(samples);
-    std::vector<double> p(m), above(m, v.payloadMass), ratio(m), dv(m, 0.0);
-    for (std::size_t k = 0; k < m; ++k)
-        p[k] = pLow + (pHigh - pLow) * (double(k) + 0.5) / samples;
+    // Stage by stage from the top, each over all samples as one array expression.
+    const Eigen::Index m = samples;
+    const Eigen::ArrayXd p =
+        pLow + (pHigh - pLow) * (Eigen::ArrayXd::LinSpaced(m, 0.0, double(m - 1)) + 0.5) / samples;
+    Eigen::ArrayXd above = Eigen::ArrayXd::Constant(m, v.payloadMass), dv = Eigen::ArrayXd::Zero(m);
     for (std::size_t i = n; i-- > 1;) {
-        grownRatios(p.data(), above.data(), ratio.data(), m, a[i], b[i], eps[i]);
-        logInPlace(ratio);
-        addScaled(dv.data(), ratio.data(), m, c[i]);
+        // The sub-rocket grows by max(a p − b, 1); its mass ratio is launch / (above + ε (launch − above)).
+        const Eigen::ArrayXd launch = above * (a[i] * p - b[i]).max(1.0);
+        dv += c[i] * (launch / (above + eps[i] * (launch - above))).log(); // (4.8)
+        above = launch;
     }
     // The first stage takes the rest, while there is some.
-    std::size_t kept = 0;
-    while (kept < m && whole - above[kept] > 0.0)
-        ++kept;
-    for (std::size_t k = 0; k < kept; ++k)
-        ratio[k] = whole / (whole - (1.0 - eps[0]) * (whole - above[k]));
-    logInPlace(std::span(ratio).first(kept));
-    out.reserve(kept);
-    for (std::size_t k = 0; k < kept; ++k)
-        out.push_back({above[k] - v.payloadMass, dv[k] + c[0] * ratio[k]});
+    out.reserve(std::size_t(m));
+    for (Eigen::Index k = 0; k < m && whole - above[k] > 0.0; ++k) {
+        const double ratio = whole / (whole - (1.0 - eps[0]) * (whole - above[k]));
+        out.push_back({above[k] - v.payloadMass, dv[k] + c[0] * std::log(ratio)});
+    }
     return out;
 }
 

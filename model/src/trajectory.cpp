@@ -4,7 +4,6 @@
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/staging.hpp"
 
-#include "ascent/model/vector_state.hpp"
 
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
@@ -675,7 +674,6 @@ void EquationsOfMotion::operator()(const FlightState& x, FlightState& dxdt, doub
 std::optional<NumericalFlight> flyNumerically(const Scenario& scenario, const Vehicle& vehicle,
                                               const TrajectoryOptions& options)
 {
-    detail::clearUpperVectorState(); // see vector_state.hpp: the window's painting leaves them in use
     if (vehicle.stages.empty())
         return std::nullopt;
     for (const Stage& s : vehicle.stages)

@@ -9,15 +9,13 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThread>
 
 #include "../ui/file_size_limit.hpp"
 
-#include <csignal>
-#include <cstring>
+#include <sys/stat.h> // mkfifo: a test of reading a pipe
 
-#include <sys/stat.h>
-#include <unistd.h>
+#include <string>
+
 
 namespace {
 struct Run {
@@ -34,7 +32,7 @@ QProcessEnvironment environment(Platform platform, const Environment& extra)
 {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     // What a test sets itself, not from the shell it was started in.
-    for (const char* name : {"ASCENT_DEBUG", "ASCENT_EXPORT_PROCESSES"})
+    for (const char* name : {"ASCENT_DEBUG"})
         env.remove(QString::fromLatin1(name));
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     if (platform == Platform::NoDisplay)
@@ -59,30 +57,6 @@ Run runAscent(const QStringList& arguments, const QString& standardInput = {},
         return {};
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
             p.readAllStandardError()};
-}
-
-/// Why `ascent` started from here would draw an export in one process (empty: it makes its copy): one core,
-/// or a socket beyond stdin, stdout and stderr that it would inherit (one left open by whatever runs the
-/// tests), as ChartBatch checks.
-QString whyNoCopy()
-{
-    if (QThread::idealThreadCount() < 2)
-        return QStringLiteral("one core");
-    for (const QString& fd : QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::System)) {
-        if (fd.toInt() <= 2)
-            continue;
-        char target[64] = {};
-        const QByteArray link = QFile::encodeName(QStringLiteral("/proc/self/fd/") + fd);
-        if (readlink(link.constData(), target, sizeof target - 1) <= 0 || std::strncmp(target, "socket:", 7))
-            continue;
-        QFile info(QStringLiteral("/proc/self/fdinfo/") + fd);
-        if (!info.open(QIODevice::ReadOnly))
-            continue;
-        for (const QByteArray& line : info.readAll().split('\n')) // flags in octal; O_CLOEXEC is 02000000
-            if (line.startsWith("flags:") && !(line.mid(6).trimmed().toUInt(nullptr, 8) & 02000000))
-                return QStringLiteral("descriptor %1, a socket, would be inherited").arg(fd);
-    }
-    return {};
 }
 
 /// Whether the examples' folders of an export into `out` that failed hold only whole files: no temporary file
@@ -131,11 +105,9 @@ private Q_SLOTS:
     void exportOnAnotherPlatform();
     void exportOfABatchFails();
     void exportOfAReportFails();
-    void exportInTwoProcesses();
-    void exportInTwoProcessesFails_data();
-    void exportInTwoProcessesFails();
-    void exportOfAKilledCopyFails_data();
-    void exportOfAKilledCopyFails();
+    void exportIsTheSameEveryRun();
+    void exportWithAFileInTheWayFails_data();
+    void exportWithAFileInTheWayFails();
     void workedSolution();
     void screenshot();
     void screenshotOfBadInput_data();
@@ -489,58 +461,32 @@ void TestCommandLine::exportOfAReportFails()
     }
 }
 
-// An export of several kinds of chart is drawn by two processes (the second a copy of the first, made before
-// the first chart): the files are those drawn by one process, byte for byte, and the copy drew some.
-void TestCommandLine::exportInTwoProcesses()
+// The same input gives the same files in every run, byte for byte.
+void TestCommandLine::exportIsTheSameEveryRun()
 {
-    if (const QString why = whyNoCopy(); !why.isEmpty())
-        QSKIP(qPrintable(QStringLiteral("no copy is made here: ") + why));
-    const QString two = m_dir.filePath(QStringLiteral("two-processes"));
-    const QString one = m_dir.filePath(QStringLiteral("one-process"));
-    const Environment debug{{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}};
-    const Run split = runAscent({"--example", "all", "--export-charts", two}, {}, Platform::Offscreen, debug);
-    QCOMPARE(split.exitCode, 0);
-    QVERIFY2(split.err.contains("the charts are drawn by two processes"), split.err.constData());
-    const qsizetype copyAt = split.err.indexOf("the copy drew ");
-    QVERIFY2(copyAt >= 0, split.err.constData());
-    const QByteArray copyDrew = split.err.mid(copyAt).split('\n').front();
-    QVERIFY2(copyDrew.contains("4.1/") || copyDrew.contains("4.2/") || copyDrew.contains("4.3/"),
-             copyDrew.constData()); // which kinds depends on how the two are scheduled
-    const Run alone =
-        runAscent({"--example", "all", "--export-charts", one}, {}, Platform::Offscreen,
-                  {debug.front(), {QStringLiteral("ASCENT_EXPORT_PROCESSES"), QStringLiteral("1")}});
-    QCOMPARE(alone.exitCode, 0);
-    QVERIFY2(!alone.err.contains("two processes"), alone.err.constData());
+    const QString first = m_dir.filePath(QStringLiteral("first-run"));
+    const QString second = m_dir.filePath(QStringLiteral("second-run"));
+    for (const QString& out : {first, second})
+        QCOMPARE(runAscent({"--example", "all", "--export-charts", out}).exitCode, 0);
     int compared = 0;
     for (const char* id : {"4.1", "4.2", "4.3"}) {
-        const QDir a(QDir(one).filePath(QString::fromLatin1(id))),
-            b(QDir(two).filePath(QString::fromLatin1(id)));
+        const QDir a(QDir(first).filePath(QString::fromLatin1(id))),
+            b(QDir(second).filePath(QString::fromLatin1(id)));
         QCOMPARE(b.entryList(QDir::Files), a.entryList(QDir::Files));
         for (const QString& name : a.entryList(QDir::Files)) {
             QFile fa(a.filePath(name)), fb(b.filePath(name));
             QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
-            const bool same = fa.readAll() == fb.readAll();
-            if (!same) { // both files kept, to look at (igzip once chose a match by an address:
-                         // png_encoder.cpp)
-                const QString stem = QDir::temp().filePath(QStringLiteral("two-processes-%1-").arg(id));
-                QFile::remove(stem + QStringLiteral("one-") + name);
-                QFile::remove(stem + QStringLiteral("two-") + name);
-                QFile::copy(a.filePath(name), stem + QStringLiteral("one-") + name);
-                QFile::copy(b.filePath(name), stem + QStringLiteral("two-") + name);
-                qWarning("kept: %s{one,two}-%s; the copy drew: %s", qPrintable(stem), qPrintable(name),
-                         copyDrew.constData());
-            }
-            QVERIFY2(same, qPrintable(QStringLiteral("%1/%2").arg(id, name)));
+            QVERIFY2(fa.readAll() == fb.readAll(), qPrintable(QStringLiteral("%1/%2").arg(id, name)));
             ++compared;
         }
     }
     QCOMPARE(compared, 16 + 6); // the charts that apply to the three examples and their reports
 }
 
-void TestCommandLine::exportInTwoProcessesFails_data()
+void TestCommandLine::exportWithAFileInTheWayFails_data()
 {
     QTest::addColumn<QStringList>("blocked");
-    // A folder in the way in every example's folder (either process may draw the kind).
+    // A folder in the way in every example's folder.
     QTest::newRow("payload-ratio map")
         << QStringList{"4.1/payload-ratio-map.png", "4.2/payload-ratio-map.png", "4.3/payload-ratio-map.png"};
     // The first kind, one example's.
@@ -549,9 +495,9 @@ void TestCommandLine::exportInTwoProcessesFails_data()
     QTest::newRow("losses of 4.1") << QStringList{"4.1/losses.png"};
 }
 
-// A chart that cannot be written fails the export with one line naming it, whichever process drew it; every
-// file that was written is whole, and none is left half-written.
-void TestCommandLine::exportInTwoProcessesFails()
+// A chart that cannot be written fails the export with one line naming it; every file that was written is
+// whole, and none is left half-written.
+void TestCommandLine::exportWithAFileInTheWayFails()
 {
     QFETCH(QStringList, blocked);
     const QTemporaryDir dir;
@@ -567,55 +513,6 @@ void TestCommandLine::exportInTwoProcessesFails()
     QVERIFY(onlyWholeFiles(out, QSize(1200, 800)));
 }
 
-void TestCommandLine::exportOfAKilledCopyFails_data()
-{
-    QTest::addColumn<bool>("childSignalIgnored");
-    QTest::newRow("as usual") << false;
-    // SIGCHLD ignored (inherited through exec from some job runners): the copy is reaped unseen and its exit
-    // status is lost, so the export must not take its end for success.
-    QTest::newRow("SIGCHLD ignored") << true;
-}
-
-// The copy killed while it draws: the export fails with a line that says so, rather than leaving its charts
-// out unsaid, and leaves no file half-written. Large charts, so that it is still drawing when the kill comes.
-void TestCommandLine::exportOfAKilledCopyFails()
-{
-    QFETCH(bool, childSignalIgnored);
-    if (const QString why = whyNoCopy(); !why.isEmpty())
-        QSKIP(qPrintable(QStringLiteral("no copy is made here: ") + why));
-    const QTemporaryDir dir;
-    const QString out = dir.filePath(QStringLiteral("killed"));
-    QProcess p;
-    p.setProcessEnvironment(
-        environment(Platform::Offscreen, {{QStringLiteral("ASCENT_DEBUG"), QStringLiteral("1")}}));
-    const QStringList arguments{"--example", "all", "--export-charts", out, "--size", "4000x3000"};
-    if (childSignalIgnored) // perl: Debian's essential perl-base; dash will not ignore SIGCHLD
-        p.start(QStringLiteral("/usr/bin/perl"), QStringList{"-e", "$SIG{CHLD} = 'IGNORE'; exec @ARGV or die",
-                                                             QStringLiteral(ASCENT_EXECUTABLE)} +
-                                                     arguments);
-    else
-        p.start(QStringLiteral(ASCENT_EXECUTABLE), arguments);
-    p.setReadChannel(QProcess::StandardError);
-    QByteArray err;
-    qint64 copy = 0;
-    while (!copy && p.waitForReadyRead(30000)) {
-        err += p.readAllStandardError();
-        const qsizetype at = err.indexOf("drawn by two processes (");
-        const qsizetype end = err.indexOf(")", at);
-        if (at >= 0 && end > at) {
-            const QList<QByteArray> pids = err.mid(at, end - at).split('(').back().split(' ');
-            copy = pids.back().toLongLong();
-        }
-    }
-    QVERIFY2(copy > 0, err.constData());
-    QCOMPARE(::kill(pid_t(copy), SIGKILL), 0);
-    QVERIFY(p.waitForFinished(60000));
-    err += p.readAllStandardError();
-    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
-    QCOMPARE(p.exitCode(), 2);
-    QVERIFY2(err.contains("a process drawing the charts ended unexpectedly"), err.constData());
-    QVERIFY(onlyWholeFiles(out, QSize(4000, 3000)));
-}
 
 void TestCommandLine::workedSolution()
 {

@@ -1,5 +1,7 @@
 // ascent-bench: measures what the user feels. Prints one line per figure:
-//   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted
+//   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted,
+//                                     for Example 4.2; live_edit_<example> likewise for the shipped
+//                                     numerical-flight examples (drag, gravity turn, lifting ascent)
 //   startup_ms=…                      `ascent --screenshot x.bmp`, exec to exit: an upper bound of the time
 //                                     to the first painted window (it also writes the image and exits)
 //   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
@@ -13,7 +15,6 @@
 #include <ascent/ui/app_style.hpp>
 #include <ascent/ui/language.hpp>
 #include <ascent/ui/main_window.hpp>
-#include <ascent/ui/process_memory.hpp>
 #include <ascent/ui/scenario_document.hpp>
 
 #include <QApplication>
@@ -25,9 +26,9 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 
+#if defined(Q_OS_UNIX)
 #include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <cstdio>
@@ -118,35 +119,33 @@ void paintCostByWidget(QWidget& window, QImage& frame)
                 double(filled) / (double(window.width()) * window.height()));
 }
 
-void liveEdit(int iterations)
+/// One figure of the live edit: `name` for the example `id` or the scenario file `path`.
+void liveEdit(int iterations, const char* name, const QString& id, const QString& path = {})
 {
     ui::MainWindow window;
     window.setAttribute(Qt::WA_DontShowOnScreen);
     window.resize(1400, 900);
     window.show();
-    // ASCENT_BENCH_SCENARIO=file: the same figure for another scenario (e.g. one with drag, where the
-    // numerical flight is the primary model and its charts follow every edit).
-    const QString scenario = qEnvironmentVariable("ASCENT_BENCH_SCENARIO");
-    if (scenario.isEmpty())
-        window.openExample(QStringLiteral("4.2"));
-    else if (!window.openFile(scenario))
-        std::printf("# cannot open %s\n", qPrintable(scenario));
+    if (!path.isEmpty() ? !window.openFile(path) : !window.openExample(id)) {
+        std::printf("# cannot open %s\n", qPrintable(path.isEmpty() ? id : path));
+        return;
+    }
     QCoreApplication::processEvents();
     QImage frame(window.size(), QImage::Format_ARGB32_Premultiplied);
     ui::ScenarioDocument* doc = window.document();
     std::vector<double> ms;
     ms.reserve(std::size_t(iterations));
+    const double loaded = doc->scenario().payloadMass;
     for (int k = 0; k < iterations; ++k) {
-        const double payload = 200.0 + (k % 50); // a student dragging a spin box
+        const double payload = loaded * (1.0 + 0.002 * (k % 50)); // a student dragging a spin box
         QElapsedTimer t;
         t.start();
         doc->editField(
             QStringLiteral("payload_mass"), [payload](model::Scenario& s) { s.payloadMass = payload; },
             QStringLiteral("bench"));
-        // ASCENT_BENCH_EVENTS: also what the running app does next, the events the edit posted (a chart's
-        // layout, when something asks for one).
-        if (qEnvironmentVariableIsSet("ASCENT_BENCH_EVENTS"))
-            QCoreApplication::processEvents();
+        // What the running app does next: the events the edit posted (a chart's layout, when something
+        // asks for one).
+        QCoreApplication::processEvents();
         const double edited = double(t.nsecsElapsed()) / 1e6;
         QPainter painter(&frame);
         window.render(&painter);
@@ -155,32 +154,28 @@ void liveEdit(int iterations)
         if (qEnvironmentVariableIsSet("ASCENT_BENCH_DETAIL"))
             std::printf("# edit %.2f ms, paint %.2f ms\n", edited, ms.back() - edited);
     }
-    std::printf("live_edit median_ms=%.3f p99_ms=%.3f\n", percentile(ms, 0.5), percentile(ms, 0.99));
+    std::printf("%s median_ms=%.3f p99_ms=%.3f\n", name, percentile(ms, 0.5), percentile(ms, 0.99));
     if (qEnvironmentVariableIsSet("ASCENT_BENCH_WIDGETS"))
         paintCostByWidget(window, frame);
 }
 
-/// Runs `ascent` with arguments; returns wall milliseconds and the child's peak RSS in MiB.
+/// Runs `ascent` with arguments; returns wall milliseconds and the largest peak RSS of the children so far
+/// in MiB (0 where the platform does not say).
 std::pair<double, double> runChild(const QStringList& arguments)
 {
     QElapsedTimer t;
     t.start();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::vector<QByteArray> storage{QByteArray(ASCENT_EXECUTABLE)};
-        for (const QString& a : arguments)
-            storage.push_back(a.toLocal8Bit());
-        std::vector<char*> argv;
-        for (QByteArray& b : storage)
-            argv.push_back(b.data());
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    int status = 0;
+    QProcess child;
+    child.start(QStringLiteral(ASCENT_EXECUTABLE), arguments);
+    child.waitForFinished(60000);
+    const double ms = double(t.nsecsElapsed()) / 1e6;
+    double peak = 0.0;
+#if defined(Q_OS_UNIX)
     struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    return {double(t.nsecsElapsed()) / 1e6, double(usage.ru_maxrss) / 1024.0};
+    if (getrusage(RUSAGE_CHILDREN, &usage) == 0)
+        peak = double(usage.ru_maxrss) / 1024.0; // kilobytes on Linux
+#endif
+    return {ms, peak};
 }
 
 void startupAndMemory(int iterations)
@@ -248,7 +243,6 @@ void trajectory(int iterations)
 
 int main(int argc, char** argv)
 {
-    ascent::ui::reserveHugePageHeap();        // as the application does
     QStandardPaths::setTestModeEnabled(true); // leave the user's settings alone
     QApplication app(argc, argv);
     if (!qEnvironmentVariableIsSet("ASCENT_BENCH_PLAIN_STYLE"))
@@ -267,7 +261,14 @@ int main(int argc, char** argv)
         return chosen.isEmpty() || chosen.contains(QLatin1String(name));
     };
     if (wanted("live_edit"))
-        liveEdit(iterations);
+        liveEdit(iterations, "live_edit", QStringLiteral("4.2"));
+    for (const char* example : {"sounding-rocket-drag", "gravity-turn", "lifting-ascent"}) {
+        const QByteArray name = QByteArray("live_edit_") + QByteArray(example).replace('-', '_');
+        if (wanted(name.constData()))
+            liveEdit(iterations / 2, name.constData(), {},
+                     QStringLiteral(ASCENT_EXAMPLES_DIR "/") + QLatin1String(example) +
+                         QStringLiteral(".json"));
+    }
     if (wanted("startup") || wanted("peak_rss"))
         startupAndMemory(iterations);
     if (wanted("closed_form"))

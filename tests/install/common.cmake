@@ -61,46 +61,13 @@ function(ascent_check_program program)
   if(json_error)
     message(FATAL_ERROR "--example 4.1 --report json: not a report with ideal_velocity (${json_error})")
   endif()
-  # A headless export loads Qt's offscreen platform from the program's own folder, which holds only a link
-  # to it (app/main.cpp), relative as Debian's policy asks. In the unpacked tree the link leads where Qt's
-  # plugin would be under the prefix, so a link to the system's plugin is put there for the check.
-  get_filename_component(bin "${program}" DIRECTORY)
-  get_filename_component(root "${bin}/../.." ABSOLUTE)
-  set(link "${root}/usr/${QT_PLUGINS_DIR}/platforms/libqoffscreen.so")
-  if(NOT IS_SYMLINK "${link}")
-    message(FATAL_ERROR "not installed: the link ${link}")
-  endif()
-  file(READ_SYMLINK "${link}" target)
-  get_filename_component(led "${target}" ABSOLUTE BASE_DIR "${root}/usr/${QT_PLUGINS_DIR}/platforms")
-  if(IS_ABSOLUTE "${target}" OR NOT led STREQUAL "${root}${OFFSCREEN_PLUGIN}")
-    message(FATAL_ERROR "${link} leads to ${target}, not relatively to ${OFFSCREEN_PLUGIN}")
-  endif()
-  get_filename_component(plugins "${led}" DIRECTORY)
-  file(MAKE_DIRECTORY "${plugins}")
-  file(CREATE_LINK "${OFFSCREEN_PLUGIN}" "${led}" SYMBOLIC)
-  # Qt, asked to say where it looks, names that folder and, as it always does, the program's, but not the
-  # system's folder of plugins.
+  # A headless export draws offscreen and writes a PNG of the size asked for.
   set(charts "${WORK_DIR}/charts")
   file(REMOVE_RECURSE "${charts}")
-  ascent_run("${program} --export-charts" ERROR said
-             COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen QT_DEBUG_PLUGINS=1 ASCENT_DEBUG=1
+  ascent_run("${program} --export-charts"
+             COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen
                      "${program}" --example 4.1 --export-charts "${charts}" --charts mass-budget)
   ascent_png_size("${charts}/mass-budget.png" width height)
-  file(REAL_PATH "${bin}" bin)
-  string(REGEX MATCHALL "checking directory path \"[^\"]*/platforms\"" looked "${said}")
-  set(own FALSE)
-  foreach(entry IN LISTS looked)
-    string(REGEX REPLACE "^checking directory path \"(.*)/platforms\"$" "\\1" folder "${entry}")
-    file(REAL_PATH "${folder}" folder)
-    if(folder MATCHES "/ascent/qt-plugins$")
-      set(own TRUE)
-    elseif(NOT folder STREQUAL bin)
-      message(FATAL_ERROR "the export looked for Qt's platforms in ${folder}, not only in its own folder")
-    endif()
-  endforeach()
-  if(NOT own)
-    message(FATAL_ERROR "the export did not look for Qt's platforms in its own folder:\n${said}")
-  endif()
   foreach(scenario IN LISTS ARGN)
     ascent_run("${program} --scenario ${scenario} --report json" OUTPUT report
                COMMAND "${program}" --scenario "${scenario}" --report json)

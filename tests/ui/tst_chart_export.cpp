@@ -51,8 +51,7 @@ private Q_SLOTS:
     void csvRoundTrips();
     void pngEncoderRoundTrips_data();
     void pngEncoderRoundTrips();
-    void vectorFilterEqualsScalar();
-    void pngSameWhereverTheStateLies();
+    void pngKeepsTheResolution();
     void exportAllWritesWhatApplies_data();
     void exportAllWritesWhatApplies();
     void exportAllWritesNamedCharts();
@@ -259,81 +258,17 @@ void TestChartExport::pngEncoderRoundTrips()
     QVERIFY(ui::encodeChartPng(QImage()).isEmpty());
 }
 
-// The vector Sub filters (SSSE3, AVX2: those the processor has) write the bytes the pixel-by-pixel one
-// writes, for every width and both layouts, and nothing beyond the 16 bytes of room behind the last row; a
-// row the same as the one above is written with the Up filter, as zeros.
-void TestChartExport::vectorFilterEqualsScalar()
+// The image's resolution goes into the PNG's pHYs chunk, which Qt's reader gives back.
+void TestChartExport::pngKeepsTheResolution()
 {
-    using ui::detail::FilterCode;
-    QRandomGenerator random(7);
-    for (const FilterCode code : {FilterCode::Ssse3, FilterCode::Avx2}) {
-        if (int(code) > int(ui::detail::bestFilterCode()))
-            continue; // not on this processor
-        for (const bool alpha : {false, true})
-            for (int width : {1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 24, 25, 64, 1201}) {
-                // Rows 0-2 and 4 at random (the last with the Sub filter), row 3 the same as row 2.
-                QImage image(width, 5, alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
-                for (int y : {0, 1, 2, 4})
-                    for (int x = 0; x < width; ++x)
-                        image.setPixel(x, y, alpha ? random.generate() : (random.generate() | 0xff000000u));
-                std::memcpy(image.scanLine(3), image.constScanLine(2), std::size_t(width) * 4);
-                const std::size_t rowBytes = 1 + std::size_t(width) * (alpha ? 4 : 3);
-                const std::size_t bytes = rowBytes * 5;
-                std::vector<unsigned char> vector(bytes + 32, 0xab), scalar(bytes + 32, 0xab);
-                ui::detail::filterRows(image, alpha, 0, 5, vector.data(), code);
-                ui::detail::filterRows(image, alpha, 0, 5, scalar.data(), FilterCode::Scalar);
-                const QString what =
-                    QStringLiteral("code %1, width %2, alpha %3").arg(int(code)).arg(width).arg(alpha);
-                QVERIFY2(std::equal(scalar.begin(), scalar.begin() + qsizetype(bytes), vector.begin()),
-                         qPrintable(what));
-                QVERIFY2(std::all_of(vector.begin() + qsizetype(bytes + 16), vector.end(),
-                                     [](unsigned char b) { return b == 0xab; }),
-                         qPrintable(what));
-                QCOMPARE(scalar[0], (unsigned char)1);
-                QCOMPARE(scalar[1], (unsigned char)(qRed(image.pixel(0, 0)))); // the first pixel minus zero
-                // The fourth row repeats the third: filter byte 2 and zeros.
-                QCOMPARE(scalar[3 * rowBytes], (unsigned char)2);
-                QVERIFY(std::all_of(scalar.begin() + qsizetype(3 * rowBytes + 1),
-                                    scalar.begin() + qsizetype(4 * rowBytes),
-                                    [](unsigned char b) { return b == 0; }));
-                QCOMPARE(scalar[4 * rowBytes], (unsigned char)1);
-            }
-    }
-}
-
-// The same chart is the same file in every process: the encoder's bytes do not depend on where its
-// compressor state lies in memory. igzip 2.30, started without history, hashed the address of that state
-// (bits 16 and up) into its table, and now and then a placement chose one match differently. Here the state
-// is placed in 1024 consecutive 64 KB blocks for each of six charts (the old framing failed 11 runs in 12
-// with 512 blocks, at blocks 20 to 477, as the process's addresses fell; each block doubles the odds). The
-// blocks overlap: each placement is a state of its own, begun where the last one was.
-void TestChartExport::pngSameWhereverTheStateLies()
-{
-    std::vector<QImage> charts;
-    for (const char* id : {"4.1", "4.2", "4.3"})
-        for (ui::ChartKind kind : {ui::ChartKind::MassBudget, ui::ChartKind::PayloadRatioMap}) {
-            const model::Solution s = model::solve(model::textbookExample(id)->scenario);
-            auto chart = ui::makeChart(kind);
-            chart->setSolution(s);
-            charts.push_back(ui::renderChart(*chart, QSize(1200, 800)));
-        }
-    constexpr std::size_t block = 64 * 1024, blocks = 1024;
-    const std::size_t stateSize = ui::detail::compressorStateSize();
-    const auto memory = std::make_unique<std::byte[]>(blocks * block + stateSize + block);
-    const auto firstBlock = (reinterpret_cast<std::uintptr_t>(memory.get()) + block - 1) / block * block;
-    for (const QImage& image : charts) {
-        const QByteArray expected = ui::encodeChartPng(image);
-        QImage back;
-        QVERIFY(back.loadFromData(expected, "PNG"));
-        QCOMPARE(back.convertToFormat(QImage::Format_RGB32), image.convertToFormat(QImage::Format_RGB32));
-        for (std::size_t k = 0; k < blocks; ++k) {
-            // 16 bytes into the block, as new aligns it.
-            void* state = reinterpret_cast<void*>(firstBlock + k * block + 16);
-            QVERIFY2(
-                ui::detail::encodeChartPng(image, state) == expected,
-                qPrintable(QStringLiteral("chart %1, state in block %2").arg(&image - charts.data()).arg(k)));
-        }
-    }
+    QImage image(40, 30, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    image.setDotsPerMeterX(11811); // 300 dpi
+    image.setDotsPerMeterY(5906);
+    QImage back;
+    QVERIFY(back.loadFromData(ui::encodeChartPng(image), "PNG"));
+    QCOMPARE(back.dotsPerMeterX(), 11811);
+    QCOMPARE(back.dotsPerMeterY(), 5906);
 }
 
 void TestChartExport::exportAllWritesWhatApplies_data()

@@ -14,7 +14,6 @@
 #include "ascent/ui/charts/staging_chart.hpp"
 #include "ascent/ui/charts/trajectory_chart.hpp"
 #include "ascent/ui/charts/velocity_altitude_chart.hpp"
-#include "ascent/ui/font_warmup.hpp"
 
 #include <QAbstractAxis>
 #include <QCoreApplication>
@@ -136,7 +135,6 @@ constexpr const char* spacedProperty = "ascentSpacedBy"; // the axis's changes c
 /// away; that was a twentieth of the time of a chart export.
 QChart* newChart()
 {
-    finishReadingFontConfiguration(); // before the chart's first font (see font_warmup.hpp)
     auto* c = new QChart;
     c->setLocalizeNumbers(true);
     return c;

@@ -30,7 +30,7 @@ double burnAltitude(const Burn& burn, const AscentState& start, double tau);
 /// ln(m0 / m) for both. The two above are its parts.
 AscentState burnState(const Burn& burn, const AscentState& start, double tau);
 
-/// burnState with its logarithm given, taken with others at once (logInPlace): burnState(b, s, τ) is
+/// burnState with its logarithm given, taken with others at once: burnState(b, s, τ) is
 /// burnStateGivenLog(b, s, τ, ln(m0 / (m0 − ṁP τ))).
 /// (Inline, with the coasting flight below: the closed form's curves call them once a sample.)
 inline AscentState burnStateGivenLog(const Burn& b, const AscentState& s, double tau, double ln)

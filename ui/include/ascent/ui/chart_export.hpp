@@ -58,79 +58,50 @@ struct BatchScenario {
     std::shared_ptr<const model::Solution> solution = {};
 };
 
-/// Exports of several scenarios whose PNG files are encoded and written by a thread pool while the next chart
-/// is drawn (the headless --example all is one batch). With addAll() and `TwoProcesses`, the charts are
-/// drawn by two processes on two cores: this one and a copy of it made with fork() before the first chart
-/// (Qt's set-up and the font configuration are shared, not made again); each takes the next kind of chart
-/// not yet taken (through memory the two share) and draws it for every scenario. The copy is made only
-/// where it can draw safely: this process runs a single thread at that point (a copy has only the calling
-/// thread, so a thread pool's workers would be missing and a lock another thread holds would never be
-/// released), draws offscreen, has no socket open but stdin, stdout and stderr (no display or D-Bus
-/// connection shared), and has two cores or more. Otherwise everything is drawn here. The copy ends by
-/// writing '+' or '-' and its error through a pipe: a copy that ends without either (killed) fails the batch.
+/// Exports of several scenarios (the headless --example all is one batch). Charts are drawn here, one after
+/// another (widgets live in the GUI thread); their PNG files and the reports are encoded and written by a
+/// thread pool of the batch's own meanwhile. Every file is written whole or not at all (AtomicFile).
 class ChartBatch {
 public:
-    enum class Processes { One, TwoProcesses };
     ChartBatch();
     ChartBatch(const ChartBatch&) = delete;
     ChartBatch& operator=(const ChartBatch&) = delete;
-    /// Waits for the files still being written, and for the copy.
+    /// Waits for the files still being written.
     ~ChartBatch();
-    /// Draws the charts of one scenario into `dir` as exportAll() describes; the last PNG files may still be
+    /// Draws the charts of one scenario into `dir` as exportAll() describes; the last files may still be
     /// being written on return. False once anything failed (the reason comes from finish()).
     bool add(const ReportInput& input, const QString& dir, const ExportOptions& options,
              const std::vector<const SolutionChart*>& viewSettingsFrom = {});
     /// The same for several scenarios: their folders first, then the charts kind by kind (one chart of a
-    /// kind draws each scenario in turn), the reports written by this process meanwhile.
+    /// kind draws each scenario in turn).
     bool addAll(const std::vector<BatchScenario>& scenarios, const ExportOptions& options,
-                Processes processes = Processes::One,
                 const std::vector<const SolutionChart*>& viewSettingsFrom = {});
-    /// Waits for every file, the copy's too; false with the first translated reason when something was not
-    /// written.
+    /// Waits for every file; false with the first translated reason when something was not written.
     bool finish(QString* error);
 
 private:
-    struct Shared; ///< what this process and its copy share: the next kind to take, whether one failed
-    /// Draws the chart of `kind` for one scenario and writes its file or hands it to the encoders.
+    /// Draws the chart of `kind` for one scenario and writes its file or hands it to the pool.
     bool draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution, const QDir& folder,
               const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom);
     void writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
                       const QDir& folder);
-    /// Makes the copy where it can draw safely (see the class); nothing otherwise.
-    void startCopy();
-    /// In the copy: waits for its files, tells this process its error, and ends the copy.
-    [[noreturn]] void endCopy();
-    /// In this process: reads what the copy has written so far, or with `wait` until it ends; whether it has
-    /// ended.
-    bool readCopy(bool wait);
-    /// In this process: waits for the copy to end; its error becomes the batch's unless it has one already.
-    void waitForCopy();
-    /// Files written so far collected; whether the batch goes on (no error here nor in the copy).
+    /// Files written so far collected; whether the batch goes on (nothing has failed).
     bool goingOn();
-    /// Waits for the file written longest ago; its error becomes the batch's unless it has one already.
+    /// Waits for the file handed over longest ago; its error becomes the batch's unless it has one already.
     void finishOne();
-    QThreadPool m_encoders; ///< PNG encoding, beside the drawing
-    QThreadPool m_writers;  ///< the files' writing and commits (waits for the disk, see the constructor)
+    QThreadPool m_encoders; ///< PNG encoding and the files' writing, beside the drawing
     /// Each file being written, in the order it was handed over: the translated reason it failed, empty
     /// when written.
     std::deque<QFuture<QString>> m_writing;
     std::vector<QImage> m_ring;
-    std::vector<QFuture<QByteArray>> m_ringEncoded; ///< each image's last encoding (its PNG bytes)
+    std::vector<QFuture<QString>> m_ringEncoded; ///< each image's last encoding and writing
     std::size_t m_drawn = 0;
-    bool m_encodeHere = false; ///< each image encoded by the drawing thread (see addAll), else by the pool
     QString m_error;
     std::map<ChartKind, std::unique_ptr<SolutionChart>> m_charts; ///< one of each kind, drawn again
-    Shared* m_shared = nullptr;                                   ///< while there is a copy
-    bool m_isCopy = false;                                        ///< this process is the copy
-    int m_copyPid = -1;                                           ///< in the process that made the copy
-    int m_copyPipe = -1;      ///< the copy's error: written by the copy, read by the process that made it
-    QStringList m_copyDrew;   ///< in the copy: folder/chart of what it drew (said with ASCENT_DEBUG)
-    bool m_copyEnded = false; ///< the copy's end of the pipe is closed: it has ended
-    QByteArray m_copySaid;    ///< what the copy wrote: '+', or '-' and the reason it failed
 };
 
 /// Every chart that applies to the solution (all of `options.charts` when that is given) plus report.json
-/// and report.txt into `dir`. PNG files are encoded and written by the thread pool while the next chart is
+/// and report.txt into `dir`. PNG files are encoded and written by a thread pool while the next chart is
 /// drawn. Each chart takes the view settings of the chart
 /// of its kind in `viewSettingsFrom` (the window's, see SolutionChart::copyViewSettings); the headless
 /// export has none.
