@@ -58,15 +58,8 @@ private Q_SLOTS:
     void batchWritesWhatEachExampleAloneWrites();
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
-    void gridLinesArePixelsOnTheTicks();
-    void gridFilledAsItsLinesDraw();
-    void backdropAsQtChartsBackground_data();
-    void redrawnAsDrawnAnew_data() { backdropAsQtChartsBackground_data(); }
+    void redrawnAsDrawnAnew_data();
     void redrawnAsDrawnAnew();
-    void backdropAsQtChartsBackground();
-    void dashedLinesDrawnInTheirPen_data();
-    void dashedLinesDrawnInTheirPen();
-    void dashedLinesZoomedInFar();
     void unwritableFolderFails();
 
 private:
@@ -411,8 +404,7 @@ void TestChartExport::exportedTitleIsTheCurrentOne()
     QVERIFY2(!text.contains(placeholder.left(24).toHtmlEscaped()), qPrintable(placeholder));
 }
 
-// Light and dark palettes: the grid lies between the background and Mid, and it is opaque (a translucent
-// line is the slow path of Qt's raster engine, see SolutionChart::applyPalette).
+// Light and dark palettes: the grid lies between the background and Mid, and it is opaque.
 void TestChartExport::gridFollowsThePaletteOpaquely()
 {
     for (const bool dark : {false, true}) {
@@ -425,7 +417,7 @@ void TestChartExport::gridFollowsThePaletteOpaquely()
         QCOMPARE(chart->chart()->backgroundBrush().color(), palette.color(QPalette::Base));
         int gridded = 0;
         for (QAbstractAxis* axis : chart->chart()->axes()) {
-            if (!axis->isGridLineVisible() && !axis->property("ascentOwnGrid").toBool())
+            if (!axis->isGridLineVisible())
                 continue;
             ++gridded;
             const QColor grid = axis->gridLineColor();
@@ -441,150 +433,11 @@ void TestChartExport::gridFollowsThePaletteOpaquely()
     }
 }
 
-// The grid of the value axes (GridItem): a line one pixel wide at every tick of the time axis and of the
-// velocity axis, where the axis maps the tick (through its series), before and after a zoom.
-// On a raster image unscaled the grid's lines are filled as rectangles of their pixels; recorded into a
-// picture and played back (SVG, printers) they are drawn as lines. The pixels are the same, faded or not.
-void TestChartExport::gridFilledAsItsLinesDraw()
-{
-    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
-    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario));
-    (void)ui::renderChart(*chart, QSize(1200, 800));
-    ui::GridItem* grid = nullptr;
-    for (QGraphicsItem* item : chart->scene()->items())
-        if (auto* g = dynamic_cast<ui::GridItem*>(item))
-            grid = g;
-    QVERIFY(grid);
-    for (const double opacity : {1.0, 0.35}) {
-        QImage filled(1200, 800, QImage::Format_RGB32), drawn = filled;
-        filled.fill(Qt::white);
-        drawn.fill(Qt::white);
-        {
-            QPainter painter(&filled);
-            painter.setOpacity(opacity);
-            grid->paint(&painter, nullptr, nullptr);
-        }
-        QPicture picture;
-        {
-            QPainter recorder(&picture);
-            grid->paint(&recorder, nullptr, nullptr);
-        }
-        {
-            QPainter painter(&drawn);
-            painter.setOpacity(opacity);
-            painter.drawPicture(0, 0, picture);
-        }
-        int gridPixels = 0;
-        for (int y = 0; y < filled.height(); ++y)
-            for (int x = 0; x < filled.width(); ++x)
-                gridPixels += filled.pixel(x, y) != QColor(Qt::white).rgb();
-        QVERIFY2(gridPixels > 5000, qPrintable(QString::number(gridPixels))); // some ten lines across
-        QCOMPARE(filled, drawn);
-    }
-}
-
-void TestChartExport::backdropAsQtChartsBackground_data()
+void TestChartExport::redrawnAsDrawnAnew_data()
 {
     QTest::addColumn<int>("kind");
     for (ui::ChartKind kind : ui::allChartKinds())
         QTest::addRow("%s", qPrintable(ui::chartFileName(kind))) << int(kind);
-}
-
-// The chart's background is drawn by the backdrop item, Qt Charts' own hidden: the same pixels, drawn alone
-// (an export) and in a window, where the backdrop also writes the viewport's margin and the viewport does not
-// fill itself; in a light and a dark palette, faded (stale) or not.
-void TestChartExport::backdropAsQtChartsBackground()
-{
-    QFETCH(int, kind);
-    const model::Solution s = model::solve(model::textbookExample("4.2")->scenario);
-    QWidget window;
-    auto* layout = new QVBoxLayout(&window);
-    layout->setContentsMargins(5, 5, 5, 5);
-    auto inWindow = ui::makeChart(ui::ChartKind(kind));
-    auto alone = ui::makeChart(ui::ChartKind(kind));
-    layout->addWidget(inWindow.get());
-    window.resize(900, 600);
-    window.setAttribute(Qt::WA_DontShowOnScreen);
-    window.show();
-    const auto backdropOf = [](ui::SolutionChart& chart) {
-        ui::BackdropItem* found = nullptr;
-        for (QGraphicsItem* item : chart.scene()->items())
-            if (auto* b = dynamic_cast<ui::BackdropItem*>(item))
-                found = b;
-        return found;
-    };
-    // The picture Qt Charts' background gives: the viewport filled, the rounded rectangle over it.
-    const auto asQtCharts = [&](ui::SolutionChart& chart, const std::function<QImage()>& render) {
-        ui::BackdropItem* backdrop = backdropOf(chart);
-        const bool opaque = chart.viewport()->testAttribute(Qt::WA_OpaquePaintEvent);
-        backdrop->setVisible(false);
-        chart.chart()->setBackgroundVisible(true);
-        chart.viewport()->setAttribute(Qt::WA_OpaquePaintEvent, false);
-        const QImage image = render();
-        chart.viewport()->setAttribute(Qt::WA_OpaquePaintEvent, opaque);
-        chart.chart()->setBackgroundVisible(false);
-        backdrop->setVisible(true);
-        return image;
-    };
-    const auto renderWindow = [&window] {
-        QImage image(window.size(), QImage::Format_ARGB32_Premultiplied);
-        image.fill(Qt::magenta); // whatever a pixel not drawn would show
-        QPainter painter(&image);
-        window.render(&painter);
-        return image;
-    };
-    const auto renderAlone = [&alone] { return ui::renderChart(*alone, QSize(800, 500)); };
-    QPalette dark = window.palette();
-    dark.setColor(QPalette::Window, QColor(50, 50, 52));
-    dark.setColor(QPalette::Base, QColor(30, 30, 30));
-    for (const bool darkPalette : {false, true}) {
-        if (darkPalette) {
-            window.setPalette(dark);
-            alone->setPalette(dark);
-        }
-        for (const bool stale : {false, true}) {
-            model::Solution shown = s;
-            if (stale)
-                shown.errors.push_back({"payload_mass", model::Rule::Finite, 0.0, 0.0}); // as a bad input's
-            inWindow->setSolution(shown);
-            alone->setSolution(shown);
-            QCOMPARE(inWindow->isStale(), stale);
-            QVERIFY(!inWindow->chart()->isBackgroundVisible());
-            ui::BackdropItem* backdrop = backdropOf(*inWindow);
-            QVERIFY(backdrop);
-            // In the window the backdrop writes the whole viewport, unless the fade must show its fill.
-            QCOMPARE(backdrop->coversViewport(), !stale);
-            QCOMPARE(inWindow->viewport()->testAttribute(Qt::WA_OpaquePaintEvent), !stale);
-            const QImage ours = renderWindow();
-            QCOMPARE(ours, asQtCharts(*inWindow, renderWindow));
-            const QRect chartArea(inWindow->mapTo(&window, QPoint(0, 0)), inWindow->size());
-            for (int y = chartArea.top(); y <= chartArea.bottom(); ++y)
-                for (int x = chartArea.left(); x <= chartArea.right(); ++x)
-                    QVERIFY(ours.pixel(x, y) != QColor(Qt::magenta).rgba());
-            const QImage aloneImage = renderAlone();
-            QCOMPARE(aloneImage, asQtCharts(*alone, renderAlone));
-            // Drawn alone (an export) it writes every pixel too, its margin white, and so the image is not
-            // filled first (renderChart keeps an image of the size: one filled with magenta shows what is
-            // left), unless faded.
-            QCOMPARE(backdropOf(*alone)->coversViewport(), !stale);
-            QImage onMagenta(QSize(800, 500), QImage::Format_RGB32);
-            onMagenta.fill(Qt::magenta);
-            ui::renderChart(*alone, QSize(800, 500), onMagenta);
-            QCOMPARE(onMagenta, aloneImage);
-            QCOMPARE(aloneImage.pixel(0, 0), QColor(Qt::white).rgb());
-            // At a device pixel ratio of 2, as laid out just now.
-            const auto renderTwice = [&alone] {
-                QImage image(QSize(1600, 1000), QImage::Format_RGB32);
-                image.setDevicePixelRatio(2.0);
-                image.fill(Qt::white);
-                QPainter painter(&image);
-                painter.setRenderHint(QPainter::Antialiasing);
-                alone->render(&painter);
-                return image;
-            };
-            QCOMPARE(renderTwice(), asQtCharts(*alone, renderTwice));
-        }
-    }
 }
 
 // A chart that showed other solutions first (its labels and their leaders kept and used again) draws a
@@ -610,237 +463,6 @@ void TestChartExport::redrawnAsDrawnAnew()
         alone->setSolution(s);
         QVERIFY2(ui::renderChart(*batch, QSize(1200, 800)) == ui::renderChart(*alone, QSize(1200, 800)), id);
     }
-}
-
-void TestChartExport::gridLinesArePixelsOnTheTicks()
-{
-    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
-    chart->setSolution(model::solve(model::textbookExample("4.1")->scenario));
-    QChart* c = chart->chart();
-    for (const bool zoomed : {false, true}) {
-        if (zoomed)
-            c->zoomIn(c->plotArea().adjusted(100, 50, -300, -150));
-        const QImage image = ui::renderChart(*chart, QSize(1200, 800));
-        const QRectF plot = c->plotArea();
-        int checked = 0;
-        for (QAbstractAxis* a : c->axes()) {
-            auto* axis = qobject_cast<QValueAxis*>(a);
-            if (!axis || !axis->property("ascentOwnGrid").toBool())
-                continue;
-            QVERIFY(!axis->isGridLineVisible()); // Qt Charts' own lines are not drawn as well
-            QAbstractSeries* series = nullptr;
-            for (QAbstractSeries* s : c->series())
-                if (s->attachedAxes().contains(axis) && s->isVisible())
-                    series = s;
-            QVERIFY(series);
-            const QRgb grid = axis->gridLineColor().rgb();
-            const bool vertical = axis->orientation() == Qt::Vertical;
-            const double step = axis->tickInterval();
-            QVERIFY(step > 0);
-            for (double v = std::ceil(axis->min() / step) * step; v <= axis->max(); v += step) {
-                const QPointF at = c->mapToPosition(vertical ? QPointF(0, v) : QPointF(v, 0), series);
-                const int place = int(std::floor(vertical ? at.y() : at.x()));
-                if (place <= int(vertical ? plot.top() : plot.left()) + 1 ||
-                    place >= int(vertical ? plot.bottom() : plot.right()) - 2)
-                    continue; // on the plot's edge, under the axis line
-                // Along the line most pixels are the grid's (curves, marks and labels cross it); beside it
-                // few.
-                const auto share = [&](int line) {
-                    int same = 0, all = 0;
-                    const int from = int(vertical ? plot.left() : plot.top()) + 2;
-                    const int to = int(vertical ? plot.right() : plot.bottom()) - 2;
-                    for (int k = from; k < to; ++k, ++all)
-                        same += (vertical ? image.pixel(k, line) : image.pixel(line, k)) == grid;
-                    return double(same) / all;
-                };
-                QVERIFY2(share(place) > 0.8 && share(place - 1) < 0.2 && share(place + 1) < 0.2,
-                         qPrintable(QStringLiteral("%1 axis, tick %2 at %3: %4 %5 %6")
-                                        .arg(vertical ? u'y' : u'x')
-                                        .arg(v)
-                                        .arg(place)
-                                        .arg(share(place - 1))
-                                        .arg(share(place))
-                                        .arg(share(place + 1))));
-                ++checked;
-            }
-        }
-        QVERIFY2(checked >= 8, qPrintable(QString::number(checked)));
-    }
-}
-
-// A dashed line is drawn by the chart's DashedLines, not by Qt Charts (chart_support.hpp): in its pen's
-// colour where the series runs, with gaps between the dashes, also after a zoom; a solid line of the same
-// chart, drawn by Qt Charts, is inked all along. The series keeps a pen of no style as wide, its legend
-// marker the colour.
-void TestChartExport::dashedLinesDrawnInTheirPen_data()
-{
-    QTest::addColumn<int>("kind");
-    QTest::addColumn<QString>("scenario");
-    QTest::addColumn<int>("solidLines");   // drawn by Qt Charts, in view unzoomed
-    QTest::addColumn<int>("zoomedDashed"); // dashed lines in view zoomed in
-    QTest::addRow("V(t), h(t): coasting") << int(ui::ChartKind::VelocityAltitude) << "4.2" << 2 << 2;
-    QTest::addRow("flight history: closed form")
-        << int(ui::ChartKind::FlightHistory) << "sounding-rocket-drag" << 2 << 1;
-    QTest::addRow("trajectory: closed form, h = 100 km dotted")
-        << int(ui::ChartKind::Trajectory) << "sounding-rocket-drag" << 1 << 1;
-    // Dashed lines over opaque areas: the events over the flow regime's bands (none in the zoomed view).
-    QTest::addRow("flow regime: events") << int(ui::ChartKind::FlowRegime) << "gravity-turn" << 0 << 0;
-}
-
-void TestChartExport::dashedLinesDrawnInTheirPen()
-{
-    QFETCH(int, kind);
-    QFETCH(QString, scenario);
-    QFETCH(int, solidLines);
-    QFETCH(int, zoomedDashed);
-    const auto chart = ui::makeChart(ui::ChartKind(kind));
-    chart->setSolution(model::solve(test::scenarioNamed(scenario)));
-    QChart* c = chart->chart();
-    // The share of points along the middle of a line whose pixel is its pen's colour.
-    const auto inked = [c](const QImage& image, QLineSeries* line, const QColor& colour) {
-        const QList<QPointF> points = line->points();
-        std::vector<QPointF> at;
-        for (const QPointF& v : points)
-            at.push_back(c->mapToPosition(v, line));
-        std::vector<double> along{0.0};
-        for (std::size_t k = 1; k < at.size(); ++k)
-            along.push_back(along.back() + QLineF(at[k - 1], at[k]).length());
-        int on = 0, all = 0;
-        const QRectF plot = c->plotArea().adjusted(4, 4, -4, -4);
-        for (int n = 0; n < 600; ++n) {
-            const double s = along.back() * (0.1 + 0.8 * n / 599.0); // clear of the marks at its ends
-            const std::size_t k =
-                std::size_t(std::upper_bound(along.begin(), along.end(), s) - along.begin());
-            if (k == 0 || k >= at.size())
-                continue;
-            const double f = (s - along[k - 1]) / std::max(1e-9, along[k] - along[k - 1]);
-            const QPointF p = at[k - 1] + (at[k] - at[k - 1]) * f;
-            if (!plot.contains(p))
-                continue;
-            const QColor px = image.pixelColor(int(std::floor(p.x())), int(std::floor(p.y())));
-            on += std::abs(px.red() - colour.red()) + std::abs(px.green() - colour.green()) +
-                      std::abs(px.blue() - colour.blue()) <
-                  90;
-            ++all;
-        }
-        return all > 100 ? double(on) / all : -1.0;
-    };
-    // The lengths of the dashes along the middle of a line, in pixels, but the first and the last (cut by
-    // where the look starts and ends): every half pixel, whether its pixel is the pen's colour.
-    const auto dashLengths = [c](const QImage& image, QLineSeries* line, const QColor& colour) {
-        std::vector<QPointF> at;
-        for (const QPointF& v : line->points())
-            at.push_back(c->mapToPosition(v, line));
-        const QRectF plot = c->plotArea().adjusted(4, 4, -4, -4);
-        std::vector<double> runs;
-        double run = 0.0;
-        bool started = false; // the first run is cut
-        for (std::size_t k = 1; k < at.size(); ++k) {
-            const QLineF segment(at[k - 1], at[k]);
-            for (double s = 0.0; s < segment.length(); s += 0.5) {
-                const QPointF p = segment.pointAt(s / segment.length());
-                if (!plot.contains(p)) {
-                    run = 0.0, started = false;
-                    continue;
-                }
-                const QColor px = image.pixelColor(int(std::floor(p.x())), int(std::floor(p.y())));
-                const bool on = std::abs(px.red() - colour.red()) + std::abs(px.green() - colour.green()) +
-                                    std::abs(px.blue() - colour.blue()) <
-                                90;
-                if (on) {
-                    run += 0.5;
-                } else if (run > 0.0) {
-                    if (started)
-                        runs.push_back(run);
-                    started = true;
-                    run = 0.0;
-                }
-            }
-        }
-        return runs; // the last, still open, left out
-    };
-    for (const bool zoomed : {false, true}) {
-        if (zoomed)
-            c->zoomIn(c->plotArea().adjusted(200, 50, -100, -150));
-        const QImage image = ui::renderChart(*chart, QSize(1200, 800));
-        int dashed = 0, solid = 0;
-        for (QAbstractSeries* s : c->series()) {
-            auto* line = qobject_cast<QLineSeries*>(s);
-            if (!line || !line->isVisible() || line->points().size() < 2)
-                continue;
-            const QPen drawn = ui::drawnPen(line);
-            const double share = inked(image, line, drawn.color());
-            if (share < 0.0)
-                continue; // too little of it in the plot
-            const QString what = QStringLiteral("%1%2: %3 inked")
-                                     .arg(line->name(), zoomed ? QStringLiteral(" (zoomed)") : QString())
-                                     .arg(share);
-            if (drawn.style() == Qt::SolidLine) {
-                QVERIFY2(share > 0.97, qPrintable(what));
-                ++solid;
-                continue;
-            }
-            QCOMPARE(line->pen().style(), Qt::NoPen);
-            QCOMPARE(line->pen().widthF(), drawn.widthF());
-            for (QLegendMarker* m : c->legend()->markers(line))
-                QCOMPARE(m->brush().color(), drawn.color());
-            QVERIFY2(share > 0.5 && share < 0.95, qPrintable(what)); // dashes, and gaps between them
-            // Of one length all along, as the pattern runs on from segment to segment (Qt's raster engine
-            // starts it anew every sixteen lines of a dashed pen: uneven dashes on a long curve).
-            std::vector<double> lengths = dashLengths(image, line, drawn.color());
-            ++dashed;
-            if (lengths.size() < 10)
-                continue; // short lines (the events' marks)
-            std::sort(lengths.begin(), lengths.end());
-            const double median = lengths[lengths.size() / 2];
-            // None longer than a dash, to the look's half pixel (shorter ones where another line or a
-            // label crosses it).
-            QVERIFY2(lengths.back() <= 1.5 * median + 0.5,
-                     qPrintable(QStringLiteral("%1; dashes %2 to %3 px, median %4")
-                                    .arg(what)
-                                    .arg(lengths.front())
-                                    .arg(lengths.back())
-                                    .arg(median)));
-        }
-        QVERIFY(zoomed ? dashed >= zoomedDashed : dashed >= 1 && solid >= solidLines);
-    }
-}
-
-// Zoomed in as far as Qt Charts goes on a dashed line, its segment starts and ends 1.7e16 px from the plot:
-// its dashes are walked from where it comes within reach of the plot, in the part's own length (from a
-// start 1e17 px away a step of a few pixels no longer adds), and drawn there.
-void TestChartExport::dashedLinesZoomedInFar()
-{
-    const auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
-    chart->setSolution(model::solve(model::textbookExample("4.2")->scenario));
-    QChart* c = chart->chart();
-    ui::renderChart(*chart, QSize(1200, 800));
-    QLineSeries* coast = nullptr;
-    for (QAbstractSeries* s : c->series())
-        if (auto* line = qobject_cast<QLineSeries*>(s);
-            line && line->isVisible() && ui::drawnPen(line).style() != Qt::SolidLine)
-            coast = line;
-    QVERIFY(coast && coast->points().size() >= 2);
-    const QPointF middle = coast->points().at(coast->points().size() / 2); // on the line
-    const double span = c->axes(Qt::Horizontal).front()->property("max").toDouble() -
-                        c->axes(Qt::Horizontal).front()->property("min").toDouble();
-    for (int k = 0; k < 6; ++k) { // as far as Qt Charts zooms here: the line's ends 1.7e16 px away
-        const QPointF at = c->mapToPosition(middle, coast);
-        c->zoomIn(QRectF(at - QPointF(1.0, 1.0), QSizeF(2.0, 2.0)));
-    }
-    QVERIFY(std::abs(c->mapToPosition(coast->points().front(), coast).x()) > 1e15);
-    auto* time = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
-    QVERIFY(time && time->max() - time->min() < 1e-9 * span); // zoomed in that far
-    const QImage image = ui::renderChart(*chart, QSize(1200, 800));
-    QCOMPARE(image.size(), QSize(1200, 800));
-    // The line runs through the plot's middle, where the zoom went: its dashes are there.
-    const QRgb ink = ui::drawnPen(coast).color().rgb();
-    const QRect plot = c->plotArea().toRect().adjusted(4, 4, -4, -4);
-    int inked = 0;
-    for (int y = plot.top(); y <= plot.bottom(); ++y)
-        for (int x = plot.left(); x <= plot.right(); ++x)
-            inked += image.pixel(x, y) == ink;
-    QVERIFY2(inked > 100, qPrintable(QString::number(inked)));
 }
 
 void TestChartExport::unwritableFolderFails()

@@ -156,7 +156,7 @@ private Q_SLOTS:
                 QVERIFY2(c.subsequence, qPrintable(what));
                 QVERIFY2(c.worstPixels <= 0.5, qPrintable(what));
                 // A smooth curve of a thousand samples needs far fewer at this size: the point of it all.
-                if (!zoomed && c.samples >= 1000 && ui::drawnPen(line).style() == Qt::SolidLine)
+                if (!zoomed && c.samples >= 1000 && line->pen().style() == Qt::SolidLine)
                     QVERIFY2(c.drawn * 3 < c.samples, qPrintable(what));
             }
         }

@@ -123,8 +123,8 @@ private Q_SLOTS:
                 ui::sampledPoints(trajectory.numericalSeries()).size() > 100);
         QVERIFY(trajectory.closedFormSeries()->isVisible() &&
                 ui::sampledPoints(trajectory.closedFormSeries()).size() > 100);
-        QCOMPARE(ui::drawnPen(trajectory.closedFormSeries()).style(), Qt::DashLine);
-        QCOMPARE(ui::drawnPen(trajectory.numericalSeries()).style(), Qt::SolidLine);
+        QCOMPARE(trajectory.closedFormSeries()->pen().style(), Qt::DashLine);
+        QCOMPARE(trajectory.numericalSeries()->pen().style(), Qt::SolidLine);
         const QPointF closedApogee = trajectory.closedFormApogeeMarker()->points().value(0);
         ASCENT_COMPARE_NEAR(closedApogee.y(), *s.closedForm->apogeeAltitude / 1000.0, 1e-12);
         QVERIFY(closedApogee.y() > trajectory.apogeeMarker()->points().value(0).y() + 5.0);

@@ -135,11 +135,7 @@ void renderChart(SolutionChart& chart, QSize size, QImage& image)
     if (image.size() != size || image.format() != QImage::Format_RGB32)
         image = QImage(size, QImage::Format_RGB32);
     QPainter painter(&image);
-    // White around the chart: drawn by the chart's backdrop with its background where it can, else filled
-    // first, through the painter (a vectorised memory fill; QImage::fill converts pixel by pixel, 60
-    // against 200–340 µs a 1200 × 800 image, measured side by side).
-    if (!chart.coverImage(Qt::white))
-        painter.fillRect(image.rect(), Qt::white);
+    painter.fillRect(image.rect(), Qt::white); // around the chart's rounded background
     painter.setRenderHint(QPainter::Antialiasing);
     chart.render(&painter);
 }

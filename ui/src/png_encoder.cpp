@@ -10,8 +10,9 @@ namespace ascent::ui {
 
 namespace {
 
-/// The compression level: the fastest of libdeflate's that keeps a chart's file small (mostly flat colour).
-constexpr int compressionLevel = 1;
+/// libdeflate's level 2: on charts (mostly flat colour, no row filter) the fastest of its levels (1 searches
+/// longer on such pictures) for files within a few per cent of its best.
+constexpr int compressionLevel = 2;
 
 void appendBigEndian(QByteArray& out, std::uint32_t value)
 {
@@ -34,31 +35,44 @@ struct CompressorDeleter {
     void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
+/// What a thread keeps from one image to the next: the compressor and the two buffers. Fresh memory of a
+/// chart's size (some megabytes) costs a page fault every 4 KiB on first touch, more than filtering it.
+struct Encoder {
+    std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor{
+        libdeflate_alloc_compressor(compressionLevel)};
+    QByteArray scanlines;
+    QByteArray compressed;
+};
+
+Encoder& threadEncoder()
+{
+    thread_local Encoder encoder;
+    return encoder;
+}
+
 } // namespace
 
 namespace detail {
 
-QByteArray filteredScanlines(const QImage& image, bool alpha)
+void filterScanlines(const QImage& image, bool alpha, QByteArray& out)
 {
+    const int width = image.width(), height = image.height();
     const int channels = alpha ? 4 : 3;
-    const qsizetype rowBytes = 1 + qsizetype(image.width()) * channels;
-    QByteArray out(rowBytes * image.height(), Qt::Uninitialized);
+    const qsizetype rowBytes = 1 + qsizetype(width) * channels;
+    out.resize(rowBytes * height);
     auto* o = reinterpret_cast<unsigned char*>(out.data());
-    for (int y = 0; y < image.height(); ++y) {
+    for (int y = 0; y < height; ++y) {
         const auto* in = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-        *o++ = 1; // Sub
-        QRgb left = 0;
-        for (int x = 0; x < image.width(); ++x) {
+        *o++ = 0; // filter type None: flat colour compresses as runs already
+        for (int x = 0; x < width; ++x) {
             const QRgb p = in[x];
-            *o++ = static_cast<unsigned char>(qRed(p) - qRed(left));
-            *o++ = static_cast<unsigned char>(qGreen(p) - qGreen(left));
-            *o++ = static_cast<unsigned char>(qBlue(p) - qBlue(left));
+            *o++ = static_cast<unsigned char>(qRed(p));
+            *o++ = static_cast<unsigned char>(qGreen(p));
+            *o++ = static_cast<unsigned char>(qBlue(p));
             if (alpha)
-                *o++ = static_cast<unsigned char>(qAlpha(p) - qAlpha(left));
-            left = p;
+                *o++ = static_cast<unsigned char>(qAlpha(p));
         }
     }
-    return out;
 }
 
 } // namespace detail
@@ -71,17 +85,15 @@ QByteArray encodeChartPng(const QImage& image)
     // Straight (not premultiplied) colours, as PNG stores them.
     const QImage::Format format = alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32;
     const QImage source = image.format() == format ? image : image.convertToFormat(format);
-    if (source.isNull())
+    Encoder& encoder = threadEncoder();
+    if (source.isNull() || !encoder.compressor)
         return {};
-    const QByteArray raw = detail::filteredScanlines(source, alpha);
-
-    const std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(
-        libdeflate_alloc_compressor(compressionLevel));
-    if (!compressor)
-        return {};
-    QByteArray zlib(qsizetype(libdeflate_zlib_compress_bound(compressor.get(), std::size_t(raw.size()))),
-                    Qt::Uninitialized);
-    const std::size_t compressed = libdeflate_zlib_compress(compressor.get(), raw.constData(),
+    detail::filterScanlines(source, alpha, encoder.scanlines);
+    const QByteArray& raw = encoder.scanlines;
+    QByteArray& zlib = encoder.compressed;
+    zlib.resize(
+        qsizetype(libdeflate_zlib_compress_bound(encoder.compressor.get(), std::size_t(raw.size()))));
+    const std::size_t compressed = libdeflate_zlib_compress(encoder.compressor.get(), raw.constData(),
                                                             std::size_t(raw.size()), zlib.data(),
                                                             std::size_t(zlib.size()));
     if (compressed == 0)

@@ -1,6 +1,6 @@
 #pragma once
-// PNG encoding for exported charts: 8-bit RGB (RGBA where the image has alpha), every row with the Sub
-// filter, the whole picture compressed by one libdeflate call, and the resolution in a pHYs chunk.
+// PNG encoding for exported charts: 8-bit RGB (RGBA where the image has alpha), rows unfiltered, the whole
+// picture compressed by one libdeflate call, and the resolution in a pHYs chunk.
 //
 // Why not QImageWriter: Qt's PNG writer (libpng on zlib) tries every filter on every row and keeps alpha,
 // several times slower on a chart than this. libdeflate (Debian's libdeflate-dev) compresses a buffer in one
@@ -17,9 +17,9 @@ namespace ascent::ui {
 QByteArray encodeChartPng(const QImage& image);
 
 namespace detail {
-/// Rows [first, last) of an RGB32 or ARGB32 image as PNG scanlines: each the filter byte 1 (Sub), then
-/// every byte minus the one a pixel to its left (R G B [A]).
-QByteArray filteredScanlines(const QImage& image, bool alpha);
+/// The rows of an RGB32 or ARGB32 image as PNG scanlines into `out`: each the filter byte 0 (None), then
+/// its pixels' bytes, R G B [A].
+void filterScanlines(const QImage& image, bool alpha, QByteArray& out);
 } // namespace detail
 
 } // namespace ascent::ui

@@ -112,83 +112,12 @@ private:
 /// width and a line along a horizontal axis, two lines along a vertical one).
 void spaceTicks(QChart* chart);
 
-/// The grid of a chart's value axes, drawn by one item in one pass. Qt Charts makes an item of every grid
-/// line (about 30 a chart) and draws each antialiased across the two pixel rows of its fractional place: 5 %
-/// of a batch export's instructions. Here each line is one pixel wide on the pixel grid, in the axis's grid
-/// pen. ownGrid() takes over the grid of every value axis of `chart` that shows one (Qt's is switched off;
-/// the axis keeps its grid pen and gets the property "ascentOwnGrid"), making the item the first time; it
-/// returns the item, which follows the axes' ranges, ticks and pens and the plot area.
-class GridItem : public QGraphicsItem {
-public:
-    explicit GridItem(QChart* chart);
-    QRectF boundingRect() const override;
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
-    /// After the plot area moved or resized.
-    void replot();
-
-private:
-    /// The pixels of `axis`'s lines: a row or column of pixels each, the one its tick falls in.
-    QList<QRect> lines(const QValueAxis* axis) const;
-    QChart* m_chart;
-};
-GridItem* ownGrid(QChart* chart, GridItem* item);
-
-/// The chart's background, drawn in its place (below everything) by this item; Qt Charts' own is hidden,
-/// its rectangle still following the layout. The same rounded rectangle in the chart's background brush,
-/// its inside filled as rectangles (memory fills) and only its corners as the antialiased path.
-/// With setCoversViewport(true) it also fills the margin around it in `viewport`'s Window colour, so that it
-/// writes every pixel of the viewport: the view then sets Qt::WA_OpaquePaintEvent on the viewport, whose
-/// own fill and the background were two writes of each of the chart's pixels (740 k of them, 0.7 ms of a
-/// live-edit frame: memory bandwidth). Where the painter is not on whole device pixels, opaque and raster,
-/// it draws as Qt Charts does (and, covering, fills the margin and the inside alike first).
-class BackdropItem : public QGraphicsItem {
-public:
-    BackdropItem(QChart* chart, QWidget* viewport);
-    QRectF boundingRect() const override;
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
-    void setCoversViewport(bool covers);
-    bool coversViewport() const { return m_covers; }
-    /// The colour of the margin around the chart's background where it covers the viewport: the viewport's
-    /// own fill unless one is given (an export's white).
-    void setMarginColour(std::optional<QColor> colour);
-
-private:
-    /// Qt Charts' background item (hidden): its rectangle is the one to fill.
-    const QGraphicsRectItem* qtBackground() const;
-    QChart* m_chart;
-    QWidget* m_viewport;
-    bool m_covers = false;
-    std::optional<QColor> m_margin;
-};
-
 /// Replaces the points of a series in one go (no per-point signals). A line series draws them simplified to
 /// what shows (sampledPoints() keeps them all): within 1/4096 of the axes' spans of every sample, again on
 /// zoom. A 1000-sample curve is then drawn with a few dozen points: Qt Charts strokes every point of a line
 /// twice per change of data or axes (once for its hover shape), which was most of a chart's drawing time.
-/// A dashed or dotted line of a chart is drawn by the chart's DashedLines item instead of by Qt Charts
-/// (see there). Add the series to its chart and attach it to its axes first.
+/// Add the series to its chart and attach it to its axes first.
 void setPoints(QXYSeries* series, const QList<QPointF>& points);
-
-/// Draws a chart's dashed and dotted lines. Qt Charts draws such a line as one path, whose dashes Qt's
-/// raster engine strokes into one outline and fills with its antialiasing rasteriser, which costs by the
-/// area the outline spans: 1.5 to 2.2 M instructions a line across a plot, a tenth of a live edit's frame
-/// with a coasting phase. Here the dashes are cut along the line, the pattern running on from segment to
-/// segment, and drawn as solid lines, which the engine rasterises at a solid line's cost (an SVG or a
-/// printer gets the dashed path). The series keeps a pen of no style and its width (Qt Charts draws nothing
-/// with it; its hover shape stays as wide) and its legend marker the colour; drawnPen() gives the pen drawn.
-/// setPoints() hands a dashed line over, making the item the first time; the item follows the series'
-/// points, pen and visibility, the axes and the plot area.
-class DashedLines : public QGraphicsItem {
-public:
-    explicit DashedLines(QChart* chart);
-    QRectF boundingRect() const override;
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
-    /// Draws the series from now on, with `pen` (its own until now).
-    void take(QLineSeries* series, const QPen& pen);
-
-private:
-    QChart* m_chart;
-};
 
 /// While one exists (GUI thread), setPoints() only keeps the samples and empties the series; the lines are
 /// drawn when it ends, once, for the axes as they are then. A chart's update sets its points first and fits

@@ -2,7 +2,6 @@
 
 #include "chart_support.hpp"
 
-#include "ascent/ui/app_style.hpp"
 
 #include "ascent/ui/charts/aerodynamics_chart.hpp"
 #include "ascent/ui/charts/flight_conditions_chart.hpp"
@@ -130,6 +129,14 @@ namespace {
 
 constexpr const char* spacedProperty = "ascentSpacedBy"; // the axis's changes call spaceTicks
 
+/// `top` laid over `under` with the given opacity, as one opaque colour.
+QColor mixed(const QColor& top, const QColor& under, double opacity)
+{
+    const auto mix = [opacity](double a, double b) { return float(opacity * a + (1.0 - opacity) * b); };
+    return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
+                            mix(top.blueF(), under.blueF()));
+}
+
 /// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
 /// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
 /// away; that was a twentieth of the time of a chart export.
@@ -137,6 +144,9 @@ QChart* newChart()
 {
     auto* c = new QChart;
     c->setLocalizeNumbers(true);
+    // A square background, filled as a rectangle: a rounded one goes through the antialiasing rasteriser,
+    // whose cost grows with the area the path spans (a whole chart, on every frame).
+    c->setBackgroundRoundness(0);
     return c;
 }
 
@@ -154,13 +164,11 @@ SolutionChart::SolutionChart(QWidget* parent)
     // tab is laid out so; the window's first start measured 2.5 times the texts).
     chart()->resize(size());
     setSceneRect(chart()->geometry());
-    m_backdrop = new BackdropItem(chart(), viewport()); // owned by the chart
     // No BSP index: every solution moves, resizes or re-texts most of the chart's hundred-odd items, and
     // each such change took the item out of the tree and put it back (a new label's text cost 165 k
     // instructions; a live edit 13 % fewer in all without it, callgrind). A look-up goes through the
     // items in a list instead, which for a hundred is nothing.
     scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
-    coverViewport();
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::spaceTicks);
     // The legend is placed once the layouts of an event have settled: a window's first start lays its
     // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
@@ -615,7 +623,6 @@ void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
     m_stale = !solution.ok();
     // A stale chart is drawn faded: it shows the last valid solution while the input has an error.
     chart()->setOpacity(m_stale ? 0.35 : 1.0);
-    m_grid = ownGrid(chart(), m_grid); // the grid of the value axes the chart has by now
     if (!m_stale) {
         m_shown = std::move(given);
         unfitTexts(); // another solution's numbers may leave room for the whole titles: looked at afresh
@@ -626,35 +633,8 @@ void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
         }
         spaceTicks();
     }
-    if (m_stale != wasStale) {
+    if (m_stale != wasStale)
         setTexts(); // the title says whether the picture is stale
-        coverViewport();
-    }
-}
-
-bool SolutionChart::coverImage(const QColor& margin)
-{
-    m_imageMargin = margin;
-    coverViewport();
-    return m_backdrop && m_backdrop->isVisible() && m_backdrop->coversViewport();
-}
-
-void SolutionChart::coverViewport()
-{
-    if (!m_backdrop)
-        return; // a change before the constructor made it
-    // In a window, not faded: the backdrop writes each of the viewport's pixels, which then does not fill
-    // itself first. A chart drawn alone (an export) or faded (the fade shows the fill through) keeps it.
-    // Only where the viewport's own fill is one opaque colour, and on whole device pixels (at 125 % a
-    // viewport's edge may fall within a device pixel, which the backdrop would leave partly as it was).
-    const QBrush fill = viewport()->palette().brush(viewport()->backgroundRole());
-    const double dpr = devicePixelRatioF();
-    const bool covers = m_imageMargin ? !m_stale && m_imageMargin->alpha() == 255
-                                      : !isWindow() && !m_stale && fill.style() == Qt::SolidPattern &&
-                                            fill.isOpaque() && dpr == std::round(dpr);
-    m_backdrop->setMarginColour(m_imageMargin);
-    m_backdrop->setCoversViewport(covers);
-    viewport()->setAttribute(Qt::WA_OpaquePaintEvent, covers);
 }
 
 void SolutionChart::applyPalette()
@@ -664,10 +644,8 @@ void SolutionChart::applyPalette()
         return;
     const QPalette p = palette();
     const QColor text = p.color(QPalette::WindowText);
-    // The grid is a light shade of Mid over the background, mixed here into one opaque colour: Qt's raster
-    // engine draws a translucent line about fifteen times slower than an opaque one (measured: twenty
-    // antialiased 700 px lines, 2.2 ms against 0.14 ms), and the grid is in every frame of a live edit.
-    const QColor grid = opaqueBlend(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
+    // The grid: a light shade of Mid over the background, as one opaque colour.
+    const QColor grid = mixed(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
     c->setBackgroundBrush(p.brush(QPalette::Base));
     c->setBackgroundPen(Qt::NoPen);
     c->setTitleBrush(text);
@@ -690,8 +668,6 @@ void SolutionChart::applyPalette()
 
 void SolutionChart::changeEvent(QEvent* event)
 {
-    if (event->type() == QEvent::ParentChange || event->type() == QEvent::PaletteChange)
-        coverViewport();
     if (event->type() == QEvent::PaletteChange)
         applyPalette();
     if (event->type() == QEvent::LanguageChange) {

@@ -45,11 +45,6 @@ QString chartTabTitle(ChartKind kind);
 /// only the points that show at its axes' scale; see setPoints in chart_support.hpp).
 QList<QPointF> sampledPoints(const QXYSeries* series);
 
-/// The pen a line of a chart is drawn with: the series's own, or the dashed or dotted one it was given, for
-/// a line drawn dash by dash by the chart (the series then holds a pen of no style and the same width; see
-/// setPoints in chart_support.hpp).
-QPen drawnPen(const QXYSeries* series);
-
 /// A table of the chart's data for CSV: one column per header; rows of equal length.
 struct ChartTable {
     QStringList headers;
@@ -88,11 +83,6 @@ public:
     /// Lays the chart out for its size now, with its ticks spaced and its legend placed (which the window
     /// leaves to its event loop), until nothing moves: before it is drawn into an image.
     void settleLayout();
-    /// For a chart drawn into an image of its own (an export): its backdrop writes every pixel, the margin
-    /// around the chart's background in `margin`, where it can (not faded, `margin` opaque); whether it
-    /// does. Then the image needs no fill of its own first (a second fill of every pixel, 0.15 ms a
-    /// 1200 × 800 chart here).
-    bool coverImage(const QColor& margin);
 
 protected:
     /// Draws a valid solution: the one shown() has from now on.
@@ -153,13 +143,7 @@ private:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void placeLegendLater();
 
-    /// Whether the backdrop writes every pixel of the viewport (BackdropItem in chart_support.hpp).
-    void coverViewport();
-
     std::shared_ptr<const model::Solution> m_shown; ///< shared with the document, never changed
-    class GridItem* m_grid = nullptr; ///< the value axes' grid (chart_support.hpp), owned by the chart
-    class BackdropItem* m_backdrop = nullptr; ///< the chart's background, owned by the chart
-    std::optional<QColor> m_imageMargin;      ///< coverImage's margin colour
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden
