@@ -29,14 +29,18 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-# Translations: lupdate reads every source of ui/ and app/; the .qm files are embedded in ascent_ui under
-# :/i18n. `cmake --build build --target update_translations` refreshes the .ts files.
+# Translations: lupdate reads every source of ui/ and app/; the .qm files are embedded in ascent_document
+# under :/i18n. `cmake --build build --target update_translations` refreshes the .ts files.
 file(GLOB_RECURSE ascent_translatable_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.hpp
      ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp)
-qt_add_translations(ascent_ui
+qt_add_translations(ascent_document
   TS_FILES translations/ascent_cs.ts translations/ascent_en.ts
   SOURCES ${ascent_translatable_sources}
+  # Every layer's headers, so that lupdate knows each class a message's context names.
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/ui/document/include ${PROJECT_SOURCE_DIR}/ui/charts/include
+                      ${PROJECT_SOURCE_DIR}/ui/widgets/include ${PROJECT_SOURCE_DIR}/ui/charts/src
+                      ${PROJECT_SOURCE_DIR}/model/include ${PROJECT_SOURCE_DIR}/app
   LUPDATE_OPTIONS -locations none -no-obsolete)
 
 # Installation (bin, desktop integration, manual, examples, documents) and the .deb made by `cpack -G DEB`.

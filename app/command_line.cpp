@@ -1,7 +1,7 @@
 #include "command_line.hpp"
 
 #include <ascent/model/textbook.hpp>
-#include <ascent/ui/charts/solution_chart.hpp>
+#include <ascent/charts/solution_chart.hpp>
 
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -161,7 +161,7 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         out.error = p.errorText();
         return out;
     }
-    if (p.isSet(help)) {
+    if (p.isSet(help) || p.isSet(QStringLiteral("help-all"))) {
         out.output = p.helpText();
         out.job.emplace().kind = Job::Kind::Help;
         return out;

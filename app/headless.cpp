@@ -2,13 +2,13 @@
 
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
-#include <ascent/ui/atomic_file.hpp>
-#include <ascent/ui/chart_export.hpp>
-#include <ascent/ui/main_window.hpp>
-#include <ascent/ui/messages.hpp>
-#include <ascent/ui/report.hpp>
-#include <ascent/ui/scenario_file.hpp>
-#include <ascent/ui/worked_solution_view.hpp>
+#include <ascent/document/atomic_file.hpp>
+#include <ascent/charts/chart_export.hpp>
+#include <ascent/widgets/main_window.hpp>
+#include <ascent/document/messages.hpp>
+#include <ascent/document/report.hpp>
+#include <ascent/document/scenario_file.hpp>
+#include <ascent/widgets/worked_solution_view.hpp>
 
 #include <QBuffer>
 #include <QDir>
@@ -217,12 +217,12 @@ int runHeadless(const Job& job)
     if (!job.workedSolutionPath.isEmpty()) {
         // One input: the parser refuses --worked-solution with --example all.
         const ui::ReportInput& input = inputs.front();
-        const QString html = ui::WorkedSolutionView::html(
+        const QString html = ui::WorkedSolution::html(
             {input.solution, nullptr, input.exampleId, ui::Report::scenarioTitle(input.scenario)});
         QString error;
         const bool pdf = QFileInfo(job.workedSolutionPath).suffix().toLower() == u"pdf";
-        if (!(pdf ? ui::WorkedSolutionView::writePdf(html, job.workedSolutionPath, &error)
-                  : ui::WorkedSolutionView::writeHtml(html, job.workedSolutionPath, &error)))
+        if (!(pdf ? ui::WorkedSolution::writePdf(html, job.workedSolutionPath, &error)
+                  : ui::WorkedSolution::writeHtml(html, job.workedSolutionPath, &error)))
             return Headless::fail(error);
     }
     for (const ui::ReportInput& input : inputs) {

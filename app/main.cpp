@@ -2,9 +2,9 @@
 #include "command_line.hpp"
 #include "headless.hpp"
 
-#include <ascent/ui/app_style.hpp>
-#include <ascent/ui/language.hpp>
-#include <ascent/ui/main_window.hpp>
+#include <ascent/widgets/app_style.hpp>
+#include <ascent/document/language.hpp>
+#include <ascent/widgets/main_window.hpp>
 
 #include <QApplication>
 #include <QIcon>

@@ -44,7 +44,8 @@ install(FILES ${ASCENT_MANUAL_FILE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COM
 install(DIRECTORY examples/ DESTINATION ${ascent_datadir}/ascent/examples COMPONENT ascent
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
 
-install(FILES README.md LICENSE resources/copyright ${ASCENT_CHANGELOG_FILE}
+install(FILES README.md docs/scenario-format.md docs/architecture.md docs/performance.md LICENSE
+              resources/copyright ${ASCENT_CHANGELOG_FILE}
         DESTINATION ${ascent_docdir} COMPONENT ascent)
 
 # What tests/install checks for, read by its scripts when they run (tests/ is configured before this file).

@@ -1289,6 +1289,377 @@
     </message>
 </context>
 <context>
+    <name>WorkedSolution</name>
+    <message>
+        <source>Given</source>
+        <translation>Zadání</translation>
+    </message>
+    <message>
+        <source>no gravity (g = 0): the ideal velocity only</source>
+        <translation>bez gravitace (g = 0): jen ideální charakteristická rychlost</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stupeň</translation>
+    </message>
+    <message>
+        <source>Solution</source>
+        <translation>Řešení</translation>
+    </message>
+    <message>
+        <source>Propellant mass</source>
+        <translation>Hmotnost pohonných látek</translation>
+    </message>
+    <message>
+        <source>Burn time</source>
+        <translation>Doba hoření</translation>
+    </message>
+    <message>
+        <source>Burnout velocity</source>
+        <translation>Finální rychlost</translation>
+    </message>
+    <message>
+        <source>Ideal velocity (no losses)</source>
+        <translation>Ideální charakteristická rychlost (bez ztrát)</translation>
+    </message>
+    <message>
+        <source>Burnout mass</source>
+        <translation>Finální hmotnost</translation>
+    </message>
+    <message>
+        <source>Mass ratio</source>
+        <translation>Hmotnostní číslo</translation>
+    </message>
+    <message>
+        <source>Burnout altitude</source>
+        <translation>Finální výška</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>V [m/s]</source>
+        <translation>V [m/s]</translation>
+    </message>
+    <message>
+        <source>h [m]</source>
+        <translation>h [m]</translation>
+    </message>
+    <message>
+        <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
+        <translation>Bez gravitace si raketa udrží finální rychlost, takže žádného dostupu nedosáhne.</translation>
+    </message>
+    <message>
+        <source>check by the energy method (4.110):</source>
+        <translation>kontrola energetickou metodou (4.110):</translation>
+    </message>
+    <message>
+        <source>Apogee (absolute ceiling)</source>
+        <translation>Absolutní dostup</translation>
+    </message>
+    <message>
+        <source>Time of apogee</source>
+        <translation>Čas dosažení dostupu</translation>
+    </message>
+    <message>
+        <source>Payload of each sub-rocket: everything above its stage</source>
+        <translation>Užitečné zatížení jednotlivých subraket: vše nad daným stupněm</translation>
+    </message>
+    <message>
+        <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
+        <translation>kontrola: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
+    </message>
+    <message>
+        <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
+        <translation>gravitační ztráty jsou ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the stages together (no gravity, no drag)</source>
+        <translation>Ideální charakteristická rychlost všech stupňů dohromady (bez gravitace a odporu)</translation>
+    </message>
+    <message>
+        <source>The same masses as a single stage</source>
+        <translation>Jednostupňová raketa týchž hmotností</translation>
+    </message>
+    <message>
+        <source>Optimal split between the stages</source>
+        <translation>Optimální rozdělení mezi stupně</translation>
+    </message>
+    <message>
+        <source>Specific impulse of each stage</source>
+        <translation>Specifický impuls jednotlivých stupňů</translation>
+    </message>
+    <message>
+        <source>Burn time of each stage</source>
+        <translation>Doba hoření jednotlivých stupňů</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn of stage %1</source>
+        <translation>Rychlost během hoření %1. stupně</translation>
+    </message>
+    <message>
+        <source>Burnout velocity of stage %1</source>
+        <translation>Finální rychlost %1. stupně</translation>
+    </message>
+    <message>
+        <source>Velocity during the powered flight</source>
+        <translation>Rychlost v aktivní části letu</translation>
+    </message>
+    <message>
+        <source>from the formulas above:</source>
+        <translation>podle výše uvedených vztahů:</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn of stage %1</source>
+        <translation>Výška během hoření %1. stupně</translation>
+    </message>
+    <message>
+        <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
+        <translation>Člen %1 je výška, kterou stupeň získá díky své počáteční rychlosti.</translation>
+    </message>
+    <message>
+        <source>Burnout altitude of stage %1</source>
+        <translation>Finální výška %1. stupně</translation>
+    </message>
+    <message>
+        <source>Altitude during the powered flight</source>
+        <translation>Výška v aktivní části letu</translation>
+    </message>
+    <message>
+        <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
+        <translation>V této výšce je tíhové zrychlení výrazně menší než g&lt;sub&gt;0&lt;/sub&gt;; gravitace úměrná 1/r² dává realističtější dostup.</translation>
+    </message>
+    <message>
+        <source>Coasting to the apogee</source>
+        <translation>Pasivní let k dostupu</translation>
+    </message>
+    <message>
+        <source>Textbook check</source>
+        <translation>Kontrola s učebnicí</translation>
+    </message>
+    <message>
+        <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
+        <translation>Všechny hodnoty uvedené v učebnici v porovnání s hodnotami vypočtenými zde. Uvedená hodnota souhlasí, liší-li se nejvýše o jednotku v posledním uvedeném místě.</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>krok</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>veličina</translation>
+    </message>
+    <message>
+        <source>symbol</source>
+        <translation>symbol</translation>
+    </message>
+    <message>
+        <source>equation</source>
+        <translation>rovnice</translation>
+    </message>
+    <message>
+        <source>printed</source>
+        <translation>v učebnici</translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation>vypočteno</translation>
+    </message>
+    <message>
+        <source>agrees</source>
+        <translation>souhlasí</translation>
+    </message>
+    <message>
+        <source>✓ yes</source>
+        <translation>✓ ano</translation>
+    </message>
+    <message>
+        <source>✗ no</source>
+        <translation>✗ ne</translation>
+    </message>
+    <message>
+        <source>Not printed in the book, computed here</source>
+        <translation>V učebnici neuvedeno, vypočteno zde</translation>
+    </message>
+    <message>
+        <source>Worked solution</source>
+        <translation>Postup řešení</translation>
+    </message>
+    <message>
+        <source>Stale.</source>
+        <translation>Neaktuální.</translation>
+    </message>
+    <message>
+        <source>The input has errors; below is the solution of the last valid input.</source>
+        <translation>Vstup obsahuje chyby; níže je řešení posledního platného vstupu.</translation>
+    </message>
+    <message>
+        <source>The input has errors; there is nothing to solve yet.</source>
+        <translation>Vstup obsahuje chyby; zatím není co řešit.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Varování</translation>
+    </message>
+    <message>
+        <source>Cannot write %1 as PDF.</source>
+        <translation>%1 nelze zapsat jako PDF.</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Rychlost v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Výška v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Rychlost v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Výška v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
+        <translation>Počáteční a finální hmotnost jednotlivých subraket, jejich hmotnostní, dopravní a konstrukční číslo</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 při %2</translation>
+    </message>
+    <message>
+        <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
+    </message>
+    <message>
+        <source>1. The same rocket as a single stage</source>
+        <translation>1. Táž raketa jako jeden stupeň</translation>
+    </message>
+    <message>
+        <source>Mass ratio from the payload fraction</source>
+        <translation>Hmotnostní číslo z bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Final velocity in terms of ε and the payload fraction</source>
+        <translation>Finální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Final velocity of the single stage</source>
+        <translation>Finální rychlost jednoho stupně</translation>
+    </message>
+    <message>
+        <source>Launch mass</source>
+        <translation>Vzletová hmotnost</translation>
+    </message>
+    <message>
+        <source>Empty mass and empty fraction</source>
+        <translation>Prázdná hmotnost a bezrozměrová prázdná hmotnost</translation>
+    </message>
+    <message>
+        <source>Propellant mass and propellant fraction</source>
+        <translation>Hmotnost pohonných látek a jejich bezrozměrová hmotnost</translation>
+    </message>
+    <message>
+        <source>Existence equation, a check of the masses</source>
+        <translation>Rovnice existence jako kontrola hmotností</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket add up.</source>
+        <translation>Bezrozměrové hmotnosti dávají dohromady 1: hmotnosti souhlasí.</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket do not add up.</source>
+        <translation>Bezrozměrové hmotnosti nedávají dohromady 1: hmotnosti nesouhlasí.</translation>
+    </message>
+    <message numerus="yes">
+        <source>2. The same masses in %n stages</source>
+        <translation>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupně</numerusform>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
+            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the scenario chooses %1; then %2</source>
+        <translation>scénář volí %1; pak %2</translation>
+    </message>
+    <message>
+        <source>Split of the stage mass</source>
+        <translation>Rozdělení hmotnosti na stupně</translation>
+    </message>
+    <message>
+        <source>Launch mass of each sub-rocket</source>
+        <translation>Počáteční hmotnost každé subrakety</translation>
+    </message>
+    <message>
+        <source>Empty mass of each stage</source>
+        <translation>Prázdná hmotnost každého stupně</translation>
+    </message>
+    <message>
+        <source>Propellant mass of each stage</source>
+        <translation>Hmotnost pohonných látek každého stupně</translation>
+    </message>
+    <message>
+        <source>Mass ratio and payload ratio of each sub-rocket</source>
+        <translation>Hmotnostní číslo a dopravní číslo každé subrakety</translation>
+    </message>
+    <message numerus="yes">
+        <source>Final velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Finální rychlost %n stupně</numerusform>
+            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
+            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>One stage against %n stages</source>
+        <translation>
+            <numerusform>Jeden stupeň proti %n stupni</numerusform>
+            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
+            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % more.</source>
+        <translation>
+            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % less.</source>
+        <translation>
+            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
+            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
+        <translation>rozdělení téže hmotnosti stupňů, které maximalizuje %1 (Lagrangeovy multiplikátory):</translation>
+    </message>
+    <message>
+        <source>Ideal velocity in terms of ε and the payload fraction</source>
+        <translation>Ideální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the single stage</source>
+        <translation>Ideální rychlost jednoho stupně</translation>
+    </message>
+    <message numerus="yes">
+        <source>Ideal velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Ideální rychlost %n stupně</numerusform>
+            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
+            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ascent::ui::AerodynamicsChart</name>
     <message>
         <source>C_D = %1, C_L = %2</source>
@@ -3242,377 +3613,6 @@
     <message>
         <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
         <translation>Rychlost V(t) a výška h(t) vertikálního vzletu, analyticky; let sám je gravitační obrat (4.55, 4.56), viz kartu Průběh letu</translation>
-    </message>
-</context>
-<context>
-    <name>ascent::ui::WorkedSolutionView</name>
-    <message>
-        <source>Given</source>
-        <translation>Zadání</translation>
-    </message>
-    <message>
-        <source>no gravity (g = 0): the ideal velocity only</source>
-        <translation>bez gravitace (g = 0): jen ideální charakteristická rychlost</translation>
-    </message>
-    <message>
-        <source>stage</source>
-        <translation>stupeň</translation>
-    </message>
-    <message>
-        <source>Solution</source>
-        <translation>Řešení</translation>
-    </message>
-    <message>
-        <source>Propellant mass</source>
-        <translation>Hmotnost pohonných látek</translation>
-    </message>
-    <message>
-        <source>Burn time</source>
-        <translation>Doba hoření</translation>
-    </message>
-    <message>
-        <source>Burnout velocity</source>
-        <translation>Finální rychlost</translation>
-    </message>
-    <message>
-        <source>Ideal velocity (no losses)</source>
-        <translation>Ideální charakteristická rychlost (bez ztrát)</translation>
-    </message>
-    <message>
-        <source>Burnout mass</source>
-        <translation>Finální hmotnost</translation>
-    </message>
-    <message>
-        <source>Mass ratio</source>
-        <translation>Hmotnostní číslo</translation>
-    </message>
-    <message>
-        <source>Burnout altitude</source>
-        <translation>Finální výška</translation>
-    </message>
-    <message>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
-    </message>
-    <message>
-        <source>V [m/s]</source>
-        <translation>V [m/s]</translation>
-    </message>
-    <message>
-        <source>h [m]</source>
-        <translation>h [m]</translation>
-    </message>
-    <message>
-        <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
-        <translation>Bez gravitace si raketa udrží finální rychlost, takže žádného dostupu nedosáhne.</translation>
-    </message>
-    <message>
-        <source>check by the energy method (4.110):</source>
-        <translation>kontrola energetickou metodou (4.110):</translation>
-    </message>
-    <message>
-        <source>Apogee (absolute ceiling)</source>
-        <translation>Absolutní dostup</translation>
-    </message>
-    <message>
-        <source>Time of apogee</source>
-        <translation>Čas dosažení dostupu</translation>
-    </message>
-    <message>
-        <source>Payload of each sub-rocket: everything above its stage</source>
-        <translation>Užitečné zatížení jednotlivých subraket: vše nad daným stupněm</translation>
-    </message>
-    <message>
-        <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
-        <translation>kontrola: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
-    </message>
-    <message>
-        <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
-        <translation>gravitační ztráty jsou ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
-    </message>
-    <message>
-        <source>Ideal velocity of the stages together (no gravity, no drag)</source>
-        <translation>Ideální charakteristická rychlost všech stupňů dohromady (bez gravitace a odporu)</translation>
-    </message>
-    <message>
-        <source>The same masses as a single stage</source>
-        <translation>Jednostupňová raketa týchž hmotností</translation>
-    </message>
-    <message>
-        <source>Optimal split between the stages</source>
-        <translation>Optimální rozdělení mezi stupně</translation>
-    </message>
-    <message>
-        <source>Specific impulse of each stage</source>
-        <translation>Specifický impuls jednotlivých stupňů</translation>
-    </message>
-    <message>
-        <source>Burn time of each stage</source>
-        <translation>Doba hoření jednotlivých stupňů</translation>
-    </message>
-    <message>
-        <source>Velocity during the burn of stage %1</source>
-        <translation>Rychlost během hoření %1. stupně</translation>
-    </message>
-    <message>
-        <source>Burnout velocity of stage %1</source>
-        <translation>Finální rychlost %1. stupně</translation>
-    </message>
-    <message>
-        <source>Velocity during the powered flight</source>
-        <translation>Rychlost v aktivní části letu</translation>
-    </message>
-    <message>
-        <source>from the formulas above:</source>
-        <translation>podle výše uvedených vztahů:</translation>
-    </message>
-    <message>
-        <source>Altitude during the burn of stage %1</source>
-        <translation>Výška během hoření %1. stupně</translation>
-    </message>
-    <message>
-        <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
-        <translation>Člen %1 je výška, kterou stupeň získá díky své počáteční rychlosti.</translation>
-    </message>
-    <message>
-        <source>Burnout altitude of stage %1</source>
-        <translation>Finální výška %1. stupně</translation>
-    </message>
-    <message>
-        <source>Altitude during the powered flight</source>
-        <translation>Výška v aktivní části letu</translation>
-    </message>
-    <message>
-        <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
-        <translation>V této výšce je tíhové zrychlení výrazně menší než g&lt;sub&gt;0&lt;/sub&gt;; gravitace úměrná 1/r² dává realističtější dostup.</translation>
-    </message>
-    <message>
-        <source>Coasting to the apogee</source>
-        <translation>Pasivní let k dostupu</translation>
-    </message>
-    <message>
-        <source>Textbook check</source>
-        <translation>Kontrola s učebnicí</translation>
-    </message>
-    <message>
-        <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
-        <translation>Všechny hodnoty uvedené v učebnici v porovnání s hodnotami vypočtenými zde. Uvedená hodnota souhlasí, liší-li se nejvýše o jednotku v posledním uvedeném místě.</translation>
-    </message>
-    <message>
-        <source>step</source>
-        <translation>krok</translation>
-    </message>
-    <message>
-        <source>quantity</source>
-        <translation>veličina</translation>
-    </message>
-    <message>
-        <source>symbol</source>
-        <translation>symbol</translation>
-    </message>
-    <message>
-        <source>equation</source>
-        <translation>rovnice</translation>
-    </message>
-    <message>
-        <source>printed</source>
-        <translation>v učebnici</translation>
-    </message>
-    <message>
-        <source>computed</source>
-        <translation>vypočteno</translation>
-    </message>
-    <message>
-        <source>agrees</source>
-        <translation>souhlasí</translation>
-    </message>
-    <message>
-        <source>✓ yes</source>
-        <translation>✓ ano</translation>
-    </message>
-    <message>
-        <source>✗ no</source>
-        <translation>✗ ne</translation>
-    </message>
-    <message>
-        <source>Not printed in the book, computed here</source>
-        <translation>V učebnici neuvedeno, vypočteno zde</translation>
-    </message>
-    <message>
-        <source>Worked solution</source>
-        <translation>Postup řešení</translation>
-    </message>
-    <message>
-        <source>Stale.</source>
-        <translation>Neaktuální.</translation>
-    </message>
-    <message>
-        <source>The input has errors; below is the solution of the last valid input.</source>
-        <translation>Vstup obsahuje chyby; níže je řešení posledního platného vstupu.</translation>
-    </message>
-    <message>
-        <source>The input has errors; there is nothing to solve yet.</source>
-        <translation>Vstup obsahuje chyby; zatím není co řešit.</translation>
-    </message>
-    <message>
-        <source>Warnings</source>
-        <translation>Varování</translation>
-    </message>
-    <message>
-        <source>Cannot write %1 as PDF.</source>
-        <translation>%1 nelze zapsat jako PDF.</translation>
-    </message>
-    <message>
-        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Rychlost v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Výška v aktivní části letu, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Rychlost v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Výška v pasivní části letu, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
-        <translation>Počáteční a finální hmotnost jednotlivých subraket, jejich hmotnostní, dopravní a konstrukční číslo</translation>
-    </message>
-    <message>
-        <source>%1 at %2</source>
-        <translation>%1 při %2</translation>
-    </message>
-    <message>
-        <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
-        <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
-    </message>
-    <message>
-        <source>1. The same rocket as a single stage</source>
-        <translation>1. Táž raketa jako jeden stupeň</translation>
-    </message>
-    <message>
-        <source>Mass ratio from the payload fraction</source>
-        <translation>Hmotnostní číslo z bezrozměrového užitečného zatížení</translation>
-    </message>
-    <message>
-        <source>Final velocity in terms of ε and the payload fraction</source>
-        <translation>Finální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
-    </message>
-    <message>
-        <source>Final velocity of the single stage</source>
-        <translation>Finální rychlost jednoho stupně</translation>
-    </message>
-    <message>
-        <source>Launch mass</source>
-        <translation>Vzletová hmotnost</translation>
-    </message>
-    <message>
-        <source>Empty mass and empty fraction</source>
-        <translation>Prázdná hmotnost a bezrozměrová prázdná hmotnost</translation>
-    </message>
-    <message>
-        <source>Propellant mass and propellant fraction</source>
-        <translation>Hmotnost pohonných látek a jejich bezrozměrová hmotnost</translation>
-    </message>
-    <message>
-        <source>Existence equation, a check of the masses</source>
-        <translation>Rovnice existence jako kontrola hmotností</translation>
-    </message>
-    <message>
-        <source>The masses of the rocket add up.</source>
-        <translation>Bezrozměrové hmotnosti dávají dohromady 1: hmotnosti souhlasí.</translation>
-    </message>
-    <message>
-        <source>The masses of the rocket do not add up.</source>
-        <translation>Bezrozměrové hmotnosti nedávají dohromady 1: hmotnosti nesouhlasí.</translation>
-    </message>
-    <message numerus="yes">
-        <source>2. The same masses in %n stages</source>
-        <translation>
-            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupně</numerusform>
-            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
-            <numerusform>2. Tytéž hmotnosti rozdělené do %n stupňů</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>the scenario chooses %1; then %2</source>
-        <translation>scénář volí %1; pak %2</translation>
-    </message>
-    <message>
-        <source>Split of the stage mass</source>
-        <translation>Rozdělení hmotnosti na stupně</translation>
-    </message>
-    <message>
-        <source>Launch mass of each sub-rocket</source>
-        <translation>Počáteční hmotnost každé subrakety</translation>
-    </message>
-    <message>
-        <source>Empty mass of each stage</source>
-        <translation>Prázdná hmotnost každého stupně</translation>
-    </message>
-    <message>
-        <source>Propellant mass of each stage</source>
-        <translation>Hmotnost pohonných látek každého stupně</translation>
-    </message>
-    <message>
-        <source>Mass ratio and payload ratio of each sub-rocket</source>
-        <translation>Hmotnostní číslo a dopravní číslo každé subrakety</translation>
-    </message>
-    <message numerus="yes">
-        <source>Final velocity of the %n stages together</source>
-        <translation>
-            <numerusform>Finální rychlost %n stupně</numerusform>
-            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
-            <numerusform>Finální rychlost %n stupňů dohromady</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>One stage against %n stages</source>
-        <translation>
-            <numerusform>Jeden stupeň proti %n stupni</numerusform>
-            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
-            <numerusform>Jeden stupeň proti %n stupňům</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>The same masses in %n stages reach %1 % more.</source>
-        <translation>
-            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % vyšší rychlosti.</numerusform>
-            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
-            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % vyšší rychlosti.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>The same masses in %n stages reach %1 % less.</source>
-        <translation>
-            <numerusform>Rozdělením týchž hmotností do %n stupně se dosáhne o %1 % nižší rychlosti.</numerusform>
-            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
-            <numerusform>Rozdělením týchž hmotností do %n stupňů se dosáhne o %1 % nižší rychlosti.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
-        <translation>rozdělení téže hmotnosti stupňů, které maximalizuje %1 (Lagrangeovy multiplikátory):</translation>
-    </message>
-    <message>
-        <source>Ideal velocity in terms of ε and the payload fraction</source>
-        <translation>Ideální rychlost vyjádřená pomocí ε a bezrozměrového užitečného zatížení</translation>
-    </message>
-    <message>
-        <source>Ideal velocity of the single stage</source>
-        <translation>Ideální rychlost jednoho stupně</translation>
-    </message>
-    <message numerus="yes">
-        <source>Ideal velocity of the %n stages together</source>
-        <translation>
-            <numerusform>Ideální rychlost %n stupně</numerusform>
-            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
-            <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
-        </translation>
     </message>
 </context>
 </TS>

@@ -1288,6 +1288,371 @@
     </message>
 </context>
 <context>
+    <name>WorkedSolution</name>
+    <message>
+        <source>Given</source>
+        <translation>Given</translation>
+    </message>
+    <message>
+        <source>no gravity (g = 0): the ideal velocity only</source>
+        <translation>no gravity (g = 0): the ideal velocity only</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stage</translation>
+    </message>
+    <message>
+        <source>Solution</source>
+        <translation>Solution</translation>
+    </message>
+    <message>
+        <source>Propellant mass</source>
+        <translation>Propellant mass</translation>
+    </message>
+    <message>
+        <source>Burn time</source>
+        <translation>Burn time</translation>
+    </message>
+    <message>
+        <source>Burnout velocity</source>
+        <translation>Burnout velocity</translation>
+    </message>
+    <message>
+        <source>Ideal velocity (no losses)</source>
+        <translation>Ideal velocity (no losses)</translation>
+    </message>
+    <message>
+        <source>Burnout mass</source>
+        <translation>Burnout mass</translation>
+    </message>
+    <message>
+        <source>Mass ratio</source>
+        <translation>Mass ratio</translation>
+    </message>
+    <message>
+        <source>Burnout altitude</source>
+        <translation>Burnout altitude</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>V [m/s]</source>
+        <translation>V [m/s]</translation>
+    </message>
+    <message>
+        <source>h [m]</source>
+        <translation>h [m]</translation>
+    </message>
+    <message>
+        <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
+        <translation>Without gravity the rocket keeps its burnout velocity: there is no apogee.</translation>
+    </message>
+    <message>
+        <source>check by the energy method (4.110):</source>
+        <translation>check by the energy method (4.110):</translation>
+    </message>
+    <message>
+        <source>Apogee (absolute ceiling)</source>
+        <translation>Apogee (absolute ceiling)</translation>
+    </message>
+    <message>
+        <source>Time of apogee</source>
+        <translation>Time of apogee</translation>
+    </message>
+    <message>
+        <source>Payload of each sub-rocket: everything above its stage</source>
+        <translation>Payload of each sub-rocket: everything above its stage</translation>
+    </message>
+    <message>
+        <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
+        <translation>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
+    </message>
+    <message>
+        <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
+        <translation>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the stages together (no gravity, no drag)</source>
+        <translation>Ideal velocity of the stages together (no gravity, no drag)</translation>
+    </message>
+    <message>
+        <source>The same masses as a single stage</source>
+        <translation>The same masses as a single stage</translation>
+    </message>
+    <message>
+        <source>Optimal split between the stages</source>
+        <translation>Optimal split between the stages</translation>
+    </message>
+    <message>
+        <source>Specific impulse of each stage</source>
+        <translation>Specific impulse of each stage</translation>
+    </message>
+    <message>
+        <source>Burn time of each stage</source>
+        <translation>Burn time of each stage</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn of stage %1</source>
+        <translation>Velocity during the burn of stage %1</translation>
+    </message>
+    <message>
+        <source>Burnout velocity of stage %1</source>
+        <translation>Burnout velocity of stage %1</translation>
+    </message>
+    <message>
+        <source>Velocity during the powered flight</source>
+        <translation>Velocity during the powered flight</translation>
+    </message>
+    <message>
+        <source>from the formulas above:</source>
+        <translation>from the formulas above:</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn of stage %1</source>
+        <translation>Altitude during the burn of stage %1</translation>
+    </message>
+    <message>
+        <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
+        <translation>The term %1 is the height the stage gains from the velocity it starts with.</translation>
+    </message>
+    <message>
+        <source>Burnout altitude of stage %1</source>
+        <translation>Burnout altitude of stage %1</translation>
+    </message>
+    <message>
+        <source>Altitude during the powered flight</source>
+        <translation>Altitude during the powered flight</translation>
+    </message>
+    <message>
+        <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
+        <translation>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</translation>
+    </message>
+    <message>
+        <source>Coasting to the apogee</source>
+        <translation>Coasting to the apogee</translation>
+    </message>
+    <message>
+        <source>Textbook check</source>
+        <translation>Textbook check</translation>
+    </message>
+    <message>
+        <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
+        <translation>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>step</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>quantity</translation>
+    </message>
+    <message>
+        <source>symbol</source>
+        <translation>symbol</translation>
+    </message>
+    <message>
+        <source>equation</source>
+        <translation>equation</translation>
+    </message>
+    <message>
+        <source>printed</source>
+        <translation>printed</translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation>computed</translation>
+    </message>
+    <message>
+        <source>agrees</source>
+        <translation>agrees</translation>
+    </message>
+    <message>
+        <source>✓ yes</source>
+        <translation>✓ yes</translation>
+    </message>
+    <message>
+        <source>✗ no</source>
+        <translation>✗ no</translation>
+    </message>
+    <message>
+        <source>Not printed in the book, computed here</source>
+        <translation>Not printed in the book, computed here</translation>
+    </message>
+    <message>
+        <source>Worked solution</source>
+        <translation>Worked solution</translation>
+    </message>
+    <message>
+        <source>Stale.</source>
+        <translation>Stale.</translation>
+    </message>
+    <message>
+        <source>The input has errors; below is the solution of the last valid input.</source>
+        <translation>The input has errors; below is the solution of the last valid input.</translation>
+    </message>
+    <message>
+        <source>The input has errors; there is nothing to solve yet.</source>
+        <translation>The input has errors; there is nothing to solve yet.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnings</translation>
+    </message>
+    <message>
+        <source>Cannot write %1 as PDF.</source>
+        <translation>Cannot write %1 as PDF.</translation>
+    </message>
+    <message>
+        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
+        <translation>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
+        <translation>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 at %2</translation>
+    </message>
+    <message>
+        <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <translation>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</translation>
+    </message>
+    <message>
+        <source>1. The same rocket as a single stage</source>
+        <translation>1. The same rocket as a single stage</translation>
+    </message>
+    <message>
+        <source>Mass ratio from the payload fraction</source>
+        <translation>Mass ratio from the payload fraction</translation>
+    </message>
+    <message>
+        <source>Final velocity in terms of ε and the payload fraction</source>
+        <translation>Final velocity in terms of ε and the payload fraction</translation>
+    </message>
+    <message>
+        <source>Final velocity of the single stage</source>
+        <translation>Final velocity of the single stage</translation>
+    </message>
+    <message>
+        <source>Launch mass</source>
+        <translation>Launch mass</translation>
+    </message>
+    <message>
+        <source>Empty mass and empty fraction</source>
+        <translation>Empty mass and empty fraction</translation>
+    </message>
+    <message>
+        <source>Propellant mass and propellant fraction</source>
+        <translation>Propellant mass and propellant fraction</translation>
+    </message>
+    <message>
+        <source>Existence equation, a check of the masses</source>
+        <translation>Existence equation, a check of the masses</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket add up.</source>
+        <translation>The masses of the rocket add up.</translation>
+    </message>
+    <message>
+        <source>The masses of the rocket do not add up.</source>
+        <translation>The masses of the rocket do not add up.</translation>
+    </message>
+    <message numerus="yes">
+        <source>2. The same masses in %n stages</source>
+        <translation>
+            <numerusform>2. The same masses in %n stages</numerusform>
+            <numerusform>2. The same masses in %n stages</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the scenario chooses %1; then %2</source>
+        <translation>the scenario chooses %1; then %2</translation>
+    </message>
+    <message>
+        <source>Split of the stage mass</source>
+        <translation>Split of the stage mass</translation>
+    </message>
+    <message>
+        <source>Launch mass of each sub-rocket</source>
+        <translation>Launch mass of each sub-rocket</translation>
+    </message>
+    <message>
+        <source>Empty mass of each stage</source>
+        <translation>Empty mass of each stage</translation>
+    </message>
+    <message>
+        <source>Propellant mass of each stage</source>
+        <translation>Propellant mass of each stage</translation>
+    </message>
+    <message>
+        <source>Mass ratio and payload ratio of each sub-rocket</source>
+        <translation>Mass ratio and payload ratio of each sub-rocket</translation>
+    </message>
+    <message numerus="yes">
+        <source>Final velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Final velocity of the %n stages together</numerusform>
+            <numerusform>Final velocity of the %n stages together</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>One stage against %n stages</source>
+        <translation>
+            <numerusform>One stage against %n stages</numerusform>
+            <numerusform>One stage against %n stages</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % more.</source>
+        <translation>
+            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
+            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The same masses in %n stages reach %1 % less.</source>
+        <translation>
+            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
+            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
+        <translation>the split of the same stage mass that maximises %1 (Lagrange multipliers):</translation>
+    </message>
+    <message>
+        <source>Ideal velocity in terms of ε and the payload fraction</source>
+        <translation>Ideal velocity in terms of ε and the payload fraction</translation>
+    </message>
+    <message>
+        <source>Ideal velocity of the single stage</source>
+        <translation>Ideal velocity of the single stage</translation>
+    </message>
+    <message numerus="yes">
+        <source>Ideal velocity of the %n stages together</source>
+        <translation>
+            <numerusform>Ideal velocity of the %n stages together</numerusform>
+            <numerusform>Ideal velocity of the %n stages together</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ascent::ui::AerodynamicsChart</name>
     <message>
         <source>C_D = %1, C_L = %2</source>
@@ -3240,371 +3605,6 @@
     <message>
         <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
         <translation>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</translation>
-    </message>
-</context>
-<context>
-    <name>ascent::ui::WorkedSolutionView</name>
-    <message>
-        <source>Given</source>
-        <translation>Given</translation>
-    </message>
-    <message>
-        <source>no gravity (g = 0): the ideal velocity only</source>
-        <translation>no gravity (g = 0): the ideal velocity only</translation>
-    </message>
-    <message>
-        <source>stage</source>
-        <translation>stage</translation>
-    </message>
-    <message>
-        <source>Solution</source>
-        <translation>Solution</translation>
-    </message>
-    <message>
-        <source>Propellant mass</source>
-        <translation>Propellant mass</translation>
-    </message>
-    <message>
-        <source>Burn time</source>
-        <translation>Burn time</translation>
-    </message>
-    <message>
-        <source>Burnout velocity</source>
-        <translation>Burnout velocity</translation>
-    </message>
-    <message>
-        <source>Ideal velocity (no losses)</source>
-        <translation>Ideal velocity (no losses)</translation>
-    </message>
-    <message>
-        <source>Burnout mass</source>
-        <translation>Burnout mass</translation>
-    </message>
-    <message>
-        <source>Mass ratio</source>
-        <translation>Mass ratio</translation>
-    </message>
-    <message>
-        <source>Burnout altitude</source>
-        <translation>Burnout altitude</translation>
-    </message>
-    <message>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
-    </message>
-    <message>
-        <source>V [m/s]</source>
-        <translation>V [m/s]</translation>
-    </message>
-    <message>
-        <source>h [m]</source>
-        <translation>h [m]</translation>
-    </message>
-    <message>
-        <source>Without gravity the rocket keeps its burnout velocity: there is no apogee.</source>
-        <translation>Without gravity the rocket keeps its burnout velocity: there is no apogee.</translation>
-    </message>
-    <message>
-        <source>check by the energy method (4.110):</source>
-        <translation>check by the energy method (4.110):</translation>
-    </message>
-    <message>
-        <source>Apogee (absolute ceiling)</source>
-        <translation>Apogee (absolute ceiling)</translation>
-    </message>
-    <message>
-        <source>Time of apogee</source>
-        <translation>Time of apogee</translation>
-    </message>
-    <message>
-        <source>Payload of each sub-rocket: everything above its stage</source>
-        <translation>Payload of each sub-rocket: everything above its stage</translation>
-    </message>
-    <message>
-        <source>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</source>
-        <translation>check: μ&lt;sub&gt;i&lt;/sub&gt; = (1 + λ&lt;sub&gt;i&lt;/sub&gt;) / (ε&lt;sub&gt;i&lt;/sub&gt; + λ&lt;sub&gt;i&lt;/sub&gt;) (4.95)</translation>
-    </message>
-    <message>
-        <source>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</source>
-        <translation>the gravity loss is ΔV − V&lt;sub&gt;f&lt;/sub&gt; = %1 (4.72)</translation>
-    </message>
-    <message>
-        <source>Ideal velocity of the stages together (no gravity, no drag)</source>
-        <translation>Ideal velocity of the stages together (no gravity, no drag)</translation>
-    </message>
-    <message>
-        <source>The same masses as a single stage</source>
-        <translation>The same masses as a single stage</translation>
-    </message>
-    <message>
-        <source>Optimal split between the stages</source>
-        <translation>Optimal split between the stages</translation>
-    </message>
-    <message>
-        <source>Specific impulse of each stage</source>
-        <translation>Specific impulse of each stage</translation>
-    </message>
-    <message>
-        <source>Burn time of each stage</source>
-        <translation>Burn time of each stage</translation>
-    </message>
-    <message>
-        <source>Velocity during the burn of stage %1</source>
-        <translation>Velocity during the burn of stage %1</translation>
-    </message>
-    <message>
-        <source>Burnout velocity of stage %1</source>
-        <translation>Burnout velocity of stage %1</translation>
-    </message>
-    <message>
-        <source>Velocity during the powered flight</source>
-        <translation>Velocity during the powered flight</translation>
-    </message>
-    <message>
-        <source>from the formulas above:</source>
-        <translation>from the formulas above:</translation>
-    </message>
-    <message>
-        <source>Altitude during the burn of stage %1</source>
-        <translation>Altitude during the burn of stage %1</translation>
-    </message>
-    <message>
-        <source>The term %1 is the height the stage gains from the velocity it starts with.</source>
-        <translation>The term %1 is the height the stage gains from the velocity it starts with.</translation>
-    </message>
-    <message>
-        <source>Burnout altitude of stage %1</source>
-        <translation>Burnout altitude of stage %1</translation>
-    </message>
-    <message>
-        <source>Altitude during the powered flight</source>
-        <translation>Altitude during the powered flight</translation>
-    </message>
-    <message>
-        <source>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</source>
-        <translation>At this height gravity is well below g&lt;sub&gt;0&lt;/sub&gt;; inverse-square gravity gives a more realistic apogee.</translation>
-    </message>
-    <message>
-        <source>Coasting to the apogee</source>
-        <translation>Coasting to the apogee</translation>
-    </message>
-    <message>
-        <source>Textbook check</source>
-        <translation>Textbook check</translation>
-    </message>
-    <message>
-        <source>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</source>
-        <translation>Every value the book prints, against the value computed here. A printed value agrees when it is within one unit of its last digit.</translation>
-    </message>
-    <message>
-        <source>step</source>
-        <translation>step</translation>
-    </message>
-    <message>
-        <source>quantity</source>
-        <translation>quantity</translation>
-    </message>
-    <message>
-        <source>symbol</source>
-        <translation>symbol</translation>
-    </message>
-    <message>
-        <source>equation</source>
-        <translation>equation</translation>
-    </message>
-    <message>
-        <source>printed</source>
-        <translation>printed</translation>
-    </message>
-    <message>
-        <source>computed</source>
-        <translation>computed</translation>
-    </message>
-    <message>
-        <source>agrees</source>
-        <translation>agrees</translation>
-    </message>
-    <message>
-        <source>✓ yes</source>
-        <translation>✓ yes</translation>
-    </message>
-    <message>
-        <source>✗ no</source>
-        <translation>✗ no</translation>
-    </message>
-    <message>
-        <source>Not printed in the book, computed here</source>
-        <translation>Not printed in the book, computed here</translation>
-    </message>
-    <message>
-        <source>Worked solution</source>
-        <translation>Worked solution</translation>
-    </message>
-    <message>
-        <source>Stale.</source>
-        <translation>Stale.</translation>
-    </message>
-    <message>
-        <source>The input has errors; below is the solution of the last valid input.</source>
-        <translation>The input has errors; below is the solution of the last valid input.</translation>
-    </message>
-    <message>
-        <source>The input has errors; there is nothing to solve yet.</source>
-        <translation>The input has errors; there is nothing to solve yet.</translation>
-    </message>
-    <message>
-        <source>Warnings</source>
-        <translation>Warnings</translation>
-    </message>
-    <message>
-        <source>Cannot write %1 as PDF.</source>
-        <translation>Cannot write %1 as PDF.</translation>
-    </message>
-    <message>
-        <source>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Velocity during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Altitude during the burn, 0 ≤ t ≤ t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Velocity while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</source>
-        <translation>Altitude while coasting, t &amp;gt; t&lt;sub&gt;f&lt;/sub&gt;</translation>
-    </message>
-    <message>
-        <source>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</source>
-        <translation>Launch and burnout mass of each sub-rocket, its mass ratio, payload ratio and structural ratio</translation>
-    </message>
-    <message>
-        <source>%1 at %2</source>
-        <translation>%1 at %2</translation>
-    </message>
-    <message>
-        <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
-        <translation>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</translation>
-    </message>
-    <message>
-        <source>1. The same rocket as a single stage</source>
-        <translation>1. The same rocket as a single stage</translation>
-    </message>
-    <message>
-        <source>Mass ratio from the payload fraction</source>
-        <translation>Mass ratio from the payload fraction</translation>
-    </message>
-    <message>
-        <source>Final velocity in terms of ε and the payload fraction</source>
-        <translation>Final velocity in terms of ε and the payload fraction</translation>
-    </message>
-    <message>
-        <source>Final velocity of the single stage</source>
-        <translation>Final velocity of the single stage</translation>
-    </message>
-    <message>
-        <source>Launch mass</source>
-        <translation>Launch mass</translation>
-    </message>
-    <message>
-        <source>Empty mass and empty fraction</source>
-        <translation>Empty mass and empty fraction</translation>
-    </message>
-    <message>
-        <source>Propellant mass and propellant fraction</source>
-        <translation>Propellant mass and propellant fraction</translation>
-    </message>
-    <message>
-        <source>Existence equation, a check of the masses</source>
-        <translation>Existence equation, a check of the masses</translation>
-    </message>
-    <message>
-        <source>The masses of the rocket add up.</source>
-        <translation>The masses of the rocket add up.</translation>
-    </message>
-    <message>
-        <source>The masses of the rocket do not add up.</source>
-        <translation>The masses of the rocket do not add up.</translation>
-    </message>
-    <message numerus="yes">
-        <source>2. The same masses in %n stages</source>
-        <translation>
-            <numerusform>2. The same masses in %n stages</numerusform>
-            <numerusform>2. The same masses in %n stages</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>the scenario chooses %1; then %2</source>
-        <translation>the scenario chooses %1; then %2</translation>
-    </message>
-    <message>
-        <source>Split of the stage mass</source>
-        <translation>Split of the stage mass</translation>
-    </message>
-    <message>
-        <source>Launch mass of each sub-rocket</source>
-        <translation>Launch mass of each sub-rocket</translation>
-    </message>
-    <message>
-        <source>Empty mass of each stage</source>
-        <translation>Empty mass of each stage</translation>
-    </message>
-    <message>
-        <source>Propellant mass of each stage</source>
-        <translation>Propellant mass of each stage</translation>
-    </message>
-    <message>
-        <source>Mass ratio and payload ratio of each sub-rocket</source>
-        <translation>Mass ratio and payload ratio of each sub-rocket</translation>
-    </message>
-    <message numerus="yes">
-        <source>Final velocity of the %n stages together</source>
-        <translation>
-            <numerusform>Final velocity of the %n stages together</numerusform>
-            <numerusform>Final velocity of the %n stages together</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>One stage against %n stages</source>
-        <translation>
-            <numerusform>One stage against %n stages</numerusform>
-            <numerusform>One stage against %n stages</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>The same masses in %n stages reach %1 % more.</source>
-        <translation>
-            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
-            <numerusform>The same masses in %n stages reach %1 % more.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>The same masses in %n stages reach %1 % less.</source>
-        <translation>
-            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
-            <numerusform>The same masses in %n stages reach %1 % less.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>the split of the same stage mass that maximises %1 (Lagrange multipliers):</source>
-        <translation>the split of the same stage mass that maximises %1 (Lagrange multipliers):</translation>
-    </message>
-    <message>
-        <source>Ideal velocity in terms of ε and the payload fraction</source>
-        <translation>Ideal velocity in terms of ε and the payload fraction</translation>
-    </message>
-    <message>
-        <source>Ideal velocity of the single stage</source>
-        <translation>Ideal velocity of the single stage</translation>
-    </message>
-    <message numerus="yes">
-        <source>Ideal velocity of the %n stages together</source>
-        <translation>
-            <numerusform>Ideal velocity of the %n stages together</numerusform>
-            <numerusform>Ideal velocity of the %n stages together</numerusform>
-        </translation>
     </message>
 </context>
 </TS>

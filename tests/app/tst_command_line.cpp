@@ -10,7 +10,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "../ui/file_size_limit.hpp"
+#include "file_size_limit.hpp"
 
 #include <sys/stat.h> // mkfifo: a test of reading a pipe
 
@@ -327,6 +327,12 @@ void TestCommandLine::helpAndVersion()
     for (const char* option : {"--list-examples", "--example", "--scenario", "--report", "--export-charts",
                                "--worked-solution", "--size", "--format", "--language"})
         QVERIFY2(help.out.contains(option), option);
+    // --help-all, which --help lists, prints the same help, with a display or without.
+    for (const Platform platform : {Platform::Offscreen, Platform::NoDisplay}) {
+        const Run all = runAscent({"--help-all"}, {}, platform);
+        QCOMPARE(all.exitCode, 0);
+        QCOMPARE(all.out, help.out);
+    }
     const Run version = runAscent({"--version"});
     QCOMPARE(version.exitCode, 0);
     QVERIFY(version.out.startsWith("ascent "));

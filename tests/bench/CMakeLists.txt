@@ -1,7 +1,7 @@
-# ascent-bench: the performance figures of the README, one line each. Not a test: run it on purpose
+# ascent-bench: the performance figures of docs/performance.md, one line each. Not a test: run it on purpose
 # (scripts/benchmark runs it beside the export comparison).
 add_executable(ascent-bench ascent_bench.cpp)
-target_link_libraries(ascent-bench PRIVATE ascent_ui)
+target_link_libraries(ascent-bench PRIVATE ascent_widgets)
 target_compile_definitions(ascent-bench PRIVATE ASCENT_EXECUTABLE="$<TARGET_FILE:ascent>"
                            ASCENT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(ascent-bench ascent)

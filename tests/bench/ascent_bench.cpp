@@ -12,10 +12,10 @@
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/trajectory.hpp>
-#include <ascent/ui/app_style.hpp>
-#include <ascent/ui/language.hpp>
-#include <ascent/ui/main_window.hpp>
-#include <ascent/ui/scenario_document.hpp>
+#include <ascent/widgets/app_style.hpp>
+#include <ascent/document/language.hpp>
+#include <ascent/widgets/main_window.hpp>
+#include <ascent/document/scenario_document.hpp>
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -33,7 +33,7 @@ if(NOT EXISTS "${manual}")
 endif()
 foreach(f "${usr}/bin/ascent" "${desktop}" "${metainfo}" "${mime}" "${manual}"
         "${usr}/share/icons/hicolor/scalable/apps/ascent.svg"
-        "${usr}/share/doc/ascent/README.md" "${usr}/share/doc/ascent/LICENSE"
+        "${usr}/share/doc/ascent/README.md" "${usr}/share/doc/ascent/scenario-format.md" "${usr}/share/doc/ascent/LICENSE"
         "${usr}/share/doc/ascent/copyright" "${usr}/share/doc/ascent/changelog.gz")
   ascent_expect_file("${f}")
 endforeach()

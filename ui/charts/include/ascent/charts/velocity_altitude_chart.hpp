@@ -1,0 +1,47 @@
+#pragma once
+// V(t) and h(t) through powered and coasting flight (Fig. 4-13, 4-14), burnouts and apogee marked.
+#include <ascent/charts/solution_chart.hpp>
+
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+namespace ascent::ui {
+
+class Annotations;
+
+class VelocityAltitudeChart : public SolutionChart {
+    Q_OBJECT
+public:
+    explicit VelocityAltitudeChart(QWidget* parent = nullptr);
+    ChartKind kind() const override { return ChartKind::VelocityAltitude; }
+    ChartTable table() const override;
+    void retranslate() override;
+
+    /// The velocity series of each phase: stage 0…n−1, then coasting (for tests and CSV).
+    const std::vector<QLineSeries*>& velocitySeries() const { return m_velocity; }
+    const std::vector<QLineSeries*>& altitudeSeries() const { return m_altitude; }
+    QScatterSeries* burnoutMarkers() const { return m_burnouts; }
+    QScatterSeries* apogeeMarker() const { return m_apogee; }
+
+protected:
+    void showSolution(const model::Solution& solution) override;
+    void setTexts() override;
+
+private:
+    void ensurePhases(std::size_t stages);
+    QString titleText() const;
+    void redraw();
+
+    QValueAxis* m_timeAxis;
+    QValueAxis* m_velocityAxis;
+    QValueAxis* m_altitudeAxis;
+    std::vector<QLineSeries*> m_velocity;
+    std::vector<QLineSeries*> m_altitude;
+    QScatterSeries* m_burnouts;
+    QScatterSeries* m_burnoutAltitudes;
+    QScatterSeries* m_apogee;
+    Annotations* m_annotations;
+};
+
+} // namespace ascent::ui

@@ -1,0 +1,343 @@
+#include <ascent/charts/chart_export.hpp>
+
+#include <ascent/document/atomic_file.hpp>
+
+#include "png_encoder.hpp"
+#include <ascent/model/aerodynamics.hpp>
+
+#include <QBuffer>
+#include <QDir>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QImage>
+#include <QJsonDocument>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <QTemporaryFile>
+#include <QTextStream>
+#include <QThread>
+#include <QThreadPool>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <deque>
+#include <utility>
+
+
+namespace ascent::ui {
+
+namespace {
+
+bool saveBytes(const QString& path, const QByteArray& bytes, QString* error)
+{
+    return AtomicFile::write(path, bytes, error);
+}
+
+/// Lays the chart out at the export size without showing it on a screen.
+void layOut(SolutionChart& chart, QSize size)
+{
+    chart.setAttribute(Qt::WA_DontShowOnScreen, true);
+    chart.resize(size);
+    if (!chart.isVisible())
+        chart.show();
+    chart.chart()->resize(size);
+    chart.settleLayout();
+}
+
+} // namespace
+
+bool prepareOutputFolder(const QString& dir, QString* error)
+{
+    QFileInfo info(dir);
+    if (info.exists() && !info.isDir()) {
+        if (error)
+            *error = ChartExport::tr("%1: exists and is not a folder").arg(dir);
+        return false;
+    }
+    if (!QDir().mkpath(dir)) {
+        if (error)
+            *error = ChartExport::tr("%1: the folder cannot be created").arg(dir);
+        return false;
+    }
+    QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".ascent-write-test-XXXXXX")));
+    if (!probe.open()) {
+        if (error)
+            *error = ChartExport::tr("%1: the folder is not writable").arg(dir);
+        return false;
+    }
+    return true;
+}
+
+QString chartCsv(const SolutionChart& chart)
+{
+    const ChartTable t = chart.table();
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    const QChar separator =
+        locale.decimalPoint() == QStringLiteral(",") ? QLatin1Char(';') : QLatin1Char(',');
+    QString out;
+    QTextStream s(&out);
+    for (qsizetype k = 0; k < t.headers.size(); ++k) {
+        QString h = t.headers[k];
+        if (h.contains(separator) || h.contains(QLatin1Char('"')))
+            h = u'"' + h.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + u'"';
+        s << (k ? QString(separator) : QString()) << h;
+    }
+    s << '\n';
+    std::size_t rows = 0;
+    for (const auto& c : t.columns)
+        rows = std::max(rows, c.size());
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t k = 0; k < t.columns.size(); ++k) {
+            if (k)
+                s << separator;
+            if (r < t.columns[k].size())
+                s << locale.toString(t.columns[k][r], 'g', 15);
+        }
+        s << '\n';
+    }
+    return out;
+}
+
+bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error)
+{
+    if (options.format == u"csv")
+        return saveBytes(path, chartCsv(chart).toUtf8(), error);
+    layOut(chart, options.size);
+    if (options.format == u"svg") {
+        QByteArray bytes;
+        {
+            QBuffer buffer(&bytes);
+            QSvgGenerator svg;
+            svg.setOutputDevice(&buffer);
+            svg.setSize(options.size);
+            svg.setViewBox(QRect(QPoint(0, 0), options.size));
+            svg.setTitle(chart.wholeTitle());
+            svg.setDescription(QStringLiteral("Ascent"));
+            QPainter painter(&svg);
+            chart.render(&painter);
+        }
+        return saveBytes(path, bytes, error);
+    }
+    return writeChartPng(renderChart(chart, options.size), path, error);
+}
+
+QImage renderChart(SolutionChart& chart, QSize size)
+{
+    QImage image;
+    renderChart(chart, size, image);
+    return image;
+}
+
+void renderChart(SolutionChart& chart, QSize size, QImage& image)
+{
+    layOut(chart, size);
+    // Opaque: the PNG is RGB, a quarter smaller to encode than RGBA.
+    if (image.size() != size || image.format() != QImage::Format_RGB32)
+        image = QImage(size, QImage::Format_RGB32);
+    QPainter painter(&image);
+    painter.fillRect(image.rect(), Qt::white); // around the chart's rounded background
+    painter.setRenderHint(QPainter::Antialiasing);
+    chart.render(&painter);
+}
+
+namespace {
+
+/// Writes a PNG file's bytes from encodeChartPng (empty: the image could not be encoded) atomically.
+bool savePng(const QByteArray& bytes, const QString& path, QString* error)
+{
+    if (bytes.isEmpty()) {
+        if (error)
+            *error = ChartExport::tr("%1: the image cannot be encoded").arg(path);
+        return false;
+    }
+    return saveBytes(path, bytes, error);
+}
+
+} // namespace
+
+bool writeChartPng(const QImage& image, const QString& path, QString* error)
+{
+    return savePng(encodeChartPng(image), path, error);
+}
+
+bool chartApplies(ChartKind kind, const model::Solution& s)
+{
+    const auto airAlongTheFlight = [&s] {
+        return s.numerical && std::any_of(s.numerical->curves.mach.begin(), s.numerical->curves.mach.end(),
+                                          [](const std::optional<double>& m) { return m.has_value(); });
+    };
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return s.timed;
+    case ChartKind::PayloadRatioMap:
+    case ChartKind::MassBudget:
+        return true;
+    case ChartKind::Staging:
+        return s.vehicle.stages.size() >= 2;
+    case ChartKind::Trajectory:
+    case ChartKind::FlightHistory:
+    case ChartKind::Losses:
+        return s.numerical.has_value();
+    case ChartKind::FlightConditions:
+        return airAlongTheFlight() || s.features.pitchOver;
+    case ChartKind::FlowRegime:
+        return airAlongTheFlight();
+    case ChartKind::Aerodynamics:
+        // The polar of a stage that gives one (k or C_L*); a drag coefficient alone is no polar.
+        return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), model::hasPolar);
+    }
+    return false;
+}
+
+namespace {
+
+/// Whether an export with these options writes the chart: the ones named, or else the ones that apply.
+bool exported(ChartKind kind, const model::Solution& solution, const ExportOptions& options)
+{
+    return options.charts.isEmpty() ? chartApplies(kind, solution)
+                                    : options.charts.contains(chartFileName(kind));
+}
+
+} // namespace
+
+ChartBatch::ChartBatch()
+{
+    // PNG: each chart is drawn here (widgets live in this thread) and encoded and written by a pool of the
+    // batch's own while the next one is drawn. Not the global pool: Qt's raster engine hands large fills to
+    // that one and waits, and the drawing would wait behind a whole PNG.
+    m_encoders.setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
+    // The images are reused from chart to chart: one for each encoder and the one drawn next, which is
+    // never one still being encoded, so the batch keeps no more image memory than that.
+    m_ring.resize(std::size_t(m_encoders.maxThreadCount()) + 1);
+    m_ringEncoded.resize(m_ring.size());
+}
+
+ChartBatch::~ChartBatch()
+{
+    finish(nullptr);
+}
+
+void ChartBatch::finishOne()
+{
+    const QString e = m_writing.front().result();
+    m_writing.pop_front();
+    if (m_error.isEmpty())
+        m_error = e;
+}
+
+bool ChartBatch::goingOn()
+{
+    while (!m_writing.empty() && m_writing.front().isFinished())
+        finishOne(); // a file of an earlier chart that failed stops the batch here
+    return m_error.isEmpty();
+}
+
+bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution,
+                      const QDir& folder, const ExportOptions& options,
+                      const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    // One chart of a kind draws every scenario of the batch (a chart drawn again draws what a new one would:
+    // tst_chart_lines), unless it keeps settings of its own beyond the solution.
+    std::unique_ptr<SolutionChart>& kept = m_charts[kind];
+    std::unique_ptr<SolutionChart> made; // for this scenario only
+    if (!kept) {
+        made = makeChart(kind);
+        if (!made->hasViewSettings())
+            kept = std::move(made);
+    }
+    SolutionChart* chart = made ? made.get() : kept.get();
+    for (const SolutionChart* from : viewSettingsFrom)
+        if (from && from->kind() == kind)
+            chart->copyViewSettings(*from);
+    chart->setSolution(solution);
+    const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
+    if (options.format != u"png")
+        return exportChart(*chart, path, options, &m_error);
+    // The image drawn next was last drawn ring-size charts ago: free once that one is encoded.
+    const std::size_t slot = m_drawn++ % m_ring.size();
+    m_ringEncoded[slot].waitForFinished(); // at once for a default-constructed future
+    if (!goingOn())
+        return false;
+    QImage& image = m_ring[slot];
+    renderChart(*chart, options.size, image);
+    const QImage* source = &image; // untouched here until its encoding is finished
+    m_ringEncoded[slot] = QtConcurrent::run(&m_encoders, [source, path] {
+        QString e;
+        savePng(encodeChartPng(*source), path, &e);
+        return e;
+    });
+    m_writing.push_back(m_ringEncoded[slot]);
+    return true;
+}
+
+void ChartBatch::writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
+                              const QDir& folder)
+{
+    // Made and written by the pool beside the drawing, from copies of their own: Report, the translators
+    // and QLocale are safe to use from another thread.
+    m_writing.push_back(QtConcurrent::run(
+        &m_encoders, [scenario = input.scenario, solution = std::move(solution), exampleId = input.exampleId,
+                      warnings = input.warnings, jsonPath = folder.filePath(QStringLiteral("report.json")),
+                      textPath = folder.filePath(QStringLiteral("report.txt"))] {
+            const ReportInput own{scenario, *solution, exampleId, warnings};
+            QString e;
+            if (saveBytes(jsonPath, QJsonDocument(Report::json(own)).toJson(QJsonDocument::Indented), &e))
+                saveBytes(textPath, Report::text(own).toUtf8(), &e);
+            return e;
+        }));
+}
+
+bool ChartBatch::add(const ReportInput& input, const QString& dir, const ExportOptions& options,
+                     const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    return addAll({{input, dir}}, options, viewSettingsFrom);
+}
+
+bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const ExportOptions& options,
+                        const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    if (!goingOn())
+        return false;
+    std::vector<QDir> folders;
+    for (const BatchScenario& s : scenarios) {
+        if (!prepareOutputFolder(s.dir, &m_error))
+            return false;
+        folders.emplace_back(s.dir);
+    }
+    // One copy of each solution that the charts drawing it share (not one a chart).
+    std::vector<std::shared_ptr<const model::Solution>> solutions;
+    for (const BatchScenario& s : scenarios)
+        solutions.push_back(s.solution && s.solution.get() == &s.input.solution
+                                ? s.solution
+                                : std::make_shared<const model::Solution>(s.input.solution));
+    for (std::size_t i = 0; i < scenarios.size(); ++i)
+        writeReports(scenarios[i].input, solutions[i], folders[i]);
+    // Kind by kind, in the order of the window's tabs: one chart of a kind draws each scenario in turn.
+    for (ChartKind kind : allChartKinds())
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+            if (exported(kind, scenarios[i].input.solution, options))
+                if (!goingOn() || !draw(kind, solutions[i], folders[i], options, viewSettingsFrom)) {
+                    goingOn();
+                    return false;
+                }
+    return goingOn();
+}
+
+bool ChartBatch::finish(QString* error)
+{
+    while (!m_writing.empty())
+        finishOne();
+    if (!m_error.isEmpty() && error)
+        *error = m_error;
+    return m_error.isEmpty();
+}
+
+bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
+               const std::vector<const SolutionChart*>& viewSettingsFrom)
+{
+    ChartBatch batch;
+    const bool added = batch.add(input, dir, options, viewSettingsFrom);
+    return batch.finish(error) && added;
+}
+
+} // namespace ascent::ui

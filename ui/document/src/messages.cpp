@@ -1,0 +1,177 @@
+#include <ascent/document/messages.hpp>
+
+#include <ascent/document/number_format.hpp>
+
+#include <QRegularExpression>
+
+#include <cmath>
+
+namespace ascent::ui {
+
+using model::Rule;
+
+namespace {
+QString keyName(const QString& key)
+{
+    if (key == u"payload_mass")
+        return Messages::tr("payload mass m_PL");
+    if (key == u"launch_mass")
+        return Messages::tr("launch mass m_0");
+    if (key == u"g0")
+        return Messages::tr("standard gravity g_0");
+    if (key == u"earth_radius")
+        return Messages::tr("Earth radius r_z");
+    if (key == u"gravity")
+        return Messages::tr("gravity model");
+    if (key == u"atmosphere")
+        return Messages::tr("atmosphere model");
+    if (key == u"title")
+        return Messages::tr("title");
+    if (key == u"stages")
+        return Messages::tr("stages");
+    if (key == u"format_version")
+        return Messages::tr("format version");
+    if (key == u"samples")
+        return Messages::tr("samples per curve");
+    if (key == u"pitch_over")
+        return Messages::tr("pitch-over");
+    if (key == u"time")
+        return Messages::tr("time t");
+    if (key == u"flight_path_angle_deg")
+        return Messages::tr("flight-path angle γ");
+    if (key == u"empty_mass")
+        return Messages::tr("empty mass m_E");
+    if (key == u"propellant_mass")
+        return Messages::tr("propellant mass m_P");
+    if (key == u"stage_mass")
+        return Messages::tr("stage mass m_i");
+    if (key == u"structural_ratio")
+        return Messages::tr("structural ratio ε");
+    if (key == u"isp")
+        return Messages::tr("specific impulse I_sp");
+    if (key == u"isp_seconds")
+        return Messages::tr("specific impulse I_sp in seconds");
+    if (key == u"thrust")
+        return Messages::tr("thrust F");
+    if (key == u"mass_flow")
+        return Messages::tr("propellant mass flow ṁ_P");
+    if (key == u"drag_coefficient")
+        return Messages::tr("drag coefficient C_D");
+    if (key == u"reference_area")
+        return Messages::tr("reference area S");
+    if (key == u"nozzle_exit_area")
+        return Messages::tr("nozzle exit area S_e");
+    if (key == u"induced_drag_factor")
+        return Messages::tr("induced-drag factor k");
+    if (key == u"optimal_lift_coefficient")
+        return Messages::tr("lift coefficient of maximum C_L/C_D, C_L*");
+    if (key == u"lift_curve_slope")
+        return Messages::tr("lift-curve slope C_L^α");
+    if (key == u"hypersonic_lift_constant")
+        return Messages::tr("hypersonic lift constant A");
+    if (key == u"hypersonic_drag_constant")
+        return Messages::tr("hypersonic drag constant B");
+    if (key == u"angle_of_attack_deg")
+        return Messages::tr("angle of attack α");
+    return key;
+}
+
+/// Six significant digits at most, and no trailing zeros: "36,000", "39,226.6", "0.2".
+QString number(double x)
+{
+    if (!std::isfinite(x))
+        return formatSignificant(x, 6);
+    const double rounded = QLocale::c().toDouble(QLocale::c().toString(x, 'g', 6));
+    if (std::abs(rounded) >= 1e15 || (rounded != 0 && std::abs(rounded) < 1e-6))
+        return QLocale().toString(rounded, 'g', 6);
+    return QLocale().toString(rounded, 'f', QLocale::FloatingPointShortest);
+}
+} // namespace
+
+QString Messages::fieldName(const QString& field)
+{
+    static const QRegularExpression stagePath(QStringLiteral(R"(^stages\[(\d+)\]\.?([a-z_0-9]*)(.*)$)"));
+    const auto m = stagePath.match(field);
+    if (m.hasMatch()) {
+        const int stage = m.captured(1).toInt() + 1;
+        if (m.captured(2).isEmpty())
+            return tr("stage %1").arg(stage);
+        return tr("%1 of stage %2").arg(keyName(m.captured(2))).arg(stage);
+    }
+    const int dot = field.lastIndexOf(QLatin1Char('.'));
+    return keyName(dot >= 0 ? field.mid(dot + 1) : field);
+}
+
+QString Messages::rule(const model::Issue& i)
+{
+    switch (i.rule) {
+    case Rule::Finite:
+        return tr("must be a finite number");
+    case Rule::Positive:
+        return tr("must be greater than zero (got %1)").arg(number(i.value));
+    case Rule::NonNegative:
+        return tr("must not be negative (got %1)").arg(number(i.value));
+    case Rule::AtMost:
+        return tr("must be at most %1 (got %2)").arg(number(i.limit), number(i.value));
+    case Rule::OpenUnitInterval:
+        return tr("must lie strictly between 0 and 1 (got %1)").arg(number(i.value));
+    case Rule::PropellantBelowStageMass:
+        return tr("must be less than the stage mass %1 kg (got %2 kg)").arg(number(i.limit), number(i.value));
+    case Rule::PayloadBelowLaunchMass:
+        return tr("must be greater than the payload mass %1 kg (got %2 kg)")
+            .arg(number(i.limit), number(i.value));
+    case Rule::MassFlowRequired:
+        return tr("is needed when the stage is given by its thrust");
+    case Rule::LiftOff:
+        return tr("does not lift off: thrust %1 N < weight %2 N").arg(number(i.value), number(i.limit));
+    case Rule::AtLeastOneStage:
+        return tr("the vehicle needs at least one stage");
+    case Rule::TooManyStages:
+        return tr("at most %n stage(s) are supported", nullptr, int(i.limit));
+    case Rule::MassMissing:
+        return tr(
+            "is missing: give a stage as empty and propellant mass, or as stage mass and structural ratio");
+    case Rule::MassConflict:
+        return tr(
+            "conflicts with the other mass keys: give either empty and propellant mass, or stage mass and "
+            "structural ratio");
+    case Rule::PropulsionMissing:
+        return tr("is missing: give one of isp, isp_seconds or thrust");
+    case Rule::PropulsionConflict:
+        return tr("conflicts: give only one of isp, isp_seconds or thrust");
+    case Rule::LaunchMassNeedsSingleStage:
+        return tr("goes only with a single stage given by its structural ratio");
+    case Rule::Increasing:
+        return tr("must increase from row to row (got %1 after %2)").arg(number(i.value), number(i.limit));
+    case Rule::WithinPlusMinus:
+        return tr("must lie between −%1 and %1 (got %2)").arg(number(i.limit), number(i.value));
+    case Rule::PolarConflict:
+        return tr("conflicts: give the polar by induced_drag_factor k or by optimal_lift_coefficient C_L*, "
+                  "not both (4.39)");
+    case Rule::LiftKeyMissing:
+        return tr("is needed with the stage's lift and polar keys");
+    case Rule::NeedsPitchOver:
+        return tr("needs a gravity turn (pitch_over): the vertical flight keeps α = 0");
+    case Rule::DerivedIspAtMost:
+        return tr("gives I_sp = F / ṁ_P = %1 m/s, more than the largest %2 m/s: the thrust is too large for "
+                  "the mass flow, or the mass flow too small")
+            .arg(number(i.value), number(i.limit));
+    case Rule::DerivedThrustAtMost:
+        return tr("gives the thrust F = I_sp · ṁ_P = %1 N, more than the largest %2 N: the mass flow is too "
+                  "large")
+            .arg(number(i.value), number(i.limit));
+    case Rule::PitchOverNotFlown:
+        return tr("has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so "
+                  "the flight stays vertical")
+            .arg(number(i.value));
+    }
+    return {};
+}
+
+QString Messages::describe(const model::Issue& i)
+{
+    const QString field = QString::fromStdString(i.field);
+    return tr("%1 (%2): %3").arg(field, fieldName(field), rule(i));
+}
+
+} // namespace ascent::ui

@@ -1,0 +1,420 @@
+#include <ascent/document/scenario_file.hpp>
+
+#include <ascent/document/atomic_file.hpp>
+
+#include <QFile>
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+#include <QSet>
+#include <QStringDecoder>
+#include <optional>
+
+#include <cmath>
+
+namespace ascent::ui {
+
+using namespace ascent::model;
+
+namespace {
+
+/// Thrown only inside this file, caught in parse(): the JSON path and the translated reason.
+struct ReadError {
+    QString path;
+    QString reason;
+};
+
+QString typeName(const QJsonValue& v)
+{
+    switch (v.type()) {
+    case QJsonValue::Null:
+        return ScenarioFile::tr("null");
+    case QJsonValue::Bool:
+        return ScenarioFile::tr("a boolean");
+    case QJsonValue::Double:
+        return ScenarioFile::tr("a number");
+    case QJsonValue::String:
+        return ScenarioFile::tr("a string");
+    case QJsonValue::Array:
+        return ScenarioFile::tr("an array");
+    case QJsonValue::Object:
+        return ScenarioFile::tr("an object");
+    case QJsonValue::Undefined:
+        break;
+    }
+    return ScenarioFile::tr("nothing");
+}
+
+double number(const QJsonValue& v, const QString& path)
+{
+    if (!v.isDouble())
+        throw ReadError{path, ScenarioFile::tr("must be a number, not %1").arg(typeName(v))};
+    return v.toDouble();
+}
+
+std::optional<double> optionalNumber(const QJsonObject& o, const char* key, const QString& path)
+{
+    const auto it = o.constFind(QLatin1String(key));
+    if (it == o.constEnd())
+        return std::nullopt;
+    return number(*it, path + QLatin1String(key));
+}
+
+QString string(const QJsonValue& v, const QString& path)
+{
+    if (!v.isString())
+        throw ReadError{path, ScenarioFile::tr("must be a string, not %1").arg(typeName(v))};
+    return v.toString();
+}
+
+void warnUnknown(const QJsonObject& o, const QSet<QString>& known, const QString& prefix,
+                 QStringList& warnings)
+{
+    for (auto it = o.constBegin(); it != o.constEnd(); ++it)
+        if (!known.contains(it.key()))
+            warnings << ScenarioFile::tr("%1: unknown key, ignored").arg(prefix + it.key());
+}
+
+StageInput readStage(const QJsonValue& value, const QString& path, QStringList& warnings)
+{
+    if (!value.isObject())
+        throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(value))};
+    const QJsonObject o = value.toObject();
+    const QString p = path + QLatin1Char('.');
+    static const QSet<QString> known{"empty_mass",
+                                     "propellant_mass",
+                                     "stage_mass",
+                                     "structural_ratio",
+                                     "isp",
+                                     "isp_seconds",
+                                     "thrust",
+                                     "mass_flow",
+                                     "drag_coefficient",
+                                     "reference_area",
+                                     "nozzle_exit_area",
+                                     "induced_drag_factor",
+                                     "optimal_lift_coefficient",
+                                     "lift_curve_slope",
+                                     "hypersonic_lift_constant",
+                                     "hypersonic_drag_constant"};
+    warnUnknown(o, known, p, warnings);
+    StageInput s;
+    s.emptyMass = optionalNumber(o, "empty_mass", p);
+    s.propellantMass = optionalNumber(o, "propellant_mass", p);
+    s.stageMass = optionalNumber(o, "stage_mass", p);
+    s.structuralRatio = optionalNumber(o, "structural_ratio", p);
+    s.isp = optionalNumber(o, "isp", p);
+    s.ispSeconds = optionalNumber(o, "isp_seconds", p);
+    s.thrust = optionalNumber(o, "thrust", p);
+    s.massFlow = optionalNumber(o, "mass_flow", p);
+    s.referenceArea = optionalNumber(o, "reference_area", p);
+    s.nozzleExitArea = optionalNumber(o, "nozzle_exit_area", p);
+    s.inducedDragFactor = optionalNumber(o, "induced_drag_factor", p);
+    s.optimalLiftCoefficient = optionalNumber(o, "optimal_lift_coefficient", p);
+    s.liftCurveSlope = optionalNumber(o, "lift_curve_slope", p);
+    s.hypersonicLiftConstant = optionalNumber(o, "hypersonic_lift_constant", p);
+    s.hypersonicDragConstant = optionalNumber(o, "hypersonic_drag_constant", p);
+    const QJsonValue cd = o.value(QLatin1String("drag_coefficient"));
+    const QString cdPath = p + QLatin1String("drag_coefficient");
+    if (cd.isArray()) {
+        const QJsonArray rows = cd.toArray();
+        for (qsizetype k = 0; k < rows.size(); ++k) {
+            const QString rowPath = cdPath + QStringLiteral("[%1]").arg(k);
+            const QJsonArray row = rows.at(k).toArray();
+            if (!rows.at(k).isArray() || row.size() != 2)
+                throw ReadError{rowPath, ScenarioFile::tr("must be a pair [Mach, C_D]")};
+            s.dragTable.push_back({number(row.at(0), rowPath + QLatin1String("[0]")),
+                                   number(row.at(1), rowPath + QLatin1String("[1]"))});
+        }
+        if (s.dragTable.empty())
+            throw ReadError{cdPath, ScenarioFile::tr("must have at least one row")};
+    } else if (!cd.isUndefined()) {
+        s.dragCoefficient = number(cd, cdPath);
+    }
+    return s;
+}
+
+Scenario readScenario(const QJsonObject& o, QStringList& warnings)
+{
+    static const QSet<QString> known{
+        "format_version",     "title",        "titles",      "gravity", "g0",         "earth_radius",
+        "atmosphere",         "payload_mass", "launch_mass", "stages",  "pitch_over", "samples",
+        "angle_of_attack_deg"};
+    warnUnknown(o, known, {}, warnings);
+    Scenario s;
+    if (const auto version = optionalNumber(o, "format_version", {})) {
+        if (*version != std::floor(*version) || *version < 1)
+            throw ReadError{QStringLiteral("format_version"),
+                            ScenarioFile::tr("must be a whole number from 1")};
+        if (*version > scenarioFormatVersion)
+            throw ReadError{QStringLiteral("format_version"),
+                            ScenarioFile::tr("is %1, newer than this version of Ascent reads (%2)")
+                                .arg(*version)
+                                .arg(scenarioFormatVersion)};
+    }
+    if (o.contains(QLatin1String("title")))
+        s.title = string(o.value(QLatin1String("title")), QStringLiteral("title")).toStdString();
+    if (o.contains(QLatin1String("titles"))) {
+        const QJsonValue v = o.value(QLatin1String("titles"));
+        if (!v.isObject())
+            throw ReadError{QStringLiteral("titles"),
+                            ScenarioFile::tr("must be an object, not %1").arg(typeName(v))};
+        const QJsonObject titles = v.toObject();
+        for (auto it = titles.constBegin(); it != titles.constEnd(); ++it) {
+            const QString path = QStringLiteral("titles.") + it.key();
+            if (it.key().isEmpty())
+                throw ReadError{QStringLiteral("titles"),
+                                ScenarioFile::tr("has a title with no language code")};
+            s.titles[it.key().toStdString()] = string(it.value(), path).toStdString();
+        }
+    }
+    if (o.contains(QLatin1String("gravity"))) {
+        const QString g = string(o.value(QLatin1String("gravity")), QStringLiteral("gravity"));
+        if (g == u"constant")
+            s.gravity = GravityModel::Constant;
+        else if (g == u"none")
+            s.gravity = GravityModel::None;
+        else if (g == u"inverse_square")
+            s.gravity = GravityModel::InverseSquare;
+        else
+            throw ReadError{
+                QStringLiteral("gravity"),
+                ScenarioFile::tr("must be \"constant\", \"none\" or \"inverse_square\", not \"%1\"").arg(g)};
+    }
+    if (o.contains(QLatin1String("atmosphere"))) {
+        const QString a = string(o.value(QLatin1String("atmosphere")), QStringLiteral("atmosphere"));
+        if (a == u"none")
+            s.atmosphere = AtmosphereModel::None;
+        else if (a == u"us1976")
+            s.atmosphere = AtmosphereModel::Us1976;
+        else
+            throw ReadError{QStringLiteral("atmosphere"),
+                            ScenarioFile::tr("must be \"us1976\" or \"none\", not \"%1\"").arg(a)};
+    }
+    s.g0 = optionalNumber(o, "g0", {}).value_or(standardGravity);
+    s.earthRadius = optionalNumber(o, "earth_radius", {}).value_or(earthMeanRadius);
+    if (!o.contains(QLatin1String("payload_mass")))
+        throw ReadError{QStringLiteral("payload_mass"), ScenarioFile::tr("is missing")};
+    s.payloadMass = number(o.value(QLatin1String("payload_mass")), QStringLiteral("payload_mass"));
+    s.launchMass = optionalNumber(o, "launch_mass", {});
+    s.angleOfAttackDeg = optionalNumber(o, "angle_of_attack_deg", {});
+    if (const auto samples = optionalNumber(o, "samples", {})) {
+        if (*samples != std::floor(*samples) || *samples < 2 || *samples > 100000)
+            throw ReadError{QStringLiteral("samples"),
+                            ScenarioFile::tr("must be a whole number from 2 to 100000")};
+        s.samples = int(*samples);
+    }
+    const QJsonValue stages = o.value(QLatin1String("stages"));
+    if (stages.isUndefined())
+        throw ReadError{QStringLiteral("stages"), ScenarioFile::tr("is missing")};
+    if (!stages.isArray())
+        throw ReadError{QStringLiteral("stages"),
+                        ScenarioFile::tr("must be an array, not %1").arg(typeName(stages))};
+    const QJsonArray list = stages.toArray();
+    for (qsizetype i = 0; i < list.size(); ++i)
+        s.stages.push_back(readStage(list.at(i), QStringLiteral("stages[%1]").arg(i), warnings));
+    const QJsonValue pitch = o.value(QLatin1String("pitch_over"));
+    if (!pitch.isUndefined()) {
+        if (!pitch.isObject())
+            throw ReadError{QStringLiteral("pitch_over"),
+                            ScenarioFile::tr("must be an object, not %1").arg(typeName(pitch))};
+        const QJsonObject po = pitch.toObject();
+        warnUnknown(po, {QStringLiteral("time"), QStringLiteral("flight_path_angle_deg")},
+                    QStringLiteral("pitch_over."), warnings);
+        PitchOver p;
+        const auto time = optionalNumber(po, "time", QStringLiteral("pitch_over."));
+        const auto angle = optionalNumber(po, "flight_path_angle_deg", QStringLiteral("pitch_over."));
+        if (!time)
+            throw ReadError{QStringLiteral("pitch_over.time"), ScenarioFile::tr("is missing")};
+        if (!angle)
+            throw ReadError{QStringLiteral("pitch_over.flight_path_angle_deg"),
+                            ScenarioFile::tr("is missing")};
+        p.time = *time;
+        p.flightPathAngleDeg = *angle;
+        s.pitchOver = p;
+    }
+    return s;
+}
+
+void lineAndColumn(const QByteArray& bytes, int offset, int& line, int& column)
+{
+    line = 1;
+    column = 1;
+    for (int i = 0; i < offset && i < bytes.size(); ++i) {
+        if (bytes[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if ((static_cast<unsigned char>(bytes[i]) & 0xC0) != 0x80) {
+            ++column;
+        }
+    }
+}
+
+void put(QJsonObject& o, const char* key, const std::optional<double>& x)
+{
+    if (x)
+        o.insert(QLatin1String(key), *x);
+}
+
+} // namespace
+
+ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes)
+{
+    ScenarioReadResult r;
+    if (bytes.size() > maxScenarioFileSize) {
+        r.error = tr("the file is larger than %1 KiB").arg(maxScenarioFileSize / 1024);
+        return r;
+    }
+    QStringDecoder decoder(QStringDecoder::Utf8);
+    const QString text = decoder.decode(bytes);
+    if (decoder.hasError()) {
+        r.error = tr("the file is not UTF-8 text");
+        return r;
+    }
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        int line = 0, column = 0;
+        lineAndColumn(bytes, parseError.offset, line, column);
+        r.error =
+            tr("line %1, column %2: invalid JSON: %3").arg(line).arg(column).arg(parseError.errorString());
+        return r;
+    }
+    if (!doc.isObject()) {
+        r.error = tr("the file must hold one JSON object");
+        return r;
+    }
+    try {
+        r.scenario = readScenario(doc.object(), r.warnings);
+    } catch (const ReadError& e) {
+        r.error = e.path.isEmpty() ? e.reason : tr("%1: %2").arg(e.path, e.reason);
+        r.scenario.reset();
+    }
+    return r;
+}
+
+ScenarioReadResult ScenarioFile::read(const QString& path)
+{
+    ScenarioReadResult r;
+    if (path == u"-") { // standard input, for scripts: ascent --scenario - --report json < file
+        // Read once a process: a screenshot checks the input, then the window opens it.
+        static std::optional<QByteArray> once;
+        if (!once) {
+            QFile in;
+            if (!in.open(stdin, QIODevice::ReadOnly)) {
+                r.error = tr("standard input: cannot be read: %1").arg(in.errorString());
+                return r;
+            }
+            once = in.read(maxScenarioFileSize + 1);
+        }
+        const QByteArray& bytes = *once;
+        if (bytes.size() > maxScenarioFileSize) {
+            r.error = tr("standard input: larger than %1 KiB").arg(maxScenarioFileSize / 1024);
+            return r;
+        }
+        r = parse(bytes);
+        if (!r.error.isEmpty())
+            r.error = tr("%1: %2").arg(tr("standard input"), r.error);
+        return r;
+    }
+    QFileInfo info(path);
+    if (!info.exists()) {
+        r.error = tr("%1: no such file").arg(path);
+        return r;
+    }
+    if (info.isDir()) {
+        r.error = tr("%1: is a folder, not a scenario file").arg(path);
+        return r;
+    }
+    if (!info.isFile()) {
+        // A pipe would block until something writes into it, a device might never end.
+        r.error = tr("%1: is not a regular file (a pipe or a device); '-' reads standard input").arg(path);
+        return r;
+    }
+    if (info.size() > maxScenarioFileSize) {
+        r.error = tr("%1: the file is larger than %2 KiB").arg(path).arg(maxScenarioFileSize / 1024);
+        return r;
+    }
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        r.error = tr("%1: cannot be read: %2").arg(path, file.errorString());
+        return r;
+    }
+    const QByteArray bytes = file.read(maxScenarioFileSize + 1);
+    r = parse(bytes);
+    if (!r.error.isEmpty())
+        r.error = tr("%1: %2").arg(path, r.error);
+    return r;
+}
+
+QByteArray ScenarioFile::serialize(const Scenario& s)
+{
+    QJsonObject o;
+    o.insert(QLatin1String("format_version"), scenarioFormatVersion);
+    if (!s.title.empty())
+        o.insert(QLatin1String("title"), QString::fromStdString(s.title));
+    if (!s.titles.empty()) {
+        QJsonObject titles;
+        for (const auto& [language, title] : s.titles)
+            titles.insert(QString::fromStdString(language), QString::fromStdString(title));
+        o.insert(QLatin1String("titles"), titles);
+    }
+    o.insert(QLatin1String("gravity"), s.gravity == GravityModel::None ? QStringLiteral("none")
+                                       : s.gravity == GravityModel::Constant
+                                           ? QStringLiteral("constant")
+                                           : QStringLiteral("inverse_square"));
+    o.insert(QLatin1String("g0"), s.g0);
+    if (s.gravity == GravityModel::InverseSquare || s.earthRadius != earthMeanRadius)
+        o.insert(QLatin1String("earth_radius"), s.earthRadius);
+    if (s.atmosphere != AtmosphereModel::None)
+        o.insert(QLatin1String("atmosphere"), QStringLiteral("us1976"));
+    o.insert(QLatin1String("payload_mass"), s.payloadMass);
+    put(o, "launch_mass", s.launchMass);
+    if (s.samples != Scenario{}.samples)
+        o.insert(QLatin1String("samples"), s.samples);
+    QJsonArray stages;
+    for (const StageInput& st : s.stages) {
+        QJsonObject so;
+        put(so, "empty_mass", st.emptyMass);
+        put(so, "propellant_mass", st.propellantMass);
+        put(so, "stage_mass", st.stageMass);
+        put(so, "structural_ratio", st.structuralRatio);
+        put(so, "isp", st.isp);
+        put(so, "isp_seconds", st.ispSeconds);
+        put(so, "thrust", st.thrust);
+        put(so, "mass_flow", st.massFlow);
+        if (!st.dragTable.empty()) {
+            QJsonArray table;
+            for (const MachDrag& row : st.dragTable)
+                table.append(QJsonArray{row.mach, row.dragCoefficient});
+            so.insert(QLatin1String("drag_coefficient"), table);
+        } else {
+            put(so, "drag_coefficient", st.dragCoefficient);
+        }
+        put(so, "reference_area", st.referenceArea);
+        put(so, "nozzle_exit_area", st.nozzleExitArea);
+        put(so, "induced_drag_factor", st.inducedDragFactor);
+        put(so, "optimal_lift_coefficient", st.optimalLiftCoefficient);
+        put(so, "lift_curve_slope", st.liftCurveSlope);
+        put(so, "hypersonic_lift_constant", st.hypersonicLiftConstant);
+        put(so, "hypersonic_drag_constant", st.hypersonicDragConstant);
+        stages.append(so);
+    }
+    o.insert(QLatin1String("stages"), stages);
+    if (s.pitchOver)
+        o.insert(QLatin1String("pitch_over"),
+                 QJsonObject{{QStringLiteral("time"), s.pitchOver->time},
+                             {QStringLiteral("flight_path_angle_deg"), s.pitchOver->flightPathAngleDeg}});
+    put(o, "angle_of_attack_deg", s.angleOfAttackDeg);
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+bool ScenarioFile::write(const QString& path, const Scenario& scenario, QString* error)
+{
+    return AtomicFile::write(path, serialize(scenario), error);
+}
+
+} // namespace ascent::ui

@@ -1,0 +1,638 @@
+#include <ascent/widgets/main_window.hpp>
+
+#include <ascent/charts/chart_export.hpp>
+#include <ascent/charts/payload_ratio_map_chart.hpp>
+#include <ascent/charts/solution_chart.hpp>
+#include <ascent/document/language.hpp>
+#include <ascent/widgets/payload_ratio_family_dialog.hpp>
+#include <ascent/document/quick_reference.hpp>
+#include <ascent/document/report.hpp>
+#include <ascent/document/scenario_document.hpp>
+#include <ascent/widgets/scenario_editor.hpp>
+#include <ascent/document/scenario_file.hpp>
+#include <ascent/widgets/worked_solution_view.hpp>
+
+#include <ascent/model/textbook.hpp>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QImage>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QScreen>
+#include <QSettings>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace ascent::ui {
+
+namespace {
+constexpr int maxRecentFiles = 8;
+const char* const exampleIds[] = {"4.1", "4.2", "4.3"};
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent)
+    , m_document(new ScenarioDocument(this))
+{
+    setObjectName(QStringLiteral("MainWindow"));
+    setAcceptDrops(true);
+    m_editor = new ScenarioEditor(m_document); // scrolls itself, up and down; as wide as its form needs
+    m_tabs = new QTabWidget;
+    m_tabs->setDocumentMode(true);
+    for (ChartKind kind : allChartKinds()) {
+        auto chart = makeChart(kind);
+        chart->setObjectName(chartFileName(kind));
+        m_charts.push_back(chart.get());
+        m_tabs->addTab(chart.release(), chartTabTitle(kind));
+    }
+    m_worked = new WorkedSolutionView(m_document);
+    m_tabs->addTab(m_worked, QString());
+    m_splitter = new QSplitter;
+    m_splitter->addWidget(m_editor);
+    m_splitter->addWidget(m_tabs);
+    m_splitter->setStretchFactor(0, 0);
+    m_splitter->setStretchFactor(1, 1);
+    setCentralWidget(m_splitter);
+    m_statusSolution = new QLabel;
+    statusBar()->addPermanentWidget(m_statusSolution);
+
+    createActions();
+    createMenus();
+    connect(m_document, &ScenarioDocument::solutionChanged, this, &MainWindow::showSolution);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (SolutionChart* c = currentChart(); c && m_pendingCharts.count(c))
+            updateChart(c);
+    });
+    connect(m_document, &ScenarioDocument::dirtyChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_editor, &ScenarioEditor::statusMessage, this, [this](const QString& m) {
+        if (m.isEmpty())
+            statusBar()->clearMessage();
+        else
+            statusBar()->showMessage(m);
+    });
+    retranslateUi();
+    restoreSettings();
+    showSolution();
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::action(const char* name) const
+{
+    return findChild<QAction*>(QString::fromLatin1(name));
+}
+
+SolutionChart* MainWindow::currentChart() const
+{
+    return qobject_cast<SolutionChart*>(m_tabs->currentWidget());
+}
+
+QImage MainWindow::picture(QSize size)
+{
+    setAttribute(Qt::WA_DontShowOnScreen, true);
+    resize(size);
+    show();
+    // A chart places its legend from the event loop after a layout, which may ask for another layout; each
+    // round handles what the last one posted. A round with nothing to do costs microseconds.
+    for (int round = 0; round < 30; ++round)
+        QCoreApplication::processEvents();
+    return grab().toImage();
+}
+
+void MainWindow::createActions()
+{
+    auto make = [this](const char* name, QKeySequence shortcut, auto slot) {
+        auto* a = new QAction(this);
+        a->setObjectName(QString::fromLatin1(name));
+        if (!shortcut.isEmpty())
+            a->setShortcut(shortcut);
+        connect(a, &QAction::triggered, this, slot);
+        return a;
+    };
+    make("new", QKeySequence::New, [this] { newScenario(); });
+    make("open", QKeySequence::Open, [this] { open(); });
+    make("save", QKeySequence::Save, [this] { save(); });
+    make("saveAs", QKeySequence::SaveAs, [this] { saveAs(); });
+    make("exportChart", QKeySequence(Qt::CTRL | Qt::Key_E), [this] { exportChart(); });
+    make("exportAll", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportAll(); });
+    make("quit", QKeySequence::Quit, [this] { close(); });
+    QAction* undo = m_document->undoStack()->createUndoAction(this);
+    undo->setObjectName(QStringLiteral("undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack()->createRedoAction(this);
+    redo->setObjectName(QStringLiteral("redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    int k = 0;
+    for (const char* id : exampleIds) {
+        const QString name = QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'));
+        auto* a = make(qPrintable(name), QKeySequence(Qt::CTRL | (Qt::Key_1 + k++)),
+                       [this, id] { openExample(QString::fromLatin1(id)); });
+        a->setObjectName(name);
+    }
+    make("payloadRatioFamily", {}, [this] { editPayloadRatioFamily(); });
+    make("resetZoom", QKeySequence(Qt::CTRL | Qt::Key_0), [this] {
+        if (SolutionChart* c = currentChart())
+            c->resetZoom();
+    });
+    m_languageGroup = new QActionGroup(this);
+    for (const QString& code : Language::available()) {
+        auto* a = make(code == u"cs" ? "languageCs" : "languageEn", {}, [this, code] { setLanguage(code); });
+        a->setCheckable(true);
+        a->setData(code);
+        m_languageGroup->addAction(a);
+    }
+    make("equations", QKeySequence::HelpContents, [this] { showEquations(); });
+    make("about", {}, [this] { about(); });
+}
+
+void MainWindow::createMenus()
+{
+    m_fileMenu = menuBar()->addMenu(QString());
+    m_fileMenu->addActions({action("new"), action("open")});
+    m_recentMenu = m_fileMenu->addMenu(QString());
+    m_fileMenu->addActions({action("save"), action("saveAs")});
+    m_fileMenu->addSeparator();
+    m_fileMenu->addActions({action("exportChart"), action("exportAll")});
+    m_fileMenu->addSeparator();
+    m_fileMenu->addAction(action("quit"));
+    m_editMenu = menuBar()->addMenu(QString());
+    m_editMenu->addActions({action("undo"), action("redo")});
+    m_examplesMenu = menuBar()->addMenu(QString());
+    for (const char* id : exampleIds)
+        m_examplesMenu->addAction(
+            action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.')))));
+    m_viewMenu = menuBar()->addMenu(QString());
+    m_viewMenu->addAction(action("resetZoom"));
+    m_viewMenu->addAction(action("payloadRatioFamily"));
+    m_languageMenu = menuBar()->addMenu(QString());
+    m_languageMenu->addActions(m_languageGroup->actions());
+    m_helpMenu = menuBar()->addMenu(QString());
+    m_helpMenu->addActions({action("equations"), action("about")});
+}
+
+void MainWindow::retranslateUi()
+{
+    m_fileMenu->setTitle(tr("&File"));
+    m_recentMenu->setTitle(tr("Open &Recent"));
+    m_editMenu->setTitle(tr("&Edit"));
+    m_examplesMenu->setTitle(tr("E&xamples"));
+    m_viewMenu->setTitle(tr("&View"));
+    m_languageMenu->setTitle(tr("&Language"));
+    m_helpMenu->setTitle(tr("&Help"));
+    action("new")->setText(tr("&New"));
+    action("open")->setText(tr("&Open…"));
+    action("save")->setText(tr("&Save"));
+    action("saveAs")->setText(tr("Save &As…"));
+    action("exportChart")->setText(tr("&Export Chart…"));
+    action("exportAll")->setText(tr("Export A&ll…"));
+    action("quit")->setText(tr("&Quit"));
+    action("undo")->setText(tr("&Undo"));
+    action("redo")->setText(tr("&Redo"));
+    for (const char* id : exampleIds)
+        action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'))))
+            ->setText(Report::exampleTitle(id));
+    action("resetZoom")->setText(tr("&Reset Zoom"));
+    action("payloadRatioFamily")->setText(tr("Curves of &Fig. 4-11…"));
+    action("languageCs")->setText(QStringLiteral("Čeština"));
+    action("languageEn")->setText(QStringLiteral("English"));
+    action("equations")->setText(tr("&Equations of the Chapter"));
+    action("about")->setText(tr("&About Ascent"));
+    for (std::size_t k = 0; k < m_charts.size(); ++k) {
+        // Short titles, so that every tab is in sight at the usual window width; the whole one as tooltip.
+        m_tabs->setTabText(int(k), chartTabTitle(m_charts[k]->kind()));
+        m_tabs->setTabToolTip(int(k), chartTitle(m_charts[k]->kind()));
+        m_charts[k]->setAccessibleName(chartTitle(m_charts[k]->kind()));
+        m_charts[k]->setAccessibleDescription(
+            tr("Chart. Plus and minus zoom, the arrow keys pan, Home resets."));
+    }
+    m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Solution", "tab"));
+    m_tabs->setTabToolTip(m_tabs->indexOf(m_worked), tr("Worked solution"));
+    for (QAction* a : m_languageGroup->actions())
+        a->setChecked(a->data().toString() == Language::current());
+    updateRecentMenu();
+    updateTitle();
+    showSolution();
+}
+
+void MainWindow::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::updateChart(SolutionChart* c)
+{
+    const model::Solution& s = m_document->solution();
+    if (!s.ok() && m_document->hasValidSolution() && m_pendingCharts.count(c))
+        c->setSolution(m_document->sharedLastValidSolution()); // draw the last valid picture it missed …
+    c->setSolution(m_document->sharedSolution());              // … and mark it stale, or draw the new one
+    m_pendingCharts.erase(c);
+}
+
+void MainWindow::showSolution()
+{
+    // Only the chart in view is redrawn at once; the others when their tab is shown (the live-edit budget
+    // is one frame, and a hidden chart costs as much as a visible one).
+    for (SolutionChart* c : m_charts) {
+        if (c == currentChart())
+            updateChart(c);
+        else
+            m_pendingCharts.insert(c);
+    }
+    const model::Solution& s = m_document->solution();
+    if (s.ok()) {
+        QString text = tr("ΔV = %1 m/s").arg(QLocale().toString(s.idealVelocity, 'f', 1));
+        if (s.apogeeAltitude)
+            text += tr(", h_max = %1 km").arg(QLocale().toString(*s.apogeeAltitude / 1000.0, 'f', 2));
+        m_statusSolution->setText(text);
+    } else {
+        m_statusSolution->setText(tr("input has an error"));
+    }
+}
+
+void MainWindow::updateTitle()
+{
+    QString name;
+    if (!m_document->filePath().isEmpty())
+        name = QFileInfo(m_document->filePath()).fileName();
+    else if (const auto id = m_document->exampleId())
+        name = Report::exampleTitle(*id);
+    else
+        name = tr("Untitled");
+    setWindowTitle(name + QStringLiteral("[*]"));
+    setWindowModified(m_document->isDirty());
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& f : files) {
+        QAction* a = m_recentMenu->addAction(QFileInfo(f).fileName());
+        a->setToolTip(f);
+        connect(a, &QAction::triggered, this, [this, f] {
+            if (maybeSave())
+                openFile(f);
+        });
+    }
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QSettings settings;
+    QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > maxRecentFiles)
+        files.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), files);
+    updateRecentMenu();
+}
+
+void MainWindow::restoreSettings()
+{
+    QSettings settings;
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
+        // 1400 × 900, or what the screen has room for (a 1024 × 768 projector); Qt keeps a restored
+        // geometry on the screens there are.
+        QSize size(1400, 900);
+        if (const QScreen* s = screen())
+            size = size.boundedTo(s->availableGeometry().size() * 0.95);
+        resize(size);
+    }
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
+    m_tabs->setCurrentIndex(settings.value(QStringLiteral("window/tab"), 0).toInt());
+    if (PayloadRatioMapChart* map = payloadRatioMap();
+        map && settings.contains(QStringLiteral("fig411/structuralRatios"))) {
+        std::vector<double> ratios;
+        for (const QVariant& v : settings.value(QStringLiteral("fig411/structuralRatios")).toList())
+            ratios.push_back(v.toDouble());
+        if (!ratios.empty())
+            map->setFamily(ratios, settings.value(QStringLiteral("fig411/maxPayloadRatio"), 0.5).toDouble());
+    }
+    const QString last = settings.value(QStringLiteral("lastScenario")).toString();
+    const QString example = settings.value(QStringLiteral("lastExample"), QStringLiteral("4.1")).toString();
+    if (!last.isEmpty() && QFileInfo::exists(last) && m_document->open(last))
+        return;
+    m_document->openExample(example.isEmpty() ? QStringLiteral("4.1") : example);
+}
+
+void MainWindow::saveSettings() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/splitter"), m_splitter->saveState());
+    settings.setValue(QStringLiteral("window/tab"), m_tabs->currentIndex());
+    settings.setValue(QStringLiteral("lastScenario"), m_document->filePath());
+    settings.setValue(QStringLiteral("lastExample"),
+                      QString::fromStdString(m_document->exampleId().value_or(std::string())));
+    settings.setValue(QStringLiteral("language"), Language::current());
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_document->isDirty())
+        return true;
+    const auto answer =
+        QMessageBox::warning(this, tr("Unsaved changes"), tr("The scenario has changed. Save the changes?"),
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newScenario()
+{
+    if (maybeSave())
+        m_document->newScenario();
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Scenario"), QString(), tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    QString error;
+    if (!m_document->open(path, &error)) {
+        statusBar()->showMessage(error);
+        QMessageBox::warning(this, tr("Cannot open the scenario"), error);
+        return false;
+    }
+    if (path != u"-")
+        addRecentFile(path);
+    showAnApplicableChart();
+    const QStringList warnings = m_document->readWarnings();
+    statusBar()->showMessage(warnings.isEmpty() ? tr("Opened %1")
+                                                      .arg(path == u"-" ? ScenarioFile::tr("standard input")
+                                                                        : QFileInfo(path).fileName())
+                                                : warnings.join(u"; "),
+                             8000);
+    return true;
+}
+
+void MainWindow::showAnApplicableChart()
+{
+    const model::Solution& s = m_document->solution();
+    const SolutionChart* shown = currentChart();
+    if (!s.ok() || !shown || chartApplies(shown->kind(), s))
+        return;
+    for (SolutionChart* chart : m_charts)
+        if (chartApplies(chart->kind(), s)) {
+            m_tabs->setCurrentWidget(chart);
+            return;
+        }
+}
+
+bool MainWindow::openExample(const QString& id)
+{
+    if (!maybeSave())
+        return false;
+    if (!m_document->openExample(id))
+        return false;
+    showAnApplicableChart();
+    statusBar()->showMessage(Report::exampleTitle(id.toStdString()), 5000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    QString error;
+    if (!m_document->save(&error)) {
+        QMessageBox::warning(this, tr("Cannot save the scenario"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(m_document->filePath()).fileName()), 5000);
+    return true;
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), m_document->filePath(),
+                                                tr("Ascent scenarios (*.ascent.json);;JSON files (*.json)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".ascent.json"); // the desktop knows this suffix as a scenario file
+    QString error;
+    if (!m_document->saveAs(path, &error)) {
+        QMessageBox::warning(this, tr("Cannot save the scenario"), error);
+        return false;
+    }
+    addRecentFile(path);
+    return true;
+}
+
+namespace {
+/// Asks for the export size; false when cancelled.
+bool askSize(QWidget* parent, QSize& size)
+{
+    QDialog dialog(parent);
+    dialog.setWindowTitle(MainWindow::tr("Export Size"));
+    auto* form = new QFormLayout(&dialog);
+    auto* width = new QSpinBox;
+    auto* height = new QSpinBox;
+    for (QSpinBox* s : {width, height}) {
+        s->setRange(16, 10000);
+        s->setSuffix(MainWindow::tr(" px"));
+    }
+    width->setValue(size.width());
+    height->setValue(size.height());
+    width->setAccessibleName(MainWindow::tr("Width in pixels"));
+    height->setAccessibleName(MainWindow::tr("Height in pixels"));
+    form->addRow(MainWindow::tr("&Width:"), width);
+    form->addRow(MainWindow::tr("&Height:"), height);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted)
+        return false;
+    size = QSize(width->value(), height->value());
+    return true;
+}
+} // namespace
+
+void MainWindow::exportChart()
+{
+    SolutionChart* chart = currentChart();
+    if (!chart) {
+        // The worked solution tab exports as HTML or PDF.
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export Worked Solution"), QString(),
+                                                          tr("PDF (*.pdf);;HTML (*.html)"));
+        if (path.isEmpty())
+            return;
+        QString error;
+        const bool ok = path.endsWith(QStringLiteral(".html"), Qt::CaseInsensitive)
+                            ? m_worked->exportHtml(path, &error)
+                            : m_worked->exportPdf(path, &error);
+        if (!ok)
+            QMessageBox::warning(this, tr("Export failed"), error);
+        return;
+    }
+    QString selected;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Chart"), chartFileName(chart->kind()) + ".png",
+        tr("PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)"), &selected);
+    if (path.isEmpty())
+        return;
+    ExportOptions options;
+    options.format = QFileInfo(path).suffix().toLower();
+    if (options.format != u"png" && options.format != u"svg" && options.format != u"csv")
+        options.format = QStringLiteral("png");
+    QSettings settings;
+    options.size = settings.value(QStringLiteral("export/size"), QSize(1200, 800)).toSize();
+    if (options.format != u"csv" && !askSize(this, options.size))
+        return;
+    settings.setValue(QStringLiteral("export/size"), options.size);
+    // Export from a fresh chart so that the window's zoom and size do not change the file.
+    auto copy = makeChart(chart->kind());
+    copy->copyViewSettings(*chart);
+    copy->setSolution(m_document->hasValidSolution() ? m_document->sharedLastValidSolution()
+                                                     : m_document->sharedSolution());
+    QString error;
+    if (!ui::exportChart(*copy, path, options, &error))
+        QMessageBox::warning(this, tr("Export failed"), error);
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
+}
+
+void MainWindow::exportAll()
+{
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export All into Folder"));
+    if (dir.isEmpty())
+        return;
+    if (!m_document->solution().ok()) {
+        QMessageBox::warning(this, tr("Export failed"), tr("The input has an error; correct it first."));
+        return;
+    }
+    ExportOptions options;
+    options.size = QSettings().value(QStringLiteral("export/size"), QSize(1200, 800)).toSize();
+    const ReportInput input{m_document->scenario(), m_document->solution(), m_document->exampleId(),
+                            m_document->readWarnings()};
+    QString error;
+    if (!ui::exportAll(input, dir, options, &error, {m_charts.begin(), m_charts.end()}) ||
+        !m_worked->exportHtml(dir + "/worked-solution.html", &error) ||
+        !m_worked->exportPdf(dir + "/worked-solution.pdf", &error))
+        QMessageBox::warning(this, tr("Export failed"), error);
+    else
+        statusBar()->showMessage(tr("Exported every chart and the report into %1").arg(dir), 5000);
+}
+
+PayloadRatioMapChart* MainWindow::payloadRatioMap() const
+{
+    for (SolutionChart* c : m_charts)
+        if (auto* map = qobject_cast<PayloadRatioMapChart*>(c))
+            return map;
+    return nullptr;
+}
+
+void MainWindow::editPayloadRatioFamily()
+{
+    PayloadRatioMapChart* map = payloadRatioMap();
+    if (!map)
+        return;
+    PayloadRatioFamilyDialog dialog(map->family(), map->maxPayloadRatio(), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    map->setFamily(dialog.structuralRatios(), dialog.maxPayloadRatio());
+    map->setSolution(m_document->hasValidSolution() ? m_document->sharedLastValidSolution()
+                                                    : m_document->sharedSolution());
+    QSettings settings;
+    QVariantList ratios;
+    for (double e : map->family())
+        ratios << e;
+    settings.setValue(QStringLiteral("fig411/structuralRatios"), ratios);
+    settings.setValue(QStringLiteral("fig411/maxPayloadRatio"), map->maxPayloadRatio());
+}
+
+void MainWindow::setLanguage(const QString& code)
+{
+    Language::apply(code); // installs the translators: every widget gets a LanguageChange event
+    QSettings().setValue(QStringLiteral("language"), code);
+}
+
+void MainWindow::showEquations()
+{
+    auto* dialog = new QDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Equations of the chapter"));
+    auto* layout = new QVBoxLayout(dialog);
+    auto* browser = new QTextBrowser;
+    browser->setObjectName(QStringLiteral("quickReference"));
+    browser->setHtml(QuickReference::html());
+    layout->addWidget(browser);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+    layout->addWidget(buttons);
+    dialog->resize(760, 720);
+    dialog->show();
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(
+        this, tr("About Ascent"),
+        tr("<h3>Ascent %1</h3><p>A calculator and plotter for the dynamics of rocket flight: mass "
+           "budget, Tsiolkovsky's equation, vertical ascent, staging.</p><p>It accompanies chapter 4 "
+           "of the Czech university textbook on space-flight mechanics, \"Active motion of space "
+           "bodies. Dynamics of rocket motion\", and uses its symbols and equation numbers.</p>"
+           "<p>License: GPL-3.0-or-later.</p>")
+            .arg(QStringLiteral(ASCENT_VERSION)));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveSettings();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.front().isLocalFile() && maybeSave())
+        openFile(urls.front().toLocalFile());
+}
+
+} // namespace ascent::ui
