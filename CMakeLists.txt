@@ -25,6 +25,13 @@ include(CTest)
 add_subdirectory(model)
 add_subdirectory(ui)
 add_subdirectory(app)
+# Fuzzing: the libraries the fuzz targets drive carry libFuzzer's coverage instrumentation (the targets
+# themselves link the fuzzer's main, tests/fuzz).
+if(ASCENT_FUZZ)
+  foreach(target IN ITEMS ascent_model ascent_document ascent_charts)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

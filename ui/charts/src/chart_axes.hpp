@@ -1,0 +1,78 @@
+#pragma once
+// Axes: nice ranges and ticks with room for their labels, fitted once per update; titles and colours.
+#include <ascent/document/unshaped_font.hpp>
+
+#include <ascent/model/solution.hpp>
+
+#include <QAbstractSeries>
+#include <QChart>
+#include <QChartView>
+#include <QFontMetricsF>
+#include <QGraphicsLineItem>
+#include <QGraphicsSimpleTextItem>
+#include <QLineSeries>
+#include <QObject>
+#include <QPointer>
+#include <QScatterSeries>
+#include <QValueAxis>
+#include <QXYSeries>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace ascent::ui {
+
+/// The three axes of a chart over time with velocity on the left and altitude on the right, added to the
+/// chart; the altitude axis without its own grid.
+struct TimeVelocityAltitudeAxes {
+    QValueAxis* time;
+    QValueAxis* velocity;
+    QValueAxis* altitude;
+};
+TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* chart);
+
+/// Nice bounds for an axis covering [lo, hi] with a margin, and ticks at about six nice steps; returns the
+/// bounds. While a FittedAxes exists the range is set by it, once, with room for the chart's marks.
+QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
+
+/// The fitAxis of a chart's redraw, their ranges set together at apply() (or the end): each value axis is
+/// widened by a little (3.5 % of its range) past an edge of the plot that a marked point (of a visible
+/// scatter series) lies so near that a narrow plot would cut its marker (an impact on h = 0, the closed
+/// form's apogee on x = 0: cut in half), as a plot leaves margins. Every axis along that edge gets the same
+/// share, so that axes beside each other keep their zeros level; the ticks stay where they are, so the
+/// margin has no number. One range set per axis: Qt Charts lays a chart's axes out again, at once, for each
+/// range that changes (a second setRange for the room cost a live edit 15 % more instructions).
+class FittedAxes {
+public:
+    explicit FittedAxes(QChart* chart);
+    FittedAxes(const FittedAxes&) = delete;
+    FittedAxes& operator=(const FittedAxes&) = delete;
+    ~FittedAxes();
+    /// Sets the ranges fitted so far, the marks being set; later fitAxis calls set theirs at once.
+    void apply();
+
+private:
+    friend QPointF fitAxis(QValueAxis*, double, double, bool);
+    static FittedAxes* s_current;
+    FittedAxes* m_outer;
+    QChart* m_chart;
+    std::vector<std::pair<QPointer<QValueAxis>, QPointF>> m_ranges;
+    bool m_applied = false;
+};
+
+/// Spaces the ticks of the chart's fitted axes (fitAxis) for its plot area: an axis whose labels would run
+/// into each other at fitAxis's step takes the next nice one (2, 5, 10 × …) until they have room (a label's
+/// width and a line along a horizontal axis, two lines along a vertical one).
+void spaceTicks(QChart* chart);
+
+/// Sets an axis's title, and the short one (its symbol and unit: "q [kPa]") it shows where Qt Charts would
+/// shorten the title to fit a narrow chart (see SolutionChart::fitAxisTitles).
+void setAxisTitle(QAbstractAxis* axis, const QString& title, const QString& shortTitle);
+/// The short title setAxisTitle gave the axis; empty where it gave none.
+QString shortAxisTitle(const QAbstractAxis* axis);
+
+/// Colours an axis like the series it belongs to; applyPalette() then leaves it so.
+void colourAxis(QAbstractAxis* axis, QColor color);
+
+} // namespace ascent::ui

@@ -1,0 +1,429 @@
+// ScenarioEditor: the words of its headers, tooltips and accessible names, in the chosen language.
+#include <ascent/widgets/scenario_editor.hpp>
+
+#include "editor_support.hpp"
+
+#include <ascent/document/messages.hpp>
+#include <ascent/document/number_format.hpp>
+#include <ascent/document/report.hpp>
+#include <ascent/document/scenario_document.hpp>
+
+#include <ascent/model/units.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QStyle>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <tuple>
+
+namespace ascent::ui {
+
+using model::Scenario;
+using model::StageInput;
+
+using namespace editor;
+
+// ---------------------------------------------------------------------------------------------------------
+// Words
+
+QString ScenarioEditor::headerForKey(const QString& key) const
+{
+    if (key == u"empty_mass")
+        return tr("m_E (kg)");
+    if (key == u"propellant_mass")
+        return tr("m_P (kg)");
+    if (key == u"stage_mass")
+        return tr("m_i (kg)");
+    if (key == u"structural_ratio")
+        return tr("ε");
+    if (key == u"isp")
+        return tr("I_sp (m/s)");
+    if (key == u"isp_seconds")
+        return tr("I_sp (s)");
+    if (key == u"thrust")
+        return tr("F (N)");
+    if (key == u"mass_flow")
+        return tr("ṁ_P (kg/s)");
+    if (key == u"drag_coefficient")
+        return tr("C_D");
+    if (key == u"reference_area")
+        return tr("S (m²)");
+    if (key == u"nozzle_exit_area")
+        return tr("S_e (m²)");
+    if (key == u"induced_drag_factor")
+        return tr("k");
+    if (key == u"optimal_lift_coefficient")
+        return tr("C_L*");
+    if (key == u"lift_curve_slope")
+        return tr("C_L^α (1/rad)");
+    if (key == u"hypersonic_lift_constant")
+        return tr("A (M ≥ 5)");
+    if (key == u"hypersonic_drag_constant")
+        return tr("B (M ≥ 5)");
+    return key;
+}
+
+QString ScenarioEditor::tooltipForKey(const QString& key) const
+{
+    if (key == u"empty_mass")
+        return tr("Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)");
+    if (key == u"propellant_mass")
+        return tr("Propellant mass m_P of the stage in kg, (4.73)");
+    if (key == u"stage_mass")
+        return tr("Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)");
+    if (key == u"structural_ratio")
+        return tr("Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)");
+    if (key == u"isp")
+        return tr("Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)");
+    if (key == u"isp_seconds")
+        return tr("Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0");
+    if (key == u"thrust")
+        return tr("Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)");
+    if (key == u"mass_flow")
+        return tr(
+            "Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
+            "empty for the ideal velocity only.");
+    if (key == u"drag_coefficient")
+        return tr(
+            "Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the "
+            "reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.");
+    if (key == u"reference_area")
+        return tr("Reference area S of the stage in m², the area C_D refers to (usually the cross-section), "
+                  "(4.28); empty for no drag");
+    if (key == u"nozzle_exit_area")
+        return tr(
+            "Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with "
+            "altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the "
+            "sea-level one; empty for a thrust that does not depend on altitude");
+    if (key == u"induced_drag_factor")
+        return tr(
+            "Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; "
+            "the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.");
+    if (key == u"optimal_lift_coefficient")
+        return tr("Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = "
+                  "C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.");
+    if (key == u"lift_curve_slope")
+        return tr("Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift "
+                  "L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.");
+    if (key == u"hypersonic_lift_constant")
+        return tr("Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; "
+                  "empty for the polar at every speed.");
+    if (key == u"hypersonic_drag_constant")
+        return tr("Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; "
+                  "empty for the polar at every speed.");
+    return {};
+}
+
+QString ScenarioEditor::accessibleNameForKey(const QString& key, int stage) const
+{
+    QString name;
+    if (key == u"empty_mass")
+        name = tr("empty mass m_E in kilograms");
+    else if (key == u"propellant_mass")
+        name = tr("propellant mass m_P in kilograms");
+    else if (key == u"stage_mass")
+        name = tr("stage mass m_i in kilograms");
+    else if (key == u"structural_ratio")
+        name = tr("structural ratio ε");
+    else if (key == u"isp")
+        name = tr("specific impulse I_sp in metres per second");
+    else if (key == u"isp_seconds")
+        name = tr("specific impulse I_sp in seconds");
+    else if (key == u"thrust")
+        name = tr("thrust F in newtons");
+    else if (key == u"mass_flow")
+        name = tr("propellant mass flow ṁ_P in kilograms per second");
+    else if (key == u"drag_coefficient")
+        name = tr("drag coefficient C_D");
+    else if (key == u"reference_area")
+        name = tr("reference area S in square metres");
+    else if (key == u"nozzle_exit_area")
+        name = tr("nozzle exit area S_e in square metres");
+    else if (key == u"induced_drag_factor")
+        name = tr("induced-drag factor k");
+    else if (key == u"optimal_lift_coefficient")
+        name = tr("lift coefficient of maximum lift-to-drag ratio C_L*");
+    else if (key == u"lift_curve_slope")
+        name = tr("lift-curve slope C_L^α in 1/rad");
+    else if (key == u"hypersonic_lift_constant")
+        name = tr("hypersonic lift constant A");
+    else if (key == u"hypersonic_drag_constant")
+        name = tr("hypersonic drag constant B");
+    return tr("Stage %1: %2").arg(stage).arg(name);
+}
+
+void ScenarioEditor::retranslateUi()
+{
+    auto describe = [this](QWidget* w, const QString& accessible, const QString& tip) {
+        w->setAccessibleName(accessible);
+        w->setToolTip(tip);
+        m_baseToolTips[w] = tip;
+    };
+    m_vehicleGroup->setTitle(tr("Vehicle"));
+    m_titleLabel->setText(tr("&Title"));
+    describe(m_title, tr("Title"), tr("Title of the scenario, shown in reports"));
+    m_payloadLabel->setText(tr("&Payload mass m_PL (kg)"));
+    describe(m_payload, tr("Payload mass m_PL in kilograms"),
+             tr("Payload mass m_PL in kg: what the last stage carries, (4.73)"));
+    m_launchLabel->setText(tr("&Launch mass m_0 (kg)"));
+    describe(m_launch, tr("Launch mass m_0 in kilograms, optional"),
+             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its "
+                "structural "
+                "ratio ε (as in Example 4.1); leave it empty otherwise."));
+    m_launch->setPlaceholderText(tr("optional"));
+    m_gravityLabel->setText(tr("&Gravity"));
+    describe(m_gravity, tr("Gravity model"),
+             tr("Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's "
+                "vertical "
+                "ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²"));
+    m_gravity->setItemText(0, tr("none"));
+    m_gravity->setItemText(1, tr("constant g_0"));
+    m_gravity->setItemText(2, tr("inverse square"));
+    m_g0Label->setText(tr("&Standard gravity g_0 (m/s²)"));
+    describe(m_g0, tr("Standard gravity g_0 in metres per second squared"),
+             tr("Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)"));
+    m_radiusLabel->setText(tr("Earth &radius r_z (m)"));
+    describe(m_radius, tr("Earth radius r_z in metres"),
+             tr("Earth radius r_z in m, used by inverse-square gravity, (4.57)"));
+
+    m_dimensionlessBox->setText(tr("&Dimensionless: λ, ε and I_sp only (Fig. 4-11)"));
+    describe(m_dimensionlessBox, tr("Dimensionless mode"),
+             tr("One stage given by its payload ratio λ, structural ratio ε and specific impulse I_sp, as in "
+                "Fig. 4-11: V_f = I_sp ln((1 + λ) / (ε + λ)), (4.87)"));
+    m_dimensionlessGroup->setTitle(tr("Dimensionless rocket"));
+    m_lambdaLabel->setText(tr("Payload ratio &λ"));
+    describe(m_lambda, tr("Payload ratio λ"), tr("Payload ratio λ = m_PL / (m_E + m_P), (4.78)"));
+    m_epsilonLabel->setText(tr("Structural ratio &ε"));
+    describe(m_epsilon, tr("Structural ratio ε"), tooltipForKey(QStringLiteral("structural_ratio")));
+    m_ispLabel->setText(tr("Specific impulse &I_sp (m/s)"));
+    describe(m_isp, tr("Specific impulse I_sp in metres per second"), tooltipForKey(QStringLiteral("isp")));
+
+    m_stageGroup->setTitle(tr("Stages, from the first (lowest) up"));
+    m_stageTable->setHorizontalHeaderLabels({tr("Mass given as"), tr("m_E or m_i (kg)"), tr("m_P (kg) or ε"),
+                                             tr("Propulsion"), tr("I_sp or F"), tr("ṁ_P (kg/s)")});
+    m_stageTable->setAccessibleName(tr("Stages"));
+    const QString massFormTip =
+        tr("How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and "
+           "structural "
+           "ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass");
+    const QString propulsionTip =
+        tr("How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds "
+           "(I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65)");
+    QStringList rowNames;
+    for (int row = 0; row < int(m_rows.size()); ++row) {
+        rowNames << QString::number(row + 1);
+        const StageRow& r = m_rows[std::size_t(row)];
+        r.massForm->setItemText(int(MassForm::EmptyAndPropellant), tr("m_E, m_P"));
+        r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i, ε"));
+        r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i, m_P"));
+        describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1), massFormTip);
+        r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp (m/s)"));
+        r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp (s)"));
+        r.propulsion->setItemText(int(Propulsion::Thrust), tr("F (N)"));
+        describe(r.propulsion, tr("Stage %1: how the propulsion is given").arg(row + 1), propulsionTip);
+    }
+    // A narrow column wraps its header (fitColumns): the tooltip has the whole text and what it means.
+    auto describeHeaders = [this](QTableWidget* table, const std::vector<QStringList>& keysOrTips) {
+        for (int c = 0; c < table->columnCount() && c < int(keysOrTips.size()); ++c)
+            if (QTableWidgetItem* item = table->horizontalHeaderItem(c)) {
+                QStringList tips;
+                for (const QString& k : keysOrTips[std::size_t(c)])
+                    tips << (stageMember(k) ? tooltipForKey(k) : k);
+                item->setData(headerTextRole, item->text());
+                item->setToolTip(item->text() + QStringLiteral("\n\n") + tips.join(u'\n'));
+            }
+    };
+    describeHeaders(m_stageTable,
+                    {{massFormTip},
+                     {QStringLiteral("empty_mass"), QStringLiteral("stage_mass")},
+                     {QStringLiteral("propellant_mass"), QStringLiteral("structural_ratio")},
+                     {propulsionTip},
+                     {QStringLiteral("isp"), QStringLiteral("isp_seconds"), QStringLiteral("thrust")},
+                     {QStringLiteral("mass_flow")}});
+    m_stageTable->setVerticalHeaderLabels(rowNames);
+    m_add->setText(tr("&Add stage"));
+    describe(m_add, tr("Add stage"), tr("Adds a stage on top, a copy of the highest one"));
+    m_remove->setText(tr("Re&move stage"));
+    describe(m_remove, tr("Remove stage"),
+             tr("Removes the selected stage (the highest where none is selected)"));
+    m_up->setText(tr("Move do&wn the stack"));
+    describe(m_up, tr("Move stage down the stack"),
+             tr("Moves the selected stage one place lower: it fires one stage earlier"));
+    m_down->setText(tr("Move &up the stack"));
+    describe(m_down, tr("Move stage up the stack"),
+             tr("Moves the selected stage one place higher: it fires one stage later"));
+
+    m_airGroup->setTitle(tr("Air, drag and gravity turn (numerical flight)"));
+    m_atmosphereLabel->setText(tr("A&tmosphere"));
+    describe(
+        m_atmosphere, tr("Atmosphere model"),
+        tr("Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 "
+           "up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude "
+           "thrust (4.23) and the Mach number (4.30)"));
+    m_atmosphere->setItemText(int(model::AtmosphereModel::None), tr("none (vacuum)"));
+    m_atmosphere->setItemText(int(model::AtmosphereModel::Us1976), tr("US Standard Atmosphere 1976"));
+    m_airNote->setText(
+        tr("Without an atmosphere model the drag coefficients, reference areas and nozzle exit "
+           "areas below have no effect."));
+    m_pitchOverBox->setText(tr("Gravity &turn (pitch-over)"));
+    describe(m_pitchOverBox, tr("Gravity turn"),
+             tr("Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and "
+                "follows (4.56), with the thrust along the body at the angle of attack α to the velocity "
+                "(α_F = α). Off: a vertical flight."));
+    m_pitchTimeLabel->setText(tr("Pitch-over time t (s)"));
+    describe(m_pitchTime, tr("Pitch-over time t in seconds"),
+             tr("Pitch-over time t in s since lift-off: the flight is vertical until then"));
+    m_pitchAngleLabel->setText(tr("Angle γ after the pitch-over (°)"));
+    describe(m_pitchAngle, tr("Flight-path angle γ after the pitch-over in degrees"),
+             tr("Flight-path angle γ in degrees set at the pitch-over, above 0 and at most 90 (90: the "
+                "flight stays "
+                "vertical), (4.56)"));
+    m_angleOfAttackLabel->setText(tr("Angle of attack α (°)"));
+    describe(m_angleOfAttack, tr("Angle of attack α after the pitch-over in degrees, optional"),
+             tr("Angle of attack α in degrees, from −90 to 90, held from the pitch-over on between the body "
+                "axis (and the thrust, α_F = α) and the velocity: F cos α in (4.55), F sin α and the lift L "
+                "in (4.56), F (1 − cos α) lost to steering. Empty or 0: the thrust along the velocity."));
+    m_angleOfAttack->setPlaceholderText(tr("0"));
+    m_liftTableLabel->setText(
+        tr("Lift of each stage: the analytic polar (4.35–4.39), the lift-curve slope and "
+           "the hypersonic forms (4.45, 4.46); they act with the atmosphere and an angle "
+           "of attack:"));
+    {
+        QStringList headers;
+        for (const char* key : liftKeys())
+            headers << headerForKey(QLatin1String(key));
+        m_liftTable->setHorizontalHeaderLabels(headers);
+    }
+    m_liftTable->setAccessibleName(tr("Lift of the stages"));
+    m_airTableLabel->setText(tr("Drag and nozzle of each stage; the drag of the stack is that of its lowest "
+                                "stage:"));
+    m_airTable->setHorizontalHeaderLabels({headerForKey(QStringLiteral("drag_coefficient")),
+                                           headerForKey(QStringLiteral("reference_area")),
+                                           headerForKey(QStringLiteral("nozzle_exit_area"))});
+    m_airTable->setAccessibleName(tr("Drag and nozzle of the stages"));
+    QStringList airRowNames;
+    for (int row = 0; row < int(m_rows.size()); ++row)
+        airRowNames << QString::number(row + 1);
+    m_airTable->setVerticalHeaderLabels(airRowNames);
+    m_liftTable->setVerticalHeaderLabels(airRowNames);
+    std::vector<QStringList> liftTips;
+    for (const char* key : liftKeys())
+        liftTips.push_back({QLatin1String(key)});
+    describeHeaders(m_liftTable, liftTips);
+    describeHeaders(m_airTable, {{QStringLiteral("drag_coefficient")},
+                                 {QStringLiteral("reference_area")},
+                                 {QStringLiteral("nozzle_exit_area")}});
+    for (QTableWidget* table : {m_stageTable, m_airTable, m_liftTable})
+        fitColumns(table);
+    placeStageButtons();
+
+    m_derivedGroup->setTitle(tr("Derived from the input"));
+    m_derivedTable->setAccessibleName(tr("Numbers derived from the input"));
+    m_derivedTable->setToolTip(tr("Computed by the model from the input; read-only"));
+    const std::pair<DerivedRow, QString> rows[] = {
+        {LaunchMassRow, tr("launch mass m_0 (kg), (4.73)")},
+        {BurnoutMassRow, tr("burnout mass m_f (kg)")},
+        {PayloadMassRow, tr("payload m_PL (kg), (4.88)")},
+        {MassRatioRow, tr("mass ratio μ = m_0 / m_f, (4.76)")},
+        {PayloadRatioRow, tr("payload ratio λ, (4.78)")},
+        {StructuralRatioRow, tr("structural ratio ε, (4.82)")},
+        {EmptyFractionRow, tr("dimensionless empty mass m_E / m_0, (4.75)")},
+        {PropellantFractionRow, tr("dimensionless propellant mass m_P / m_0")},
+        {PayloadFractionRow, tr("dimensionless payload m_PL / m_0")},
+        {ExistenceRow, tr("existence check: their sum is 1, (4.74)")},
+        {IspRow, tr("specific impulse I_sp (m/s)")},
+        {IspSecondsRow, tr("specific impulse I_sp (s)")},
+        {ThrustRow, tr("thrust F (N), (4.65)")},
+        {BurnTimeRow, tr("burn time t_f (s), (4.99)")},
+        {ThrustToWeightRow, tr("thrust-to-weight F / (m_0 g_0)")},
+        {IdealVelocityRow, tr("ideal velocity ΔV (m/s), (4.8, 4.13)")},
+        {BurnoutVelocityRow, tr("burnout velocity V_f (m/s)")},
+        {BurnoutAltitudeRow, tr("burnout altitude h_f (m)")},
+        {ApogeeRow, tr("apogee h_max (m), (4.110)")},
+        {ApogeeTimeRow, tr("time of apogee t_max (s)")},
+    };
+    QStringList derivedNames;
+    for (const auto& [row, name] : rows)
+        derivedNames << derivedRowName(m_derivedTable, name);
+    m_derivedTable->setVerticalHeaderLabels(derivedNames);
+    m_derivedTable->setProperty("ascentSized", QVariant()); // the rows fitted to the names again
+
+    for (int row = 0; row < int(m_rows.size()); ++row)
+        updateRow(row, true);
+}
+
+void ScenarioEditor::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        const bool wasUpdating = m_updating;
+        m_updating = true;
+        refresh(true); // numbers in the new language's format
+        m_updating = wasUpdating;
+        updateDerived();
+        updateMessages();
+    } else if ((event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) &&
+               m_derivedTable) {
+        // Every table's rows and columns fitted again, in the new font.
+        m_derivedTable->setProperty("ascentSized", QVariant());
+        updateDerived();
+        for (QTableWidget* table : {m_stageTable, m_airTable, m_liftTable})
+            fitColumns(table);
+    }
+    QWidget::changeEvent(event);
+}
+
+const std::array<const char*, 5>& ScenarioEditor::liftKeys()
+{
+    static const std::array<const char*, liftColumns> keys{"induced_drag_factor", "optimal_lift_coefficient",
+                                                           "lift_curve_slope", "hypersonic_lift_constant",
+                                                           "hypersonic_drag_constant"};
+    return keys;
+}
+
+bool ScenarioEditor::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::Resize && watched == m_scroll->viewport()) {
+        placeStageButtons();
+        return false;
+    }
+    if (event->type() == QEvent::Resize &&
+        (watched == m_stageTable || watched == m_airTable || watched == m_liftTable)) {
+        auto* table = static_cast<QTableWidget*>(watched);
+        // The new width is the table's already; its viewport follows when the table handles the event.
+        fitColumns(table);
+        return false;
+    }
+    if (event->type() == QEvent::FocusIn) {
+        // The cell whose widget has the focus becomes current, and its row the selected stage.
+        const QVariant row = watched->property(rowProperty);
+        const QVariant column = watched->property(columnProperty);
+        if (row.isValid() && column.isValid() && row.toInt() < m_stageTable->rowCount())
+            m_stageTable->setCurrentCell(row.toInt(), column.toInt());
+        const QVariant air = watched->property(airColumnProperty);
+        if (row.isValid() && air.isValid() && row.toInt() < m_airTable->rowCount())
+            m_airTable->setCurrentCell(row.toInt(), air.toInt());
+        const QVariant lift = watched->property(liftColumnProperty);
+        if (row.isValid() && lift.isValid() && row.toInt() < m_liftTable->rowCount())
+            m_liftTable->setCurrentCell(row.toInt(), lift.toInt());
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace ascent::ui
