@@ -292,50 +292,6 @@
         <translation>sklon dráhy letu γ</translation>
     </message>
     <message>
-        <source>empty mass m_E</source>
-        <translation>prázdná hmotnost m_E</translation>
-    </message>
-    <message>
-        <source>propellant mass m_P</source>
-        <translation>hmotnost pohonných látek m_P</translation>
-    </message>
-    <message>
-        <source>stage mass m_i</source>
-        <translation>hmotnost stupně m_i</translation>
-    </message>
-    <message>
-        <source>structural ratio ε</source>
-        <translation>konstrukční číslo ε</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp</source>
-        <translation>specifický impuls I_sp</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in seconds</source>
-        <translation>specifický impuls I_sp v sekundách</translation>
-    </message>
-    <message>
-        <source>thrust F</source>
-        <translation>tah F</translation>
-    </message>
-    <message>
-        <source>propellant mass flow ṁ_P</source>
-        <translation>spotřeba pohonných látek ṁ_P</translation>
-    </message>
-    <message>
-        <source>drag coefficient C_D</source>
-        <translation>součinitel odporu C_D</translation>
-    </message>
-    <message>
-        <source>reference area S</source>
-        <translation>vztažná plocha S</translation>
-    </message>
-    <message>
-        <source>nozzle exit area S_e</source>
-        <translation>plocha ústí trysky S_e</translation>
-    </message>
-    <message>
         <source>stage %1</source>
         <translation>%1. stupeň</translation>
     </message>
@@ -418,26 +374,6 @@
     <message>
         <source>%1 (%2): %3</source>
         <translation>%1 (%2): %3</translation>
-    </message>
-    <message>
-        <source>induced-drag factor k</source>
-        <translation>faktor indukovaného odporu k</translation>
-    </message>
-    <message>
-        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
-        <translation>součinitel vztlaku maximální klouzavosti C_L*</translation>
-    </message>
-    <message>
-        <source>lift-curve slope C_L^α</source>
-        <translation>sklon vztlakové čáry C_L^α</translation>
-    </message>
-    <message>
-        <source>hypersonic lift constant A</source>
-        <translation>hypersonická konstanta vztlaku A</translation>
-    </message>
-    <message>
-        <source>hypersonic drag constant B</source>
-        <translation>hypersonická konstanta odporu B</translation>
     </message>
     <message>
         <source>angle of attack α</source>
@@ -1286,6 +1222,245 @@
     <message>
         <source>%1: is not a regular file (a pipe or a device); &apos;-&apos; reads standard input</source>
         <translation>%1: není běžný soubor (je to roura nebo zařízení); &apos;-&apos; čte standardní vstup</translation>
+    </message>
+</context>
+<context>
+    <name>StageField</name>
+    <message>
+        <source>empty mass m_E</source>
+        <translation>prázdná hmotnost m_E</translation>
+    </message>
+    <message>
+        <source>m_E (kg)</source>
+        <translation>m_E (kg)</translation>
+    </message>
+    <message>
+        <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
+        <translation>Prázdná hmotnost stupně m_E v kg: konstrukce, nádrže a motory, (4.73)</translation>
+    </message>
+    <message>
+        <source>empty mass m_E in kilograms</source>
+        <translation>prázdná hmotnost m_E v kilogramech</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P</source>
+        <translation>hmotnost pohonných látek m_P</translation>
+    </message>
+    <message>
+        <source>m_P (kg)</source>
+        <translation>m_P (kg)</translation>
+    </message>
+    <message>
+        <source>Propellant mass m_P of the stage in kg, (4.73)</source>
+        <translation>Hmotnost pohonných látek stupně m_P v kg, (4.73)</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P in kilograms</source>
+        <translation>hmotnost pohonných látek m_P v kilogramech</translation>
+    </message>
+    <message>
+        <source>stage mass m_i</source>
+        <translation>hmotnost stupně m_i</translation>
+    </message>
+    <message>
+        <source>m_i (kg)</source>
+        <translation>m_i (kg)</translation>
+    </message>
+    <message>
+        <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
+        <translation>Hmotnost stupně m_i = m_E + m_P v kg, bez toho, co stupeň nese, (4.88)</translation>
+    </message>
+    <message>
+        <source>stage mass m_i in kilograms</source>
+        <translation>hmotnost stupně m_i v kilogramech</translation>
+    </message>
+    <message>
+        <source>structural ratio ε</source>
+        <translation>konstrukční číslo ε</translation>
+    </message>
+    <message>
+        <source>ε</source>
+        <translation>ε</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
+        <translation>Konstrukční číslo ε = m_E / (m_E + m_P), mezi 0 a 1, (4.82)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp</source>
+        <translation>specifický impuls I_sp</translation>
+    </message>
+    <message>
+        <source>I_sp (m/s)</source>
+        <translation>I_sp (m/s)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
+        <translation>Specifický impuls I_sp = W_ef v m/s, tj. efektivní výtoková rychlost, (4.66)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in metres per second</source>
+        <translation>specifický impuls I_sp v metrech za sekundu</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in seconds</source>
+        <translation>specifický impuls I_sp v sekundách</translation>
+    </message>
+    <message>
+        <source>I_sp (s)</source>
+        <translation>I_sp (s)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
+        <translation>Specifický impuls I_sp v sekundách: I_sp [s] = I_sp [m/s] / g_0</translation>
+    </message>
+    <message>
+        <source>thrust F</source>
+        <translation>tah F</translation>
+    </message>
+    <message>
+        <source>F (N)</source>
+        <translation>F (N)</translation>
+    </message>
+    <message>
+        <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
+        <translation>Tah F v N; spolu se spotřebou pohonných látek dává I_sp = F / ṁ_P, (4.65)</translation>
+    </message>
+    <message>
+        <source>thrust F in newtons</source>
+        <translation>tah F v newtonech</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P</source>
+        <translation>spotřeba pohonných látek ṁ_P</translation>
+    </message>
+    <message>
+        <source>ṁ_P (kg/s)</source>
+        <translation>ṁ_P (kg/s)</translation>
+    </message>
+    <message>
+        <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
+        <translation>Spotřeba pohonných látek ṁ_P v kg/s; určuje dobu hoření t_f = m_P / ṁ_P, (4.99). Chcete-li jen ideální charakteristickou rychlost, ponechte pole prázdné.</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P in kilograms per second</source>
+        <translation>spotřeba pohonných látek ṁ_P v kilogramech za sekundu</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>součinitel odporu C_D</translation>
+    </message>
+    <message>
+        <source>C_D</source>
+        <translation>C_D</translation>
+    </message>
+    <message>
+        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
+        <translation>Součinitel odporu C_D stupně, bezrozměrný: odpor D = C_D · ½ ρ V² S, (4.28). S vztažnou plochou a standardní atmosférou USA 1976 brzdí numericky počítaný let; prázdné pole znamená let bez odporu.</translation>
+    </message>
+    <message>
+        <source>reference area S</source>
+        <translation>vztažná plocha S</translation>
+    </message>
+    <message>
+        <source>S (m²)</source>
+        <translation>S (m²)</translation>
+    </message>
+    <message>
+        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
+        <translation>Vztažná plocha S stupně v m², k níž se vztahuje C_D (obvykle příčný průřez), (4.28); prázdné pole znamená let bez odporu</translation>
+    </message>
+    <message>
+        <source>reference area S in square metres</source>
+        <translation>vztažná plocha S ve čtverečních metrech</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e</source>
+        <translation>plocha ústí trysky S_e</translation>
+    </message>
+    <message>
+        <source>S_e (m²)</source>
+        <translation>S_e (m²)</translation>
+    </message>
+    <message>
+        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
+        <translation>Plocha ústí trysky S_e stupně v m²: se standardní atmosférou USA 1976 tah roste s výškou, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), a zadaný tah či I_sp platí u hladiny moře; prázdné pole znamená tah nezávislý na výšce</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e in square metres</source>
+        <translation>plocha ústí trysky S_e ve čtverečních metrech</translation>
+    </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>faktor indukovaného odporu k</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the stage&apos;s analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage&apos;s C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <translation>Faktor indukovaného odporu k analytické poláry stupně C_D = C_D0 + k C_L², (4.35), 0 nebo více; C_D stupně je pak C_D0. Zadejte k nebo C_L*, ne obojí; prázdné pole: bez poláry.</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
+        <translation>součinitel vztlaku maximální klouzavosti C_L*</translation>
+    </message>
+    <message>
+        <source>C_L*</source>
+        <translation>C_L*</translation>
+    </message>
+    <message>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar&apos;s k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <translation>Součinitel vztlaku C_L* při maximální aerodynamické jemnosti, větší než 0: k poláry = C_D0 / C_L*², (4.38, 4.39). Zadejte C_L* nebo k, ne obojí; prázdné pole: bez poláry.</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
+        <translation>součinitel vztlaku maximální aerodynamické jemnosti C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α</source>
+        <translation>sklon vztlakové čáry C_L^α</translation>
+    </message>
+    <message>
+        <source>C_L^α (1/rad)</source>
+        <translation>C_L^α (1/rad)</translation>
+    </message>
+    <message>
+        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
+        <translation>Sklon vztlakové čáry C_L^α stupně v 1/rad: C_L = C_L^α · α pod Machovým číslem 5 a vztlak L = C_L · ½ ρ V² S, (4.27). Vyžaduje k nebo C_L*; prázdné pole: bez vztlaku.</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α in 1/rad</source>
+        <translation>sklon vztlakové čáry C_L^α v 1/rad</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonická konstanta vztlaku A</translation>
+    </message>
+    <message>
+        <source>A (M ≥ 5)</source>
+        <translation>A (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
+        <translation>Hypersonická konstanta vztlaku A: od Machova čísla 5 je C_L = A sin²α cos²α, (4.45). Zadává se spolu s B; prázdné pole: polára při všech rychlostech.</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonická konstanta odporu B</translation>
+    </message>
+    <message>
+        <source>B (M ≥ 5)</source>
+        <translation>B (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
+        <translation>Hypersonická konstanta odporu B: od Machova čísla 5 je C_D = C_D0 + B |sin α|³, (4.46). Zadává se spolu s A; prázdné pole: polára při všech rychlostech.</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2</source>
+        <translation>%1. stupeň: %2</translation>
     </message>
 </context>
 <context>
@@ -2597,22 +2772,6 @@
         <translation>Zprávy o vstupu</translation>
     </message>
     <message>
-        <source>m_E (kg)</source>
-        <translation>m_E (kg)</translation>
-    </message>
-    <message>
-        <source>m_P (kg)</source>
-        <translation>m_P (kg)</translation>
-    </message>
-    <message>
-        <source>m_i (kg)</source>
-        <translation>m_i (kg)</translation>
-    </message>
-    <message>
-        <source>ε</source>
-        <translation>ε</translation>
-    </message>
-    <message>
         <source>I_sp (m/s)</source>
         <translation>I_sp (m/s)</translation>
     </message>
@@ -2627,74 +2786,6 @@
     <message>
         <source>ṁ_P (kg/s)</source>
         <translation>ṁ_P (kg/s)</translation>
-    </message>
-    <message>
-        <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
-        <translation>Prázdná hmotnost stupně m_E v kg: konstrukce, nádrže a motory, (4.73)</translation>
-    </message>
-    <message>
-        <source>Propellant mass m_P of the stage in kg, (4.73)</source>
-        <translation>Hmotnost pohonných látek stupně m_P v kg, (4.73)</translation>
-    </message>
-    <message>
-        <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
-        <translation>Hmotnost stupně m_i = m_E + m_P v kg, bez toho, co stupeň nese, (4.88)</translation>
-    </message>
-    <message>
-        <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
-        <translation>Konstrukční číslo ε = m_E / (m_E + m_P), mezi 0 a 1, (4.82)</translation>
-    </message>
-    <message>
-        <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
-        <translation>Specifický impuls I_sp = W_ef v m/s, tj. efektivní výtoková rychlost, (4.66)</translation>
-    </message>
-    <message>
-        <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
-        <translation>Specifický impuls I_sp v sekundách: I_sp [s] = I_sp [m/s] / g_0</translation>
-    </message>
-    <message>
-        <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
-        <translation>Tah F v N; spolu se spotřebou pohonných látek dává I_sp = F / ṁ_P, (4.65)</translation>
-    </message>
-    <message>
-        <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
-        <translation>Spotřeba pohonných látek ṁ_P v kg/s; určuje dobu hoření t_f = m_P / ṁ_P, (4.99). Chcete-li jen ideální charakteristickou rychlost, ponechte pole prázdné.</translation>
-    </message>
-    <message>
-        <source>empty mass m_E in kilograms</source>
-        <translation>prázdná hmotnost m_E v kilogramech</translation>
-    </message>
-    <message>
-        <source>propellant mass m_P in kilograms</source>
-        <translation>hmotnost pohonných látek m_P v kilogramech</translation>
-    </message>
-    <message>
-        <source>stage mass m_i in kilograms</source>
-        <translation>hmotnost stupně m_i v kilogramech</translation>
-    </message>
-    <message>
-        <source>structural ratio ε</source>
-        <translation>konstrukční číslo ε</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in metres per second</source>
-        <translation>specifický impuls I_sp v metrech za sekundu</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in seconds</source>
-        <translation>specifický impuls I_sp v sekundách</translation>
-    </message>
-    <message>
-        <source>thrust F in newtons</source>
-        <translation>tah F v newtonech</translation>
-    </message>
-    <message>
-        <source>propellant mass flow ṁ_P in kilograms per second</source>
-        <translation>spotřeba pohonných látek ṁ_P v kilogramech za sekundu</translation>
-    </message>
-    <message>
-        <source>Stage %1: %2</source>
-        <translation>%1. stupeň: %2</translation>
     </message>
     <message>
         <source>&amp;Title</source>
@@ -3025,42 +3116,6 @@
         <translation>Vypnout gravitační obrat</translation>
     </message>
     <message>
-        <source>C_D</source>
-        <translation>C_D</translation>
-    </message>
-    <message>
-        <source>S (m²)</source>
-        <translation>S (m²)</translation>
-    </message>
-    <message>
-        <source>S_e (m²)</source>
-        <translation>S_e (m²)</translation>
-    </message>
-    <message>
-        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
-        <translation>Součinitel odporu C_D stupně, bezrozměrný: odpor D = C_D · ½ ρ V² S, (4.28). S vztažnou plochou a standardní atmosférou USA 1976 brzdí numericky počítaný let; prázdné pole znamená let bez odporu.</translation>
-    </message>
-    <message>
-        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
-        <translation>Vztažná plocha S stupně v m², k níž se vztahuje C_D (obvykle příčný průřez), (4.28); prázdné pole znamená let bez odporu</translation>
-    </message>
-    <message>
-        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
-        <translation>Plocha ústí trysky S_e stupně v m²: se standardní atmosférou USA 1976 tah roste s výškou, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), a zadaný tah či I_sp platí u hladiny moře; prázdné pole znamená tah nezávislý na výšce</translation>
-    </message>
-    <message>
-        <source>drag coefficient C_D</source>
-        <translation>součinitel odporu C_D</translation>
-    </message>
-    <message>
-        <source>reference area S in square metres</source>
-        <translation>vztažná plocha S ve čtverečních metrech</translation>
-    </message>
-    <message>
-        <source>nozzle exit area S_e in square metres</source>
-        <translation>plocha ústí trysky S_e ve čtverečních metrech</translation>
-    </message>
-    <message>
         <source>Air, drag and gravity turn (numerical flight)</source>
         <translation>Atmosféra, odpor a gravitační obrat (numerický výpočet letu)</translation>
     </message>
@@ -3127,66 +3182,6 @@
     <message>
         <source>Angle γ after the pitch-over (°)</source>
         <translation>Sklon γ po manévru náklonu (°)</translation>
-    </message>
-    <message>
-        <source>k</source>
-        <translation>k</translation>
-    </message>
-    <message>
-        <source>C_L*</source>
-        <translation>C_L*</translation>
-    </message>
-    <message>
-        <source>C_L^α (1/rad)</source>
-        <translation>C_L^α (1/rad)</translation>
-    </message>
-    <message>
-        <source>A (M ≥ 5)</source>
-        <translation>A (M ≥ 5)</translation>
-    </message>
-    <message>
-        <source>B (M ≥ 5)</source>
-        <translation>B (M ≥ 5)</translation>
-    </message>
-    <message>
-        <source>Induced-drag factor k of the stage&apos;s analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage&apos;s C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
-        <translation>Faktor indukovaného odporu k analytické poláry stupně C_D = C_D0 + k C_L², (4.35), 0 nebo více; C_D stupně je pak C_D0. Zadejte k nebo C_L*, ne obojí; prázdné pole: bez poláry.</translation>
-    </message>
-    <message>
-        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar&apos;s k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
-        <translation>Součinitel vztlaku C_L* při maximální aerodynamické jemnosti, větší než 0: k poláry = C_D0 / C_L*², (4.38, 4.39). Zadejte C_L* nebo k, ne obojí; prázdné pole: bez poláry.</translation>
-    </message>
-    <message>
-        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
-        <translation>Sklon vztlakové čáry C_L^α stupně v 1/rad: C_L = C_L^α · α pod Machovým číslem 5 a vztlak L = C_L · ½ ρ V² S, (4.27). Vyžaduje k nebo C_L*; prázdné pole: bez vztlaku.</translation>
-    </message>
-    <message>
-        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
-        <translation>Hypersonická konstanta vztlaku A: od Machova čísla 5 je C_L = A sin²α cos²α, (4.45). Zadává se spolu s B; prázdné pole: polára při všech rychlostech.</translation>
-    </message>
-    <message>
-        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
-        <translation>Hypersonická konstanta odporu B: od Machova čísla 5 je C_D = C_D0 + B |sin α|³, (4.46). Zadává se spolu s A; prázdné pole: polára při všech rychlostech.</translation>
-    </message>
-    <message>
-        <source>induced-drag factor k</source>
-        <translation>faktor indukovaného odporu k</translation>
-    </message>
-    <message>
-        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
-        <translation>součinitel vztlaku maximální aerodynamické jemnosti C_L*</translation>
-    </message>
-    <message>
-        <source>lift-curve slope C_L^α in 1/rad</source>
-        <translation>sklon vztlakové čáry C_L^α v 1/rad</translation>
-    </message>
-    <message>
-        <source>hypersonic lift constant A</source>
-        <translation>hypersonická konstanta vztlaku A</translation>
-    </message>
-    <message>
-        <source>hypersonic drag constant B</source>
-        <translation>hypersonická konstanta odporu B</translation>
     </message>
     <message>
         <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</source>

@@ -292,50 +292,6 @@
         <translation>flight-path angle γ</translation>
     </message>
     <message>
-        <source>empty mass m_E</source>
-        <translation>empty mass m_E</translation>
-    </message>
-    <message>
-        <source>propellant mass m_P</source>
-        <translation>propellant mass m_P</translation>
-    </message>
-    <message>
-        <source>stage mass m_i</source>
-        <translation>stage mass m_i</translation>
-    </message>
-    <message>
-        <source>structural ratio ε</source>
-        <translation>structural ratio ε</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp</source>
-        <translation>specific impulse I_sp</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in seconds</source>
-        <translation>specific impulse I_sp in seconds</translation>
-    </message>
-    <message>
-        <source>thrust F</source>
-        <translation>thrust F</translation>
-    </message>
-    <message>
-        <source>propellant mass flow ṁ_P</source>
-        <translation>propellant mass flow ṁ_P</translation>
-    </message>
-    <message>
-        <source>drag coefficient C_D</source>
-        <translation>drag coefficient C_D</translation>
-    </message>
-    <message>
-        <source>reference area S</source>
-        <translation>reference area S</translation>
-    </message>
-    <message>
-        <source>nozzle exit area S_e</source>
-        <translation>nozzle exit area S_e</translation>
-    </message>
-    <message>
         <source>stage %1</source>
         <translation>stage %1</translation>
     </message>
@@ -417,26 +373,6 @@
     <message>
         <source>%1 (%2): %3</source>
         <translation>%1 (%2): %3</translation>
-    </message>
-    <message>
-        <source>induced-drag factor k</source>
-        <translation>induced-drag factor k</translation>
-    </message>
-    <message>
-        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
-        <translation>lift coefficient of maximum C_L/C_D, C_L*</translation>
-    </message>
-    <message>
-        <source>lift-curve slope C_L^α</source>
-        <translation>lift-curve slope C_L^α</translation>
-    </message>
-    <message>
-        <source>hypersonic lift constant A</source>
-        <translation>hypersonic lift constant A</translation>
-    </message>
-    <message>
-        <source>hypersonic drag constant B</source>
-        <translation>hypersonic drag constant B</translation>
     </message>
     <message>
         <source>angle of attack α</source>
@@ -1285,6 +1221,245 @@
     <message>
         <source>%1: is not a regular file (a pipe or a device); '-' reads standard input</source>
         <translation>%1: is not a regular file (a pipe or a device); '-' reads standard input</translation>
+    </message>
+</context>
+<context>
+    <name>StageField</name>
+    <message>
+        <source>empty mass m_E</source>
+        <translation>empty mass m_E</translation>
+    </message>
+    <message>
+        <source>m_E (kg)</source>
+        <translation>m_E (kg)</translation>
+    </message>
+    <message>
+        <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
+        <translation>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</translation>
+    </message>
+    <message>
+        <source>empty mass m_E in kilograms</source>
+        <translation>empty mass m_E in kilograms</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P</source>
+        <translation>propellant mass m_P</translation>
+    </message>
+    <message>
+        <source>m_P (kg)</source>
+        <translation>m_P (kg)</translation>
+    </message>
+    <message>
+        <source>Propellant mass m_P of the stage in kg, (4.73)</source>
+        <translation>Propellant mass m_P of the stage in kg, (4.73)</translation>
+    </message>
+    <message>
+        <source>propellant mass m_P in kilograms</source>
+        <translation>propellant mass m_P in kilograms</translation>
+    </message>
+    <message>
+        <source>stage mass m_i</source>
+        <translation>stage mass m_i</translation>
+    </message>
+    <message>
+        <source>m_i (kg)</source>
+        <translation>m_i (kg)</translation>
+    </message>
+    <message>
+        <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
+        <translation>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</translation>
+    </message>
+    <message>
+        <source>stage mass m_i in kilograms</source>
+        <translation>stage mass m_i in kilograms</translation>
+    </message>
+    <message>
+        <source>structural ratio ε</source>
+        <translation>structural ratio ε</translation>
+    </message>
+    <message>
+        <source>ε</source>
+        <translation>ε</translation>
+    </message>
+    <message>
+        <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
+        <translation>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp</source>
+        <translation>specific impulse I_sp</translation>
+    </message>
+    <message>
+        <source>I_sp (m/s)</source>
+        <translation>I_sp (m/s)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
+        <translation>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in metres per second</source>
+        <translation>specific impulse I_sp in metres per second</translation>
+    </message>
+    <message>
+        <source>specific impulse I_sp in seconds</source>
+        <translation>specific impulse I_sp in seconds</translation>
+    </message>
+    <message>
+        <source>I_sp (s)</source>
+        <translation>I_sp (s)</translation>
+    </message>
+    <message>
+        <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
+        <translation>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</translation>
+    </message>
+    <message>
+        <source>thrust F</source>
+        <translation>thrust F</translation>
+    </message>
+    <message>
+        <source>F (N)</source>
+        <translation>F (N)</translation>
+    </message>
+    <message>
+        <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
+        <translation>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</translation>
+    </message>
+    <message>
+        <source>thrust F in newtons</source>
+        <translation>thrust F in newtons</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P</source>
+        <translation>propellant mass flow ṁ_P</translation>
+    </message>
+    <message>
+        <source>ṁ_P (kg/s)</source>
+        <translation>ṁ_P (kg/s)</translation>
+    </message>
+    <message>
+        <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
+        <translation>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</translation>
+    </message>
+    <message>
+        <source>propellant mass flow ṁ_P in kilograms per second</source>
+        <translation>propellant mass flow ṁ_P in kilograms per second</translation>
+    </message>
+    <message>
+        <source>drag coefficient C_D</source>
+        <translation>drag coefficient C_D</translation>
+    </message>
+    <message>
+        <source>C_D</source>
+        <translation>C_D</translation>
+    </message>
+    <message>
+        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
+        <translation>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</translation>
+    </message>
+    <message>
+        <source>reference area S</source>
+        <translation>reference area S</translation>
+    </message>
+    <message>
+        <source>S (m²)</source>
+        <translation>S (m²)</translation>
+    </message>
+    <message>
+        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
+        <translation>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</translation>
+    </message>
+    <message>
+        <source>reference area S in square metres</source>
+        <translation>reference area S in square metres</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e</source>
+        <translation>nozzle exit area S_e</translation>
+    </message>
+    <message>
+        <source>S_e (m²)</source>
+        <translation>S_e (m²)</translation>
+    </message>
+    <message>
+        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
+        <translation>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</translation>
+    </message>
+    <message>
+        <source>nozzle exit area S_e in square metres</source>
+        <translation>nozzle exit area S_e in square metres</translation>
+    </message>
+    <message>
+        <source>induced-drag factor k</source>
+        <translation>induced-drag factor k</translation>
+    </message>
+    <message>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <source>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <translation>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum C_L/C_D, C_L*</source>
+        <translation>lift coefficient of maximum C_L/C_D, C_L*</translation>
+    </message>
+    <message>
+        <source>C_L*</source>
+        <translation>C_L*</translation>
+    </message>
+    <message>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <translation>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</translation>
+    </message>
+    <message>
+        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
+        <translation>lift coefficient of maximum lift-to-drag ratio C_L*</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α</source>
+        <translation>lift-curve slope C_L^α</translation>
+    </message>
+    <message>
+        <source>C_L^α (1/rad)</source>
+        <translation>C_L^α (1/rad)</translation>
+    </message>
+    <message>
+        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
+        <translation>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</translation>
+    </message>
+    <message>
+        <source>lift-curve slope C_L^α in 1/rad</source>
+        <translation>lift-curve slope C_L^α in 1/rad</translation>
+    </message>
+    <message>
+        <source>hypersonic lift constant A</source>
+        <translation>hypersonic lift constant A</translation>
+    </message>
+    <message>
+        <source>A (M ≥ 5)</source>
+        <translation>A (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
+        <translation>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</translation>
+    </message>
+    <message>
+        <source>hypersonic drag constant B</source>
+        <translation>hypersonic drag constant B</translation>
+    </message>
+    <message>
+        <source>B (M ≥ 5)</source>
+        <translation>B (M ≥ 5)</translation>
+    </message>
+    <message>
+        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
+        <translation>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2</source>
+        <translation>Stage %1: %2</translation>
     </message>
 </context>
 <context>
@@ -2590,22 +2765,6 @@
         <translation>Messages about the input</translation>
     </message>
     <message>
-        <source>m_E (kg)</source>
-        <translation>m_E (kg)</translation>
-    </message>
-    <message>
-        <source>m_P (kg)</source>
-        <translation>m_P (kg)</translation>
-    </message>
-    <message>
-        <source>m_i (kg)</source>
-        <translation>m_i (kg)</translation>
-    </message>
-    <message>
-        <source>ε</source>
-        <translation>ε</translation>
-    </message>
-    <message>
         <source>I_sp (m/s)</source>
         <translation>I_sp (m/s)</translation>
     </message>
@@ -2620,74 +2779,6 @@
     <message>
         <source>ṁ_P (kg/s)</source>
         <translation>ṁ_P (kg/s)</translation>
-    </message>
-    <message>
-        <source>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</source>
-        <translation>Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)</translation>
-    </message>
-    <message>
-        <source>Propellant mass m_P of the stage in kg, (4.73)</source>
-        <translation>Propellant mass m_P of the stage in kg, (4.73)</translation>
-    </message>
-    <message>
-        <source>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</source>
-        <translation>Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)</translation>
-    </message>
-    <message>
-        <source>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</source>
-        <translation>Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)</translation>
-    </message>
-    <message>
-        <source>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</source>
-        <translation>Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)</translation>
-    </message>
-    <message>
-        <source>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</source>
-        <translation>Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0</translation>
-    </message>
-    <message>
-        <source>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</source>
-        <translation>Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)</translation>
-    </message>
-    <message>
-        <source>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</source>
-        <translation>Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it empty for the ideal velocity only.</translation>
-    </message>
-    <message>
-        <source>empty mass m_E in kilograms</source>
-        <translation>empty mass m_E in kilograms</translation>
-    </message>
-    <message>
-        <source>propellant mass m_P in kilograms</source>
-        <translation>propellant mass m_P in kilograms</translation>
-    </message>
-    <message>
-        <source>stage mass m_i in kilograms</source>
-        <translation>stage mass m_i in kilograms</translation>
-    </message>
-    <message>
-        <source>structural ratio ε</source>
-        <translation>structural ratio ε</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in metres per second</source>
-        <translation>specific impulse I_sp in metres per second</translation>
-    </message>
-    <message>
-        <source>specific impulse I_sp in seconds</source>
-        <translation>specific impulse I_sp in seconds</translation>
-    </message>
-    <message>
-        <source>thrust F in newtons</source>
-        <translation>thrust F in newtons</translation>
-    </message>
-    <message>
-        <source>propellant mass flow ṁ_P in kilograms per second</source>
-        <translation>propellant mass flow ṁ_P in kilograms per second</translation>
-    </message>
-    <message>
-        <source>Stage %1: %2</source>
-        <translation>Stage %1: %2</translation>
     </message>
     <message>
         <source>&amp;Title</source>
@@ -3017,42 +3108,6 @@
         <translation>Switch the gravity turn off</translation>
     </message>
     <message>
-        <source>C_D</source>
-        <translation>C_D</translation>
-    </message>
-    <message>
-        <source>S (m²)</source>
-        <translation>S (m²)</translation>
-    </message>
-    <message>
-        <source>S_e (m²)</source>
-        <translation>S_e (m²)</translation>
-    </message>
-    <message>
-        <source>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</source>
-        <translation>Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.</translation>
-    </message>
-    <message>
-        <source>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</source>
-        <translation>Reference area S of the stage in m², the area C_D refers to (usually the cross-section), (4.28); empty for no drag</translation>
-    </message>
-    <message>
-        <source>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</source>
-        <translation>Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the sea-level one; empty for a thrust that does not depend on altitude</translation>
-    </message>
-    <message>
-        <source>drag coefficient C_D</source>
-        <translation>drag coefficient C_D</translation>
-    </message>
-    <message>
-        <source>reference area S in square metres</source>
-        <translation>reference area S in square metres</translation>
-    </message>
-    <message>
-        <source>nozzle exit area S_e in square metres</source>
-        <translation>nozzle exit area S_e in square metres</translation>
-    </message>
-    <message>
         <source>Air, drag and gravity turn (numerical flight)</source>
         <translation>Air, drag and gravity turn (numerical flight)</translation>
     </message>
@@ -3119,66 +3174,6 @@
     <message>
         <source>Angle γ after the pitch-over (°)</source>
         <translation>Angle γ after the pitch-over (°)</translation>
-    </message>
-    <message>
-        <source>k</source>
-        <translation>k</translation>
-    </message>
-    <message>
-        <source>C_L*</source>
-        <translation>C_L*</translation>
-    </message>
-    <message>
-        <source>C_L^α (1/rad)</source>
-        <translation>C_L^α (1/rad)</translation>
-    </message>
-    <message>
-        <source>A (M ≥ 5)</source>
-        <translation>A (M ≥ 5)</translation>
-    </message>
-    <message>
-        <source>B (M ≥ 5)</source>
-        <translation>B (M ≥ 5)</translation>
-    </message>
-    <message>
-        <source>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
-        <translation>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</translation>
-    </message>
-    <message>
-        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
-        <translation>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</translation>
-    </message>
-    <message>
-        <source>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</source>
-        <translation>Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.</translation>
-    </message>
-    <message>
-        <source>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</source>
-        <translation>Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; empty for the polar at every speed.</translation>
-    </message>
-    <message>
-        <source>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</source>
-        <translation>Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; empty for the polar at every speed.</translation>
-    </message>
-    <message>
-        <source>induced-drag factor k</source>
-        <translation>induced-drag factor k</translation>
-    </message>
-    <message>
-        <source>lift coefficient of maximum lift-to-drag ratio C_L*</source>
-        <translation>lift coefficient of maximum lift-to-drag ratio C_L*</translation>
-    </message>
-    <message>
-        <source>lift-curve slope C_L^α in 1/rad</source>
-        <translation>lift-curve slope C_L^α in 1/rad</translation>
-    </message>
-    <message>
-        <source>hypersonic lift constant A</source>
-        <translation>hypersonic lift constant A</translation>
-    </message>
-    <message>
-        <source>hypersonic drag constant B</source>
-        <translation>hypersonic drag constant B</translation>
     </message>
     <message>
         <source>Gravity turn: vertical until the pitch-over time, then the flight-path angle γ is set and follows (4.56), with the thrust along the body at the angle of attack α to the velocity (α_F = α). Off: a vertical flight.</source>

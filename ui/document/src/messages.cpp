@@ -1,6 +1,7 @@
 #include <ascent/document/messages.hpp>
 
 #include <ascent/document/number_format.hpp>
+#include <ascent/document/stage_fields.hpp>
 
 #include <QRegularExpression>
 
@@ -13,6 +14,8 @@ using model::Rule;
 namespace {
 QString keyName(const QString& key)
 {
+    if (const StageField* field = stageField(key))
+        return field->name();
     if (key == u"payload_mass")
         return Messages::tr("payload mass m_PL");
     if (key == u"launch_mass")
@@ -39,38 +42,6 @@ QString keyName(const QString& key)
         return Messages::tr("time t");
     if (key == u"flight_path_angle_deg")
         return Messages::tr("flight-path angle γ");
-    if (key == u"empty_mass")
-        return Messages::tr("empty mass m_E");
-    if (key == u"propellant_mass")
-        return Messages::tr("propellant mass m_P");
-    if (key == u"stage_mass")
-        return Messages::tr("stage mass m_i");
-    if (key == u"structural_ratio")
-        return Messages::tr("structural ratio ε");
-    if (key == u"isp")
-        return Messages::tr("specific impulse I_sp");
-    if (key == u"isp_seconds")
-        return Messages::tr("specific impulse I_sp in seconds");
-    if (key == u"thrust")
-        return Messages::tr("thrust F");
-    if (key == u"mass_flow")
-        return Messages::tr("propellant mass flow ṁ_P");
-    if (key == u"drag_coefficient")
-        return Messages::tr("drag coefficient C_D");
-    if (key == u"reference_area")
-        return Messages::tr("reference area S");
-    if (key == u"nozzle_exit_area")
-        return Messages::tr("nozzle exit area S_e");
-    if (key == u"induced_drag_factor")
-        return Messages::tr("induced-drag factor k");
-    if (key == u"optimal_lift_coefficient")
-        return Messages::tr("lift coefficient of maximum C_L/C_D, C_L*");
-    if (key == u"lift_curve_slope")
-        return Messages::tr("lift-curve slope C_L^α");
-    if (key == u"hypersonic_lift_constant")
-        return Messages::tr("hypersonic lift constant A");
-    if (key == u"hypersonic_drag_constant")
-        return Messages::tr("hypersonic drag constant B");
     if (key == u"angle_of_attack_deg")
         return Messages::tr("angle of attack α");
     return key;

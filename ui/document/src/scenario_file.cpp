@@ -1,6 +1,7 @@
 #include <ascent/document/scenario_file.hpp>
 
 #include <ascent/document/atomic_file.hpp>
+#include <ascent/document/stage_fields.hpp>
 
 #include <QFile>
 
@@ -84,39 +85,14 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
         throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(value))};
     const QJsonObject o = value.toObject();
     const QString p = path + QLatin1Char('.');
-    static const QSet<QString> known{"empty_mass",
-                                     "propellant_mass",
-                                     "stage_mass",
-                                     "structural_ratio",
-                                     "isp",
-                                     "isp_seconds",
-                                     "thrust",
-                                     "mass_flow",
-                                     "drag_coefficient",
-                                     "reference_area",
-                                     "nozzle_exit_area",
-                                     "induced_drag_factor",
-                                     "optimal_lift_coefficient",
-                                     "lift_curve_slope",
-                                     "hypersonic_lift_constant",
-                                     "hypersonic_drag_constant"};
+    QSet<QString> known;
+    for (const StageField& f : stageFields())
+        known.insert(QLatin1String(f.key));
     warnUnknown(o, known, p, warnings);
     StageInput s;
-    s.emptyMass = optionalNumber(o, "empty_mass", p);
-    s.propellantMass = optionalNumber(o, "propellant_mass", p);
-    s.stageMass = optionalNumber(o, "stage_mass", p);
-    s.structuralRatio = optionalNumber(o, "structural_ratio", p);
-    s.isp = optionalNumber(o, "isp", p);
-    s.ispSeconds = optionalNumber(o, "isp_seconds", p);
-    s.thrust = optionalNumber(o, "thrust", p);
-    s.massFlow = optionalNumber(o, "mass_flow", p);
-    s.referenceArea = optionalNumber(o, "reference_area", p);
-    s.nozzleExitArea = optionalNumber(o, "nozzle_exit_area", p);
-    s.inducedDragFactor = optionalNumber(o, "induced_drag_factor", p);
-    s.optimalLiftCoefficient = optionalNumber(o, "optimal_lift_coefficient", p);
-    s.liftCurveSlope = optionalNumber(o, "lift_curve_slope", p);
-    s.hypersonicLiftConstant = optionalNumber(o, "hypersonic_lift_constant", p);
-    s.hypersonicDragConstant = optionalNumber(o, "hypersonic_drag_constant", p);
+    for (const StageField& f : stageFields())
+        if (f.member != &StageInput::dragCoefficient) // a number or a Mach table: below
+            s.*f.member = optionalNumber(o, f.key, p);
     const QJsonValue cd = o.value(QLatin1String("drag_coefficient"));
     const QString cdPath = p + QLatin1String("drag_coefficient");
     if (cd.isArray()) {
@@ -378,29 +354,16 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
     QJsonArray stages;
     for (const StageInput& st : s.stages) {
         QJsonObject so;
-        put(so, "empty_mass", st.emptyMass);
-        put(so, "propellant_mass", st.propellantMass);
-        put(so, "stage_mass", st.stageMass);
-        put(so, "structural_ratio", st.structuralRatio);
-        put(so, "isp", st.isp);
-        put(so, "isp_seconds", st.ispSeconds);
-        put(so, "thrust", st.thrust);
-        put(so, "mass_flow", st.massFlow);
-        if (!st.dragTable.empty()) {
-            QJsonArray table;
-            for (const MachDrag& row : st.dragTable)
-                table.append(QJsonArray{row.mach, row.dragCoefficient});
-            so.insert(QLatin1String("drag_coefficient"), table);
-        } else {
-            put(so, "drag_coefficient", st.dragCoefficient);
+        for (const StageField& f : stageFields()) {
+            if (f.member == &StageInput::dragCoefficient && !st.dragTable.empty()) {
+                QJsonArray table;
+                for (const MachDrag& row : st.dragTable)
+                    table.append(QJsonArray{row.mach, row.dragCoefficient});
+                so.insert(QLatin1String(f.key), table);
+            } else {
+                put(so, f.key, st.*f.member);
+            }
         }
-        put(so, "reference_area", st.referenceArea);
-        put(so, "nozzle_exit_area", st.nozzleExitArea);
-        put(so, "induced_drag_factor", st.inducedDragFactor);
-        put(so, "optimal_lift_coefficient", st.optimalLiftCoefficient);
-        put(so, "lift_curve_slope", st.liftCurveSlope);
-        put(so, "hypersonic_lift_constant", st.hypersonicLiftConstant);
-        put(so, "hypersonic_drag_constant", st.hypersonicDragConstant);
         stages.append(so);
     }
     o.insert(QLatin1String("stages"), stages);

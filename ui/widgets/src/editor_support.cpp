@@ -1,5 +1,7 @@
 #include "editor_support.hpp"
 
+#include <ascent/document/stage_fields.hpp>
+
 #include <ascent/document/messages.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/report.hpp>
@@ -39,50 +41,20 @@ void setPayloadRatio(Scenario& s, double payloadRatio)
 
 std::optional<double> StageInput::*stageMember(const QString& key)
 {
-    if (key == u"empty_mass")
-        return &StageInput::emptyMass;
-    if (key == u"propellant_mass")
-        return &StageInput::propellantMass;
-    if (key == u"stage_mass")
-        return &StageInput::stageMass;
-    if (key == u"structural_ratio")
-        return &StageInput::structuralRatio;
-    if (key == u"isp")
-        return &StageInput::isp;
-    if (key == u"isp_seconds")
-        return &StageInput::ispSeconds;
-    if (key == u"thrust")
-        return &StageInput::thrust;
-    if (key == u"mass_flow")
-        return &StageInput::massFlow;
-    if (key == u"drag_coefficient")
-        return &StageInput::dragCoefficient;
-    if (key == u"reference_area")
-        return &StageInput::referenceArea;
-    if (key == u"nozzle_exit_area")
-        return &StageInput::nozzleExitArea;
-    if (key == u"induced_drag_factor")
-        return &StageInput::inducedDragFactor;
-    if (key == u"optimal_lift_coefficient")
-        return &StageInput::optimalLiftCoefficient;
-    if (key == u"lift_curve_slope")
-        return &StageInput::liftCurveSlope;
-    if (key == u"hypersonic_lift_constant")
-        return &StageInput::hypersonicLiftConstant;
-    if (key == u"hypersonic_drag_constant")
-        return &StageInput::hypersonicDragConstant;
-    return nullptr;
+    const StageField* field = stageField(key);
+    return field ? field->member : nullptr;
 }
 
 bool isMassKey(const QString& key)
 {
-    return key == u"empty_mass" || key == u"propellant_mass" || key == u"stage_mass" ||
-           key == u"structural_ratio";
+    const StageField* field = stageField(key);
+    return field && field->group == StageField::Group::Mass;
 }
 
 bool isPropulsionKey(const QString& key)
 {
-    return key == u"isp" || key == u"isp_seconds" || key == u"thrust";
+    const StageField* field = stageField(key);
+    return field && field->group == StageField::Group::Propulsion && field->member != &StageInput::massFlow;
 }
 
 using MassForm = ScenarioEditor::MassForm;

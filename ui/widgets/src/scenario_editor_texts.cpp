@@ -3,6 +3,8 @@
 
 #include "editor_support.hpp"
 
+#include <ascent/document/stage_fields.hpp>
+
 #include <ascent/document/messages.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/report.hpp>
@@ -44,128 +46,20 @@ using namespace editor;
 
 QString ScenarioEditor::headerForKey(const QString& key) const
 {
-    if (key == u"empty_mass")
-        return tr("m_E (kg)");
-    if (key == u"propellant_mass")
-        return tr("m_P (kg)");
-    if (key == u"stage_mass")
-        return tr("m_i (kg)");
-    if (key == u"structural_ratio")
-        return tr("ε");
-    if (key == u"isp")
-        return tr("I_sp (m/s)");
-    if (key == u"isp_seconds")
-        return tr("I_sp (s)");
-    if (key == u"thrust")
-        return tr("F (N)");
-    if (key == u"mass_flow")
-        return tr("ṁ_P (kg/s)");
-    if (key == u"drag_coefficient")
-        return tr("C_D");
-    if (key == u"reference_area")
-        return tr("S (m²)");
-    if (key == u"nozzle_exit_area")
-        return tr("S_e (m²)");
-    if (key == u"induced_drag_factor")
-        return tr("k");
-    if (key == u"optimal_lift_coefficient")
-        return tr("C_L*");
-    if (key == u"lift_curve_slope")
-        return tr("C_L^α (1/rad)");
-    if (key == u"hypersonic_lift_constant")
-        return tr("A (M ≥ 5)");
-    if (key == u"hypersonic_drag_constant")
-        return tr("B (M ≥ 5)");
-    return key;
+    const StageField* field = stageField(key);
+    return field ? field->header() : key;
 }
 
 QString ScenarioEditor::tooltipForKey(const QString& key) const
 {
-    if (key == u"empty_mass")
-        return tr("Empty mass m_E of the stage in kg: structure, tanks and engines, (4.73)");
-    if (key == u"propellant_mass")
-        return tr("Propellant mass m_P of the stage in kg, (4.73)");
-    if (key == u"stage_mass")
-        return tr("Stage mass m_i = m_E + m_P in kg, without what the stage carries, (4.88)");
-    if (key == u"structural_ratio")
-        return tr("Structural ratio ε = m_E / (m_E + m_P), between 0 and 1, (4.82)");
-    if (key == u"isp")
-        return tr("Specific impulse I_sp = W_ef in m/s, the effective exhaust velocity, (4.66)");
-    if (key == u"isp_seconds")
-        return tr("Specific impulse I_sp in seconds: I_sp [s] = I_sp [m/s] / g_0");
-    if (key == u"thrust")
-        return tr("Thrust F in N; with the mass flow it gives I_sp = F / ṁ_P, (4.65)");
-    if (key == u"mass_flow")
-        return tr(
-            "Propellant mass flow ṁ_P in kg/s; it gives the burn time t_f = m_P / ṁ_P, (4.99). Leave it "
-            "empty for the ideal velocity only.");
-    if (key == u"drag_coefficient")
-        return tr(
-            "Drag coefficient C_D of the stage, dimensionless: the drag D = C_D · ½ ρ V² S, (4.28). With the "
-            "reference area and the US 1976 atmosphere it slows the numerical flight; empty for no drag.");
-    if (key == u"reference_area")
-        return tr("Reference area S of the stage in m², the area C_D refers to (usually the cross-section), "
-                  "(4.28); empty for no drag");
-    if (key == u"nozzle_exit_area")
-        return tr(
-            "Nozzle exit area S_e of the stage in m²: with the US 1976 atmosphere the thrust grows with "
-            "altitude, F = F_0 + S_e (p_0 − p_a), (4.23–4.25), and the thrust or I_sp given is the "
-            "sea-level one; empty for a thrust that does not depend on altitude");
-    if (key == u"induced_drag_factor")
-        return tr(
-            "Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; "
-            "the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.");
-    if (key == u"optimal_lift_coefficient")
-        return tr("Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = "
-                  "C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.");
-    if (key == u"lift_curve_slope")
-        return tr("Lift-curve slope C_L^α of the stage in 1/rad: C_L = C_L^α · α below Mach 5, and the lift "
-                  "L = C_L · ½ ρ V² S, (4.27). Needs k or C_L*; empty for no lift.");
-    if (key == u"hypersonic_lift_constant")
-        return tr("Hypersonic lift constant A: from Mach 5 on, C_L = A sin²α cos²α, (4.45). Goes with B; "
-                  "empty for the polar at every speed.");
-    if (key == u"hypersonic_drag_constant")
-        return tr("Hypersonic drag constant B: from Mach 5 on, C_D = C_D0 + B |sin α|³, (4.46). Goes with A; "
-                  "empty for the polar at every speed.");
-    return {};
+    const StageField* field = stageField(key);
+    return field ? field->toolTip() : QString();
 }
 
 QString ScenarioEditor::accessibleNameForKey(const QString& key, int stage) const
 {
-    QString name;
-    if (key == u"empty_mass")
-        name = tr("empty mass m_E in kilograms");
-    else if (key == u"propellant_mass")
-        name = tr("propellant mass m_P in kilograms");
-    else if (key == u"stage_mass")
-        name = tr("stage mass m_i in kilograms");
-    else if (key == u"structural_ratio")
-        name = tr("structural ratio ε");
-    else if (key == u"isp")
-        name = tr("specific impulse I_sp in metres per second");
-    else if (key == u"isp_seconds")
-        name = tr("specific impulse I_sp in seconds");
-    else if (key == u"thrust")
-        name = tr("thrust F in newtons");
-    else if (key == u"mass_flow")
-        name = tr("propellant mass flow ṁ_P in kilograms per second");
-    else if (key == u"drag_coefficient")
-        name = tr("drag coefficient C_D");
-    else if (key == u"reference_area")
-        name = tr("reference area S in square metres");
-    else if (key == u"nozzle_exit_area")
-        name = tr("nozzle exit area S_e in square metres");
-    else if (key == u"induced_drag_factor")
-        name = tr("induced-drag factor k");
-    else if (key == u"optimal_lift_coefficient")
-        name = tr("lift coefficient of maximum lift-to-drag ratio C_L*");
-    else if (key == u"lift_curve_slope")
-        name = tr("lift-curve slope C_L^α in 1/rad");
-    else if (key == u"hypersonic_lift_constant")
-        name = tr("hypersonic lift constant A");
-    else if (key == u"hypersonic_drag_constant")
-        name = tr("hypersonic drag constant B");
-    return tr("Stage %1: %2").arg(stage).arg(name);
+    const StageField* field = stageField(key);
+    return field ? field->accessibleName(stage) : key;
 }
 
 void ScenarioEditor::retranslateUi()
