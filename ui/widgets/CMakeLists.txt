@@ -7,3 +7,9 @@ target_compile_options(ascent_widgets PRIVATE -Wall -Wextra)
 # The application icon, for the window (the installed hicolor icons serve the desktop).
 qt_add_resources(ascent_widgets "icons" PREFIX "/icons" BASE "${PROJECT_SOURCE_DIR}/resources"
                  FILES "${PROJECT_SOURCE_DIR}/resources/ascent.svg")
+# The shipped example scenarios, for the Examples menu (installed as files too, cmake/Install.cmake), and
+# their folder in the source tree, where the Open dialog starts in a build that is not installed.
+file(GLOB ascent_example_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.json")
+qt_add_resources(ascent_widgets "examples" PREFIX "/examples" BASE "${PROJECT_SOURCE_DIR}/examples"
+                 FILES ${ascent_example_files})
+target_compile_definitions(ascent_widgets PRIVATE ASCENT_SOURCE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

@@ -180,6 +180,18 @@ bool ScenarioDocument::open(const QString& path, QString* error)
     return true;
 }
 
+bool ScenarioDocument::openCopy(const QString& path, QString* error)
+{
+    ScenarioReadResult read = ScenarioFile::read(path);
+    if (!read.scenario) {
+        if (error)
+            *error = read.error;
+        return false;
+    }
+    reset(*read.scenario, {}, read.warnings);
+    return true;
+}
+
 bool ScenarioDocument::save(QString* error)
 {
     if (m_filePath.isEmpty()) {

@@ -20,6 +20,7 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -82,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_document, &ScenarioDocument::dirtyChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &ScenarioDocument::scenarioChanged, this, &MainWindow::updateTitle); // a title typed
     connect(m_editor, &ScenarioEditor::statusMessage, this, [this](const QString& m) {
         if (m.isEmpty())
             statusBar()->clearMessage();
@@ -139,7 +141,11 @@ void MainWindow::createActions()
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_document->undoStack()->createRedoAction(this);
     redo->setObjectName(QStringLiteral("redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // The platform's Redo keys and Ctrl+Y, which students coming from Windows expect everywhere.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    redo->setShortcuts(redoKeys);
     int k = 0;
     for (const char* id : exampleIds) {
         const QString name = QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'));
@@ -179,6 +185,13 @@ void MainWindow::createMenus()
     for (const char* id : exampleIds)
         m_examplesMenu->addAction(
             action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.')))));
+    m_examplesMenu->addSeparator();
+    for (const QString& path : shippedExamples()) {
+        QAction* a = m_examplesMenu->addAction(QString());
+        a->setObjectName(QStringLiteral("shipped:") + QFileInfo(path).completeBaseName());
+        a->setData(path);
+        connect(a, &QAction::triggered, this, [this, path] { openShippedExample(path); });
+    }
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addAction(action("resetZoom"));
     m_viewMenu->addAction(action("payloadRatioFamily"));
@@ -209,6 +222,21 @@ void MainWindow::retranslateUi()
     for (const char* id : exampleIds)
         action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'))))
             ->setText(Report::exampleTitle(id));
+    for (QAction* a : m_examplesMenu->actions()) {
+        if (!a->objectName().startsWith(u"shipped:"))
+            continue;
+        // The scenario's title in the chosen language, its first sentence in the menu (the rest names the
+        // sources of its figures), the whole as the tooltip.
+        const ScenarioReadResult read = ScenarioFile::read(a->data().toString());
+        const QString title = read.scenario ? Report::scenarioTitle(*read.scenario) : a->data().toString();
+        const qsizetype stop = title.indexOf(QStringLiteral(". "));
+        QString shown = stop > 0 ? title.left(stop) : title;
+        if (shown.size() > 80)
+            shown = shown.left(79) + u'…';
+        a->setText(shown);
+        a->setToolTip(title);
+    }
+    m_examplesMenu->setToolTipsVisible(true);
     action("resetZoom")->setText(tr("&Reset Zoom"));
     action("payloadRatioFamily")->setText(tr("Curves of &Fig. 4-11…"));
     action("languageCs")->setText(QStringLiteral("Čeština"));
@@ -271,15 +299,43 @@ void MainWindow::showSolution()
 
 void MainWindow::updateTitle()
 {
+    // The document's name; Qt adds the application's ("— Ascent") and shows [*] while it is modified.
     QString name;
     if (!m_document->filePath().isEmpty())
         name = QFileInfo(m_document->filePath()).fileName();
-    else if (const auto id = m_document->exampleId())
-        name = Report::exampleTitle(*id);
+    else if (m_opened == Opened::BookExample)
+        name = Report::exampleTitle(m_openedExample.toStdString());
+    else if (m_opened == Opened::ShippedExample)
+        name = Report::scenarioTitle(m_document->scenario());
     else
         name = tr("Untitled");
     setWindowTitle(name + QStringLiteral("[*]"));
     setWindowModified(m_document->isDirty());
+}
+
+QStringList MainWindow::shippedExamples()
+{
+    QStringList paths;
+    const QDir folder(QStringLiteral(":/examples"));
+    for (const QString& name : folder.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        if (!name.startsWith(u"example-4.")) // the book's own, in the menu above them
+            paths << folder.filePath(name);
+    return paths;
+}
+
+bool MainWindow::openShippedExample(const QString& path)
+{
+    if (!maybeSave())
+        return false;
+    QString error;
+    if (!m_document->openCopy(path, &error)) {
+        QMessageBox::warning(this, tr("Cannot open the scenario"), error);
+        return false;
+    }
+    m_opened = Opened::ShippedExample;
+    updateTitle();
+    showAnApplicableChart();
+    return true;
 }
 
 void MainWindow::updateRecentMenu()
@@ -366,16 +422,32 @@ bool MainWindow::maybeSave()
 
 void MainWindow::newScenario()
 {
-    if (maybeSave())
-        m_document->newScenario();
+    if (!maybeSave())
+        return;
+    m_opened = Opened::New;
+    m_document->newScenario();
+    updateTitle();
 }
 
 void MainWindow::open()
 {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open Scenario"), QString(), tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
+    // The current file's folder, else the shipped examples' (installed beside the program, or the source
+    // tree's in a build).
+    QString folder = QFileInfo(m_document->filePath()).absolutePath();
+    if (m_document->filePath().isEmpty()) {
+        folder.clear();
+        for (const QString& candidate :
+             {QCoreApplication::applicationDirPath() + QStringLiteral("/../share/ascent/examples"),
+              QStringLiteral(ASCENT_SOURCE_EXAMPLES)})
+            if (QFileInfo(candidate).isDir()) {
+                folder = QDir::cleanPath(candidate);
+                break;
+            }
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scenario"), folder,
+                                                      tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
     if (!path.isEmpty())
         openFile(path);
 }
@@ -390,6 +462,8 @@ bool MainWindow::openFile(const QString& path)
     }
     if (path != u"-")
         addRecentFile(path);
+    m_opened = Opened::New; // named by its file, or Untitled for standard input
+    updateTitle();
     showAnApplicableChart();
     const QStringList warnings = m_document->readWarnings();
     statusBar()->showMessage(warnings.isEmpty() ? tr("Opened %1")
@@ -419,6 +493,9 @@ bool MainWindow::openExample(const QString& id)
         return false;
     if (!m_document->openExample(id))
         return false;
+    m_opened = Opened::BookExample;
+    m_openedExample = id;
+    updateTitle();
     showAnApplicableChart();
     statusBar()->showMessage(Report::exampleTitle(id.toStdString()), 5000);
     return true;

@@ -352,8 +352,8 @@ void ScenarioEditor::addStage()
 void ScenarioEditor::removeStage()
 {
     Scenario s = m_document->scenario();
-    if (s.stages.empty())
-        return;
+    if (s.stages.size() <= 1)
+        return; // a rocket has at least one stage
     int row = selectedStage();
     if (row < 0 || row >= int(s.stages.size()))
         row = int(s.stages.size()) - 1;

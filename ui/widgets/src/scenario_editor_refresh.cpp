@@ -140,7 +140,7 @@ void ScenarioEditor::refresh(bool force)
     ensureRowCount(int(s.stages.size()));
     for (int row = 0; row < int(m_rows.size()); ++row)
         updateRow(row, force);
-    m_remove->setEnabled(!s.stages.empty());
+    m_remove->setEnabled(s.stages.size() > 1); // never the last stage
     const int selected = selectedStage();
     m_up->setEnabled(selected > 0);
     m_down->setEnabled(selected >= 0 && selected + 1 < int(s.stages.size()));

@@ -62,6 +62,9 @@ public:
     bool openExample(const QString& id);
     /// Reads a scenario file. On failure the current scenario stays and `error` gets one translated line.
     bool open(const QString& path, QString* error = nullptr);
+    /// Reads a scenario file as a new document with no file of its own (a shipped example, which Save must
+    /// not overwrite): Save asks for a name. Fails as open() does.
+    bool openCopy(const QString& path, QString* error = nullptr);
     /// Writes to filePath(); fails (with a reason) when there is none yet.
     bool save(QString* error = nullptr);
     /// Writes to `path` and makes it the document's file.

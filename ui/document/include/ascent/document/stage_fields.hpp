@@ -4,9 +4,9 @@
 // file's reader and writer, the messages and the editor all go through this table.
 #include <ascent/model/scenario.hpp>
 
+#include <QAnyStringView>
 #include <QCoreApplication>
 #include <QString>
-#include <QAnyStringView>
 
 #include <optional>
 #include <span>

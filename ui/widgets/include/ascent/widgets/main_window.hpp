@@ -35,7 +35,12 @@ public:
 
     /// Opens a scenario file (asks about unsaved changes first); false with a message on failure.
     bool openFile(const QString& path);
+    /// Opens one of the book's examples (4.1, 4.2, 4.3).
     bool openExample(const QString& id);
+    /// Opens a shipped example scenario (one of shippedExamples()) as a new, untitled document.
+    bool openShippedExample(const QString& path);
+    /// The shipped example scenarios beyond the book's three, embedded in the program (":/examples/…").
+    static QStringList shippedExamples();
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
     SolutionChart* currentChart() const;
     /// The whole window at that size, drawn offscreen once what the event loop places has settled (legends
@@ -96,6 +101,11 @@ private:
     QMenu* m_languageMenu = nullptr;
     QMenu* m_helpMenu = nullptr;
     QActionGroup* m_languageGroup = nullptr;
+    /// What the title bar names while the document has no file: the book's example opened (its id), a
+    /// shipped example (its scenario's title), or nothing ("Untitled").
+    enum class Opened { New, BookExample, ShippedExample };
+    Opened m_opened = Opened::New;
+    QString m_openedExample;
 };
 
 } // namespace ascent::ui

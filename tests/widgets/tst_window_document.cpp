@@ -1,0 +1,198 @@
+// The window around the document, used as a person would: the title bar names the document, the Examples
+// menu lists every shipped example in the chosen language, Ctrl+Y redoes, and the last stage cannot be
+// removed.
+#include "window_test_support.hpp"
+
+#include <ascent/document/language.hpp>
+#include <ascent/document/report.hpp>
+#include <ascent/document/scenario_document.hpp>
+#include <ascent/document/scenario_file.hpp>
+#include <ascent/widgets/main_window.hpp>
+#include <ascent/widgets/scenario_editor.hpp>
+
+#include <QAction>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <memory>
+
+using namespace ascent;
+using ascent::test::typeInto;
+
+namespace {
+QMenu* examplesMenu(ui::MainWindow& w)
+{
+    for (QAction* a : w.menuBar()->actions())
+        if (a->menu() && a->menu()->actions().contains(w.action("example41")))
+            return a->menu();
+    return nullptr;
+}
+
+QPushButton* removeButton(ui::MainWindow& w)
+{
+    for (QPushButton* b : w.editor()->findChildren<QPushButton*>())
+        if (b->text().remove(u'&') == QStringLiteral("Remove stage"))
+            return b;
+    return nullptr;
+}
+} // namespace
+
+class TestWindowDocument : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void titleNamesTheDocument();
+    void examplesMenuListsEveryShippedExample();
+    void shippedExampleOpensUntitled();
+    void redoAnswersCtrlY();
+    void lastStageStays();
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+void TestWindowDocument::initTestCase()
+{
+    ascent::test::isolateSettings("tst_window_document");
+}
+
+void TestWindowDocument::init()
+{
+    m_window = ascent::test::openWindowOnExample41();
+    QVERIFY(m_window->isVisible());
+}
+
+void TestWindowDocument::cleanup()
+{
+    m_window.reset();
+    ui::Language::apply(QStringLiteral("en"));
+}
+
+void TestWindowDocument::titleNamesTheDocument()
+{
+    ui::MainWindow& w = *m_window;
+    QCOMPARE(w.windowTitle(),
+             QStringLiteral("Example 4.1: single-stage sounding rocket, vertical ascent[*]"));
+    QVERIFY(!w.isWindowModified());
+    // Another example: its own name, not the last one's.
+    w.action("example42")->trigger();
+    QCOMPARE(w.windowTitle(), QStringLiteral("Example 4.2: two-stage sounding rocket, vertical ascent[*]"));
+    // Edited, it keeps its name and is marked modified.
+    typeInto(w.editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("250"));
+    QVERIFY(w.windowTitle().startsWith(QStringLiteral("Example 4.2:")));
+    QVERIFY(w.isWindowModified());
+    // In Czech, in Czech.
+    ui::Language::apply(QStringLiteral("cs"));
+    QCoreApplication::processEvents(); // the language change reaches the window
+    QVERIFY2(w.windowTitle().startsWith(QStringLiteral("Příklad 4.2")), qPrintable(w.windowTitle()));
+    ui::Language::apply(QStringLiteral("en"));
+    // Saved, it is named by its file; new, it is untitled.
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("my-rocket.ascent.json"));
+    QVERIFY(w.document()->saveAs(path));
+    QCOMPARE(w.windowTitle(), QStringLiteral("my-rocket.ascent.json[*]"));
+    QVERIFY(!w.isWindowModified());
+    w.action("new")->trigger();
+    QCOMPARE(w.windowTitle(), QStringLiteral("Untitled[*]"));
+    QVERIFY(w.openFile(path));
+    QCOMPARE(w.windowTitle(), QStringLiteral("my-rocket.ascent.json[*]"));
+}
+
+void TestWindowDocument::examplesMenuListsEveryShippedExample()
+{
+    QMenu* menu = examplesMenu(*m_window);
+    QVERIFY(menu);
+    const QStringList shipped = ui::MainWindow::shippedExamples();
+    QStringList names;
+    for (const QString& path : shipped)
+        names << QFileInfo(path).completeBaseName();
+    QCOMPARE(names, (QStringList{"gravity-turn", "lifting-ascent", "saturn-v", "sounding-rocket-drag",
+                                 "v2-vertical"}));
+    for (const char* language : {"en", "cs"}) {
+        ui::Language::apply(QString::fromLatin1(language));
+        QCoreApplication::processEvents();
+        QStringList texts;
+        for (QAction* a : menu->actions())
+            if (!a->isSeparator())
+                texts << a->text();
+        QCOMPARE(texts.size(), 3 + shipped.size());
+        for (const QString& path : shipped) {
+            QAction* a = m_window->findChild<QAction*>(QStringLiteral("shipped:") +
+                                                       QFileInfo(path).completeBaseName());
+            QVERIFY(a && menu->actions().contains(a));
+            const ui::ScenarioReadResult read = ui::ScenarioFile::read(path);
+            QVERIFY(read.scenario);
+            // The title in this language: its first sentence shown, the whole as the tooltip.
+            QCOMPARE(a->toolTip(), ui::Report::scenarioTitle(*read.scenario));
+            QVERIFY(!a->text().isEmpty() && a->text().size() <= 80);
+            QVERIFY2(a->toolTip().startsWith(a->text().chopped(a->text().endsWith(u'…') ? 1 : 0)),
+                     qPrintable(a->text()));
+        }
+        if (QString::fromLatin1(language) == u"cs")
+            QVERIFY(
+                texts.contains(QStringLiteral("Dvoustupňová raketa z příkladu 4.2 v gravitačním obratu")));
+        else
+            QVERIFY(texts.contains(
+                QStringLiteral("Saturn V (Apollo 11, 1969) as a vertical ascent without air")));
+    }
+}
+
+// A shipped example opens as a new document: its scenario, no file (Save asks for one, it never writes
+// into the program's examples), named by its title.
+void TestWindowDocument::shippedExampleOpensUntitled()
+{
+    const QString path = QStringLiteral(":/examples/gravity-turn.json");
+    m_window->findChild<QAction*>(QStringLiteral("shipped:gravity-turn"))->trigger();
+    const ui::ScenarioReadResult read = ui::ScenarioFile::read(path);
+    QVERIFY(read.scenario);
+    QVERIFY(m_window->document()->scenario() == *read.scenario);
+    QVERIFY(m_window->document()->filePath().isEmpty());
+    QVERIFY(!m_window->isWindowModified());
+    QCOMPARE(m_window->windowTitle(), QStringLiteral("Two-stage rocket of Example 4.2 in a gravity turn[*]"));
+    QVERIFY(m_window->document()->solution().ok());
+}
+
+void TestWindowDocument::redoAnswersCtrlY()
+{
+    QAction* redo = m_window->action("redo");
+    QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+    QVERIFY(redo->shortcuts().contains(QKeySequence(QKeySequence::Redo)));
+    QLineEdit* payload = m_window->editor()->fieldEdit(QStringLiteral("payload_mass"));
+    typeInto(payload, QStringLiteral("250"));
+    QCOMPARE(m_window->document()->scenario().payloadMass, 250.0);
+    m_window->action("undo")->trigger();
+    QCOMPARE(m_window->document()->scenario().payloadMass, 100.0);
+    m_window->activateWindow();
+    if (!QTest::qWaitForWindowActive(m_window.get()))
+        QSKIP("the platform gives the window no focus for its shortcuts");
+    QTest::keyClick(m_window.get(), Qt::Key_Y, Qt::ControlModifier);
+    QCOMPARE(m_window->document()->scenario().payloadMass, 250.0);
+}
+
+void TestWindowDocument::lastStageStays()
+{
+    QPushButton* remove = removeButton(*m_window);
+    QVERIFY(remove);
+    QCOMPARE(m_window->document()->scenario().stages.size(), std::size_t(1));
+    QVERIFY(!remove->isEnabled());
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QCOMPARE(m_window->document()->scenario().stages.size(), std::size_t(1));
+    QVERIFY(m_window->document()->solution().ok());
+    // Two stages: one goes, then the button is off again.
+    m_window->action("example42")->trigger();
+    QVERIFY(remove->isEnabled());
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QCOMPARE(m_window->document()->scenario().stages.size(), std::size_t(1));
+    QVERIFY(!remove->isEnabled());
+    QVERIFY(m_window->document()->solution().ok());
+}
+
+QTEST_MAIN(TestWindowDocument)
+#include "tst_window_document.moc"
