@@ -1,7 +1,7 @@
 #include "command_line.hpp"
 
-#include <ascent/model/textbook.hpp>
 #include <ascent/charts/solution_chart.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QCommandLineParser>
 #include <QFileInfo>

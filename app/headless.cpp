@@ -1,13 +1,13 @@
 #include "headless.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
-#include <ascent/document/atomic_file.hpp>
 #include <ascent/charts/chart_export.hpp>
-#include <ascent/widgets/main_window.hpp>
+#include <ascent/document/atomic_file.hpp>
 #include <ascent/document/messages.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
 
 #include <QBuffer>

@@ -2,8 +2,8 @@
 #include "command_line.hpp"
 #include "headless.hpp"
 
-#include <ascent/widgets/app_style.hpp>
 #include <ascent/document/language.hpp>
+#include <ascent/widgets/app_style.hpp>
 #include <ascent/widgets/main_window.hpp>
 
 #include <QApplication>

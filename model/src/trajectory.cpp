@@ -4,7 +4,6 @@
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/staging.hpp"
 
-
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 

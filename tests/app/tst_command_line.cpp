@@ -16,7 +16,6 @@
 
 #include <string>
 
-
 namespace {
 struct Run {
     int exitCode = -1;
@@ -518,7 +517,6 @@ void TestCommandLine::exportWithAFileInTheWayFails()
     QVERIFY(r.out.isEmpty());
     QVERIFY(onlyWholeFiles(out, QSize(1200, 800)));
 }
-
 
 void TestCommandLine::workedSolution()
 {

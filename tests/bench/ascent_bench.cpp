@@ -9,13 +9,13 @@
 //   only trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 rel.
 //   tolerance
 // Medians of repeated runs; the machine is shared and noisy, so compare figures measured side by side.
+#include <ascent/document/language.hpp>
+#include <ascent/document/scenario_document.hpp>
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/trajectory.hpp>
 #include <ascent/widgets/app_style.hpp>
-#include <ascent/document/language.hpp>
 #include <ascent/widgets/main_window.hpp>
-#include <ascent/document/scenario_document.hpp>
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -1,12 +1,12 @@
 // Export of every chart as PNG, SVG and CSV, as the window and `--export-charts` write them.
 // Set ASCENT_TEST_OUTPUT to a folder to keep the files for a look.
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/solution_chart.hpp>
 #include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include "chart_support.hpp"
 #include "png_encoder.hpp"

@@ -3,8 +3,6 @@
 // here in the chart's own pixels, at the export size and after a zoom, for every chart of every example.
 #include "scenario_test_support.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/losses_chart.hpp>
 #include <ascent/charts/mass_budget_chart.hpp>
@@ -12,6 +10,8 @@
 #include <ascent/charts/staging_chart.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QAbstractAxis>
 #include <QBarCategoryAxis>

@@ -4,11 +4,8 @@
 #include "scenario_test_support.hpp"
 #include "tolerance.hpp"
 
-#include <ascent/model/aerodynamics.hpp>
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
-#include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/aerodynamics_chart.hpp>
+#include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/flight_conditions_chart.hpp>
 #include <ascent/charts/flight_history_chart.hpp>
 #include <ascent/charts/flow_regime_chart.hpp>
@@ -16,6 +13,9 @@
 #include <ascent/charts/trajectory_chart.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/aerodynamics.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QAbstractSeries>
 #include <QImage>

@@ -1,8 +1,8 @@
 // Every broken rule in words: the field path, the quantity, the rule, the numbers; in both languages.
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/messages.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QTest>
 

@@ -1,11 +1,11 @@
 // The report's numerical part: top-level values from the most complete model, the closed-form and numerical
 // sub-reports side by side, the new keys, and their text lines; the example scenario files that use them.
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QJsonArray>
 #include <QTest>

@@ -2,10 +2,10 @@
 // files round-trip, a broken file changes nothing, and the dirty flag follows the undo stack.
 #include "tolerance.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/scenario_document.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QFile>
 #include <QSignalSpy>

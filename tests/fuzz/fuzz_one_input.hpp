@@ -1,10 +1,10 @@
 #pragma once
 // One fuzz input through the whole non-visual path: parse the bytes as a scenario file, validate, solve,
 // write the report. Whatever the bytes, this must not crash, hang or produce a non-finite number.
-#include <ascent/model/solution.hpp>
 #include <ascent/document/messages.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/solution.hpp>
 
 #include <QJsonDocument>
 

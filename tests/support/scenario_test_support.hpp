@@ -1,7 +1,7 @@
 #pragma once
 // The scenarios the chart tests draw: the book's examples by number, the example files by name.
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/textbook.hpp>
 
 #include <QString>
 #include <QtGlobal>

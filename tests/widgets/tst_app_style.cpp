@@ -1,7 +1,7 @@
 // The application style: Fusion's group box frames and scroll bars drawn opaque in the same places, and
 // every other style's drawings left alone.
-#include <ascent/widgets/app_style.hpp>
 #include <ascent/document/language.hpp>
+#include <ascent/widgets/app_style.hpp>
 #include <ascent/widgets/main_window.hpp>
 
 #include <QAbstractButton>

@@ -4,8 +4,6 @@
 #include "editor_test_support.hpp"
 #include "tolerance.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/charts/aerodynamics_chart.hpp>
 #include <ascent/charts/flight_conditions_chart.hpp>
 #include <ascent/charts/trajectory_chart.hpp>
@@ -13,6 +11,8 @@
 #include <ascent/document/language.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/scenario_document.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
 
 #include <QCheckBox>

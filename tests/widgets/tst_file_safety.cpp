@@ -3,11 +3,11 @@
 // message while the current scenario stays.
 #include "file_size_limit.hpp"
 
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/language.hpp>
-#include <ascent/widgets/main_window.hpp>
 #include <ascent/document/scenario_document.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/model/textbook.hpp>
+#include <ascent/widgets/main_window.hpp>
 
 #include <QAction>
 #include <QApplication>

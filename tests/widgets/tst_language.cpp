@@ -3,10 +3,10 @@
 
 #include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/document/language.hpp>
-#include <ascent/widgets/main_window.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
+#include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
 

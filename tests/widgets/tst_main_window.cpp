@@ -3,15 +3,15 @@
 #include "tolerance.hpp"
 #include "window_test_support.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/staging_chart.hpp>
 #include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/document/language.hpp>
+#include <ascent/document/scenario_document.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 #include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/payload_ratio_family_dialog.hpp>
-#include <ascent/document/scenario_document.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
 
 #include <QAbstractAxis>

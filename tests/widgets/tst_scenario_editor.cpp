@@ -3,11 +3,11 @@
 #include "editor_test_support.hpp"
 #include "tolerance.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/scenario_document.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
 
 #include <QAbstractButton>

@@ -5,12 +5,12 @@
 #include "text_layout_support.hpp"
 #include "tolerance.hpp"
 
-#include <ascent/model/solution.hpp>
-#include <ascent/model/textbook.hpp>
 #include <ascent/document/messages.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
+#include <ascent/model/solution.hpp>
+#include <ascent/model/textbook.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
 
 #include <QAbstractTextDocumentLayout>
@@ -315,8 +315,7 @@ private Q_SLOTS:
         };
         // The step's results, in bold on the page: a printed value is one of them (1 g's "1" is the sum, not
         // 0.784 beside it).
-        const QString html =
-            WorkedSolution::html({doc.solution(), nullptr, std::string("4.3"), QString()});
+        const QString html = WorkedSolution::html({doc.solution(), nullptr, std::string("4.3"), QString()});
         const qsizetype htmlOne = html.indexOf(QStringLiteral("<h4>1. ")),
                         htmlTwo = html.indexOf(QStringLiteral("<h4>2. "));
         QVERIFY(htmlOne >= 0 && htmlTwo > htmlOne);

@@ -22,7 +22,6 @@
 #include <deque>
 #include <utility>
 
-
 namespace ascent::ui {
 
 namespace {

@@ -1,7 +1,7 @@
 #include <ascent/charts/mass_budget_chart.hpp>
 
-#include <ascent/document/number_format.hpp>
 #include "chart_support.hpp"
+#include <ascent/document/number_format.hpp>
 
 #include <QChart>
 #include <QCursor>

@@ -1,7 +1,7 @@
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 
-#include <ascent/document/number_format.hpp>
 #include "chart_support.hpp"
+#include <ascent/document/number_format.hpp>
 
 #include <ascent/model/rocket_equation.hpp>
 

@@ -27,8 +27,8 @@ void appendChunk(QByteArray& out, const char (&type)[5], const char* data, qsize
     const qsizetype typeAt = out.size();
     out.append(type, 4);
     out.append(data, size);
-    appendBigEndian(out, static_cast<std::uint32_t>(libdeflate_crc32(
-                             0, out.constData() + typeAt, static_cast<std::size_t>(size + 4))));
+    appendBigEndian(out, static_cast<std::uint32_t>(libdeflate_crc32(0, out.constData() + typeAt,
+                                                                     static_cast<std::size_t>(size + 4))));
 }
 
 struct CompressorDeleter {
@@ -91,11 +91,10 @@ QByteArray encodeChartPng(const QImage& image)
     detail::filterScanlines(source, alpha, encoder.scanlines);
     const QByteArray& raw = encoder.scanlines;
     QByteArray& zlib = encoder.compressed;
-    zlib.resize(
-        qsizetype(libdeflate_zlib_compress_bound(encoder.compressor.get(), std::size_t(raw.size()))));
-    const std::size_t compressed = libdeflate_zlib_compress(encoder.compressor.get(), raw.constData(),
-                                                            std::size_t(raw.size()), zlib.data(),
-                                                            std::size_t(zlib.size()));
+    zlib.resize(qsizetype(libdeflate_zlib_compress_bound(encoder.compressor.get(), std::size_t(raw.size()))));
+    const std::size_t compressed =
+        libdeflate_zlib_compress(encoder.compressor.get(), raw.constData(), std::size_t(raw.size()),
+                                 zlib.data(), std::size_t(zlib.size()));
     if (compressed == 0)
         return {};
 

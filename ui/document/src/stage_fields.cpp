@@ -1,6 +1,5 @@
 #include <ascent/document/stage_fields.hpp>
 
-
 namespace ascent::ui {
 
 using model::StageInput;

@@ -81,7 +81,8 @@ void drawScrollBar(const QStyle* base, const QStyleOptionSlider* bar, QPainter* 
         QStyle::SubControl control;
         QStyle::PrimitiveElement arrow;
     } buttons[] = {
-        {QStyle::SC_ScrollBarSubLine, horizontal ? QStyle::PE_IndicatorArrowLeft : QStyle::PE_IndicatorArrowUp},
+        {QStyle::SC_ScrollBarSubLine,
+         horizontal ? QStyle::PE_IndicatorArrowLeft : QStyle::PE_IndicatorArrowUp},
         {QStyle::SC_ScrollBarAddLine,
          horizontal ? QStyle::PE_IndicatorArrowRight : QStyle::PE_IndicatorArrowDown},
     };

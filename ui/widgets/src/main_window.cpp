@@ -4,12 +4,12 @@
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/solution_chart.hpp>
 #include <ascent/document/language.hpp>
-#include <ascent/widgets/payload_ratio_family_dialog.hpp>
 #include <ascent/document/quick_reference.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
-#include <ascent/widgets/scenario_editor.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/widgets/payload_ratio_family_dialog.hpp>
+#include <ascent/widgets/scenario_editor.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
 
 #include <ascent/model/textbook.hpp>
@@ -446,8 +446,8 @@ void MainWindow::open()
                 break;
             }
     }
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scenario"), folder,
-                                                      tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Scenario"), folder, tr("Ascent scenarios (*.ascent.json *.json);;All files (*)"));
     if (!path.isEmpty())
         openFile(path);
 }

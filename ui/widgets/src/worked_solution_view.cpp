@@ -64,9 +64,6 @@ void WorkedSolutionView::render()
     verticalScrollBar()->setValue(position);
 }
 
-
-
-
 QString WorkedSolutionView::currentHtml() const
 {
     return WorkedSolution::html({m_solution, m_lastValid ? &*m_lastValid : nullptr, m_exampleId, m_title});

@@ -1,6 +1,6 @@
 #pragma once
-// The report of a solved scenario: JSON for scripts (SI units, '.' decimals, keys in docs/scenario-format.md) and text for
-// a person (translated, the language's number format, units).
+// The report of a solved scenario: JSON for scripts (SI units, '.' decimals, keys in docs/scenario-format.md)
+// and text for a person (translated, the language's number format, units).
 #include <ascent/model/scenario.hpp>
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
