@@ -3227,6 +3227,10 @@
         <source>apogee h_max (m), numerical flight (4.55, 4.56)</source>
         <translation>absolutní dostup h_max (m), numerický let (4.55, 4.56)</translation>
     </message>
+    <message>
+        <source>Leave dimensionless mode</source>
+        <translation>Opustit bezrozměrový režim</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

@@ -3219,6 +3219,10 @@
         <source>apogee h_max (m), numerical flight (4.55, 4.56)</source>
         <translation>apogee h_max (m), numerical flight (4.55, 4.56)</translation>
     </message>
+    <message>
+        <source>Leave dimensionless mode</source>
+        <translation>Leave dimensionless mode</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

@@ -490,6 +490,51 @@ private Q_SLOTS:
         QVERIFY(editor->stageTable()->isVisible());
     }
 
+    void dimensionlessRoundTrip_data()
+    {
+        QTest::addColumn<QString>("source"); // a book example's id, or a shipped file
+        for (const char* id : {"4.1", "4.2", "4.3"})
+            QTest::addRow("example %s", id) << QString::fromLatin1(id);
+        const QDir examples(QStringLiteral(ASCENT_SOURCE_DIR "/examples"));
+        for (const QString& name : examples.entryList({QStringLiteral("*.json")}, QDir::Files))
+            QTest::addRow("%s", qPrintable(name)) << examples.filePath(name);
+    }
+
+    // Ticking Dimensionless and unticking it gives back exactly the rocket that was there, with nothing
+    // left to undo; after an edit in the mode as well, as one more undo step.
+    void dimensionlessRoundTrip()
+    {
+        QFETCH(QString, source);
+        doc = std::make_unique<ScenarioDocument>();
+        QVERIFY(source.endsWith(u".json") ? doc->open(source) : doc->openExample(source));
+        editor = std::make_unique<ScenarioEditor>(doc.get());
+        editor->resize(720, 900);
+        editor->show();
+        QVERIFY(QTest::qWaitForWindowExposed(editor.get()));
+        const model::Scenario original = doc->scenario();
+        const auto click = [this] {
+            QTest::mouseClick(editor->dimensionlessBox(), Qt::LeftButton, {},
+                              QPoint(8, editor->dimensionlessBox()->height() / 2));
+        };
+        click();
+        QVERIFY(editor->isDimensionless());
+        click();
+        QVERIFY(!editor->isDimensionless());
+        QVERIFY(doc->scenario() == original);
+        QCOMPARE(doc->undoStack()->index(), 0);
+        QVERIFY(!doc->isDirty());
+        QVERIFY(editor->stageTable()->isVisible());
+
+        click();
+        typeInto(editor->fieldEdit(QStringLiteral("payload_ratio")), QStringLiteral("0.2"));
+        const model::Scenario explored = doc->scenario();
+        QVERIFY(!(explored == original));
+        click();
+        QVERIFY(doc->scenario() == original);
+        doc->undoStack()->undo(); // back into the exploration
+        QVERIFY(doc->scenario() == explored);
+    }
+
     void gravityCombo()
     {
         open("4.1");

@@ -27,10 +27,12 @@
 #include <QScrollBar>
 #include <QStyle>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 namespace ascent::ui {
 
@@ -303,7 +305,21 @@ void ScenarioEditor::setDimensionless(bool on)
         stage.isp = isp;
         s.stages = {stage};
         setPayloadRatio(s, payloadRatio);
+        m_beforeDimensionless = m_document->scenario();
         m_document->setScenario(s, tr("Dimensionless mode"));
+        m_enteredDimensionless = s;
+        m_undoIndexAfterEntry = m_document->undoStack()->index();
+    } else if (!on && m_beforeDimensionless) {
+        // Back to exactly the rocket that was there: by undoing the switch where nothing was edited since,
+        // else as a step of its own (the dimensionless edits stay in the undo history).
+        const Scenario before = *std::exchange(m_beforeDimensionless, std::nullopt);
+        const bool untouched = m_document->scenario() == *m_enteredDimensionless &&
+                               m_document->undoStack()->index() == m_undoIndexAfterEntry;
+        m_enteredDimensionless.reset();
+        if (untouched)
+            m_document->undoStack()->undo();
+        else
+            m_document->setScenario(before, tr("Leave dimensionless mode"));
     }
     refresh(true);
     Q_EMIT dimensionlessChanged(on);

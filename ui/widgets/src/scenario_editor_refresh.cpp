@@ -82,6 +82,8 @@ void ScenarioEditor::refresh(bool force)
     if (m_dimensionless && !fitsDimensionless(s)) {
         // Undo past the switch, or a file opened: the scenario is no longer the dimensionless one.
         m_dimensionless = false;
+        m_beforeDimensionless.reset();
+        m_enteredDimensionless.reset();
         m_dimensionlessBox->setChecked(false);
         Q_EMIT dimensionlessChanged(false);
     }

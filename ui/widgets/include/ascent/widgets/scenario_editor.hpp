@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -153,6 +154,12 @@ private:
     ScenarioDocument* m_document;
     bool m_updating = false;
     bool m_dimensionless = false;
+    /// The scenario before the dimensionless mode replaced it (one stage of λ, ε and I_sp), which switching
+    /// the mode off brings back; and the one the switch set, with the undo index after it: where nothing
+    /// was edited since, switching off undoes the switch instead (no undo step is left behind).
+    std::optional<model::Scenario> m_beforeDimensionless;
+    std::optional<model::Scenario> m_enteredDimensionless;
+    int m_undoIndexAfterEntry = -1;
 
     QGroupBox* m_vehicleGroup = nullptr;
     QLabel* m_titleLabel = nullptr;
