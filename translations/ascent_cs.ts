@@ -407,6 +407,118 @@
         <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
         <translation>nemá účinek: v čase t = %1 s raketa nestoupá (padá zpět nebo už dopadla), let proto zůstává svislý</translation>
     </message>
+    <message>
+        <source>payload ratio λ</source>
+        <translation>dopravní číslo λ</translation>
+    </message>
+    <message>
+        <source>%1 must be a finite number</source>
+        <translation>%1 musí být konečné číslo</translation>
+    </message>
+    <message>
+        <source>%1 must be greater than zero; you entered %2</source>
+        <translation>%1 musí být větší než nula; zadali jste %2</translation>
+    </message>
+    <message>
+        <source>%1 must not be negative; you entered %2</source>
+        <translation>%1 nesmí být záporné; zadali jste %2</translation>
+    </message>
+    <message>
+        <source>%1 must be at most %2; you entered %3</source>
+        <translation>%1 smí být nejvýše %2; zadali jste %3</translation>
+    </message>
+    <message>
+        <source>%1 must lie between 0 and 1; you entered %2</source>
+        <translation>%1 musí ležet mezi 0 a 1; zadali jste %2</translation>
+    </message>
+    <message>
+        <source>%1 must be less than the stage mass, %2 kg; you entered %3 kg</source>
+        <translation>%1 musí být menší než hmotnost stupně, %2 kg; zadali jste %3 kg</translation>
+    </message>
+    <message>
+        <source>%1 must be greater than the payload mass, %2 kg; you entered %3 kg</source>
+        <translation>%1 musí být větší než užitečné zatížení, %2 kg; zadali jste %3 kg</translation>
+    </message>
+    <message>
+        <source>%1 is required when the stage is given by its thrust</source>
+        <translation>Je-li stupeň zadán tahem, je třeba zadat: %1</translation>
+    </message>
+    <message>
+        <source>The rocket does not lift off: the thrust of stage 1, %1 N, is less than its weight, %2 N</source>
+        <translation>Raketa nevzlétne: tah 1. stupně, %1 N, je menší než její tíha, %2 N</translation>
+    </message>
+    <message>
+        <source>The rocket needs at least one stage</source>
+        <translation>Raketa musí mít alespoň jeden stupeň</translation>
+    </message>
+    <message numerus="yes">
+        <source>The rocket can have at most %n stage(s)</source>
+        <translation>
+            <numerusform>Raketa smí mít nejvýše %n stupeň</numerusform>
+            <numerusform>Raketa smí mít nejvýše %n stupně</numerusform>
+            <numerusform>Raketa smí mít nejvýše %n stupňů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 is missing: give the empty mass m_E and the propellant mass m_P, or the stage mass m_i and the structural ratio ε</source>
+        <translation>Chybí %1: zadejte prázdnou hmotnost m_E a hmotnost pohonných látek m_P, nebo hmotnost stupně m_i a konstrukční číslo ε</translation>
+    </message>
+    <message>
+        <source>%1 conflicts with the other masses of the stage: give either m_E and m_P, or m_i and ε</source>
+        <translation>%1 je v rozporu s ostatními hmotnostmi stupně: zadejte buď m_E a m_P, nebo m_i a ε</translation>
+    </message>
+    <message>
+        <source>%1 is missing: give the specific impulse I_sp (in m/s or in s) or the thrust F</source>
+        <translation>Chybí %1: zadejte specifický impulz I_sp (v m/s nebo v s), nebo tah F</translation>
+    </message>
+    <message>
+        <source>%1: give only one of I_sp in m/s, I_sp in s or the thrust F</source>
+        <translation>%1: zadejte jen jedno z I_sp v m/s, I_sp v s nebo tahu F</translation>
+    </message>
+    <message>
+        <source>%1 can be given only for a single stage given by its structural ratio ε</source>
+        <translation>%1 lze zadat jen pro jediný stupeň zadaný konstrukčním číslem ε</translation>
+    </message>
+    <message>
+        <source>%1 must increase from row to row; you entered %2 after %3</source>
+        <translation>%1 musí od řádku k řádku růst; zadali jste %2 po %3</translation>
+    </message>
+    <message>
+        <source>%1 must lie between −%2 and %2; you entered %3</source>
+        <translation>%1 musí ležet mezi −%2 a %2; zadali jste %3</translation>
+    </message>
+    <message>
+        <source>%1: give the polar either by k or by C_L*, not both (4.39)</source>
+        <translation>%1: zadejte poláru buď součinitelem k, nebo C_L*, ne obojím (4.39)</translation>
+    </message>
+    <message>
+        <source>%1 is required by the other lift values of the stage</source>
+        <translation>Ostatní vztlakové údaje stupně vyžadují zadat: %1</translation>
+    </message>
+    <message>
+        <source>%1 needs a gravity turn: a vertical flight keeps α = 0</source>
+        <translation>%1 vyžaduje gravitační obrat: svislý let drží α = 0</translation>
+    </message>
+    <message>
+        <source>%1 gives I_sp = F / ṁ_P = %2 m/s, more than the largest %3 m/s: the thrust is too large for the mass flow, or the mass flow too small</source>
+        <translation>%1 dává I_sp = F / ṁ_P = %2 m/s, víc než největší přípustných %3 m/s: tah je na tuto spotřebu příliš velký, nebo spotřeba příliš malá</translation>
+    </message>
+    <message>
+        <source>%1 gives the thrust F = I_sp · ṁ_P = %2 N, more than the largest %3 N: the mass flow is too large</source>
+        <translation>%1 dává tah F = I_sp · ṁ_P = %2 N, víc než největší přípustných %3 N: spotřeba je příliš velká</translation>
+    </message>
+    <message>
+        <source>%1 has no effect: at t = %2 s the rocket is not climbing, so the flight stays vertical</source>
+        <translation>%1 nemá účinek: v čase t = %2 s raketa nestoupá, let proto zůstává svislý</translation>
+    </message>
+    <message>
+        <source>%1 is required</source>
+        <translation>Je třeba zadat: %1</translation>
+    </message>
+    <message>
+        <source>%1 must be a number; you entered “%2”</source>
+        <translation>%1 musí být číslo; zadali jste „%2“</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>
@@ -2758,14 +2870,6 @@
     <message>
         <source>Stage %1</source>
         <translation>%1. stupeň</translation>
-    </message>
-    <message>
-        <source>%1 (%2): needs a number</source>
-        <translation>%1 (%2): je třeba zadat číslo</translation>
-    </message>
-    <message>
-        <source>%1 (%2): is not a number</source>
-        <translation>%1 (%2): není číslo</translation>
     </message>
     <message>
         <source>Messages about the input</source>

@@ -406,6 +406,117 @@
         <source>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</source>
         <translation>has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so the flight stays vertical</translation>
     </message>
+    <message>
+        <source>payload ratio λ</source>
+        <translation>payload ratio λ</translation>
+    </message>
+    <message>
+        <source>%1 must be a finite number</source>
+        <translation>%1 must be a finite number</translation>
+    </message>
+    <message>
+        <source>%1 must be greater than zero; you entered %2</source>
+        <translation>%1 must be greater than zero; you entered %2</translation>
+    </message>
+    <message>
+        <source>%1 must not be negative; you entered %2</source>
+        <translation>%1 must not be negative; you entered %2</translation>
+    </message>
+    <message>
+        <source>%1 must be at most %2; you entered %3</source>
+        <translation>%1 must be at most %2; you entered %3</translation>
+    </message>
+    <message>
+        <source>%1 must lie between 0 and 1; you entered %2</source>
+        <translation>%1 must lie between 0 and 1; you entered %2</translation>
+    </message>
+    <message>
+        <source>%1 must be less than the stage mass, %2 kg; you entered %3 kg</source>
+        <translation>%1 must be less than the stage mass, %2 kg; you entered %3 kg</translation>
+    </message>
+    <message>
+        <source>%1 must be greater than the payload mass, %2 kg; you entered %3 kg</source>
+        <translation>%1 must be greater than the payload mass, %2 kg; you entered %3 kg</translation>
+    </message>
+    <message>
+        <source>%1 is required when the stage is given by its thrust</source>
+        <translation>%1 is required when the stage is given by its thrust</translation>
+    </message>
+    <message>
+        <source>The rocket does not lift off: the thrust of stage 1, %1 N, is less than its weight, %2 N</source>
+        <translation>The rocket does not lift off: the thrust of stage 1, %1 N, is less than its weight, %2 N</translation>
+    </message>
+    <message>
+        <source>The rocket needs at least one stage</source>
+        <translation>The rocket needs at least one stage</translation>
+    </message>
+    <message numerus="yes">
+        <source>The rocket can have at most %n stage(s)</source>
+        <translation>
+            <numerusform>The rocket can have at most %n stage(s)</numerusform>
+            <numerusform>The rocket can have at most %n stage(s)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 is missing: give the empty mass m_E and the propellant mass m_P, or the stage mass m_i and the structural ratio ε</source>
+        <translation>%1 is missing: give the empty mass m_E and the propellant mass m_P, or the stage mass m_i and the structural ratio ε</translation>
+    </message>
+    <message>
+        <source>%1 conflicts with the other masses of the stage: give either m_E and m_P, or m_i and ε</source>
+        <translation>%1 conflicts with the other masses of the stage: give either m_E and m_P, or m_i and ε</translation>
+    </message>
+    <message>
+        <source>%1 is missing: give the specific impulse I_sp (in m/s or in s) or the thrust F</source>
+        <translation>%1 is missing: give the specific impulse I_sp (in m/s or in s) or the thrust F</translation>
+    </message>
+    <message>
+        <source>%1: give only one of I_sp in m/s, I_sp in s or the thrust F</source>
+        <translation>%1: give only one of I_sp in m/s, I_sp in s or the thrust F</translation>
+    </message>
+    <message>
+        <source>%1 can be given only for a single stage given by its structural ratio ε</source>
+        <translation>%1 can be given only for a single stage given by its structural ratio ε</translation>
+    </message>
+    <message>
+        <source>%1 must increase from row to row; you entered %2 after %3</source>
+        <translation>%1 must increase from row to row; you entered %2 after %3</translation>
+    </message>
+    <message>
+        <source>%1 must lie between −%2 and %2; you entered %3</source>
+        <translation>%1 must lie between −%2 and %2; you entered %3</translation>
+    </message>
+    <message>
+        <source>%1: give the polar either by k or by C_L*, not both (4.39)</source>
+        <translation>%1: give the polar either by k or by C_L*, not both (4.39)</translation>
+    </message>
+    <message>
+        <source>%1 is required by the other lift values of the stage</source>
+        <translation>%1 is required by the other lift values of the stage</translation>
+    </message>
+    <message>
+        <source>%1 needs a gravity turn: a vertical flight keeps α = 0</source>
+        <translation>%1 needs a gravity turn: a vertical flight keeps α = 0</translation>
+    </message>
+    <message>
+        <source>%1 gives I_sp = F / ṁ_P = %2 m/s, more than the largest %3 m/s: the thrust is too large for the mass flow, or the mass flow too small</source>
+        <translation>%1 gives I_sp = F / ṁ_P = %2 m/s, more than the largest %3 m/s: the thrust is too large for the mass flow, or the mass flow too small</translation>
+    </message>
+    <message>
+        <source>%1 gives the thrust F = I_sp · ṁ_P = %2 N, more than the largest %3 N: the mass flow is too large</source>
+        <translation>%1 gives the thrust F = I_sp · ṁ_P = %2 N, more than the largest %3 N: the mass flow is too large</translation>
+    </message>
+    <message>
+        <source>%1 has no effect: at t = %2 s the rocket is not climbing, so the flight stays vertical</source>
+        <translation>%1 has no effect: at t = %2 s the rocket is not climbing, so the flight stays vertical</translation>
+    </message>
+    <message>
+        <source>%1 is required</source>
+        <translation>%1 is required</translation>
+    </message>
+    <message>
+        <source>%1 must be a number; you entered “%2”</source>
+        <translation>%1 must be a number; you entered “%2”</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>
@@ -2751,14 +2862,6 @@
     <message>
         <source>Stage %1</source>
         <translation>Stage %1</translation>
-    </message>
-    <message>
-        <source>%1 (%2): needs a number</source>
-        <translation>%1 (%2): needs a number</translation>
-    </message>
-    <message>
-        <source>%1 (%2): is not a number</source>
-        <translation>%1 (%2): is not a number</translation>
     </message>
     <message>
         <source>Messages about the input</source>

@@ -133,8 +133,9 @@ private Q_SLOTS:
         typeInto(area, QStringLiteral("-0.5"));
         QVERIFY(!doc->solution().ok());
         QVERIFY(ScenarioEditor::isMarkedInvalid(area));
-        QVERIFY(area->accessibleDescription().contains(QStringLiteral("reference_area")));
-        QVERIFY(editor->messageText().contains(QStringLiteral("stages[0].reference_area")));
+        QVERIFY(area->accessibleDescription().startsWith(QStringLiteral("Reference area S of stage 1 ")));
+        QVERIFY2(editor->messageText().contains(QStringLiteral("Reference area S of stage 1 ")),
+                 qPrintable(editor->messageText()));
         QVERIFY(!ScenarioEditor::isMarkedInvalid(
             editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"))));
         QVERIFY(chart->isStale());
@@ -213,7 +214,8 @@ private Q_SLOTS:
         typeInto(angle, QStringLiteral("95"));
         QVERIFY(ScenarioEditor::isMarkedInvalid(angle));
         QVERIFY(!ScenarioEditor::isMarkedInvalid(time));
-        QVERIFY(editor->messageText().contains(QStringLiteral("pitch_over.flight_path_angle_deg")));
+        QVERIFY2(editor->messageText().contains(QStringLiteral("Flight-path angle γ ")),
+                 qPrintable(editor->messageText()));
         typeInto(angle, QStringLiteral("70"));
         QVERIFY(!ScenarioEditor::isMarkedInvalid(angle));
         typeInto(time, QStringLiteral("-3"));
@@ -433,7 +435,9 @@ private Q_SLOTS:
         QLineEdit* alpha = editor->fieldEdit(QStringLiteral("angle_of_attack_deg"));
         typeInto(alpha, QStringLiteral("-120"));
         QVERIFY(ScenarioEditor::isMarkedInvalid(alpha));
-        QVERIFY(editor->messageText().contains(QStringLiteral("angle_of_attack_deg")));
+        QVERIFY2(
+            editor->messageText().contains(QStringLiteral("Angle of attack α must lie between −90 and 90")),
+            qPrintable(editor->messageText()));
         typeInto(alpha, QStringLiteral("2"));
         QLineEdit* slope = editor->fieldEdit(QStringLiteral("stages[0].lift_curve_slope"));
         typeInto(slope, QStringLiteral("-3"));
@@ -442,7 +446,8 @@ private Q_SLOTS:
         typeInto(editor->fieldEdit(QStringLiteral("stages[1].hypersonic_drag_constant")), QString());
         QVERIFY(ScenarioEditor::isMarkedInvalid(
             editor->fieldEdit(QStringLiteral("stages[1].hypersonic_drag_constant"))));
-        QVERIFY(editor->messageText().contains(QStringLiteral("lift and polar keys")));
+        QVERIFY2(editor->messageText().contains(QStringLiteral("required by the other lift values")),
+                 qPrintable(editor->messageText()));
     }
 
     void everyLiftControlIsDescribed()

@@ -71,11 +71,14 @@ void TestLanguage::languageSwitchesAtRunTime()
     typeInto(m_window->editor()->fieldEdit(QStringLiteral("stages[0].structural_ratio")),
              QStringLiteral("1,5"));
     const QString message = m_window->editor()->messageText();
-    QVERIFY2(message.contains(QStringLiteral("konstrukční")), qPrintable(message));
+    QVERIFY2(message.contains(
+                 QStringLiteral("Konstrukční číslo ε 1. stupně musí ležet mezi 0 a 1; zadali jste 1,5")),
+             qPrintable(message));
     m_window->action("languageEn")->trigger();
     QCoreApplication::processEvents();
     QCOMPARE(menuTitles(*m_window), english);
-    QVERIFY(m_window->editor()->messageText().contains(QStringLiteral("structural ratio")));
+    QVERIFY(m_window->editor()->messageText().contains(
+        QStringLiteral("Structural ratio ε of stage 1 must lie between 0 and 1; you entered 1.5")));
 }
 
 void TestLanguage::czechTextReport()

@@ -131,7 +131,7 @@ void TestMainWindow::invalidStructuralRatioKeepsChartsFinite()
     typeInto(eps, QStringLiteral("1.5"));
     QVERIFY(!m_window->document()->solution().ok());
     QVERIFY(ui::ScenarioEditor::isMarkedInvalid(eps));
-    QVERIFY2(m_window->editor()->messageText().contains(QStringLiteral("structural_ratio")),
+    QVERIFY2(m_window->editor()->messageText().contains(QStringLiteral("Structural ratio ε of stage 1")),
              qPrintable(m_window->editor()->messageText()));
     QVERIFY(velocityChart(*m_window)->isStale());
     QVERIFY(velocityChart(*m_window)->chart()->title().contains(QStringLiteral("stale")));

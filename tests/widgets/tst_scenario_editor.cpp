@@ -264,12 +264,15 @@ private Q_SLOTS:
         QVERIFY(!doc->solution().ok());
         QVERIFY(ScenarioEditor::isMarkedInvalid(eps));
         QVERIFY(!eps->styleSheet().isEmpty());
-        QVERIFY(eps->accessibleDescription().contains(QStringLiteral("structural_ratio")));
-        QVERIFY2(editor->messageText().contains(QStringLiteral("structural_ratio")),
-                 qPrintable(editor->messageText()));
+        // In plain words, the book's symbol and the stage counted from 1, and no file key.
+        const QString said =
+            QStringLiteral("Structural ratio ε of stage 1 must lie between 0 and 1; you entered 1.5");
+        QCOMPARE(eps->accessibleDescription(), said);
+        QVERIFY(eps->toolTip().endsWith(said));
+        QCOMPARE(editor->messageText(), said);
         QVERIFY(editor->findChild<QLabel*>() != nullptr);
         QVERIFY(!status.isEmpty());
-        QVERIFY(status.last().at(0).toString().contains(QStringLiteral("structural_ratio")));
+        QCOMPARE(status.last().at(0).toString(), said);
         // Nothing else is marked, and the last valid solution stays finite.
         QVERIFY(!ScenarioEditor::isMarkedInvalid(editor->fieldEdit(QStringLiteral("payload_mass"))));
         QVERIFY(doc->lastValidSolution().ok());
@@ -285,13 +288,39 @@ private Q_SLOTS:
         QCOMPARE(status.last().at(0).toString(), QString());
     }
 
+    // An emptied required field says it is required; a click on a problem in the list moves the focus to
+    // its field; no message in the window names a file key.
+    void problemsListLeadsToTheField()
+    {
+        open("4.2");
+        QLineEdit* payload = editor->fieldEdit(QStringLiteral("payload_mass"));
+        QLineEdit* empty = editor->fieldEdit(QStringLiteral("stages[0].empty_mass"));
+        QVERIFY(payload && empty);
+        typeInto(empty, QStringLiteral("-5"));
+        payload->setFocus();
+        payload->selectAll();
+        QTest::keyClick(payload, Qt::Key_Backspace); // emptied
+        QCOMPARE(editor->messageText().split(u'\n'),
+                 (QStringList{
+                     QStringLiteral("Payload mass m_PL is required"),
+                     QStringLiteral("Empty mass m_E of stage 1 must be greater than zero; you entered -5")}));
+        QLabel* list = editor->messagesLabel();
+        QVERIFY(list->isVisible());
+        QVERIFY(list->text().contains(QStringLiteral("href=\"payload_mass\"")));
+        QVERIFY(list->text().contains(QStringLiteral("href=\"stages[0].empty_mass\"")));
+        empty->setFocus();
+        Q_EMIT list->linkActivated(QStringLiteral("payload_mass")); // what a click on the problem sends
+        QCOMPARE(QApplication::focusWidget(), payload);
+    }
+
     void textThatIsNoNumberIsMarked()
     {
         open("4.1");
         QLineEdit* payload = editor->fieldEdit(QStringLiteral("payload_mass"));
         typeInto(payload, QStringLiteral("1x"));
         QVERIFY(ScenarioEditor::isMarkedInvalid(payload));
-        QVERIFY(editor->messageText().contains(QStringLiteral("payload_mass")));
+        QCOMPARE(editor->messageText(),
+                 QStringLiteral("Payload mass m_PL must be a number; you entered “1x”"));
         QCOMPARE(doc->scenario().payloadMass, 1.0); // "1" was a number; "1x" changed nothing
         QTest::keyClick(payload, Qt::Key_Backspace);
         QVERIFY(!ScenarioEditor::isMarkedInvalid(payload));

@@ -398,7 +398,7 @@ private Q_SLOTS:
         QVERIFY(view.isStale());
         const QString text = seen(view);
         QVERIFY(text.contains(QStringLiteral("Stale.")));
-        QVERIFY(text.contains(plain(ui::Messages::describe(doc.solution().errors.front()))));
+        QVERIFY(text.contains(plain(ui::Messages::explain(doc.solution().errors.front()))));
         QVERIFY(text.contains(QStringLiteral("1,052.035 m/s"))); // the last valid solution, still there
         QVERIFY(!text.contains(QStringLiteral("Textbook check")));
 
@@ -416,7 +416,7 @@ private Q_SLOTS:
         view.setInput({broken, nullptr, std::nullopt, QStringLiteral("Empty")});
         QVERIFY(view.isStale());
         QVERIFY(seen(view).contains(QStringLiteral("Stale.")));
-        QVERIFY(seen(view).contains(QStringLiteral("stages")));
+        QVERIFY(seen(view).contains(QStringLiteral("The rocket needs at least one stage")));
     }
 
     void rendersLive()

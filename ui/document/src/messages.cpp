@@ -18,6 +18,8 @@ QString keyName(const QString& key)
         return field->name();
     if (key == u"payload_mass")
         return Messages::tr("payload mass m_PL");
+    if (key == u"payload_ratio")
+        return Messages::tr("payload ratio λ");
     if (key == u"launch_mass")
         return Messages::tr("launch mass m_0");
     if (key == u"g0")
@@ -137,6 +139,94 @@ QString Messages::rule(const model::Issue& i)
             .arg(number(i.value));
     }
     return {};
+}
+
+QString Messages::explain(const model::Issue& i)
+{
+    QString text = explainedRule(i);
+    if (!text.isEmpty())
+        text[0] = text[0].toUpper(); // a sentence of its own in the list of problems
+    return text;
+}
+
+QString Messages::explainedRule(const model::Issue& i)
+{
+    const QString field = QString::fromStdString(i.field);
+    const QString name = fieldName(field);
+    switch (i.rule) {
+    case Rule::Finite:
+        return tr("%1 must be a finite number").arg(name);
+    case Rule::Positive:
+        return tr("%1 must be greater than zero; you entered %2").arg(name, number(i.value));
+    case Rule::NonNegative:
+        return tr("%1 must not be negative; you entered %2").arg(name, number(i.value));
+    case Rule::AtMost:
+        return tr("%1 must be at most %2; you entered %3").arg(name, number(i.limit), number(i.value));
+    case Rule::OpenUnitInterval:
+        return tr("%1 must lie between 0 and 1; you entered %2").arg(name, number(i.value));
+    case Rule::PropellantBelowStageMass:
+        return tr("%1 must be less than the stage mass, %2 kg; you entered %3 kg")
+            .arg(name, number(i.limit), number(i.value));
+    case Rule::PayloadBelowLaunchMass:
+        return tr("%1 must be greater than the payload mass, %2 kg; you entered %3 kg")
+            .arg(name, number(i.limit), number(i.value));
+    case Rule::MassFlowRequired:
+        return tr("%1 is required when the stage is given by its thrust").arg(name);
+    case Rule::LiftOff:
+        return tr("The rocket does not lift off: the thrust of stage 1, %1 N, is less than its weight, %2 N")
+            .arg(number(i.value), number(i.limit));
+    case Rule::AtLeastOneStage:
+        return tr("The rocket needs at least one stage");
+    case Rule::TooManyStages:
+        return tr("The rocket can have at most %n stage(s)", nullptr, int(i.limit));
+    case Rule::MassMissing:
+        return tr("%1 is missing: give the empty mass m_E and the propellant mass m_P, or the stage mass "
+                  "m_i and the structural ratio ε")
+            .arg(name);
+    case Rule::MassConflict:
+        return tr("%1 conflicts with the other masses of the stage: give either m_E and m_P, or m_i and ε")
+            .arg(name);
+    case Rule::PropulsionMissing:
+        return tr("%1 is missing: give the specific impulse I_sp (in m/s or in s) or the thrust F").arg(name);
+    case Rule::PropulsionConflict:
+        return tr("%1: give only one of I_sp in m/s, I_sp in s or the thrust F").arg(name);
+    case Rule::LaunchMassNeedsSingleStage:
+        return tr("%1 can be given only for a single stage given by its structural ratio ε").arg(name);
+    case Rule::Increasing:
+        return tr("%1 must increase from row to row; you entered %2 after %3")
+            .arg(name, number(i.value), number(i.limit));
+    case Rule::WithinPlusMinus:
+        return tr("%1 must lie between −%2 and %2; you entered %3")
+            .arg(name, number(i.limit), number(i.value));
+    case Rule::PolarConflict:
+        return tr("%1: give the polar either by k or by C_L*, not both (4.39)").arg(name);
+    case Rule::LiftKeyMissing:
+        return tr("%1 is required by the other lift values of the stage").arg(name);
+    case Rule::NeedsPitchOver:
+        return tr("%1 needs a gravity turn: a vertical flight keeps α = 0").arg(name);
+    case Rule::DerivedIspAtMost:
+        return tr("%1 gives I_sp = F / ṁ_P = %2 m/s, more than the largest %3 m/s: the thrust is too large "
+                  "for the mass flow, or the mass flow too small")
+            .arg(name, number(i.value), number(i.limit));
+    case Rule::DerivedThrustAtMost:
+        return tr("%1 gives the thrust F = I_sp · ṁ_P = %2 N, more than the largest %3 N: the mass flow is "
+                  "too large")
+            .arg(name, number(i.value), number(i.limit));
+    case Rule::PitchOverNotFlown:
+        return tr("%1 has no effect: at t = %2 s the rocket is not climbing, so the flight stays vertical")
+            .arg(name, number(i.value));
+    }
+    return describe(i);
+}
+
+QString Messages::notANumber(const QString& field, const QString& typed)
+{
+    const QString name = fieldName(field);
+    QString text = typed.trimmed().isEmpty()
+                       ? tr("%1 is required").arg(name)
+                       : tr("%1 must be a number; you entered “%2”").arg(name, typed.trimmed());
+    text[0] = text[0].toUpper();
+    return text;
 }
 
 QString Messages::describe(const model::Issue& i)

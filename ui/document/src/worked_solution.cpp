@@ -188,7 +188,7 @@ QString WorkedSolution::html(const WorkedSolutionInput& in)
                         : tr("The input has errors; there is nothing to solve yet.");
         banner += QStringLiteral("<ul>");
         for (const model::Issue& issue : in.solution.errors)
-            banner += QStringLiteral("<li>%1</li>").arg(Messages::describe(issue).toHtmlEscaped());
+            banner += QStringLiteral("<li>%1</li>").arg(Messages::explain(issue).toHtmlEscaped());
         banner += QStringLiteral("</ul></td></tr></table>\n");
         page.raw(banner);
     }
@@ -197,7 +197,7 @@ QString WorkedSolution::html(const WorkedSolutionInput& in)
         if (!shown->warnings.empty()) {
             QString list = QStringLiteral("<ul>");
             for (const model::Issue& issue : shown->warnings)
-                list += QStringLiteral("<li>%1</li>").arg(Messages::describe(issue).toHtmlEscaped());
+                list += QStringLiteral("<li>%1</li>").arg(Messages::explain(issue).toHtmlEscaped());
             page.heading(tr("Warnings"), 4);
             page.raw(list + QStringLiteral("</ul>\n"));
         }

@@ -283,8 +283,9 @@ void ScenarioEditor::buildUi()
 
     m_messages = new QLabel(content);
     m_messages->setWordWrap(true);
-    m_messages->setTextFormat(Qt::PlainText);
-    m_messages->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    m_messages->setTextFormat(Qt::RichText);
+    m_messages->setTextInteractionFlags(Qt::TextBrowserInteraction);
+    connect(m_messages, &QLabel::linkActivated, this, &ScenarioEditor::focusField);
     m_messages->setStyleSheet(QStringLiteral("QLabel { color: #b71c1c; }"));
     layout->addWidget(m_messages);
     layout->addStretch();

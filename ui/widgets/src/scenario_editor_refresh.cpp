@@ -390,27 +390,32 @@ void ScenarioEditor::updateMessages()
     }
     m_marked.clear();
 
-    QStringList lines;
-    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
-        const QString field = it.value();
-        const QString name = field == u"payload_ratio" ? tr("payload ratio λ") : Messages::fieldName(field);
-        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
-        const QString message = edit && edit->text().trimmed().isEmpty()
-                                    ? tr("%1 (%2): needs a number").arg(field, name)
-                                    : tr("%1 (%2): is not a number").arg(field, name);
+    // Every problem in plain words, next to its field (its tooltip, and read out as its description) and in
+    // the list under the form, where a click on a problem moves the focus to its field.
+    QStringList lines, links;
+    const auto add = [&](const QString& field, QWidget* widget, const QString& message) {
         lines << message;
-        markInvalid(it.key(), message);
+        links << (widget ? QStringLiteral("<a href=\"%1\">%2</a>").arg(field, message.toHtmlEscaped())
+                         : message.toHtmlEscaped());
+        markInvalid(widget, message);
+    };
+    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
+        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
+        add(it.value(), it.key(), Messages::notANumber(it.value(), edit ? edit->text() : QString()));
     }
     const model::Solution& s = m_document->solution();
     for (const model::Issue& issue : s.errors) {
-        const QString message = Messages::describe(issue);
-        lines << message;
-        markInvalid(fieldWidget(QString::fromStdString(issue.field)), message);
+        const QString field = QString::fromStdString(issue.field);
+        add(field, fieldWidget(field), Messages::explain(issue));
     }
     QStringList warnings;
     for (const model::Issue& issue : s.warnings)
-        warnings << Messages::describe(issue);
-    m_messages->setText((lines + warnings).join(QLatin1Char('\n')));
+        warnings << Messages::explain(issue);
+    m_messagesPlain = (lines + warnings).join(QLatin1Char('\n'));
+    QStringList shown = links;
+    for (const QString& w : warnings)
+        shown << w.toHtmlEscaped();
+    m_messages->setText(shown.join(QStringLiteral("<br/>")));
     m_messages->setVisible(!lines.isEmpty() || !warnings.isEmpty());
     m_messages->setAccessibleName(tr("Messages about the input"));
     Q_EMIT statusMessage(lines.isEmpty() ? QString() : lines.front());
@@ -418,7 +423,18 @@ void ScenarioEditor::updateMessages()
 
 QString ScenarioEditor::messageText() const
 {
-    return m_messages->text();
+    return m_messagesPlain;
+}
+
+void ScenarioEditor::focusField(const QString& field)
+{
+    if (QWidget* w = fieldWidget(field)) {
+        w->setFocus(Qt::OtherFocusReason);
+        if (auto* edit = qobject_cast<QLineEdit*>(w))
+            edit->selectAll();
+        if (m_scroll)
+            m_scroll->ensureWidgetVisible(w);
+    }
 }
 
 bool ScenarioEditor::isMarkedInvalid(const QWidget* widget)

@@ -53,6 +53,10 @@ public:
     static bool isMarkedInvalid(const QWidget* widget);
     /// The messages shown under the form, one per line.
     QString messageText() const;
+    /// Moves the focus to the field of that path (and scrolls it into sight): a click on its problem.
+    void focusField(const QString& field);
+    /// The list of current problems under the form (rich text: each problem links to its field).
+    QLabel* messagesLabel() const { return m_messages; }
     QTableWidget* stageTable() const { return m_stageTable; }
     QTableWidget* derivedTable() const { return m_derivedTable; }
     QComboBox* massFormBox(int stage) const;
@@ -220,6 +224,7 @@ private:
     std::vector<double> m_derivedWidths; ///< the widest number of each column when it was sized
     int m_stageRowsFitted = -1;          ///< the stage tables' rows when their heights were fitted
     QLabel* m_messages = nullptr;
+    QString m_messagesPlain; ///< the messages as plain text, one a line
 
     QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
     std::vector<QPointer<QWidget>> m_marked;
