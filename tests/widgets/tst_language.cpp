@@ -107,12 +107,13 @@ void TestLanguage::czechExampleTitles()
              qPrintable(m_window->windowTitle()));
     auto* title = qobject_cast<QLineEdit*>(m_window->editor()->fieldWidget(QStringLiteral("title")));
     QVERIFY(title);
-    QCOMPARE(title->text(), QStringLiteral("Příklad 4.1"));
+    QCOMPARE(title->text(), QStringLiteral("Příklad 4.1: jednostupňová sondážní raketa"));
     model::Scenario edited = model::textbookExample("4.1")->scenario;
     edited.payloadMass = 120.0;
     const model::Solution s = model::solve(edited);
     const QString report = ui::Report::text({edited, s, std::nullopt, {}});
-    QVERIFY2(report.startsWith(QStringLiteral("Příklad 4.1\n")), qPrintable(report.left(80)));
+    QVERIFY2(report.startsWith(QStringLiteral("Příklad 4.1: jednostupňová sondážní raketa\n")),
+             qPrintable(report.left(80)));
     const QString worked =
         ui::WorkedSolution::html({s, nullptr, std::nullopt, QStringLiteral("Example 4.1")});
     QVERIFY(worked.contains(QStringLiteral("<title>Příklad 4.1</title>")));
@@ -121,7 +122,7 @@ void TestLanguage::czechExampleTitles()
              QStringLiteral("Example 4.1 with more payload"));
     m_window->action("languageEn")->trigger();
     QCoreApplication::processEvents();
-    QCOMPARE(title->text(), QStringLiteral("Example 4.1"));
+    QCOMPARE(title->text(), QStringLiteral("Example 4.1: single-stage sounding rocket"));
     QVERIFY(m_window->action("example42")->text().startsWith(QStringLiteral("Example 4.2:")));
 }
 

@@ -52,6 +52,7 @@ private Q_SLOTS:
     void examplesMenuListsEveryShippedExample();
     void shippedExampleOpensUntitled();
     void redoAnswersCtrlY();
+    void saveAsKeepsTheExamplesTitles();
     void lastStageStays();
 
 private:
@@ -192,6 +193,28 @@ void TestWindowDocument::lastStageStays()
     QCOMPARE(m_window->document()->scenario().stages.size(), std::size_t(1));
     QVERIFY(!remove->isEnabled());
     QVERIFY(m_window->document()->solution().ok());
+}
+
+// Save As proposes a name made from the title, and a book example saved keeps what its shipped file has:
+// the whole title and the Czech one.
+void TestWindowDocument::saveAsKeepsTheExamplesTitles()
+{
+    QCOMPARE(ui::MainWindow::suggestedFileName(QStringLiteral("Example 4.2: two-stage sounding rocket")),
+             QStringLiteral("example-4.2-two-stage-sounding-rocket.ascent.json"));
+    QCOMPARE(ui::MainWindow::suggestedFileName(QStringLiteral("Příklad 4.2: dvoustupňová sondážní raketa")),
+             QStringLiteral("priklad-4.2-dvoustupnova-sondazni-raketa.ascent.json"));
+    QCOMPARE(ui::MainWindow::suggestedFileName(QStringLiteral("  ")), QStringLiteral("scenario.ascent.json"));
+    m_window->action("example42")->trigger();
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("saved.ascent.json"));
+    QVERIFY(m_window->document()->saveAs(path));
+    const ui::ScenarioReadResult saved = ui::ScenarioFile::read(path);
+    const ui::ScenarioReadResult shipped =
+        ui::ScenarioFile::read(QStringLiteral(":/examples/example-4.2.json"));
+    QVERIFY(saved.scenario && shipped.scenario);
+    QCOMPARE(saved.scenario->title, shipped.scenario->title);
+    QVERIFY(saved.scenario->titles == shipped.scenario->titles);
+    QVERIFY(*saved.scenario == *shipped.scenario);
 }
 
 QTEST_MAIN(TestWindowDocument)

@@ -34,8 +34,9 @@ QString Report::exampleTitle(const std::string& id)
 
 QString Report::scenarioTitle(const std::string& title)
 {
+    // The short titles the book's examples were saved with before they had their own, Czech ones too.
     for (const model::TextbookExample& e : model::textbookExamples())
-        if (title == e.scenario.title)
+        if (title == "Example " + e.id)
             return tr("Example %1").arg(QString::fromStdString(e.id));
     return QString::fromStdString(title);
 }

@@ -35,6 +35,7 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTextBrowser>
@@ -514,9 +515,38 @@ bool MainWindow::save()
     return true;
 }
 
+QString MainWindow::suggestedFileName(const QString& title)
+{
+    QString name;
+    for (const QChar c : title.normalized(QString::NormalizationForm_KD)) {
+        if (c.isMark())
+            continue; // the accent of a decomposed letter: "á" is "a"
+        if (c.isLetterOrNumber() && c.unicode() < 128)
+            name += c.toLower();
+        else if (c == u'.' && !name.isEmpty() && name.back().isDigit())
+            name += c; // "4.2"
+        else if (!name.isEmpty() && name.back() != u'-')
+            name += u'-';
+    }
+    while (name.endsWith(u'-') || name.endsWith(u'.'))
+        name.chop(1);
+    if (name.size() > 60)
+        name = name.left(60).section(u'-', 0, -2);
+    return (name.isEmpty() ? QStringLiteral("scenario") : name) + QStringLiteral(".ascent.json");
+}
+
 bool MainWindow::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), m_document->filePath(),
+    // The document's own file, else a name made from its title in the folder saved to last (or Documents).
+    QString proposed = m_document->filePath();
+    if (proposed.isEmpty()) {
+        const QString folder = QSettings()
+                                   .value(QStringLiteral("lastSaveFolder"),
+                                          QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                                   .toString();
+        proposed = QDir(folder).filePath(suggestedFileName(Report::scenarioTitle(m_document->scenario())));
+    }
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), proposed,
                                                 tr("Ascent scenarios (*.ascent.json);;JSON files (*.json)"));
     if (path.isEmpty())
         return false;
@@ -528,6 +558,7 @@ bool MainWindow::saveAs()
         return false;
     }
     addRecentFile(path);
+    QSettings().setValue(QStringLiteral("lastSaveFolder"), QFileInfo(path).absolutePath());
     return true;
 }
 

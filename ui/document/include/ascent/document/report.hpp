@@ -35,8 +35,8 @@ public:
     static QString miscitedText(const model::MiscitedEquation& m);
     /// The example's title in the current language.
     static QString exampleTitle(const std::string& id);
-    /// A scenario's own title as shown: a textbook example's stored one ("Example 4.2", model data) in the
-    /// current language, any other as it is.
+    /// A scenario's own title as shown: an old file's short title of a textbook example ("Example 4.2") in
+    /// the current language, any other as it is.
     static QString scenarioTitle(const std::string& title);
     /// The scenario's title as shown: its title in the current language where the file gives one
     /// (Scenario::titles), else scenarioTitle(title).

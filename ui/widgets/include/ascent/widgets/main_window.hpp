@@ -39,6 +39,9 @@ public:
     bool openExample(const QString& id);
     /// Opens a shipped example scenario (one of shippedExamples()) as a new, untitled document.
     bool openShippedExample(const QString& path);
+    /// The file name Save As proposes for a document of that title: its words in lower case ASCII joined by
+    /// hyphens, with the scenario file's suffix ("example-4.2-two-stage-sounding-rocket.ascent.json").
+    static QString suggestedFileName(const QString& title);
     /// The shipped example scenarios beyond the book's three, embedded in the program (":/examples/…").
     static QStringList shippedExamples();
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
