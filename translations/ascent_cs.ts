@@ -2920,14 +2920,6 @@
         <translation>Vzletová &amp;hmotnost m_0 (kg)</translation>
     </message>
     <message>
-        <source>Launch mass m_0 in kilograms, optional</source>
-        <translation>Vzletová hmotnost m_0 v kilogramech, nepovinná</translation>
-    </message>
-    <message>
-        <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</source>
-        <translation>Vzletová hmotnost m_0 = m_E + m_P + m_PL v kg, (4.73). Jen pro jediný stupeň zadaný konstrukčním číslem ε (jako v příkladu 4.1); jinak ponechte pole prázdné.</translation>
-    </message>
-    <message>
         <source>&amp;Gravity</source>
         <translation>&amp;Gravitace</translation>
     </message>
@@ -3334,6 +3326,18 @@
     <message>
         <source>Leave dimensionless mode</source>
         <translation>Opustit bezrozměrový režim</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). It defines the stage here: a single stage given by its structural ratio ε.</source>
+        <translation>Vzletová hmotnost m_0 = m_E + m_P + m_PL v kg, (4.73). Zde určuje stupeň: jediný stupeň zadaný konstrukčním číslem ε.</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 = m_PL + Σ m_i in kg, (4.74), from the stages and the payload. It can be typed only for a single stage given by its structural ratio ε; change the masses of the stages instead.</source>
+        <translation>Vzletová hmotnost m_0 = m_PL + Σ m_i v kg, (4.74), ze stupňů a užitečného zatížení. Zadat ji lze jen pro jediný stupeň zadaný konstrukčním číslem ε; změňte místo toho hmotnosti stupňů.</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 in kilograms</source>
+        <translation>Vzletová hmotnost m_0 v kilogramech</translation>
     </message>
 </context>
 <context>

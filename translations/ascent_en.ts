@@ -2912,14 +2912,6 @@
         <translation>&amp;Launch mass m_0 (kg)</translation>
     </message>
     <message>
-        <source>Launch mass m_0 in kilograms, optional</source>
-        <translation>Launch mass m_0 in kilograms, optional</translation>
-    </message>
-    <message>
-        <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</source>
-        <translation>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its structural ratio ε (as in Example 4.1); leave it empty otherwise.</translation>
-    </message>
-    <message>
         <source>&amp;Gravity</source>
         <translation>&amp;Gravity</translation>
     </message>
@@ -3325,6 +3317,18 @@
     <message>
         <source>Leave dimensionless mode</source>
         <translation>Leave dimensionless mode</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). It defines the stage here: a single stage given by its structural ratio ε.</source>
+        <translation>Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). It defines the stage here: a single stage given by its structural ratio ε.</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 = m_PL + Σ m_i in kg, (4.74), from the stages and the payload. It can be typed only for a single stage given by its structural ratio ε; change the masses of the stages instead.</source>
+        <translation>Launch mass m_0 = m_PL + Σ m_i in kg, (4.74), from the stages and the payload. It can be typed only for a single stage given by its structural ratio ε; change the masses of the stages instead.</translation>
+    </message>
+    <message>
+        <source>Launch mass m_0 in kilograms</source>
+        <translation>Launch mass m_0 in kilograms</translation>
     </message>
 </context>
 <context>

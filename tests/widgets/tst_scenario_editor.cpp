@@ -290,6 +290,32 @@ private Q_SLOTS:
 
     // An emptied required field says it is required; a click on a problem in the list moves the focus to
     // its field; no message in the window names a file key.
+    // The launch mass shows m_0 for every scenario: typed where it defines the stage (Example 4.1), else the
+    // derived one, read-only, with the reason in its tooltip, and typing there changes nothing.
+    void launchMassShownForEveryScenario()
+    {
+        open("4.2");
+        QLineEdit* launch = editor->fieldEdit(QStringLiteral("launch_mass"));
+        QVERIFY(launch);
+        QVERIFY(launch->isReadOnly());
+        QCOMPARE(launch->text(), QStringLiteral("10000"));
+        QVERIFY(launch->toolTip().contains(QStringLiteral("(4.74)")));
+        const model::Scenario before = doc->scenario();
+        typeInto(launch, QStringLiteral("12000"));
+        QVERIFY(doc->scenario() == before);
+        QVERIFY(editor->messageText().isEmpty());
+        typeInto(editor->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("300"));
+        QCOMPARE(launch->text(), QStringLiteral("10100")); // follows the masses
+
+        open("4.1");
+        launch = editor->fieldEdit(QStringLiteral("launch_mass"));
+        QVERIFY(!launch->isReadOnly());
+        QCOMPARE(launch->text(), QStringLiteral("4000"));
+        typeInto(launch, QStringLiteral("4500"));
+        QCOMPARE(doc->scenario().launchMass, std::optional<double>(4500.0));
+        QVERIFY(doc->solution().ok());
+    }
+
     void problemsListLeadsToTheField()
     {
         open("4.2");
@@ -672,7 +698,9 @@ private Q_SLOTS:
         QVERIFY(doc->openExample(QStringLiteral("4.2")));
         QCOMPARE(payload->text(), QStringLiteral("200"));
         QCOMPARE(editor->stageTable()->rowCount(), 2);
-        QVERIFY(editor->fieldEdit(QStringLiteral("launch_mass"))->text().isEmpty());
+        QCOMPARE(editor->fieldEdit(QStringLiteral("launch_mass"))->text(),
+                 QStringLiteral("10000")); // derived
+        QVERIFY(editor->fieldEdit(QStringLiteral("launch_mass"))->isReadOnly());
     }
 };
 

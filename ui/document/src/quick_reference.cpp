@@ -89,7 +89,7 @@ QString QuickReference::html()
         html += QStringLiteral("<h3>%1</h3><table cellpadding='4'>").arg(tr(s.title));
         for (const Row& r : s.rows)
             html += QStringLiteral("<tr><td>(%1)</td><td><i>%2</i></td><td>%3</td></tr>")
-                        .arg(QString::fromLatin1(r.number), QString::fromUtf8(r.formula), tr(r.meaning));
+                        .arg(QString::fromUtf8(r.number), QString::fromUtf8(r.formula), tr(r.meaning));
         html += QStringLiteral("</table>");
     }
     return html;

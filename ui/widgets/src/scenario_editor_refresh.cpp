@@ -63,6 +63,45 @@ void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& 
     m_parseErrors.remove(edit);
 }
 
+bool ScenarioEditor::launchMassDefinesScenario(const Scenario& s)
+{
+    // What the model accepts (Rule::LaunchMassNeedsSingleStage): one stage given by ε alone, whose stage
+    // mass the launch mass then gives.
+    if (s.stages.size() != 1)
+        return false;
+    const StageInput& in = s.stages[0];
+    return in.structuralRatio && !in.stageMass && !in.emptyMass && !in.propellantMass;
+}
+
+void ScenarioEditor::updateLaunchMass(bool force)
+{
+    const Scenario& s = m_document->scenario();
+    const bool typed = launchMassDefinesScenario(s) || s.launchMass;
+    m_launch->setReadOnly(!typed);
+    if (typed) {
+        setFieldText(m_launch, s.launchMass, force);
+        m_launch->setPlaceholderText(tr("optional"));
+        m_baseToolTips[m_launch] =
+            tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). It defines the stage "
+               "here: a single stage given by its structural ratio ε.");
+    } else {
+        // Derived from the stages and the payload, (4.74): shown, not typed.
+        const model::Solution& solution =
+            m_document->solution().ok() ? m_document->solution() : m_document->lastValidSolution();
+        const QString derived =
+            m_document->hasValidSolution() ? inputText(solution.launchMass, 10) : QString();
+        if (m_launch->text() != derived)
+            m_launch->setText(derived);
+        m_launch->setPlaceholderText(QString());
+        m_baseToolTips[m_launch] = tr(
+            "Launch mass m_0 = m_PL + Σ m_i in kg, (4.74), from the stages and the payload. It can be "
+            "typed only for a single stage given by its structural ratio ε; change the masses of the stages "
+            "instead.");
+    }
+    if (!isMarkedInvalid(m_launch))
+        m_launch->setToolTip(m_baseToolTips.value(m_launch));
+}
+
 bool ScenarioEditor::fitsDimensionless(const Scenario& s) const
 {
     if (s.stages.size() != 1 || s.launchMass || s.gravity != model::GravityModel::None)
@@ -101,7 +140,7 @@ void ScenarioEditor::refresh(bool force)
             m_title->setCursorPosition(0);
     }
     setFieldText(m_payload, s.payloadMass, force);
-    setFieldText(m_launch, s.launchMass, force);
+    updateLaunchMass(force);
     setFieldText(m_g0, s.g0, force);
     setFieldText(m_radius, s.earthRadius, force);
     setBlockedIndex(m_gravity, int(s.gravity));

@@ -76,11 +76,8 @@ void ScenarioEditor::retranslateUi()
     describe(m_payload, tr("Payload mass m_PL in kilograms"),
              tr("Payload mass m_PL in kg: what the last stage carries, (4.73)"));
     m_launchLabel->setText(tr("&Launch mass m_0 (kg)"));
-    describe(m_launch, tr("Launch mass m_0 in kilograms, optional"),
-             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). Only for a single stage given by its "
-                "structural "
-                "ratio ε (as in Example 4.1); leave it empty otherwise."));
-    m_launch->setPlaceholderText(tr("optional"));
+    m_launch->setAccessibleName(tr("Launch mass m_0 in kilograms"));
+    updateLaunchMass(true); // its tooltip and placeholder depend on the scenario
     m_gravityLabel->setText(tr("&Gravity"));
     describe(m_gravity, tr("Gravity model"),
              tr("Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's "

@@ -132,6 +132,9 @@ private:
     void updateTabOrder();
     void placeStageButtons();
     void refresh(bool force = false);
+    /// The launch mass field: typed where it defines the scenario, else the derived m_0, read-only.
+    void updateLaunchMass(bool force);
+    static bool launchMassDefinesScenario(const model::Scenario& s);
     void updateDerived();
     void updateMessages();
     void setFieldText(QLineEdit* edit, const std::optional<double>& value, bool force, int significant = 0);
