@@ -3072,16 +3072,8 @@
         <translation>Posunout stupeň níž</translation>
     </message>
     <message>
-        <source>Moves the selected stage one place lower: it fires one stage earlier</source>
-        <translation>Posune vybraný stupeň o jedno místo níž: zapálí se o jeden stupeň dříve</translation>
-    </message>
-    <message>
         <source>Move stage up the stack</source>
         <translation>Posunout stupeň výš</translation>
-    </message>
-    <message>
-        <source>Moves the selected stage one place higher: it fires one stage later</source>
-        <translation>Posune vybraný stupeň o jedno místo výš: zapálí se o jeden stupeň později</translation>
     </message>
     <message>
         <source>Derived from the input</source>
@@ -3162,14 +3154,6 @@
     <message>
         <source>&amp;Standard gravity g_0 (m/s²)</source>
         <translation>&amp;Tíhové zrychlení g_0 (m/s²)</translation>
-    </message>
-    <message>
-        <source>Move do&amp;wn the stack</source>
-        <translation>P&amp;osunout níž</translation>
-    </message>
-    <message>
-        <source>Move &amp;up the stack</source>
-        <translation>Posunout &amp;výš</translation>
     </message>
     <message>
         <source>dimensionless empty mass m_E / m_0, (4.75)</source>
@@ -3338,6 +3322,22 @@
     <message>
         <source>Launch mass m_0 in kilograms</source>
         <translation>Vzletová hmotnost m_0 v kilogramech</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place lower, one row up in the table: it fires one stage earlier</source>
+        <translation>Posune vybraný stupeň o jedno místo níž, o řádek nahoru v tabulce: zapálí se o jeden stupeň dříve</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place higher, one row down in the table: it fires one stage later</source>
+        <translation>Posune vybraný stupeň o jedno místo výš, o řádek dolů v tabulce: zapálí se o jeden stupeň později</translation>
+    </message>
+    <message>
+        <source>Move do&amp;wn the stack</source>
+        <translation>P&amp;osunout níž</translation>
+    </message>
+    <message>
+        <source>Move &amp;up the stack</source>
+        <translation>Posunout &amp;výš</translation>
     </message>
 </context>
 <context>

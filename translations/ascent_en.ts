@@ -3064,16 +3064,8 @@
         <translation>Move stage down the stack</translation>
     </message>
     <message>
-        <source>Moves the selected stage one place lower: it fires one stage earlier</source>
-        <translation>Moves the selected stage one place lower: it fires one stage earlier</translation>
-    </message>
-    <message>
         <source>Move stage up the stack</source>
         <translation>Move stage up the stack</translation>
-    </message>
-    <message>
-        <source>Moves the selected stage one place higher: it fires one stage later</source>
-        <translation>Moves the selected stage one place higher: it fires one stage later</translation>
     </message>
     <message>
         <source>Derived from the input</source>
@@ -3154,14 +3146,6 @@
     <message>
         <source>&amp;Standard gravity g_0 (m/s²)</source>
         <translation>&amp;Standard gravity g_0 (m/s²)</translation>
-    </message>
-    <message>
-        <source>Move do&amp;wn the stack</source>
-        <translation>Move do&amp;wn the stack</translation>
-    </message>
-    <message>
-        <source>Move &amp;up the stack</source>
-        <translation>Move &amp;up the stack</translation>
     </message>
     <message>
         <source>dimensionless empty mass m_E / m_0, (4.75)</source>
@@ -3329,6 +3313,22 @@
     <message>
         <source>Launch mass m_0 in kilograms</source>
         <translation>Launch mass m_0 in kilograms</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place lower, one row up in the table: it fires one stage earlier</source>
+        <translation>Moves the selected stage one place lower, one row up in the table: it fires one stage earlier</translation>
+    </message>
+    <message>
+        <source>Moves the selected stage one place higher, one row down in the table: it fires one stage later</source>
+        <translation>Moves the selected stage one place higher, one row down in the table: it fires one stage later</translation>
+    </message>
+    <message>
+        <source>Move do&amp;wn the stack</source>
+        <translation>Move do&amp;wn the stack</translation>
+    </message>
+    <message>
+        <source>Move &amp;up the stack</source>
+        <translation>Move &amp;up the stack</translation>
     </message>
 </context>
 <context>
