@@ -38,6 +38,30 @@
         <source>%1: the image cannot be encoded</source>
         <translation>%1: obrázek nelze zakódovat</translation>
     </message>
+    <message>
+        <source>V(t) and h(t) need the propellant mass flow ṁ_P of every stage.</source>
+        <translation>V(t) a h(t) potřebují spotřebu pohonných látek ṁ_P každého stupně.</translation>
+    </message>
+    <message>
+        <source>Staging needs two stages or more.</source>
+        <translation>Stupňování potřebuje dva stupně nebo víc.</translation>
+    </message>
+    <message>
+        <source>This chart needs the numerical flight: every stage needs its propellant mass flow ṁ_P.</source>
+        <translation>Tento graf potřebuje numerický let: každý stupeň potřebuje spotřebu pohonných látek ṁ_P.</translation>
+    </message>
+    <message>
+        <source>The flight conditions need an atmosphere (US 1976) along the flight, or a gravity turn.</source>
+        <translation>Podmínky letu potřebují atmosféru (US 1976) podél letu, nebo gravitační obrat.</translation>
+    </message>
+    <message>
+        <source>The flow regime needs an atmosphere (US 1976) along the flight.</source>
+        <translation>Režim proudění potřebuje atmosféru (US 1976) podél letu.</translation>
+    </message>
+    <message>
+        <source>No stage gives a polar (k or C_L*).</source>
+        <translation>Žádný stupeň nezadává poláru (k nebo C_L*).</translation>
+    </message>
 </context>
 <context>
     <name>CommandLine</name>
@@ -518,6 +542,10 @@
     <message>
         <source>%1 must be a number; you entered “%2”</source>
         <translation>%1 musí být číslo; zadali jste „%2“</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

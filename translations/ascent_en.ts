@@ -38,6 +38,30 @@
         <source>%1: the image cannot be encoded</source>
         <translation>%1: the image cannot be encoded</translation>
     </message>
+    <message>
+        <source>V(t) and h(t) need the propellant mass flow ṁ_P of every stage.</source>
+        <translation>V(t) and h(t) need the propellant mass flow ṁ_P of every stage.</translation>
+    </message>
+    <message>
+        <source>Staging needs two stages or more.</source>
+        <translation>Staging needs two stages or more.</translation>
+    </message>
+    <message>
+        <source>This chart needs the numerical flight: every stage needs its propellant mass flow ṁ_P.</source>
+        <translation>This chart needs the numerical flight: every stage needs its propellant mass flow ṁ_P.</translation>
+    </message>
+    <message>
+        <source>The flight conditions need an atmosphere (US 1976) along the flight, or a gravity turn.</source>
+        <translation>The flight conditions need an atmosphere (US 1976) along the flight, or a gravity turn.</translation>
+    </message>
+    <message>
+        <source>The flow regime needs an atmosphere (US 1976) along the flight.</source>
+        <translation>The flow regime needs an atmosphere (US 1976) along the flight.</translation>
+    </message>
+    <message>
+        <source>No stage gives a polar (k or C_L*).</source>
+        <translation>No stage gives a polar (k or C_L*).</translation>
+    </message>
 </context>
 <context>
     <name>CommandLine</name>
@@ -516,6 +540,10 @@
     <message>
         <source>%1 must be a number; you entered “%2”</source>
         <translation>%1 must be a number; you entered “%2”</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

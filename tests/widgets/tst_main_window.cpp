@@ -3,6 +3,7 @@
 #include "tolerance.hpp"
 #include "window_test_support.hpp"
 
+#include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/staging_chart.hpp>
 #include <ascent/charts/velocity_altitude_chart.hpp>
@@ -219,7 +220,12 @@ void TestMainWindow::everyTabInSight()
                                                                             .arg(bar->tabRect(last).right())
                                                                             .arg(bar->width())));
         for (std::size_t k = 0; k < m_window->charts().size(); ++k)
-            QCOMPARE(m_window->tabs()->tabToolTip(int(k)), ui::chartTitle(m_window->charts()[k]->kind()));
+            // The chart's whole title, or for a disabled tab why it has nothing to show.
+            QCOMPARE(m_window->tabs()->tabToolTip(int(k)),
+                     m_window->tabs()->isTabEnabled(int(k))
+                         ? ui::chartTitle(m_window->charts()[k]->kind())
+                         : ui::whyChartDoesNotApply(m_window->charts()[k]->kind(),
+                                                    m_window->document()->solution()));
     }
     ui::Language::apply(QStringLiteral("en"));
 }

@@ -3,6 +3,7 @@
 // removed.
 #include "window_test_support.hpp"
 
+#include <ascent/charts/solution_chart.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
@@ -11,10 +12,14 @@
 #include <ascent/widgets/scenario_editor.hpp>
 
 #include <QAction>
+#include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QStatusBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -53,6 +58,8 @@ private Q_SLOTS:
     void shippedExampleOpensUntitled();
     void redoAnswersCtrlY();
     void saveAsKeepsTheExamplesTitles();
+    void tabsWithNothingToShowAreDisabled();
+    void anInvalidFileShowsNoOtherRocket();
     void lastStageStays();
 
 private:
@@ -215,6 +222,64 @@ void TestWindowDocument::saveAsKeepsTheExamplesTitles()
     QCOMPARE(saved.scenario->title, shipped.scenario->title);
     QVERIFY(saved.scenario->titles == shipped.scenario->titles);
     QVERIFY(*saved.scenario == *shipped.scenario);
+}
+
+// A chart tab with nothing to show for the scenario is disabled, its reason as the tab's tooltip; the
+// polar's tab never is (it shows a demonstration polar). After an edit that gives it something, it is
+// enabled again.
+void TestWindowDocument::tabsWithNothingToShowAreDisabled()
+{
+    ui::MainWindow& w = *m_window;
+    const auto tabOf = [&w](ui::ChartKind kind) {
+        for (ui::SolutionChart* c : w.charts())
+            if (c->kind() == kind)
+                return w.tabs()->indexOf(c);
+        return -1;
+    };
+    const int staging = tabOf(ui::ChartKind::Staging), velocity = tabOf(ui::ChartKind::VelocityAltitude),
+              polar = tabOf(ui::ChartKind::Aerodynamics);
+    QVERIFY(staging >= 0 && velocity >= 0 && polar >= 0);
+    QVERIFY(!w.tabs()->isTabEnabled(staging)); // Example 4.1: one stage
+    QCOMPARE(w.tabs()->tabToolTip(staging), QStringLiteral("Staging needs two stages or more."));
+    QVERIFY(w.tabs()->isTabEnabled(velocity));
+    QVERIFY(w.tabs()->isTabEnabled(polar));
+    w.action("example42")->trigger();
+    QVERIFY(w.tabs()->isTabEnabled(staging));
+    QCOMPARE(w.tabs()->tabToolTip(staging), ui::chartTitle(ui::ChartKind::Staging));
+    w.action("example43")->trigger(); // no mass flows: nothing over time
+    QVERIFY(!w.tabs()->isTabEnabled(velocity));
+    QVERIFY(w.tabs()->tabToolTip(velocity).contains(QStringLiteral("mass flow")));
+    QVERIFY(w.tabs()->isTabEnabled(w.tabs()->currentIndex()));
+    QVERIFY(w.tabs()->isTabEnabled(polar));
+    // In Czech, in Czech.
+    ui::Language::apply(QStringLiteral("cs"));
+    QCoreApplication::processEvents();
+    QVERIFY(!w.tabs()->tabToolTip(velocity).contains(QStringLiteral("mass flow")));
+}
+
+// A file with an error opened after Example 4.1: nothing of 4.1 is shown as if it were the file's (no last
+// valid solution carried over, no derived launch mass of other masses), and the problem itself stands in the
+// status bar in plain words.
+void TestWindowDocument::anInvalidFileShowsNoOtherRocket()
+{
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.ascent.json"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"payload_mass": 200, "stages": [{"empty_mass": 500, "propellant_mass": 2000, "isp": 2500,
+                   "mass_flow": 20}, {"stage_mass": 900, "structural_ratio": 1.2, "isp": 3000}]})");
+    file.close();
+    QVERIFY(m_window->openFile(path));
+    QVERIFY(!m_window->document()->solution().ok());
+    QVERIFY(!m_window->document()->hasValidSolution());
+    QVERIFY(m_window->editor()->fieldEdit(QStringLiteral("launch_mass"))->text().isEmpty());
+    const QString expected =
+        QStringLiteral("Structural ratio ε of stage 2 must lie between 0 and 1; you entered 1.2");
+    QVERIFY(m_window->editor()->messageText().contains(expected));
+    bool inStatusBar = false;
+    for (const QLabel* label : m_window->statusBar()->findChildren<QLabel*>())
+        inStatusBar = inStatusBar || label->text() == expected;
+    QVERIFY(inStatusBar);
 }
 
 QTEST_MAIN(TestWindowDocument)

@@ -188,6 +188,34 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
     return false;
 }
 
+QString whyChartDoesNotApply(ChartKind kind, const model::Solution& s)
+{
+    if (chartApplies(kind, s))
+        return {};
+    switch (kind) {
+    case ChartKind::VelocityAltitude:
+        return ChartExport::tr("V(t) and h(t) need the propellant mass flow ṁ_P of every stage.");
+    case ChartKind::Staging:
+        return ChartExport::tr("Staging needs two stages or more.");
+    case ChartKind::Trajectory:
+    case ChartKind::FlightHistory:
+    case ChartKind::Losses:
+        return ChartExport::tr("This chart needs the numerical flight: every stage needs its propellant mass "
+                               "flow ṁ_P.");
+    case ChartKind::FlightConditions:
+        return ChartExport::tr("The flight conditions need an atmosphere (US 1976) along the flight, or a "
+                               "gravity turn.");
+    case ChartKind::FlowRegime:
+        return ChartExport::tr("The flow regime needs an atmosphere (US 1976) along the flight.");
+    case ChartKind::Aerodynamics:
+        return ChartExport::tr("No stage gives a polar (k or C_L*).");
+    case ChartKind::PayloadRatioMap:
+    case ChartKind::MassBudget:
+        break;
+    }
+    return {};
+}
+
 namespace {
 
 /// Whether an export with these options writes the chart: the ones named, or else the ones that apply.

@@ -232,7 +232,10 @@ QString Messages::notANumber(const QString& field, const QString& typed)
 QString Messages::describe(const model::Issue& i)
 {
     const QString field = QString::fromStdString(i.field);
-    return tr("%1 (%2): %3").arg(field, fieldName(field), rule(i));
+    const QString name = fieldName(field);
+    if (name == field) // a key that is its own name ("stages"): said once
+        return tr("%1: %2").arg(field, rule(i));
+    return tr("%1 (%2): %3").arg(field, name, rule(i));
 }
 
 } // namespace ascent::ui

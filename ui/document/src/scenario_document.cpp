@@ -149,6 +149,10 @@ void ScenarioDocument::reset(const model::Scenario& scenario, const QString& pat
     m_undo->clear();
     ++m_editRun;
     m_readWarnings = warnings;
+    // Another document: the last valid solution of the one before is not this one's (a file with an error
+    // would otherwise show another rocket's numbers, faded, as its own).
+    m_hasValid = false;
+    m_lastValid = std::make_shared<const model::Solution>();
     setFilePath(path);
     apply(scenario);
 }

@@ -4,6 +4,7 @@
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/solution_chart.hpp>
 #include <ascent/document/language.hpp>
+#include <ascent/document/messages.hpp>
 #include <ascent/document/quick_reference.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
@@ -288,11 +289,36 @@ void MainWindow::showSolution()
             m_pendingCharts.insert(c);
     }
     const model::Solution& s = m_document->solution();
+    // A tab whose chart has nothing to show for this scenario is disabled, the reason as its tooltip (while
+    // the input has an error, the tabs stay as they were). The polar's is never: without a polar of the
+    // scenario it shows a demonstration.
+    if (s.ok()) {
+        std::vector<QString> whys;
+        for (const SolutionChart* c : m_charts)
+            whys.push_back(c->kind() == ChartKind::Aerodynamics ? QString()
+                                                                : whyChartDoesNotApply(c->kind(), s));
+        // The tab on show about to go off: the first that has something takes its place (not merely the
+        // next, where a disabled tab's bar would go).
+        const auto shown = std::find(m_charts.begin(), m_charts.end(), currentChart());
+        if (shown != m_charts.end() && !whys[std::size_t(shown - m_charts.begin())].isEmpty())
+            for (std::size_t k = 0; k < m_charts.size(); ++k)
+                if (whys[k].isEmpty()) {
+                    m_tabs->setCurrentWidget(m_charts[k]);
+                    break;
+                }
+        for (std::size_t k = 0; k < m_charts.size(); ++k) {
+            m_tabs->setTabEnabled(int(k), whys[k].isEmpty());
+            m_tabs->setTabToolTip(int(k), whys[k].isEmpty() ? chartTitle(m_charts[k]->kind()) : whys[k]);
+        }
+    }
     if (s.ok()) {
         QString text = tr("ΔV = %1 m/s").arg(QLocale().toString(s.idealVelocity, 'f', 1));
         if (s.apogeeAltitude)
             text += tr(", h_max = %1 km").arg(QLocale().toString(*s.apogeeAltitude / 1000.0, 'f', 2));
         m_statusSolution->setText(text);
+    } else if (!s.errors.empty()) {
+        // The first problem in plain words, where it is always in sight (the editor lists them all).
+        m_statusSolution->setText(Messages::explain(s.errors.front()));
     } else {
         m_statusSolution->setText(tr("input has an error"));
     }

@@ -85,11 +85,10 @@ void ScenarioEditor::updateLaunchMass(bool force)
             tr("Launch mass m_0 = m_E + m_P + m_PL in kg, (4.73). It defines the stage "
                "here: a single stage given by its structural ratio ε.");
     } else {
-        // Derived from the stages and the payload, (4.74): shown, not typed.
-        const model::Solution& solution =
-            m_document->solution().ok() ? m_document->solution() : m_document->lastValidSolution();
+        // Derived from the stages and the payload, (4.74): shown, not typed; none while the input has an
+        // error (the last valid one may be of other masses).
         const QString derived =
-            m_document->hasValidSolution() ? inputText(solution.launchMass, 10) : QString();
+            m_document->solution().ok() ? inputText(m_document->solution().launchMass, 10) : QString();
         if (m_launch->text() != derived)
             m_launch->setText(derived);
         m_launch->setPlaceholderText(QString());

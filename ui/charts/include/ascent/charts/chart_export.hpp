@@ -47,6 +47,10 @@ bool writeChartPng(const QImage& image, const QString& path, QString* error);
 /// title; "Export all" and --export-charts leave it out unless it is asked for by name.
 bool chartApplies(ChartKind kind, const model::Solution& solution);
 
+/// Why the chart has nothing to show for the solution, in words of the current language; empty where it
+/// applies (chartApplies).
+QString whyChartDoesNotApply(ChartKind kind, const model::Solution& solution);
+
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
