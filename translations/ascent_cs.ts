@@ -2790,10 +2790,6 @@
         <translation>%1. stupeň: </translation>
     </message>
     <message>
-        <source>%1λ = %2, ε = %3, V_f = %4 m/s</source>
-        <translation>%1λ = %2, ε = %3, V_f = %4 m/s</translation>
-    </message>
-    <message>
         <source>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</source>
         <translation>Finální rychlost na jednotku specifického impulsu V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</translation>
     </message>
@@ -2818,12 +2814,16 @@
         <translation>návrhový bod</translation>
     </message>
     <message>
-        <source>the book&apos;s point: V_f = %1 m/s at I_sp = %2 m/s</source>
-        <translation>bod z učebnice: V_f = %1 m/s při I_sp = %2 m/s</translation>
-    </message>
-    <message>
         <source>Fig. 4-11 of the book</source>
         <translation>obr. 4-11 učebnice</translation>
+    </message>
+    <message>
+        <source>the book&apos;s point: ΔV = %1 m/s at I_sp = %2 m/s</source>
+        <translation>bod z učebnice: ΔV = %1 m/s při I_sp = %2 m/s</translation>
+    </message>
+    <message>
+        <source>%1λ = %2, ε = %3, ΔV = %4 m/s</source>
+        <translation>%1λ = %2, ε = %3, ΔV = %4 m/s</translation>
     </message>
 </context>
 <context>
@@ -3391,10 +3391,6 @@
         <translation>Hmotnostní struktura</translation>
     </message>
     <message>
-        <source>m_2 = %1 kg: V_f = %2 m/s</source>
-        <translation>m_2 = %1 kg: V_f = %2 m/s</translation>
-    </message>
-    <message>
         <source>t = %1 s, %2 %3</source>
         <translation>t = %1 s, %2 %3</translation>
     </message>
@@ -3485,24 +3481,16 @@
         <translation>Průběh letu</translation>
     </message>
     <message>
-        <source>m_2 + … = %1 kg split optimally: V_f = %2 m/s</source>
-        <translation>m_2 + … = %1 kg optimálně rozděleno: V_f = %2 m/s</translation>
+        <source>m_2 = %1 kg: ΔV = %2 m/s</source>
+        <translation>m_2 = %1 kg: ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>m_2 + … = %1 kg split optimally: ΔV = %2 m/s</source>
+        <translation>m_2 + … = %1 kg optimálně rozděleno: ΔV = %2 m/s</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
-    <message>
-        <source>given: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation>zadáno: m_2 = %1 kg, V_f = %2 m/s</translation>
-    </message>
-    <message>
-        <source>optimum: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation>optimum: m_2 = %1 kg, V_f = %2 m/s</translation>
-    </message>
-    <message>
-        <source>one stage: V_f = %1 m/s</source>
-        <translation>jeden stupeň: V_f = %1 m/s</translation>
-    </message>
     <message>
         <source>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</source>
         <translation>Ideální charakteristická rychlost v závislosti na rozdělení mezi stupně (stejné m_0, ε a I_sp)</translation>
@@ -3524,14 +3512,6 @@
         <translation>hmotnost druhého stupně m_2 [kg]</translation>
     </message>
     <message>
-        <source>ideal velocity V_f [m/s]</source>
-        <translation>ideální charakteristická rychlost V_f [m/s]</translation>
-    </message>
-    <message>
-        <source>V_f of the split (4.13)</source>
-        <translation>V_f daného rozdělení (4.13)</translation>
-    </message>
-    <message>
         <source>one stage of the same masses</source>
         <translation>jeden stupeň týchž hmotností</translation>
     </message>
@@ -3544,20 +3524,40 @@
         <translation>optimální rozdělení</translation>
     </message>
     <message>
-        <source>given: m_2 + … = %1 kg, V_f = %2 m/s</source>
-        <translation>zadáno: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+        <source>given: m_2 + … = %1 kg, ΔV = %2 m/s</source>
+        <translation>zadáno: m_2 + … = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>optimum: m_2 + … = %1 kg, V_f = %2 m/s</source>
-        <translation>optimum: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+        <source>given: m_2 = %1 kg, ΔV = %2 m/s</source>
+        <translation>zadáno: m_2 = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>V_f, upper stages in the given proportions (4.13)</source>
-        <translation>V_f, horní stupně v zadaném poměru (4.13)</translation>
+        <source>optimum: m_2 + … = %1 kg, ΔV = %2 m/s</source>
+        <translation>optimum: m_2 + … = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>V_f, upper stages split optimally</source>
-        <translation>V_f, horní stupně rozděleny optimálně</translation>
+        <source>optimum: m_2 = %1 kg, ΔV = %2 m/s</source>
+        <translation>optimum: m_2 = %1 kg, ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>one stage: ΔV = %1 m/s</source>
+        <translation>jeden stupeň: ΔV = %1 m/s</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (4.13) [m/s]</source>
+        <translation>ideální charakteristická rychlost ΔV (4.13) [m/s]</translation>
+    </message>
+    <message>
+        <source>ΔV, upper stages in the given proportions (4.13)</source>
+        <translation>ΔV, horní stupně v zadaném poměru (4.13)</translation>
+    </message>
+    <message>
+        <source>ΔV of the split (4.13)</source>
+        <translation>ΔV daného rozdělení (4.13)</translation>
+    </message>
+    <message>
+        <source>ΔV, upper stages split optimally</source>
+        <translation>ΔV, horní stupně rozděleny optimálně</translation>
     </message>
 </context>
 <context>

@@ -2782,10 +2782,6 @@
         <translation>stage %1: </translation>
     </message>
     <message>
-        <source>%1λ = %2, ε = %3, V_f = %4 m/s</source>
-        <translation>%1λ = %2, ε = %3, V_f = %4 m/s</translation>
-    </message>
-    <message>
         <source>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</source>
         <translation>Ideal velocity per specific impulse V_f / I_sp = ln((1 + λ) / (ε + λ)), (4.87)</translation>
     </message>
@@ -2810,12 +2806,16 @@
         <translation>design point</translation>
     </message>
     <message>
-        <source>the book's point: V_f = %1 m/s at I_sp = %2 m/s</source>
-        <translation>the book's point: V_f = %1 m/s at I_sp = %2 m/s</translation>
-    </message>
-    <message>
         <source>Fig. 4-11 of the book</source>
         <translation>Fig. 4-11 of the book</translation>
+    </message>
+    <message>
+        <source>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</source>
+        <translation>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</translation>
+    </message>
+    <message>
+        <source>%1λ = %2, ε = %3, ΔV = %4 m/s</source>
+        <translation>%1λ = %2, ε = %3, ΔV = %4 m/s</translation>
     </message>
 </context>
 <context>
@@ -3382,10 +3382,6 @@
         <translation>Mass budget</translation>
     </message>
     <message>
-        <source>m_2 = %1 kg: V_f = %2 m/s</source>
-        <translation>m_2 = %1 kg: V_f = %2 m/s</translation>
-    </message>
-    <message>
         <source>t = %1 s, %2 %3</source>
         <translation>t = %1 s, %2 %3</translation>
     </message>
@@ -3476,24 +3472,16 @@
         <translation>Flight history</translation>
     </message>
     <message>
-        <source>m_2 + … = %1 kg split optimally: V_f = %2 m/s</source>
-        <translation>m_2 + … = %1 kg split optimally: V_f = %2 m/s</translation>
+        <source>m_2 = %1 kg: ΔV = %2 m/s</source>
+        <translation>m_2 = %1 kg: ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>m_2 + … = %1 kg split optimally: ΔV = %2 m/s</source>
+        <translation>m_2 + … = %1 kg split optimally: ΔV = %2 m/s</translation>
     </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
-    <message>
-        <source>given: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation>given: m_2 = %1 kg, V_f = %2 m/s</translation>
-    </message>
-    <message>
-        <source>optimum: m_2 = %1 kg, V_f = %2 m/s</source>
-        <translation>optimum: m_2 = %1 kg, V_f = %2 m/s</translation>
-    </message>
-    <message>
-        <source>one stage: V_f = %1 m/s</source>
-        <translation>one stage: V_f = %1 m/s</translation>
-    </message>
     <message>
         <source>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</source>
         <translation>Ideal velocity versus the split between the stages (same m_0, ε and I_sp)</translation>
@@ -3515,14 +3503,6 @@
         <translation>mass of the second stage m_2 [kg]</translation>
     </message>
     <message>
-        <source>ideal velocity V_f [m/s]</source>
-        <translation>ideal velocity V_f [m/s]</translation>
-    </message>
-    <message>
-        <source>V_f of the split (4.13)</source>
-        <translation>V_f of the split (4.13)</translation>
-    </message>
-    <message>
         <source>one stage of the same masses</source>
         <translation>one stage of the same masses</translation>
     </message>
@@ -3535,20 +3515,40 @@
         <translation>optimal split</translation>
     </message>
     <message>
-        <source>given: m_2 + … = %1 kg, V_f = %2 m/s</source>
-        <translation>given: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+        <source>given: m_2 + … = %1 kg, ΔV = %2 m/s</source>
+        <translation>given: m_2 + … = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>optimum: m_2 + … = %1 kg, V_f = %2 m/s</source>
-        <translation>optimum: m_2 + … = %1 kg, V_f = %2 m/s</translation>
+        <source>given: m_2 = %1 kg, ΔV = %2 m/s</source>
+        <translation>given: m_2 = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>V_f, upper stages in the given proportions (4.13)</source>
-        <translation>V_f, upper stages in the given proportions (4.13)</translation>
+        <source>optimum: m_2 + … = %1 kg, ΔV = %2 m/s</source>
+        <translation>optimum: m_2 + … = %1 kg, ΔV = %2 m/s</translation>
     </message>
     <message>
-        <source>V_f, upper stages split optimally</source>
-        <translation>V_f, upper stages split optimally</translation>
+        <source>optimum: m_2 = %1 kg, ΔV = %2 m/s</source>
+        <translation>optimum: m_2 = %1 kg, ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>one stage: ΔV = %1 m/s</source>
+        <translation>one stage: ΔV = %1 m/s</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (4.13) [m/s]</source>
+        <translation>ideal velocity ΔV (4.13) [m/s]</translation>
+    </message>
+    <message>
+        <source>ΔV, upper stages in the given proportions (4.13)</source>
+        <translation>ΔV, upper stages in the given proportions (4.13)</translation>
+    </message>
+    <message>
+        <source>ΔV of the split (4.13)</source>
+        <translation>ΔV of the split (4.13)</translation>
+    </message>
+    <message>
+        <source>ΔV, upper stages split optimally</source>
+        <translation>ΔV, upper stages split optimally</translation>
     </message>
 </context>
 <context>

@@ -171,14 +171,14 @@ void PayloadRatioMapChart::redraw()
     m_book->setVisible(bookShown);
     if (bookShown)
         m_annotations->add(book.front(), m_book,
-                           tr("the book's point: V_f = %1 m/s at I_sp = %2 m/s")
+                           tr("the book's point: ΔV = %1 m/s at I_sp = %2 m/s")
                                .arg(formatNumber(bookIsp * book.front().y(), 2), formatNumber(bookIsp, 0)),
                            Qt::AlignRight | Qt::AlignBottom);
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const StageResult& st = s.stages[i];
         const QString who = s.stages.size() > 1 ? tr("stage %1: ").arg(i + 1) : QString();
         m_annotations->add(points[qsizetype(i)], m_design,
-                           tr("%1λ = %2, ε = %3, V_f = %4 m/s")
+                           tr("%1λ = %2, ε = %3, ΔV = %4 m/s")
                                .arg(who, formatNumber(st.ratios.payloadRatio, 4),
                                     formatNumber(st.ratios.structuralRatio, 3),
                                     formatNumber(st.idealVelocity, 1)));

@@ -44,11 +44,11 @@ StagingChart::StagingChart(QWidget* parent)
         s->attachAxis(m_velocityAxis);
     }
     attachTooltip(m_sweep, [](QPointF p) {
-        return SolutionChart::tr("m_2 = %1 kg: V_f = %2 m/s")
+        return SolutionChart::tr("m_2 = %1 kg: ΔV = %2 m/s")
             .arg(formatNumber(p.x(), 1), formatNumber(p.y(), 1));
     });
     attachTooltip(m_optimalUpper, [](QPointF p) {
-        return SolutionChart::tr("m_2 + … = %1 kg split optimally: V_f = %2 m/s")
+        return SolutionChart::tr("m_2 + … = %1 kg split optimally: ΔV = %2 m/s")
             .arg(formatNumber(p.x(), 1), formatNumber(p.y(), 1));
     });
     c->legend()->setAlignment(Qt::AlignBottom);
@@ -101,17 +101,17 @@ void StagingChart::redraw()
     if (!given.isEmpty())
         m_annotations->add(
             given.front(), m_given,
-            (many ? tr("given: m_2 + … = %1 kg, V_f = %2 m/s") : tr("given: m_2 = %1 kg, V_f = %2 m/s"))
+            (many ? tr("given: m_2 + … = %1 kg, ΔV = %2 m/s") : tr("given: m_2 = %1 kg, ΔV = %2 m/s"))
                 .arg(formatNumber(given.front().x(), 1), formatNumber(given.front().y(), 1)),
             Qt::AlignBottom);
     if (!optimum.isEmpty())
         m_annotations->add(
             optimum.front(), m_optimum,
-            (many ? tr("optimum: m_2 + … = %1 kg, V_f = %2 m/s") : tr("optimum: m_2 = %1 kg, V_f = %2 m/s"))
+            (many ? tr("optimum: m_2 + … = %1 kg, ΔV = %2 m/s") : tr("optimum: m_2 = %1 kg, ΔV = %2 m/s"))
                 .arg(formatNumber(optimum.front().x(), 1), formatNumber(optimum.front().y(), 1)));
     if (!single.isEmpty())
         m_annotations->add(single.back(), m_single,
-                           tr("one stage: V_f = %1 m/s").arg(formatNumber(single.back().y(), 1)),
+                           tr("one stage: ΔV = %1 m/s").arg(formatNumber(single.back().y(), 1)),
                            Qt::AlignLeft | Qt::AlignBottom);
     if (!sweep.isEmpty()) {
         double lo = sweep.front().y(), hi = lo;
@@ -171,10 +171,10 @@ void StagingChart::setTexts()
                      QStringLiteral("m_2 + … [kg]"));
     else
         setAxisTitle(m_massAxis, tr("mass of the second stage m_2 [kg]"), QStringLiteral("m_2 [kg]"));
-    setAxisTitle(m_velocityAxis, tr("ideal velocity V_f [m/s]"), QStringLiteral("V_f [m/s]"));
-    m_sweep->setName(shown().stages.size() > 2 ? tr("V_f, upper stages in the given proportions (4.13)")
-                                               : tr("V_f of the split (4.13)"));
-    m_optimalUpper->setName(tr("V_f, upper stages split optimally"));
+    setAxisTitle(m_velocityAxis, tr("ideal velocity ΔV (4.13) [m/s]"), QStringLiteral("ΔV [m/s]"));
+    m_sweep->setName(shown().stages.size() > 2 ? tr("ΔV, upper stages in the given proportions (4.13)")
+                                               : tr("ΔV of the split (4.13)"));
+    m_optimalUpper->setName(tr("ΔV, upper stages split optimally"));
     m_single->setName(tr("one stage of the same masses"));
     m_given->setName(tr("given split"));
     m_optimum->setName(tr("optimal split"));
