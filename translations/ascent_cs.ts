@@ -2692,6 +2692,10 @@
         <comment>tab</comment>
         <translation>Řešení</translation>
     </message>
+    <message>
+        <source> (numerical flight)</source>
+        <translation> (numerický let)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

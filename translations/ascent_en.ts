@@ -2684,6 +2684,10 @@
         <comment>tab</comment>
         <translation>Solution</translation>
     </message>
+    <message>
+        <source> (numerical flight)</source>
+        <translation> (numerical flight)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

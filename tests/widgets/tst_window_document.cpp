@@ -60,6 +60,7 @@ private Q_SLOTS:
     void saveAsKeepsTheExamplesTitles();
     void tabsWithNothingToShowAreDisabled();
     void anInvalidFileShowsNoOtherRocket();
+    void placeholdersFitTheirCells();
     void lastStageStays();
 
 private:
@@ -280,6 +281,29 @@ void TestWindowDocument::anInvalidFileShowsNoOtherRocket()
     for (const QLabel* label : m_window->statusBar()->findChildren<QLabel*>())
         inStatusBar = inStatusBar || label->text() == expected;
     QVERIFY(inStatusBar);
+}
+
+// At 1024×700, in both languages, every empty field of the editor shows its whole placeholder.
+void TestWindowDocument::placeholdersFitTheirCells()
+{
+    m_window->resize(1024, 700);
+    m_window->action("example43")->trigger(); // no mass flows: their cells are empty
+    for (const char* language : {"en", "cs"}) {
+        ui::Language::apply(QString::fromLatin1(language));
+        QCoreApplication::processEvents();
+        int checked = 0;
+        for (QLineEdit* edit : m_window->editor()->findChildren<QLineEdit*>()) {
+            if (!edit->isVisible() || !edit->text().isEmpty() || edit->placeholderText().isEmpty())
+                continue;
+            const int room = edit->width() - 10; // the frame and the text margins
+            QVERIFY2(edit->fontMetrics().horizontalAdvance(edit->placeholderText()) <= room,
+                     qPrintable(QStringLiteral("%1: '%2' in %3 px")
+                                    .arg(edit->accessibleName(), edit->placeholderText())
+                                    .arg(edit->width())));
+            ++checked;
+        }
+        QVERIFY(checked >= 2); // the two stages' mass flows at least
+    }
 }
 
 QTEST_MAIN(TestWindowDocument)

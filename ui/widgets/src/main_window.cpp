@@ -315,6 +315,10 @@ void MainWindow::showSolution()
         QString text = tr("ΔV = %1 m/s").arg(QLocale().toString(s.idealVelocity, 'f', 1));
         if (s.apogeeAltitude)
             text += tr(", h_max = %1 km").arg(QLocale().toString(*s.apogeeAltitude / 1000.0, 'f', 2));
+        // Which model the numbers come from: with air, a turn or inverse-square gravity the numerical
+        // flight's, which V(t), h(t) (the closed form) does not show.
+        if (s.primaryModel == model::FlightModel::Numerical)
+            text += tr(" (numerical flight)");
         m_statusSolution->setText(text);
     } else if (!s.errors.empty()) {
         // The first problem in plain words, where it is always in sight (the editor lists them all).

@@ -268,7 +268,10 @@ void ScenarioEditor::updateRow(int row, bool force)
             m_baseToolTips[editList[k]] = tooltipForKey(keyList[k]);
             editList[k]->setToolTip(tooltipForKey(keyList[k]));
             editList[k]->setAccessibleName(accessibleNameForKey(keyList[k], row + 1));
-            editList[k]->setPlaceholderText(k == 3 ? tr("optional") : headerForKey(keyList[k]));
+            // Short enough for the narrowest cell: the quantity's symbol, or a dash where it may stay empty
+            // (the tooltip says so).
+            editList[k]->setPlaceholderText(
+                k == 3 ? QStringLiteral("–") : headerForKey(keyList[k]).section(QStringLiteral(" ("), 0, 0));
         }
     }
 }
