@@ -37,6 +37,8 @@ QProcessEnvironment environment(Platform platform, const Environment& extra)
     if (platform == Platform::NoDisplay)
         for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
             env.remove(QString::fromLatin1(name));
+    for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANGUAGE"}) // the locale is LANG's unless a test says
+        env.remove(QString::fromLatin1(name));
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir::tempPath() + QStringLiteral("/ascent-test-config"));
     for (const auto& [name, value] : extra)
@@ -97,6 +99,8 @@ private Q_SLOTS:
     void invalidInput_data();
     void invalidInput();
     void helpAndVersion();
+    void headlessLanguageIgnoresTheWindowsChoice_data();
+    void headlessLanguageIgnoresTheWindowsChoice();
     void withoutADisplay();
     void exportCharts();
     void exportAllExamples();
@@ -160,6 +164,7 @@ void TestCommandLine::jsonReport()
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
     QVERIFY2(o.contains(key), qPrintable(key));
     QVERIFY(std::abs(o.value(key).toDouble() - expected) <= 1e-7 * expected);
+    QCOMPARE(o.value("report_version").toInt(-1), 1);
     for (const char* k : {"ideal_velocity", "stages", "optimal_staging", "textbook"})
         if (std::string(k) != "optimal_staging" || example != "4.1")
             QVERIFY2(o.contains(k), k);
@@ -341,6 +346,42 @@ void TestCommandLine::helpAndVersion()
     QVERIFY(czech.out.contains("Volby:"));
     for (const QByteArray& line : czech.out.split('\n'))
         QVERIFY2(!line.contains("Displays"), line.constData());
+}
+
+void TestCommandLine::headlessLanguageIgnoresTheWindowsChoice_data()
+{
+    QTest::addColumn<Environment>("environment");
+    QTest::addColumn<QStringList>("options");
+    QTest::addColumn<QString>("startsWith");
+    const QString english = QStringLiteral("Example 4.1"), czech = QStringLiteral("Příklad 4.1");
+    QTest::newRow("no locale") << Environment{{"LANG", "C.UTF-8"}} << QStringList{} << english;
+    QTest::newRow("LANG Czech") << Environment{{"LANG", "cs_CZ.UTF-8"}} << QStringList{} << czech;
+    QTest::newRow("LC_ALL before LANG")
+        << Environment{{"LANG", "cs_CZ.UTF-8"}, {"LC_ALL", "en_GB.UTF-8"}} << QStringList{} << english;
+    QTest::newRow("LC_MESSAGES before LANG")
+        << Environment{{"LANG", "en_US.UTF-8"}, {"LC_MESSAGES", "cs_CZ.UTF-8"}} << QStringList{} << czech;
+    QTest::newRow("--language first")
+        << Environment{{"LANG", "cs_CZ.UTF-8"}} << QStringList{"--language", "en"} << english;
+}
+
+// The window's saved language (Czech here) never reaches a headless run: its words follow --language, else
+// the environment's locale, else English, so a script gets the same output on any desktop.
+void TestCommandLine::headlessLanguageIgnoresTheWindowsChoice()
+{
+    QFETCH(Environment, environment);
+    QFETCH(QStringList, options);
+    QFETCH(QString, startsWith);
+    const QString config = m_dir.filePath(QStringLiteral("desktop-config"));
+    QVERIFY(QDir().mkpath(config + QStringLiteral("/Ascent")));
+    QFile settings(config + QStringLiteral("/Ascent/ascent.conf"));
+    QVERIFY(settings.open(QIODevice::WriteOnly));
+    settings.write("[General]\nlanguage=cs\n");
+    settings.close();
+    environment.append({QStringLiteral("XDG_CONFIG_HOME"), config});
+    const Run r = runAscent(QStringList{"--example", "4.1", "--report", "text"} + options, {}, Platform::Offscreen,
+                            environment);
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(QString::fromUtf8(r.out).startsWith(startsWith), r.out.left(60).constData());
 }
 
 // Without a display the window cannot open, but the command line is read first: a mistyped option is

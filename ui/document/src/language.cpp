@@ -33,6 +33,18 @@ QString Language::systemDefault()
     return available().contains(name) ? name : QStringLiteral("en");
 }
 
+QString Language::environmentDefault()
+{
+    for (const char* variable : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
+        const QString value = qEnvironmentVariable(variable);
+        if (value.isEmpty())
+            continue;
+        const QString code = value.left(2).toLower();
+        return available().contains(code) ? code : QStringLiteral("en");
+    }
+    return QStringLiteral("en");
+}
+
 QString Language::current()
 {
     return installed().code.isEmpty() ? QStringLiteral("en") : installed().code;

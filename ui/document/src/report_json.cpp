@@ -217,6 +217,7 @@ QJsonObject Report::json(const ReportInput& in)
 {
     const Solution& s = in.solution;
     QJsonObject o;
+    o.insert(QLatin1String("report_version"), reportVersion); // beside the scenario's format_version
     o.insert(QLatin1String("title"), QString::fromStdString(in.scenario.title));
     if (!in.scenario.titles.empty()) { // as the scenario file gives them
         QJsonObject titles;

@@ -13,6 +13,10 @@ public:
     static QStringList available();
     /// The system's language if it is one of ours, otherwise English.
     static QString systemDefault();
+    /// A headless run's language where none is asked for: the environment's (LC_ALL, else LC_MESSAGES, else
+    /// LANG, as POSIX orders them) if it is one of ours, else English. Never the window's saved choice, so
+    /// that a script gets the same output on any desktop.
+    static QString environmentDefault();
 };
 
 } // namespace ascent::ui

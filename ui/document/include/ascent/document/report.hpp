@@ -14,6 +14,9 @@
 
 namespace ascent::ui {
 
+/// The JSON report's layout version ("report_version"): raised when a key changes meaning or goes.
+inline constexpr int reportVersion = 1;
+
 struct ReportInput {
     const model::Scenario& scenario;
     const model::Solution& solution;
