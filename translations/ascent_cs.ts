@@ -2696,6 +2696,22 @@
         <source> (numerical flight)</source>
         <translation> (numerický let)</translation>
     </message>
+    <message>
+        <source>&amp;Export Worked Solution…</source>
+        <translation>&amp;Exportovat řešení…</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Worked Solution</source>
+        <translation>&amp;Kopírovat řešení</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Chart</source>
+        <translation>&amp;Kopírovat graf</translation>
+    </message>
+    <message>
+        <source>Copied to the clipboard</source>
+        <translation>Zkopírováno do schránky</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

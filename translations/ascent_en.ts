@@ -2688,6 +2688,22 @@
         <source> (numerical flight)</source>
         <translation> (numerical flight)</translation>
     </message>
+    <message>
+        <source>&amp;Export Worked Solution…</source>
+        <translation>&amp;Export Worked Solution…</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Worked Solution</source>
+        <translation>&amp;Copy Worked Solution</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Chart</source>
+        <translation>&amp;Copy Chart</translation>
+    </message>
+    <message>
+        <source>Copied to the clipboard</source>
+        <translation>Copied to the clipboard</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

@@ -10,13 +10,18 @@
 #include <ascent/document/scenario_file.hpp>
 #include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
+#include <ascent/widgets/worked_solution_view.hpp>
 
 #include <QAction>
+#include <QClipboard>
 #include <QFile>
+#include <QGuiApplication>
+#include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMimeData>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -61,6 +66,7 @@ private Q_SLOTS:
     void tabsWithNothingToShowAreDisabled();
     void anInvalidFileShowsNoOtherRocket();
     void placeholdersFitTheirCells();
+    void copyPutsTheChartOrTheSolutionOnTheClipboard();
     void lastStageStays();
 
 private:
@@ -304,6 +310,34 @@ void TestWindowDocument::placeholdersFitTheirCells()
         }
         QVERIFY(checked >= 2); // the two stages' mass flows at least
     }
+}
+
+// Ctrl+C (Edit → Copy Chart) puts the chart on show as an image and its data as tab-separated text with a
+// header onto the clipboard; on the Solution tab the worked solution as rich text, and the menu items are
+// named for it.
+void TestWindowDocument::copyPutsTheChartOrTheSolutionOnTheClipboard()
+{
+    ui::MainWindow& w = *m_window;
+    QCOMPARE(w.action("copy")->shortcut(), QKeySequence(QKeySequence::Copy));
+    QCOMPARE(w.action("copy")->text().remove(u'&'), QStringLiteral("Copy Chart"));
+    w.action("copy")->trigger();
+    const QMimeData* data = QGuiApplication::clipboard()->mimeData();
+    QVERIFY(data && data->hasImage());
+    QCOMPARE(qvariant_cast<QImage>(data->imageData()).size(), w.currentChart()->size());
+    const QStringList lines = data->text().split(u'\n', Qt::SkipEmptyParts);
+    QVERIFY(lines.size() > 100); // a header and the samples
+    const QStringList header = lines.front().split(u'\t');
+    QVERIFY(header.size() >= 2);
+    QCOMPARE(lines.at(1).split(u'\t').size(), header.size());
+    QCOMPARE(lines.at(1).split(u'\t').front().toDouble(), 0.0); // t = 0 first
+
+    w.tabs()->setCurrentWidget(w.workedSolution());
+    QCOMPARE(w.action("exportChart")->text().remove(u'&'), QStringLiteral("Export Worked Solution…"));
+    QCOMPARE(w.action("copy")->text().remove(u'&'), QStringLiteral("Copy Worked Solution"));
+    w.action("copy")->trigger();
+    data = QGuiApplication::clipboard()->mimeData();
+    QVERIFY(data && data->hasHtml());
+    QVERIFY(data->text().contains(QStringLiteral("Textbook check")));
 }
 
 QTEST_MAIN(TestWindowDocument)

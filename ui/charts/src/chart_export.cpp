@@ -97,6 +97,25 @@ QString chartCsv(const SolutionChart& chart)
     return out;
 }
 
+QString chartTsv(const SolutionChart& chart)
+{
+    const ChartTable t = chart.table();
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    QStringList lines{
+        QStringList(t.headers).replaceInStrings(QStringLiteral("\t"), QStringLiteral(" ")).join(u'\t')};
+    std::size_t rows = 0;
+    for (const auto& c : t.columns)
+        rows = std::max(rows, c.size());
+    for (std::size_t r = 0; r < rows; ++r) {
+        QStringList cells;
+        for (const auto& c : t.columns)
+            cells << (r < c.size() ? locale.toString(c[r], 'g', 15) : QString());
+        lines << cells.join(u'\t');
+    }
+    return lines.join(u'\n') + u'\n';
+}
+
 bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error)
 {
     if (options.format == u"csv")

@@ -18,6 +18,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -27,6 +28,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QImage>
 #include <QLabel>
 #include <QMenuBar>
@@ -40,6 +42,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTextBrowser>
+#include <QTextDocumentFragment>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -79,6 +82,7 @@ MainWindow::MainWindow(QWidget* parent)
     createActions();
     createMenus();
     connect(m_document, &ScenarioDocument::solutionChanged, this, &MainWindow::showSolution);
+    connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateExportText);
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
         if (SolutionChart* c = currentChart(); c && m_pendingCharts.count(c))
             updateChart(c);
@@ -136,6 +140,8 @@ void MainWindow::createActions()
     make("save", QKeySequence::Save, [this] { save(); });
     make("saveAs", QKeySequence::SaveAs, [this] { saveAs(); });
     make("exportChart", QKeySequence(Qt::CTRL | Qt::Key_E), [this] { exportChart(); });
+    // Ctrl+C: a field with the focus copies its own text first (line edits take the standard keys).
+    make("copy", QKeySequence::Copy, [this] { copyShown(); });
     make("exportAll", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportAll(); });
     make("quit", QKeySequence::Quit, [this] { close(); });
     QAction* undo = m_document->undoStack()->createUndoAction(this);
@@ -183,6 +189,8 @@ void MainWindow::createMenus()
     m_fileMenu->addAction(action("quit"));
     m_editMenu = menuBar()->addMenu(QString());
     m_editMenu->addActions({action("undo"), action("redo")});
+    m_editMenu->addSeparator();
+    m_editMenu->addAction(action("copy"));
     m_examplesMenu = menuBar()->addMenu(QString());
     for (const char* id : exampleIds)
         m_examplesMenu->addAction(
@@ -216,7 +224,7 @@ void MainWindow::retranslateUi()
     action("open")->setText(tr("&Open…"));
     action("save")->setText(tr("&Save"));
     action("saveAs")->setText(tr("Save &As…"));
-    action("exportChart")->setText(tr("&Export Chart…"));
+    updateExportText();
     action("exportAll")->setText(tr("Export A&ll…"));
     action("quit")->setText(tr("&Quit"));
     action("undo")->setText(tr("&Undo"));
@@ -342,6 +350,36 @@ void MainWindow::updateTitle()
         name = tr("Untitled");
     setWindowTitle(name + QStringLiteral("[*]"));
     setWindowModified(m_document->isDirty());
+}
+
+void MainWindow::updateExportText()
+{
+    // Named for what they act on: the worked solution on its tab, else the chart.
+    const bool worked = m_tabs->currentWidget() == m_worked;
+    action("exportChart")->setText(worked ? tr("&Export Worked Solution…") : tr("&Export Chart…"));
+    action("copy")->setText(worked ? tr("&Copy Worked Solution") : tr("&Copy Chart"));
+}
+
+void MainWindow::copyShown()
+{
+    auto* data = new QMimeData;
+    if (SolutionChart* chart = currentChart()) {
+        data->setImageData(chart->grab().toImage());
+        data->setText(chartTsv(*chart));
+    } else if (m_tabs->currentWidget() == m_worked) {
+        if (m_worked->textCursor().hasSelection()) { // the part chosen
+            data->setHtml(m_worked->textCursor().selection().toHtml());
+            data->setText(m_worked->textCursor().selectedText());
+        } else {
+            data->setHtml(m_worked->toHtml());
+            data->setText(m_worked->toPlainText());
+        }
+    } else {
+        delete data;
+        return;
+    }
+    QGuiApplication::clipboard()->setMimeData(data);
+    statusBar()->showMessage(tr("Copied to the clipboard"), 4000);
 }
 
 QStringList MainWindow::shippedExamples()

@@ -54,6 +54,10 @@ QString whyChartDoesNotApply(ChartKind kind, const model::Solution& solution);
 /// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
 QString chartCsv(const SolutionChart& chart);
 
+/// The chart's data as tab-separated text with a header line, numbers in the current language without
+/// grouping: what Copy puts on the clipboard for a spreadsheet.
+QString chartTsv(const SolutionChart& chart);
+
 /// One scenario of a batch and the folder its files go to.
 struct BatchScenario {
     ReportInput input;

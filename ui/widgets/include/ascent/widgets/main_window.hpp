@@ -42,6 +42,9 @@ public:
     /// The file name Save As proposes for a document of that title: its words in lower case ASCII joined by
     /// hyphens, with the scenario file's suffix ("example-4.2-two-stage-sounding-rocket.ascent.json").
     static QString suggestedFileName(const QString& title);
+    /// Copy: the chart on show as an image and its data (tab-separated, with a header), or the worked
+    /// solution as rich text, onto the clipboard.
+    void copyShown();
     /// The shipped example scenarios beyond the book's three, embedded in the program (":/examples/…").
     static QStringList shippedExamples();
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
@@ -66,6 +69,7 @@ private:
     void createActions();
     void createMenus();
     void retranslateUi();
+    void updateExportText();
     void restoreSettings();
     void saveSettings() const;
     void updateTitle();
