@@ -2712,6 +2712,18 @@
         <source>Copied to the clipboard</source>
         <translation>Zkopírováno do schránky</translation>
     </message>
+    <message>
+        <source>&amp;Presentation</source>
+        <translation>&amp;Prezentace</translation>
+    </message>
+    <message>
+        <source>Full screen with the charts alone, for a projector (F11; Esc leaves)</source>
+        <translation>Celá obrazovka jen s grafy, pro projektor (F11; Esc ji opustí)</translation>
+    </message>
+    <message>
+        <source>Show the &amp;Editor</source>
+        <translation>Zobrazit &amp;editor</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

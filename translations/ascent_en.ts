@@ -2704,6 +2704,18 @@
         <source>Copied to the clipboard</source>
         <translation>Copied to the clipboard</translation>
     </message>
+    <message>
+        <source>&amp;Presentation</source>
+        <translation>&amp;Presentation</translation>
+    </message>
+    <message>
+        <source>Full screen with the charts alone, for a projector (F11; Esc leaves)</source>
+        <translation>Full screen with the charts alone, for a projector (F11; Esc leaves)</translation>
+    </message>
+    <message>
+        <source>Show the &amp;Editor</source>
+        <translation>Show the &amp;Editor</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

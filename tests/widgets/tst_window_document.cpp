@@ -67,6 +67,7 @@ private Q_SLOTS:
     void anInvalidFileShowsNoOtherRocket();
     void placeholdersFitTheirCells();
     void copyPutsTheChartOrTheSolutionOnTheClipboard();
+    void presentationShowsTheChartsAlone();
     void lastStageStays();
 
 private:
@@ -338,6 +339,27 @@ void TestWindowDocument::copyPutsTheChartOrTheSolutionOnTheClipboard()
     data = QGuiApplication::clipboard()->mimeData();
     QVERIFY(data && data->hasHtml());
     QVERIFY(data->text().contains(QStringLiteral("Textbook check")));
+}
+
+// View → Presentation (F11): full screen with the charts alone; Ctrl+Shift+E brings the editor back, Esc
+// or F11 again leaves, with the editor as it was.
+void TestWindowDocument::presentationShowsTheChartsAlone()
+{
+    ui::MainWindow& w = *m_window;
+    QCOMPARE(w.action("presentation")->shortcut(), QKeySequence(Qt::Key_F11));
+    w.action("presentation")->trigger();
+    QVERIFY(w.windowState() & Qt::WindowFullScreen);
+    QVERIFY(!w.editor()->isVisible());
+    QVERIFY(w.currentChart()->isVisible());
+    w.action("showEditor")->trigger(); // the key brings it back
+    QVERIFY(w.editor()->isVisible());
+    w.action("showEditor")->trigger();
+    QVERIFY(!w.editor()->isVisible());
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QVERIFY(!(w.windowState() & Qt::WindowFullScreen));
+    QVERIFY(w.editor()->isVisible());
+    QVERIFY(!w.action("presentation")->isChecked());
+    QVERIFY(w.action("showEditor")->isChecked());
 }
 
 QTEST_MAIN(TestWindowDocument)

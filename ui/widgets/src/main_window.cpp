@@ -30,6 +30,7 @@
 #include <QFormLayout>
 #include <QGuiApplication>
 #include <QImage>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -140,6 +141,14 @@ void MainWindow::createActions()
     make("save", QKeySequence::Save, [this] { save(); });
     make("saveAs", QKeySequence::SaveAs, [this] { saveAs(); });
     make("exportChart", QKeySequence(Qt::CTRL | Qt::Key_E), [this] { exportChart(); });
+    // Classroom: the window full screen with the charts alone; the editor comes and goes by its own key.
+    auto* presentation =
+        make("presentation", QKeySequence(Qt::Key_F11), [this](bool on) { setPresentation(on); });
+    presentation->setCheckable(true);
+    auto* editorShown = make("showEditor", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+                             [this](bool on) { m_editor->setVisible(on); });
+    editorShown->setCheckable(true);
+    editorShown->setChecked(true);
     // Ctrl+C: a field with the focus copies its own text first (line edits take the standard keys).
     make("copy", QKeySequence::Copy, [this] { copyShown(); });
     make("exportAll", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportAll(); });
@@ -203,6 +212,8 @@ void MainWindow::createMenus()
         connect(a, &QAction::triggered, this, [this, path] { openShippedExample(path); });
     }
     m_viewMenu = menuBar()->addMenu(QString());
+    m_viewMenu->addActions({action("presentation"), action("showEditor")});
+    m_viewMenu->addSeparator();
     m_viewMenu->addAction(action("resetZoom"));
     m_viewMenu->addAction(action("payloadRatioFamily"));
     m_languageMenu = menuBar()->addMenu(QString());
@@ -225,6 +236,10 @@ void MainWindow::retranslateUi()
     action("save")->setText(tr("&Save"));
     action("saveAs")->setText(tr("Save &As…"));
     updateExportText();
+    action("presentation")->setText(tr("&Presentation"));
+    action("presentation")
+        ->setToolTip(tr("Full screen with the charts alone, for a projector (F11; Esc leaves)"));
+    action("showEditor")->setText(tr("Show the &Editor"));
     action("exportAll")->setText(tr("Export A&ll…"));
     action("quit")->setText(tr("&Quit"));
     action("undo")->setText(tr("&Undo"));
@@ -358,6 +373,33 @@ void MainWindow::updateExportText()
     const bool worked = m_tabs->currentWidget() == m_worked;
     action("exportChart")->setText(worked ? tr("&Export Worked Solution…") : tr("&Export Chart…"));
     action("copy")->setText(worked ? tr("&Copy Worked Solution") : tr("&Copy Chart"));
+}
+
+void MainWindow::setPresentation(bool on)
+{
+    action("presentation")->setChecked(on);
+    if (on) {
+        m_editorBeforePresentation = m_editor->isVisible();
+        m_wasMaximized = isMaximized();
+        m_editor->setVisible(false);
+        showFullScreen();
+    } else {
+        m_editor->setVisible(m_editorBeforePresentation);
+        if (m_wasMaximized)
+            showMaximized();
+        else
+            showNormal();
+    }
+    action("showEditor")->setChecked(m_editor->isVisible());
+}
+
+void MainWindow::keyPressEvent(QKeyEvent* event)
+{
+    if (event->key() == Qt::Key_Escape && action("presentation")->isChecked()) {
+        setPresentation(false);
+        return;
+    }
+    QMainWindow::keyPressEvent(event);
 }
 
 void MainWindow::copyShown()

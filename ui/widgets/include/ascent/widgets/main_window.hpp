@@ -45,6 +45,9 @@ public:
     /// Copy: the chart on show as an image and its data (tab-separated, with a header), or the worked
     /// solution as rich text, onto the clipboard.
     void copyShown();
+    /// Classroom mode: full screen with the charts alone (the editor hidden until its key brings it back),
+    /// or back to the window as it was.
+    void setPresentation(bool on);
     /// The shipped example scenarios beyond the book's three, embedded in the program (":/examples/…").
     static QStringList shippedExamples();
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
@@ -61,6 +64,7 @@ protected:
     void changeEvent(QEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
 
 private:
     /// After opening: where the chart on show has nothing for the new scenario (V(t) without mass flows,
@@ -112,6 +116,8 @@ private:
     /// shipped example (its scenario's title), or nothing ("Untitled").
     enum class Opened { New, BookExample, ShippedExample };
     Opened m_opened = Opened::New;
+    bool m_editorBeforePresentation = true;
+    bool m_wasMaximized = false;
     QString m_openedExample;
 };
 
