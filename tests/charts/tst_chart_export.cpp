@@ -13,6 +13,7 @@
 #include "scenario_test_support.hpp"
 
 #include <QAbstractAxis>
+#include <QApplication>
 #include <QChart>
 #include <QDir>
 #include <QDomDocument>
@@ -58,6 +59,7 @@ private Q_SLOTS:
     void batchWritesWhatEachExampleAloneWrites();
     void exportedTitleIsTheCurrentOne();
     void gridFollowsThePaletteOpaquely();
+    void exportIsLightOnADarkDesktop();
     void redrawnAsDrawnAnew_data();
     void redrawnAsDrawnAnew();
     void unwritableFolderFails();
@@ -438,6 +440,38 @@ void TestChartExport::redrawnAsDrawnAnew_data()
     QTest::addColumn<int>("kind");
     for (ui::ChartKind kind : ui::allChartKinds())
         QTest::addRow("%s", qPrintable(ui::chartFileName(kind))) << int(kind);
+}
+
+// A desktop in a dark theme: the window's charts follow it, the exported ones are light all the same, the
+// same image as on a light desktop.
+void TestChartExport::exportIsLightOnADarkDesktop()
+{
+    const model::Solution s = model::solve(model::textbookExample("4.2")->scenario);
+    const auto render = [&s] {
+        auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
+        chart->setSolution(s);
+        return ui::renderChart(*chart, QSize(600, 400));
+    };
+    const QImage light = render();
+    const QPalette before = QApplication::palette();
+    QPalette dark = before;
+    for (auto role : {QPalette::Window, QPalette::Base, QPalette::Button})
+        dark.setColor(role, QColor(30, 30, 30));
+    for (auto role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        dark.setColor(role, QColor(230, 230, 230));
+    QApplication::setPalette(dark);
+    const QImage inDark = render();
+    QApplication::setPalette(before);
+    QVERIFY2(inDark.pixelColor(300, 200).lightness() > 200, qPrintable(inDark.pixelColor(300, 200).name()));
+    int differing = 0;
+    for (int y = 0; y < light.height(); ++y)
+        for (int x = 0; x < light.width(); ++x)
+            differing += light.pixel(x, y) != inDark.pixel(x, y);
+    if (differing) {
+        light.save(QDir::temp().filePath(QStringLiteral("export-light.png")));
+        inDark.save(QDir::temp().filePath(QStringLiteral("export-dark.png")));
+    }
+    QCOMPARE(differing, 0);
 }
 
 // A chart that showed other solutions first (its labels and their leaders kept and used again) draws a

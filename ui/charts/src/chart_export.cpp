@@ -12,6 +12,9 @@
 #include <QImage>
 #include <QJsonDocument>
 #include <QPainter>
+#include <QPalette>
+#include <QStyle>
+#include <QStyleFactory>
 #include <QSvgGenerator>
 #include <QTemporaryFile>
 #include <QTextStream>
@@ -20,6 +23,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <deque>
+#include <memory>
 #include <utility>
 
 namespace ascent::ui {
@@ -31,9 +35,23 @@ bool saveBytes(const QString& path, const QByteArray& bytes, QString* error)
     return AtomicFile::write(path, bytes, error);
 }
 
-/// Lays the chart out at the export size without showing it on a screen.
+/// The palette every export is drawn in, whatever the desktop's theme: Fusion's light one (white base).
+const QPalette& exportPalette()
+{
+    static const QPalette light = [] {
+        const std::unique_ptr<QStyle> fusion(QStyleFactory::create(QStringLiteral("fusion")));
+        QPalette p = fusion ? fusion->standardPalette() : QPalette(QColor(0xef, 0xef, 0xef));
+        p.setColor(QPalette::Base, Qt::white);
+        return p;
+    }();
+    return light;
+}
+
+/// Lays the chart out at the export size without showing it on a screen, in the light palette.
 void layOut(SolutionChart& chart, QSize size)
 {
+    if (chart.palette() != exportPalette())
+        chart.setPalette(exportPalette());
     chart.setAttribute(Qt::WA_DontShowOnScreen, true);
     chart.resize(size);
     if (!chart.isVisible())

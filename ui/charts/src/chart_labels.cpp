@@ -102,6 +102,8 @@ public:
         , m_backdrop(backdrop)
     {
     }
+    /// A label in the chart's text colour follows it when the palette changes (recolourLabels).
+    bool titleColoured = true;
     void setBackdrop(bool backdrop)
     {
         if (backdrop != m_backdrop) {
@@ -125,6 +127,14 @@ private:
 };
 
 } // namespace
+
+void recolourLabels(QChart* chart)
+{
+    for (QGraphicsItem* child : chart->childItems())
+        if (auto* label = dynamic_cast<Label*>(child);
+            label && label->titleColoured && label->brush() != chart->titleBrush())
+            label->setBrush(chart->titleBrush());
+}
 
 Annotations::Annotations(QChart* chart)
     : QObject(chart)
@@ -172,6 +182,7 @@ void Annotations::add(QPointF value, QAbstractSeries* series, const QString& tex
     if (item->font() != f) // a kept one has it: setting it would lay its old text out again
         item->setFont(f);
     item->setText(text); // laid out once, in its font
+    item->titleColoured = !colour.isValid();
     item->setBrush(colour.isValid() ? QBrush(colour) : m_chart->titleBrush());
     item->setZValue(20);
     m_items.push_back({item, nullptr, value, series, side, text});

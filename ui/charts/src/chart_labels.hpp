@@ -66,4 +66,7 @@ private:
     std::size_t m_leadersUsed = 0;
 };
 
+/// Gives the chart's labels in its text colour the chart's title brush as it is now: after a palette change.
+void recolourLabels(QChart* chart);
+
 } // namespace ascent::ui

@@ -250,6 +250,7 @@ void SolutionChart::applyPalette()
         axis->setLabelsColor(text);
         axis->setLinePenColor(p.color(QPalette::Dark));
     }
+    recolourLabels(c); // the point labels already placed
 }
 
 void SolutionChart::changeEvent(QEvent* event)
