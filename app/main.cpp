@@ -61,8 +61,10 @@ int main(int argc, char** argv)
     // The language first, so that even --help and errors speak it.
     QString language = app::CommandLine::languageArgument(argc, argv);
     if (language.isEmpty())
-        language = opensWindow ? QSettings().value(QStringLiteral("language"), ui::Language::systemDefault()).toString()
-                               : ui::Language::environmentDefault();
+        language =
+            opensWindow
+                ? QSettings().value(QStringLiteral("language"), ui::Language::systemDefault()).toString()
+                : ui::Language::environmentDefault();
     ui::Language::apply(language);
 
     const app::ParseOutcome parsed = app::CommandLine::parse(QCoreApplication::arguments());

@@ -378,8 +378,8 @@ void TestCommandLine::headlessLanguageIgnoresTheWindowsChoice()
     settings.write("[General]\nlanguage=cs\n");
     settings.close();
     environment.append({QStringLiteral("XDG_CONFIG_HOME"), config});
-    const Run r = runAscent(QStringList{"--example", "4.1", "--report", "text"} + options, {}, Platform::Offscreen,
-                            environment);
+    const Run r = runAscent(QStringList{"--example", "4.1", "--report", "text"} + options, {},
+                            Platform::Offscreen, environment);
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(QString::fromUtf8(r.out).startsWith(startsWith), r.out.left(60).constData());
 }

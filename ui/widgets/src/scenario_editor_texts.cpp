@@ -155,8 +155,9 @@ void ScenarioEditor::retranslateUi()
              tr("Removes the selected stage (the highest where none is selected)"));
     // The table lists the stages from the first (lowest) down: up the stack is down the table.
     m_up->setText(tr("Move do&wn the stack"));
-    describe(m_up, tr("Move stage down the stack"),
-             tr("Moves the selected stage one place lower, one row up in the table: it fires one stage earlier"));
+    describe(
+        m_up, tr("Move stage down the stack"),
+        tr("Moves the selected stage one place lower, one row up in the table: it fires one stage earlier"));
     m_down->setText(tr("Move &up the stack"));
     describe(m_down, tr("Move stage up the stack"),
              tr("Moves the selected stage one place higher, one row down in the table: it fires one stage "
