@@ -153,6 +153,12 @@ void TestReportNumerical::textHasTheNewLines()
           "steering loss", "Closed form / numerical", "Atmosphere: US Standard Atmosphere 1976"})
         QVERIFY2(text.contains(QString::fromUtf8(label)), label);
     QVERIFY(text.contains(ui::formatNumber(s.numerical->impact->time, 3) + QStringLiteral(" s")));
+    // In a vacuum (the Saturn V's vertical ascent without air) the text names no dynamic pressure, rather
+    // than 0 Pa at 0 s.
+    const model::Scenario vacuum = fromFile("saturn-v.json");
+    const model::Solution sv = model::solve(vacuum);
+    QVERIFY(sv.ok() && sv.numerical);
+    QVERIFY(!ui::Report::text({vacuum, sv, std::nullopt, {}}).contains(QStringLiteral("dynamic pressure")));
     QVERIFY(text.contains(ui::formatNumber(*s.closedForm->burnoutVelocity, 3) + QStringLiteral(" / ") +
                           ui::formatNumber(s.numerical->burnout->velocity, 3)));
 }

@@ -113,9 +113,12 @@ QString Report::text(const ReportInput& in)
     if (s.numerical) {
         const NumericalFlight& f = *s.numerical;
         t << '\n' << tr("Trajectory (numerical)") << '\n';
-        line(tr("max dynamic pressure q_max"), f.maxDynamicPressure.value, 0, QStringLiteral("Pa"));
-        line(tr("time of max dynamic pressure"), f.maxDynamicPressure.time, 3, QStringLiteral("s"));
-        line(tr("altitude of max dynamic pressure"), f.maxDynamicPressure.altitude, 1, QStringLiteral("m"));
+        if (in.scenario.atmosphere != AtmosphereModel::None) { // without air there is no dynamic pressure
+            line(tr("max dynamic pressure q_max"), f.maxDynamicPressure.value, 0, QStringLiteral("Pa"));
+            line(tr("time of max dynamic pressure"), f.maxDynamicPressure.time, 3, QStringLiteral("s"));
+            line(tr("altitude of max dynamic pressure"), f.maxDynamicPressure.altitude, 1,
+                 QStringLiteral("m"));
+        }
         line(s.features.angleOfAttack ? tr("max acceleration |F + L + D|/m (4.60, 4.61)")
                                       : tr("max acceleration (F − D)/m"),
              f.maxAcceleration.value, 3, QStringLiteral("m/s²"));
