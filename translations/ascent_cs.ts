@@ -3428,7 +3428,7 @@
     </message>
     <message>
         <source>no flight to integrate: every stage needs its propellant mass flow ṁ_P</source>
-        <translation>není co integrovat: každý stupeň potřebuje hmotnostní tok pohonných hmot ṁ_P</translation>
+        <translation>není co integrovat: každý stupeň potřebuje spotřebu pohonných látek ṁ_P</translation>
     </message>
     <message>
         <source>the numerical flight was not computed</source>
