@@ -1,6 +1,7 @@
 #include <ascent/charts/solution_chart.hpp>
 
 #include "chart_support.hpp"
+#include <ascent/document/colours.hpp>
 
 #include <QAbstractAxis>
 #include <QCoreApplication>
@@ -25,14 +26,6 @@ namespace ascent::ui {
 namespace {
 
 constexpr const char* spacedProperty = "ascentSpacedBy"; // the axis's changes call spaceTicks
-
-/// `top` laid over `under` with the given opacity, as one opaque colour.
-QColor mixed(const QColor& top, const QColor& under, double opacity)
-{
-    const auto mix = [opacity](double a, double b) { return float(opacity * a + (1.0 - opacity) * b); };
-    return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
-                            mix(top.blueF(), under.blueF()));
-}
 
 /// The chart every view draws, numbers in its locale. Handed to QChartView's constructor: its default one
 /// builds a chart of its own (themed, with title, legend and layout), which a later setChart() would throw
@@ -231,7 +224,7 @@ void SolutionChart::applyPalette()
     const QPalette p = palette();
     const QColor text = p.color(QPalette::WindowText);
     // The grid: a light shade of Mid over the background, as one opaque colour.
-    const QColor grid = mixed(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
+    const QColor grid = opaqueBlend(p.color(QPalette::Mid), p.color(QPalette::Base), 110.0 / 255.0);
     c->setBackgroundBrush(p.brush(QPalette::Base));
     c->setBackgroundPen(Qt::NoPen);
     c->setTitleBrush(text);

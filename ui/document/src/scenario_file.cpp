@@ -85,9 +85,12 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
         throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(value))};
     const QJsonObject o = value.toObject();
     const QString p = path + QLatin1Char('.');
-    QSet<QString> known;
-    for (const StageField& f : stageFields())
-        known.insert(QLatin1String(f.key));
+    static const QSet<QString> known = [] {
+        QSet<QString> keys;
+        for (const StageField& f : stageFields())
+            keys.insert(QLatin1String(f.key));
+        return keys;
+    }();
     warnUnknown(o, known, p, warnings);
     StageInput s;
     for (const StageField& f : stageFields())

@@ -1,5 +1,6 @@
 #include <ascent/widgets/app_style.hpp>
 
+#include <ascent/document/colours.hpp>
 #include <ascent/document/unshaped_font.hpp>
 
 #include <QApplication>
@@ -11,14 +12,6 @@
 namespace ascent::ui {
 
 namespace {
-
-/// `top` over `under` with the given opacity, as one opaque colour.
-QColor over(const QColor& top, const QColor& under, double opacity)
-{
-    const auto mix = [opacity](double a, double b) { return float(opacity * a + (1.0 - opacity) * b); };
-    return QColor::fromRgbF(mix(top.redF(), under.redF()), mix(top.greenF(), under.greenF()),
-                            mix(top.blueF(), under.blueF()));
-}
 
 /// Fusion's group box frame: an outline of #757575 at 20 % over an inside darkened by 1 %, opaque.
 void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter* painter,
@@ -37,8 +30,8 @@ void drawGroupBoxFrame(const QStyle* style, const QStyleOption* option, QPainter
     const QColor window = option->palette.color(QPalette::Window);
     painter->save();
     painter->setRenderHint(QPainter::Antialiasing, false);
-    painter->fillRect(frame, over(Qt::black, window, 3.0 / 255.0));
-    painter->setPen(over(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0));
+    painter->fillRect(frame, opaqueBlend(Qt::black, window, 3.0 / 255.0));
+    painter->setPen(opaqueBlend(QColor(0x75, 0x75, 0x75), window, 50.0 / 255.0));
     painter->setBrush(Qt::NoBrush);
     painter->drawRect(frame);
     painter->restore();
