@@ -13,6 +13,7 @@
 #include <ascent/widgets/worked_solution_view.hpp>
 
 #include <QAction>
+#include <QChart>
 #include <QClipboard>
 #include <QFile>
 #include <QGuiApplication>
@@ -28,6 +29,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QXYSeries>
 
 #include <memory>
 
@@ -288,6 +290,17 @@ void TestWindowDocument::anInvalidFileShowsNoOtherRocket()
     for (const QLabel* label : m_window->statusBar()->findChildren<QLabel*>())
         inStatusBar = inStatusBar || label->text() == expected;
     QVERIFY(inStatusBar);
+    // No chart draws the numbers of Example 4.1, opened before: every tab shows nothing, faded.
+    for (ui::SolutionChart* chart : m_window->charts()) {
+        m_window->tabs()->setCurrentWidget(chart);
+        QVERIFY(chart->isStale());
+        for (QAbstractSeries* series : chart->chart()->series())
+            if (auto* xy = qobject_cast<QXYSeries*>(series);
+                xy && chart->kind() != ui::ChartKind::PayloadRatioMap &&
+                chart->kind() != ui::ChartKind::Aerodynamics)
+                QVERIFY2(xy->points().isEmpty(),
+                         qPrintable(ui::chartFileName(chart->kind()) + u' ' + xy->name()));
+    }
 }
 
 // At 1024×700, in both languages, every empty field of the editor shows its whole placeholder.

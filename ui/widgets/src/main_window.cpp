@@ -294,9 +294,11 @@ void MainWindow::changeEvent(QEvent* event)
 void MainWindow::updateChart(SolutionChart* c)
 {
     const model::Solution& s = m_document->solution();
-    if (!s.ok() && m_document->hasValidSolution() && m_pendingCharts.count(c))
-        c->setSolution(m_document->sharedLastValidSolution()); // draw the last valid picture it missed …
-    c->setSolution(m_document->sharedSolution());              // … and mark it stale, or draw the new one
+    // Draw the last valid picture it missed, or, where the document has had none (a file with an error),
+    // nothing rather than the picture of the document before …
+    if (!s.ok() && (m_pendingCharts.count(c) || !m_document->hasValidSolution()))
+        c->setSolution(m_document->sharedLastValidSolution());
+    c->setSolution(m_document->sharedSolution()); // … and mark it stale, or draw the new one
     m_pendingCharts.erase(c);
 }
 
