@@ -17,14 +17,20 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+# Python: the module (python/) and the tests of the schemas, the notebook and the module (tests/python).
+find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Concurrent Charts Svg Xml Test LinguistTools)
 qt_standard_project_setup()
 
 include(CTest)
 
+# The static libraries are linked into the Python module too, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 add_subdirectory(model)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(python)
 # Fuzzing: the libraries the fuzz targets drive carry libFuzzer's coverage instrumentation (the targets
 # themselves link the fuzzer's main, tests/fuzz).
 if(ASCENT_FUZZ)

@@ -1,6 +1,7 @@
 #include "command_line.hpp"
 
 #include <ascent/charts/solution_chart.hpp>
+#include <ascent/document/sweep.hpp>
 #include <ascent/model/textbook.hpp>
 
 #include <QCommandLineParser>
@@ -18,9 +19,10 @@ namespace {
 bool takesValue(const char* a)
 {
     for (const char* o :
-         {"--example", "--scenario", "--report", "--export-charts", "--screenshot", "--worked-solution",
-          "--size", "--format", "--charts", "--language", "-platform", "--platform", "-display", "--display",
-          "-style", "--style", "-qwindowgeometry", "--qwindowgeometry"})
+         {"--example",         "--scenario",    "--report",  "--export-charts",  "--screenshot",
+          "--worked-solution", "--export-data", "--sweep",   "--size",           "--format",
+          "--charts",          "--language",    "-platform", "--platform",       "-display",
+          "--display",         "-style",        "--style",   "-qwindowgeometry", "--qwindowgeometry"})
         if (!std::strcmp(a, o))
             return true;
     return false;
@@ -74,7 +76,8 @@ bool CommandLine::wantsWindow(int argc, char** argv)
         if (takesValue(a)) {
             // Its value is not an option; the option itself may be one that runs without the window.
             const bool headless = !std::strcmp(a, "--export-charts") || !std::strcmp(a, "--report") ||
-                                  !std::strcmp(a, "--screenshot") || !std::strcmp(a, "--worked-solution");
+                                  !std::strcmp(a, "--screenshot") || !std::strcmp(a, "--worked-solution") ||
+                                  !std::strcmp(a, "--export-data") || !std::strcmp(a, "--sweep");
             if (headless)
                 return false;
             ++i;
@@ -82,6 +85,7 @@ bool CommandLine::wantsWindow(int argc, char** argv)
         }
         if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
             !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--worked-solution", 17) ||
+            !std::strncmp(a, "--export-data", 13) || !std::strncmp(a, "--sweep", 7) ||
             !std::strncmp(a, "--list-examples", 15) || !std::strcmp(a, "--help") || !std::strcmp(a, "-h") ||
             !std::strcmp(a, "--version") || !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
             return false;
@@ -91,7 +95,8 @@ bool CommandLine::wantsWindow(int argc, char** argv)
 
 QString CommandLine::noDisplayMessage()
 {
-    return tr("no display found; --report, --export-charts and --worked-solution work without one");
+    return tr("no display found; --report, --export-charts, --export-data and --worked-solution work "
+              "without one");
 }
 
 // Qt's own help options: Debian's Czech translation of Qt has these two in older words, so they are
@@ -126,17 +131,30 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         tr("Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts)."), tr("ID"));
     const QCommandLineOption scenario(QStringList{QStringLiteral("scenario")},
                                       tr("Use the scenario file FILE (JSON)."), tr("FILE"));
-    const QCommandLineOption report(QStringList{QStringLiteral("report")},
-                                    tr("Print the report as json or text, then exit."), tr("FORMAT"));
+    const QCommandLineOption report(
+        QStringList{QStringLiteral("report")},
+        tr("Print the report as json, text or csv (a row of the key results), then exit."), tr("FORMAT"));
     const QCommandLineOption exportCharts(
         QStringList{QStringLiteral("export-charts")},
         tr("Write the charts that apply (or those of --charts) into DIR without a window, then exit."),
         tr("DIR"));
     const QCommandLineOption size(QStringList{QStringLiteral("size")},
                                   tr("Size of exported charts in pixels (default 1200x800)."), tr("WxH"));
-    const QCommandLineOption format(QStringList{QStringLiteral("format")},
-                                    tr("Format of exported charts: png, svg or csv (default png)."),
-                                    tr("FORMAT"));
+    const QCommandLineOption format(
+        QStringList{QStringLiteral("format")},
+        tr("Format of exported charts: png, svg, csv (the same in every language: '.' decimals, ',' "
+           "between fields) or csv-local (a spreadsheet's in the language of --language); default png."),
+        tr("FORMAT"));
+    const QCommandLineOption exportData(
+        QStringList{QStringLiteral("export-data")},
+        tr("Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its "
+           "name's end (.csv, .json), then exit; also with --report and --export-charts."),
+        tr("FILE"));
+    const QCommandLineOption sweep(
+        QStringList{QStringLiteral("sweep")},
+        tr("Solve the scenario for N values of one field from FROM to TO (PATH as in the scenario file, "
+           "e.g. stages[0].structural_ratio) and add the results to the report (json or csv)."),
+        tr("PATH=FROM:TO:N"));
     const QCommandLineOption language(QStringList{QStringLiteral("language")},
                                       tr("Language of the window, reports and charts: cs or en."),
                                       tr("LANG"));
@@ -152,8 +170,8 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
                                     tr("Export only these charts, by file name, separated by commas "
                                        "(e.g. velocity-altitude,staging)."),
                                     tr("NAMES"));
-    p.addOptions({list, example, scenario, report, exportCharts, workedSolution, screenshot, size, format,
-                  charts, language});
+    p.addOptions({list, example, scenario, report, exportCharts, workedSolution, exportData, sweep,
+                  screenshot, size, format, charts, language});
     p.addPositionalArgument(QStringLiteral("file"), tr("A scenario file to open."), tr("[file]"));
 
     ParseOutcome out;
@@ -174,7 +192,7 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     }
     // An option given twice, or one that another excludes, is refused rather than silently dropped.
     for (const QCommandLineOption* o : {&list, &example, &scenario, &report, &exportCharts, &workedSolution,
-                                        &screenshot, &size, &format, &charts, &language})
+                                        &exportData, &sweep, &screenshot, &size, &format, &charts, &language})
         if (p.values(*o).size() > 1) {
             out.error = tr("--%1: given more than once").arg(o->names().constFirst());
             return out;
@@ -185,14 +203,15 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     }
     if (p.isSet(list))
         for (const QCommandLineOption* o : {&example, &scenario, &report, &exportCharts, &workedSolution,
-                                            &screenshot, &size, &format, &charts})
+                                            &exportData, &sweep, &screenshot, &size, &format, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--list-examples goes only with --language, not with --%1")
                                 .arg(o->names().constFirst());
                 return out;
             }
     if (p.isSet(screenshot)) {
-        for (const QCommandLineOption* o : {&report, &exportCharts, &workedSolution, &charts})
+        for (const QCommandLineOption* o :
+             {&report, &exportCharts, &workedSolution, &exportData, &sweep, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--screenshot and --%1 exclude each other").arg(o->names().constFirst());
                 return out;
@@ -246,6 +265,14 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             out.error = tr("--worked-solution writes the page of one example or scenario, not of all");
             return out;
         }
+        if (all && p.isSet(exportData)) {
+            out.error = tr("--export-data writes the flight of one example or scenario, not of all");
+            return out;
+        }
+        if (all && p.isSet(sweep)) {
+            out.error = tr("--sweep varies one example or scenario, not all");
+            return out;
+        }
     }
     if (p.isSet(size)) {
         const QString value = p.value(size);
@@ -261,8 +288,9 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     }
     if (p.isSet(format)) {
         job.format = p.value(format);
-        if (job.format != u"png" && job.format != u"svg" && job.format != u"csv") {
-            out.error = tr("--format: must be png, svg or csv, not '%1'").arg(job.format);
+        if (job.format != u"png" && job.format != u"svg" && job.format != u"csv" &&
+            job.format != u"csv-local") {
+            out.error = tr("--format: must be png, svg, csv or csv-local, not '%1'").arg(job.format);
             return out;
         }
     }
@@ -284,8 +312,33 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     }
     if (p.isSet(report)) {
         job.reportFormat = p.value(report);
-        if (job.reportFormat != u"json" && job.reportFormat != u"text") {
-            out.error = tr("--report: must be json or text, not '%1'").arg(job.reportFormat);
+        if (job.reportFormat != u"json" && job.reportFormat != u"text" && job.reportFormat != u"csv") {
+            out.error = tr("--report: must be json, text or csv, not '%1'").arg(job.reportFormat);
+            return out;
+        }
+    }
+    if (p.isSet(exportData)) {
+        job.exportDataPath = p.value(exportData);
+        const QString suffix = QFileInfo(job.exportDataPath).suffix().toLower();
+        if (suffix != u"csv" && suffix != u"json") {
+            out.error = tr("--export-data: the file's name must end in .csv or .json, not '%1'")
+                            .arg(job.exportDataPath);
+            return out;
+        }
+    }
+    if (p.isSet(sweep)) {
+        QString error;
+        if (!ui::Sweep::parseRange(p.value(sweep), &error)) {
+            out.error = error;
+            return out;
+        }
+        job.sweep = p.value(sweep);
+        if (job.reportFormat != u"json" && job.reportFormat != u"csv") {
+            out.error = tr("--sweep goes with --report json or --report csv");
+            return out;
+        }
+        if (p.isSet(exportCharts)) {
+            out.error = tr("--sweep: the charts of a sweep cannot be exported yet; use --report json or csv");
             return out;
         }
     }
@@ -326,6 +379,12 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             return out;
         }
         job.kind = Job::Kind::WorkedSolution;
+    } else if (p.isSet(exportData)) {
+        if (!hasInput) {
+            out.error = tr("--export-data needs --example or --scenario");
+            return out;
+        }
+        job.kind = Job::Kind::ExportData;
     } else if ((p.isSet(size) || p.isSet(format))) {
         out.error = tr("--size and --format go only with --export-charts or --screenshot");
         return out;

@@ -10,17 +10,29 @@
 namespace ascent::app {
 
 struct Job {
-    enum class Kind { Window, ListExamples, Report, ExportCharts, WorkedSolution, Screenshot, Help, Version };
+    enum class Kind {
+        Window,
+        ListExamples,
+        Report,
+        ExportCharts,
+        WorkedSolution,
+        ExportData,
+        Screenshot,
+        Help,
+        Version
+    };
     Kind kind = Kind::Window;
     QString exampleId;                      ///< "4.1", "4.2", "4.3" or "all"
     QString scenarioPath;                   ///< --scenario FILE, or the positional file
-    QString reportFormat;                   ///< "json" | "text" (empty: no report)
+    QString reportFormat;                   ///< "json" | "text" | "csv" (empty: no report)
     QString exportDir;                      ///< --export-charts DIR
     QString screenshotPath;                 ///< --screenshot FILE (PNG of the whole window, offscreen)
     QString workedSolutionPath;             ///< --worked-solution FILE (.html, .htm or .pdf); also with
                                             ///< --report and --export-charts
     QSize size{1200, 800};                  ///< --size WxH
-    QString format = QStringLiteral("png"); ///< --format png|svg|csv
+    QString format = QStringLiteral("png"); ///< --format png|svg|csv|csv-local
+    QString exportDataPath;                 ///< --export-data FILE (.csv or .json); also with the others
+    QString sweep;                          ///< --sweep PATH=FROM:TO:N, its range checked
     QStringList charts;                     ///< --charts NAME,… (chart file names); empty: every chart
     QString language;                       ///< --language cs|en (empty: the system's)
 };

@@ -2,9 +2,11 @@
 
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/document/atomic_file.hpp>
+#include <ascent/document/flight_data.hpp>
 #include <ascent/document/messages.hpp>
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/document/sweep.hpp>
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/widgets/main_window.hpp>
@@ -191,6 +193,15 @@ int runHeadless(const Job& job)
     for (const Solved& s : solved)
         inputs.push_back({s.loaded.scenario, *s.solution, s.loaded.exampleId, s.loaded.warnings});
 
+    // The sweep is solved before anything is written, as the scenario is.
+    std::optional<ui::SweepResult> sweep;
+    if (!job.sweep.isEmpty()) {
+        const auto range = ui::Sweep::parseRange(job.sweep, nullptr); // checked by the parser
+        QString error;
+        if (!ui::Sweep::checkPath(inputs.front().scenario, range->path, &error))
+            return Headless::fail(QStringLiteral("--sweep: ") + error);
+        sweep = ui::Sweep::run(inputs.front().scenario, range->path, range->values());
+    }
     if (!job.workedSolutionPath.isEmpty())
         if (QString error; !solutionPathUsable(job, error))
             return Headless::fail(error);
@@ -225,11 +236,33 @@ int runHeadless(const Job& job)
                   : ui::WorkedSolution::writeHtml(html, job.workedSolutionPath, &error)))
             return Headless::fail(error);
     }
-    for (const ui::ReportInput& input : inputs) {
-        if (job.reportFormat == u"json")
-            QTextStream(stdout) << QJsonDocument(ui::Report::json(input)).toJson(QJsonDocument::Indented);
-        else if (job.reportFormat == u"text")
+    if (!job.exportDataPath.isEmpty()) {
+        // One input: the parser refuses --export-data with --example all.
+        const ui::ReportInput& input = inputs.front();
+        const bool json = QFileInfo(job.exportDataPath).suffix().toLower() == u"json";
+        QString error;
+        if (!ui::AtomicFile::write(job.exportDataPath,
+                                   json ? ui::FlightData::json(input) : ui::FlightData::csv(input.solution),
+                                   &error))
+            return Headless::fail(error);
+    }
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const ui::ReportInput& input = inputs[i];
+        if (job.reportFormat == u"json") {
+            QJsonObject report = ui::Report::json(input);
+            if (sweep)
+                report.insert(QLatin1String("sweep"), ui::Sweep::json(*sweep));
+            QTextStream(stdout) << QJsonDocument(report).toJson(QJsonDocument::Indented);
+        } else if (job.reportFormat == u"text") {
             QTextStream(stdout) << ui::Report::text(input);
+        } else if (job.reportFormat == u"csv") {
+            // One table: the header once, then a row per scenario (or per value of the sweep).
+            QString csv = ui::toCsv(sweep ? ui::Sweep::table(*sweep) : ui::Sweep::table(input.solution),
+                                    ui::CsvDialect::Machine);
+            if (i > 0)
+                csv = csv.mid(csv.indexOf(u'\n') + 1);
+            QTextStream(stdout) << csv;
+        }
     }
     return 0;
 }

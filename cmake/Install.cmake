@@ -42,7 +42,10 @@ install(FILES ${ASCENT_MANUAL_FILE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COM
 # Every scenario in examples/, with any notes on where its numbers come from; read at install time, so a
 # new example needs no change here.
 install(DIRECTORY examples/ DESTINATION ${ascent_datadir}/ascent/examples COMPONENT ascent
-        FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.md" PATTERN "*.ipynb")
+# The JSON Schemas of the scenario file, the report and the flight data (docs/scenario-format.md).
+install(DIRECTORY resources/schema/ DESTINATION ${ascent_datadir}/ascent/schema COMPONENT ascent
+        FILES_MATCHING PATTERN "*.schema.json")
 
 install(FILES README.md docs/scenario-format.md docs/architecture.md docs/performance.md LICENSE
               resources/copyright ${ASCENT_CHANGELOG_FILE}
@@ -53,4 +56,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/ascent-install-facts.cmake @ONLY CON
 set(VERSION "@PROJECT_VERSION@")
 set(APPSTREAM_ID "@ASCENT_APPSTREAM_ID@")
 set(ICON_SIZES "@ASCENT_ICON_SIZES@")
+set(PYTHON "@Python3_EXECUTABLE@")
+set(PYTHON_MODULE "@ASCENT_PYTHON_MODULE@")
+set(PYTHON_DIR "@ASCENT_PYTHON_INSTALL_DIR@")
 ]])

@@ -33,7 +33,8 @@ endif()
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Czech for Qt's own dialogs; native Wayland windows instead of XWayland.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "qt6-wayland")
+# The Python module (import ascent) needs Python 3 and NumPy; the program does not.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "qt6-wayland, python3, python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 
 set(CPACK_SOURCE_GENERATOR TGZ)

@@ -11,6 +11,8 @@ ascent_packages=(
   qt6-translations-l10n libgl-dev libdeflate-dev libeigen3-dev libboost-dev fonts-dejavu-core
   # tests/install: the validators of the installed files, and what cpack -G DEB needs (dpkg-shlibdeps, file)
   desktop-file-utils appstream shared-mime-info groff-base man-db dpkg-dev file
+  # the Python module and its tests (pandas: the README's example of --export-data)
+  python3-dev pybind11-dev python3-numpy python3-jsonschema python3-matplotlib python3-pandas python3-nbformat
 )
 
 ascent_install_packages() {
@@ -28,6 +30,8 @@ ascent_install_packages() {
 
 ascent_configure_and_build() {
   ascent_install_packages "${ascent_packages[@]}"
-  cmake -S "$ascent_root" -B "$ascent_build" -DCMAKE_BUILD_TYPE="${ASCENT_BUILD_TYPE:-RelWithDebInfo}" >/dev/null
+  # Debian's Python (the one its python3-* packages are for), not one that comes first on PATH.
+  cmake -S "$ascent_root" -B "$ascent_build" -DCMAKE_BUILD_TYPE="${ASCENT_BUILD_TYPE:-RelWithDebInfo}" \
+    -DPython3_EXECUTABLE="$(command -v /usr/bin/python3 || command -v python3)" >/dev/null
   cmake --build "$ascent_build" -j"$(nproc)" "$@"
 }

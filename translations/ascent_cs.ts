@@ -90,10 +90,6 @@
         <translation>SOUBOR</translation>
     </message>
     <message>
-        <source>Print the report as json or text, then exit.</source>
-        <translation>Vypsat protokol jako json nebo text a skončit.</translation>
-    </message>
-    <message>
         <source>FORMAT</source>
         <translation>FORMÁT</translation>
     </message>
@@ -108,10 +104,6 @@
     <message>
         <source>WxH</source>
         <translation>ŠxV</translation>
-    </message>
-    <message>
-        <source>Format of exported charts: png, svg or csv (default png).</source>
-        <translation>Formát exportovaných grafů: png, svg nebo csv (výchozí png).</translation>
     </message>
     <message>
         <source>Language of the window, reports and charts: cs or en.</source>
@@ -160,14 +152,6 @@
     <message>
         <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not &apos;%1&apos;</source>
         <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <source>--format: must be png, svg or csv, not &apos;%1&apos;</source>
-        <translation>--format: musí být png, svg nebo csv, ne &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <source>--report: must be json or text, not &apos;%1&apos;</source>
-        <translation>--report: musí být json nebo text, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--export-charts needs --example or --scenario</source>
@@ -222,10 +206,6 @@
         <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
     </message>
     <message>
-        <source>no display found; --report, --export-charts and --worked-solution work without one</source>
-        <translation>nenalezen žádný displej; --report, --export-charts a --worked-solution fungují i bez něj</translation>
-    </message>
-    <message>
         <source>Write the worked solution into FILE, as HTML or PDF by its name&apos;s end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
         <translation>Zapsat postup řešení do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
@@ -240,6 +220,89 @@
     <message>
         <source>--worked-solution needs --example or --scenario</source>
         <translation>--worked-solution vyžaduje --example nebo --scenario</translation>
+    </message>
+    <message>
+        <source>no display found; --report, --export-charts, --export-data and --worked-solution work without one</source>
+        <translation>nebyl nalezen žádný displej; --report, --export-charts, --export-data a --worked-solution fungují i bez něj</translation>
+    </message>
+    <message>
+        <source>Print the report as json, text or csv (a row of the key results), then exit.</source>
+        <translation>Vypsat protokol jako json, text nebo csv (řádek hlavních výsledků) a skončit.</translation>
+    </message>
+    <message>
+        <source>Format of exported charts: png, svg, csv (the same in every language: &apos;.&apos; decimals, &apos;,&apos; between fields) or csv-local (a spreadsheet&apos;s in the language of --language); default png.</source>
+        <translation>Formát exportovaných grafů: png, svg, csv (v každém jazyce stejný: desetinná tečka, pole oddělená &apos;,&apos;) nebo csv-local (pro tabulkový procesor v jazyce podle --language); výchozí png.</translation>
+    </message>
+    <message>
+        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name&apos;s end (.csv, .json), then exit; also with --report and --export-charts.</source>
+        <translation>Zapsat všechny vzorkované křivky letu do souboru SOUBOR, řádek na každý vzorek, jako CSV nebo JSON podle konce názvu (.csv, .json) a skončit; lze i spolu s --report a --export-charts.</translation>
+    </message>
+    <message>
+        <source>Solve the scenario for N values of one field from FROM to TO (PATH as in the scenario file, e.g. stages[0].structural_ratio) and add the results to the report (json or csv).</source>
+        <translation>Vyřešit scénář pro N hodnot jednoho pole od OD do DO (CESTA jako v souboru scénáře, např. stages[0].structural_ratio) a přidat výsledky do protokolu (json nebo csv).</translation>
+    </message>
+    <message>
+        <source>PATH=FROM:TO:N</source>
+        <translation>CESTA=OD:DO:N</translation>
+    </message>
+    <message>
+        <source>--export-data writes the flight of one example or scenario, not of all</source>
+        <translation>--export-data zapisuje let jednoho příkladu nebo scénáře, ne všech</translation>
+    </message>
+    <message>
+        <source>--sweep varies one example or scenario, not all</source>
+        <translation>--sweep mění jeden příklad nebo scénář, ne všechny</translation>
+    </message>
+    <message>
+        <source>--format: must be png, svg, csv or csv-local, not &apos;%1&apos;</source>
+        <translation>--format: musí být png, svg, csv nebo csv-local, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--report: must be json, text or csv, not &apos;%1&apos;</source>
+        <translation>--report: musí být json, text nebo csv, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--export-data: the file&apos;s name must end in .csv or .json, not &apos;%1&apos;</source>
+        <translation>--export-data: název souboru musí končit na .csv nebo .json, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep goes with --report json or --report csv</source>
+        <translation>--sweep se používá s --report json nebo --report csv</translation>
+    </message>
+    <message>
+        <source>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</source>
+        <translation>--sweep: grafy série výpočtů zatím nelze exportovat; použijte --report json nebo csv</translation>
+    </message>
+    <message>
+        <source>--export-data needs --example or --scenario</source>
+        <translation>--export-data vyžaduje --example nebo --scenario</translation>
+    </message>
+</context>
+<context>
+    <name>FlightData</name>
+    <message>
+        <source>model</source>
+        <translation>model</translation>
+    </message>
+    <message>
+        <source>stage burning (0: none)</source>
+        <translation>hořící stupeň (0: žádný)</translation>
+    </message>
+    <message>
+        <source>acceleration (F cos α − D)/m [m/s²]</source>
+        <translation>zrychlení (F cos α − D)/m [m/s²]</translation>
+    </message>
+    <message>
+        <source>gravity loss so far ΔV_G [m/s]</source>
+        <translation>dosavadní gravitační ztráty ΔV_G [m/s]</translation>
+    </message>
+    <message>
+        <source>drag loss so far ΔV_D [m/s]</source>
+        <translation>dosavadní aerodynamické ztráty ΔV_D [m/s]</translation>
+    </message>
+    <message>
+        <source>steering loss so far ΔV_C [m/s]</source>
+        <translation>dosavadní ztráty řízením ΔV_C [m/s]</translation>
     </message>
 </context>
 <context>
@@ -1604,6 +1667,49 @@
     </message>
 </context>
 <context>
+    <name>Sweep</name>
+    <message>
+        <source>parameter</source>
+        <translation>parametr</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>chyba</translation>
+    </message>
+    <message>
+        <source>--sweep: must be PATH=FROM:TO:N, not &apos;%1&apos;</source>
+        <translation>--sweep: musí mít tvar CESTA=OD:DO:N, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep: FROM must be a number, not &apos;%1&apos;</source>
+        <translation>--sweep: OD musí být číslo, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep: TO must be a number, not &apos;%1&apos;</source>
+        <translation>--sweep: DO musí být číslo, ne &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep: N must be a whole number from %1 to %2, not &apos;%3&apos;</source>
+        <translation>--sweep: N musí být celé číslo od %1 do %2, ne &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep: FROM and TO must differ (both are %1)</source>
+        <translation>--sweep: OD a DO se musí lišit (obě jsou %1)</translation>
+    </message>
+    <message>
+        <source>%1 is not a field of this scenario&apos;s file</source>
+        <translation>%1 není pole souboru tohoto scénáře</translation>
+    </message>
+    <message>
+        <source>%1 is not a number in this scenario&apos;s file</source>
+        <translation>%1 není v souboru tohoto scénáře číslo</translation>
+    </message>
+</context>
+<context>
     <name>WorkedSolution</name>
     <message>
         <source>Given</source>
@@ -2104,10 +2210,6 @@
         <translation>při sestupu: q_max = %1 kPa ve výšce h = %2 km</translation>
     </message>
     <message>
-        <source>M (−1: no air)</source>
-        <translation>M (−1: bez atmosféry)</translation>
-    </message>
-    <message>
         <source>Dynamic pressure, Mach number and flight-path angle: %1</source>
         <translation>Dynamický tlak, Machovo číslo a sklon dráhy letu: %1</translation>
     </message>
@@ -2346,22 +2448,6 @@
         <translation>volné molekulární proudění, Kn_δ &gt; 1</translation>
     </message>
     <message>
-        <source>M (−1: not defined)</source>
-        <translation>M (−1: nedefinováno)</translation>
-    </message>
-    <message>
-        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</source>
-        <translation>rychlostní oblast (0 nestlačitelné, 1 podzvukové, 2 transsonické, 3 nadzvukové, 4 hypersonické, −1 nedefinováno)</translation>
-    </message>
-    <message>
-        <source>Kn_δ (−1: not defined)</source>
-        <translation>Kn_δ (−1: nedefinováno)</translation>
-    </message>
-    <message>
-        <source>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</source>
-        <translation>režim proudění (0 kontinuum, 1 skluzové, 2 molekulární, −1 nedefinováno)</translation>
-    </message>
-    <message>
         <source>Speed band and flow regime: %1</source>
         <translation>Rychlostní oblast a režim proudění: %1</translation>
     </message>
@@ -2392,6 +2478,14 @@
     <message>
         <source>events: burnout, pitch-over, apogee</source>
         <translation>události: dohoření, manévr náklonu, dostup</translation>
+    </message>
+    <message>
+        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</source>
+        <translation>rychlostní oblast (0 nestlačitelné, 1 podzvukové, 2 transsonické, 3 nadzvukové, 4 hypersonické)</translation>
+    </message>
+    <message>
+        <source>flow regime (0 continuum, 1 slip, 2 molecular)</source>
+        <translation>režim proudění (0 kontinuum, 1 skluzové, 2 molekulární)</translation>
     </message>
 </context>
 <context>
@@ -2640,10 +2734,6 @@
         <translation>Exportovat graf</translation>
     </message>
     <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</source>
-        <translation>Obrázek PNG (*.png);;Kresba SVG (*.svg);;Data CSV (*.csv)</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>Exportováno: %1</translation>
     </message>
@@ -2723,6 +2813,30 @@
     <message>
         <source>Show the &amp;Editor</source>
         <translation>Zobrazit &amp;editor</translation>
+    </message>
+    <message>
+        <source>Export &amp;Flight Data…</source>
+        <translation>Exportovat &amp;data letu…</translation>
+    </message>
+    <message>
+        <source>Every sampled curve of the flight in one table, a row per sample (CSV or JSON)</source>
+        <translation>Všechny vzorkované křivky letu v jedné tabulce, řádek na každý vzorek (CSV nebo JSON)</translation>
+    </message>
+    <message>
+        <source>CSV for a spreadsheet, numbers as this language writes them (*.csv)</source>
+        <translation>CSV pro tabulkový procesor, čísla v zápisu tohoto jazyka (*.csv)</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data for scripts (*.csv)</source>
+        <translation>Obrázek PNG (*.png);;Kresba SVG (*.svg);;Data CSV pro skripty (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export Flight Data</source>
+        <translation>Exportovat data letu</translation>
+    </message>
+    <message>
+        <source>CSV data for scripts (*.csv);;JSON data (*.json)</source>
+        <translation>Data CSV pro skripty (*.csv);;Data JSON (*.json)</translation>
     </message>
 </context>
 <context>

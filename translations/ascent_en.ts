@@ -90,10 +90,6 @@
         <translation>FILE</translation>
     </message>
     <message>
-        <source>Print the report as json or text, then exit.</source>
-        <translation>Print the report as json or text, then exit.</translation>
-    </message>
-    <message>
         <source>FORMAT</source>
         <translation>FORMAT</translation>
     </message>
@@ -108,10 +104,6 @@
     <message>
         <source>WxH</source>
         <translation>WxH</translation>
-    </message>
-    <message>
-        <source>Format of exported charts: png, svg or csv (default png).</source>
-        <translation>Format of exported charts: png, svg or csv (default png).</translation>
     </message>
     <message>
         <source>Language of the window, reports and charts: cs or en.</source>
@@ -160,14 +152,6 @@
     <message>
         <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</source>
         <translation>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</translation>
-    </message>
-    <message>
-        <source>--format: must be png, svg or csv, not '%1'</source>
-        <translation>--format: must be png, svg or csv, not '%1'</translation>
-    </message>
-    <message>
-        <source>--report: must be json or text, not '%1'</source>
-        <translation>--report: must be json or text, not '%1'</translation>
     </message>
     <message>
         <source>--export-charts needs --example or --scenario</source>
@@ -222,10 +206,6 @@
         <translation>--list-examples goes only with --language, not with a scenario file</translation>
     </message>
     <message>
-        <source>no display found; --report, --export-charts and --worked-solution work without one</source>
-        <translation>no display found; --report, --export-charts and --worked-solution work without one</translation>
-    </message>
-    <message>
         <source>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
         <translation>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</translation>
     </message>
@@ -240,6 +220,89 @@
     <message>
         <source>--worked-solution needs --example or --scenario</source>
         <translation>--worked-solution needs --example or --scenario</translation>
+    </message>
+    <message>
+        <source>no display found; --report, --export-charts, --export-data and --worked-solution work without one</source>
+        <translation>no display found; --report, --export-charts, --export-data and --worked-solution work without one</translation>
+    </message>
+    <message>
+        <source>Print the report as json, text or csv (a row of the key results), then exit.</source>
+        <translation>Print the report as json, text or csv (a row of the key results), then exit.</translation>
+    </message>
+    <message>
+        <source>Format of exported charts: png, svg, csv (the same in every language: '.' decimals, ',' between fields) or csv-local (a spreadsheet's in the language of --language); default png.</source>
+        <translation>Format of exported charts: png, svg, csv (the same in every language: '.' decimals, ',' between fields) or csv-local (a spreadsheet's in the language of --language); default png.</translation>
+    </message>
+    <message>
+        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name's end (.csv, .json), then exit; also with --report and --export-charts.</source>
+        <translation>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name's end (.csv, .json), then exit; also with --report and --export-charts.</translation>
+    </message>
+    <message>
+        <source>Solve the scenario for N values of one field from FROM to TO (PATH as in the scenario file, e.g. stages[0].structural_ratio) and add the results to the report (json or csv).</source>
+        <translation>Solve the scenario for N values of one field from FROM to TO (PATH as in the scenario file, e.g. stages[0].structural_ratio) and add the results to the report (json or csv).</translation>
+    </message>
+    <message>
+        <source>PATH=FROM:TO:N</source>
+        <translation>PATH=FROM:TO:N</translation>
+    </message>
+    <message>
+        <source>--export-data writes the flight of one example or scenario, not of all</source>
+        <translation>--export-data writes the flight of one example or scenario, not of all</translation>
+    </message>
+    <message>
+        <source>--sweep varies one example or scenario, not all</source>
+        <translation>--sweep varies one example or scenario, not all</translation>
+    </message>
+    <message>
+        <source>--format: must be png, svg, csv or csv-local, not '%1'</source>
+        <translation>--format: must be png, svg, csv or csv-local, not '%1'</translation>
+    </message>
+    <message>
+        <source>--report: must be json, text or csv, not '%1'</source>
+        <translation>--report: must be json, text or csv, not '%1'</translation>
+    </message>
+    <message>
+        <source>--export-data: the file's name must end in .csv or .json, not '%1'</source>
+        <translation>--export-data: the file's name must end in .csv or .json, not '%1'</translation>
+    </message>
+    <message>
+        <source>--sweep goes with --report json or --report csv</source>
+        <translation>--sweep goes with --report json or --report csv</translation>
+    </message>
+    <message>
+        <source>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</source>
+        <translation>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</translation>
+    </message>
+    <message>
+        <source>--export-data needs --example or --scenario</source>
+        <translation>--export-data needs --example or --scenario</translation>
+    </message>
+</context>
+<context>
+    <name>FlightData</name>
+    <message>
+        <source>model</source>
+        <translation>model</translation>
+    </message>
+    <message>
+        <source>stage burning (0: none)</source>
+        <translation>stage burning (0: none)</translation>
+    </message>
+    <message>
+        <source>acceleration (F cos α − D)/m [m/s²]</source>
+        <translation>acceleration (F cos α − D)/m [m/s²]</translation>
+    </message>
+    <message>
+        <source>gravity loss so far ΔV_G [m/s]</source>
+        <translation>gravity loss so far ΔV_G [m/s]</translation>
+    </message>
+    <message>
+        <source>drag loss so far ΔV_D [m/s]</source>
+        <translation>drag loss so far ΔV_D [m/s]</translation>
+    </message>
+    <message>
+        <source>steering loss so far ΔV_C [m/s]</source>
+        <translation>steering loss so far ΔV_C [m/s]</translation>
     </message>
 </context>
 <context>
@@ -1602,6 +1665,49 @@
     </message>
 </context>
 <context>
+    <name>Sweep</name>
+    <message>
+        <source>parameter</source>
+        <translation>parameter</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>value</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>error</translation>
+    </message>
+    <message>
+        <source>--sweep: must be PATH=FROM:TO:N, not '%1'</source>
+        <translation>--sweep: must be PATH=FROM:TO:N, not '%1'</translation>
+    </message>
+    <message>
+        <source>--sweep: FROM must be a number, not '%1'</source>
+        <translation>--sweep: FROM must be a number, not '%1'</translation>
+    </message>
+    <message>
+        <source>--sweep: TO must be a number, not '%1'</source>
+        <translation>--sweep: TO must be a number, not '%1'</translation>
+    </message>
+    <message>
+        <source>--sweep: N must be a whole number from %1 to %2, not '%3'</source>
+        <translation>--sweep: N must be a whole number from %1 to %2, not '%3'</translation>
+    </message>
+    <message>
+        <source>--sweep: FROM and TO must differ (both are %1)</source>
+        <translation>--sweep: FROM and TO must differ (both are %1)</translation>
+    </message>
+    <message>
+        <source>%1 is not a field of this scenario's file</source>
+        <translation>%1 is not a field of this scenario's file</translation>
+    </message>
+    <message>
+        <source>%1 is not a number in this scenario's file</source>
+        <translation>%1 is not a number in this scenario's file</translation>
+    </message>
+</context>
+<context>
     <name>WorkedSolution</name>
     <message>
         <source>Given</source>
@@ -2096,10 +2202,6 @@
         <translation>on the way down: q_max = %1 kPa at h = %2 km</translation>
     </message>
     <message>
-        <source>M (−1: no air)</source>
-        <translation>M (−1: no air)</translation>
-    </message>
-    <message>
         <source>Dynamic pressure, Mach number and flight-path angle: %1</source>
         <translation>Dynamic pressure, Mach number and flight-path angle: %1</translation>
     </message>
@@ -2338,22 +2440,6 @@
         <translation>free molecular flow, Kn_δ &gt; 1</translation>
     </message>
     <message>
-        <source>M (−1: not defined)</source>
-        <translation>M (−1: not defined)</translation>
-    </message>
-    <message>
-        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</source>
-        <translation>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not defined)</translation>
-    </message>
-    <message>
-        <source>Kn_δ (−1: not defined)</source>
-        <translation>Kn_δ (−1: not defined)</translation>
-    </message>
-    <message>
-        <source>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</source>
-        <translation>flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)</translation>
-    </message>
-    <message>
         <source>Speed band and flow regime: %1</source>
         <translation>Speed band and flow regime: %1</translation>
     </message>
@@ -2384,6 +2470,14 @@
     <message>
         <source>events: burnout, pitch-over, apogee</source>
         <translation>events: burnout, pitch-over, apogee</translation>
+    </message>
+    <message>
+        <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</source>
+        <translation>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</translation>
+    </message>
+    <message>
+        <source>flow regime (0 continuum, 1 slip, 2 molecular)</source>
+        <translation>flow regime (0 continuum, 1 slip, 2 molecular)</translation>
     </message>
 </context>
 <context>
@@ -2632,10 +2726,6 @@
         <translation>Export Chart</translation>
     </message>
     <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</source>
-        <translation>PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)</translation>
-    </message>
-    <message>
         <source>Exported %1</source>
         <translation>Exported %1</translation>
     </message>
@@ -2715,6 +2805,30 @@
     <message>
         <source>Show the &amp;Editor</source>
         <translation>Show the &amp;Editor</translation>
+    </message>
+    <message>
+        <source>Export &amp;Flight Data…</source>
+        <translation>Export &amp;Flight Data…</translation>
+    </message>
+    <message>
+        <source>Every sampled curve of the flight in one table, a row per sample (CSV or JSON)</source>
+        <translation>Every sampled curve of the flight in one table, a row per sample (CSV or JSON)</translation>
+    </message>
+    <message>
+        <source>CSV for a spreadsheet, numbers as this language writes them (*.csv)</source>
+        <translation>CSV for a spreadsheet, numbers as this language writes them (*.csv)</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;CSV data for scripts (*.csv)</source>
+        <translation>PNG image (*.png);;SVG drawing (*.svg);;CSV data for scripts (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export Flight Data</source>
+        <translation>Export Flight Data</translation>
+    </message>
+    <message>
+        <source>CSV data for scripts (*.csv);;JSON data (*.json)</source>
+        <translation>CSV data for scripts (*.csv);;JSON data (*.json)</translation>
     </message>
 </context>
 <context>

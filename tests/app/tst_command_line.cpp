@@ -117,6 +117,15 @@ private Q_SLOTS:
     void screenshotOfBadInput();
     void screenshotIntoAFullDiskKeepsTheOldFile();
     void scenarioFromStandardInput();
+    void sweepReport();
+    void sweepCsv();
+    void reportCsvWithoutSweep();
+    void badSweep_data();
+    void badSweep();
+    void exportData();
+    void badExportData_data();
+    void badExportData();
+    void csvIsTheSameInEveryLanguage();
 
 private:
     QTemporaryDir m_dir;
@@ -711,6 +720,184 @@ void TestCommandLine::scenarioFromStandardInput()
         runAscent({"--scenario", "-", "--report", "json"}, writeFile(m_dir, "not-json.txt", "not json"));
     QCOMPARE(bad.exitCode, 2);
     QVERIFY2(bad.err.startsWith("ascent: standard input: "), bad.err.constData());
+}
+
+namespace {
+QJsonObject reportOf(const QStringList& arguments)
+{
+    const Run r = runAscent(arguments + QStringList{"--report", "json"});
+    if (r.exitCode != 0)
+        qWarning("%s", r.err.constData());
+    return QJsonDocument::fromJson(r.out).object();
+}
+} // namespace
+
+// The sweep's values, each against a run of its own on a file with that value.
+void TestCommandLine::sweepReport()
+{
+    const QJsonObject report =
+        reportOf({"--example", "4.2", "--sweep", "stages[0].propellant_mass=4000:9000:6"});
+    QCOMPARE(report.value("example").toString(), QStringLiteral("4.2")); // the scenario's own report too
+    const QJsonObject sweep = report.value("sweep").toObject();
+    QCOMPARE(sweep.value("parameter").toString(), QStringLiteral("stages[0].propellant_mass"));
+    const QJsonArray values = sweep.value("values").toArray();
+    QCOMPARE(values.size(), 6);
+    QCOMPARE(values.at(0).toDouble(), 4000.0);
+    QCOMPARE(values.at(5).toDouble(), 9000.0);
+    QFile example(QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.json"));
+    QVERIFY(example.open(QIODevice::ReadOnly));
+    QJsonObject file = QJsonDocument::fromJson(example.readAll()).object();
+    for (int k : {0, 3, 5}) {
+        QJsonArray stages = file.value("stages").toArray();
+        QJsonObject first = stages.at(0).toObject();
+        first.insert("propellant_mass", values.at(k));
+        stages[0] = first;
+        file.insert("stages", stages);
+        const QString path =
+            writeFile(m_dir, QStringLiteral("variant-%1.json").arg(k), QJsonDocument(file).toJson());
+        const QJsonObject single = reportOf({"--scenario", path});
+        const QJsonObject result = sweep.value("results").toArray().at(k).toObject();
+        for (const char* key : {"ideal_velocity", "burnout_velocity", "burnout_altitude", "burnout_time",
+                                "apogee_altitude", "apogee_time", "losses"})
+            QVERIFY2(result.value(key) == single.value(key), key);
+    }
+}
+
+void TestCommandLine::sweepCsv()
+{
+    const Run r = runAscent(
+        {"--example", "4.1", "--sweep", "stages[0].mass_flow=1:40:4", "--report", "csv", "--language", "cs"});
+    QCOMPARE(r.exitCode, 0);
+    const QStringList lines = QString::fromUtf8(r.out).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 5);
+    QVERIFY2(lines[0].startsWith("parameter,value,ideal_velocity_m_s,burnout_velocity_m_s,"),
+             qPrintable(lines[0]));
+    QVERIFY(lines[0].endsWith(",error"));
+    // 1 kg/s does not lift off: its row has the error, quoted (it holds commas), and no numbers.
+    QVERIFY2(lines[1].startsWith("stages[0].mass_flow,1,,,"), qPrintable(lines[1]));
+    QVERIFY2(lines[1].endsWith(u'"'), qPrintable(lines[1]));
+    // 40 kg/s is the book's: V_f = 1052.03… m/s, '.' decimals even in Czech.
+    QVERIFY2(lines[4].startsWith("stages[0].mass_flow,40,1816.95"), qPrintable(lines[4]));
+    QVERIFY(lines[4].contains(",1052.03"));
+    QVERIFY(lines[4].endsWith(u','));
+}
+
+void TestCommandLine::reportCsvWithoutSweep()
+{
+    const Run r = runAscent({"--example", "4.1", "--report", "csv"});
+    QCOMPARE(r.exitCode, 0);
+    const QStringList lines = QString::fromUtf8(r.out).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 2);
+    QVERIFY(lines[0].startsWith("ideal_velocity_m_s,burnout_velocity_m_s,"));
+    QVERIFY(lines[1].startsWith("1816.95"));
+}
+
+void TestCommandLine::badSweep_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("message");
+    const QStringList e42{"--example", "4.2", "--report", "json", "--sweep"};
+    QTest::addRow("no such path") << (e42 + QStringList{"stages[3].isp=1:2:3"})
+                                  << "stages[3].isp is not a field";
+    QTest::addRow("not a number") << (e42 + QStringList{"gravity=1:2:3"}) << "gravity is not a number";
+    QTest::addRow("N = 1") << (e42 + QStringList{"payload_mass=1:2:1"})
+                           << "N must be a whole number from 2 to 101";
+    QTest::addRow("N = 102") << (e42 + QStringList{"payload_mass=1:2:102"}) << "from 2 to 101";
+    QTest::addRow("FROM = TO") << (e42 + QStringList{"payload_mass=3:3:5"}) << "FROM and TO must differ";
+    QTest::addRow("not a range") << (e42 + QStringList{"payload_mass"}) << "PATH=FROM:TO:N";
+    QTest::addRow("text report") << QStringList{"--example", "4.2",     "--report",
+                                                "text",      "--sweep", "g0=9:10:3"}
+                                 << "--report json or --report csv";
+    QTest::addRow("no report") << QStringList{"--example", "4.2", "--sweep", "g0=9:10:3"} << "--report json";
+    QTest::addRow("all examples") << QStringList{"--example",         "all",     "--export-charts",
+                                                 m_dir.filePath("x"), "--sweep", "g0=9:10:3"}
+                                  << "not all";
+}
+
+void TestCommandLine::badSweep()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    const Run r = runAscent(arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    const QString err = QString::fromUtf8(r.err);
+    QCOMPARE(err.count(u'\n'), 1);
+    QVERIFY2(err.contains(message), qPrintable(err));
+}
+
+void TestCommandLine::exportData()
+{
+    const QString csv = m_dir.filePath("flight.csv"), json = m_dir.filePath("flight.json");
+    QCOMPARE(runAscent({"--example", "4.2", "--export-data", csv, "--language", "cs"}).exitCode, 0);
+    const Run withReport = runAscent({"--example", "4.2", "--export-data", json, "--report", "json"});
+    QCOMPARE(withReport.exitCode, 0);
+    QVERIFY(!withReport.out.isEmpty());
+    QFile c(csv), j(json);
+    QVERIFY(c.open(QIODevice::ReadOnly) && j.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(c.readAll()).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines[0], QStringLiteral("model,stage,time_s,mass_kg,velocity_m_s,altitude_m,downrange_m,"
+                                      "flight_path_angle_deg,acceleration_m_s2,dynamic_pressure_pa,mach,"
+                                      "gravity_loss_m_s,drag_loss_m_s,steering_loss_m_s"));
+    QVERIFY2(lines[1].startsWith("numerical,1,0,10000,0,0,0,90,"), qPrintable(lines[1]));
+    const QJsonArray samples = QJsonDocument::fromJson(j.readAll()).object().value("samples").toArray();
+    QCOMPARE(samples.size(), lines.size() - 1);
+    QCOMPARE(samples.last().toObject().value("model").toString(), QStringLiteral("closed_form"));
+    QVERIFY(lines.last().startsWith("closed_form,0,"));
+}
+
+void TestCommandLine::badExportData_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("message");
+    QTest::addRow("other suffix") << QStringList{"--example", "4.1", "--export-data", m_dir.filePath("d.txt")}
+                                  << "must end in .csv or .json";
+    QTest::addRow("no input") << QStringList{"--export-data", m_dir.filePath("d.csv")} << "needs --example";
+    QTest::addRow("all examples") << QStringList{"--example",       "all",
+                                                 "--export-charts", m_dir.filePath("y"),
+                                                 "--export-data",   m_dir.filePath("d.csv")}
+                                  << "not of all";
+    QTest::addRow("a folder") << QStringList{"--example", "4.1", "--export-data",
+                                             m_dir.filePath("folder.csv")}
+                              << "folder.csv";
+}
+
+void TestCommandLine::badExportData()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    QDir(m_dir.path()).mkpath("folder.csv");
+    const Run r = runAscent(arguments);
+    QCOMPARE(r.exitCode, 2);
+    const QString err = QString::fromUtf8(r.err);
+    QCOMPARE(err.count(u'\n'), 1);
+    QVERIFY2(err.contains(message), qPrintable(err));
+}
+
+// --format csv is for scripts: the same bytes in Czech and English; csv-local is the language's.
+void TestCommandLine::csvIsTheSameInEveryLanguage()
+{
+    QByteArray csv[2], local[2];
+    const char* languages[] = {"en", "cs"};
+    for (int k = 0; k < 2; ++k) {
+        const QString out = m_dir.filePath(QStringLiteral("csv-%1").arg(QLatin1String(languages[k])));
+        for (const char* format : {"csv", "csv-local"}) {
+            const QString folder = out + u'-' + QLatin1String(format);
+            QCOMPARE(runAscent({"--example", "4.2", "--export-charts", folder, "--format", format, "--charts",
+                                "velocity-altitude", "--language", languages[k]})
+                         .exitCode,
+                     0);
+            QFile f(folder + "/velocity-altitude.csv");
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            (QByteArrayView(format) == "csv" ? csv : local)[k] = f.readAll();
+        }
+    }
+    QCOMPARE(csv[0], csv[1]);
+    QVERIFY(csv[0].startsWith("time_s,velocity_m_s,altitude_m,stage\n"));
+    QVERIFY(local[0].startsWith("t [s],V [m/s],h [m],"));
+    QVERIFY(local[1].startsWith("t [s];V [m/s];h [m];"));
+    QVERIFY(local[1].contains(',')); // decimal commas
+    QVERIFY(!csv[1].contains(';'));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

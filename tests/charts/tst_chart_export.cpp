@@ -181,34 +181,45 @@ void TestChartExport::longTextsBreakBetweenQuantities()
 void TestChartExport::csvRoundTrips_data()
 {
     QTest::addColumn<QString>("language");
-    QTest::addRow("English") << "en";
-    QTest::addRow("Czech") << "cs";
+    QTest::addColumn<bool>("local");
+    QTest::addRow("English, machine") << "en" << false;
+    QTest::addRow("Czech, machine") << "cs" << false;
+    QTest::addRow("English, spreadsheet") << "en" << true;
+    QTest::addRow("Czech, spreadsheet") << "cs" << true;
 }
 
+// The machine CSV reads back bit for bit with '.' decimals and the fixed keys in either language; the
+// spreadsheet CSV in the language's own form.
 void TestChartExport::csvRoundTrips()
 {
     QFETCH(QString, language);
+    QFETCH(bool, local);
     ui::Language::apply(language);
     const model::Solution s = model::solve(model::textbookExample("4.1")->scenario);
     ui::VelocityAltitudeChart chart;
     chart.setSolution(s);
-    const QStringList lines = ui::chartCsv(chart).split(u'\n', Qt::SkipEmptyParts);
+    const QString csv = ui::chartCsv(chart, local ? ui::CsvDialect::Local : ui::CsvDialect::Machine);
+    const QStringList lines = csv.split(u'\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), qsizetype(s.curves.time.size() + 1));
-    const QChar separator = language == u"cs" ? u';' : u',';
-    const QLocale locale;
+    const QChar separator = local && language == u"cs" ? u';' : u',';
+    if (!local)
+        QCOMPARE(lines.front(), QStringLiteral("time_s,velocity_m_s,altitude_m,stage"));
+    else
+        QVERIFY2(lines.front().startsWith(QStringLiteral("t [s]") + separator), qPrintable(lines.front()));
+    const QLocale locale = local ? QLocale() : QLocale::c();
     for (std::size_t k = 0; k < s.curves.time.size(); ++k) {
         const QStringList fields = lines[qsizetype(k + 1)].split(separator);
         QCOMPARE(fields.size(), 4);
-        bool ok = false;
-        const double t = locale.toDouble(fields[0], &ok);
-        QVERIFY(ok);
-        const double v = locale.toDouble(fields[1], &ok);
-        QVERIFY(ok);
-        const double h = locale.toDouble(fields[2], &ok);
-        QVERIFY(ok);
-        QVERIFY(std::abs(t - s.curves.time[k]) <= 1e-12 * std::max(1.0, std::abs(t)));
-        QVERIFY(std::abs(v - s.curves.velocity[k]) <= 1e-12 * std::max(1.0, std::abs(v)));
-        QVERIFY(std::abs(h - s.curves.altitude[k]) <= 1e-12 * std::max(1.0, std::abs(h)));
+        const double expected[] = {s.curves.time[k], s.curves.velocity[k], s.curves.altitude[k]};
+        for (int c = 0; c < 3; ++c) {
+            bool ok = false;
+            const double x = locale.toDouble(fields[c], &ok);
+            QVERIFY2(ok, qPrintable(fields[c]));
+            if (local)
+                QVERIFY(std::abs(x - expected[c]) <= 1e-12 * std::max(1.0, std::abs(x)));
+            else
+                QCOMPARE(x, expected[c]); // the shortest text that reads back as the same double
+        }
     }
     ui::Language::apply(QStringLiteral("en"));
 }

@@ -1036,7 +1036,7 @@ private Q_SLOTS:
             chart->setSolution(solution);
             const ui::ChartTable table = chart->table();
             QVERIFY(!table.columns.empty());
-            QVERIFY2(table.columns.front().size() >= 1000, qPrintable(ui::chartFileName(kind)));
+            QVERIFY2(table.columns.front().numbers.size() >= 1000, qPrintable(ui::chartFileName(kind)));
         }
     }
 };

@@ -109,7 +109,7 @@ private Q_SLOTS:
         // The CSV holds every sample.
         const ui::ChartTable table = chart.table();
         QCOMPARE(table.columns.size(), std::size_t(5));
-        QCOMPARE(table.columns[0].size(), f.curves.time.size());
+        QCOMPARE(table.columns[0].numbers.size(), f.curves.time.size());
     }
 
     void closedFormBesideNumerical()

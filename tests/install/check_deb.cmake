@@ -41,7 +41,8 @@ foreach(path usr/bin/ascent usr/share/applications/ascent.desktop
         usr/share/metainfo/${APPSTREAM_ID}.metainfo.xml usr/share/mime/packages/ascent.xml
         usr/share/icons/hicolor/scalable/apps/ascent.svg usr/share/icons/hicolor/48x48/apps/ascent.png
         usr/share/man/man1/ascent.1 usr/share/ascent/examples/example-4.1.json
-        usr/share/doc/ascent/copyright usr/share/doc/ascent/changelog)
+        usr/share/doc/ascent/copyright usr/share/doc/ascent/changelog
+        usr/share/ascent/schema/scenario.schema.json)
   string(REPLACE "." "[.]" pattern "${path}")
   if(NOT contents MATCHES " [.]/${pattern}(\n|[.]gz\n)")
     message(FATAL_ERROR "the .deb does not hold ${path}:\n${contents}")
@@ -58,5 +59,6 @@ endforeach()
 ascent_run("dpkg-deb -x" COMMAND "${DPKG_DEB}" -x "${deb}" "${WORK_DIR}/root")
 file(GLOB examples "${WORK_DIR}/root/usr/share/ascent/examples/*.json")
 ascent_check_program("${WORK_DIR}/root/usr/bin/ascent" ${examples})
+ascent_check_python_module("${WORK_DIR}/root/usr")
 
 message(STATUS "${deb} checked")

@@ -77,3 +77,23 @@ function(ascent_check_program program)
     endif()
   endforeach()
 endfunction()
+
+# The Python module installed under `root` (the prefix's folder): `import ascent` from there solves
+# Example 4.1. Nothing to check where the build has no module (no pybind11).
+function(ascent_check_python_module root)
+  if(NOT PYTHON_MODULE)
+    return()
+  endif()
+  ascent_expect_file("${root}/${PYTHON_DIR}/ascent/__init__.py")
+  file(GLOB native "${root}/${PYTHON_DIR}/ascent/_ascent*.so")
+  if(NOT native)
+    message(FATAL_ERROR "the Python module's native part is not installed in ${root}/${PYTHON_DIR}/ascent")
+  endif()
+  # Lines, not ';', between the statements: CMake would split the argument there.
+  ascent_run("import ascent" OUTPUT velocity
+             COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${root}/${PYTHON_DIR}" "${PYTHON}" -c
+                     "import ascent\nprint(round(ascent.solve(ascent.example('4.1'))['burnout_velocity'], 3))")
+  if(NOT velocity STREQUAL "1052.035\n")
+    message(FATAL_ERROR "the installed Python module gives V_f = '${velocity}' for Example 4.1, not 1052.035")
+  endif()
+endfunction()

@@ -19,8 +19,11 @@
 #include <QAction>
 #include <QDialogButtonBox>
 #include <QGraphicsTextItem>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLegend>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScopeGuard>
@@ -31,6 +34,7 @@
 #include <QStandardPaths>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 #include <QValueAxis>
@@ -72,6 +76,7 @@ private Q_SLOTS:
     void undoRestoresValueAndChart();
     void hiddenChartShowsTheLastValidEdit();
     void example43ShowsOptimum();
+    void exportsTheFlightData();
     void openingLeavesNoEmptyChartOnShow();
     void everyTabInSight();
     void editorNeverScrollsSideways();
@@ -168,10 +173,35 @@ void TestMainWindow::hiddenChartShowsTheLastValidEdit()
     m_window->tabs()->setCurrentWidget(budget);
     QVERIFY(budget->isStale());
     const ui::ChartTable t = budget->table();
-    QCOMPARE(t.columns.at(3).size(), std::size_t(1));
-    QCOMPARE(t.columns.at(3).front(), 250.0); // m_PL of the last valid edit
-    QCOMPARE(t.columns.at(4).front(),
+    QCOMPARE(t.columns.at(3).numbers.size(), std::size_t(1));
+    QCOMPARE(t.columns.at(3).numbers.front(), 250.0); // m_PL of the last valid edit
+    QCOMPARE(t.columns.at(4).numbers.front(),
              m_window->document()->lastValidSolution().stages.front().ratios.launchMass);
+}
+
+// File → Export Flight Data: the edited scenario's samples as the command line writes them; refused, with
+// the reason, while the input has an error.
+void TestMainWindow::exportsTheFlightData()
+{
+    QMenu* file = m_window->menuBar()->actions().first()->menu();
+    QVERIFY(file->actions().contains(m_window->action("exportFlightData")));
+    m_window->action("example42")->trigger();
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(m_window->exportFlightData(dir.filePath("flight.csv"), &error), qPrintable(error));
+    QVERIFY2(m_window->exportFlightData(dir.filePath("flight.json"), &error), qPrintable(error));
+    QFile csv(dir.filePath("flight.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QVERIFY(csv.readLine().startsWith("model,stage,time_s,mass_kg,"));
+    QVERIFY(csv.readLine().startsWith("numerical,1,0,10000,"));
+    QFile json(dir.filePath("flight.json"));
+    QVERIFY(json.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(json.readAll()).object().value("title").toString(),
+             QString::fromStdString(m_window->document()->scenario().title));
+    typeInto(m_window->editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("-1"));
+    QVERIFY(!m_window->exportFlightData(dir.filePath("bad.csv"), &error));
+    QVERIFY2(error.contains(QStringLiteral("error")), qPrintable(error));
+    QVERIFY(!QFile::exists(dir.filePath("bad.csv")));
 }
 
 void TestMainWindow::example43ShowsOptimum()

@@ -269,9 +269,11 @@ void AerodynamicsChart::nameHypersonicPolar()
 ChartTable AerodynamicsChart::table() const
 {
     ChartTable t;
-    t.headers = {QStringLiteral("C_L"), QStringLiteral("C_D"), QStringLiteral("C_L/C_D"),
-                 tr("C_D hypersonic (4.44)")};
-    t.columns = {m_polar.liftCoefficient, m_polar.dragCoefficient, m_polar.liftToDrag, m_hypersonicDrag};
+    t.columns = {
+        {QStringLiteral("lift_coefficient"), QStringLiteral("C_L"), m_polar.liftCoefficient},
+        {QStringLiteral("drag_coefficient"), QStringLiteral("C_D"), m_polar.dragCoefficient},
+        {QStringLiteral("lift_to_drag"), QStringLiteral("C_L/C_D"), m_polar.liftToDrag},
+        {QStringLiteral("hypersonic_drag_coefficient"), tr("C_D hypersonic (4.44)"), m_hypersonicDrag}};
     return t;
 }
 

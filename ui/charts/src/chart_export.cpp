@@ -84,60 +84,23 @@ bool prepareOutputFolder(const QString& dir, QString* error)
     return true;
 }
 
-QString chartCsv(const SolutionChart& chart)
+QString chartCsv(const SolutionChart& chart, CsvDialect dialect)
 {
-    const ChartTable t = chart.table();
-    QLocale locale;
-    locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    const QChar separator =
-        locale.decimalPoint() == QStringLiteral(",") ? QLatin1Char(';') : QLatin1Char(',');
-    QString out;
-    QTextStream s(&out);
-    for (qsizetype k = 0; k < t.headers.size(); ++k) {
-        QString h = t.headers[k];
-        if (h.contains(separator) || h.contains(QLatin1Char('"')))
-            h = u'"' + h.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + u'"';
-        s << (k ? QString(separator) : QString()) << h;
-    }
-    s << '\n';
-    std::size_t rows = 0;
-    for (const auto& c : t.columns)
-        rows = std::max(rows, c.size());
-    for (std::size_t r = 0; r < rows; ++r) {
-        for (std::size_t k = 0; k < t.columns.size(); ++k) {
-            if (k)
-                s << separator;
-            if (r < t.columns[k].size())
-                s << locale.toString(t.columns[k][r], 'g', 15);
-        }
-        s << '\n';
-    }
-    return out;
+    return toCsv(chart.table(), dialect);
 }
 
 QString chartTsv(const SolutionChart& chart)
 {
-    const ChartTable t = chart.table();
-    QLocale locale;
-    locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    QStringList lines{
-        QStringList(t.headers).replaceInStrings(QStringLiteral("\t"), QStringLiteral(" ")).join(u'\t')};
-    std::size_t rows = 0;
-    for (const auto& c : t.columns)
-        rows = std::max(rows, c.size());
-    for (std::size_t r = 0; r < rows; ++r) {
-        QStringList cells;
-        for (const auto& c : t.columns)
-            cells << (r < c.size() ? locale.toString(c[r], 'g', 15) : QString());
-        lines << cells.join(u'\t');
-    }
-    return lines.join(u'\n') + u'\n';
+    return toTsv(chart.table());
 }
 
 bool exportChart(SolutionChart& chart, const QString& path, const ExportOptions& options, QString* error)
 {
-    if (options.format == u"csv")
-        return saveBytes(path, chartCsv(chart).toUtf8(), error);
+    if (options.format == u"csv" || options.format == u"csv-local")
+        return saveBytes(
+            path,
+            chartCsv(chart, options.format == u"csv" ? CsvDialect::Machine : CsvDialect::Local).toUtf8(),
+            error);
     layOut(chart, options.size);
     if (options.format == u"svg") {
         QByteArray bytes;
@@ -314,7 +277,8 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
         if (from && from->kind() == kind)
             chart->copyViewSettings(*from);
     chart->setSolution(solution);
-    const QString path = folder.filePath(chartFileName(kind) + u'.' + options.format);
+    const QString suffix = options.format == u"csv-local" ? QStringLiteral("csv") : options.format;
+    const QString path = folder.filePath(chartFileName(kind) + u'.' + suffix);
     if (options.format != u"png")
         return exportChart(*chart, path, options, &m_error);
     // The image drawn next was last drawn ring-size charts ago: free once that one is encoded.

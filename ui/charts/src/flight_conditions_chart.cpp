@@ -14,6 +14,14 @@ namespace ascent::ui {
 using namespace ascent::model;
 
 namespace {
+
+/// The values where they exist, NaN elsewhere (a table's empty cell).
+std::vector<double> present(const std::vector<std::optional<double>>& xs)
+{
+    std::vector<double> out(xs.size());
+    std::transform(xs.begin(), xs.end(), out.begin(), [](const auto& x) { return x.value_or(NAN); });
+    return out;
+}
 const QColor pressureColor(0x1a, 0x8a, 0x3a);
 const QColor machColor(0x6a, 0x3d, 0x9a);
 const QColor angleColor(0xb8, 0x6a, 0x00);
@@ -164,18 +172,22 @@ void FlightConditionsChart::redraw()
 ChartTable FlightConditionsChart::table() const
 {
     ChartTable t;
-    t.headers = {QStringLiteral("t [s]"), QStringLiteral("q [Pa]"), tr("M (−1: no air)"),
-                 QStringLiteral("γ [°]"), QStringLiteral("h [m]"),  QStringLiteral("L [N]"),
-                 QStringLiteral("C_L")};
+    t.columns = {{QStringLiteral("time_s"), QStringLiteral("t [s]")},
+                 {QStringLiteral("dynamic_pressure_pa"), QStringLiteral("q [Pa]")},
+                 {QStringLiteral("mach"), QStringLiteral("M")},
+                 {QStringLiteral("flight_path_angle_deg"), QStringLiteral("γ [°]")},
+                 {QStringLiteral("altitude_m"), QStringLiteral("h [m]")},
+                 {QStringLiteral("lift_n"), QStringLiteral("L [N]")},
+                 {QStringLiteral("lift_coefficient"), QStringLiteral("C_L")}};
     if (shown().numerical) {
         const NumericalCurves& c = shown().numerical->curves;
-        std::vector<double> mach(c.mach.size());
-        std::transform(c.mach.begin(), c.mach.end(), mach.begin(),
-                       [](const std::optional<double>& m) { return m.value_or(-1.0); });
-        t.columns = {c.time, c.dynamicPressure, mach, c.flightPathAngleDeg, c.altitude,
-                     c.lift, c.liftCoefficient};
-    } else {
-        t.columns.resize(7);
+        t.columns[0].numbers = c.time;
+        t.columns[1].numbers = c.dynamicPressure;
+        t.columns[2].numbers = present(c.mach);
+        t.columns[3].numbers = c.flightPathAngleDeg;
+        t.columns[4].numbers = c.altitude;
+        t.columns[5].numbers = c.lift;
+        t.columns[6].numbers = c.liftCoefficient;
     }
     return t;
 }

@@ -154,16 +154,17 @@ void FlightHistoryChart::redraw()
 ChartTable FlightHistoryChart::table() const
 {
     ChartTable t;
-    t.headers = {tr("t [s], numerical"),   tr("V [m/s], numerical"),   tr("h [m], numerical"),
-                 tr("t [s], closed form"), tr("V [m/s], closed form"), tr("h [m], closed form")};
-    if (shown().numerical) {
-        const NumericalCurves& c = shown().numerical->curves;
-        t.columns = {c.time, c.velocity, c.altitude};
-    } else {
-        t.columns.resize(3);
-    }
+    const NumericalCurves* n = shown().numerical ? &shown().numerical->curves : nullptr;
     const FlightCurves& c = shown().curves;
-    t.columns.insert(t.columns.end(), {c.time, c.velocity, c.altitude});
+    t.columns = {
+        {QStringLiteral("numerical_time_s"), tr("t [s], numerical"), n ? n->time : std::vector<double>{}},
+        {QStringLiteral("numerical_velocity_m_s"), tr("V [m/s], numerical"),
+         n ? n->velocity : std::vector<double>{}},
+        {QStringLiteral("numerical_altitude_m"), tr("h [m], numerical"),
+         n ? n->altitude : std::vector<double>{}},
+        {QStringLiteral("closed_form_time_s"), tr("t [s], closed form"), c.time},
+        {QStringLiteral("closed_form_velocity_m_s"), tr("V [m/s], closed form"), c.velocity},
+        {QStringLiteral("closed_form_altitude_m"), tr("h [m], closed form"), c.altitude}};
     return t;
 }
 

@@ -291,21 +291,22 @@ QString FlowRegimeChart::categoryName(Strip strip, int category) const
 ChartTable FlowRegimeChart::table() const
 {
     ChartTable t;
-    t.headers = {
-        QStringLiteral("t [s]"), tr("M (−1: not defined)"),
-        tr("speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic, −1 not "
-           "defined)"),
-        tr("Kn_δ (−1: not defined)"), tr("flow regime (0 continuum, 1 slip, 2 molecular, −1 not defined)")};
-    t.columns.resize(5);
+    t.columns = {{QStringLiteral("time_s"), QStringLiteral("t [s]")},
+                 {QStringLiteral("mach"), QStringLiteral("M")},
+                 {QStringLiteral("speed_band"),
+                  tr("speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)")},
+                 {QStringLiteral("boundary_layer_knudsen"), QStringLiteral("Kn_δ")},
+                 {QStringLiteral("flow_regime"), tr("flow regime (0 continuum, 1 slip, 2 molecular)")}};
     if (!shown().numerical)
         return t;
     const NumericalCurves& c = shown().numerical->curves;
+    const auto code = [](const auto& x) { return x ? double(int(*x)) : NAN; };
     for (std::size_t k = 0; k < c.time.size(); ++k) {
-        t.columns[0].push_back(c.time[k]);
-        t.columns[1].push_back(c.mach[k].value_or(-1.0));
-        t.columns[2].push_back(c.speedBand[k] ? double(int(*c.speedBand[k])) : -1.0);
-        t.columns[3].push_back(c.boundaryLayerKnudsen[k].value_or(-1.0));
-        t.columns[4].push_back(c.flowRegime[k] ? double(int(*c.flowRegime[k])) : -1.0);
+        t.columns[0].numbers.push_back(c.time[k]);
+        t.columns[1].numbers.push_back(c.mach[k].value_or(NAN));
+        t.columns[2].numbers.push_back(code(c.speedBand[k]));
+        t.columns[3].numbers.push_back(c.boundaryLayerKnudsen[k].value_or(NAN));
+        t.columns[4].numbers.push_back(code(c.flowRegime[k]));
     }
     return t;
 }

@@ -151,19 +151,20 @@ void LossesChart::placeValueLabels()
 ChartTable LossesChart::table() const
 {
     ChartTable t;
-    t.headers = {tr("bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)"),
-                 tr("numerical [m/s]"), tr("closed form [m/s]")};
-    t.columns.resize(3);
+    t.columns = {{QStringLiteral("bar"),
+                  tr("bar (1 ideal ΔV, 2 gravity ΔV_G, 3 drag ΔV_D, 4 steering ΔV_C, 5 burnout V_f)")},
+                 {QStringLiteral("numerical_m_s"), tr("numerical [m/s]")},
+                 {QStringLiteral("closed_form_m_s"), tr("closed form [m/s]")}};
     const auto numerical = numericalBars(shown());
     const auto closed = closedFormBars(shown());
     if (!numerical && !closed)
         return t;
     for (int k = 0; k < barCount; ++k)
-        t.columns[0].push_back(k + 1);
+        t.columns[0].numbers.push_back(k + 1);
     if (numerical)
-        t.columns[1].assign(numerical->begin(), numerical->end());
+        t.columns[1].numbers.assign(numerical->begin(), numerical->end());
     if (closed)
-        t.columns[2].assign(closed->begin(), closed->end());
+        t.columns[2].numbers.assign(closed->begin(), closed->end());
     return t;
 }
 

@@ -133,16 +133,18 @@ void MassBudgetChart::showSolution(const Solution& solution)
 ChartTable MassBudgetChart::table() const
 {
     ChartTable t;
-    t.headers = {QStringLiteral("stage"), QStringLiteral("m_E [kg]"), QStringLiteral("m_P [kg]"),
-                 QStringLiteral("m_PL [kg]"), QStringLiteral("m_0 [kg]")};
-    t.columns.resize(5);
+    t.columns = {{QStringLiteral("stage"), QStringLiteral("stage")},
+                 {QStringLiteral("empty_mass_kg"), QStringLiteral("m_E [kg]")},
+                 {QStringLiteral("propellant_mass_kg"), QStringLiteral("m_P [kg]")},
+                 {QStringLiteral("payload_mass_kg"), QStringLiteral("m_PL [kg]")},
+                 {QStringLiteral("launch_mass_kg"), QStringLiteral("m_0 [kg]")}};
     for (std::size_t i = 0; i < shown().stages.size(); ++i) {
         const StageResult& r = shown().stages[i];
-        t.columns[0].push_back(double(i + 1));
-        t.columns[1].push_back(r.budget.emptyMass);
-        t.columns[2].push_back(r.budget.propellantMass);
-        t.columns[3].push_back(r.budget.payloadMass);
-        t.columns[4].push_back(r.ratios.launchMass);
+        t.columns[0].numbers.push_back(double(i + 1));
+        t.columns[1].numbers.push_back(r.budget.emptyMass);
+        t.columns[2].numbers.push_back(r.budget.propellantMass);
+        t.columns[3].numbers.push_back(r.budget.payloadMass);
+        t.columns[4].numbers.push_back(r.ratios.launchMass);
     }
     return t;
 }

@@ -203,18 +203,16 @@ void PayloadRatioMapChart::redraw()
 ChartTable PayloadRatioMapChart::table() const
 {
     ChartTable t;
-    t.headers << QStringLiteral("lambda");
-    std::vector<double> lambda;
+    t.columns.push_back({QStringLiteral("payload_ratio"), QStringLiteral("λ")});
     if (!m_curves.empty())
         for (const QPointF& p : sampledPoints(m_curves.front()))
-            lambda.push_back(p.x());
-    t.columns.push_back(lambda);
+            t.columns.front().numbers.push_back(p.x());
     for (std::size_t k = 0; k < m_curves.size(); ++k) {
-        t.headers << QStringLiteral("Vf/Isp eps=%1").arg(m_family[k]);
-        std::vector<double> y;
+        DataColumn column{QStringLiteral("ideal_velocity_over_isp_eps_%1").arg(m_family[k]),
+                          QStringLiteral("ΔV/I_sp, ε = %1").arg(m_family[k])};
         for (const QPointF& p : sampledPoints(m_curves[k]))
-            y.push_back(p.y());
-        t.columns.push_back(y);
+            column.numbers.push_back(p.y());
+        t.columns.push_back(std::move(column));
     }
     return t;
 }

@@ -133,19 +133,22 @@ void StagingChart::redraw()
 
 ChartTable StagingChart::table() const
 {
+    const auto columns = [](const std::vector<StagingPoint>& points) {
+        std::pair<std::vector<double>, std::vector<double>> xy;
+        for (const StagingPoint& p : points)
+            xy.first.push_back(p.upperStagesMass), xy.second.push_back(p.idealVelocity);
+        return xy;
+    };
     ChartTable t;
-    t.headers = {QStringLiteral("m_upper [kg]"), QStringLiteral("V_f [m/s]")};
-    std::vector<double> x, y;
-    for (const StagingPoint& p : shown().stagingCurve)
-        x.push_back(p.upperStagesMass), y.push_back(p.idealVelocity);
-    t.columns = {x, y};
+    auto [x, y] = columns(shown().stagingCurve);
+    t.columns = {{QStringLiteral("upper_stages_mass_kg"), QStringLiteral("m_upper [kg]"), std::move(x)},
+                 {QStringLiteral("ideal_velocity_m_s"), QStringLiteral("ΔV [m/s]"), std::move(y)}};
     if (!shown().optimalUpperStagingCurve.empty()) {
-        t.headers << QStringLiteral("m_upper optimal [kg]") << QStringLiteral("V_f optimal [m/s]");
-        std::vector<double> xo, yo;
-        for (const StagingPoint& p : shown().optimalUpperStagingCurve)
-            xo.push_back(p.upperStagesMass), yo.push_back(p.idealVelocity);
-        t.columns.push_back(xo);
-        t.columns.push_back(yo);
+        auto [xo, yo] = columns(shown().optimalUpperStagingCurve);
+        t.columns.push_back({QStringLiteral("optimal_upper_stages_mass_kg"),
+                             QStringLiteral("m_upper optimal [kg]"), std::move(xo)});
+        t.columns.push_back({QStringLiteral("optimal_ideal_velocity_m_s"), QStringLiteral("ΔV optimal [m/s]"),
+                             std::move(yo)});
     }
     return t;
 }

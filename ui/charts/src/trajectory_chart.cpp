@@ -192,13 +192,18 @@ void TrajectoryChart::spanKarmanLine()
 ChartTable TrajectoryChart::table() const
 {
     ChartTable t;
-    t.headers = {QStringLiteral("t [s]"), QStringLiteral("x [m]"), QStringLiteral("h [m]"),
-                 QStringLiteral("V [m/s]"), QStringLiteral("γ [°]")};
+    t.columns = {{QStringLiteral("time_s"), QStringLiteral("t [s]")},
+                 {QStringLiteral("downrange_m"), QStringLiteral("x [m]")},
+                 {QStringLiteral("altitude_m"), QStringLiteral("h [m]")},
+                 {QStringLiteral("velocity_m_s"), QStringLiteral("V [m/s]")},
+                 {QStringLiteral("flight_path_angle_deg"), QStringLiteral("γ [°]")}};
     if (shown().numerical) {
         const NumericalCurves& c = shown().numerical->curves;
-        t.columns = {c.time, c.downrange, c.altitude, c.velocity, c.flightPathAngleDeg};
-    } else {
-        t.columns.resize(5);
+        t.columns[0].numbers = c.time;
+        t.columns[1].numbers = c.downrange;
+        t.columns[2].numbers = c.altitude;
+        t.columns[3].numbers = c.velocity;
+        t.columns[4].numbers = c.flightPathAngleDeg;
     }
     return t;
 }

@@ -169,13 +169,14 @@ void VelocityAltitudeChart::redraw()
 ChartTable VelocityAltitudeChart::table() const
 {
     const FlightCurves& c = shown().curves;
-    ChartTable t;
-    t.headers = {QStringLiteral("t [s]"), QStringLiteral("V [m/s]"), QStringLiteral("h [m]"),
-                 tr("stage (0 = coasting)")};
     std::vector<double> phase(c.phase.size());
     std::transform(c.phase.begin(), c.phase.end(), phase.begin(),
                    [](int p) { return p < 0 ? 0.0 : p + 1.0; });
-    t.columns = {c.time, c.velocity, c.altitude, phase};
+    ChartTable t;
+    t.columns = {{QStringLiteral("time_s"), QStringLiteral("t [s]"), c.time},
+                 {QStringLiteral("velocity_m_s"), QStringLiteral("V [m/s]"), c.velocity},
+                 {QStringLiteral("altitude_m"), QStringLiteral("h [m]"), c.altitude},
+                 {QStringLiteral("stage"), tr("stage (0 = coasting)"), phase}};
     return t;
 }
 

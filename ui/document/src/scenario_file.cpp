@@ -119,11 +119,13 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
 Scenario readScenario(const QJsonObject& o, QStringList& warnings)
 {
     static const QSet<QString> known{
-        "format_version",     "title",        "titles",      "gravity", "g0",         "earth_radius",
-        "atmosphere",         "payload_mass", "launch_mass", "stages",  "pitch_over", "samples",
-        "angle_of_attack_deg"};
+        "format_version",      "title",        "titles",      "gravity", "g0",         "earth_radius",
+        "atmosphere",          "payload_mass", "launch_mass", "stages",  "pitch_over", "samples",
+        "angle_of_attack_deg", "$schema"};
     warnUnknown(o, known, {}, warnings);
     Scenario s;
+    if (o.contains(QLatin1String("$schema")))
+        s.schema = string(o.value(QLatin1String("$schema")), QStringLiteral("$schema")).toStdString();
     if (const auto version = optionalNumber(o, "format_version", {})) {
         if (*version != std::floor(*version) || *version < 1)
             throw ReadError{QStringLiteral("format_version"),
@@ -332,6 +334,8 @@ ScenarioReadResult ScenarioFile::read(const QString& path)
 QByteArray ScenarioFile::serialize(const Scenario& s)
 {
     QJsonObject o;
+    if (!s.schema.empty())
+        o.insert(QLatin1String("$schema"), QString::fromStdString(s.schema));
     o.insert(QLatin1String("format_version"), scenarioFormatVersion);
     if (!s.title.empty())
         o.insert(QLatin1String("title"), QString::fromStdString(s.title));

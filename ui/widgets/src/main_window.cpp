@@ -151,6 +151,7 @@ void MainWindow::createActions()
     // Ctrl+C: a field with the focus copies its own text first (line edits take the standard keys).
     make("copy", QKeySequence::Copy, [this] { copyShown(); });
     make("exportAll", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportAll(); });
+    make("exportFlightData", {}, [this] { exportFlightData(); });
     make("quit", QKeySequence::Quit, [this] { close(); });
     QAction* undo = m_document->undoStack()->createUndoAction(this);
     undo->setObjectName(QStringLiteral("undo"));
@@ -192,7 +193,7 @@ void MainWindow::createMenus()
     m_recentMenu = m_fileMenu->addMenu(QString());
     m_fileMenu->addActions({action("save"), action("saveAs")});
     m_fileMenu->addSeparator();
-    m_fileMenu->addActions({action("exportChart"), action("exportAll")});
+    m_fileMenu->addActions({action("exportChart"), action("exportFlightData"), action("exportAll")});
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(action("quit"));
     m_editMenu = menuBar()->addMenu(QString());
@@ -240,6 +241,9 @@ void MainWindow::retranslateUi()
         ->setToolTip(tr("Full screen with the charts alone, for a projector (F11; Esc leaves)"));
     action("showEditor")->setText(tr("Show the &Editor"));
     action("exportAll")->setText(tr("Export A&ll…"));
+    action("exportFlightData")->setText(tr("Export &Flight Data…"));
+    action("exportFlightData")
+        ->setToolTip(tr("Every sampled curve of the flight in one table, a row per sample (CSV or JSON)"));
     action("quit")->setText(tr("&Quit"));
     action("undo")->setText(tr("&Undo"));
     action("redo")->setText(tr("&Redo"));

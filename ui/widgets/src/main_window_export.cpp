@@ -4,6 +4,8 @@
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/solution_chart.hpp>
+#include <ascent/document/atomic_file.hpp>
+#include <ascent/document/flight_data.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/messages.hpp>
 #include <ascent/document/quick_reference.hpp>
@@ -154,19 +156,26 @@ void MainWindow::exportChart()
             QMessageBox::warning(this, tr("Export failed"), error);
         return;
     }
+    // Two CSV files: the same bytes in every language for scripts, and one for a spreadsheet in the
+    // window's language (Czech: ';' between fields and decimal commas).
+    const QString spreadsheet = tr("CSV for a spreadsheet, numbers as this language writes them (*.csv)");
     QString selected;
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export Chart"), chartFileName(chart->kind()) + ".png",
-        tr("PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)"), &selected);
+        tr("PNG image (*.png);;SVG drawing (*.svg);;CSV data for scripts (*.csv)") + QStringLiteral(";;") +
+            spreadsheet,
+        &selected);
     if (path.isEmpty())
         return;
     ExportOptions options;
     options.format = QFileInfo(path).suffix().toLower();
     if (options.format != u"png" && options.format != u"svg" && options.format != u"csv")
         options.format = QStringLiteral("png");
+    if (options.format == u"csv" && selected == spreadsheet)
+        options.format = QStringLiteral("csv-local");
     QSettings settings;
     options.size = settings.value(QStringLiteral("export/size"), QSize(1200, 800)).toSize();
-    if (options.format != u"csv" && !askSize(this, options.size))
+    if (!options.format.startsWith(u"csv") && !askSize(this, options.size))
         return;
     settings.setValue(QStringLiteral("export/size"), options.size);
     // Export from a fresh chart so that the window's zoom and size do not change the file.
@@ -179,6 +188,33 @@ void MainWindow::exportChart()
         QMessageBox::warning(this, tr("Export failed"), error);
     else
         statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
+}
+
+void MainWindow::exportFlightData()
+{
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export Flight Data"), QStringLiteral("flight-data.csv"),
+                                     tr("CSV data for scripts (*.csv);;JSON data (*.json)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!exportFlightData(path, &error))
+        QMessageBox::warning(this, tr("Export failed"), error);
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
+}
+
+bool MainWindow::exportFlightData(const QString& path, QString* error)
+{
+    if (!m_document->solution().ok()) {
+        if (error)
+            *error = tr("The input has an error; correct it first.");
+        return false;
+    }
+    const ReportInput input{m_document->scenario(), m_document->solution(), m_document->exampleId(),
+                            m_document->readWarnings()};
+    const bool json = QFileInfo(path).suffix().compare(u"json", Qt::CaseInsensitive) == 0;
+    return AtomicFile::write(path, json ? FlightData::json(input) : FlightData::csv(input.solution), error);
 }
 
 void MainWindow::exportAll()

@@ -55,6 +55,9 @@ struct Scenario {
     /// The title in other languages, by ISO 639-1 code ("cs"): what a window in that language shows in
     /// place of `title`. A title typed in the editor replaces all of them.
     std::map<std::string, std::string> titles;
+    /// The file's "$schema" (the JSON Schema it names), kept as it is so that a save keeps it; no meaning
+    /// to the model.
+    std::string schema;
     GravityModel gravity = GravityModel::Constant;
     double g0 = standardGravity;
     double earthRadius = earthMeanRadius;

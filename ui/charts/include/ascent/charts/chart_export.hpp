@@ -19,7 +19,7 @@ namespace ascent::ui {
 
 struct ExportOptions {
     QSize size{1200, 800};
-    QString format = QStringLiteral("png"); ///< png | svg | csv
+    QString format = QStringLiteral("png"); ///< png | svg | csv | csv-local
     QStringList charts;                     ///< file names of the charts to write (chartFileName); empty: all
 };
 
@@ -51,8 +51,9 @@ bool chartApplies(ChartKind kind, const model::Solution& solution);
 /// applies (chartApplies).
 QString whyChartDoesNotApply(ChartKind kind, const model::Solution& solution);
 
-/// The chart's CSV text in the current language (Czech: ';' between fields and decimal commas).
-QString chartCsv(const SolutionChart& chart);
+/// The chart's CSV text: by default the same in every language (keys with units as the header, '.'
+/// decimals); CsvDialect::Local for a spreadsheet in the current language (Czech: ';' and decimal commas).
+QString chartCsv(const SolutionChart& chart, CsvDialect dialect = CsvDialect::Machine);
 
 /// The chart's data as tab-separated text with a header line, numbers in the current language without
 /// grouping: what Copy puts on the clipboard for a spreadsheet.

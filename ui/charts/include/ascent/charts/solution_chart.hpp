@@ -1,6 +1,7 @@
 #pragma once
 // A chart that shows one aspect of a Solution. Every chart of the window and of the headless export is one
 // of these, so both draw with the same code.
+#include <ascent/document/data_table.hpp>
 #include <ascent/model/solution.hpp>
 
 #include <QAbstractAxis>
@@ -45,11 +46,9 @@ QString chartTabTitle(ChartKind kind);
 /// only the points that show at its axes' scale; see setPoints in chart_support.hpp).
 QList<QPointF> sampledPoints(const QXYSeries* series);
 
-/// A table of the chart's data for CSV: one column per header; rows of equal length.
-struct ChartTable {
-    QStringList headers;
-    std::vector<std::vector<double>> columns;
-};
+/// The chart's data for CSV and the clipboard: one column per curve's quantity, every sample (not only the
+/// points drawn), NaN where a value does not exist.
+using ChartTable = DataTable;
 
 class SolutionChart : public QChartView {
     Q_OBJECT

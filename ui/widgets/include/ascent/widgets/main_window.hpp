@@ -48,6 +48,9 @@ public:
     /// Classroom mode: full screen with the charts alone (the editor hidden until its key brings it back),
     /// or back to the window as it was.
     void setPresentation(bool on);
+    /// Every sampled curve of the solution in one table (FlightData): JSON for a name ending in .json, else
+    /// the machine CSV; false with a translated reason when the input has an error or the file fails.
+    bool exportFlightData(const QString& path, QString* error);
     /// The shipped example scenarios beyond the book's three, embedded in the program (":/examples/…").
     static QStringList shippedExamples();
     /// The chart shown in the current tab, or nullptr when the tab is not a chart.
@@ -88,6 +91,7 @@ private:
     bool save();
     bool saveAs();
     void exportChart();
+    void exportFlightData();
     void exportAll();
     void setLanguage(const QString& code);
     void editPayloadRatioFamily();

@@ -1,0 +1,267 @@
+#include <ascent/document/sweep.hpp>
+
+#include <ascent/document/messages.hpp>
+#include <ascent/document/scenario_file.hpp>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <cmath>
+#include <numeric>
+
+namespace ascent::ui {
+
+using namespace ascent::model;
+
+std::vector<double> SweepRange::values() const
+{
+    std::vector<double> v(std::size_t(std::max(count, 0)));
+    for (int k = 0; k < count; ++k)
+        v[std::size_t(k)] = k + 1 == count ? to : from + (to - from) * k / (count - 1);
+    return v;
+}
+
+namespace {
+
+/// The path's steps: a key, or an index into an array ("stages[0].isp" → "stages", 0, "isp").
+struct Step {
+    QString key;
+    int index = -1; ///< ≥ 0: an array element
+};
+
+std::optional<std::vector<Step>> steps(const QString& path)
+{
+    static const QRegularExpression part(QStringLiteral(R"(^([A-Za-z_$][A-Za-z0-9_]*)((?:\[\d{1,6}\])*)$)"));
+    std::vector<Step> out;
+    for (const QString& piece : path.split(u'.')) {
+        const QRegularExpressionMatch m = part.match(piece);
+        if (!m.hasMatch())
+            return std::nullopt;
+        out.push_back({m.captured(1)});
+        static const QRegularExpression index(QStringLiteral(R"(\[(\d+)\])"));
+        for (auto it = index.globalMatch(m.captured(2)); it.hasNext();)
+            out.push_back({{}, it.next().captured(1).toInt()});
+    }
+    return out;
+}
+
+QJsonObject fileObject(const Scenario& scenario)
+{
+    return QJsonDocument::fromJson(ScenarioFile::serialize(scenario)).object();
+}
+
+/// The value at the steps, or Undefined where the path leads nowhere.
+QJsonValue valueAt(const QJsonValue& root, const std::vector<Step>& path, std::size_t from = 0)
+{
+    if (from == path.size())
+        return root;
+    const Step& s = path[from];
+    if (s.index >= 0) {
+        if (!root.isArray() || s.index >= root.toArray().size())
+            return QJsonValue::Undefined;
+        return valueAt(root.toArray().at(s.index), path, from + 1);
+    }
+    if (!root.isObject() || !root.toObject().contains(s.key))
+        return QJsonValue::Undefined;
+    return valueAt(root.toObject().value(s.key), path, from + 1);
+}
+
+/// `root` with the value at the steps (which exist) replaced by `x`.
+QJsonValue withValue(const QJsonValue& root, const std::vector<Step>& path, double x, std::size_t from = 0)
+{
+    if (from == path.size())
+        return x;
+    const Step& s = path[from];
+    if (s.index >= 0) {
+        QJsonArray a = root.toArray();
+        a[s.index] = withValue(a.at(s.index), path, x, from + 1);
+        return a;
+    }
+    QJsonObject o = root.toObject();
+    o[s.key] = withValue(o.value(s.key), path, x, from + 1);
+    return o;
+}
+
+QJsonValue orNull(const std::optional<double>& x)
+{
+    return x && std::isfinite(*x) ? QJsonValue(*x) : QJsonValue();
+}
+
+QJsonObject resultJson(const SweepVariant& v)
+{
+    if (!v.solution)
+        return QJsonObject{{QStringLiteral("error"), v.error}};
+    const Solution& s = *v.solution;
+    QJsonObject losses;
+    if (s.losses)
+        losses = QJsonObject{{QStringLiteral("gravity"), s.losses->gravity},
+                             {QStringLiteral("drag"), s.losses->drag},
+                             {QStringLiteral("steering"), s.losses->steering}};
+    return QJsonObject{{QStringLiteral("ideal_velocity"), s.idealVelocity},
+                       {QStringLiteral("burnout_velocity"), orNull(s.burnoutVelocity)},
+                       {QStringLiteral("burnout_altitude"), orNull(s.burnoutAltitude)},
+                       {QStringLiteral("burnout_time"), orNull(s.burnoutTime)},
+                       {QStringLiteral("apogee_altitude"), orNull(s.apogeeAltitude)},
+                       {QStringLiteral("apogee_time"), orNull(s.apogeeTime)},
+                       {QStringLiteral("losses"), s.losses ? QJsonValue(losses) : QJsonValue()}};
+}
+
+// The result columns of the CSV, after parameter and value (keys with units, a public interface).
+constexpr const char* resultKeys[] = {"ideal_velocity_m_s", "burnout_velocity_m_s", "burnout_altitude_m",
+                                      "burnout_time_s",     "apogee_altitude_m",    "apogee_time_s",
+                                      "gravity_loss_m_s",   "drag_loss_m_s",        "steering_loss_m_s"};
+
+std::vector<double> resultNumbers(const Solution& s)
+{
+    const auto x = [](const std::optional<double>& v) { return v.value_or(NAN); };
+    return {s.idealVelocity,
+            x(s.burnoutVelocity),
+            x(s.burnoutAltitude),
+            x(s.burnoutTime),
+            x(s.apogeeAltitude),
+            x(s.apogeeTime),
+            s.losses ? s.losses->gravity : NAN,
+            s.losses ? s.losses->drag : NAN,
+            s.losses ? s.losses->steering : NAN};
+}
+
+DataTable resultTable(bool withParameter)
+{
+    DataTable t;
+    if (withParameter) {
+        t.columns.push_back({QStringLiteral("parameter"), Sweep::tr("parameter")});
+        t.columns.push_back({QStringLiteral("value"), Sweep::tr("value")});
+    }
+    for (const char* key : resultKeys)
+        t.columns.push_back({QLatin1String(key), QLatin1String(key)});
+    t.columns.push_back({QStringLiteral("error"), Sweep::tr("error")});
+    return t;
+}
+
+void appendRow(DataTable& t, std::size_t first, const Solution* s, const QString& error)
+{
+    const std::vector<double> numbers =
+        s ? resultNumbers(*s) : std::vector<double>(std::size(resultKeys), NAN);
+    for (std::size_t k = 0; k < numbers.size(); ++k)
+        t.columns[first + k].numbers.push_back(numbers[k]);
+    t.columns.back().texts << error;
+}
+
+} // namespace
+
+std::optional<SweepRange> Sweep::parseRange(const QString& text, QString* error)
+{
+    const auto fail = [error](const QString& message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    const qsizetype equals = text.lastIndexOf(u'=');
+    if (equals <= 0)
+        return fail(tr("--sweep: must be PATH=FROM:TO:N, not '%1'").arg(text));
+    SweepRange r;
+    r.path = text.left(equals);
+    const QStringList parts = text.mid(equals + 1).split(u':');
+    if (parts.size() != 3)
+        return fail(tr("--sweep: must be PATH=FROM:TO:N, not '%1'").arg(text));
+    bool okFrom = false, okTo = false, okCount = false;
+    r.from = parts[0].toDouble(&okFrom);
+    r.to = parts[1].toDouble(&okTo);
+    r.count = parts[2].toInt(&okCount);
+    if (!okFrom || !std::isfinite(r.from))
+        return fail(tr("--sweep: FROM must be a number, not '%1'").arg(parts[0]));
+    if (!okTo || !std::isfinite(r.to))
+        return fail(tr("--sweep: TO must be a number, not '%1'").arg(parts[1]));
+    if (!okCount || r.count < minSweepCount || r.count > maxSweepCount)
+        return fail(tr("--sweep: N must be a whole number from %1 to %2, not '%3'")
+                        .arg(minSweepCount)
+                        .arg(maxSweepCount)
+                        .arg(parts[2]));
+    if (r.from == r.to)
+        return fail(tr("--sweep: FROM and TO must differ (both are %1)").arg(parts[0]));
+    return r;
+}
+
+bool Sweep::checkPath(const Scenario& scenario, const QString& path, QString* error)
+{
+    const auto s = steps(path);
+    const QJsonValue v = s ? valueAt(fileObject(scenario), *s) : QJsonValue(QJsonValue::Undefined);
+    if (v.isUndefined()) {
+        if (error)
+            *error = tr("%1 is not a field of this scenario's file").arg(path);
+        return false;
+    }
+    if (!v.isDouble()) {
+        if (error)
+            *error = tr("%1 is not a number in this scenario's file").arg(path);
+        return false;
+    }
+    return true;
+}
+
+SweepResult Sweep::run(const Scenario& scenario, const QString& path, const std::vector<double>& values)
+{
+    SweepResult out{path, {}};
+    const auto s = steps(path);
+    const QJsonObject base = fileObject(scenario);
+    out.variants.resize(values.size());
+    std::vector<std::optional<Scenario>> scenarios(values.size());
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        SweepVariant& v = out.variants[k];
+        v.value = values[k];
+        const QJsonValue changed = s ? withValue(base, *s, values[k]) : QJsonValue(base);
+        ScenarioReadResult r = ScenarioFile::parse(QJsonDocument(changed.toObject()).toJson());
+        if (!r.scenario)
+            v.error = r.error; // the reader's own rule, with the path it broke
+        else
+            scenarios[k] = std::move(*r.scenario);
+    }
+    std::vector<std::size_t> indices(values.size());
+    std::iota(indices.begin(), indices.end(), std::size_t(0));
+    // Each variant writes only its own slot: the result is the same in whatever order they finish.
+    QtConcurrent::blockingMap(indices, [&](std::size_t k) {
+        if (!scenarios[k])
+            return;
+        Solution solution = solve(*scenarios[k]);
+        if (solution.ok())
+            out.variants[k].solution = std::move(solution);
+        else
+            out.variants[k].error = Messages::describe(solution.errors.front());
+    });
+    return out;
+}
+
+QJsonObject Sweep::json(const SweepResult& sweep)
+{
+    QJsonArray values, results;
+    for (const SweepVariant& v : sweep.variants) {
+        values.append(v.value);
+        results.append(resultJson(v));
+    }
+    return QJsonObject{{QStringLiteral("parameter"), sweep.path},
+                       {QStringLiteral("values"), values},
+                       {QStringLiteral("results"), results}};
+}
+
+DataTable Sweep::table(const SweepResult& sweep)
+{
+    DataTable t = resultTable(true);
+    for (const SweepVariant& v : sweep.variants) {
+        t.columns[0].texts << sweep.path;
+        t.columns[1].numbers.push_back(v.value);
+        appendRow(t, 2, v.solution ? &*v.solution : nullptr, v.error);
+    }
+    return t;
+}
+
+DataTable Sweep::table(const Solution& solution)
+{
+    DataTable t = resultTable(false);
+    appendRow(t, 0, solution.ok() ? &solution : nullptr,
+              solution.ok() ? QString() : Messages::describe(solution.errors.front()));
+    return t;
+}
+
+} // namespace ascent::ui
