@@ -7,6 +7,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# The desktop's name of the program: the AppStream component id, the launcher's and the icon's file names
+# and the window's desktop file name. The project has no public home yet, so it is under example.org, which
+# is reserved and claims nobody's domain.
+set(ASCENT_APPSTREAM_ID "org.example.ascent"
+    CACHE STRING "AppStream component id (reverse DNS of the project's home)")
+
 option(ASCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ASCENT_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 

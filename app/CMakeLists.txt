@@ -2,3 +2,4 @@ qt_add_executable(ascent main.cpp command_line.cpp command_line.hpp headless.cpp
 target_link_libraries(ascent PRIVATE ascent_widgets)
 target_compile_options(ascent PRIVATE -Wall -Wextra)
 set_target_properties(ascent PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE ON)
+target_compile_definitions(ascent PRIVATE ASCENT_APP_ID="${ASCENT_APPSTREAM_ID}")

@@ -92,9 +92,10 @@ int main(int argc, char** argv)
         if (const int status = app::checkScreenshotInput(job))
             return status;
     QApplication::setApplicationDisplayName(QStringLiteral("Ascent"));
-    QGuiApplication::setDesktopFileName(QStringLiteral("ascent"));
+    // The launcher and the icon are installed under the AppStream id (cmake/Install.cmake).
+    QGuiApplication::setDesktopFileName(QStringLiteral(ASCENT_APP_ID));
     QApplication::setWindowIcon(
-        QIcon::fromTheme(QStringLiteral("ascent"), QIcon(QStringLiteral(":/icons/ascent.svg"))));
+        QIcon::fromTheme(QStringLiteral(ASCENT_APP_ID), QIcon(QStringLiteral(":/icons/ascent.svg"))));
     ui::MainWindow window;
     if (!job.scenarioPath.isEmpty())
         window.openFile(job.scenarioPath);

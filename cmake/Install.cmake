@@ -3,10 +3,8 @@
 # Everything belongs to the component "ascent"; cmake/Package.cmake turns it into a .deb.
 include(GNUInstallDirs)
 
-# The project has no public home yet, so its reverse-DNS id is under example.org, which is reserved and
-# claims nobody's domain. Set these once it has a home; nothing else needs to change.
-set(ASCENT_APPSTREAM_ID "org.example.ascent"
-    CACHE STRING "AppStream component id (reverse DNS of the project's home)")
+# The project has no public home yet (ASCENT_APPSTREAM_ID, CMakeLists.txt). Set these once it has one;
+# nothing else needs to change.
 set(ASCENT_HOMEPAGE "" CACHE STRING "Homepage in the AppStream metainfo and the .deb (none when empty)")
 set(ASCENT_SCREENSHOT_URL "https://example.org/ascent/screenshot-example-4.2.png"
     CACHE STRING "Public URL of docs/screenshot-example-4.2.png, for the AppStream metainfo")
@@ -28,14 +26,19 @@ set_target_properties(ascent PROPERTIES INSTALL_RPATH "")
 install(TARGETS ascent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ascent
                        BUNDLE DESTINATION . COMPONENT ascent)
 
-install(FILES resources/ascent.desktop DESTINATION ${ascent_datadir}/applications COMPONENT ascent)
+# The launcher and the icon are named after the AppStream id, as AppStream and the desktop's window
+# matching (QGuiApplication::setDesktopFileName) want it.
+install(FILES ${ascent_generated}/${ASCENT_APPSTREAM_ID}.desktop DESTINATION ${ascent_datadir}/applications
+        COMPONENT ascent)
 install(FILES resources/ascent.xml DESTINATION ${ascent_datadir}/mime/packages COMPONENT ascent)
 install(FILES ${ascent_generated}/${ASCENT_APPSTREAM_ID}.metainfo.xml
         DESTINATION ${ascent_datadir}/metainfo COMPONENT ascent)
-install(FILES resources/ascent.svg DESTINATION ${ascent_datadir}/icons/hicolor/scalable/apps COMPONENT ascent)
+install(FILES resources/ascent.svg DESTINATION ${ascent_datadir}/icons/hicolor/scalable/apps
+        RENAME ${ASCENT_APPSTREAM_ID}.svg COMPONENT ascent)
 foreach(size IN LISTS ASCENT_ICON_SIZES)
   install(FILES ${ascent_generated}/icons/${size}x${size}/apps/ascent.png
-          DESTINATION ${ascent_datadir}/icons/hicolor/${size}x${size}/apps COMPONENT ascent)
+          DESTINATION ${ascent_datadir}/icons/hicolor/${size}x${size}/apps RENAME ${ASCENT_APPSTREAM_ID}.png
+          COMPONENT ascent)
 endforeach()
 install(FILES ${ASCENT_MANUAL_FILE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT ascent)
 

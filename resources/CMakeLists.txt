@@ -64,6 +64,8 @@ else()
   set(ASCENT_METAINFO_URLS "")
 endif()
 configure_file(ascent.metainfo.xml.in ${CMAKE_CURRENT_BINARY_DIR}/${ASCENT_APPSTREAM_ID}.metainfo.xml @ONLY)
+# The launcher too: its file and its icon are named after the id.
+configure_file(ascent.desktop.in ${CMAKE_CURRENT_BINARY_DIR}/${ASCENT_APPSTREAM_ID}.desktop @ONLY)
 
 add_custom_target(ascent_desktop_files ALL DEPENDS ${ascent_icon_pngs} ${ascent_manual} ${ascent_changelog})
 

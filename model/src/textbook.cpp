@@ -12,7 +12,7 @@ namespace {
 Scenario example41()
 {
     Scenario s;
-    // As examples/example-4.1.json has them: the same scenario whichever way it is opened.
+    // As examples/example-4.1.ascent.json has them: the same scenario whichever way it is opened.
     s.title = "Example 4.1: single-stage sounding rocket";
     s.titles = {{"cs", "Příklad 4.1: jednostupňová sondážní raketa"}};
     s.gravity = GravityModel::Constant;
@@ -29,7 +29,7 @@ Scenario example41()
 Scenario example42()
 {
     Scenario s;
-    // As examples/example-4.2.json has them: the same scenario whichever way it is opened.
+    // As examples/example-4.2.ascent.json has them: the same scenario whichever way it is opened.
     s.title = "Example 4.2: two-stage sounding rocket";
     s.titles = {{"cs", "Příklad 4.2: dvoustupňová sondážní raketa"}};
     s.gravity = GravityModel::Constant;
@@ -52,7 +52,7 @@ Scenario example43()
 {
     // The book's two-stage split (step 2 a): m2 = 3300 kg of the 9800 kg, ε = 0.2 and Isp = 3000 m/s in both.
     Scenario s;
-    // As examples/example-4.3.json has them: the same scenario whichever way it is opened.
+    // As examples/example-4.3.ascent.json has them: the same scenario whichever way it is opened.
     s.title = "Example 4.3: one stage versus two stages";
     s.titles = {{"cs", "Příklad 4.3: jeden stupeň proti dvěma stupňům"}};
     s.gravity = GravityModel::None;

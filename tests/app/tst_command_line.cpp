@@ -245,7 +245,7 @@ void TestCommandLine::textReport()
 
 void TestCommandLine::scenarioFileEqualsExample()
 {
-    const QString path = QStringLiteral(ASCENT_SOURCE_DIR) + "/examples/example-4.1.json";
+    const QString path = QStringLiteral(ASCENT_SOURCE_DIR) + "/examples/example-4.1.ascent.json";
     const Run file = runAscent({"--scenario", path, "--report", "json"});
     const Run example = runAscent({"--example", "4.1", "--report", "json"});
     QCOMPARE(file.exitCode, 0);
@@ -704,7 +704,7 @@ void TestCommandLine::screenshotIntoAFullDiskKeepsTheOldFile()
 // "-" reads the scenario from standard input, for pipes in scripts; the report is the file's.
 void TestCommandLine::scenarioFromStandardInput()
 {
-    const QString file = QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.json");
+    const QString file = QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.ascent.json");
     const Run piped = runAscent({"--scenario", "-", "--report", "json"}, file);
     const Run named = runAscent({"--scenario", file, "--report", "json"});
     QCOMPARE(piped.exitCode, 0);
@@ -744,7 +744,7 @@ void TestCommandLine::sweepReport()
     QCOMPARE(values.size(), 6);
     QCOMPARE(values.at(0).toDouble(), 4000.0);
     QCOMPARE(values.at(5).toDouble(), 9000.0);
-    QFile example(QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.json"));
+    QFile example(QStringLiteral(ASCENT_SOURCE_DIR "/examples/example-4.2.ascent.json"));
     QVERIFY(example.open(QIODevice::ReadOnly));
     QJsonObject file = QJsonDocument::fromJson(example.readAll()).object();
     for (int k : {0, 3, 5}) {

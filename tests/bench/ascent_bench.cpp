@@ -19,6 +19,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QImage>
 #include <QPainter>
 #include <QProcess>
@@ -32,6 +33,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 using namespace ascent;
@@ -122,6 +124,11 @@ void paintCostByWidget(QWidget& window, QImage& frame)
 /// One figure of the live edit: `name` for the example `id` or the scenario file `path`.
 void liveEdit(int iterations, const char* name, const QString& id, const QString& path = {})
 {
+    if (!path.isEmpty() && !QFileInfo::exists(path)) {
+        // openFile would ask in a message box, which nobody closes here.
+        std::fprintf(stderr, "ascent-bench: %s: no such file\n", qPrintable(path));
+        std::exit(2);
+    }
     ui::MainWindow window;
     window.setAttribute(Qt::WA_DontShowOnScreen);
     window.resize(1400, 900);
@@ -267,7 +274,7 @@ int main(int argc, char** argv)
         if (wanted(name.constData()))
             liveEdit(iterations / 2, name.constData(), {},
                      QStringLiteral(ASCENT_EXAMPLES_DIR "/") + QLatin1String(example) +
-                         QStringLiteral(".json"));
+                         QStringLiteral(".ascent.json"));
     }
     if (wanted("startup") || wanted("peak_rss"))
         startupAndMemory(iterations);

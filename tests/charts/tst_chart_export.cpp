@@ -289,11 +289,11 @@ void TestChartExport::exportAllWritesWhatApplies_data()
     // No mass flows: nothing over time.
     QTest::addRow("4.3") << "4.3" << QStringList{"payload-ratio-map", "staging", "mass-budget"};
     // Drag in the US 1976 atmosphere: everything along the flight as well; a C_D alone is no polar.
-    QTest::addRow("sounding rocket") << "sounding-rocket-drag.json"
+    QTest::addRow("sounding rocket") << "sounding-rocket-drag.ascent.json"
                                      << (QStringList(timed) << "flight-conditions"
                                                             << "flow-regime");
     // Two stages with a polar each: staging and the polar too.
-    QTest::addRow("lifting ascent") << "lifting-ascent.json"
+    QTest::addRow("lifting ascent") << "lifting-ascent.ascent.json"
                                     << (QStringList(timed) << "staging"
                                                            << "flight-conditions"
                                                            << "flow-regime"
@@ -394,7 +394,8 @@ void TestChartExport::batchWritesWhatEachExampleAloneWrites()
 // not be what the file shows.
 void TestChartExport::exportedTitleIsTheCurrentOne()
 {
-    const auto read = ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.json"));
+    const auto read =
+        ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.ascent.json"));
     QVERIFY2(read.scenario, qPrintable(read.error));
     const model::Solution s = model::solve(*read.scenario);
     const auto fresh = ui::makeChart(ui::ChartKind::FlightConditions);

@@ -153,7 +153,8 @@ void TestDataTables::closedFormRowsFollowTheRocketEquation()
 
 void TestDataTables::numericalRowsAreTheFlightsSamples()
 {
-    const auto read = ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.json"));
+    const auto read =
+        ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.ascent.json"));
     QVERIFY(read.scenario);
     const model::Solution s = model::solve(*read.scenario);
     const model::NumericalCurves& c = s.numerical->curves;

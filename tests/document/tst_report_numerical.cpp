@@ -42,18 +42,18 @@ void TestReportNumerical::initTestCase()
 
 void TestReportNumerical::exampleFilesUseTheNewKeys()
 {
-    const model::Scenario drag = fromFile("sounding-rocket-drag.json");
+    const model::Scenario drag = fromFile("sounding-rocket-drag.ascent.json");
     QCOMPARE(drag.atmosphere, model::AtmosphereModel::Us1976);
     QCOMPARE(drag.stages.size(), std::size_t(1));
     QVERIFY(drag.stages[0].dragTable.size() > 2);
     QCOMPARE(drag.stages[0].referenceArea, std::optional<double>(0.2));
-    const model::Scenario turn = fromFile("gravity-turn.json");
+    const model::Scenario turn = fromFile("gravity-turn.ascent.json");
     QCOMPARE(turn.gravity, model::GravityModel::InverseSquare);
     QVERIFY(turn.pitchOver);
     QCOMPARE(turn.pitchOver->time, 10.0);
     QCOMPARE(turn.pitchOver->flightPathAngleDeg, 80.0);
     QCOMPARE(turn.stages[0].nozzleExitArea, std::optional<double>(0.3));
-    const model::Scenario lifting = fromFile("lifting-ascent.json");
+    const model::Scenario lifting = fromFile("lifting-ascent.ascent.json");
     QCOMPARE(lifting.angleOfAttackDeg, std::optional<double>(2.0));
     QCOMPARE(lifting.stages[0].liftCurveSlope, std::optional<double>(3.0));
     QCOMPARE(lifting.stages[0].inducedDragFactor, std::optional<double>(0.35));
@@ -73,7 +73,7 @@ void TestReportNumerical::exampleFilesUseTheNewKeys()
 
 void TestReportNumerical::topLevelFromTheNumericalModel()
 {
-    const model::Scenario scenario = fromFile("gravity-turn.json");
+    const model::Scenario scenario = fromFile("gravity-turn.ascent.json");
     const model::Solution s = model::solve(scenario);
     const QJsonObject o = ui::Report::json({scenario, s, std::nullopt, {}});
     const model::NumericalFlight& f = *s.numerical;
@@ -144,7 +144,7 @@ void TestReportNumerical::closedFormPrimaryKeepsItsValues()
 
 void TestReportNumerical::textHasTheNewLines()
 {
-    const model::Scenario scenario = fromFile("gravity-turn.json");
+    const model::Scenario scenario = fromFile("gravity-turn.ascent.json");
     const model::Solution s = model::solve(scenario);
     const QString text = ui::Report::text({scenario, s, std::nullopt, {}});
     for (const char* label :
@@ -155,7 +155,7 @@ void TestReportNumerical::textHasTheNewLines()
     QVERIFY(text.contains(ui::formatNumber(s.numerical->impact->time, 3) + QStringLiteral(" s")));
     // In a vacuum (the Saturn V's vertical ascent without air) the text names no dynamic pressure, rather
     // than 0 Pa at 0 s.
-    const model::Scenario vacuum = fromFile("saturn-v.json");
+    const model::Scenario vacuum = fromFile("saturn-v.ascent.json");
     const model::Solution sv = model::solve(vacuum);
     QVERIFY(sv.ok() && sv.numerical);
     QVERIFY(!ui::Report::text({vacuum, sv, std::nullopt, {}}).contains(QStringLiteral("dynamic pressure")));
@@ -205,7 +205,7 @@ void TestReportNumerical::liftKeysRoundTrip()
 
 void TestReportNumerical::liftInTheReport()
 {
-    const model::Scenario scenario = fromFile("lifting-ascent.json");
+    const model::Scenario scenario = fromFile("lifting-ascent.ascent.json");
     const model::Solution s = model::solve(scenario);
     QVERIFY(s.ok() && s.features.lift && s.features.angleOfAttack);
     const model::NumericalFlight& f = *s.numerical;
@@ -229,7 +229,7 @@ void TestReportNumerical::liftInTheReport()
         QVERIFY2(text.contains(QString::fromUtf8(label)), label);
     QVERIFY(text.contains(ui::formatNumber(f.maxLift.value, 0) + QStringLiteral(" N")));
     // A flight without lift keeps its old lines.
-    const model::Scenario turn = fromFile("gravity-turn.json");
+    const model::Scenario turn = fromFile("gravity-turn.ascent.json");
     const QString plain = ui::Report::text({turn, model::solve(turn), std::nullopt, {}});
     QVERIFY(!plain.contains(QStringLiteral("max lift")) && plain.contains(QStringLiteral("(F − D)/m")));
 }

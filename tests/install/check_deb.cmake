@@ -37,10 +37,11 @@ endforeach()
 
 # Contents: the program and its desktop integration, owned by root.
 ascent_run("dpkg-deb -c" OUTPUT contents COMMAND "${DPKG_DEB}" -c "${deb}")
-foreach(path usr/bin/ascent usr/share/applications/ascent.desktop
+foreach(path usr/bin/ascent usr/share/applications/${APPSTREAM_ID}.desktop
         usr/share/metainfo/${APPSTREAM_ID}.metainfo.xml usr/share/mime/packages/ascent.xml
-        usr/share/icons/hicolor/scalable/apps/ascent.svg usr/share/icons/hicolor/48x48/apps/ascent.png
-        usr/share/man/man1/ascent.1 usr/share/ascent/examples/example-4.1.json
+        usr/share/icons/hicolor/scalable/apps/${APPSTREAM_ID}.svg
+        usr/share/icons/hicolor/48x48/apps/${APPSTREAM_ID}.png
+        usr/share/man/man1/ascent.1 usr/share/ascent/examples/example-4.1.ascent.json
         usr/share/doc/ascent/copyright usr/share/doc/ascent/changelog
         usr/share/ascent/schema/scenario.schema.json)
   string(REPLACE "." "[.]" pattern "${path}")

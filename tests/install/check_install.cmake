@@ -25,14 +25,14 @@ foreach(f IN LISTS installed)
 endforeach()
 
 set(metainfo "${usr}/share/metainfo/${APPSTREAM_ID}.metainfo.xml")
-set(desktop "${usr}/share/applications/ascent.desktop")
+set(desktop "${usr}/share/applications/${APPSTREAM_ID}.desktop")
 set(mime "${usr}/share/mime/packages/ascent.xml")
 set(manual "${usr}/share/man/man1/ascent.1.gz")
 if(NOT EXISTS "${manual}")
   set(manual "${usr}/share/man/man1/ascent.1") # built without gzip
 endif()
 foreach(f "${usr}/bin/ascent" "${desktop}" "${metainfo}" "${mime}" "${manual}"
-        "${usr}/share/icons/hicolor/scalable/apps/ascent.svg"
+        "${usr}/share/icons/hicolor/scalable/apps/${APPSTREAM_ID}.svg"
         "${usr}/share/doc/ascent/README.md" "${usr}/share/doc/ascent/scenario-format.md" "${usr}/share/doc/ascent/LICENSE"
         "${usr}/share/doc/ascent/copyright" "${usr}/share/doc/ascent/changelog.gz")
   ascent_expect_file("${f}")
@@ -56,12 +56,12 @@ foreach(f "${desktop}" "${metainfo}" "${mime}")
 endforeach()
 
 # Icons: the SVG and a PNG of each hicolor size, square and of the size its folder says.
-file(READ "${usr}/share/icons/hicolor/scalable/apps/ascent.svg" svg)
+file(READ "${usr}/share/icons/hicolor/scalable/apps/${APPSTREAM_ID}.svg" svg)
 if(NOT svg MATCHES "<svg[^>]*viewBox=\"0 0 256 256\"")
   message(FATAL_ERROR "ascent.svg: no square 256 × 256 viewBox")
 endif()
 foreach(size IN LISTS ICON_SIZES)
-  set(png "${usr}/share/icons/hicolor/${size}x${size}/apps/ascent.png")
+  set(png "${usr}/share/icons/hicolor/${size}x${size}/apps/${APPSTREAM_ID}.png")
   ascent_expect_file("${png}")
   ascent_png_size("${png}" w h)
   if(NOT w EQUAL size OR NOT h EQUAL size)
@@ -75,10 +75,10 @@ if(out MATCHES "(error|warning):")
   message(FATAL_ERROR "desktop-file-validate:\n${out}")
 endif()
 file(READ "${desktop}" text)
-foreach(pattern "Exec=ascent %f" "Icon=ascent" "MimeType=application/x-ascent-scenario[+]json;"
+foreach(pattern "Exec=ascent %f" "Icon=${APPSTREAM_ID}\n" "MimeType=application/x-ascent-scenario[+]json;"
         "Categories=Education;Science;Physics;" "Name\\[cs\\]=." "GenericName\\[cs\\]=." "Comment\\[cs\\]=.")
   if(NOT text MATCHES "\n${pattern}")
-    message(FATAL_ERROR "ascent.desktop has no line matching '${pattern}'")
+    message(FATAL_ERROR "${APPSTREAM_ID}.desktop has no line matching '${pattern}'")
   endif()
 endforeach()
 
@@ -90,7 +90,7 @@ ascent_run("appstreamcli validate-tree --no-net" OUTPUT out
 file(READ "${metainfo}" text)
 foreach(pattern "<id>${APPSTREAM_ID}</id>" "<release version=\"${VERSION}\"" "<screenshot type=\"default\">"
         "<content_rating type=\"oars-1[.]1\"" "<name xml:lang=\"cs\">" "<summary xml:lang=\"cs\">"
-        "<launchable type=\"desktop-id\">ascent.desktop</launchable>"
+        "<launchable type=\"desktop-id\">${APPSTREAM_ID}[.]desktop</launchable>"
         "<mediatype>application/x-ascent-scenario[+]json</mediatype>")
   if(NOT text MATCHES "${pattern}")
     message(FATAL_ERROR "${metainfo} lacks ${pattern}")
@@ -144,12 +144,16 @@ endforeach()
 # The examples: installed, and each one a scenario the installed program reads and solves.
 file(GLOB examples "${usr}/share/ascent/examples/*.json")
 foreach(id 4.1 4.2 4.3)
-  if(NOT "${usr}/share/ascent/examples/example-${id}.json" IN_LIST examples)
-    message(FATAL_ERROR "example-${id}.json is not installed")
+  if(NOT "${usr}/share/ascent/examples/example-${id}.ascent.json" IN_LIST examples)
+    message(FATAL_ERROR "example-${id}.ascent.json is not installed")
   endif()
 endforeach()
 file(GLOB source_examples RELATIVE "${SOURCE_DIR}/examples" "${SOURCE_DIR}/examples/*.json")
 foreach(name IN LISTS source_examples)
+  # Named so that a file manager opens them in Ascent: the MIME type's glob is *.ascent.json.
+  if(NOT name MATCHES "[.]ascent[.]json$")
+    message(FATAL_ERROR "examples/${name}: not named *.ascent.json, the scenario type's glob")
+  endif()
   ascent_expect_file("${usr}/share/ascent/examples/${name}")
 endforeach()
 ascent_check_program("${usr}/bin/ascent" ${examples})

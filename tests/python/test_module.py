@@ -39,8 +39,8 @@ class Examples(unittest.TestCase):
         self.assertAlmostEqual(r["single_stage_equivalent"]["ideal_velocity"], 4597.4306, places=3)
 
     def test_the_same_report_as_the_command_line(self):
-        for path in (os.path.join(EXAMPLES_DIR, "example-4.2.json"),
-                     os.path.join(EXAMPLES_DIR, "gravity-turn.json")):
+        for path in (os.path.join(EXAMPLES_DIR, "example-4.2.ascent.json"),
+                     os.path.join(EXAMPLES_DIR, "gravity-turn.ascent.json")):
             with self.subTest(path=path):
                 r = ascent.solve(path)
                 del r["curves"]
@@ -76,7 +76,7 @@ class Curves(unittest.TestCase):
         np.testing.assert_allclose(c["velocity_m_s"][burning], v, rtol=1e-12, atol=1e-9)
 
     def test_numerical_burnout_matches_the_report(self):
-        r = ascent.solve(os.path.join(EXAMPLES_DIR, "gravity-turn.json"))
+        r = ascent.solve(os.path.join(EXAMPLES_DIR, "gravity-turn.ascent.json"))
         n = r["curves"]["numerical"]
         self.assertTrue(np.all(np.diff(n["time_s"]) >= 0))
         k = int(np.argmin(np.abs(n["time_s"] - r["burnout_time"])))

@@ -77,6 +77,20 @@ class ShippedFiles(unittest.TestCase):
                             else:
                                 self.assertEqual(float(row[key]), value, key)
 
+    def test_the_readmes_pandas_line_reads_the_export_data(self):
+        import pandas  # Debian's python3-pandas, which the set-up scripts install
+
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "flight.csv")
+            run("--example", "4.2", "--export-data", path)
+            df = pandas.read_csv(path)  # the README's line
+        self.assertEqual(list(df.columns)[:3], ["model", "stage", "time_s"])
+        self.assertEqual(set(df["model"]), {"numerical", "closed_form"})
+        self.assertEqual(str(df["velocity_m_s"].dtype), "float64")
+        self.assertTrue(df["mach"].isna().all())  # no air in Example 4.2
+        numerical = df[df["model"] == "numerical"]
+        self.assertAlmostEqual(numerical["velocity_m_s"].max(), report("--example", "4.2")["burnout_velocity"], 6)
+
     def test_reports_with_unknown_keys_are_refused(self):
         # The report schema lists every key: one the documentation does not know fails.
         r = report("--example", "4.2")
@@ -86,7 +100,7 @@ class ShippedFiles(unittest.TestCase):
 
 class SchemaKey(unittest.TestCase):
     def test_a_scenario_may_name_its_schema(self):
-        scenario = load(os.path.join(os.path.dirname(shipped_examples()[0]), "example-4.2.json"))
+        scenario = load(os.path.join(os.path.dirname(shipped_examples()[0]), "example-4.2.ascent.json"))
         scenario["$schema"] = "https://example.org/ascent/schema/scenario.schema.json"
         self.assertEqual(errors(SCENARIO, scenario), [])
         with tempfile.TemporaryDirectory() as folder:
@@ -123,8 +137,8 @@ def without(name, *keys):
 # Inputs the program refuses (exit status 2) and the schema must refuse too. Rules across values that a
 # schema cannot state are the program's alone (thrust against weight, launch mass against payload).
 def bad_inputs():
-    e42 = "example-4.2.json"
-    e41 = "example-4.1.json"
+    e42 = "example-4.2.ascent.json"
+    e41 = "example-4.1.ascent.json"
     yield "structural ratio 1.2", with_stage(e41, structural_ratio=1.2)
     yield "structural ratio 0", with_stage(e41, structural_ratio=0)
     yield "negative propellant", with_stage(e42, propellant_mass=-5)

@@ -14,7 +14,7 @@ inline model::Scenario scenarioNamed(const QString& name)
     if (const auto example = model::textbookExample(name.toStdString()))
         return example->scenario;
     const ui::ScenarioReadResult read =
-        ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/%1.json").arg(name));
+        ui::ScenarioFile::read(QStringLiteral(ASCENT_SOURCE_DIR "/examples/%1.ascent.json").arg(name));
     if (!read.scenario)
         qFatal("%s: %s", qPrintable(name), qPrintable(read.error));
     return *read.scenario;

@@ -171,7 +171,7 @@ private Q_SLOTS:
 
     void dragTableFromTheFileIsKept()
     {
-        open(QStringLiteral("sounding-rocket-drag.json"));
+        open(QStringLiteral("sounding-rocket-drag.ascent.json"));
         QCOMPARE(editor->atmosphereBox()->currentIndex(), int(model::AtmosphereModel::Us1976));
         QLineEdit* cd = editor->fieldEdit(QStringLiteral("stages[0].drag_coefficient"));
         QCOMPARE(cd->text(), QStringLiteral("table (6 rows)"));
@@ -296,7 +296,7 @@ private Q_SLOTS:
 
     void gravityTurnFileIsShown()
     {
-        open(QStringLiteral("gravity-turn.json"));
+        open(QStringLiteral("gravity-turn.ascent.json"));
         QVERIFY(editor->pitchOverBox()->isChecked());
         QCOMPARE(editor->fieldEdit(QStringLiteral("pitch_over.time"))->text(), QStringLiteral("10"));
         QCOMPARE(editor->fieldEdit(QStringLiteral("pitch_over.flight_path_angle_deg"))->text(),
@@ -330,7 +330,7 @@ private Q_SLOTS:
 
     void everyNewControlIsDescribed()
     {
-        open(QStringLiteral("gravity-turn.json"));
+        open(QStringLiteral("gravity-turn.ascent.json"));
         QList<QWidget*> controls{editor->atmosphereBox(), editor->pitchOverBox(),
                                  editor->fieldWidget(QStringLiteral("pitch_over.time")),
                                  editor->fieldWidget(QStringLiteral("pitch_over.flight_path_angle_deg"))};
@@ -360,7 +360,7 @@ private Q_SLOTS:
     {
         // The polar, the slope and α typed into the editor: the scenario holds them, one undo step each,
         // and the flight climbs steeper than at α = 0.
-        open(QStringLiteral("gravity-turn.json"));
+        open(QStringLiteral("gravity-turn.ascent.json"));
         const double burnoutAngle = doc->solution().numerical->burnout->flightPathAngleDeg;
         QCOMPARE(editor->liftTable()->rowCount(), 2);
         QLineEdit* k = editor->fieldEdit(QStringLiteral("stages[0].induced_drag_factor"));
@@ -417,7 +417,7 @@ private Q_SLOTS:
 
     void invalidLiftIsMarked()
     {
-        open(QStringLiteral("lifting-ascent.json"));
+        open(QStringLiteral("lifting-ascent.ascent.json"));
         QVERIFY(doc->solution().ok());
         QCOMPARE(editor->fieldEdit(QStringLiteral("stages[1].optimal_lift_coefficient"))->text(),
                  QStringLiteral("0.8"));
@@ -452,7 +452,7 @@ private Q_SLOTS:
 
     void everyLiftControlIsDescribed()
     {
-        open(QStringLiteral("lifting-ascent.json"));
+        open(QStringLiteral("lifting-ascent.ascent.json"));
         QWidget* alpha = editor->fieldWidget(QStringLiteral("angle_of_attack_deg"));
         QVERIFY(alpha && alpha->toolTip().contains(u"(4.56)") && !alpha->accessibleName().isEmpty());
         const std::pair<const char*, const char*> keys[] = {{"induced_drag_factor", "(4.35)"},

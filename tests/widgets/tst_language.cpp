@@ -130,7 +130,7 @@ void TestLanguage::titlesOfTheExampleFiles()
 {
     // A file may give its title in other languages ("titles"); the shipped examples give Czech ones. Shown
     // in the editor, the text report and the worked solution of a Czech window, English again in English.
-    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.json")));
+    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.ascent.json")));
     const model::Scenario opened = m_window->document()->scenario();
     const std::string czech = opened.titles.at("cs");
     QCOMPARE(czech, std::string("Dvoustupňová raketa z příkladu 4.2 v gravitačním obratu"));

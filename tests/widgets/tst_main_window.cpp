@@ -481,7 +481,7 @@ void TestMainWindow::pictureIsSettled()
 // not even the symbol fits), through a change of language, and the whole titles again when wide.
 void TestMainWindow::axisTitlesFollowTheWindowsWidth()
 {
-    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.json")));
+    QVERIFY(m_window->openFile(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.ascent.json")));
     ui::SolutionChart* conditions = test::showChart(*m_window, ui::ChartKind::FlightConditions);
     QVERIFY(conditions);
     const auto titles = [conditions] {

@@ -119,7 +119,7 @@ private Q_SLOTS:
     {
         doc = std::make_unique<ScenarioDocument>();
         QString error;
-        QVERIFY2(doc->open(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.json"), &error),
+        QVERIFY2(doc->open(QStringLiteral(ASCENT_SOURCE_DIR "/examples/lifting-ascent.ascent.json"), &error),
                  qPrintable(error));
         editor = std::make_unique<ScenarioEditor>(doc.get());
         editor->show();

@@ -130,7 +130,7 @@ void TestWindowDocument::examplesMenuListsEveryShippedExample()
     const QStringList shipped = ui::MainWindow::shippedExamples();
     QStringList names;
     for (const QString& path : shipped)
-        names << QFileInfo(path).completeBaseName();
+        names << QFileInfo(path).baseName();
     QCOMPARE(names, (QStringList{"gravity-turn", "lifting-ascent", "saturn-v", "sounding-rocket-drag",
                                  "v2-vertical"}));
     for (const char* language : {"en", "cs"}) {
@@ -142,8 +142,8 @@ void TestWindowDocument::examplesMenuListsEveryShippedExample()
                 texts << a->text();
         QCOMPARE(texts.size(), 3 + shipped.size());
         for (const QString& path : shipped) {
-            QAction* a = m_window->findChild<QAction*>(QStringLiteral("shipped:") +
-                                                       QFileInfo(path).completeBaseName());
+            QAction* a =
+                m_window->findChild<QAction*>(QStringLiteral("shipped:") + QFileInfo(path).baseName());
             QVERIFY(a && menu->actions().contains(a));
             const ui::ScenarioReadResult read = ui::ScenarioFile::read(path);
             QVERIFY(read.scenario);
@@ -166,7 +166,7 @@ void TestWindowDocument::examplesMenuListsEveryShippedExample()
 // into the program's examples), named by its title.
 void TestWindowDocument::shippedExampleOpensUntitled()
 {
-    const QString path = QStringLiteral(":/examples/gravity-turn.json");
+    const QString path = QStringLiteral(":/examples/gravity-turn.ascent.json");
     m_window->findChild<QAction*>(QStringLiteral("shipped:gravity-turn"))->trigger();
     const ui::ScenarioReadResult read = ui::ScenarioFile::read(path);
     QVERIFY(read.scenario);
@@ -227,7 +227,7 @@ void TestWindowDocument::saveAsKeepsTheExamplesTitles()
     QVERIFY(m_window->document()->saveAs(path));
     const ui::ScenarioReadResult saved = ui::ScenarioFile::read(path);
     const ui::ScenarioReadResult shipped =
-        ui::ScenarioFile::read(QStringLiteral(":/examples/example-4.2.json"));
+        ui::ScenarioFile::read(QStringLiteral(":/examples/example-4.2.ascent.json"));
     QVERIFY(saved.scenario && shipped.scenario);
     QCOMPARE(saved.scenario->title, shipped.scenario->title);
     QVERIFY(saved.scenario->titles == shipped.scenario->titles);

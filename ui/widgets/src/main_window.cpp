@@ -207,7 +207,7 @@ void MainWindow::createMenus()
     m_examplesMenu->addSeparator();
     for (const QString& path : shippedExamples()) {
         QAction* a = m_examplesMenu->addAction(QString());
-        a->setObjectName(QStringLiteral("shipped:") + QFileInfo(path).completeBaseName());
+        a->setObjectName(QStringLiteral("shipped:") + QFileInfo(path).baseName());
         a->setData(path);
         connect(a, &QAction::triggered, this, [this, path] { openShippedExample(path); });
     }
