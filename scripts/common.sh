@@ -28,10 +28,12 @@ ascent_install_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# Debian's Python, the one its python3-* packages are for, rather than another that comes first on PATH.
+ascent_python="$(command -v /usr/bin/python3 || command -v python3 || true)"
+
 ascent_configure_and_build() {
   ascent_install_packages "${ascent_packages[@]}"
-  # Debian's Python (the one its python3-* packages are for), not one that comes first on PATH.
   cmake -S "$ascent_root" -B "$ascent_build" -DCMAKE_BUILD_TYPE="${ASCENT_BUILD_TYPE:-RelWithDebInfo}" \
-    -DPython3_EXECUTABLE="$(command -v /usr/bin/python3 || command -v python3)" >/dev/null
+    ${ascent_python:+-DPython3_EXECUTABLE="$ascent_python"} >/dev/null
   cmake --build "$ascent_build" -j"$(nproc)" "$@"
 }
