@@ -610,6 +610,22 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>Earth&apos;s curvature</source>
+        <translation>zakřivení Země</translation>
+    </message>
+    <message>
+        <source>launch site</source>
+        <translation>místo startu</translation>
+    </message>
+    <message>
+        <source>launch site&apos;s latitude φ</source>
+        <translation>zeměpisná šířka místa startu φ</translation>
+    </message>
+    <message>
+        <source>launch azimuth A</source>
+        <translation>azimut startu A</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>
@@ -1287,6 +1303,50 @@
         <source>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</source>
         <translation>Chyba v učebnici: krok %1) počítá %2 %3 podle (%4), což je jiná rovnice; správně je to (%5).</translation>
     </message>
+    <message>
+        <source>round Earth</source>
+        <translation>kulatá Země</translation>
+    </message>
+    <message>
+        <source>Orbit at burnout (two bodies, μ = g0 R², the Earth&apos;s rotation added)</source>
+        <translation>Dráha po dohoření (problém dvou těles, μ = g0 R², se započtením rotace Země)</translation>
+    </message>
+    <message>
+        <source>inertial velocity v</source>
+        <translation>inerciální rychlost v</translation>
+    </message>
+    <message>
+        <source>circular velocity √(μ/r) at burnout</source>
+        <translation>kruhová rychlost √(μ/r) ve výšce dohoření</translation>
+    </message>
+    <message>
+        <source>eccentricity e</source>
+        <translation>excentricita e</translation>
+    </message>
+    <message>
+        <source>perigee altitude</source>
+        <translation>výška perigea</translation>
+    </message>
+    <message>
+        <source>apogee altitude</source>
+        <translation>výška apogea</translation>
+    </message>
+    <message>
+        <source>period</source>
+        <translation>oběžná doba</translation>
+    </message>
+    <message>
+        <source>it escapes: the energy is positive</source>
+        <translation>uniká: energie je kladná</translation>
+    </message>
+    <message>
+        <source>it reaches orbit: the perigee is above %1 km</source>
+        <translation>dosáhne oběžné dráhy: perigeum je nad %1 km</translation>
+    </message>
+    <message>
+        <source>it does not reach orbit: the perigee is below %1 km</source>
+        <translation>nedosáhne oběžné dráhy: perigeum je pod %1 km</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -1425,6 +1485,10 @@
     <message>
         <source>%1: is not a regular file (a pipe or a device); &apos;-&apos; reads standard input</source>
         <translation>%1: není běžný soubor (je to roura nebo zařízení); &apos;-&apos; čte standardní vstup</translation>
+    </message>
+    <message>
+        <source>must be true or false, not %1</source>
+        <translation>musí být true nebo false, ne %1</translation>
     </message>
 </context>
 <context>

@@ -608,6 +608,22 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>Earth's curvature</source>
+        <translation>Earth's curvature</translation>
+    </message>
+    <message>
+        <source>launch site</source>
+        <translation>launch site</translation>
+    </message>
+    <message>
+        <source>launch site's latitude φ</source>
+        <translation>launch site's latitude φ</translation>
+    </message>
+    <message>
+        <source>launch azimuth A</source>
+        <translation>launch azimuth A</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>
@@ -1285,6 +1301,50 @@
         <source>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</source>
         <translation>Erratum: step %1) computes the %2 %3 by (%4), which is another equation; it is (%5).</translation>
     </message>
+    <message>
+        <source>round Earth</source>
+        <translation>round Earth</translation>
+    </message>
+    <message>
+        <source>Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)</source>
+        <translation>Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)</translation>
+    </message>
+    <message>
+        <source>inertial velocity v</source>
+        <translation>inertial velocity v</translation>
+    </message>
+    <message>
+        <source>circular velocity √(μ/r) at burnout</source>
+        <translation>circular velocity √(μ/r) at burnout</translation>
+    </message>
+    <message>
+        <source>eccentricity e</source>
+        <translation>eccentricity e</translation>
+    </message>
+    <message>
+        <source>perigee altitude</source>
+        <translation>perigee altitude</translation>
+    </message>
+    <message>
+        <source>apogee altitude</source>
+        <translation>apogee altitude</translation>
+    </message>
+    <message>
+        <source>period</source>
+        <translation>period</translation>
+    </message>
+    <message>
+        <source>it escapes: the energy is positive</source>
+        <translation>it escapes: the energy is positive</translation>
+    </message>
+    <message>
+        <source>it reaches orbit: the perigee is above %1 km</source>
+        <translation>it reaches orbit: the perigee is above %1 km</translation>
+    </message>
+    <message>
+        <source>it does not reach orbit: the perigee is below %1 km</source>
+        <translation>it does not reach orbit: the perigee is below %1 km</translation>
+    </message>
 </context>
 <context>
     <name>ScenarioFile</name>
@@ -1423,6 +1483,10 @@
     <message>
         <source>%1: is not a regular file (a pipe or a device); '-' reads standard input</source>
         <translation>%1: is not a regular file (a pipe or a device); '-' reads standard input</translation>
+    </message>
+    <message>
+        <source>must be true or false, not %1</source>
+        <translation>must be true or false, not %1</translation>
     </message>
 </context>
 <context>

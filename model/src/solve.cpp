@@ -387,6 +387,10 @@ bool allFinite(const Solution& s)
             ok = ok && std::isfinite(p.idealVelocity) && std::isfinite(p.upperStagesMass);
     if (s.optimalStaging)
         ok = ok && std::isfinite(s.optimalStaging->idealVelocity);
+    if (s.orbit)
+        ok = ok && std::isfinite(s.orbit->inertialVelocity) && std::isfinite(s.orbit->eccentricity) &&
+             std::isfinite(s.orbit->perigeeAltitude) && finite(s.orbit->apogeeAltitude) &&
+             finite(s.orbit->period) && finite(s.orbit->semiMajorAxis);
     if (s.losses)
         ok = ok && std::isfinite(s.losses->gravity) && std::isfinite(s.losses->drag) &&
              std::isfinite(s.losses->steering);
@@ -430,8 +434,16 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
     checkNumber(issues, "launch_mass", sc.launchMass, Rule::Positive, maxMass);
     if (sc.gravity != GravityModel::None)
         checkNumber(issues, "g0", sc.g0, Rule::Positive, 1e3);
-    if (sc.gravity == GravityModel::InverseSquare)
+    if (sc.roundEarth())
         checkNumber(issues, "earth_radius", sc.earthRadius, Rule::Positive, 1e9);
+    if (sc.launchSite) {
+        const double latitude = sc.launchSite->latitudeDeg, azimuth = sc.launchSite->azimuthDeg;
+        if (!std::isfinite(latitude))
+            issues.push_back({"launch_site.latitude_deg", Rule::Finite, 0.0, 0.0});
+        else if (std::abs(latitude) > 90.0)
+            issues.push_back({"launch_site.latitude_deg", Rule::WithinPlusMinus, latitude, 90.0});
+        checkNumber(issues, "launch_site.azimuth_deg", azimuth, Rule::NonNegative, 360.0);
+    }
     if (sc.pitchOver) {
         // At rest on the pad there is no velocity to turn (and dγ/dt = −g cos γ / V has no value there).
         checkNumber(issues, "pitch_over.time", sc.pitchOver->time, Rule::Positive, 1e7);
@@ -544,6 +556,11 @@ Solution solve(const Scenario& sc, const SolveOptions& options)
         s.apogeeAltitude = numerical.apogeeAltitude;
         s.apogeeTime = numerical.apogeeTime;
         s.losses = numerical.losses;
+    }
+    if (sc.gravity == GravityModel::InverseSquare && s.numerical && s.numerical->burnout) {
+        const FlightPoint& b = *s.numerical->burnout;
+        s.orbit = orbitAtBurnout({b.velocity, b.flightPathAngleDeg, b.altitude}, sc.g0, sc.earthRadius,
+                                 sc.launchSite.value_or(LaunchSite{}));
     }
     if (sc.pitchOver && s.numerical && !s.numerical->pitchOverTime)
         s.warnings.push_back({"pitch_over.time", Rule::PitchOverNotFlown, sc.pitchOver->time, 0.0});

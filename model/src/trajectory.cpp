@@ -572,6 +572,8 @@ ModelFeatures modelFeatures(const Scenario& scenario)
         f.altitudeThrust |= air && s.nozzleExitArea.has_value();
     }
     f.inverseSquareGravity = scenario.gravity == GravityModel::InverseSquare;
+    // A round Earth changes a flight only where it is not vertical (dγ/dt and the downrange).
+    f.earthCurvature = !f.inverseSquareGravity && scenario.roundEarth() && scenario.pitchOver.has_value();
     f.pitchOver = scenario.pitchOver.has_value();
     f.angleOfAttack = f.pitchOver && scenario.angleOfAttackDeg.value_or(0.0) != 0.0;
     for (const StageInput& s : scenario.stages)
@@ -584,6 +586,7 @@ EquationsOfMotion::EquationsOfMotion(const Scenario& scenario, const Vehicle& ve
     , m_gravity(scenario.gravity)
     , m_g0(scenario.g0)
     , m_earthRadius(scenario.earthRadius)
+    , m_roundEarth(scenario.roundEarth())
     , m_air(scenario.atmosphere == AtmosphereModel::Us1976)
 {
     if (vehicle.stages.empty())
@@ -653,7 +656,7 @@ void EquationsOfMotion::operator()(const FlightState& x, FlightState& dxdt, doub
     const double mass = std::max(x[fs::Mass], m_minimumMass); // rounding must not take m below burnout
     const double sinGamma = m_phase.vertical ? 1.0 : std::sin(x[fs::FlightPathAngle]);
     const double cosGamma = m_phase.vertical ? 0.0 : std::cos(x[fs::FlightPathAngle]);
-    const bool round = m_gravity == GravityModel::InverseSquare;
+    const bool round = m_roundEarth;
     const double r = std::max(m_earthRadius + x[fs::Altitude], 0.5 * m_earthRadius);
 
     dxdt[fs::Velocity] = f.acceleration - f.gravity * sinGamma; // (4.55)

@@ -172,6 +172,10 @@ def bad_inputs():
     yield "launch mass with two stages", with_top(e42, launch_mass=20000)
     yield "a title without a language", with_top(e42, titles={"": "x"})
     yield "a number for the title", with_top(e42, title=4.2)
+    yield "curvature as a word", with_top(e42, earth_curvature="yes")
+    yield "a launch site without azimuth", with_top(e42, launch_site={"latitude_deg": 28.5})
+    yield "latitude 95", with_top(e42, launch_site={"latitude_deg": 95, "azimuth_deg": 90})
+    yield "azimuth 400", with_top(e42, launch_site={"latitude_deg": 0, "azimuth_deg": 400})
 
 
 class BadInputs(unittest.TestCase):

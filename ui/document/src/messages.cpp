@@ -46,6 +46,14 @@ QString keyName(const QString& key)
         return Messages::tr("flight-path angle γ");
     if (key == u"angle_of_attack_deg")
         return Messages::tr("angle of attack α");
+    if (key == u"earth_curvature")
+        return Messages::tr("Earth's curvature");
+    if (key == u"launch_site")
+        return Messages::tr("launch site");
+    if (key == u"latitude_deg")
+        return Messages::tr("launch site's latitude φ");
+    if (key == u"azimuth_deg")
+        return Messages::tr("launch azimuth A");
     return key;
 }
 

@@ -270,6 +270,24 @@ QJsonObject Report::json(const ReportInput& in)
             o.insert(QLatin1String("closed_form"), summaryJson(*s.closedForm));
         o.insert(QLatin1String("numerical"), numericalJson(f));
     }
+    if (s.orbit) {
+        const Orbit& orbit = *s.orbit;
+        const auto orNull = [](const std::optional<double>& x) { return x ? QJsonValue(*x) : QJsonValue(); };
+        o.insert(QLatin1String("orbit"),
+                 QJsonObject{{QStringLiteral("inertial_velocity"), orbit.inertialVelocity},
+                             {QStringLiteral("circular_velocity"), orbit.circularVelocity},
+                             {QStringLiteral("specific_energy"), orbit.specificEnergy},
+                             {QStringLiteral("angular_momentum"), orbit.angularMomentum},
+                             {QStringLiteral("semi_major_axis"), orNull(orbit.semiMajorAxis)},
+                             {QStringLiteral("eccentricity"), orbit.eccentricity},
+                             {QStringLiteral("perigee_altitude"), orbit.perigeeAltitude},
+                             {QStringLiteral("apogee_altitude"), orNull(orbit.apogeeAltitude)},
+                             {QStringLiteral("period"), orNull(orbit.period)},
+                             {QStringLiteral("escapes"), orbit.escapes},
+                             {QStringLiteral("reaches_orbit"), orbit.reachesOrbit}});
+    }
+    if (in.scenario.earthCurvature || in.scenario.roundEarth())
+        o.insert(QLatin1String("earth_curvature"), in.scenario.roundEarth());
     if (s.singleStageIdealVelocity)
         o.insert(QLatin1String("single_stage_equivalent"),
                  QJsonObject{{QStringLiteral("ideal_velocity"), *s.singleStageIdealVelocity}});

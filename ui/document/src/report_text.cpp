@@ -44,6 +44,8 @@ QStringList Report::numericalReasons(const model::ModelFeatures& f, std::optiona
         why << tr("drag");
     if (f.inverseSquareGravity)
         why << tr("inverse-square gravity");
+    if (f.earthCurvature)
+        why << tr("round Earth");
     if (f.altitudeThrust)
         why << tr("thrust with altitude");
     if (f.pitchOver)
@@ -151,6 +153,26 @@ QString Report::text(const ReportInput& in)
         if (f.pressureThrustGain != 0.0)
             line(tr("velocity gained from the thrust at altitude (4.25)"), f.pressureThrustGain, 3,
                  QStringLiteral("m/s"));
+        if (s.orbit) {
+            const Orbit& o = *s.orbit;
+            t << '\n' << tr("Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)") << '\n';
+            line(tr("inertial velocity v"), o.inertialVelocity, 1, QStringLiteral("m/s"));
+            line(tr("circular velocity √(μ/r) at burnout"), o.circularVelocity, 1, QStringLiteral("m/s"));
+            line(tr("eccentricity e"), o.eccentricity, 5, {});
+            line(tr("perigee altitude"), o.perigeeAltitude / 1000.0, 1, QStringLiteral("km"));
+            optLine(tr("apogee altitude"),
+                    o.apogeeAltitude ? std::optional(*o.apogeeAltitude / 1000.0) : std::nullopt, 1,
+                    QStringLiteral("km"));
+            optLine(tr("period"), o.period ? std::optional(*o.period / 60.0) : std::nullopt, 2,
+                    QStringLiteral("min"));
+            t << "  "
+              << (o.escapes ? tr("it escapes: the energy is positive")
+                  : o.reachesOrbit
+                      ? tr("it reaches orbit: the perigee is above %1 km").arg(orbitPerigeeFloor / 1000.0)
+                      : tr("it does not reach orbit: the perigee is below %1 km")
+                            .arg(orbitPerigeeFloor / 1000.0))
+              << '\n';
+        }
         if (s.closedForm) {
             const FlightSummary& c = *s.closedForm;
             t << '\n' << tr("Closed form / numerical") << '\n';

@@ -119,9 +119,9 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
 Scenario readScenario(const QJsonObject& o, QStringList& warnings)
 {
     static const QSet<QString> known{
-        "format_version",      "title",        "titles",      "gravity", "g0",         "earth_radius",
-        "atmosphere",          "payload_mass", "launch_mass", "stages",  "pitch_over", "samples",
-        "angle_of_attack_deg", "$schema"};
+        "format_version",      "title",        "titles",          "gravity",    "g0",         "earth_radius",
+        "atmosphere",          "payload_mass", "launch_mass",     "stages",     "pitch_over", "samples",
+        "angle_of_attack_deg", "$schema",      "earth_curvature", "launch_site"};
     warnUnknown(o, known, {}, warnings);
     Scenario s;
     if (o.contains(QLatin1String("$schema")))
@@ -197,6 +197,29 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings)
     const QJsonArray list = stages.toArray();
     for (qsizetype i = 0; i < list.size(); ++i)
         s.stages.push_back(readStage(list.at(i), QStringLiteral("stages[%1]").arg(i), warnings));
+    if (o.contains(QLatin1String("earth_curvature"))) {
+        const QJsonValue v = o.value(QLatin1String("earth_curvature"));
+        if (!v.isBool())
+            throw ReadError{QStringLiteral("earth_curvature"),
+                            ScenarioFile::tr("must be true or false, not %1").arg(typeName(v))};
+        s.earthCurvature = v.toBool();
+    }
+    if (o.contains(QLatin1String("launch_site"))) {
+        const QJsonValue v = o.value(QLatin1String("launch_site"));
+        if (!v.isObject())
+            throw ReadError{QStringLiteral("launch_site"),
+                            ScenarioFile::tr("must be an object, not %1").arg(typeName(v))};
+        const QJsonObject site = v.toObject();
+        warnUnknown(site, {QStringLiteral("latitude_deg"), QStringLiteral("azimuth_deg")},
+                    QStringLiteral("launch_site."), warnings);
+        const auto latitude = optionalNumber(site, "latitude_deg", QStringLiteral("launch_site."));
+        const auto azimuth = optionalNumber(site, "azimuth_deg", QStringLiteral("launch_site."));
+        if (!latitude)
+            throw ReadError{QStringLiteral("launch_site.latitude_deg"), ScenarioFile::tr("is missing")};
+        if (!azimuth)
+            throw ReadError{QStringLiteral("launch_site.azimuth_deg"), ScenarioFile::tr("is missing")};
+        s.launchSite = LaunchSite{*latitude, *azimuth};
+    }
     const QJsonValue pitch = o.value(QLatin1String("pitch_over"));
     if (!pitch.isUndefined()) {
         if (!pitch.isObject())
@@ -350,7 +373,7 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
                                            ? QStringLiteral("constant")
                                            : QStringLiteral("inverse_square"));
     o.insert(QLatin1String("g0"), s.g0);
-    if (s.gravity == GravityModel::InverseSquare || s.earthRadius != earthMeanRadius)
+    if (s.roundEarth() || s.earthRadius != earthMeanRadius)
         o.insert(QLatin1String("earth_radius"), s.earthRadius);
     if (s.atmosphere != AtmosphereModel::None)
         o.insert(QLatin1String("atmosphere"), QStringLiteral("us1976"));
@@ -379,6 +402,12 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
                  QJsonObject{{QStringLiteral("time"), s.pitchOver->time},
                              {QStringLiteral("flight_path_angle_deg"), s.pitchOver->flightPathAngleDeg}});
     put(o, "angle_of_attack_deg", s.angleOfAttackDeg);
+    if (s.earthCurvature)
+        o.insert(QLatin1String("earth_curvature"), *s.earthCurvature);
+    if (s.launchSite)
+        o.insert(QLatin1String("launch_site"),
+                 QJsonObject{{QStringLiteral("latitude_deg"), s.launchSite->latitudeDeg},
+                             {QStringLiteral("azimuth_deg"), s.launchSite->azimuthDeg}});
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // A scenario as a person gives it: every key of the scenario file, in SI units, nothing derived.
+#include "ascent/model/orbit.hpp"
 #include "ascent/model/units.hpp"
 
 #include <map>
@@ -69,7 +70,14 @@ struct Scenario {
     /// α [°] "angle_of_attack_deg": held between the body axis (the thrust, α_F = α) and the velocity from
     /// the pitch-over on; the vertical flight before it has α = 0. Nonzero only with a pitch-over.
     std::optional<double> angleOfAttackDeg;
+    /// "earth_curvature": keep the term V² cos γ / (R + h) in (4.56) and measure the downrange along the
+    /// round Earth, dx/dt = V cos γ R / (R + h). Empty: true with inverse-square gravity, else false.
+    std::optional<bool> earthCurvature;
+    /// "launch_site": where the Earth's rotation is taken from for the orbit at burnout (orbit.hpp).
+    std::optional<LaunchSite> launchSite;
     int samples = 1000; ///< points per sampled curve
+    /// Whether the flight is over a round Earth (earthCurvature, or its default).
+    bool roundEarth() const { return earthCurvature.value_or(gravity == GravityModel::InverseSquare); }
     bool operator==(const Scenario&) const = default;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Everything the views show, computed once by solve(): plain numbers, curves and the broken rules.
 #include "ascent/model/mass_budget.hpp"
+#include "ascent/model/orbit.hpp"
 #include "ascent/model/scenario.hpp"
 #include "ascent/model/staging.hpp"
 #include "ascent/model/trajectory.hpp"
@@ -106,6 +107,9 @@ struct Solution {
     std::optional<StagingOptimum> optimalStaging;   ///< two or more stages
     std::vector<StagingPoint> stagingCurve;         ///< two or more stages; upper ones in given proportions
     std::vector<StagingPoint> optimalUpperStagingCurve; ///< three or more: upper ones split optimally (≤ 250)
+
+    /// The orbit of the numerical flight's final burnout state, with inverse-square gravity (orbit.hpp).
+    std::optional<Orbit> orbit;
 
     FlightCurves curves; ///< closed form; stages[i] burnout values are closed form too (numerical->stages)
     bool operator==(const Solution&) const = default;

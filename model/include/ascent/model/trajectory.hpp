@@ -29,13 +29,15 @@ inline constexpr double karmanLineAltitude = 100'000.0;
 struct ModelFeatures {
     bool drag = false;                 ///< atmosphere us1976 and a stage with a drag coefficient and an area
     bool inverseSquareGravity = false; ///< "gravity": "inverse_square"
+    bool earthCurvature = false;       ///< a round Earth under constant or no gravity ("earth_curvature")
     bool altitudeThrust = false; ///< atmosphere us1976 and a stage with a nozzle exit area (4.22–4.25)
     bool pitchOver = false;      ///< a gravity turn
     bool angleOfAttack = false;  ///< a gravity turn flown at α ≠ 0: thrust across the velocity (4.56)
     bool lift = false;           ///< α ≠ 0, us1976 and a stage with C_L^α or A: L (4.27) in (4.56)
     bool any() const
     {
-        return drag || inverseSquareGravity || altitudeThrust || pitchOver || angleOfAttack || lift;
+        return drag || inverseSquareGravity || earthCurvature || altitudeThrust || pitchOver ||
+               angleOfAttack || lift;
     }
     bool operator==(const ModelFeatures&) const = default;
 };
@@ -105,12 +107,12 @@ struct FlightForces {
 /// (4.56) dγ/dt = [(F sin α_F + L)/m − (g − V²/(R + h)) cos γ] / V. The thrust is along the body axis, so
 /// α_F = α, the scenario's angle of attack in a turning phase and 0 in a vertical one (the body stays along
 /// the velocity there: γ = 90° is held). The term V²/(R + h), the curvature of a round
-/// earth, is kept only with inverse-square gravity, which is the round-earth model (with dx/dt = R dθ/dt).
-/// Constant or no gravity is the flat-earth model of the closed forms: no curvature term, dx/dt = V cos γ,
-/// and a gravity turn in vacuum is a parabola. A vertical flight (cos γ = 0) is the same in both and
-/// reproduces (4.96–4.110) with constant g.
-/// The turn rate divides by max(V, 1 mm/s), a guard only: after a pitch-over V ≥ V cos γ stays far above it.
-/// Keeps a pointer to the vehicle's stage: the vehicle must outlive it.
+/// earth, is kept where the scenario's Earth is round (Scenario::roundEarth: "earth_curvature", by default
+/// with inverse-square gravity), with dx/dt = V cos γ R/(R + h) = R dθ/dt. Otherwise the Earth is the flat
+/// one of the closed forms: no curvature term, dx/dt = V cos γ, and a gravity turn in vacuum is a parabola. A
+/// vertical flight (cos γ = 0) is the same in both and reproduces (4.96–4.110) with constant g. The turn rate
+/// divides by max(V, 1 mm/s), a guard only: after a pitch-over V ≥ V cos γ stays far above it. Keeps a
+/// pointer to the vehicle's stage: the vehicle must outlive it.
 class EquationsOfMotion {
 public:
     EquationsOfMotion(const Scenario& scenario, const Vehicle& vehicle, FlightPhase phase);
@@ -123,6 +125,7 @@ private:
     GravityModel m_gravity = GravityModel::Constant;
     double m_g0 = 0.0;
     double m_earthRadius = 0.0;
+    bool m_roundEarth = false;
     bool m_air = false;
     double m_seaLevelThrust = 0.0;         ///< Isp ṁP while burning [N]
     double m_massFlow = 0.0;               ///< while burning [kg/s]
