@@ -1765,12 +1765,12 @@
         <translation>--sweep: OD a DO se musí lišit (obě jsou %1)</translation>
     </message>
     <message>
-        <source>%1 is not a field of this scenario&apos;s file</source>
-        <translation>%1 není pole souboru tohoto scénáře</translation>
-    </message>
-    <message>
         <source>%1 is not a number in this scenario&apos;s file</source>
         <translation>%1 není v souboru tohoto scénáře číslo</translation>
+    </message>
+    <message>
+        <source>%1 is not a field of this scenario&apos;s file; its numbers are %2</source>
+        <translation>%1 není pole souboru tohoto scénáře; jeho čísla jsou %2</translation>
     </message>
 </context>
 <context>
@@ -2940,6 +2940,10 @@
     <message>
         <source>stage %1</source>
         <translation>%1. stupeň</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stupeň</translation>
     </message>
 </context>
 <context>

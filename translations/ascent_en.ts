@@ -1763,12 +1763,12 @@
         <translation>--sweep: FROM and TO must differ (both are %1)</translation>
     </message>
     <message>
-        <source>%1 is not a field of this scenario's file</source>
-        <translation>%1 is not a field of this scenario's file</translation>
-    </message>
-    <message>
         <source>%1 is not a number in this scenario's file</source>
         <translation>%1 is not a number in this scenario's file</translation>
+    </message>
+    <message>
+        <source>%1 is not a field of this scenario's file; its numbers are %2</source>
+        <translation>%1 is not a field of this scenario's file; its numbers are %2</translation>
     </message>
 </context>
 <context>
@@ -2932,6 +2932,10 @@
     <message>
         <source>stage %1</source>
         <translation>stage %1</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stage</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@ file. An invalid one raises ValueError with the message the command line prints.
 
 import json
 import os
+import warnings
 
 from . import _ascent
 
@@ -25,7 +26,10 @@ def _source(scenario):
     if isinstance(scenario, dict):
         return json.dumps(scenario), False
     if isinstance(scenario, (str, os.PathLike)):
-        return os.fspath(scenario), True
+        path = os.fspath(scenario)
+        if not os.path.exists(path) and path in (i for i, _ in _ascent.examples()):
+            raise ValueError(f"{path}: no such file; for the book's example use ascent.example({path!r})")
+        return path, True
     raise TypeError("a scenario is a dict in the scenario file's format or a file's path, not "
                     + type(scenario).__name__)
 
@@ -37,6 +41,8 @@ def solve(scenario):
     text, is_path = _source(scenario)
     report, curves = _ascent.solve(text, is_path)
     result = json.loads(report)
+    for warning in result.get("warnings", []):  # unknown keys, a pitch-over not flown: as the command line
+        warnings.warn(warning, stacklevel=2)
     result["curves"] = curves
     return result
 

@@ -131,6 +131,16 @@ class Errors(unittest.TestCase):
             ascent.solve(scenario)
         self.assertIn("does not lift off", str(raised.exception))
 
+    def test_unknown_keys_are_warned_of_as_the_command_line_does(self):
+        scenario = ascent.example("4.2")
+        scenario["stages"][0]["structual_ratio"] = 0.2  # a typo
+        with self.assertWarnsRegex(UserWarning, r"stages\[0\]\.structual_ratio: unknown key"):
+            ascent.solve(scenario)
+
+    def test_an_example_id_for_a_path_says_what_to_call(self):
+        with self.assertRaisesRegex(ValueError, r"ascent\.example\('4\.2'\)"):
+            ascent.solve("4.2")
+
     def test_a_file_that_is_not_there(self):
         with self.assertRaises(ValueError):
             ascent.solve(os.path.join(EXAMPLES_DIR, "no-such-file.json"))

@@ -133,7 +133,7 @@ void MassBudgetChart::showSolution(const Solution& solution)
 ChartTable MassBudgetChart::table() const
 {
     ChartTable t;
-    t.columns = {{QStringLiteral("stage"), QStringLiteral("stage")},
+    t.columns = {{QStringLiteral("stage"), tr("stage")},
                  {QStringLiteral("empty_mass_kg"), QStringLiteral("m_E [kg]")},
                  {QStringLiteral("propellant_mass_kg"), QStringLiteral("m_P [kg]")},
                  {QStringLiteral("payload_mass_kg"), QStringLiteral("m_PL [kg]")},

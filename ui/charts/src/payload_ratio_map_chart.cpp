@@ -6,6 +6,7 @@
 #include <ascent/model/rocket_equation.hpp>
 
 #include <QChart>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPen>
@@ -209,7 +210,7 @@ ChartTable PayloadRatioMapChart::table() const
             t.columns.front().numbers.push_back(p.x());
     for (std::size_t k = 0; k < m_curves.size(); ++k) {
         DataColumn column{QStringLiteral("ideal_velocity_over_isp_eps_%1").arg(m_family[k]),
-                          QStringLiteral("ΔV/I_sp, ε = %1").arg(m_family[k])};
+                          QStringLiteral("ΔV/I_sp, ε = %1").arg(QLocale().toString(m_family[k]))};
         for (const QPointF& p : sampledPoints(m_curves[k]))
             column.numbers.push_back(p.y());
         t.columns.push_back(std::move(column));

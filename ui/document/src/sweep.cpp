@@ -84,6 +84,23 @@ QJsonValue withValue(const QJsonValue& root, const std::vector<Step>& path, doub
     return o;
 }
 
+/// The paths of every number in the file, in the file's order of keys: what a sweep can vary.
+void numberPaths(const QJsonValue& v, const QString& path, QStringList& out)
+{
+    if (v.isDouble()) {
+        out << path;
+    } else if (v.isObject()) {
+        const QJsonObject o = v.toObject();
+        for (auto it = o.constBegin(); it != o.constEnd(); ++it)
+            if (it.key() != u"format_version")
+                numberPaths(*it, path.isEmpty() ? it.key() : path + u'.' + it.key(), out);
+    } else if (v.isArray() && !path.endsWith(QLatin1String("drag_coefficient"))) {
+        const QJsonArray a = v.toArray();
+        for (qsizetype k = 0; k < a.size(); ++k)
+            numberPaths(a.at(k), path + QStringLiteral("[%1]").arg(k), out);
+    }
+}
+
 QJsonValue orNull(const std::optional<double>& x)
 {
     return x && std::isfinite(*x) ? QJsonValue(*x) : QJsonValue();
@@ -189,8 +206,11 @@ bool Sweep::checkPath(const Scenario& scenario, const QString& path, QString* er
     const auto s = steps(path);
     const QJsonValue v = s ? valueAt(fileObject(scenario), *s) : QJsonValue(QJsonValue::Undefined);
     if (v.isUndefined()) {
+        QStringList numbers;
+        numberPaths(fileObject(scenario), {}, numbers);
         if (error)
-            *error = tr("%1 is not a field of this scenario's file").arg(path);
+            *error = tr("%1 is not a field of this scenario's file; its numbers are %2")
+                         .arg(path, numbers.join(QStringLiteral(", ")));
         return false;
     }
     if (!v.isDouble()) {

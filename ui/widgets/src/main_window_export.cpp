@@ -160,7 +160,7 @@ void MainWindow::exportChart()
     // window's language (Czech: ';' between fields and decimal commas).
     const QString spreadsheet = tr("CSV for a spreadsheet, numbers as this language writes them (*.csv)");
     QString selected;
-    const QString path = QFileDialog::getSaveFileName(
+    QString path = QFileDialog::getSaveFileName(
         this, tr("Export Chart"), chartFileName(chart->kind()) + ".png",
         tr("PNG image (*.png);;SVG drawing (*.svg);;CSV data for scripts (*.csv)") + QStringLiteral(";;") +
             spreadsheet,
@@ -168,6 +168,10 @@ void MainWindow::exportChart()
     if (path.isEmpty())
         return;
     ExportOptions options;
+    if (QFileInfo(path).suffix().isEmpty()) // the type chosen in the dialog, where the name has none
+        path += selected.contains(QStringLiteral("*.svg"))   ? QStringLiteral(".svg")
+                : selected.contains(QStringLiteral("*.csv")) ? QStringLiteral(".csv")
+                                                             : QStringLiteral(".png");
     options.format = QFileInfo(path).suffix().toLower();
     if (options.format != u"png" && options.format != u"svg" && options.format != u"csv")
         options.format = QStringLiteral("png");
@@ -192,11 +196,15 @@ void MainWindow::exportChart()
 
 void MainWindow::exportFlightData()
 {
-    const QString path =
+    QString selected;
+    QString path =
         QFileDialog::getSaveFileName(this, tr("Export Flight Data"), QStringLiteral("flight-data.csv"),
-                                     tr("CSV data for scripts (*.csv);;JSON data (*.json)"));
+                                     tr("CSV data for scripts (*.csv);;JSON data (*.json)"), &selected);
     if (path.isEmpty())
         return;
+    if (QFileInfo(path).suffix().isEmpty()) // the type chosen in the dialog, where the name has none
+        path +=
+            selected.contains(QStringLiteral("*.json")) ? QStringLiteral(".json") : QStringLiteral(".csv");
     QString error;
     if (!exportFlightData(path, &error))
         QMessageBox::warning(this, tr("Export failed"), error);
