@@ -3450,10 +3450,6 @@
         <translation>Model atmosféry</translation>
     </message>
     <message>
-        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
-        <translation>Model atmosféry: žádný (vakuum, jak předpokládá analytické řešení) nebo standardní atmosféra USA 1976 do 86 km, jejíž hustota, tlak a rychlost zvuku určují odpor (4.28), výškový tah (4.23) a Machovo číslo (4.30)</translation>
-    </message>
-    <message>
         <source>none (vacuum)</source>
         <translation>žádná (vakuum)</translation>
     </message>
@@ -3580,6 +3576,10 @@
     <message>
         <source>Move &amp;up the stack</source>
         <translation>Posunout &amp;výš</translation>
+    </message>
+    <message>
+        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
+        <translation>Model atmosféry: žádný (vakuum, jak předpokládá analytické řešení) nebo standardní atmosféra USA 1976 do 1000 km, jejíž hustota, tlak a rychlost zvuku určují odpor (4.28), výškový tah (4.23) a Machovo číslo (4.30)</translation>
     </message>
 </context>
 <context>

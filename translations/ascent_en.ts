@@ -3441,10 +3441,6 @@
         <translation>Atmosphere model</translation>
     </message>
     <message>
-        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
-        <translation>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</translation>
-    </message>
-    <message>
         <source>none (vacuum)</source>
         <translation>none (vacuum)</translation>
     </message>
@@ -3571,6 +3567,10 @@
     <message>
         <source>Move &amp;up the stack</source>
         <translation>Move &amp;up the stack</translation>
+    </message>
+    <message>
+        <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
+        <translation>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</translation>
     </message>
 </context>
 <context>

@@ -221,8 +221,9 @@ void TestReportNumerical::liftInTheReport()
     QVERIFY(f.losses->steering > 0.0);
     const QJsonObject numerical = o.value("numerical").toObject();
     QVERIFY(numerical.contains("max_lift") && numerical.contains("descent_max_lift"));
-    // Burnout is above the air of US 1976: no L/D there.
-    QVERIFY(!f.burnoutLiftToDrag && !o.contains("burnout_lift_to_drag"));
+    // Burnout is high in the thin air of US 1976, where the ratio L/D is that of the polar at α.
+    QVERIFY(f.burnoutLiftToDrag && o.contains("burnout_lift_to_drag"));
+    QCOMPARE(o.value("burnout_lift_to_drag").toDouble(), *f.burnoutLiftToDrag);
     const QString text = ui::Report::text({scenario, s, std::nullopt, {}});
     for (const char* label : {"angle of attack α = 2", "lift)", "max lift L_max (4.27)", "time of max lift",
                               "max acceleration |F + L + D|/m", "steering loss ΔV_C"})

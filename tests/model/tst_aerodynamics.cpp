@@ -135,8 +135,9 @@ void TestAerodynamics::outsideDomainIsEmpty()
     QVERIFY(!machNumber(100.0, 0.0));
     QVERIFY(!machNumber(100.0, -1.0));
     QVERIFY(!reynoldsNumber(100.0, 1.0, 0.0));
-    // The vacuum above 86 km: us1976 reports ν = 0, so Re and (4.33) have no value and the flow is molecular.
-    const AtmosphereState vacuum = us1976(120e3);
+    // The vacuum above 1000 km: us1976 reports ν = 0, so Re and (4.33) have no value and the flow is
+    // molecular.
+    const AtmosphereState vacuum = us1976(1200e3);
     const auto re = reynoldsNumber(7800.0, 10.0, vacuum.kinematicViscosity);
     QVERIFY(!re);
     QVERIFY(machNumber(7800.0, vacuum.speedOfSound).has_value());

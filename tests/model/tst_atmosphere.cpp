@@ -75,6 +75,7 @@ private slots:
     void belowSeaLevel();
     void aboveTop_data();
     void aboveTop();
+    void upperAtmosphere();
 };
 
 void TestAtmosphere::geometricTable_data()
@@ -341,9 +342,8 @@ void TestAtmosphere::belowSeaLevel()
 void TestAtmosphere::aboveTop_data()
 {
     QTest::addColumn<double>("altitude");
-    QTest::addRow("86.001 km") << 86001.0;
-    QTest::addRow("100 km") << 100e3;
-    QTest::addRow("1000 km") << 1e6;
+    QTest::addRow("1000.001 km") << 1000001.0;
+    QTest::addRow("2000 km") << 2e6;
     QTest::addRow("+inf") << std::numeric_limits<double>::infinity();
 }
 
@@ -359,6 +359,62 @@ void TestAtmosphere::aboveTop()
     QCOMPARE(s.speedOfSound, top.speedOfSound);
     QCOMPARE(s.dynamicViscosity, top.dynamicViscosity);
     QVERIFY(top.pressure > 0.0 && top.density > 0.0);
+}
+
+// Above 86 km: the standard's table at its rows, nothing jumps at 86 km, and every pair of adjacent rows
+// obeys hydrostatic equilibrium, ln(p1/p2) = ∫ g ρ/p dz with g = g0 (r0/(r0 + z))², to the accuracy of the
+// log-linear interpolation (about 2 %; a wrong digit in the copy of the table shows as much more).
+void TestAtmosphere::upperAtmosphere()
+{
+    int count = 0;
+    const UpperAtmosphereRow* rows = upperAtmosphereTable(&count);
+    QCOMPARE(rows[0].altitude, us1976LayersTopAltitude);
+    QCOMPARE(rows[count - 1].altitude, us1976TopAltitude);
+    const AtmosphereState below = us1976(us1976LayersTopAltitude),
+                          above = us1976(us1976LayersTopAltitude + 1e-3);
+    for (auto [a, b] : {std::pair{below.pressure, above.pressure},
+                        {below.density, above.density},
+                        {below.temperature, above.temperature},
+                        {below.speedOfSound, above.speedOfSound}})
+        QVERIFY2(std::abs(a - b) <= 1e-5 * a, qPrintable(QStringLiteral("%1 vs %2").arg(a).arg(b)));
+    // The layers' own 86 km agrees with the table's row there to its rounding.
+    QVERIFY(std::abs(below.pressure / rows[0].pressure - 1.0) < 1e-3);
+    QVERIFY(std::abs(below.density / rows[0].density - 1.0) < 1e-3);
+    for (int k = 1; k < count; ++k) {
+        const AtmosphereState s = us1976(rows[k].altitude);
+        QCOMPARE(s.temperature, rows[k].temperature);
+        ASCENT_COMPARE_NEAR(s.pressure, rows[k].pressure, 1e-12 * rows[k].pressure);
+        ASCENT_COMPARE_NEAR(s.density, rows[k].density, 1e-12 * rows[k].density);
+        QVERIFY(std::isfinite(s.speedOfSound) && s.speedOfSound > 0.0 && s.kinematicViscosity > 0.0);
+    }
+    constexpr double r0 = 6356766.0;
+    for (int k = 0; k + 1 < count; ++k) {
+        const UpperAtmosphereRow& a = rows[k];
+        const UpperAtmosphereRow& b = rows[k + 1];
+        double integral = 0.0;
+        const int n = 400;
+        for (int i = 0; i < n; ++i) {
+            const double f = (i + 0.5) / n, z = a.altitude + f * (b.altitude - a.altitude);
+            const AtmosphereState s = us1976(z);
+            integral += standardGravity * std::pow(r0 / (r0 + z), 2) * s.density / s.pressure *
+                        (b.altitude - a.altitude) / n;
+        }
+        const double expected = std::log(a.pressure / b.pressure);
+        QVERIFY2(std::abs(integral - expected) < 0.03 * expected,
+                 qPrintable(QStringLiteral("%1-%2 km: %3 vs %4")
+                                .arg(a.altitude / 1e3)
+                                .arg(b.altitude / 1e3)
+                                .arg(integral)
+                                .arg(expected)));
+    }
+    // Pressure and density fall all the way up; the speed of sound rises with the lighter gas.
+    double p = us1976(86e3).pressure, rho = us1976(86e3).density;
+    for (double z = 87e3; z <= us1976TopAltitude; z += 1e3) {
+        const AtmosphereState s = us1976(z);
+        QVERIFY(s.pressure < p && s.density < rho);
+        p = s.pressure, rho = s.density;
+    }
+    QVERIFY(us1976(1e6).speedOfSound > us1976(200e3).speedOfSound);
 }
 
 QTEST_APPLESS_MAIN(TestAtmosphere)

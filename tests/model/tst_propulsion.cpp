@@ -81,11 +81,11 @@ void TestPropulsion::thrustForms()
 
 void TestPropulsion::thrustAgainstAltitude()
 {
-    // Climbing, the thrust grows by exactly Se Δp and reaches F0 + p0 Se in vacuum.
+    // Climbing, the thrust grows by exactly Se Δp and reaches F0 + p0 Se in vacuum (above 1000 km).
     const RocketEngine engine{2900.0, 250.0, 70'000.0, 0.9};
     const double padThrust = seaLevelThrust(engine);
     double previous = padThrust;
-    for (int km = 1; km <= 100; ++km) {
+    for (int km = 1; km <= 1010; ++km) {
         const double pressure = us1976(km * 1000.0).pressure;
         const double f = thrustAtAmbientPressure(padThrust, engine.nozzleExitArea, pressure);
         QVERIFY2(f >= previous, qPrintable(QString::number(km)));

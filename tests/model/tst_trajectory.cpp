@@ -392,8 +392,9 @@ void TestTrajectory::maxDynamicPressureIsTheLargestSample()
                         1e-2);
     QVERIFY(f->maxAcceleration.value >= largestAcceleration);
     ASCENT_COMPARE_NEAR(f->maxAcceleration.value, largestAcceleration, 1e-9);
-    // The last stage's burnout: F2 / (mPL + mE2) less the (nil) drag up there.
-    ASCENT_COMPARE_NEAR(f->maxAcceleration.value, 138000.0 / (200.0 + 392.0), 1e-9);
+    // The last stage's burnout: F2 / (mPL + mE2) less the drag of the thin air up there (q < 1 Pa at
+    // 120 km: below a millionth of the thrust).
+    ASCENT_COMPARE_NEAR(f->maxAcceleration.value, 138000.0 / (200.0 + 392.0), 1e-6);
     ASCENT_COMPARE_NEAR(f->maxAcceleration.time, f->burnout->time, 1e-12);
     // Coming back down through the air is harder still.
     QVERIFY(f->descentMaxDynamicPressure.value >= largestDescent);

@@ -168,7 +168,7 @@ void ScenarioEditor::retranslateUi()
     describe(
         m_atmosphere, tr("Atmosphere model"),
         tr("Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 "
-           "up to 86 km, whose density, pressure and speed of sound give the drag (4.28), the altitude "
+           "up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude "
            "thrust (4.23) and the Mach number (4.30)"));
     m_atmosphere->setItemText(int(model::AtmosphereModel::None), tr("none (vacuum)"));
     m_atmosphere->setItemText(int(model::AtmosphereModel::Us1976), tr("US Standard Atmosphere 1976"));

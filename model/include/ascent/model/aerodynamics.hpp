@@ -27,7 +27,7 @@ double aerodynamicMoment(double momentCoefficient, double density, double speed,
 std::optional<double> machNumber(double speed, double speedOfSound);
 
 /// Reynolds number, (4.31): Re = V l / ν; magnitudes of V and l. Empty for ν ≤ 0, which is how us1976
-/// reports the vacuum above 86 km.
+/// reports the vacuum above 1000 km.
 std::optional<double> reynoldsNumber(double speed, double referenceLength, double kinematicViscosity);
 
 /// Knudsen number, (4.32): Kn = λm / l. Empty for l ≤ 0.
