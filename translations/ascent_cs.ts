@@ -2902,6 +2902,18 @@
         <source>CSV data for scripts (*.csv);;JSON data (*.json)</source>
         <translation>Data CSV pro skripty (*.csv);;Data JSON (*.json)</translation>
     </message>
+    <message>
+        <source>; escapes the Earth</source>
+        <translation>; uniká ze Země</translation>
+    </message>
+    <message>
+        <source>; reaches orbit: perigee %1 km, apogee %2 km</source>
+        <translation>; dosáhne oběžné dráhy: perigeum %1 km, apogeum %2 km</translation>
+    </message>
+    <message>
+        <source>; does not reach orbit: %1 of the circular velocity</source>
+        <translation>; nedosáhne oběžné dráhy: %1 kruhové rychlosti</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
@@ -3200,10 +3212,6 @@
     <message>
         <source>Earth radius r_z in metres</source>
         <translation>Poloměr Země r_z v metrech</translation>
-    </message>
-    <message>
-        <source>Earth radius r_z in m, used by inverse-square gravity, (4.57)</source>
-        <translation>Poloměr Země r_z v m pro gravitaci úměrnou 1/r², (4.57)</translation>
     </message>
     <message>
         <source>&amp;Dimensionless: λ, ε and I_sp only (Fig. 4-11)</source>
@@ -3580,6 +3588,54 @@
     <message>
         <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
         <translation>Model atmosféry: žádný (vakuum, jak předpokládá analytické řešení) nebo standardní atmosféra USA 1976 do 1000 km, jejíž hustota, tlak a rychlost zvuku určují odpor (4.28), výškový tah (4.23) a Machovo číslo (4.30)</translation>
+    </message>
+    <message>
+        <source>Fly over a round Earth</source>
+        <translation>Let nad kulatou Zemí</translation>
+    </message>
+    <message>
+        <source>Fly over a flat Earth</source>
+        <translation>Let nad plochou Zemí</translation>
+    </message>
+    <message>
+        <source>Earth radius r_z in m, used by inverse-square gravity and the round Earth, (4.57)</source>
+        <translation>Poloměr Země r_z v m pro gravitaci úměrné 1/r² a pro kulatou Zemi, (4.57)</translation>
+    </message>
+    <message>
+        <source>Round &amp;Earth: curvature in (4.56)</source>
+        <translation>&amp;Kulatá Země: zakřivení v (4.56)</translation>
+    </message>
+    <message>
+        <source>Round Earth</source>
+        <translation>Kulatá Země</translation>
+    </message>
+    <message>
+        <source>Keeps the term V² cos γ / (r_z + h) in (4.56) and measures the downrange along the ground, so that a fast flight curves round the Earth; on by default with inverse-square gravity. It changes only a flight that is not vertical.</source>
+        <translation>Ponechá člen V² cos γ / (r_z + h) v (4.56) a měří dolet podél povrchu, takže rychlý let se stáčí kolem Země; ve výchozím stavu zapnuto s gravitací klesající se čtvercem vzdálenosti. Mění jen let, který není svislý.</translation>
+    </message>
+    <message>
+        <source>Launch site&apos;s &amp;latitude φ (°)</source>
+        <translation>Zeměpisná šíř&amp;ka místa startu φ (°)</translation>
+    </message>
+    <message>
+        <source>Latitude of the launch site in degrees</source>
+        <translation>Zeměpisná šířka místa startu ve stupních</translation>
+    </message>
+    <message>
+        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth&apos;s rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
+        <translation>Zeměpisná šířka φ místa startu ve stupních, od −90 do 90 (prázdné: rovník). Rotace Země přidá k rychlosti dráhy po dohoření ω_E (r_z + h) cos φ směrem na východ; s gravitací klesající se čtvercem vzdálenosti.</translation>
+    </message>
+    <message>
+        <source>Launch a&amp;zimuth A (°)</source>
+        <translation>A&amp;zimut startu A (°)</translation>
+    </message>
+    <message>
+        <source>Launch azimuth in degrees from north</source>
+        <translation>Azimut startu ve stupních od severu</translation>
+    </message>
+    <message>
+        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth&apos;s rotation lies in the flight&apos;s plane (sin A) and across it (cos A).</source>
+        <translation>Azimut A letu ve stupních od severu po směru hodinových ručiček, od 0 do 360 (prázdné: 90, přímo na východ): jak velká část rotace Země leží v rovině letu (sin A) a napříč ní (cos A).</translation>
     </message>
 </context>
 <context>

@@ -2894,6 +2894,18 @@
         <source>CSV data for scripts (*.csv);;JSON data (*.json)</source>
         <translation>CSV data for scripts (*.csv);;JSON data (*.json)</translation>
     </message>
+    <message>
+        <source>; escapes the Earth</source>
+        <translation>; escapes the Earth</translation>
+    </message>
+    <message>
+        <source>; reaches orbit: perigee %1 km, apogee %2 km</source>
+        <translation>; reaches orbit: perigee %1 km, apogee %2 km</translation>
+    </message>
+    <message>
+        <source>; does not reach orbit: %1 of the circular velocity</source>
+        <translation>; does not reach orbit: %1 of the circular velocity</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
@@ -3192,10 +3204,6 @@
     <message>
         <source>Earth radius r_z in metres</source>
         <translation>Earth radius r_z in metres</translation>
-    </message>
-    <message>
-        <source>Earth radius r_z in m, used by inverse-square gravity, (4.57)</source>
-        <translation>Earth radius r_z in m, used by inverse-square gravity, (4.57)</translation>
     </message>
     <message>
         <source>&amp;Dimensionless: λ, ε and I_sp only (Fig. 4-11)</source>
@@ -3571,6 +3579,54 @@
     <message>
         <source>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</source>
         <translation>Atmosphere model: none (vacuum, as the closed forms assume) or the US Standard Atmosphere 1976 up to 1000 km, whose density, pressure and speed of sound give the drag (4.28), the altitude thrust (4.23) and the Mach number (4.30)</translation>
+    </message>
+    <message>
+        <source>Fly over a round Earth</source>
+        <translation>Fly over a round Earth</translation>
+    </message>
+    <message>
+        <source>Fly over a flat Earth</source>
+        <translation>Fly over a flat Earth</translation>
+    </message>
+    <message>
+        <source>Earth radius r_z in m, used by inverse-square gravity and the round Earth, (4.57)</source>
+        <translation>Earth radius r_z in m, used by inverse-square gravity and the round Earth, (4.57)</translation>
+    </message>
+    <message>
+        <source>Round &amp;Earth: curvature in (4.56)</source>
+        <translation>Round &amp;Earth: curvature in (4.56)</translation>
+    </message>
+    <message>
+        <source>Round Earth</source>
+        <translation>Round Earth</translation>
+    </message>
+    <message>
+        <source>Keeps the term V² cos γ / (r_z + h) in (4.56) and measures the downrange along the ground, so that a fast flight curves round the Earth; on by default with inverse-square gravity. It changes only a flight that is not vertical.</source>
+        <translation>Keeps the term V² cos γ / (r_z + h) in (4.56) and measures the downrange along the ground, so that a fast flight curves round the Earth; on by default with inverse-square gravity. It changes only a flight that is not vertical.</translation>
+    </message>
+    <message>
+        <source>Launch site's &amp;latitude φ (°)</source>
+        <translation>Launch site's &amp;latitude φ (°)</translation>
+    </message>
+    <message>
+        <source>Latitude of the launch site in degrees</source>
+        <translation>Latitude of the launch site in degrees</translation>
+    </message>
+    <message>
+        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth's rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
+        <translation>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth's rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</translation>
+    </message>
+    <message>
+        <source>Launch a&amp;zimuth A (°)</source>
+        <translation>Launch a&amp;zimuth A (°)</translation>
+    </message>
+    <message>
+        <source>Launch azimuth in degrees from north</source>
+        <translation>Launch azimuth in degrees from north</translation>
+    </message>
+    <message>
+        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth's rotation lies in the flight's plane (sin A) and across it (cos A).</source>
+        <translation>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth's rotation lies in the flight's plane (sin A) and across it (cos A).</translation>
     </message>
 </context>
 <context>

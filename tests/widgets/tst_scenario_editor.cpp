@@ -115,6 +115,59 @@ private Q_SLOTS:
         QCOMPARE(derived(*editor, QStringLiteral("t_f"), 1), ui::formatNumber(78.0, 3));
     }
 
+    // The round Earth and the launch site from the editor: typed, undone, refused out of range with the
+    // field's words, and the site's fields enabled where there is an orbit (inverse-square gravity).
+    void roundEarthAndLaunchSite()
+    {
+        doc = std::make_unique<ScenarioDocument>();
+        QString error;
+        QVERIFY2(doc->open(QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.ascent.json"), &error),
+                 qPrintable(error));
+        editor = std::make_unique<ScenarioEditor>(doc.get());
+        editor->resize(720, 900);
+        editor->show();
+        QVERIFY(QTest::qWaitForWindowExposed(editor.get()));
+        QCOMPARE(doc->scenario().gravity, model::GravityModel::InverseSquare);
+        auto* roundEarth = qobject_cast<QCheckBox*>(editor->fieldWidget(QStringLiteral("earth_curvature")));
+        QCOMPARE(roundEarth->accessibleName(), QStringLiteral("Round Earth"));
+        QVERIFY(roundEarth && roundEarth->isChecked()); // the default with inverse-square gravity
+        QLineEdit* latitude = editor->fieldEdit(QStringLiteral("launch_site.latitude_deg"));
+        QLineEdit* azimuth = editor->fieldEdit(QStringLiteral("launch_site.azimuth_deg"));
+        QVERIFY(latitude && azimuth && latitude->isEnabled() && azimuth->isEnabled());
+        QVERIFY(latitude->text().isEmpty() && !doc->scenario().launchSite);
+        const double eastward = doc->solution().orbit->inertialVelocity;
+
+        typeInto(latitude, QStringLiteral("28.5"));
+        QCOMPARE(doc->scenario().launchSite, std::optional(model::LaunchSite{28.5, 90.0}));
+        QCOMPARE(azimuth->text(), QStringLiteral("90")); // the default it took, shown
+        typeInto(azimuth, QStringLiteral("0"));
+        QCOMPARE(doc->scenario().launchSite, std::optional(model::LaunchSite{28.5, 0.0}));
+        QVERIFY(doc->solution().orbit->inertialVelocity < eastward); // due north: no eastward gain
+        doc->undoStack()->undo();
+        QCOMPARE(doc->scenario().launchSite, std::optional(model::LaunchSite{28.5, 90.0}));
+
+        typeInto(latitude, QStringLiteral("95"));
+        QVERIFY(!doc->solution().ok());
+        QVERIFY2(editor->messageText().contains(QStringLiteral("latitude")),
+                 qPrintable(editor->messageText()));
+        typeInto(latitude, QStringLiteral("28.5"));
+        QVERIFY(doc->solution().ok());
+
+        // A flat Earth, explicitly: earth_curvature false; back on, the default again (no key).
+        QTest::mouseClick(roundEarth, Qt::LeftButton, {}, QPoint(8, roundEarth->height() / 2));
+        QCOMPARE(doc->scenario().earthCurvature, std::optional(false));
+        QVERIFY(!doc->scenario().roundEarth());
+        QTest::mouseClick(roundEarth, Qt::LeftButton, {}, QPoint(8, roundEarth->height() / 2));
+        QCOMPARE(doc->scenario().earthCurvature, std::optional<bool>());
+
+        // Constant gravity has no orbit: the site's fields are disabled.
+        auto* gravity = qobject_cast<QComboBox*>(editor->fieldWidget(QStringLiteral("gravity")));
+        QVERIFY(gravity);
+        gravity->setCurrentIndex(int(model::GravityModel::Constant));
+        QVERIFY(!latitude->isEnabled() && !azimuth->isEnabled());
+        QVERIFY(!roundEarth->isChecked());
+    }
+
     void longTitleReadsFromItsBeginning()
     {
         doc = std::make_unique<ScenarioDocument>();

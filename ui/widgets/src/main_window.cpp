@@ -347,6 +347,18 @@ void MainWindow::showSolution()
         // flight's, which V(t), h(t) (the closed form) does not show.
         if (s.primaryModel == model::FlightModel::Numerical)
             text += tr(" (numerical flight)");
+        // Whether the rocket reaches orbit, in words, where the gravity is a central one.
+        if (s.orbit)
+            text +=
+                s.orbit->escapes ? tr("; escapes the Earth")
+                : s.orbit->reachesOrbit
+                    ? tr("; reaches orbit: perigee %1 km, apogee %2 km")
+                          .arg(QLocale().toString(s.orbit->perigeeAltitude / 1000.0, 'f', 0),
+                               QLocale().toString(*s.orbit->apogeeAltitude / 1000.0, 'f', 0))
+                    : tr("; does not reach orbit: %1 of the circular velocity")
+                          .arg(QLocale().toString(
+                                   100.0 * s.orbit->inertialVelocity / s.orbit->circularVelocity, 'f', 0) +
+                               QStringLiteral(" %"));
         m_statusSolution->setText(text);
     } else if (!s.errors.empty()) {
         // The first problem in plain words, where it is always in sight (the editor lists them all).

@@ -146,6 +146,22 @@ void ScenarioEditor::buildUi()
     form->addRow(m_radiusLabel, m_radius);
     m_radiusLabel->setBuddy(m_radius);
     connectTopField(m_radius, QStringLiteral("earth_radius"));
+
+    m_roundEarth = new QCheckBox(m_vehicleGroup);
+    form->addRow(m_roundEarth);
+    connect(m_roundEarth, &QCheckBox::toggled, this, &ScenarioEditor::roundEarthToggled);
+
+    // The launch site gives the Earth's rotation to the orbit at burnout (inverse-square gravity).
+    m_latitudeLabel = new QLabel(m_vehicleGroup);
+    m_latitude = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_latitudeLabel, m_latitude);
+    m_latitudeLabel->setBuddy(m_latitude);
+    connectTopField(m_latitude, QStringLiteral("launch_site.latitude_deg"));
+    m_azimuthLabel = new QLabel(m_vehicleGroup);
+    m_azimuth = makeNumberEdit(m_vehicleGroup);
+    form->addRow(m_azimuthLabel, m_azimuth);
+    m_azimuthLabel->setBuddy(m_azimuth);
+    connectTopField(m_azimuth, QStringLiteral("launch_site.azimuth_deg"));
     layout->addWidget(m_vehicleGroup);
 
     // Fig. 4-11: λ, ε and I_sp only.
@@ -423,8 +439,9 @@ void ScenarioEditor::placeStageButtons()
 
 void ScenarioEditor::updateTabOrder()
 {
-    std::vector<QWidget*> chain{m_title,  m_payload,          m_launch, m_gravity, m_g0,
-                                m_radius, m_dimensionlessBox, m_lambda, m_epsilon, m_isp};
+    std::vector<QWidget*> chain{m_title,  m_payload,    m_launch,   m_gravity, m_g0,
+                                m_radius, m_roundEarth, m_latitude, m_azimuth, m_dimensionlessBox,
+                                m_lambda, m_epsilon,    m_isp};
     for (const StageRow& r : m_rows)
         chain.insert(chain.end(),
                      {r.massForm, r.firstMass, r.secondMass, r.propulsion, r.propulsionValue, r.massFlow});

@@ -57,7 +57,8 @@ void ScenarioEditor::setParseError(QWidget* widget, const QString& field, bool b
 
 void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const QString& text)
 {
-    const bool optional = field == u"launch_mass" || field == u"angle_of_attack_deg";
+    const bool optional =
+        field == u"launch_mass" || field == u"angle_of_attack_deg" || field.startsWith(u"launch_site.");
     double value = 0.0;
     const bool empty = text.trimmed().isEmpty();
     if (empty ? !optional : !parseNumber(text, value)) {
@@ -83,6 +84,17 @@ void ScenarioEditor::topFieldEdited(QLineEdit* edit, const QString& field, const
                 s.pitchOver->flightPathAngleDeg = *v;
             else if (field == u"angle_of_attack_deg" && s.pitchOver)
                 s.angleOfAttackDeg = v;
+            else if (field.startsWith(u"launch_site.")) {
+                // The site needs both; one given alone keeps the other's default (the equator, due east),
+                // and both emptied take the site away.
+                model::LaunchSite site = s.launchSite.value_or(model::LaunchSite{});
+                (field.endsWith(u"latitude_deg") ? site.latitudeDeg : site.azimuthDeg) =
+                    v.value_or(field.endsWith(u"latitude_deg") ? model::LaunchSite{}.latitudeDeg
+                                                               : model::LaunchSite{}.azimuthDeg);
+                const bool otherEmpty =
+                    (field.endsWith(u"latitude_deg") ? m_azimuth : m_latitude)->text().trimmed().isEmpty();
+                s.launchSite = !v && otherEmpty ? std::nullopt : std::optional(site);
+            }
         },
         tr("Edit %1").arg(Messages::fieldName(field)));
 }
@@ -250,6 +262,17 @@ void ScenarioEditor::gravityChosen(int index)
     Scenario s = m_document->scenario();
     s.gravity = model::GravityModel(index);
     m_document->setScenario(s, tr("Change gravity model"));
+}
+
+void ScenarioEditor::roundEarthToggled(bool on)
+{
+    if (m_updating)
+        return;
+    Scenario s = m_document->scenario();
+    // The default (round with inverse-square gravity, flat otherwise) is kept as no key at all.
+    s.earthCurvature =
+        on == (s.gravity == model::GravityModel::InverseSquare) ? std::nullopt : std::optional(on);
+    m_document->setScenario(s, on ? tr("Fly over a round Earth") : tr("Fly over a flat Earth"));
 }
 
 void ScenarioEditor::atmosphereChosen(int index)

@@ -143,7 +143,17 @@ void ScenarioEditor::refresh(bool force)
     setFieldText(m_g0, s.g0, force);
     setFieldText(m_radius, s.earthRadius, force);
     setBlockedIndex(m_gravity, int(s.gravity));
-    m_radius->setEnabled(s.gravity == model::GravityModel::InverseSquare);
+    m_radius->setEnabled(s.roundEarth());
+    {
+        const QSignalBlocker blocker(m_roundEarth);
+        m_roundEarth->setChecked(s.roundEarth());
+    }
+    setFieldText(m_latitude, s.launchSite ? std::optional(s.launchSite->latitudeDeg) : std::nullopt, force);
+    setFieldText(m_azimuth, s.launchSite ? std::optional(s.launchSite->azimuthDeg) : std::nullopt, force);
+    // The site matters only to the orbit, which inverse-square gravity has.
+    const bool orbit = s.gravity == model::GravityModel::InverseSquare;
+    m_latitude->setEnabled(orbit);
+    m_azimuth->setEnabled(orbit);
     m_g0->setEnabled(s.gravity != model::GravityModel::None);
 
     setBlockedIndex(m_atmosphere, int(s.atmosphere));
@@ -517,6 +527,12 @@ QWidget* ScenarioEditor::fieldWidget(const QString& field) const
         return m_g0;
     if (field == u"earth_radius")
         return m_radius;
+    if (field == u"earth_curvature")
+        return m_roundEarth;
+    if (field == u"launch_site.latitude_deg" || field == u"launch_site")
+        return m_latitude;
+    if (field == u"launch_site.azimuth_deg")
+        return m_azimuth;
     if (field == u"atmosphere")
         return m_atmosphere;
     if (field == u"pitch_over")

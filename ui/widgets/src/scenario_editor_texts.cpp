@@ -91,7 +91,25 @@ void ScenarioEditor::retranslateUi()
              tr("Standard gravity g_0 in m/s², 9.80665 m/s² at sea level, (4.96)"));
     m_radiusLabel->setText(tr("Earth &radius r_z (m)"));
     describe(m_radius, tr("Earth radius r_z in metres"),
-             tr("Earth radius r_z in m, used by inverse-square gravity, (4.57)"));
+             tr("Earth radius r_z in m, used by inverse-square gravity and the round Earth, (4.57)"));
+    m_roundEarth->setText(tr("Round &Earth: curvature in (4.56)"));
+    describe(
+        m_roundEarth, tr("Round Earth"),
+        tr("Keeps the term V² cos γ / (r_z + h) in (4.56) and measures the downrange along the ground, so "
+           "that a fast flight curves round the Earth; on by default with inverse-square gravity. It "
+           "changes only a flight that is not vertical."));
+    m_latitudeLabel->setText(tr("Launch site's &latitude φ (°)"));
+    describe(m_latitude, tr("Latitude of the launch site in degrees"),
+             tr("Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth's "
+                "rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with "
+                "inverse-square gravity."));
+    m_latitude->setPlaceholderText(QStringLiteral("0"));
+    m_azimuthLabel->setText(tr("Launch a&zimuth A (°)"));
+    describe(m_azimuth, tr("Launch azimuth in degrees from north"),
+             tr("Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due "
+                "east): how much of the Earth's rotation lies in the flight's plane (sin A) and across it "
+                "(cos A)."));
+    m_azimuth->setPlaceholderText(QStringLiteral("90"));
 
     m_dimensionlessBox->setText(tr("&Dimensionless: λ, ε and I_sp only (Fig. 4-11)"));
     describe(m_dimensionlessBox, tr("Dimensionless mode"),

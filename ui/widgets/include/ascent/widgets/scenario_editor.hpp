@@ -145,6 +145,7 @@ private:
     void massFormChosen(int row, int index);
     void propulsionChosen(int row, int index);
     void gravityChosen(int index);
+    void roundEarthToggled(bool on);
     void atmosphereChosen(int index);
     void pitchOverToggled(bool on);
     void selectStage(int row);
@@ -181,6 +182,11 @@ private:
     QLineEdit* m_g0 = nullptr;
     QLabel* m_radiusLabel = nullptr;
     QLineEdit* m_radius = nullptr;
+    QCheckBox* m_roundEarth = nullptr; ///< "earth_curvature"
+    QLabel* m_latitudeLabel = nullptr;
+    QLineEdit* m_latitude = nullptr; ///< "launch_site.latitude_deg"
+    QLabel* m_azimuthLabel = nullptr;
+    QLineEdit* m_azimuth = nullptr; ///< "launch_site.azimuth_deg"
 
     QGroupBox* m_airGroup = nullptr;
     QLabel* m_atmosphereLabel = nullptr;
