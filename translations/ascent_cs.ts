@@ -4019,5 +4019,9 @@
         <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
         <translation>Rychlost V(t) a výška h(t) vertikálního vzletu, analyticky; let sám je gravitační obrat (4.55, 4.56), viz kartu Průběh letu</translation>
     </message>
+    <message>
+        <source>circular velocity √(μ/(r_z + h_f)) = %1 m/s</source>
+        <translation>kruhová rychlost √(μ/(r_z + h_f)) = %1 m/s</translation>
+    </message>
 </context>
 </TS>

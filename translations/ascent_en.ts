@@ -4010,5 +4010,9 @@
         <source>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</source>
         <translation>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</translation>
     </message>
+    <message>
+        <source>circular velocity √(μ/(r_z + h_f)) = %1 m/s</source>
+        <translation>circular velocity √(μ/(r_z + h_f)) = %1 m/s</translation>
+    </message>
 </context>
 </TS>

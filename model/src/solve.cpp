@@ -434,7 +434,7 @@ Vehicle resolve(const Scenario& sc, Issues& issues)
     checkNumber(issues, "launch_mass", sc.launchMass, Rule::Positive, maxMass);
     if (sc.gravity != GravityModel::None)
         checkNumber(issues, "g0", sc.g0, Rule::Positive, 1e3);
-    if (sc.roundEarth())
+    if (sc.gravity == GravityModel::InverseSquare || sc.roundEarth()) // R is in g(h) and in the curvature
         checkNumber(issues, "earth_radius", sc.earthRadius, Rule::Positive, 1e9);
     if (sc.launchSite) {
         const double latitude = sc.launchSite->latitudeDeg, azimuth = sc.launchSite->azimuthDeg;

@@ -256,7 +256,11 @@ private Q_SLOTS:
         auto chart = ui::makeChart(ui::ChartKind::VelocityAltitude);
         chart->setSolution(solution);
         QLegend* legend = chart->chart()->legend();
-        QCOMPARE(legend->markers().size(), 9);
+        // Nine shown: the circular velocity's line (inverse-square gravity only) is hidden, its marker too.
+        const QList<QLegendMarker*> markers = legend->markers();
+        QCOMPARE(std::count_if(markers.begin(), markers.end(),
+                               [](QLegendMarker* m) { return m->series()->isVisible(); }),
+                 9);
         for (const auto& [size, inRows] :
              {std::pair{QSize(1200, 800), false}, std::pair{QSize(480, 520), true},
               std::pair{QSize(1200, 800), false}}) {

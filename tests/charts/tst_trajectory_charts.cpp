@@ -11,7 +11,9 @@
 #include <ascent/charts/flow_regime_chart.hpp>
 #include <ascent/charts/losses_chart.hpp>
 #include <ascent/charts/trajectory_chart.hpp>
+#include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/document/language.hpp>
+#include <ascent/document/number_format.hpp>
 #include <ascent/document/scenario_file.hpp>
 #include <ascent/model/aerodynamics.hpp>
 #include <ascent/model/solution.hpp>
@@ -110,6 +112,28 @@ private Q_SLOTS:
         const ui::ChartTable table = chart.table();
         QCOMPARE(table.columns.size(), std::size_t(5));
         QCOMPARE(table.columns[0].numbers.size(), f.curves.time.size());
+    }
+
+    // With inverse-square gravity V(t) carries the circular velocity at the burnout altitude as a level
+    // line inside the plot; without an orbit there is none.
+    void circularVelocityOnVelocityChart()
+    {
+        const model::Solution s = solved(QStringLiteral("gravity-turn"));
+        QVERIFY(s.orbit);
+        ui::VelocityAltitudeChart chart;
+        chart.resize(1000, 700);
+        chart.setSolution(s);
+        QLineSeries* line = chart.circularVelocityLine();
+        QVERIFY(line->isVisible());
+        const QList<QPointF> points = ui::sampledPoints(line);
+        QCOMPARE(points.size(), qsizetype(2));
+        for (const QPointF& p : points)
+            QCOMPARE(p.y(), s.orbit->circularVelocity);
+        auto* axis = qobject_cast<QValueAxis*>(line->attachedAxes().at(1));
+        QVERIFY(axis && axis->max() >= s.orbit->circularVelocity);
+        QVERIFY(line->name().contains(ui::formatNumber(s.orbit->circularVelocity, 0)));
+        chart.setSolution(model::solve(model::textbookExample("4.2")->scenario));
+        QVERIFY(!chart.circularVelocityLine()->isVisible());
     }
 
     void closedFormBesideNumerical()

@@ -44,6 +44,15 @@ VelocityAltitudeChart::VelocityAltitudeChart(QWidget* parent)
     m_burnouts = markers(QScatterSeries::MarkerShapeCircle, 10, velocityColors[0], m_velocityAxis);
     m_burnoutAltitudes = markers(QScatterSeries::MarkerShapeCircle, 10, altitudeColors[0], m_altitudeAxis);
     m_apogee = markers(QScatterSeries::MarkerShapeStar, 18, altitudeColors[0], m_altitudeAxis);
+    m_circular = new QLineSeries;
+    QPen level(QColor(0x55, 0x55, 0x55));
+    level.setWidthF(1.6);
+    level.setStyle(Qt::DashDotLine);
+    m_circular->setPen(level);
+    c->addSeries(m_circular);
+    m_circular->attachAxis(m_timeAxis);
+    m_circular->attachAxis(m_velocityAxis);
+    m_circular->setVisible(false);
     c->legend()->setAlignment(Qt::AlignBottom);
     m_annotations = new Annotations(c);
     retranslate();
@@ -82,6 +91,10 @@ void VelocityAltitudeChart::ensurePhases(std::size_t stages)
         }
     }
     // Markers on top of the lines.
+    chart()->removeSeries(m_circular);
+    chart()->addSeries(m_circular);
+    m_circular->attachAxis(m_timeAxis);
+    m_circular->attachAxis(m_velocityAxis);
     for (QScatterSeries* s : {m_burnouts, m_burnoutAltitudes, m_apogee}) {
         chart()->removeSeries(s);
         chart()->addSeries(s);
@@ -152,11 +165,20 @@ void VelocityAltitudeChart::redraw()
                                Qt::AlignBottom);
         }
     }
+    // The yardstick of orbit: the circular velocity at the burnout altitude (4.57's gravity, μ = g0 r_z²).
+    const bool circular = s.orbit && !c.time.empty();
+    m_circular->setVisible(circular);
+    setPoints(m_circular, circular ? QList<QPointF>{{0.0, s.orbit->circularVelocity},
+                                                    {c.time.back(), s.orbit->circularVelocity}}
+                                   : QList<QPointF>{});
+    if (circular)
+        m_circular->setName(tr("circular velocity √(μ/(r_z + h_f)) = %1 m/s")
+                                .arg(formatNumber(s.orbit->circularVelocity, 0)));
     if (!c.time.empty()) {
         const auto [vmin, vmax] = std::minmax_element(c.velocity.begin(), c.velocity.end());
         const auto [hmin, hmax] = std::minmax_element(c.altitude.begin(), c.altitude.end());
         fitAxis(m_timeAxis, 0.0, c.time.back(), true);
-        fitAxis(m_velocityAxis, *vmin, *vmax, true);
+        fitAxis(m_velocityAxis, *vmin, circular ? std::max(*vmax, s.orbit->circularVelocity) : *vmax, true);
         fitAxis(m_altitudeAxis, *hmin / 1000.0, *hmax / 1000.0, true);
     } else {
         for (QValueAxis* axis : {m_timeAxis, m_velocityAxis, m_altitudeAxis})

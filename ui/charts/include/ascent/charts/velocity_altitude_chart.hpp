@@ -23,6 +23,9 @@ public:
     const std::vector<QLineSeries*>& altitudeSeries() const { return m_altitude; }
     QScatterSeries* burnoutMarkers() const { return m_burnouts; }
     QScatterSeries* apogeeMarker() const { return m_apogee; }
+    /// The circular velocity √(μ/r) at the burnout altitude, a level line where the solution has an orbit
+    /// (inverse-square gravity): the speed a rocket needs to stay up.
+    QLineSeries* circularVelocityLine() const { return m_circular; }
 
 protected:
     void showSolution(const model::Solution& solution) override;
@@ -41,6 +44,7 @@ private:
     QScatterSeries* m_burnouts;
     QScatterSeries* m_burnoutAltitudes;
     QScatterSeries* m_apogee;
+    QLineSeries* m_circular;
     Annotations* m_annotations;
 };
 
