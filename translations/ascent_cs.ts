@@ -2143,6 +2143,50 @@
             <numerusform>Ideální rychlost %n stupňů dohromady</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Orbit at burnout (beyond the chapter)</source>
+        <translation>Dráha po dohoření (nad rámec kapitoly)</translation>
+    </message>
+    <message>
+        <source>From the numerical flight&apos;s final burnout, the vehicle would coast on a Kepler orbit about the Earth&apos;s centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</source>
+        <translation>Od posledního dohoření numerického letu by se těleso pohybovalo bez tahu po Keplerově dráze kolem středu Země v gravitaci úměrné 1/r² podle (4.57). E níže je měrná energie, nikoli konstrukční číslo ε.</translation>
+    </message>
+    <message>
+        <source>Gravitational parameter</source>
+        <translation>Gravitační parametr</translation>
+    </message>
+    <message>
+        <source>Velocity in space: the Earth&apos;s rotation added</source>
+        <translation>Rychlost v prostoru: se započtením rotace Země</translation>
+    </message>
+    <message>
+        <source>Circular velocity at the burnout altitude</source>
+        <translation>Kruhová rychlost ve výšce dohoření</translation>
+    </message>
+    <message>
+        <source>Specific energy and angular momentum</source>
+        <translation>Měrná energie a měrný moment hybnosti</translation>
+    </message>
+    <message>
+        <source>Eccentricity and perigee</source>
+        <translation>Excentricita a perigeum</translation>
+    </message>
+    <message>
+        <source>Semi-major axis, apogee and period</source>
+        <translation>Velká poloosa, apogeum a oběžná doba</translation>
+    </message>
+    <message>
+        <source>E ≥ 0: the vehicle escapes the Earth.</source>
+        <translation>E ≥ 0: těleso unikne ze Země.</translation>
+    </message>
+    <message>
+        <source>The perigee is above %1 km: the vehicle reaches orbit.</source>
+        <translation>Perigeum je nad %1 km: těleso dosáhne oběžné dráhy.</translation>
+    </message>
+    <message>
+        <source>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</source>
+        <translation>Perigeum je pod %1 km: těleso nedosáhne oběžné dráhy; má %2 % kruhové rychlosti.</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::AerodynamicsChart</name>

@@ -2135,6 +2135,50 @@
             <numerusform>Ideal velocity of the %n stages together</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Orbit at burnout (beyond the chapter)</source>
+        <translation>Orbit at burnout (beyond the chapter)</translation>
+    </message>
+    <message>
+        <source>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</source>
+        <translation>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</translation>
+    </message>
+    <message>
+        <source>Gravitational parameter</source>
+        <translation>Gravitational parameter</translation>
+    </message>
+    <message>
+        <source>Velocity in space: the Earth's rotation added</source>
+        <translation>Velocity in space: the Earth's rotation added</translation>
+    </message>
+    <message>
+        <source>Circular velocity at the burnout altitude</source>
+        <translation>Circular velocity at the burnout altitude</translation>
+    </message>
+    <message>
+        <source>Specific energy and angular momentum</source>
+        <translation>Specific energy and angular momentum</translation>
+    </message>
+    <message>
+        <source>Eccentricity and perigee</source>
+        <translation>Eccentricity and perigee</translation>
+    </message>
+    <message>
+        <source>Semi-major axis, apogee and period</source>
+        <translation>Semi-major axis, apogee and period</translation>
+    </message>
+    <message>
+        <source>E ≥ 0: the vehicle escapes the Earth.</source>
+        <translation>E ≥ 0: the vehicle escapes the Earth.</translation>
+    </message>
+    <message>
+        <source>The perigee is above %1 km: the vehicle reaches orbit.</source>
+        <translation>The perigee is above %1 km: the vehicle reaches orbit.</translation>
+    </message>
+    <message>
+        <source>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</source>
+        <translation>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::AerodynamicsChart</name>

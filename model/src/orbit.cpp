@@ -20,6 +20,9 @@ Orbit orbitAtBurnout(const BurnoutState& b, double g0, double earthRadius, const
     const double horizontal = std::hypot(along, across);
 
     Orbit o;
+    o.site = site;
+    o.burnout = b;
+    o.mu = mu;
     o.inertialVelocity = std::sqrt(horizontal * horizontal + radial * radial);
     o.circularVelocity = std::sqrt(mu / r);
     o.specificEnergy = 0.5 * o.inertialVelocity * o.inertialVelocity - mu / r;

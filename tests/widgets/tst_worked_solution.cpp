@@ -275,6 +275,31 @@ private Q_SLOTS:
                  qPrintable(note));
     }
 
+    // Inverse-square gravity: a part beyond the chapter for the orbit of the burnout state, its numbers those
+    // of the model's orbit, ending in whether the orbit is reached; none with constant gravity.
+    void orbitPartWithInverseSquareGravity()
+    {
+        ScenarioDocument doc;
+        doc.setScenario(test::scenarioNamed(QStringLiteral("gravity-turn")), QStringLiteral("open"));
+        const model::Solution& s = doc.solution();
+        QVERIFY(s.orbit);
+        QTextDocument page;
+        page.setHtml(WorkedSolution::html({s, nullptr, std::nullopt, QString()}));
+        const QString text = page.toPlainText();
+        const auto part = text.indexOf(QStringLiteral("Orbit at burnout"));
+        QVERIFY(part > 0);
+        const QString orbit = text.mid(part);
+        for (const QString& number :
+             {ui::formatNumber(s.orbit->inertialVelocity, 3), ui::formatNumber(s.orbit->circularVelocity, 3),
+              ui::formatNumber(s.orbit->eccentricity, 6), ui::formatNumber(*s.orbit->period, 3)})
+            QVERIFY2(orbit.contains(plain(number)), qPrintable(number + QStringLiteral(" not in ") + orbit));
+        QVERIFY(orbit.contains(QStringLiteral("does not reach orbit")));
+        QVERIFY(orbit.contains(QStringLiteral("not the structural ratio ε"))); // E, not ε
+        doc.openExample(QStringLiteral("4.2"));
+        QVERIFY(!WorkedSolution::html({doc.solution(), nullptr, std::nullopt, QString()})
+                     .contains(QStringLiteral("Orbit at burnout")));
+    }
+
     void example43Staging()
     {
         ScenarioDocument doc;

@@ -155,6 +155,72 @@ void numericalNote(Page& page, const Solution& s)
                  gives.join(QStringLiteral(", "))));
 }
 
+/// Beyond the chapter: the two-body orbit of the numerical flight's burnout state (inverse-square gravity),
+/// with the Earth's rotation of the launch site (model/orbit.hpp).
+void orbitPart(Page& page, const Solution& s)
+{
+    if (!s.orbit)
+        return;
+    const model::Orbit& o = *s.orbit;
+    const model::BurnoutState& b = o.burnout;
+    const double degree = 3.14159265358979323846 / 180.0;
+    const double earthRadius = std::sqrt(o.mu / s.g0);
+    const double r = earthRadius + b.altitude;
+    const double east = model::earthRotationRate * r * std::cos(o.site.latitudeDeg * degree);
+    const QString Vf = sym("V", "f"), gf = sym("γ", "f"), hf = sym("h", "f"), rz = sym("r", "z"),
+                  vE = sym("v", "E"), vc = sym("v", "c"), wE = sym("ω", "E");
+    // μ is of order 10¹⁴ m³/s²: in powers of ten, as a person writes it.
+    const auto power = [](double x, const char* unit) {
+        const int exponent = int(std::floor(std::log10(std::abs(x))));
+        return QStringLiteral("%1·10<sup>%2</sup>&nbsp;%3")
+            .arg(num(x / std::pow(10.0, exponent), 7))
+            .arg(exponent)
+            .arg(QString::fromUtf8(unit));
+    };
+    page.part(WorkedSolution::tr("Orbit at burnout (beyond the chapter)"));
+    page.paragraph(WorkedSolution::tr(
+        "From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the "
+        "Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the "
+        "structural ratio ε."));
+    page.step(WorkedSolution::tr("Gravitational parameter"), {},
+              {QStringLiteral("μ = %1 %2²").arg(sym("g", "0"), rz),
+               QStringLiteral("= %1 · (%2)²").arg(qty(s.g0, "m/s²", 6), qty(earthRadius, "m")),
+               QStringLiteral("= <b>%1</b>").arg(power(o.mu, "m³/s²"))});
+    page.step(WorkedSolution::tr("Velocity in space: the Earth's rotation added"), {},
+              {QStringLiteral("%1 = %2 (%3 + %4) cos φ = %5").arg(vE, wE, rz, hf, qty(east, "m/s", 5)),
+               QStringLiteral("v = √((%1 cos %2 + %3 sin A)² + (%3 cos A)² + (%1 sin %2)²)").arg(Vf, gf, vE),
+               QStringLiteral("= √((%1 cos %2° + %3 sin %4°)² + (%3 cos %4°)² + (%1 sin %2°)²)")
+                   .arg(qty(b.velocity, "m/s"), num(b.flightPathAngleDeg, 5), qty(east, "m/s", 5),
+                        num(o.site.azimuthDeg, 5)),
+               QStringLiteral("= <b>%1</b>").arg(qty(o.inertialVelocity, "m/s"))});
+    page.step(WorkedSolution::tr("Circular velocity at the burnout altitude"), QStringLiteral("4.57"),
+              {QStringLiteral("%1 = √(μ / (%2 + %3))").arg(vc, rz, hf),
+               QStringLiteral("= √(%1 / %2)").arg(power(o.mu, "m³/s²"), qty(r, "m")),
+               QStringLiteral("= <b>%1</b>").arg(qty(o.circularVelocity, "m/s"))});
+    page.step(
+        WorkedSolution::tr("Specific energy and angular momentum"), {},
+        {QStringLiteral("E = v²/2 − μ/r = <b>%1</b>").arg(qty(o.specificEnergy, "J/kg")),
+         QStringLiteral("h = r v<sub>horizontal</sub> = <b>%1</b>").arg(power(o.angularMomentum, "m²/s"))});
+    page.step(WorkedSolution::tr("Eccentricity and perigee"), {},
+              {QStringLiteral("e = √(1 + 2 E h² / μ²) = <b>%1</b>").arg(num(o.eccentricity, 6)),
+               QStringLiteral("%1 = h² / (μ (1 + e)) − %2 = <b>%3</b>")
+                   .arg(sym("h", "p"), rz, qty(o.perigeeAltitude, "m"))});
+    if (o.semiMajorAxis && o.apogeeAltitude && o.period)
+        page.step(WorkedSolution::tr("Semi-major axis, apogee and period"), {},
+                  {QStringLiteral("a = −μ / (2E) = <b>%1</b>").arg(qty(*o.semiMajorAxis, "m")),
+                   QStringLiteral("%1 = a (1 + e) − %2 = <b>%3</b>")
+                       .arg(sym("h", "a"), rz, qty(*o.apogeeAltitude, "m")),
+                   QStringLiteral("T = 2π √(a³/μ) = <b>%1</b>").arg(qty(*o.period, "s"))});
+    const QString floor = num(model::orbitPerigeeFloor / 1000.0, 3);
+    page.paragraph(
+        o.escapes ? WorkedSolution::tr("E ≥ 0: the vehicle escapes the Earth.")
+        : o.reachesOrbit
+            ? WorkedSolution::tr("The perigee is above %1 km: the vehicle reaches orbit.").arg(floor)
+            : WorkedSolution::tr("The perigee is below %1 km: the vehicle does not reach "
+                                 "orbit; it has %2 % of the circular velocity.")
+                  .arg(floor, num(100.0 * o.inertialVelocity / o.circularVelocity, 3)));
+}
+
 void solutionBody(Page& page, const Solution& solved, const std::optional<std::string>& exampleId)
 {
     const Solution s = closedFormOf(solved);
@@ -164,6 +230,7 @@ void solutionBody(Page& page, const Solution& solved, const std::optional<std::s
         singleStage(page, s);
     else
         multiStage(page, s);
+    orbitPart(page, solved);
     if (exampleId)
         textbookCheck(page, *exampleId, solved);
 }

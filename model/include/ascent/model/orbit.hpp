@@ -25,9 +25,13 @@ struct BurnoutState {
     double velocity = 0.0;           ///< V [m/s]
     double flightPathAngleDeg = 0.0; ///< γ [°]
     double altitude = 0.0;           ///< h [m]
+    bool operator==(const BurnoutState&) const = default;
 };
 
 struct Orbit {
+    LaunchSite site;               ///< the site whose rotation was added
+    BurnoutState burnout;          ///< the state it was computed from
+    double mu = 0.0;               ///< μ = g0 R² [m³/s²]
     double inertialVelocity = 0.0; ///< v [m/s]: V and γ plus the site's eastward speed ω_E (R + h) cos φ
     double circularVelocity = 0.0; ///< √(μ / r) [m/s] at the burnout radius r = R + h
     double specificEnergy = 0.0;   ///< ε = v²/2 − μ/r [J/kg]
