@@ -5,12 +5,16 @@
 //   startup_ms=…                      `ascent --screenshot x.bmp`, exec to exit: an upper bound of the time
 //                                     to the first painted window (it also writes the image and exits)
 //   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
-//   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves, closed form
-//   only trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 rel.
-//   tolerance
+//   closed_form_us=…                  solve() of a three-stage scenario with 1000-point curves, closed
+//                                     form only
+//   trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 relative
+//                                     tolerance
+//   sweep_ms median_ms=… p99_ms=…     a 25-value sweep of Example 4.2's stages[0].propellant_mass, every
+//                                     variant read and solved with its numerical flight (ui::Sweep)
 // Medians of repeated runs; the machine is shared and noisy, so compare figures measured side by side.
 #include <ascent/document/language.hpp>
 #include <ascent/document/scenario_document.hpp>
+#include <ascent/document/sweep.hpp>
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
 #include <ascent/model/trajectory.hpp>
@@ -218,6 +222,28 @@ void closedForm(int iterations)
         std::printf("# (unexpected zero)\n");
 }
 
+/// A 25-value sweep of Example 4.2's first-stage propellant, each variant read back through the file's
+/// rules and solved with its numerical flight on the thread pool (ui::Sweep, as --sweep and the Python
+/// module run it); the window's drawing of the family of curves is not part of it.
+void sweep(int iterations)
+{
+    const model::Scenario s = model::textbookExample("4.2")->scenario;
+    std::vector<double> values;
+    for (int k = 0; k < 25; ++k)
+        values.push_back(4000.0 + 5000.0 * k / 24);
+    std::vector<double> ms;
+    std::size_t solved = 0;
+    for (int k = 0; k < std::max(3, iterations / 4); ++k) {
+        QElapsedTimer t;
+        t.start();
+        const ui::SweepResult r = ui::Sweep::run(s, QStringLiteral("stages[0].propellant_mass"), values);
+        ms.push_back(double(t.nsecsElapsed()) / 1e6);
+        solved += r.variants.size();
+    }
+    std::printf("sweep_ms median_ms=%.3f p99_ms=%.3f (%zu variants)\n", percentile(ms, 0.5), percentile(ms, 0.99),
+                solved / ms.size());
+}
+
 void trajectory(int iterations)
 {
     // Example 4.2 in the US 1976 atmosphere with drag on both stages.
@@ -282,5 +308,7 @@ int main(int argc, char** argv)
         closedForm(iterations);
     if (wanted("trajectory"))
         trajectory(iterations);
+    if (wanted("sweep"))
+        sweep(iterations);
     return 0;
 }
