@@ -240,8 +240,8 @@ void sweep(int iterations)
         ms.push_back(double(t.nsecsElapsed()) / 1e6);
         solved += r.variants.size();
     }
-    std::printf("sweep_ms median_ms=%.3f p99_ms=%.3f (%zu variants)\n", percentile(ms, 0.5), percentile(ms, 0.99),
-                solved / ms.size());
+    std::printf("sweep_ms median_ms=%.3f p99_ms=%.3f (%zu variants)\n", percentile(ms, 0.5),
+                percentile(ms, 0.99), solved / ms.size());
 }
 
 void trajectory(int iterations)
