@@ -19,10 +19,11 @@ namespace {
 bool takesValue(const char* a)
 {
     for (const char* o :
-         {"--example",         "--scenario",    "--report",  "--export-charts",  "--screenshot",
-          "--worked-solution", "--export-data", "--sweep",   "--size",           "--format",
-          "--charts",          "--language",    "-platform", "--platform",       "-display",
-          "--display",         "-style",        "--style",   "-qwindowgeometry", "--qwindowgeometry"})
+         {"--example",         "--scenario",    "--report",   "--export-charts", "--screenshot",
+          "--worked-solution", "--export-data", "--sweep",    "--compare",       "--size",
+          "--format",          "--charts",      "--language", "-platform",       "--platform",
+          "-display",          "--display",     "-style",     "--style",         "-qwindowgeometry",
+          "--qwindowgeometry"})
         if (!std::strcmp(a, o))
             return true;
     return false;
@@ -77,7 +78,8 @@ bool CommandLine::wantsWindow(int argc, char** argv)
             // Its value is not an option; the option itself may be one that runs without the window.
             const bool headless = !std::strcmp(a, "--export-charts") || !std::strcmp(a, "--report") ||
                                   !std::strcmp(a, "--screenshot") || !std::strcmp(a, "--worked-solution") ||
-                                  !std::strcmp(a, "--export-data") || !std::strcmp(a, "--sweep");
+                                  !std::strcmp(a, "--export-data") || !std::strcmp(a, "--sweep") ||
+                                  !std::strcmp(a, "--compare");
             if (headless)
                 return false;
             ++i;
@@ -86,8 +88,9 @@ bool CommandLine::wantsWindow(int argc, char** argv)
         if (!std::strncmp(a, "--export-charts", 15) || !std::strncmp(a, "--report", 8) ||
             !std::strncmp(a, "--screenshot", 12) || !std::strncmp(a, "--worked-solution", 17) ||
             !std::strncmp(a, "--export-data", 13) || !std::strncmp(a, "--sweep", 7) ||
-            !std::strncmp(a, "--list-examples", 15) || !std::strcmp(a, "--help") || !std::strcmp(a, "-h") ||
-            !std::strcmp(a, "--version") || !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
+            !std::strncmp(a, "--compare", 9) || !std::strncmp(a, "--list-examples", 15) ||
+            !std::strcmp(a, "--help") || !std::strcmp(a, "-h") || !std::strcmp(a, "--version") ||
+            !std::strcmp(a, "-v") || !std::strcmp(a, "--help-all"))
             return false;
     }
     return true;
@@ -155,6 +158,11 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         tr("Solve the scenario for N values of one field from FROM to TO (PATH as in the scenario file, "
            "e.g. stages[0].structural_ratio) and add the results to the report (json or csv)."),
         tr("PATH=FROM:TO:N"));
+    const QCommandLineOption compare(
+        QStringList{QStringLiteral("compare")},
+        tr("Compare the input with these scenarios (example ids or files; the files may also follow as "
+           "further arguments): the report (json or csv) gets one entry per scenario, in order."),
+        tr("ID|FILE"));
     const QCommandLineOption language(QStringList{QStringLiteral("language")},
                                       tr("Language of the window, reports and charts: cs or en."),
                                       tr("LANG"));
@@ -170,7 +178,7 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
                                     tr("Export only these charts, by file name, separated by commas "
                                        "(e.g. velocity-altitude,staging)."),
                                     tr("NAMES"));
-    p.addOptions({list, example, scenario, report, exportCharts, workedSolution, exportData, sweep,
+    p.addOptions({list, example, scenario, report, exportCharts, workedSolution, exportData, sweep, compare,
                   screenshot, size, format, charts, language});
     p.addPositionalArgument(QStringLiteral("file"), tr("A scenario file to open."), tr("[file]"));
 
@@ -202,8 +210,9 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         return out;
     }
     if (p.isSet(list))
-        for (const QCommandLineOption* o : {&example, &scenario, &report, &exportCharts, &workedSolution,
-                                            &exportData, &sweep, &screenshot, &size, &format, &charts})
+        for (const QCommandLineOption* o :
+             {&example, &scenario, &report, &exportCharts, &workedSolution, &exportData, &sweep, &compare,
+              &screenshot, &size, &format, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--list-examples goes only with --language, not with --%1")
                                 .arg(o->names().constFirst());
@@ -211,7 +220,7 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             }
     if (p.isSet(screenshot)) {
         for (const QCommandLineOption* o :
-             {&report, &exportCharts, &workedSolution, &exportData, &sweep, &charts})
+             {&report, &exportCharts, &workedSolution, &exportData, &sweep, &compare, &charts})
             if (p.isSet(*o)) {
                 out.error = tr("--screenshot and --%1 exclude each other").arg(o->names().constFirst());
                 return out;
@@ -235,7 +244,26 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
         out.job = job;
         return out;
     }
-    const QStringList positional = p.positionalArguments();
+    QStringList positional = p.positionalArguments();
+    if (p.isSet(compare)) {
+        // `--compare B.json C.json`: the files after the option are compared too; the input is then
+        // --example or --scenario.
+        job.compare = p.values(compare) + positional;
+        positional.clear();
+        if (!p.isSet(example) && !p.isSet(scenario)) {
+            out.error = tr("--compare needs the scenario to compare with as --example or --scenario");
+            return out;
+        }
+        if (p.value(report) != u"json" && p.value(report) != u"csv") {
+            out.error = tr("--compare goes with --report json or --report csv");
+            return out;
+        }
+        if (p.isSet(exportCharts) || p.isSet(sweep) || p.isSet(exportData) || p.isSet(workedSolution)) {
+            out.error = tr("--compare goes only with --report json or csv: the overlaid charts cannot be "
+                           "exported yet");
+            return out;
+        }
+    }
     if (positional.size() > 1) {
         out.error = tr("only one scenario file can be given, not %1").arg(positional.size());
         return out;

@@ -33,6 +33,7 @@ struct Job {
     QString format = QStringLiteral("png"); ///< --format png|svg|csv|csv-local
     QString exportDataPath;                 ///< --export-data FILE (.csv or .json); also with the others
     QString sweep;                          ///< --sweep PATH=FROM:TO:N, its range checked
+    QStringList compare;                    ///< --compare ID|FILE …: the scenarios beside the input
     QStringList charts;                     ///< --charts NAME,… (chart file names); empty: every chart
     QString language;                       ///< --language cs|en (empty: the system's)
 };

@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryFile>
 #include <QTextStream>
@@ -193,6 +194,28 @@ int runHeadless(const Job& job)
     for (const Solved& s : solved)
         inputs.push_back({s.loaded.scenario, *s.solution, s.loaded.exampleId, s.loaded.warnings});
 
+    // The scenarios of --compare, each an example id or a file, solved like the input; the first that is
+    // invalid ends the run with its message.
+    for (const QString& other : job.compare) {
+        Job single = job;
+        single.exampleId = model::textbookExample(other.toStdString()) ? other : QString();
+        single.scenarioPath = single.exampleId.isEmpty() ? other : QString();
+        QString error;
+        auto loaded = load(single, single.exampleId, error);
+        if (!loaded)
+            return Headless::fail(error);
+        auto solution = std::make_shared<const model::Solution>(model::solve(loaded->scenario));
+        if (!solution->ok())
+            return Headless::fail(
+                inFile(single, single.exampleId, ui::Messages::describe(solution->errors.front())));
+        printWarnings(single, single.exampleId, *loaded, *solution);
+        solved.push_back({std::move(*loaded), std::move(solution)});
+    }
+    if (!job.compare.isEmpty()) {
+        inputs.clear();
+        for (const Solved& s : solved)
+            inputs.push_back({s.loaded.scenario, *s.solution, s.loaded.exampleId, s.loaded.warnings});
+    }
     // The sweep is solved before anything is written, as the scenario is.
     std::optional<ui::SweepResult> sweep;
     if (!job.sweep.isEmpty()) {
@@ -245,6 +268,40 @@ int runHeadless(const Job& job)
                                    json ? ui::FlightData::json(input) : ui::FlightData::csv(input.solution),
                                    &error))
             return Headless::fail(error);
+    }
+    if (!job.compare.isEmpty()) {
+        // One report: the input's, with every scenario's (the input first) under "comparison"; or one CSV
+        // table with a row per scenario.
+        if (job.reportFormat == u"json") {
+            QJsonObject report = ui::Report::json(inputs.front());
+            QJsonArray comparison;
+            for (const ui::ReportInput& input : inputs)
+                comparison.append(ui::Report::json(input));
+            report.insert(QLatin1String("comparison"), comparison);
+            QTextStream(stdout) << QJsonDocument(report).toJson(QJsonDocument::Indented);
+        } else {
+            ui::DataTable table;
+            table.columns.push_back({QStringLiteral("scenario"), Headless::tr("scenario")});
+            for (std::size_t i = 0; i < inputs.size(); ++i) {
+                const ui::DataTable row = ui::Sweep::table(inputs[i].solution);
+                if (table.columns.size() == 1)
+                    for (const ui::DataColumn& c : row.columns)
+                        table.columns.push_back({c.key, c.header});
+                table.columns[0].texts
+                    << (i == 0 ? (job.exampleId.isEmpty() ? job.scenarioPath : job.exampleId)
+                               : job.compare[qsizetype(i - 1)]);
+                for (std::size_t k = 0; k < row.columns.size(); ++k) {
+                    ui::DataColumn& c = table.columns[k + 1];
+                    if (!row.columns[k].texts.isEmpty())
+                        c.texts << row.columns[k].texts;
+                    else
+                        c.numbers.insert(c.numbers.end(), row.columns[k].numbers.begin(),
+                                         row.columns[k].numbers.end());
+                }
+            }
+            QTextStream(stdout) << ui::toCsv(table, ui::CsvDialect::Machine);
+        }
+        return 0;
     }
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const ui::ReportInput& input = inputs[i];

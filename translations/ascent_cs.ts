@@ -277,6 +277,26 @@
         <source>--export-data needs --example or --scenario</source>
         <translation>--export-data vyžaduje --example nebo --scenario</translation>
     </message>
+    <message>
+        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</source>
+        <translation>Porovnat vstup s těmito scénáři (označení příkladů nebo soubory; soubory mohou následovat i jako další argumenty): protokol (json nebo csv) dostane položku pro každý scénář, v pořadí.</translation>
+    </message>
+    <message>
+        <source>ID|FILE</source>
+        <translation>ID|SOUBOR</translation>
+    </message>
+    <message>
+        <source>--compare needs the scenario to compare with as --example or --scenario</source>
+        <translation>--compare vyžaduje scénář, s nímž se porovnává, jako --example nebo --scenario</translation>
+    </message>
+    <message>
+        <source>--compare goes with --report json or --report csv</source>
+        <translation>--compare se používá s --report json nebo --report csv</translation>
+    </message>
+    <message>
+        <source>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</source>
+        <translation>--compare lze použít jen s --report json nebo csv: překryté grafy zatím nelze exportovat</translation>
+    </message>
 </context>
 <context>
     <name>FlightData</name>
@@ -322,6 +342,10 @@
     <message>
         <source>%1: cannot be saved: its folder does not exist or is not writable</source>
         <translation>%1: nelze uložit: jeho složka neexistuje nebo do ní nelze zapisovat</translation>
+    </message>
+    <message>
+        <source>scenario</source>
+        <translation>scénář</translation>
     </message>
 </context>
 <context>

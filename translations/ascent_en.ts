@@ -277,6 +277,26 @@
         <source>--export-data needs --example or --scenario</source>
         <translation>--export-data needs --example or --scenario</translation>
     </message>
+    <message>
+        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</source>
+        <translation>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</translation>
+    </message>
+    <message>
+        <source>ID|FILE</source>
+        <translation>ID|FILE</translation>
+    </message>
+    <message>
+        <source>--compare needs the scenario to compare with as --example or --scenario</source>
+        <translation>--compare needs the scenario to compare with as --example or --scenario</translation>
+    </message>
+    <message>
+        <source>--compare goes with --report json or --report csv</source>
+        <translation>--compare goes with --report json or --report csv</translation>
+    </message>
+    <message>
+        <source>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</source>
+        <translation>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</translation>
+    </message>
 </context>
 <context>
     <name>FlightData</name>
@@ -322,6 +342,10 @@
     <message>
         <source>%1: cannot be saved: its folder does not exist or is not writable</source>
         <translation>%1: cannot be saved: its folder does not exist or is not writable</translation>
+    </message>
+    <message>
+        <source>scenario</source>
+        <translation>scenario</translation>
     </message>
 </context>
 <context>

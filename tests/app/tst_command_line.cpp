@@ -126,6 +126,9 @@ private Q_SLOTS:
     void badExportData_data();
     void badExportData();
     void csvIsTheSameInEveryLanguage();
+    void compareReport();
+    void badCompare_data();
+    void badCompare();
 
 private:
     QTemporaryDir m_dir;
@@ -898,6 +901,60 @@ void TestCommandLine::csvIsTheSameInEveryLanguage()
     QVERIFY(local[1].startsWith("t [s];V [m/s];h [m];"));
     QVERIFY(local[1].contains(',')); // decimal commas
     QVERIFY(!csv[1].contains(';'));
+}
+
+// --compare: the report of the input with every scenario's under "comparison", each the same as its own
+// single report; the CSV a row per scenario; the mistakes one line each.
+void TestCommandLine::compareReport()
+{
+    const QString gravityTurn = QStringLiteral(ASCENT_SOURCE_DIR "/examples/gravity-turn.ascent.json");
+    const QJsonObject report = reportOf({"--example", "4.1", "--compare", "4.2", gravityTurn});
+    QCOMPARE(report.value("example").toString(), QStringLiteral("4.1"));
+    const QJsonArray comparison = report.value("comparison").toArray();
+    QCOMPARE(comparison.size(), 3);
+    QCOMPARE(comparison.at(0).toObject(), reportOf({"--example", "4.1"}));
+    QCOMPARE(comparison.at(1).toObject(), reportOf({"--example", "4.2"}));
+    QCOMPARE(comparison.at(2).toObject(), reportOf({"--scenario", gravityTurn}));
+
+    const Run csv =
+        runAscent({"--example", "4.3", "--compare", "4.2", "--compare", "4.1", "--report", "csv"});
+    QCOMPARE(csv.exitCode, 0);
+    const QStringList lines = QString::fromUtf8(csv.out).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 4);
+    QVERIFY(lines[0].startsWith("scenario,ideal_velocity_m_s,burnout_velocity_m_s,"));
+    QVERIFY(lines[1].startsWith("4.3,6412.66"));
+    QVERIFY(lines[2].startsWith("4.2,5937.16"));
+    QVERIFY(lines[3].startsWith("4.1,1816.95"));
+}
+
+void TestCommandLine::badCompare_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("message");
+    QTest::addRow("no report") << QStringList{"--example", "4.1", "--compare", "4.2"} << "--report json";
+    QTest::addRow("text report") << QStringList{"--example", "4.1", "--compare", "4.2", "--report", "text"}
+                                 << "--report json";
+    QTest::addRow("no input") << QStringList{"--compare", "4.2", "--report", "json"}
+                              << "--example or --scenario";
+    QTest::addRow("charts") << QStringList{"--example", "4.1",  "--compare",       "4.2",
+                                           "--report",  "json", "--export-charts", m_dir.filePath("cmp")}
+                            << "cannot be exported yet";
+    QTest::addRow("a missing file") << QStringList{"--example", "4.1",
+                                                   "--compare", m_dir.filePath("none.json"),
+                                                   "--report",  "json"}
+                                    << "none.json: no such file";
+}
+
+void TestCommandLine::badCompare()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    const Run r = runAscent(arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    const QString err = QString::fromUtf8(r.err);
+    QCOMPARE(err.count(u'\n'), 1);
+    QVERIFY2(err.contains(message), qPrintable(err));
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)

@@ -49,6 +49,12 @@ class ShippedFiles(unittest.TestCase):
             with self.subTest(example=example):
                 self.assertEqual(errors(REPORT, report("--example", example)), [])
 
+    def test_a_comparison_report_is_valid(self):
+        r = report("--example", "4.1", "--compare", "4.3", os.path.join(os.path.dirname(shipped_examples()[0]),
+                                                                       "gravity-turn.ascent.json"))
+        self.assertEqual(len(r["comparison"]), 3)
+        self.assertEqual(errors(REPORT, r), [])
+
     def test_a_sweep_report_is_valid(self):
         # The first values do not lift off: their results are errors.
         r = report("--example", "4.1", "--sweep", "stages[0].mass_flow=1:40:4")
