@@ -19,6 +19,17 @@ class Examples(unittest.TestCase):
         for i, title in ascent.examples():
             self.assertTrue(title.startswith("Example " + i), title)
 
+    def test_the_writers_files_follow_the_schema(self):
+        # ascent.example() is the scenario file the program writes (ScenarioFile::serialize).
+        import jsonschema
+        from support import SCHEMA_DIR
+
+        with open(os.path.join(SCHEMA_DIR, "scenario.schema.json"), encoding="utf-8") as f:
+            schema = json.load(f)
+        for i, _ in ascent.examples():
+            with self.subTest(example=i):
+                jsonschema.Draft202012Validator(schema).validate(ascent.example(i))
+
     def test_unknown_example_is_a_value_error(self):
         with self.assertRaises(ValueError):
             ascent.example("4.9")
