@@ -1332,16 +1332,8 @@
         <translation>kulatá Země</translation>
     </message>
     <message>
-        <source>Orbit at burnout (two bodies, μ = g0 R², the Earth&apos;s rotation added)</source>
-        <translation>Dráha po dohoření (problém dvou těles, μ = g0 R², se započtením rotace Země)</translation>
-    </message>
-    <message>
         <source>inertial velocity v</source>
         <translation>inerciální rychlost v</translation>
-    </message>
-    <message>
-        <source>circular velocity √(μ/r) at burnout</source>
-        <translation>kruhová rychlost √(μ/r) ve výšce dohoření</translation>
     </message>
     <message>
         <source>eccentricity e</source>
@@ -1370,6 +1362,14 @@
     <message>
         <source>it does not reach orbit: the perigee is below %1 km</source>
         <translation>nedosáhne oběžné dráhy: perigeum je pod %1 km</translation>
+    </message>
+    <message>
+        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth&apos;s rotation added)</source>
+        <translation>Dráha po dohoření (problém dvou těles, GM = g0 R², se započtením rotace Země)</translation>
+    </message>
+    <message>
+        <source>circular velocity √(GM/r) at burnout</source>
+        <translation>kruhová rychlost √(GM/r) ve výšce dohoření</translation>
     </message>
 </context>
 <context>
@@ -2172,10 +2172,6 @@
         <translation>Dráha po dohoření (nad rámec kapitoly)</translation>
     </message>
     <message>
-        <source>From the numerical flight&apos;s final burnout, the vehicle would coast on a Kepler orbit about the Earth&apos;s centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</source>
-        <translation>Od posledního dohoření numerického letu by se těleso pohybovalo bez tahu po Keplerově dráze kolem středu Země v gravitaci úměrné 1/r² podle (4.57). E níže je měrná energie, nikoli konstrukční číslo ε.</translation>
-    </message>
-    <message>
         <source>Gravitational parameter</source>
         <translation>Gravitační parametr</translation>
     </message>
@@ -2210,6 +2206,10 @@
     <message>
         <source>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</source>
         <translation>Perigeum je pod %1 km: těleso nedosáhne oběžné dráhy; má %2 % kruhové rychlosti.</translation>
+    </message>
+    <message>
+        <source>From the numerical flight&apos;s final burnout, the vehicle would coast on a Kepler orbit about the Earth&apos;s centre in the inverse-square gravity of (4.57). Below, GM is the Earth&apos;s gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
+        <translation>Od posledního dohoření numerického letu by se těleso pohybovalo bez tahu po Keplerově dráze kolem středu Země v gravitaci úměrné 1/r² podle (4.57). Níže je GM gravitační parametr Země (μ je hmotnostní číslo), E měrná energie (nikoli konstrukční číslo ε) a H moment hybnosti na jednotku hmotnosti.</translation>
     </message>
 </context>
 <context>
@@ -2975,12 +2975,12 @@
         <translation>; uniká ze Země</translation>
     </message>
     <message>
-        <source>; reaches orbit: perigee %1 km, apogee %2 km</source>
-        <translation>; dosáhne oběžné dráhy: perigeum %1 km, apogeum %2 km</translation>
+        <source>; reaches orbit: perigee %1 km, apogee of the orbit %2 km</source>
+        <translation>; dosáhne oběžné dráhy: perigeum %1 km, apogeum dráhy %2 km</translation>
     </message>
     <message>
-        <source>; does not reach orbit: %1 of the circular velocity</source>
-        <translation>; nedosáhne oběžné dráhy: %1 kruhové rychlosti</translation>
+        <source>; does not reach orbit: %1 m/s in space, %2 of the circular velocity</source>
+        <translation>; nedosáhne oběžné dráhy: %1 m/s v prostoru, %2 kruhové rychlosti</translation>
     </message>
 </context>
 <context>
@@ -4088,8 +4088,8 @@
         <translation>Rychlost V(t) a výška h(t) vertikálního vzletu, analyticky; let sám je gravitační obrat (4.55, 4.56), viz kartu Průběh letu</translation>
     </message>
     <message>
-        <source>circular velocity √(μ/(r_z + h_f)) = %1 m/s</source>
-        <translation>kruhová rychlost √(μ/(r_z + h_f)) = %1 m/s</translation>
+        <source>circular v_c = %1 m/s at the numerical h_f = %2 km</source>
+        <translation>kruhová v_c = %1 m/s v numerické h_f = %2 km</translation>
     </message>
 </context>
 </TS>

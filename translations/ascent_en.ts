@@ -1330,16 +1330,8 @@
         <translation>round Earth</translation>
     </message>
     <message>
-        <source>Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)</source>
-        <translation>Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)</translation>
-    </message>
-    <message>
         <source>inertial velocity v</source>
         <translation>inertial velocity v</translation>
-    </message>
-    <message>
-        <source>circular velocity √(μ/r) at burnout</source>
-        <translation>circular velocity √(μ/r) at burnout</translation>
     </message>
     <message>
         <source>eccentricity e</source>
@@ -1368,6 +1360,14 @@
     <message>
         <source>it does not reach orbit: the perigee is below %1 km</source>
         <translation>it does not reach orbit: the perigee is below %1 km</translation>
+    </message>
+    <message>
+        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth's rotation added)</source>
+        <translation>Orbit at burnout (two bodies, GM = g0 R², the Earth's rotation added)</translation>
+    </message>
+    <message>
+        <source>circular velocity √(GM/r) at burnout</source>
+        <translation>circular velocity √(GM/r) at burnout</translation>
     </message>
 </context>
 <context>
@@ -2164,10 +2164,6 @@
         <translation>Orbit at burnout (beyond the chapter)</translation>
     </message>
     <message>
-        <source>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</source>
-        <translation>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the structural ratio ε.</translation>
-    </message>
-    <message>
         <source>Gravitational parameter</source>
         <translation>Gravitational parameter</translation>
     </message>
@@ -2202,6 +2198,10 @@
     <message>
         <source>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</source>
         <translation>The perigee is below %1 km: the vehicle does not reach orbit; it has %2 % of the circular velocity.</translation>
+    </message>
+    <message>
+        <source>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). Below, GM is the Earth's gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
+        <translation>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). Below, GM is the Earth's gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</translation>
     </message>
 </context>
 <context>
@@ -2967,12 +2967,12 @@
         <translation>; escapes the Earth</translation>
     </message>
     <message>
-        <source>; reaches orbit: perigee %1 km, apogee %2 km</source>
-        <translation>; reaches orbit: perigee %1 km, apogee %2 km</translation>
+        <source>; reaches orbit: perigee %1 km, apogee of the orbit %2 km</source>
+        <translation>; reaches orbit: perigee %1 km, apogee of the orbit %2 km</translation>
     </message>
     <message>
-        <source>; does not reach orbit: %1 of the circular velocity</source>
-        <translation>; does not reach orbit: %1 of the circular velocity</translation>
+        <source>; does not reach orbit: %1 m/s in space, %2 of the circular velocity</source>
+        <translation>; does not reach orbit: %1 m/s in space, %2 of the circular velocity</translation>
     </message>
 </context>
 <context>
@@ -4079,8 +4079,8 @@
         <translation>Velocity V(t) and altitude h(t) of a vertical ascent, closed form; the flight is a gravity turn (4.55, 4.56), see the Flight history tab</translation>
     </message>
     <message>
-        <source>circular velocity √(μ/(r_z + h_f)) = %1 m/s</source>
-        <translation>circular velocity √(μ/(r_z + h_f)) = %1 m/s</translation>
+        <source>circular v_c = %1 m/s at the numerical h_f = %2 km</source>
+        <translation>circular v_c = %1 m/s at the numerical h_f = %2 km</translation>
     </message>
 </context>
 </TS>

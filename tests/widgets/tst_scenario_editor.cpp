@@ -157,6 +157,7 @@ private Q_SLOTS:
         QTest::mouseClick(roundEarth, Qt::LeftButton, {}, QPoint(8, roundEarth->height() / 2));
         QCOMPARE(doc->scenario().earthCurvature, std::optional(false));
         QVERIFY(!doc->scenario().roundEarth());
+        QVERIFY(editor->fieldEdit(QStringLiteral("earth_radius"))->isEnabled()); // still in g(h) and GM
         QTest::mouseClick(roundEarth, Qt::LeftButton, {}, QPoint(8, roundEarth->height() / 2));
         QCOMPARE(doc->scenario().earthCurvature, std::optional<bool>());
 

@@ -172,8 +172,10 @@ void VelocityAltitudeChart::redraw()
                                                     {c.time.back(), s.orbit->circularVelocity}}
                                    : QList<QPointF>{});
     if (circular)
-        m_circular->setName(tr("circular velocity √(μ/(r_z + h_f)) = %1 m/s")
-                                .arg(formatNumber(s.orbit->circularVelocity, 0)));
+        // The circular velocity √(GM/(r_z + h_f)) at the numerical flight's burnout altitude.
+        m_circular->setName(tr("circular v_c = %1 m/s at the numerical h_f = %2 km")
+                                .arg(formatNumber(s.orbit->circularVelocity, 0),
+                                     formatNumber(s.orbit->burnout.altitude / 1000.0, 0)));
     if (!c.time.empty()) {
         const auto [vmin, vmax] = std::minmax_element(c.velocity.begin(), c.velocity.end());
         const auto [hmin, hmax] = std::minmax_element(c.altitude.begin(), c.altitude.end());

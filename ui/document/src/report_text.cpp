@@ -155,9 +155,9 @@ QString Report::text(const ReportInput& in)
                  QStringLiteral("m/s"));
         if (s.orbit) {
             const Orbit& o = *s.orbit;
-            t << '\n' << tr("Orbit at burnout (two bodies, μ = g0 R², the Earth's rotation added)") << '\n';
+            t << '\n' << tr("Orbit at burnout (two bodies, GM = g0 R², the Earth's rotation added)") << '\n';
             line(tr("inertial velocity v"), o.inertialVelocity, 1, QStringLiteral("m/s"));
-            line(tr("circular velocity √(μ/r) at burnout"), o.circularVelocity, 1, QStringLiteral("m/s"));
+            line(tr("circular velocity √(GM/r) at burnout"), o.circularVelocity, 1, QStringLiteral("m/s"));
             line(tr("eccentricity e"), o.eccentricity, 5, {});
             line(tr("perigee altitude"), o.perigeeAltitude / 1000.0, 1, QStringLiteral("km"));
             optLine(tr("apogee altitude"),

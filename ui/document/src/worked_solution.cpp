@@ -180,10 +180,11 @@ void orbitPart(Page& page, const Solution& s)
     page.part(WorkedSolution::tr("Orbit at burnout (beyond the chapter)"));
     page.paragraph(WorkedSolution::tr(
         "From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the "
-        "Earth's centre in the inverse-square gravity of (4.57). E below is the specific energy, not the "
-        "structural ratio ε."));
+        "Earth's centre in the inverse-square gravity of (4.57). Below, GM is the Earth's gravitational "
+        "parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the "
+        "angular momentum per unit mass."));
     page.step(WorkedSolution::tr("Gravitational parameter"), {},
-              {QStringLiteral("μ = %1 %2²").arg(sym("g", "0"), rz),
+              {QStringLiteral("GM = %1 %2²").arg(sym("g", "0"), rz),
                QStringLiteral("= %1 · (%2)²").arg(qty(s.g0, "m/s²", 6), qty(earthRadius, "m")),
                QStringLiteral("= <b>%1</b>").arg(power(o.mu, "m³/s²"))});
     page.step(WorkedSolution::tr("Velocity in space: the Earth's rotation added"), {},
@@ -194,23 +195,24 @@ void orbitPart(Page& page, const Solution& s)
                         num(o.site.azimuthDeg, 5)),
                QStringLiteral("= <b>%1</b>").arg(qty(o.inertialVelocity, "m/s"))});
     page.step(WorkedSolution::tr("Circular velocity at the burnout altitude"), QStringLiteral("4.57"),
-              {QStringLiteral("%1 = √(μ / (%2 + %3))").arg(vc, rz, hf),
+              {QStringLiteral("%1 = √(GM / (%2 + %3))").arg(vc, rz, hf),
                QStringLiteral("= √(%1 / %2)").arg(power(o.mu, "m³/s²"), qty(r, "m")),
                QStringLiteral("= <b>%1</b>").arg(qty(o.circularVelocity, "m/s"))});
-    page.step(
-        WorkedSolution::tr("Specific energy and angular momentum"), {},
-        {QStringLiteral("E = v²/2 − μ/r = <b>%1</b>").arg(qty(o.specificEnergy, "J/kg")),
-         QStringLiteral("h = r v<sub>horizontal</sub> = <b>%1</b>").arg(power(o.angularMomentum, "m²/s"))});
+    page.step(WorkedSolution::tr("Specific energy and angular momentum"), {},
+              {QStringLiteral("r = %1 + %2 = %3").arg(rz, hf, qty(r, "m")),
+               QStringLiteral("E = v²/2 − GM/r = <b>%1</b>").arg(qty(o.specificEnergy, "J/kg")),
+               QStringLiteral("H = r √((%1 cos %2 + %3 sin A)² + (%3 cos A)²) = <b>%4</b>")
+                   .arg(Vf, gf, vE, power(o.angularMomentum, "m²/s"))});
     page.step(WorkedSolution::tr("Eccentricity and perigee"), {},
-              {QStringLiteral("e = √(1 + 2 E h² / μ²) = <b>%1</b>").arg(num(o.eccentricity, 6)),
-               QStringLiteral("%1 = h² / (μ (1 + e)) − %2 = <b>%3</b>")
+              {QStringLiteral("e = √(1 + 2 E H² / (GM)²) = <b>%1</b>").arg(num(o.eccentricity, 6)),
+               QStringLiteral("%1 = H² / (GM (1 + e)) − %2 = <b>%3</b>")
                    .arg(sym("h", "p"), rz, qty(o.perigeeAltitude, "m"))});
     if (o.semiMajorAxis && o.apogeeAltitude && o.period)
         page.step(WorkedSolution::tr("Semi-major axis, apogee and period"), {},
-                  {QStringLiteral("a = −μ / (2E) = <b>%1</b>").arg(qty(*o.semiMajorAxis, "m")),
+                  {QStringLiteral("a = −GM / (2E) = <b>%1</b>").arg(qty(*o.semiMajorAxis, "m")),
                    QStringLiteral("%1 = a (1 + e) − %2 = <b>%3</b>")
                        .arg(sym("h", "a"), rz, qty(*o.apogeeAltitude, "m")),
-                   QStringLiteral("T = 2π √(a³/μ) = <b>%1</b>").arg(qty(*o.period, "s"))});
+                   QStringLiteral("T = 2π √(a³/GM) = <b>%1</b>").arg(qty(*o.period, "s"))});
     const QString floor = num(model::orbitPerigeeFloor / 1000.0, 3);
     page.paragraph(
         o.escapes ? WorkedSolution::tr("E ≥ 0: the vehicle escapes the Earth.")

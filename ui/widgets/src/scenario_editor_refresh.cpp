@@ -143,7 +143,7 @@ void ScenarioEditor::refresh(bool force)
     setFieldText(m_g0, s.g0, force);
     setFieldText(m_radius, s.earthRadius, force);
     setBlockedIndex(m_gravity, int(s.gravity));
-    m_radius->setEnabled(s.roundEarth());
+    m_radius->setEnabled(s.roundEarth() || s.gravity == model::GravityModel::InverseSquare);
     {
         const QSignalBlocker blocker(m_roundEarth);
         m_roundEarth->setChecked(s.roundEarth());
