@@ -169,6 +169,26 @@ private Q_SLOTS:
         QVERIFY(!roundEarth->isChecked());
     }
 
+    // A field whose text is not a number keeps what was typed while other fields are edited (it was
+    // overwritten by the last valid prefix, "33" for "33,7", and that was saved); an undo replaces it.
+    void unparsedTextSurvivesOtherEdits()
+    {
+        open("4.2");
+        QLineEdit* g0 = editor->fieldEdit(QStringLiteral("g0"));
+        typeInto(g0, QStringLiteral("9,8x"));
+        QCOMPARE(g0->text(), QStringLiteral("9,8x"));
+        QVERIFY(!editor->messageText().isEmpty());
+        typeInto(editor->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("250"));
+        QCOMPARE(doc->scenario().payloadMass, 250.0);
+        QCOMPARE(g0->text(), QStringLiteral("9,8x")); // still the person's text, still marked
+        QVERIFY(!editor->messageText().isEmpty());
+        // An undo shows the document as it was: the field's value, no longer marked.
+        while (doc->undoStack()->canUndo())
+            doc->undoStack()->undo();
+        QCOMPARE(g0->text(), ui::formatNumber(doc->scenario().g0, 5).remove(u','));
+        QVERIFY(editor->messageText().isEmpty());
+    }
+
     void longTitleReadsFromItsBeginning()
     {
         doc = std::make_unique<ScenarioDocument>();

@@ -24,6 +24,7 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScopedValueRollback>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStyle>
@@ -49,6 +50,8 @@ void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& 
     // A text that already says the value stays as typed: no jump of the cursor, no rewriting of "0,50".
     double typed = 0.0;
     const bool parses = parseNumber(edit->text(), typed);
+    if (!force && m_keepUnparsed && m_parseErrors.contains(edit))
+        return;
     if (!force) {
         if (!value && edit->text().trimmed().isEmpty())
             return;
@@ -116,6 +119,7 @@ bool ScenarioEditor::fitsDimensionless(const Scenario& s) const
 void ScenarioEditor::refresh(bool force)
 {
     const Scenario& s = m_document->scenario();
+    const QScopedValueRollback keep(m_keepUnparsed, m_document->isApplyingNewEdit());
     m_updating = true;
     if (m_dimensionless && !fitsDimensionless(s)) {
         // Undo past the switch, or a file opened: the scenario is no longer the dimensionless one.

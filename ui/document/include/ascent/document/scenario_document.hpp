@@ -42,6 +42,9 @@ public:
     /// Empty for a scenario never saved or opened from a file.
     QString filePath() const { return m_filePath; }
     bool isDirty() const;
+    /// Whether the scenario is changing by a new edit (setScenario, editField) rather than by an undo, a
+    /// redo or an open: true while scenarioChanged is emitted for it.
+    bool isApplyingNewEdit() const { return m_pushing; }
     /// The book's example ("4.1" …) while the scenario is exactly that example's; nullopt otherwise.
     std::optional<std::string> exampleId() const { return m_exampleId; }
     /// Translated warnings from reading the current file (unknown keys …); empty otherwise.

@@ -236,6 +236,10 @@ private:
     QString m_messagesPlain; ///< the messages as plain text, one a line
 
     QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
+    /// While another field's edit is shown: a field whose text is not a number keeps that text (the
+    /// person's typing, still to be corrected) instead of the document's last value. An undo, a redo or an
+    /// open replaces it.
+    bool m_keepUnparsed = false;
     std::vector<QPointer<QWidget>> m_marked;
     QHash<QWidget*, QString> m_baseToolTips;
 };
