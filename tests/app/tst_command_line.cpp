@@ -726,6 +726,19 @@ void TestCommandLine::scenarioFromStandardInput()
 }
 
 namespace {
+/// The data row's `arguments` exit with status 2, nothing on stdout and one line on stderr holding `message`.
+void refusedWithOneLine()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    const Run r = runAscent(arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    const QString err = QString::fromUtf8(r.err);
+    QCOMPARE(err.count(u'\n'), 1);
+    QVERIFY2(err.contains(message), qPrintable(err));
+}
+
 QJsonObject reportOf(const QStringList& arguments)
 {
     const Run r = runAscent(arguments + QStringList{"--report", "json"});
@@ -819,14 +832,7 @@ void TestCommandLine::badSweep_data()
 
 void TestCommandLine::badSweep()
 {
-    QFETCH(QStringList, arguments);
-    QFETCH(QString, message);
-    const Run r = runAscent(arguments);
-    QCOMPARE(r.exitCode, 2);
-    QVERIFY(r.out.isEmpty());
-    const QString err = QString::fromUtf8(r.err);
-    QCOMPARE(err.count(u'\n'), 1);
-    QVERIFY2(err.contains(message), qPrintable(err));
+    refusedWithOneLine();
 }
 
 void TestCommandLine::exportData()
@@ -867,14 +873,8 @@ void TestCommandLine::badExportData_data()
 
 void TestCommandLine::badExportData()
 {
-    QFETCH(QStringList, arguments);
-    QFETCH(QString, message);
     QDir(m_dir.path()).mkpath("folder.csv");
-    const Run r = runAscent(arguments);
-    QCOMPARE(r.exitCode, 2);
-    const QString err = QString::fromUtf8(r.err);
-    QCOMPARE(err.count(u'\n'), 1);
-    QVERIFY2(err.contains(message), qPrintable(err));
+    refusedWithOneLine();
 }
 
 // --format csv is for scripts: the same bytes in Czech and English; csv-local is the language's.
@@ -947,14 +947,7 @@ void TestCommandLine::badCompare_data()
 
 void TestCommandLine::badCompare()
 {
-    QFETCH(QStringList, arguments);
-    QFETCH(QString, message);
-    const Run r = runAscent(arguments);
-    QCOMPARE(r.exitCode, 2);
-    QVERIFY(r.out.isEmpty());
-    const QString err = QString::fromUtf8(r.err);
-    QCOMPARE(err.count(u'\n'), 1);
-    QVERIFY2(err.contains(message), qPrintable(err));
+    refusedWithOneLine();
 }
 
 QTEST_GUILESS_MAIN(TestCommandLine)
