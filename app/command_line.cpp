@@ -161,7 +161,8 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
     const QCommandLineOption compare(
         QStringList{QStringLiteral("compare")},
         tr("Compare the input with these scenarios (example ids or files; the files may also follow as "
-           "further arguments): the report (json or csv) gets one entry per scenario, in order."),
+           "further arguments): the report (json or csv) gets one entry per scenario, in order, and "
+           "--export-charts draws them over the input's charts."),
         tr("ID|FILE"));
     const QCommandLineOption language(QStringList{QStringLiteral("language")},
                                       tr("Language of the window, reports and charts: cs or en."),
@@ -254,13 +255,17 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             out.error = tr("--compare needs the scenario to compare with as --example or --scenario");
             return out;
         }
-        if (p.value(report) != u"json" && p.value(report) != u"csv") {
-            out.error = tr("--compare goes with --report json or --report csv");
+        if (p.isSet(report) ? p.value(report) != u"json" && p.value(report) != u"csv"
+                            : !p.isSet(exportCharts)) {
+            out.error = tr("--compare goes with --report json or --report csv, or with --export-charts");
             return out;
         }
-        if (p.isSet(exportCharts) || p.isSet(sweep) || p.isSet(exportData) || p.isSet(workedSolution)) {
-            out.error = tr("--compare goes only with --report json or csv: the overlaid charts cannot be "
-                           "exported yet");
+        if (p.isSet(sweep) || p.isSet(exportData) || p.isSet(workedSolution)) {
+            out.error = tr("--compare goes only with --report json or csv and --export-charts");
+            return out;
+        }
+        if (p.value(example) == u"all") {
+            out.error = tr("--compare compares one scenario with others, not --example all");
             return out;
         }
     }

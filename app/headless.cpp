@@ -38,6 +38,21 @@ public:
     }
 };
 
+/// The legend's name of a scenario of --compare: "Example 4.3" for a book's example, else its file's name
+/// without the scenario suffix.
+QString runName(const QString& given)
+{
+    if (model::textbookExample(given.toStdString()))
+        return Headless::tr("Example %1").arg(given);
+    QString name = QFileInfo(given).fileName();
+    for (const QLatin1String suffix : {QLatin1String(".ascent.json"), QLatin1String(".json")})
+        if (name.endsWith(suffix, Qt::CaseInsensitive)) {
+            name.chop(suffix.size());
+            break;
+        }
+    return name.isEmpty() ? given : name;
+}
+
 /// Whether the worked solution can be written where the job asks, checked before anything is written: an
 /// export whose page then failed would leave its charts without it. The page's folder exists and takes a
 /// file, or is the export's folder, which the export makes.
@@ -241,8 +256,20 @@ int runHeadless(const Job& job)
         };
         // One batch: each PNG file is written while the next chart is drawn.
         std::vector<ui::BatchScenario> scenarios;
-        for (std::size_t i = 0; i < inputs.size(); ++i)
-            scenarios.push_back({inputs[i], folder(inputs[i]), solved[i].solution});
+        if (job.compare.isEmpty()) {
+            for (std::size_t i = 0; i < inputs.size(); ++i)
+                scenarios.push_back({inputs[i], folder(inputs[i]), solved[i].solution});
+        } else {
+            // The input's charts with every other scenario drawn over them, named as the command line
+            // names it; report.json with the comparison.
+            ui::BatchScenario compared{inputs.front(), job.exportDir, solved.front().solution};
+            for (std::size_t i = 1; i < inputs.size(); ++i)
+                compared.overlays.push_back(
+                    {runName(job.compare[qsizetype(i - 1)]), solved[i].solution, int(i - 1)});
+            for (const ui::ReportInput& input : inputs)
+                compared.comparison.push_back(ui::Report::json(input));
+            scenarios.push_back(std::move(compared));
+        }
         ui::ChartBatch batch;
         batch.addAll(scenarios, options);
         if (!batch.finish(&error))
@@ -279,7 +306,7 @@ int runHeadless(const Job& job)
                 comparison.append(ui::Report::json(input));
             report.insert(QLatin1String("comparison"), comparison);
             QTextStream(stdout) << QJsonDocument(report).toJson(QJsonDocument::Indented);
-        } else {
+        } else if (job.reportFormat == u"csv") {
             ui::DataTable table;
             table.columns.push_back({QStringLiteral("scenario"), Headless::tr("scenario")});
             for (std::size_t i = 0; i < inputs.size(); ++i) {

@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="cs_CZ">
 <context>
     <name>AtomicFile</name>
@@ -78,8 +77,8 @@
         <translation>Vypsat vestavěné příklady z učebnice.</translation>
     </message>
     <message>
-        <source>Use the textbook example ID (4.1, 4.2, 4.3; &apos;all&apos; with --export-charts).</source>
-        <translation>Použít příklad z učebnice s označením ID (4.1, 4.2, 4.3; &apos;all&apos; s --export-charts).</translation>
+        <source>Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts).</source>
+        <translation>Použít příklad z učebnice s označením ID (4.1, 4.2, 4.3; 'all' s --export-charts).</translation>
     </message>
     <message>
         <source>ID</source>
@@ -130,8 +129,8 @@
         <translation>[soubor]</translation>
     </message>
     <message>
-        <source>--language: must be cs or en, not &apos;%1&apos;</source>
-        <translation>--language: musí být cs nebo en, ne &apos;%1&apos;</translation>
+        <source>--language: must be cs or en, not '%1'</source>
+        <translation>--language: musí být cs nebo en, ne '%1'</translation>
     </message>
     <message>
         <source>only one scenario file can be given, not %1</source>
@@ -146,16 +145,16 @@
         <translation>--scenario a soubor zadaný jako poziční argument se navzájem vylučují</translation>
     </message>
     <message>
-        <source>--example: unknown example &apos;%1&apos;; the examples are 4.1, 4.2 and 4.3</source>
-        <translation>--example: neznámý příklad &apos;%1&apos;; k dispozici jsou příklady 4.1, 4.2 a 4.3</translation>
+        <source>--example: unknown example '%1'; the examples are 4.1, 4.2 and 4.3</source>
+        <translation>--example: neznámý příklad '%1'; k dispozici jsou příklady 4.1, 4.2 a 4.3</translation>
     </message>
     <message>
         <source>--example all goes only with --export-charts</source>
         <translation>--example all lze použít jen s --export-charts</translation>
     </message>
     <message>
-        <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not &apos;%1&apos;</source>
-        <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne &apos;%1&apos;</translation>
+        <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</source>
+        <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne '%1'</translation>
     </message>
     <message>
         <source>--export-charts needs --example or --scenario</source>
@@ -178,7 +177,7 @@
         <translation>NÁZVY</translation>
     </message>
     <message>
-        <source>--charts: unknown chart &apos;%1&apos;; the charts are %2</source>
+        <source>--charts: unknown chart '%1'; the charts are %2</source>
         <translation>--charts: neznámý graf „%1“; grafy jsou %2</translation>
     </message>
     <message>
@@ -210,7 +209,7 @@
         <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
     </message>
     <message>
-        <source>Write the worked solution into FILE, as HTML or PDF by its name&apos;s end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
+        <source>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
         <translation>Zapsat postup řešení do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
     <message>
@@ -218,8 +217,8 @@
         <translation>--worked-solution zapisuje postup řešení jednoho příkladu nebo scénáře, ne všech</translation>
     </message>
     <message>
-        <source>--worked-solution: the file&apos;s name must end in .html, .htm or .pdf, not &apos;%1&apos;</source>
-        <translation>--worked-solution: název souboru musí končit na .html, .htm nebo .pdf, ne &apos;%1&apos;</translation>
+        <source>--worked-solution: the file's name must end in .html, .htm or .pdf, not '%1'</source>
+        <translation>--worked-solution: název souboru musí končit na .html, .htm nebo .pdf, ne '%1'</translation>
     </message>
     <message>
         <source>--worked-solution needs --example or --scenario</source>
@@ -234,11 +233,11 @@
         <translation>Vypsat protokol jako json, text nebo csv (řádek hlavních výsledků) a skončit.</translation>
     </message>
     <message>
-        <source>Format of exported charts: png, svg, csv (the same in every language: &apos;.&apos; decimals, &apos;,&apos; between fields) or csv-local (a spreadsheet&apos;s in the language of --language); default png.</source>
-        <translation>Formát exportovaných grafů: png, svg, csv (v každém jazyce stejný: desetinná tečka, pole oddělená &apos;,&apos;) nebo csv-local (pro tabulkový procesor v jazyce podle --language); výchozí png.</translation>
+        <source>Format of exported charts: png, svg, csv (the same in every language: '.' decimals, ',' between fields) or csv-local (a spreadsheet's in the language of --language); default png.</source>
+        <translation>Formát exportovaných grafů: png, svg, csv (v každém jazyce stejný: desetinná tečka, pole oddělená ',') nebo csv-local (pro tabulkový procesor v jazyce podle --language); výchozí png.</translation>
     </message>
     <message>
-        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name&apos;s end (.csv, .json), then exit; also with --report and --export-charts.</source>
+        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name's end (.csv, .json), then exit; also with --report and --export-charts.</source>
         <translation>Zapsat všechny vzorkované křivky letu do souboru SOUBOR, řádek na každý vzorek, jako CSV nebo JSON podle konce názvu (.csv, .json) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
     <message>
@@ -258,16 +257,16 @@
         <translation>--sweep mění jeden příklad nebo scénář, ne všechny</translation>
     </message>
     <message>
-        <source>--format: must be png, svg, csv or csv-local, not &apos;%1&apos;</source>
-        <translation>--format: musí být png, svg, csv nebo csv-local, ne &apos;%1&apos;</translation>
+        <source>--format: must be png, svg, csv or csv-local, not '%1'</source>
+        <translation>--format: musí být png, svg, csv nebo csv-local, ne '%1'</translation>
     </message>
     <message>
-        <source>--report: must be json, text or csv, not &apos;%1&apos;</source>
-        <translation>--report: musí být json, text nebo csv, ne &apos;%1&apos;</translation>
+        <source>--report: must be json, text or csv, not '%1'</source>
+        <translation>--report: musí být json, text nebo csv, ne '%1'</translation>
     </message>
     <message>
-        <source>--export-data: the file&apos;s name must end in .csv or .json, not &apos;%1&apos;</source>
-        <translation>--export-data: název souboru musí končit na .csv nebo .json, ne &apos;%1&apos;</translation>
+        <source>--export-data: the file's name must end in .csv or .json, not '%1'</source>
+        <translation>--export-data: název souboru musí končit na .csv nebo .json, ne '%1'</translation>
     </message>
     <message>
         <source>--sweep goes with --report json or --report csv</source>
@@ -282,10 +281,6 @@
         <translation>--export-data vyžaduje --example nebo --scenario</translation>
     </message>
     <message>
-        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</source>
-        <translation>Porovnat vstup s těmito scénáři (označení příkladů nebo soubory; soubory mohou následovat i jako další argumenty): protokol (json nebo csv) dostane položku pro každý scénář, v pořadí.</translation>
-    </message>
-    <message>
         <source>ID|FILE</source>
         <translation>ID|SOUBOR</translation>
     </message>
@@ -294,12 +289,99 @@
         <translation>--compare vyžaduje scénář, s nímž se porovnává, jako --example nebo --scenario</translation>
     </message>
     <message>
-        <source>--compare goes with --report json or --report csv</source>
-        <translation>--compare se používá s --report json nebo --report csv</translation>
+        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order, and --export-charts draws them over the input's charts.</source>
+        <translation>Porovná vstup s těmito scénáři (čísla příkladů nebo soubory; soubory mohou následovat i jako další argumenty): zpráva (json nebo csv) dostane jeden záznam za každý scénář v pořadí a --export-charts je vykreslí přes grafy vstupu.</translation>
     </message>
     <message>
-        <source>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</source>
-        <translation>--compare lze použít jen s --report json nebo csv: překryté grafy zatím nelze exportovat</translation>
+        <source>--compare goes with --report json or --report csv, or with --export-charts</source>
+        <translation>--compare patří k --report json nebo --report csv, nebo k --export-charts</translation>
+    </message>
+    <message>
+        <source>--compare goes only with --report json or csv and --export-charts</source>
+        <translation>--compare jde jen s --report json nebo csv a s --export-charts</translation>
+    </message>
+    <message>
+        <source>--compare compares one scenario with others, not --example all</source>
+        <translation>--compare porovnává jeden scénář s jinými, ne --example all</translation>
+    </message>
+</context>
+<context>
+    <name>Comparison</name>
+    <message>
+        <source>launch mass m_0</source>
+        <translation>startovní hmotnost m_0</translation>
+    </message>
+    <message>
+        <source>ideal velocity of the vehicle ΔV (4.13)</source>
+        <translation>ideální rychlost rakety ΔV (4.13)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>rychlost na konci hoření V_f</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f</source>
+        <translation>výška na konci hoření h_f</translation>
+    </message>
+    <message>
+        <source>burnout time t_f</source>
+        <translation>čas konce hoření t_f</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>vrchol dráhy h_max</translation>
+    </message>
+    <message>
+        <source>time of the apogee</source>
+        <translation>čas vrcholu dráhy</translation>
+    </message>
+    <message>
+        <source>gravity loss</source>
+        <translation>gravitační ztráta</translation>
+    </message>
+    <message>
+        <source>drag loss</source>
+        <translation>ztráta odporem</translation>
+    </message>
+    <message>
+        <source>steering loss</source>
+        <translation>ztráta řízením</translation>
+    </message>
+    <message>
+        <source>maximum dynamic pressure q_max</source>
+        <translation>největší dynamický tlak q_max</translation>
+    </message>
+    <message>
+        <source>ΔV at the optimum split of the stage masses</source>
+        <translation>ΔV při optimálním rozdělení hmotností stupňů</translation>
+    </message>
+    <message>
+        <source>stage 1's mass m_1 at the optimum split</source>
+        <translation>hmotnost 1. stupně m_1 při optimálním rozdělení</translation>
+    </message>
+    <message>
+        <source>numerical flight</source>
+        <translation>numerický let</translation>
+    </message>
+    <message>
+        <source>closed form</source>
+        <translation>analytické řešení</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>běh</translation>
+    </message>
+    <message>
+        <source>numbers from</source>
+        <translation>čísla z</translation>
+    </message>
+    <message>
+        <source>difference to %1: %2</source>
+        <translation>rozdíl proti %1: %2</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>chyba</translation>
     </message>
 </context>
 <context>
@@ -350,6 +432,10 @@
     <message>
         <source>scenario</source>
         <translation>scénář</translation>
+    </message>
+    <message>
+        <source>Example %1</source>
+        <translation>Příklad %1</translation>
     </message>
 </context>
 <context>
@@ -495,7 +581,7 @@
         <translation>je v rozporu: zadejte poláru buď faktorem indukovaného odporu induced_drag_factor k, nebo součinitelem optimal_lift_coefficient C_L*, ne obojím (4.39)</translation>
     </message>
     <message>
-        <source>is needed with the stage&apos;s lift and polar keys</source>
+        <source>is needed with the stage's lift and polar keys</source>
         <translation>je potřeba k vztlakovým a polárovým klíčům stupně</translation>
     </message>
     <message>
@@ -627,7 +713,7 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>Earth&apos;s curvature</source>
+        <source>Earth's curvature</source>
         <translation>zakřivení Země</translation>
     </message>
     <message>
@@ -635,7 +721,7 @@
         <translation>místo startu</translation>
     </message>
     <message>
-        <source>launch site&apos;s latitude φ</source>
+        <source>launch site's latitude φ</source>
         <translation>zeměpisná šířka místa startu φ</translation>
     </message>
     <message>
@@ -709,11 +795,11 @@
         <translation>Pohyb tělesa s proměnlivou hmotností</translation>
     </message>
     <message>
-        <source>Meshchersky&apos;s equation</source>
+        <source>Meshchersky's equation</source>
         <translation>Meščerského rovnice</translation>
     </message>
     <message>
-        <source>Tsiolkovsky&apos;s equation, ideal velocity of one stage</source>
+        <source>Tsiolkovsky's equation, ideal velocity of one stage</source>
         <translation>Ciolkovského rovnice, ideální charakteristická rychlost jednoho stupně</translation>
     </message>
     <message>
@@ -1360,7 +1446,7 @@
         <translation>Chyba v učebnici: uvedeno %1 m s jednou chybnou číslicí; energetická metoda dává přesně %2 m jako (4.109).</translation>
     </message>
     <message>
-        <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
+        <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
         <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; %1 m dává právě tento chybný vztah.</translation>
     </message>
     <message>
@@ -1404,7 +1490,7 @@
         <translation>nedosáhne oběžné dráhy: perigeum je pod %1 km</translation>
     </message>
     <message>
-        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth&apos;s rotation added)</source>
+        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth's rotation added)</source>
         <translation>Dráha po dohoření (problém dvou těles, GM = g0 R², se započtením rotace Země)</translation>
     </message>
     <message>
@@ -1412,7 +1498,7 @@
         <translation>kruhová rychlost √(GM/r) ve výšce dohoření</translation>
     </message>
     <message>
-        <source>the numerical flight, over an Earth that does not turn, comes down at t = %1 s: the Earth&apos;s rotation added here is what keeps the vehicle up</source>
+        <source>the numerical flight, over an Earth that does not turn, comes down at t = %1 s: the Earth's rotation added here is what keeps the vehicle up</source>
         <translation>numerický let nad Zemí, která se neotáčí, dopadne v čase t = %1 s: na dráze ji udrží rotace Země, přičtená zde</translation>
     </message>
     <message>
@@ -1483,12 +1569,12 @@
         <translation>je %1, tedy novější, než umí číst tato verze programu Ascent (%2)</translation>
     </message>
     <message>
-        <source>must be &quot;constant&quot;, &quot;none&quot; or &quot;inverse_square&quot;, not &quot;%1&quot;</source>
-        <translation>musí být &quot;constant&quot;, &quot;none&quot; nebo &quot;inverse_square&quot;, ne &quot;%1&quot;</translation>
+        <source>must be "constant", "none" or "inverse_square", not "%1"</source>
+        <translation>musí být "constant", "none" nebo "inverse_square", ne "%1"</translation>
     </message>
     <message>
-        <source>must be &quot;us1976&quot; or &quot;none&quot;, not &quot;%1&quot;</source>
-        <translation>musí být &quot;us1976&quot; nebo &quot;none&quot;, ne &quot;%1&quot;</translation>
+        <source>must be "us1976" or "none", not "%1"</source>
+        <translation>musí být "us1976" nebo "none", ne "%1"</translation>
     </message>
     <message>
         <source>is missing</source>
@@ -1555,12 +1641,20 @@
         <translation>standardní vstup</translation>
     </message>
     <message>
-        <source>%1: is not a regular file (a pipe or a device); &apos;-&apos; reads standard input</source>
-        <translation>%1: není běžný soubor (je to roura nebo zařízení); &apos;-&apos; čte standardní vstup</translation>
+        <source>%1: is not a regular file (a pipe or a device); '-' reads standard input</source>
+        <translation>%1: není běžný soubor (je to roura nebo zařízení); '-' čte standardní vstup</translation>
     </message>
     <message>
         <source>must be true or false, not %1</source>
         <translation>musí být true nebo false, ne %1</translation>
+    </message>
+    <message>
+        <source>holds %1 runs; at most %2 can be pinned</source>
+        <translation>obsahuje %1 běhů; připnout lze nejvýše %2</translation>
+    </message>
+    <message>
+        <source>a pinned run cannot hold pinned runs of its own</source>
+        <translation>připnutý běh nemůže mít vlastní připnuté běhy</translation>
     </message>
 </context>
 <context>
@@ -1738,7 +1832,7 @@
         <translation>k</translation>
     </message>
     <message>
-        <source>Induced-drag factor k of the stage&apos;s analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage&apos;s C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <source>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
         <translation>Faktor indukovaného odporu k analytické poláry stupně C_D = C_D0 + k C_L², (4.35), 0 nebo více; C_D stupně je pak C_D0. Zadejte k nebo C_L*, ne obojí; prázdné pole: bez poláry.</translation>
     </message>
     <message>
@@ -1750,7 +1844,7 @@
         <translation>C_L*</translation>
     </message>
     <message>
-        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar&apos;s k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
         <translation>Součinitel vztlaku C_L* při maximální aerodynamické jemnosti, větší než 0: k poláry = C_D0 / C_L*², (4.38, 4.39). Zadejte C_L* nebo k, ne obojí; prázdné pole: bez poláry.</translation>
     </message>
     <message>
@@ -1881,31 +1975,31 @@
         <translation>chyba</translation>
     </message>
     <message>
-        <source>--sweep: must be PATH=FROM:TO:N, not &apos;%1&apos;</source>
-        <translation>--sweep: musí mít tvar CESTA=OD:DO:N, ne &apos;%1&apos;</translation>
+        <source>--sweep: must be PATH=FROM:TO:N, not '%1'</source>
+        <translation>--sweep: musí mít tvar CESTA=OD:DO:N, ne '%1'</translation>
     </message>
     <message>
-        <source>--sweep: FROM must be a number, not &apos;%1&apos;</source>
-        <translation>--sweep: OD musí být číslo, ne &apos;%1&apos;</translation>
+        <source>--sweep: FROM must be a number, not '%1'</source>
+        <translation>--sweep: OD musí být číslo, ne '%1'</translation>
     </message>
     <message>
-        <source>--sweep: TO must be a number, not &apos;%1&apos;</source>
-        <translation>--sweep: DO musí být číslo, ne &apos;%1&apos;</translation>
+        <source>--sweep: TO must be a number, not '%1'</source>
+        <translation>--sweep: DO musí být číslo, ne '%1'</translation>
     </message>
     <message>
-        <source>--sweep: N must be a whole number from %1 to %2, not &apos;%3&apos;</source>
-        <translation>--sweep: N musí být celé číslo od %1 do %2, ne &apos;%3&apos;</translation>
+        <source>--sweep: N must be a whole number from %1 to %2, not '%3'</source>
+        <translation>--sweep: N musí být celé číslo od %1 do %2, ne '%3'</translation>
     </message>
     <message>
         <source>--sweep: FROM and TO must differ (both are %1)</source>
         <translation>--sweep: OD a DO se musí lišit (obě jsou %1)</translation>
     </message>
     <message>
-        <source>%1 is not a number in this scenario&apos;s file</source>
+        <source>%1 is not a number in this scenario's file</source>
         <translation>%1 není v souboru tohoto scénáře číslo</translation>
     </message>
     <message>
-        <source>%1 is not a field of this scenario&apos;s file; its numbers are %2</source>
+        <source>%1 is not a field of this scenario's file; its numbers are %2</source>
         <translation>%1 není pole souboru tohoto scénáře; jeho čísla jsou %2</translation>
     </message>
 </context>
@@ -2152,7 +2246,7 @@
         <translation>%1 při %2</translation>
     </message>
     <message>
-        <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
         <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
     </message>
     <message>
@@ -2288,7 +2382,7 @@
         <translation>Gravitační parametr</translation>
     </message>
     <message>
-        <source>Velocity in space: the Earth&apos;s rotation added</source>
+        <source>Velocity in space: the Earth's rotation added</source>
         <translation>Rychlost v prostoru: se započtením rotace Země</translation>
     </message>
     <message>
@@ -2320,11 +2414,11 @@
         <translation>Perigeum je pod %1 km: těleso nedosáhne oběžné dráhy; má %2 % kruhové rychlosti.</translation>
     </message>
     <message>
-        <source>From the numerical flight&apos;s final burnout, the vehicle would coast on a Kepler orbit about the Earth&apos;s centre in the inverse-square gravity of (4.57). Below, GM is the Earth&apos;s gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
+        <source>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). Below, GM is the Earth's gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
         <translation>Od posledního dohoření numerického letu by se těleso pohybovalo bez tahu po Keplerově dráze kolem středu Země v gravitaci úměrné 1/r² podle (4.57). Níže je GM gravitační parametr Země (μ je hmotnostní číslo), E měrná energie (nikoli konstrukční číslo ε) a H moment hybnosti na jednotku hmotnosti.</translation>
     </message>
     <message>
-        <source>The numerical flight is computed over an Earth that does not turn, and it comes down at t = %1: the Earth&apos;s rotation, added only here, is what keeps the vehicle in orbit.</source>
+        <source>The numerical flight is computed over an Earth that does not turn, and it comes down at t = %1: the Earth's rotation, added only here, is what keeps the vehicle in orbit.</source>
         <translation>Numerický let se počítá nad Zemí, která se neotáčí, a dopadne v čase t = %1: na oběžné dráze raketu udrží rotace Země, přičtená jen zde.</translation>
     </message>
     <message>
@@ -2457,6 +2551,89 @@
     <message>
         <source>C_D hypersonic (4.44)</source>
         <translation>C_D hypersonický (4.44)</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::CompareView</name>
+    <message>
+        <source>Double-click to rename; the box shows or hides the run on the charts</source>
+        <translation>Dvojklikem přejmenujete; políčko běh v grafech zobrazí nebo skryje</translation>
+    </message>
+    <message>
+        <source>current scenario</source>
+        <translation>aktuální scénář</translation>
+    </message>
+    <message>
+        <source>numbers from</source>
+        <translation>čísla z</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>chyba</translation>
+    </message>
+    <message>
+        <source>does not apply to this run</source>
+        <translation>pro tento běh neplatí</translation>
+    </message>
+    <message>
+        <source>in brackets: the difference to the current scenario</source>
+        <translation>v závorce: rozdíl proti aktuálnímu scénáři</translation>
+    </message>
+    <message>
+        <source>CSV for a spreadsheet, numbers as this language writes them (*.csv)</source>
+        <translation>CSV pro tabulkový procesor, čísla zapsaná jako v tomto jazyce (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export the Comparison</source>
+        <translation>Export porovnání</translation>
+    </message>
+    <message>
+        <source>CSV data for scripts (*.csv)</source>
+        <translation>Data CSV pro skripty (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export se nezdařil</translation>
+    </message>
+    <message>
+        <source>&amp;Make Current</source>
+        <translation>&amp;Nastavit jako scénář</translation>
+    </message>
+    <message>
+        <source>Makes the chosen run the scenario again (one undo step); it stays pinned</source>
+        <translation>Vybraný běh se znovu stane scénářem (jeden krok zpět); zůstane připnutý</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Odst&amp;ranit</translation>
+    </message>
+    <message>
+        <source>Remove A&amp;ll</source>
+        <translation>Odstranit &amp;vše</translation>
+    </message>
+    <message>
+        <source>Export CS&amp;V…</source>
+        <translation>Export CS&amp;V…</translation>
+    </message>
+    <message>
+        <source>Pinned runs:</source>
+        <translation>Připnuté běhy:</translation>
+    </message>
+    <message>
+        <source>Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
+        <translation>Připněte aktuální scénář (Připnout, Ctrl+Shift+P) a ponechte si ho pro srovnání: když pak scénář změníte, každý graf vykreslí připnuté běhy čárkovaně vedle něj a tato tabulka porovná jejich výsledky. Nejvýše %1 běhů; ukládají se se souborem.</translation>
+    </message>
+    <message>
+        <source>Pinned runs</source>
+        <translation>Připnuté běhy</translation>
+    </message>
+    <message>
+        <source>Comparison of the results</source>
+        <translation>Porovnání výsledků</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>veličina</translation>
     </message>
 </context>
 <context>
@@ -3030,7 +3207,7 @@
         <translation>O aplikaci Ascent</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky&apos;s equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, &quot;Active motion of space bodies. Dynamics of rocket motion&quot;, and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;Výpočty a grafy dynamiky letu rakety: hmotnostní struktura, Ciolkovského rovnice, vertikální vzlet, vícestupňové rakety.&lt;/p&gt;&lt;p&gt;Doprovází 4. kapitolu české vysokoškolské učebnice mechaniky kosmického letu „Aktivní pohyb kosmických těles. Dynamika pohybu rakety“ a používá její symboly a čísla rovnic.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;</translation>
     </message>
     <message>
@@ -3125,6 +3302,39 @@
     <message>
         <source>; does not reach orbit: its perigee, %1 km, is below %2 km</source>
         <translation>; nedosáhne oběžné dráhy: jeho perigeum, %1 km, je pod %2 km</translation>
+    </message>
+    <message>
+        <source>&amp;Pin Run</source>
+        <translation>&amp;Připnout běh</translation>
+    </message>
+    <message>
+        <source>Keeps the current solution as a reference run that every chart draws beside the scenario (%1)</source>
+        <translation>Ponechá aktuální řešení jako srovnávací běh, který každý graf vykreslí vedle scénáře (%1)</translation>
+    </message>
+    <message>
+        <source>Tool Bar</source>
+        <translation>Panel nástrojů</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <comment>tab</comment>
+        <translation>Srovnání</translation>
+    </message>
+    <message>
+        <source>The pinned runs and the current scenario side by side</source>
+        <translation>Připnuté běhy a aktuální scénář vedle sebe</translation>
+    </message>
+    <message>
+        <source>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</source>
+        <translation>Připnuto jako „%1“: grafy ho kreslí čárkovaně vedle scénáře; karta Srovnání ho uvádí</translation>
+    </message>
+    <message>
+        <source>&amp;Export Comparison…</source>
+        <translation>&amp;Exportovat porovnání…</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Comparison</source>
+        <translation>&amp;Kopírovat porovnání</translation>
     </message>
 </context>
 <context>
@@ -3221,7 +3431,7 @@
         <translation>Oběžná dráha stavu při dohoření, v měřítku: nedosažena, perigeum je pod %1 km</translation>
     </message>
     <message>
-        <source>x [km], from the Earth&apos;s centre</source>
+        <source>x [km], from the Earth's centre</source>
         <translation>x [km] od středu Země</translation>
     </message>
     <message>
@@ -3229,7 +3439,7 @@
         <translation>y [km] vzhůru přes rampu</translation>
     </message>
     <message>
-        <source>Earth&apos;s surface, R = %1 km</source>
+        <source>Earth's surface, R = %1 km</source>
         <translation>povrch Země, R = %1 km</translation>
     </message>
     <message>
@@ -3288,8 +3498,8 @@
         <translation>Největší poměr užitečného zatížení &amp;λ:</translation>
     </message>
     <message>
-        <source>ε: &apos;%1&apos; is not a number strictly between 0 and 1</source>
-        <translation>ε: &apos;%1&apos; není číslo ostře mezi 0 a 1</translation>
+        <source>ε: '%1' is not a number strictly between 0 and 1</source>
+        <translation>ε: '%1' není číslo ostře mezi 0 a 1</translation>
     </message>
     <message>
         <source>ε: give at least one structural ratio</source>
@@ -3343,7 +3553,7 @@
         <translation>obr. 4-11 učebnice</translation>
     </message>
     <message>
-        <source>the book&apos;s point: ΔV = %1 m/s at I_sp = %2 m/s</source>
+        <source>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</source>
         <translation>bod z učebnice: ΔV = %1 m/s při I_sp = %2 m/s</translation>
     </message>
     <message>
@@ -3356,6 +3566,22 @@
     <message>
         <source>The scenario has no file yet; choose one with Save As.</source>
         <translation>Scénář zatím nemá soubor; zvolte jej příkazem Uložit jako.</translation>
+    </message>
+    <message>
+        <source>Run %1</source>
+        <translation>Běh %1</translation>
+    </message>
+    <message>
+        <source>Only a solved scenario can be pinned: the input has an error.</source>
+        <translation>Připnout lze jen vyřešený scénář: vstup obsahuje chybu.</translation>
+    </message>
+    <message>
+        <source>At most %1 runs can be pinned; remove one first.</source>
+        <translation>Připnout lze nejvýše %1 běhů; nejprve nějaký odstraňte.</translation>
+    </message>
+    <message>
+        <source>Make %1 the scenario</source>
+        <translation>Nastavit %1 jako scénář</translation>
     </message>
 </context>
 <context>
@@ -3377,11 +3603,11 @@
         <translation>dopravní číslo λ</translation>
     </message>
     <message>
-        <source>Change how stage %1&apos;s mass is given</source>
+        <source>Change how stage %1's mass is given</source>
         <translation>Změnit zadání hmotnosti %1. stupně</translation>
     </message>
     <message>
-        <source>Change how stage %1&apos;s propulsion is given</source>
+        <source>Change how stage %1's propulsion is given</source>
         <translation>Změnit zadání pohonu %1. stupně</translation>
     </message>
     <message>
@@ -3481,7 +3707,7 @@
         <translation>Model gravitace</translation>
     </message>
     <message>
-        <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book&apos;s vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
+        <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
         <translation>Model gravitace: žádná (jen ideální charakteristická rychlost, jako v příkladu 4.3), konstantní g = g_0 (vertikální vzlet podle učebnice, 4.96), nebo úměrná 1/r²: g = g_0 (r_z / (r_z + h))²</translation>
     </message>
     <message>
@@ -3585,7 +3811,7 @@
         <translation>%1. stupeň: zadání hmotnosti</translation>
     </message>
     <message>
-        <source>How the stage&apos;s mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
+        <source>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
         <translation>Jak je zadána hmotnost stupně: prázdnou hmotností a hmotností pohonných látek (m_E, m_P), hmotností stupně a konstrukčním číslem (m_i, ε = m_E / m_i, 4.82), nebo hmotností stupně a hmotností pohonných látek</translation>
     </message>
     <message>
@@ -3725,7 +3951,7 @@
         </translation>
     </message>
     <message>
-        <source>This stage&apos;s C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
+        <source>This stage's C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
         <translation>Součinitel C_D tohoto stupně je tabulka v závislosti na Machově čísle ze souboru scénáře; zůstává beze změny a upravuje se v souboru.</translation>
     </message>
     <message>
@@ -3901,7 +4127,7 @@
         <translation>Ponechá člen V² cos γ / (r_z + h) v (4.56) a měří dolet podél povrchu, takže rychlý let se stáčí kolem Země; ve výchozím stavu zapnuto s gravitací klesající se čtvercem vzdálenosti. Mění jen let, který není svislý.</translation>
     </message>
     <message>
-        <source>Launch site&apos;s &amp;latitude φ (°)</source>
+        <source>Launch site's &amp;latitude φ (°)</source>
         <translation>Zeměpisná šíř&amp;ka místa startu φ (°)</translation>
     </message>
     <message>
@@ -3909,7 +4135,7 @@
         <translation>Zeměpisná šířka místa startu ve stupních</translation>
     </message>
     <message>
-        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth&apos;s rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
+        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth's rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
         <translation>Zeměpisná šířka φ místa startu ve stupních, od −90 do 90 (prázdné: rovník). Rotace Země přidá k rychlosti dráhy po dohoření ω_E (r_z + h) cos φ směrem na východ; s gravitací klesající se čtvercem vzdálenosti.</translation>
     </message>
     <message>
@@ -3921,11 +4147,11 @@
         <translation>Azimut startu ve stupních od severu</translation>
     </message>
     <message>
-        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth&apos;s rotation lies in the flight&apos;s plane (sin A) and across it (cos A).</source>
+        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth's rotation lies in the flight's plane (sin A) and across it (cos A).</source>
         <translation>Azimut A letu ve stupních od severu po směru hodinových ručiček, od 0 do 360 (prázdné: 90, přímo na východ): jak velká část rotace Země leží v rovině letu (sin A) a napříč ní (cos A).</translation>
     </message>
     <message>
-        <source>How the stage&apos;s propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65). With a nozzle exit area these are the sea-level figures; the “vac” ones are the vacuum figures, F = F_vac − p_a S_e. A switch between the two keeps the engine: F_vac = F_0 + p_0 S_e.</source>
+        <source>How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65). With a nozzle exit area these are the sea-level figures; the “vac” ones are the vacuum figures, F = F_vac − p_a S_e. A switch between the two keeps the engine: F_vac = F_0 + p_0 S_e.</source>
         <translation>Jak je zadán pohon stupně: měrný impulz I_sp v m/s (= W_ef, 4.66), v sekundách (I_sp / g_0), nebo tah F, který potřebuje hmotnostní průtok (I_sp = F / ṁ_P, 4.65). S výstupní plochou trysky jsou to hodnoty na hladině moře; hodnoty „vac“ jsou hodnoty ve vakuu, F = F_vac − p_a S_e. Přepnutí mezi nimi zachová motor: F_vac = F_0 + p_0 S_e.</translation>
     </message>
     <message>
@@ -4073,11 +4299,6 @@
         <translation>Polára</translation>
     </message>
     <message>
-        <source>Flight history</source>
-        <comment>tab</comment>
-        <translation>Průběh letu</translation>
-    </message>
-    <message>
         <source>m_2 = %1 kg: ΔV = %2 m/s</source>
         <translation>m_2 = %1 kg: ΔV = %2 m/s</translation>
     </message>
@@ -4093,6 +4314,11 @@
         <source>Orbit</source>
         <comment>tab</comment>
         <translation>Orbita</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <comment>tab</comment>
+        <translation>Průběh</translation>
     </message>
 </context>
 <context>

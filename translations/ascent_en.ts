@@ -282,10 +282,6 @@
         <translation>--export-data needs --example or --scenario</translation>
     </message>
     <message>
-        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</source>
-        <translation>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order.</translation>
-    </message>
-    <message>
         <source>ID|FILE</source>
         <translation>ID|FILE</translation>
     </message>
@@ -294,12 +290,99 @@
         <translation>--compare needs the scenario to compare with as --example or --scenario</translation>
     </message>
     <message>
-        <source>--compare goes with --report json or --report csv</source>
-        <translation>--compare goes with --report json or --report csv</translation>
+        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order, and --export-charts draws them over the input's charts.</source>
+        <translation>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order, and --export-charts draws them over the input's charts.</translation>
     </message>
     <message>
-        <source>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</source>
-        <translation>--compare goes only with --report json or csv: the overlaid charts cannot be exported yet</translation>
+        <source>--compare goes with --report json or --report csv, or with --export-charts</source>
+        <translation>--compare goes with --report json or --report csv, or with --export-charts</translation>
+    </message>
+    <message>
+        <source>--compare goes only with --report json or csv and --export-charts</source>
+        <translation>--compare goes only with --report json or csv and --export-charts</translation>
+    </message>
+    <message>
+        <source>--compare compares one scenario with others, not --example all</source>
+        <translation>--compare compares one scenario with others, not --example all</translation>
+    </message>
+</context>
+<context>
+    <name>Comparison</name>
+    <message>
+        <source>launch mass m_0</source>
+        <translation>launch mass m_0</translation>
+    </message>
+    <message>
+        <source>ideal velocity of the vehicle ΔV (4.13)</source>
+        <translation>ideal velocity of the vehicle ΔV (4.13)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>burnout velocity V_f</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f</source>
+        <translation>burnout altitude h_f</translation>
+    </message>
+    <message>
+        <source>burnout time t_f</source>
+        <translation>burnout time t_f</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+    <message>
+        <source>time of the apogee</source>
+        <translation>time of the apogee</translation>
+    </message>
+    <message>
+        <source>gravity loss</source>
+        <translation>gravity loss</translation>
+    </message>
+    <message>
+        <source>drag loss</source>
+        <translation>drag loss</translation>
+    </message>
+    <message>
+        <source>steering loss</source>
+        <translation>steering loss</translation>
+    </message>
+    <message>
+        <source>maximum dynamic pressure q_max</source>
+        <translation>maximum dynamic pressure q_max</translation>
+    </message>
+    <message>
+        <source>ΔV at the optimum split of the stage masses</source>
+        <translation>ΔV at the optimum split of the stage masses</translation>
+    </message>
+    <message>
+        <source>stage 1's mass m_1 at the optimum split</source>
+        <translation>stage 1's mass m_1 at the optimum split</translation>
+    </message>
+    <message>
+        <source>numerical flight</source>
+        <translation>numerical flight</translation>
+    </message>
+    <message>
+        <source>closed form</source>
+        <translation>closed form</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>run</translation>
+    </message>
+    <message>
+        <source>numbers from</source>
+        <translation>numbers from</translation>
+    </message>
+    <message>
+        <source>difference to %1: %2</source>
+        <translation>difference to %1: %2</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>error</translation>
     </message>
 </context>
 <context>
@@ -350,6 +433,10 @@
     <message>
         <source>scenario</source>
         <translation>scenario</translation>
+    </message>
+    <message>
+        <source>Example %1</source>
+        <translation>Example %1</translation>
     </message>
 </context>
 <context>
@@ -1560,6 +1647,14 @@
         <source>must be true or false, not %1</source>
         <translation>must be true or false, not %1</translation>
     </message>
+    <message>
+        <source>holds %1 runs; at most %2 can be pinned</source>
+        <translation>holds %1 runs; at most %2 can be pinned</translation>
+    </message>
+    <message>
+        <source>a pinned run cannot hold pinned runs of its own</source>
+        <translation>a pinned run cannot hold pinned runs of its own</translation>
+    </message>
 </context>
 <context>
     <name>StageField</name>
@@ -2452,6 +2547,89 @@
     </message>
 </context>
 <context>
+    <name>ascent::ui::CompareView</name>
+    <message>
+        <source>Double-click to rename; the box shows or hides the run on the charts</source>
+        <translation>Double-click to rename; the box shows or hides the run on the charts</translation>
+    </message>
+    <message>
+        <source>current scenario</source>
+        <translation>current scenario</translation>
+    </message>
+    <message>
+        <source>numbers from</source>
+        <translation>numbers from</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>error</translation>
+    </message>
+    <message>
+        <source>does not apply to this run</source>
+        <translation>does not apply to this run</translation>
+    </message>
+    <message>
+        <source>in brackets: the difference to the current scenario</source>
+        <translation>in brackets: the difference to the current scenario</translation>
+    </message>
+    <message>
+        <source>CSV for a spreadsheet, numbers as this language writes them (*.csv)</source>
+        <translation>CSV for a spreadsheet, numbers as this language writes them (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export the Comparison</source>
+        <translation>Export the Comparison</translation>
+    </message>
+    <message>
+        <source>CSV data for scripts (*.csv)</source>
+        <translation>CSV data for scripts (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export failed</translation>
+    </message>
+    <message>
+        <source>&amp;Make Current</source>
+        <translation>&amp;Make Current</translation>
+    </message>
+    <message>
+        <source>Makes the chosen run the scenario again (one undo step); it stays pinned</source>
+        <translation>Makes the chosen run the scenario again (one undo step); it stays pinned</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>Remove A&amp;ll</source>
+        <translation>Remove A&amp;ll</translation>
+    </message>
+    <message>
+        <source>Export CS&amp;V…</source>
+        <translation>Export CS&amp;V…</translation>
+    </message>
+    <message>
+        <source>Pinned runs:</source>
+        <translation>Pinned runs:</translation>
+    </message>
+    <message>
+        <source>Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
+        <translation>Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</translation>
+    </message>
+    <message>
+        <source>Pinned runs</source>
+        <translation>Pinned runs</translation>
+    </message>
+    <message>
+        <source>Comparison of the results</source>
+        <translation>Comparison of the results</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>quantity</translation>
+    </message>
+</context>
+<context>
     <name>ascent::ui::FlightConditionsChart</name>
     <message>
         <source>t = %1 s, q = %2 kPa</source>
@@ -3118,6 +3296,39 @@
         <source>; does not reach orbit: its perigee, %1 km, is below %2 km</source>
         <translation>; does not reach orbit: its perigee, %1 km, is below %2 km</translation>
     </message>
+    <message>
+        <source>&amp;Pin Run</source>
+        <translation>&amp;Pin Run</translation>
+    </message>
+    <message>
+        <source>Keeps the current solution as a reference run that every chart draws beside the scenario (%1)</source>
+        <translation>Keeps the current solution as a reference run that every chart draws beside the scenario (%1)</translation>
+    </message>
+    <message>
+        <source>Tool Bar</source>
+        <translation>Tool Bar</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <comment>tab</comment>
+        <translation>Compare</translation>
+    </message>
+    <message>
+        <source>The pinned runs and the current scenario side by side</source>
+        <translation>The pinned runs and the current scenario side by side</translation>
+    </message>
+    <message>
+        <source>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</source>
+        <translation>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</translation>
+    </message>
+    <message>
+        <source>&amp;Export Comparison…</source>
+        <translation>&amp;Export Comparison…</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Comparison</source>
+        <translation>&amp;Copy Comparison</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>
@@ -3348,6 +3559,22 @@
     <message>
         <source>The scenario has no file yet; choose one with Save As.</source>
         <translation>The scenario has no file yet; choose one with Save As.</translation>
+    </message>
+    <message>
+        <source>Run %1</source>
+        <translation>Run %1</translation>
+    </message>
+    <message>
+        <source>Only a solved scenario can be pinned: the input has an error.</source>
+        <translation>Only a solved scenario can be pinned: the input has an error.</translation>
+    </message>
+    <message>
+        <source>At most %1 runs can be pinned; remove one first.</source>
+        <translation>At most %1 runs can be pinned; remove one first.</translation>
+    </message>
+    <message>
+        <source>Make %1 the scenario</source>
+        <translation>Make %1 the scenario</translation>
     </message>
 </context>
 <context>
@@ -4064,11 +4291,6 @@
         <translation>Polar</translation>
     </message>
     <message>
-        <source>Flight history</source>
-        <comment>tab</comment>
-        <translation>Flight history</translation>
-    </message>
-    <message>
         <source>m_2 = %1 kg: ΔV = %2 m/s</source>
         <translation>m_2 = %1 kg: ΔV = %2 m/s</translation>
     </message>
@@ -4084,6 +4306,11 @@
         <source>Orbit</source>
         <comment>tab</comment>
         <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <comment>tab</comment>
+        <translation>History</translation>
     </message>
 </context>
 <context>

@@ -127,6 +127,7 @@ private Q_SLOTS:
     void badExportData();
     void csvIsTheSameInEveryLanguage();
     void compareReport();
+    void compareCharts();
     void badCompare_data();
     void badCompare();
 
@@ -927,6 +928,39 @@ void TestCommandLine::compareReport()
     QVERIFY(lines[3].startsWith("4.1,1816.95"));
 }
 
+// --compare with --export-charts: the input's charts with the other scenarios drawn over them, in their
+// own colours (the first one's is Okabe and Ito's green), and report.json with the comparison.
+void TestCommandLine::compareCharts()
+{
+    const QString dir = m_dir.filePath(QStringLiteral("compared")),
+                  plain = m_dir.filePath(QStringLiteral("plain"));
+    const Run run =
+        runAscent({"--example", "4.2", "--compare", "4.1", "--export-charts", dir, "--report", "json"});
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY(runAscent({"--example", "4.2", "--export-charts", plain}).exitCode == 0);
+    QFile file(QDir(dir).filePath(QStringLiteral("report.json")));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject written = QJsonDocument::fromJson(file.readAll()).object();
+    const QJsonArray comparison = written.value("comparison").toArray();
+    QCOMPARE(comparison.size(), 2);
+    QCOMPARE(comparison.at(0).toObject(), reportOf({"--example", "4.2"}));
+    QCOMPARE(comparison.at(1).toObject(), reportOf({"--example", "4.1"}));
+    QCOMPARE(QJsonDocument::fromJson(run.out).object().value("comparison").toArray(), comparison);
+    const auto greenPixels = [](const QString& path) {
+        const QImage image(path);
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x)
+                n += image.pixel(x, y) == qRgb(0x00, 0x9e, 0x73);
+        return n;
+    };
+    for (const char* chart :
+         {"velocity-altitude.png", "trajectory.png", "flight-history.png", "payload-ratio-map.png"}) {
+        QVERIFY2(greenPixels(QDir(dir).filePath(QLatin1String(chart))) > 20, chart); // a marker or a line
+        QCOMPARE(greenPixels(QDir(plain).filePath(QLatin1String(chart))), 0);
+    }
+}
+
 void TestCommandLine::badCompare_data()
 {
     QTest::addColumn<QStringList>("arguments");
@@ -936,9 +970,11 @@ void TestCommandLine::badCompare_data()
                                  << "--report json";
     QTest::addRow("no input") << QStringList{"--compare", "4.2", "--report", "json"}
                               << "--example or --scenario";
-    QTest::addRow("charts") << QStringList{"--example", "4.1",  "--compare",       "4.2",
-                                           "--report",  "json", "--export-charts", m_dir.filePath("cmp")}
-                            << "cannot be exported yet";
+    QTest::addRow("sweep") << QStringList{"--example", "4.1",  "--compare", "4.2",
+                                          "--report",  "json", "--sweep",   "payload_mass=10:20:3"}
+                           << "--compare goes only with";
+    QTest::addRow("every example") << QStringList{"--example", "all", "--compare", "4.2", "--report", "json"}
+                                   << "not --example all";
     QTest::addRow("a missing file") << QStringList{"--example", "4.1",
                                                    "--compare", m_dir.filePath("none.json"),
                                                    "--report",  "json"}

@@ -11,6 +11,7 @@
 #include <ascent/document/scenario_document.hpp>
 #include <ascent/model/solution.hpp>
 #include <ascent/model/textbook.hpp>
+#include <ascent/widgets/app_style.hpp>
 #include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/payload_ratio_family_dialog.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
@@ -98,6 +99,7 @@ private:
 void TestMainWindow::initTestCase()
 {
     ascent::test::isolateSettings("tst_main_window");
+    ui::AppStyle::install(); // the window as the application shows it: its tabs as wide as there
 }
 
 void TestMainWindow::init()

@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QImage>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QPainter>
 #include <QPalette>
@@ -266,8 +267,8 @@ bool ChartBatch::goingOn()
 }
 
 bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution,
-                      const QDir& folder, const ExportOptions& options,
-                      const std::vector<const SolutionChart*>& viewSettingsFrom)
+                      const std::vector<OverlayRun>& overlays, const QDir& folder,
+                      const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom)
 {
     // One chart of a kind draws every scenario of the batch (a chart drawn again draws what a new one would:
     // tst_chart_lines), unless it keeps settings of its own beyond the solution.
@@ -282,6 +283,7 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
     for (const SolutionChart* from : viewSettingsFrom)
         if (from && from->kind() == kind)
             chart->copyViewSettings(*from);
+    chart->setOverlays(overlays);
     chart->setSolution(solution);
     const QString suffix = options.format == u"csv-local" ? QStringLiteral("csv") : options.format;
     const QString path = folder.filePath(chartFileName(kind) + u'.' + suffix);
@@ -305,17 +307,25 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
 }
 
 void ChartBatch::writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
-                              const QDir& folder)
+                              const std::vector<QJsonObject>& comparison, const QDir& folder)
 {
     // Made and written by the pool beside the drawing, from copies of their own: Report, the translators
     // and QLocale are safe to use from another thread.
-    m_writing.push_back(QtConcurrent::run(
-        &m_encoders, [scenario = input.scenario, solution = std::move(solution), exampleId = input.exampleId,
-                      warnings = input.warnings, jsonPath = folder.filePath(QStringLiteral("report.json")),
-                      textPath = folder.filePath(QStringLiteral("report.txt"))] {
+    m_writing.push_back(
+        QtConcurrent::run(&m_encoders, [scenario = input.scenario, solution = std::move(solution),
+                                        exampleId = input.exampleId, warnings = input.warnings, comparison,
+                                        jsonPath = folder.filePath(QStringLiteral("report.json")),
+                                        textPath = folder.filePath(QStringLiteral("report.txt"))] {
             const ReportInput own{scenario, *solution, exampleId, warnings};
             QString e;
-            if (saveBytes(jsonPath, QJsonDocument(Report::json(own)).toJson(QJsonDocument::Indented), &e))
+            QJsonObject report = Report::json(own);
+            if (!comparison.empty()) {
+                QJsonArray compared;
+                for (const QJsonObject& other : comparison)
+                    compared.append(other);
+                report.insert(QLatin1String("comparison"), compared);
+            }
+            if (saveBytes(jsonPath, QJsonDocument(report).toJson(QJsonDocument::Indented), &e))
                 saveBytes(textPath, Report::text(own).toUtf8(), &e);
             return e;
         }));
@@ -345,12 +355,13 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
                                 ? s.solution
                                 : std::make_shared<const model::Solution>(s.input.solution));
     for (std::size_t i = 0; i < scenarios.size(); ++i)
-        writeReports(scenarios[i].input, solutions[i], folders[i]);
+        writeReports(scenarios[i].input, solutions[i], scenarios[i].comparison, folders[i]);
     // Kind by kind, in the order of the window's tabs: one chart of a kind draws each scenario in turn.
     for (ChartKind kind : allChartKinds())
         for (std::size_t i = 0; i < scenarios.size(); ++i)
             if (exported(kind, scenarios[i].input.solution, options))
-                if (!goingOn() || !draw(kind, solutions[i], folders[i], options, viewSettingsFrom)) {
+                if (!goingOn() ||
+                    !draw(kind, solutions[i], scenarios[i].overlays, folders[i], options, viewSettingsFrom)) {
                     goingOn();
                     return false;
                 }
@@ -367,10 +378,13 @@ bool ChartBatch::finish(QString* error)
 }
 
 bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
-               const std::vector<const SolutionChart*>& viewSettingsFrom)
+               const std::vector<const SolutionChart*>& viewSettingsFrom,
+               const std::vector<OverlayRun>& overlays)
 {
     ChartBatch batch;
-    const bool added = batch.add(input, dir, options, viewSettingsFrom);
+    BatchScenario scenario{input, dir};
+    scenario.overlays = overlays;
+    const bool added = batch.addAll({scenario}, options, viewSettingsFrom);
     return batch.finish(error) && added;
 }
 

@@ -101,7 +101,7 @@ QString chartTabTitle(ChartKind kind)
     case ChartKind::Orbit:
         return SolutionChart::tr("Orbit", "tab");
     case ChartKind::FlightHistory:
-        return SolutionChart::tr("Flight history", "tab");
+        return SolutionChart::tr("History", "tab");
     case ChartKind::FlightConditions:
         return SolutionChart::tr("q, M, γ", "tab");
     case ChartKind::Losses:

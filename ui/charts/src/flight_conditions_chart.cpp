@@ -237,4 +237,20 @@ void FlightConditionsChart::setTexts()
     m_maxPressure->setName(tr("maximum dynamic pressure q_max"));
 }
 
+std::vector<SolutionChart::OverlayCurve> FlightConditionsChart::overlayCurves(const Solution& run) const
+{
+    // The dynamic pressure and the Mach number of a run through air, as the chart's own.
+    if (!run.numerical)
+        return {};
+    const NumericalCurves& c = run.numerical->curves;
+    OverlayCurve q{{}, m_timeAxis, m_pressureAxis, false, QStringLiteral("q")};
+    OverlayCurve mach{{}, m_timeAxis, m_machAxis, false, QStringLiteral("M")};
+    for (std::size_t k = 0; k < c.time.size(); ++k)
+        if (c.mach[k]) {
+            q.points.append({c.time[k], c.dynamicPressure[k] / m_pressureUnit});
+            mach.points.append({c.time[k], *c.mach[k]});
+        }
+    return {q, mach};
+}
+
 } // namespace ascent::ui

@@ -203,4 +203,22 @@ void FlightHistoryChart::setTexts()
     m_closedApogee->setName(tr("apogee, closed form"));
 }
 
+std::vector<SolutionChart::OverlayCurve> FlightHistoryChart::overlayCurves(const Solution& run) const
+{
+    // The run's numerical flight where it has one, else its closed form.
+    OverlayCurve v{{}, m_timeAxis, m_velocityAxis, false, QStringLiteral("V [m/s]")};
+    OverlayCurve h{{}, m_timeAxis, m_altitudeAxis, false, QStringLiteral("h [km]")};
+    const auto put = [&](const auto& c) {
+        for (std::size_t k = 0; k < c.time.size(); ++k) {
+            v.points.append({c.time[k], c.velocity[k]});
+            h.points.append({c.time[k], c.altitude[k] / 1000.0});
+        }
+    };
+    if (run.numerical)
+        put(run.numerical->curves);
+    else
+        put(run.curves);
+    return {v, h};
+}
+
 } // namespace ascent::ui

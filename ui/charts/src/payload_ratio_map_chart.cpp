@@ -235,4 +235,14 @@ void PayloadRatioMapChart::retranslate()
         redraw();
 }
 
+std::vector<SolutionChart::OverlayCurve> PayloadRatioMapChart::overlayCurves(const Solution& run) const
+{
+    // The run's design points (λ_i, V_f / I_sp of each stage).
+    OverlayCurve points{{}, m_lambdaAxis, m_ratioAxis, true, QStringLiteral("V_f / I_sp")};
+    for (const StageResult& st : run.stages)
+        points.points.append(
+            {st.ratios.payloadRatio, finalVelocityPerIsp(st.ratios.payloadRatio, st.ratios.structuralRatio)});
+    return {points};
+}
+
 } // namespace ascent::ui

@@ -209,6 +209,8 @@ void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
             const DeferredLines lines; // drawn once at the end, for the axes the solution gets
             const QScopedValueRollback spacing(m_spacing, true); // once, after every axis is fitted
             showSolution(solution);
+            if (!m_overlays.empty() || !m_overlaySeries.empty())
+                drawOverlays(); // over the solution's lines, on its axes
         }
         spaceTicks();
     }

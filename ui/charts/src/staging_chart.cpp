@@ -183,4 +183,20 @@ void StagingChart::setTexts()
     m_optimum->setName(tr("optimal split"));
 }
 
+std::vector<SolutionChart::OverlayCurve> StagingChart::overlayCurves(const Solution& run) const
+{
+    // The run's ΔV over its split and its given split, where it has stages to split.
+    if (run.stages.size() < 2)
+        return {};
+    OverlayCurve sweep{{}, m_massAxis, m_velocityAxis, false, QStringLiteral("ΔV [m/s]")};
+    for (const StagingPoint& p : run.stagingCurve)
+        sweep.points.append({p.upperStagesMass, p.idealVelocity});
+    double upper = 0.0;
+    for (std::size_t i = 1; i < run.stages.size(); ++i)
+        upper += run.stages[i].ratios.stageMass;
+    OverlayCurve given{
+        {{upper, run.idealVelocity}}, m_massAxis, m_velocityAxis, true, QStringLiteral("ΔV [m/s]")};
+    return {sweep, given};
+}
+
 } // namespace ascent::ui

@@ -248,4 +248,20 @@ void TrajectoryChart::setTexts()
     m_closedApogee->setName(tr("apogee, closed form"));
 }
 
+std::vector<SolutionChart::OverlayCurve> TrajectoryChart::overlayCurves(const Solution& run) const
+{
+    // The run's numerical flight where it has one, else its closed form, over the axis the chart has now.
+    OverlayCurve h{{}, m_xAxis, m_altitudeAxis, false, QStringLiteral("h [km]")};
+    if (run.numerical) {
+        const NumericalCurves& c = run.numerical->curves;
+        for (std::size_t k = 0; k < c.time.size(); ++k)
+            h.points.append({across(c.time[k], c.downrange[k]), c.altitude[k] / 1000.0});
+    } else {
+        const FlightCurves& c = run.curves;
+        for (std::size_t k = 0; k < c.time.size(); ++k)
+            h.points.append({across(c.time[k], 0.0), c.altitude[k] / 1000.0});
+    }
+    return {h};
+}
+
 } // namespace ascent::ui

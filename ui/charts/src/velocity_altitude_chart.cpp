@@ -276,4 +276,16 @@ void VelocityAltitudeChart::setTexts()
     m_apogee->setName(tr("apogee h_max"));
 }
 
+std::vector<SolutionChart::OverlayCurve> VelocityAltitudeChart::overlayCurves(const Solution& run) const
+{
+    const FlightCurves& c = run.curves;
+    OverlayCurve v{{}, m_timeAxis, m_velocityAxis, false, QStringLiteral("V [m/s]")};
+    OverlayCurve h{{}, m_timeAxis, m_altitudeAxis, false, QStringLiteral("h [km]")};
+    for (std::size_t k = 0; k < c.time.size(); ++k) {
+        v.points.append({c.time[k], c.velocity[k]});
+        h.points.append({c.time[k], c.altitude[k] / 1000.0});
+    }
+    return {v, h};
+}
+
 } // namespace ascent::ui

@@ -8,6 +8,8 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace ascent::ui {
 
 /// One change of the scenario: the value before and after. Edits of one field within one run merge, as in
@@ -54,7 +56,10 @@ ScenarioDocument::ScenarioDocument(QObject* parent)
     : QObject(parent)
     , m_undo(new QUndoStack(this))
 {
-    connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT dirtyChanged(!clean); });
+    connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) {
+        if (!m_pinsChanged)
+            Q_EMIT dirtyChanged(!clean);
+    });
     // Undo and redo end a run of typing: what is typed next is a step of its own.
     connect(m_undo, &QUndoStack::indexChanged, this, [this] {
         if (!m_pushing)
@@ -87,7 +92,112 @@ model::Scenario ScenarioDocument::defaultScenario()
 
 bool ScenarioDocument::isDirty() const
 {
-    return !m_undo->isClean();
+    return !m_undo->isClean() || m_pinsChanged;
+}
+
+void ScenarioDocument::setPinsChanged(bool changed)
+{
+    const bool was = isDirty();
+    m_pinsChanged = changed;
+    if (isDirty() != was)
+        Q_EMIT dirtyChanged(isDirty());
+}
+
+std::vector<PinnedScenario> ScenarioDocument::pinnedScenarios() const
+{
+    std::vector<PinnedScenario> runs;
+    for (const PinnedRun& run : m_pinned)
+        runs.push_back(run.input);
+    return runs;
+}
+
+QString ScenarioDocument::nextRunName() const
+{
+    for (int n = 1;; ++n) {
+        const QString name = tr("Run %1").arg(n);
+        if (std::none_of(m_pinned.begin(), m_pinned.end(),
+                         [&](const PinnedRun& run) { return run.input.name == name; }))
+            return name;
+    }
+}
+
+namespace {
+
+/// The first style no run has: a run keeps its colour and dash when another is removed.
+int freeStyle(const std::vector<PinnedRun>& runs)
+{
+    for (int style = 0;; ++style)
+        if (std::none_of(runs.begin(), runs.end(), [&](const PinnedRun& run) { return run.style == style; }))
+            return style;
+}
+
+} // namespace
+
+bool ScenarioDocument::pin(const QString& name, QString* error)
+{
+    if (!m_solution->ok()) {
+        if (error)
+            *error = tr("Only a solved scenario can be pinned: the input has an error.");
+        return false;
+    }
+    if (int(m_pinned.size()) >= maxPinnedRuns) {
+        if (error)
+            *error = tr("At most %1 runs can be pinned; remove one first.").arg(maxPinnedRuns);
+        return false;
+    }
+    const QString given = name.trimmed();
+    PinnedRun run{
+        {given.isEmpty() ? nextRunName() : given, true, m_scenario}, m_solution, freeStyle(m_pinned)};
+    m_pinned.push_back(std::move(run));
+    setPinsChanged(true);
+    Q_EMIT pinnedRunsChanged();
+    return true;
+}
+
+void ScenarioDocument::renamePinned(int index, const QString& name)
+{
+    const QString given = name.trimmed();
+    if (index < 0 || index >= int(m_pinned.size()) || given.isEmpty() ||
+        m_pinned[std::size_t(index)].input.name == given)
+        return;
+    m_pinned[std::size_t(index)].input.name = given;
+    setPinsChanged(true);
+    Q_EMIT pinnedRunsChanged();
+}
+
+void ScenarioDocument::setPinnedVisible(int index, bool visible)
+{
+    if (index < 0 || index >= int(m_pinned.size()) || m_pinned[std::size_t(index)].input.visible == visible)
+        return;
+    m_pinned[std::size_t(index)].input.visible = visible;
+    setPinsChanged(true);
+    Q_EMIT pinnedRunsChanged();
+}
+
+void ScenarioDocument::removePinned(int index)
+{
+    if (index < 0 || index >= int(m_pinned.size()))
+        return;
+    m_pinned.erase(m_pinned.begin() + index);
+    setPinsChanged(true);
+    Q_EMIT pinnedRunsChanged();
+}
+
+void ScenarioDocument::clearPinned()
+{
+    if (m_pinned.empty())
+        return;
+    m_pinned.clear();
+    setPinsChanged(true);
+    Q_EMIT pinnedRunsChanged();
+}
+
+void ScenarioDocument::restorePinned(int index)
+{
+    if (index < 0 || index >= int(m_pinned.size()))
+        return;
+    const PinnedRun& run = m_pinned[std::size_t(index)];
+    setScenario(run.input.scenario, tr("Make %1 the scenario").arg(run.input.name));
 }
 
 void ScenarioDocument::apply(const model::Scenario& scenario)
@@ -144,8 +254,15 @@ void ScenarioDocument::setFilePath(const QString& path)
 }
 
 void ScenarioDocument::reset(const model::Scenario& scenario, const QString& path,
-                             const QStringList& warnings)
+                             const QStringList& warnings, const std::vector<PinnedScenario>& pinned)
 {
+    // The runs of the document opened, each solved again (a solution is not in the file).
+    m_pinned.clear();
+    for (const PinnedScenario& run : pinned)
+        m_pinned.push_back(
+            {run, std::make_shared<const model::Solution>(model::solve(run.scenario)), freeStyle(m_pinned)});
+    setPinsChanged(false);
+    Q_EMIT pinnedRunsChanged();
     m_undo->clear();
     ++m_editRun;
     m_readWarnings = warnings;
@@ -180,7 +297,8 @@ bool ScenarioDocument::open(const QString& path, QString* error)
         return false;
     }
     // Read from standard input ("-"), the scenario has no file of its own yet: Save asks for one.
-    reset(*read.scenario, path == u"-" ? QString() : QFileInfo(path).absoluteFilePath(), read.warnings);
+    reset(*read.scenario, path == u"-" ? QString() : QFileInfo(path).absoluteFilePath(), read.warnings,
+          read.pinned);
     return true;
 }
 
@@ -192,7 +310,7 @@ bool ScenarioDocument::openCopy(const QString& path, QString* error)
             *error = read.error;
         return false;
     }
-    reset(*read.scenario, {}, read.warnings);
+    reset(*read.scenario, {}, read.warnings, read.pinned);
     return true;
 }
 
@@ -208,8 +326,9 @@ bool ScenarioDocument::save(QString* error)
 
 bool ScenarioDocument::saveAs(const QString& path, QString* error)
 {
-    if (!ScenarioFile::write(path, m_scenario, error))
+    if (!ScenarioFile::write(path, m_scenario, pinnedScenarios(), error))
         return false;
+    setPinsChanged(false);
     m_readWarnings.clear();
     setFilePath(QFileInfo(path).absoluteFilePath());
     m_undo->setClean();

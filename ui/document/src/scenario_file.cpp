@@ -119,9 +119,9 @@ StageInput readStage(const QJsonValue& value, const QString& path, QStringList& 
 Scenario readScenario(const QJsonObject& o, QStringList& warnings)
 {
     static const QSet<QString> known{
-        "format_version",      "title",        "titles",          "gravity",    "g0",         "earth_radius",
-        "atmosphere",          "payload_mass", "launch_mass",     "stages",     "pitch_over", "samples",
-        "angle_of_attack_deg", "$schema",      "earth_curvature", "launch_site"};
+        "format_version",      "title",        "titles",          "gravity",     "g0",         "earth_radius",
+        "atmosphere",          "payload_mass", "launch_mass",     "stages",      "pitch_over", "samples",
+        "angle_of_attack_deg", "$schema",      "earth_curvature", "launch_site", "pinned_runs"};
     warnUnknown(o, known, {}, warnings);
     Scenario s;
     if (o.contains(QLatin1String("$schema")))
@@ -245,6 +245,63 @@ Scenario readScenario(const QJsonObject& o, QStringList& warnings)
     return s;
 }
 
+/// The runs pinned beside the scenario: each {"name", "visible", "scenario"}, the scenario as a file holds
+/// it; errors and warnings carry the path into the run ("pinned_runs[1].scenario.stages[0].isp").
+std::vector<PinnedScenario> readPinned(const QJsonObject& o, QStringList& warnings)
+{
+    std::vector<PinnedScenario> runs;
+    const QJsonValue value = o.value(QLatin1String("pinned_runs"));
+    if (value.isUndefined())
+        return runs;
+    if (!value.isArray())
+        throw ReadError{QStringLiteral("pinned_runs"),
+                        ScenarioFile::tr("must be an array, not %1").arg(typeName(value))};
+    const QJsonArray array = value.toArray();
+    if (array.size() > maxPinnedRuns)
+        throw ReadError{
+            QStringLiteral("pinned_runs"),
+            ScenarioFile::tr("holds %1 runs; at most %2 can be pinned").arg(array.size()).arg(maxPinnedRuns)};
+    for (qsizetype i = 0; i < array.size(); ++i) {
+        const QString path = QStringLiteral("pinned_runs[%1]").arg(i);
+        if (!array[i].isObject())
+            throw ReadError{path, ScenarioFile::tr("must be an object, not %1").arg(typeName(array[i]))};
+        const QJsonObject run = array[i].toObject();
+        warnUnknown(run, {QStringLiteral("name"), QStringLiteral("visible"), QStringLiteral("scenario")},
+                    path + QLatin1Char('.'), warnings);
+        PinnedScenario pinned;
+        if (!run.contains(QLatin1String("name")))
+            throw ReadError{path + QStringLiteral(".name"), ScenarioFile::tr("is missing")};
+        pinned.name = string(run.value(QLatin1String("name")), path + QStringLiteral(".name"));
+        if (run.contains(QLatin1String("visible"))) {
+            const QJsonValue v = run.value(QLatin1String("visible"));
+            if (!v.isBool())
+                throw ReadError{path + QStringLiteral(".visible"),
+                                ScenarioFile::tr("must be true or false, not %1").arg(typeName(v))};
+            pinned.visible = v.toBool();
+        }
+        const QString scenarioPath = path + QStringLiteral(".scenario");
+        const QJsonValue scenario = run.value(QLatin1String("scenario"));
+        if (scenario.isUndefined())
+            throw ReadError{scenarioPath, ScenarioFile::tr("is missing")};
+        if (!scenario.isObject())
+            throw ReadError{scenarioPath,
+                            ScenarioFile::tr("must be an object, not %1").arg(typeName(scenario))};
+        if (scenario.toObject().contains(QLatin1String("pinned_runs")))
+            throw ReadError{scenarioPath + QStringLiteral(".pinned_runs"),
+                            ScenarioFile::tr("a pinned run cannot hold pinned runs of its own")};
+        QStringList inner;
+        try {
+            pinned.scenario = readScenario(scenario.toObject(), inner);
+        } catch (const ReadError& e) {
+            throw ReadError{scenarioPath + QLatin1Char('.') + e.path, e.reason};
+        }
+        for (const QString& w : inner)
+            warnings << scenarioPath + QLatin1Char('.') + w; // "KEY: unknown key, ignored"
+        runs.push_back(std::move(pinned));
+    }
+    return runs;
+}
+
 void lineAndColumn(const QByteArray& bytes, int offset, int& line, int& column)
 {
     line = 1;
@@ -295,9 +352,11 @@ ScenarioReadResult ScenarioFile::parse(const QByteArray& bytes)
     }
     try {
         r.scenario = readScenario(doc.object(), r.warnings);
+        r.pinned = readPinned(doc.object(), r.warnings);
     } catch (const ReadError& e) {
         r.error = e.path.isEmpty() ? e.reason : tr("%1: %2").arg(e.path, e.reason);
         r.scenario.reset();
+        r.pinned.clear();
     }
     return r;
 }
@@ -356,7 +415,9 @@ ScenarioReadResult ScenarioFile::read(const QString& path)
     return r;
 }
 
-QByteArray ScenarioFile::serialize(const Scenario& s)
+namespace {
+
+QJsonObject scenarioObject(const Scenario& s)
 {
     QJsonObject o;
     if (!s.schema.empty())
@@ -412,12 +473,38 @@ QByteArray ScenarioFile::serialize(const Scenario& s)
         o.insert(QLatin1String("launch_site"),
                  QJsonObject{{QStringLiteral("latitude_deg"), s.launchSite->latitudeDeg},
                              {QStringLiteral("azimuth_deg"), s.launchSite->azimuthDeg}});
+    return o;
+}
+
+} // namespace
+
+QByteArray ScenarioFile::serialize(const Scenario& scenario, const std::vector<PinnedScenario>& pinned)
+{
+    QJsonObject o = scenarioObject(scenario);
+    if (!pinned.empty()) {
+        QJsonArray runs;
+        for (const PinnedScenario& run : pinned) {
+            QJsonObject inner = scenarioObject(run.scenario);
+            inner.remove(QLatin1String("$schema")); // the file's format and schema are the outer object's
+            inner.remove(QLatin1String("format_version"));
+            runs.append(QJsonObject{{QStringLiteral("name"), run.name},
+                                    {QStringLiteral("visible"), run.visible},
+                                    {QStringLiteral("scenario"), inner}});
+        }
+        o.insert(QLatin1String("pinned_runs"), runs);
+    }
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
 bool ScenarioFile::write(const QString& path, const Scenario& scenario, QString* error)
 {
-    return AtomicFile::write(path, serialize(scenario), error);
+    return write(path, scenario, {}, error);
+}
+
+bool ScenarioFile::write(const QString& path, const Scenario& scenario,
+                         const std::vector<PinnedScenario>& pinned, QString* error)
+{
+    return AtomicFile::write(path, serialize(scenario, pinned), error);
 }
 
 } // namespace ascent::ui

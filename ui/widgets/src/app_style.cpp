@@ -135,4 +135,10 @@ void AppStyle::install()
     QApplication::setFont(unshaped(QApplication::font()));
 }
 
+int AppStyle::pixelMetric(PixelMetric metric, const QStyleOption* option, const QWidget* widget) const
+{
+    const int base = QProxyStyle::pixelMetric(metric, option, widget);
+    return metric == PM_TabBarTabHSpace ? base * 2 / 3 : base;
+}
+
 } // namespace ascent::ui

@@ -9,6 +9,7 @@
 #include <ascent/document/report.hpp>
 #include <ascent/document/scenario_document.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/widgets/compare_view.hpp>
 #include <ascent/widgets/payload_ratio_family_dialog.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
@@ -45,6 +46,7 @@
 #include <QTabWidget>
 #include <QTextBrowser>
 #include <QTextDocumentFragment>
+#include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -71,6 +73,8 @@ MainWindow::MainWindow(QWidget* parent)
     }
     m_worked = new WorkedSolutionView(m_document);
     m_tabs->addTab(m_worked, QString());
+    m_compare = new CompareView(m_document);
+    m_tabs->addTab(m_compare, QString());
     m_splitter = new QSplitter;
     m_splitter->addWidget(m_editor);
     m_splitter->addWidget(m_tabs);
@@ -82,6 +86,8 @@ MainWindow::MainWindow(QWidget* parent)
 
     createActions();
     createMenus();
+    m_compare->setPinAction(action("pin"));
+    connect(m_document, &ScenarioDocument::pinnedRunsChanged, this, &MainWindow::updateOverlays);
     connect(m_document, &ScenarioDocument::solutionChanged, this, &MainWindow::showSolution);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateExportText);
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
@@ -155,7 +161,8 @@ void MainWindow::createActions()
     editorShown->setChecked(true);
     // Ctrl+C: a field with the focus copies its own text first (line edits take the standard keys).
     make("copy", QKeySequence::Copy, [this] { copyShown(); });
-    make("exportAll", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportAll(); });
+    make("exportAll", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E), [this] { exportAll(); });
+    make("pin", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), [this] { pinRun(); });
     make("exportFlightData", {}, [this] { exportFlightData(); });
     make("quit", QKeySequence::Quit, [this] { close(); });
     QAction* undo = m_document->undoStack()->createUndoAction(this);
@@ -205,6 +212,8 @@ void MainWindow::createMenus()
     m_editMenu->addActions({action("undo"), action("redo")});
     m_editMenu->addSeparator();
     m_editMenu->addAction(action("copy"));
+    m_editMenu->addSeparator();
+    m_editMenu->addAction(action("pin"));
     m_examplesMenu = menuBar()->addMenu(QString());
     for (const char* id : exampleIds)
         m_examplesMenu->addAction(
@@ -225,6 +234,13 @@ void MainWindow::createMenus()
     m_languageMenu->addActions(m_languageGroup->actions());
     m_helpMenu = menuBar()->addMenu(QString());
     m_helpMenu->addActions({action("equations"), action("about")});
+    m_toolBar = addToolBar(QString());
+    m_toolBar->setObjectName(QStringLiteral("mainToolBar")); // for saveState
+    m_toolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_toolBar->setMovable(false);
+    m_toolBar->addActions({action("undo"), action("redo")});
+    m_toolBar->addSeparator();
+    m_toolBar->addActions({action("pin"), action("exportChart")});
 }
 
 void MainWindow::retranslateUi()
@@ -250,6 +266,11 @@ void MainWindow::retranslateUi()
     action("exportFlightData")
         ->setToolTip(tr("Every sampled curve of the flight in one table, a row per sample (CSV or JSON)"));
     action("quit")->setText(tr("&Quit"));
+    action("pin")->setText(tr("&Pin Run"));
+    action("pin")->setToolTip(
+        tr("Keeps the current solution as a reference run that every chart draws beside the scenario (%1)")
+            .arg(action("pin")->shortcut().toString(QKeySequence::NativeText)));
+    m_toolBar->setWindowTitle(tr("Tool Bar"));
     action("undo")->setText(tr("&Undo"));
     action("redo")->setText(tr("&Redo"));
     for (const char* id : exampleIds)
@@ -286,6 +307,9 @@ void MainWindow::retranslateUi()
     }
     m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Solution", "tab"));
     m_tabs->setTabToolTip(m_tabs->indexOf(m_worked), tr("Worked solution"));
+    m_tabs->setTabText(m_tabs->indexOf(m_compare), tr("Compare", "tab"));
+    m_tabs->setTabToolTip(m_tabs->indexOf(m_compare),
+                          tr("The pinned runs and the current scenario side by side"));
     for (QAction* a : m_languageGroup->actions())
         a->setChecked(a->data().toString() == Language::current());
     updateRecentMenu();
@@ -300,8 +324,37 @@ void MainWindow::changeEvent(QEvent* event)
     QMainWindow::changeEvent(event);
 }
 
+void MainWindow::pinRun()
+{
+    QString error;
+    if (!m_document->pin({}, &error)) {
+        statusBar()->showMessage(error, 8000);
+        return;
+    }
+    statusBar()->showMessage(tr("Pinned as \u201c%1\u201d: the charts draw it dashed beside the scenario; "
+                                "the Compare tab lists it")
+                                 .arg(m_document->pinnedRuns().back().input.name),
+                             8000);
+}
+
+void MainWindow::updateOverlays()
+{
+    m_overlays.clear();
+    for (const PinnedRun& run : m_document->pinnedRuns())
+        if (run.input.visible)
+            m_overlays.push_back({run.input.name, run.solution, run.style});
+    for (SolutionChart* c : m_charts) {
+        if (c == currentChart())
+            c->setOverlays(m_overlays);
+        else
+            m_pendingCharts.insert(c);
+    }
+}
+
 void MainWindow::updateChart(SolutionChart* c)
 {
+    if (c->overlays() != m_overlays)
+        c->setOverlays(m_overlays);
     const model::Solution& s = m_document->solution();
     // Draw the last valid picture it missed, or, where the document has had none (a file with an error),
     // nothing rather than the picture of the document before …

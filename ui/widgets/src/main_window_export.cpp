@@ -1,6 +1,8 @@
 // MainWindow: what leaves the window: export, copy, and the presentation on a projector.
 #include <ascent/widgets/main_window.hpp>
 
+#include <ascent/widgets/compare_view.hpp>
+
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/solution_chart.hpp>
@@ -56,8 +58,14 @@ void MainWindow::updateExportText()
 {
     // Named for what they act on: the worked solution on its tab, else the chart.
     const bool worked = m_tabs->currentWidget() == m_worked;
-    action("exportChart")->setText(worked ? tr("&Export Worked Solution…") : tr("&Export Chart…"));
-    action("copy")->setText(worked ? tr("&Copy Worked Solution") : tr("&Copy Chart"));
+    const bool compare = m_tabs->currentWidget() == m_compare;
+    action("exportChart")
+        ->setText(worked    ? tr("&Export Worked Solution…")
+                  : compare ? tr("&Export Comparison…")
+                            : tr("&Export Chart…"));
+    action("copy")->setText(worked    ? tr("&Copy Worked Solution")
+                            : compare ? tr("&Copy Comparison")
+                                      : tr("&Copy Chart"));
 }
 
 void MainWindow::setPresentation(bool on)
@@ -101,6 +109,8 @@ void MainWindow::copyShown()
             data->setHtml(m_worked->toHtml());
             data->setText(m_worked->toPlainText());
         }
+    } else if (m_tabs->currentWidget() == m_compare) {
+        data->setText(toTsv(m_compare->data()));
     } else {
         delete data;
         return;
@@ -142,6 +152,10 @@ bool askSize(QWidget* parent, QSize& size)
 void MainWindow::exportChart()
 {
     SolutionChart* chart = currentChart();
+    if (m_tabs->currentWidget() == m_compare) {
+        m_compare->exportCsvAsked();
+        return;
+    }
     if (!chart) {
         // The worked solution tab exports as HTML or PDF.
         const QString path = QFileDialog::getSaveFileName(this, tr("Export Worked Solution"), QString(),
@@ -185,6 +199,7 @@ void MainWindow::exportChart()
     // Export from a fresh chart so that the window's zoom and size do not change the file.
     auto copy = makeChart(chart->kind());
     copy->copyViewSettings(*chart);
+    copy->setOverlays(m_overlays); // the pinned runs shown
     copy->setSolution(m_document->hasValidSolution() ? m_document->sharedLastValidSolution()
                                                      : m_document->sharedSolution());
     QString error;
@@ -239,7 +254,7 @@ void MainWindow::exportAll()
     const ReportInput input{m_document->scenario(), m_document->solution(), m_document->exampleId(),
                             m_document->readWarnings()};
     QString error;
-    if (!ui::exportAll(input, dir, options, &error, {m_charts.begin(), m_charts.end()}) ||
+    if (!ui::exportAll(input, dir, options, &error, {m_charts.begin(), m_charts.end()}, m_overlays) ||
         !m_worked->exportHtml(dir + "/worked-solution.html", &error) ||
         !m_worked->exportPdf(dir + "/worked-solution.pdf", &error))
         QMessageBox::warning(this, tr("Export failed"), error);

@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFuture>
 #include <QImage>
+#include <QJsonObject>
 #include <QSize>
 #include <QString>
 #include <QThreadPool>
@@ -65,6 +66,10 @@ struct BatchScenario {
     QString dir;
     /// input.solution where the caller keeps it so: shared by the charts as it is (else they share a copy).
     std::shared_ptr<const model::Solution> solution = {};
+    /// Runs every chart draws beside this one (--compare, the window's pinned runs).
+    std::vector<OverlayRun> overlays = {};
+    /// The reports of the scenarios compared (this one first): report.json carries them as "comparison".
+    std::vector<QJsonObject> comparison = {};
 };
 
 /// Exports of several scenarios (the headless --example all is one batch). Charts are drawn here, one after
@@ -90,10 +95,11 @@ public:
 
 private:
     /// Draws the chart of `kind` for one scenario and writes its file or hands it to the pool.
-    bool draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution, const QDir& folder,
-              const ExportOptions& options, const std::vector<const SolutionChart*>& viewSettingsFrom);
+    bool draw(ChartKind kind, const std::shared_ptr<const model::Solution>& solution,
+              const std::vector<OverlayRun>& overlays, const QDir& folder, const ExportOptions& options,
+              const std::vector<const SolutionChart*>& viewSettingsFrom);
     void writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
-                      const QDir& folder);
+                      const std::vector<QJsonObject>& comparison, const QDir& folder);
     /// Files written so far collected; whether the batch goes on (nothing has failed).
     bool goingOn();
     /// Waits for the file handed over longest ago; its error becomes the batch's unless it has one already.
@@ -115,6 +121,7 @@ private:
 /// of its kind in `viewSettingsFrom` (the window's, see SolutionChart::copyViewSettings); the headless
 /// export has none.
 bool exportAll(const ReportInput& input, const QString& dir, const ExportOptions& options, QString* error,
-               const std::vector<const SolutionChart*>& viewSettingsFrom = {});
+               const std::vector<const SolutionChart*>& viewSettingsFrom = {},
+               const std::vector<OverlayRun>& overlays = {});
 
 } // namespace ascent::ui

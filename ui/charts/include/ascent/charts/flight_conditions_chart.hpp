@@ -31,7 +31,10 @@ public:
     /// The ascent's q_max, then the descent's where there is one [pressureUnit()].
     QScatterSeries* maxDynamicPressureMarkers() const { return m_maxPressure; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void setTexts() override;
 

@@ -24,7 +24,10 @@ public:
     QLineSeries* closedFormVelocity() const { return m_closedVelocity; }
     QLineSeries* closedFormAltitude() const { return m_closedAltitude; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void setTexts() override;
 

@@ -28,7 +28,10 @@ public:
     /// The book's point of Fig. 4-11, shown while the family has ε = 0.1.
     QScatterSeries* bookPoint() const { return m_book; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
 
 private:

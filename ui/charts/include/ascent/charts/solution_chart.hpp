@@ -11,6 +11,7 @@
 #include <QSet>
 #include <QString>
 #include <QStringList>
+#include <QValueAxis>
 #include <QVector>
 #include <QXYSeries>
 
@@ -51,6 +52,21 @@ QList<QPointF> sampledPoints(const QXYSeries* series);
 /// points drawn), NaN where a value does not exist.
 using ChartTable = DataTable;
 
+/// A run drawn beside the chart's own solution (a pinned run, or a scenario of --compare): its curves in a
+/// colour and dash of their own, named in the legend.
+struct OverlayRun {
+    QString name;
+    std::shared_ptr<const model::Solution> solution;
+    int style = 0; ///< overlayPen(style): the same run looks the same on every chart
+    bool operator==(const OverlayRun&) const = default;
+};
+
+/// The pen of an overlaid run: a colour of a palette safe for colour-blind readers (Okabe and Ito) with a
+/// dash of its own, so that runs differ in more than colour; `style` wraps around.
+QPen overlayPen(int style);
+/// The marker shape of an overlaid run's points (design points, burnouts).
+int overlayMarkerShape(int style);
+
 class SolutionChart : public QChartView {
     Q_OBJECT
 public:
@@ -67,6 +83,13 @@ public:
     /// Re-translates titles, axes and legends (after a language change).
     virtual void retranslate() = 0;
     bool isStale() const { return m_stale; }
+    /// Draws these runs over the solution, where the chart can (overlaysRuns()); an invalid run is left out.
+    void setOverlays(std::vector<OverlayRun> runs);
+    const std::vector<OverlayRun>& overlays() const { return m_overlays; }
+    /// Whether the chart draws overlaid runs at all (the bars and the orbit do not).
+    virtual bool overlaysRuns() const { return false; }
+    /// The lines and markers drawn for the overlaid runs, for tests: each run's in order.
+    const std::vector<QXYSeries*>& overlaySeries() const { return m_overlaySeries; }
     /// The chart's title as the chart gives it, on one line (the one shown may be on several: fitChartTitle).
     QString wholeTitle() const;
     /// Resets zoom and pan to show all data.
@@ -85,6 +108,21 @@ public:
     void settleLayout();
 
 protected:
+    /// One curve of an overlaid run, on the chart's axes; `markers` for points (a design point) rather than
+    /// a line.
+    struct OverlayCurve {
+        QList<QPointF> points;
+        QValueAxis* x = nullptr;
+        QValueAxis* y = nullptr;
+        bool markers = false;
+        QString quantity; ///< what the curve is ("V", "h"), in its tooltip
+    };
+    /// The curves of one run that the chart overlays, as it draws its own (none by default).
+    virtual std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const
+    {
+        Q_UNUSED(run);
+        return {};
+    }
     /// Draws a valid solution: the one shown() has from now on.
     virtual void showSolution(const model::Solution& solution) = 0;
     /// The last valid solution given, which the chart draws (an empty one before the first).
@@ -114,6 +152,9 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
+    /// Draws the overlays' curves for the solution shown, each series kept while its run's curves keep
+    /// their axes, and widens an axis that does not reach them.
+    void drawOverlays();
     /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
     /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
     void spaceTicks();
@@ -144,6 +185,9 @@ private:
     void placeLegendLater();
 
     std::shared_ptr<const model::Solution> m_shown; ///< shared with the document, never changed
+    std::vector<OverlayRun> m_overlays;
+    std::vector<QXYSeries*> m_overlaySeries;
+    std::vector<int> m_overlayStyles; ///< the style each of m_overlaySeries is drawn in
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden

@@ -28,7 +28,10 @@ public:
     QScatterSeries* optimum() const { return m_optimum; }
     QLineSeries* singleStage() const { return m_single; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void setTexts() override;
 

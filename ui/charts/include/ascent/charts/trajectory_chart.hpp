@@ -28,7 +28,10 @@ public:
     QScatterSeries* impactMarker() const { return m_impact; }
     QScatterSeries* closedFormApogeeMarker() const { return m_closedApogee; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void setTexts() override;
 

@@ -28,7 +28,10 @@ public:
     /// (inverse-square gravity): the speed a rocket needs to stay up.
     QLineSeries* circularVelocityLine() const { return m_circular; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void setTexts() override;
 

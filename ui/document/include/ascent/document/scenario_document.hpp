@@ -2,6 +2,7 @@
 // The one open scenario: its value, the undo stack, the file it came from and whether it changed since.
 // Every change re-solves and tells the views; the editor, the charts and the worked solution all hang on
 // this.
+#include <ascent/document/scenario_file.hpp>
 #include <ascent/model/scenario.hpp>
 #include <ascent/model/solution.hpp>
 
@@ -13,10 +14,18 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 class QUndoStack;
 
 namespace ascent::ui {
+
+/// A solution kept for comparison: what the charts overlay and the Compare tab lists beside the current one.
+struct PinnedRun {
+    PinnedScenario input; ///< its name, whether it is shown, and the scenario it was solved from
+    std::shared_ptr<const model::Solution> solution;
+    int style = 0; ///< the colour and dash the charts draw it in: its own while it stays pinned (0 … 7)
+};
 
 class ScenarioDocument : public QObject {
     Q_OBJECT
@@ -50,6 +59,23 @@ public:
     /// Translated warnings from reading the current file (unknown keys …); empty otherwise.
     QStringList readWarnings() const { return m_readWarnings; }
 
+    /// The runs pinned, in the order they were pinned. They belong to the document (saved with it, read from
+    /// its file) but not to its undo history: an undo changes the scenario, never what was pinned.
+    const std::vector<PinnedRun>& pinnedRuns() const { return m_pinned; }
+    /// The pinned runs as the file holds them.
+    std::vector<PinnedScenario> pinnedScenarios() const;
+    /// Pins the current solution as a run named `name` ("Run 3" where empty). Fails with a translated reason
+    /// where the input has an error or maxPinnedRuns are pinned already.
+    bool pin(const QString& name = {}, QString* error = nullptr);
+    /// A name for the next run: "Run N" with the first N no run has.
+    QString nextRunName() const;
+    void renamePinned(int index, const QString& name);
+    void setPinnedVisible(int index, bool visible);
+    void removePinned(int index);
+    void clearPinned();
+    /// Makes the run's scenario the current one, as one undo step; the run stays pinned.
+    void restorePinned(int index);
+
     /// Replaces the scenario as one undo step that never merges (stage added, form switched, …).
     void setScenario(const model::Scenario& scenario, const QString& undoText);
     /// Changes one field, identified by its path ("payload_mass", "stages[0].isp"). Consecutive edits of the
@@ -78,11 +104,16 @@ Q_SIGNALS:
     void solutionChanged(const ascent::model::Solution& solution);
     void dirtyChanged(bool dirty);
     void filePathChanged(const QString& path);
+    /// A run was pinned, renamed, shown, hidden or removed, or another document's runs came.
+    void pinnedRunsChanged();
 
 private:
     friend class ScenarioCommand;
     void apply(const model::Scenario& scenario);
-    void reset(const model::Scenario& scenario, const QString& path, const QStringList& warnings);
+    void reset(const model::Scenario& scenario, const QString& path, const QStringList& warnings,
+               const std::vector<PinnedScenario>& pinned = {});
+    /// The pinned runs changed (`changed`) or were saved (false): dirtyChanged where isDirty() did.
+    void setPinsChanged(bool changed);
     void setFilePath(const QString& path);
 
     model::Scenario m_scenario;
@@ -93,7 +124,9 @@ private:
     QString m_filePath;
     QStringList m_readWarnings;
     QUndoStack* m_undo = nullptr;
-    int m_editRun = 0; ///< edits merge only within one run
+    std::vector<PinnedRun> m_pinned;
+    bool m_pinsChanged = false; ///< the pinned runs differ from the file's
+    int m_editRun = 0;          ///< edits merge only within one run
     bool m_pushing = false;
 };
 

@@ -5,7 +5,7 @@
 // Why: Qt 6.4's raster engine hands every translucent or gradient fill taller than 96 scan lines to its
 // thread pool and waits for it, and Fusion draws group boxes through a translucent nine-patch pixmap and
 // scroll bars with gradients: on two cores the editor's group boxes and scroll bar were a third of a live
-// edit's frame (docs/performance.md).
+// edit's frame (docs/performance.md). Its tabs are narrower than the base style's (pixelMetric).
 #include <QProxyStyle>
 
 namespace ascent::ui {
@@ -20,6 +20,11 @@ public:
                        const QWidget* widget = nullptr) const override;
     void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
                             const QWidget* widget = nullptr) const override;
+
+    /// The space beside a tab's text two thirds of the base style's: the window's thirteen tabs then stay
+    /// in sight side by side in both languages (the base style's padding was a quarter of the bar).
+    int pixelMetric(PixelMetric metric, const QStyleOption* option = nullptr,
+                    const QWidget* widget = nullptr) const override;
 
     /// Sets the style on the application; call once after QApplication exists.
     static void install();

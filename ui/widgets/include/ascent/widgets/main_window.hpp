@@ -1,6 +1,8 @@
 #pragma once
 // The window: the scenario editor beside the charts and the worked solution, the menus, the settings.
 #include <QMainWindow>
+#include <ascent/charts/solution_chart.hpp>
+
 #include <QPointer>
 
 #include <set>
@@ -12,9 +14,11 @@ class QLabel;
 class QMenu;
 class QSplitter;
 class QTabWidget;
+class QToolBar;
 
 namespace ascent::ui {
 
+class CompareView;
 class ScenarioDocument;
 class ScenarioEditor;
 class PayloadRatioMapChart;
@@ -32,6 +36,10 @@ public:
     const std::vector<SolutionChart*>& charts() const { return m_charts; }
     QTabWidget* tabs() const { return m_tabs; }
     WorkedSolutionView* workedSolution() const { return m_worked; }
+    CompareView* compareView() const { return m_compare; }
+    /// Pins the current solution as a reference run (Pin): every chart overlays it; a message says why not
+    /// where it cannot be pinned.
+    void pinRun();
 
     /// Opens a scenario file (asks about unsaved changes first); false with a message on failure.
     bool openFile(const QString& path);
@@ -84,6 +92,8 @@ private:
     void addRecentFile(const QString& path);
     void showSolution();
     void updateChart(SolutionChart* chart);
+    /// The pinned runs shown, for the charts: after a pin, a rename, a run shown or hidden.
+    void updateOverlays();
 
     bool maybeSave();
     void newScenario();
@@ -102,6 +112,8 @@ private:
     ScenarioDocument* m_document;
     ScenarioEditor* m_editor;
     WorkedSolutionView* m_worked;
+    CompareView* m_compare;
+    QToolBar* m_toolBar = nullptr;
     QSplitter* m_splitter;
     QTabWidget* m_tabs;
     /// The tab the person chose last: where a keystroke's passing scenario disabled it (a digit on the way
@@ -110,6 +122,7 @@ private:
     bool m_switchingTab = false; ///< the window, not the person, changes the tab
     std::vector<SolutionChart*> m_charts;
     std::set<SolutionChart*> m_pendingCharts; ///< charts whose tab is hidden and whose picture is outdated
+    std::vector<OverlayRun> m_overlays;       ///< the visible pinned runs, as every chart draws them
     QLabel* m_statusSolution;
 
     QMenu* m_fileMenu = nullptr;

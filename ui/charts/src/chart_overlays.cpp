@@ -1,0 +1,174 @@
+// The runs a chart draws beside its own solution: pinned runs in the window, the scenarios of --compare in
+// an export.
+#include <ascent/charts/solution_chart.hpp>
+
+#include "chart_support.hpp"
+#include <ascent/document/number_format.hpp>
+
+#include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QScopedValueRollback>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
+
+namespace ascent::ui {
+
+namespace {
+
+/// Okabe and Ito's palette without its yellow, too pale on white: told apart by readers with any of the
+/// common colour deficiencies, and by the dash beside it. Green and purple first, which the charts' own
+/// lines (blues, reds and oranges) do not use.
+const std::array<QColor, 8> overlayColors{
+    QColor(0x00, 0x9e, 0x73), QColor(0xcc, 0x79, 0xa7), QColor(0x44, 0x44, 0x44), QColor(0x56, 0xb4, 0xe9),
+    QColor(0xd5, 0x5e, 0x00), QColor(0x00, 0x72, 0xb2), QColor(0xe6, 0x9f, 0x00), QColor(0x99, 0x99, 0x99)};
+
+/// Dash patterns in pen widths: each run its own, none solid (the chart's own lines are).
+const std::array<QList<qreal>, 8> overlayDashes{
+    QList<qreal>{5, 2.5},      QList<qreal>{1.2, 1.8}, QList<qreal>{7, 2, 1.2, 2},
+    QList<qreal>{3, 3},        QList<qreal>{9, 2.5},   QList<qreal>{4, 1.5, 1.2, 1.5, 1.2, 1.5},
+    QList<qreal>{10, 2, 2, 2}, QList<qreal>{2, 4}};
+
+const std::array<QScatterSeries::MarkerShape, 4> overlayShapes{
+    QScatterSeries::MarkerShapeRectangle, QScatterSeries::MarkerShapeTriangle,
+    QScatterSeries::MarkerShapeRotatedRectangle, QScatterSeries::MarkerShapePentagon};
+
+std::size_t wrap(int style, std::size_t n)
+{
+    return std::size_t(((style % int(n)) + int(n)) % int(n));
+}
+
+} // namespace
+
+QPen overlayPen(int style)
+{
+    QPen pen(overlayColors[wrap(style, overlayColors.size())]);
+    pen.setWidthF(2.0);
+    pen.setCapStyle(Qt::FlatCap);
+    pen.setDashPattern(overlayDashes[wrap(style, overlayDashes.size())]);
+    return pen;
+}
+
+int overlayMarkerShape(int style)
+{
+    return overlayShapes[wrap(style, overlayShapes.size())];
+}
+
+void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
+{
+    m_overlays = std::move(runs);
+    if (!overlaysRuns() && m_overlaySeries.empty())
+        return;
+    {
+        const DeferredLines lines;
+        const QScopedValueRollback spacing(m_spacing, true);
+        drawOverlays();
+    }
+    spaceTicks();
+}
+
+void SolutionChart::drawOverlays()
+{
+    struct Wanted {
+        OverlayCurve curve;
+        const OverlayRun* run;
+        bool first; ///< the run's first curve: the one in the legend
+    };
+    std::vector<Wanted> wanted;
+    if (overlaysRuns())
+        for (const OverlayRun& run : m_overlays) {
+            if (!run.solution || !run.solution->ok())
+                continue;
+            bool first = true;
+            for (OverlayCurve& c : overlayCurves(*run.solution)) {
+                if (c.points.isEmpty() || !c.x || !c.y)
+                    continue;
+                wanted.push_back({std::move(c), &run, first});
+                first = false;
+            }
+        }
+    // The series stay where each is the same kind on the same axes in the same style: a live edit with
+    // pinned runs sets no series anew, only the points that changed.
+    const auto fits = [](QXYSeries* s, const Wanted& w) {
+        const bool markers = s->type() == QAbstractSeries::SeriesTypeScatter;
+        const QList<QAbstractAxis*> axes = s->attachedAxes();
+        return markers == w.curve.markers && axes.contains(w.curve.x) && axes.contains(w.curve.y);
+    };
+    // … and last in the chart's list, which is the legend's order: a chart that made its own series anew
+    // (another number of stages) put them after the overlays.
+    QChart* c = chart();
+    const QList<QAbstractSeries*> all = c->series();
+    bool same = m_overlaySeries.size() == wanted.size() && all.size() >= qsizetype(wanted.size());
+    for (std::size_t k = 0; same && k < wanted.size(); ++k)
+        same = all[all.size() - qsizetype(wanted.size()) + qsizetype(k)] == m_overlaySeries[k];
+    for (std::size_t k = 0; same && k < wanted.size(); ++k)
+        same = fits(m_overlaySeries[k], wanted[k]) && m_overlayStyles[k] == wanted[k].run->style;
+    if (!same) {
+        for (QXYSeries* s : m_overlaySeries)
+            c->removeSeries(s), delete s;
+        m_overlaySeries.clear();
+        m_overlayStyles.clear();
+        for (const Wanted& w : wanted) {
+            const QPen pen = overlayPen(w.run->style);
+            QXYSeries* s = nullptr;
+            if (w.curve.markers) {
+                auto* marks = new QScatterSeries;
+                marks->setMarkerShape(QScatterSeries::MarkerShape(overlayMarkerShape(w.run->style)));
+                marks->setMarkerSize(10);
+                marks->setColor(pen.color());
+                marks->setBorderColor(Qt::black);
+                s = marks;
+            } else {
+                auto* line = new QLineSeries;
+                line->setPen(pen);
+                s = line;
+            }
+            c->addSeries(s);
+            s->attachAxis(w.curve.x);
+            s->attachAxis(w.curve.y);
+            m_overlaySeries.push_back(s);
+            m_overlayStyles.push_back(w.run->style);
+        }
+    }
+    // Names, points and the legend: one entry a run, its first curve's.
+    for (std::size_t k = 0; k < wanted.size(); ++k) {
+        QXYSeries* s = m_overlaySeries[k];
+        const Wanted& w = wanted[k];
+        if (s->name() != w.run->name)
+            s->setName(w.run->name);
+        if (sampledPoints(s) != w.curve.points)
+            setPoints(s, w.curve.points);
+        const QString name = w.run->name, quantity = w.curve.quantity;
+        if (!same)
+            attachTooltip(s, [name, quantity](QPointF p) {
+                return quantity.isEmpty()
+                           ? QStringLiteral("%1: %2, %3")
+                                 .arg(name, formatNumber(p.x(), 4), formatNumber(p.y(), 4))
+                           : QStringLiteral("%1: %2 = %3 at %4")
+                                 .arg(name, quantity, formatNumber(p.y(), 4), formatNumber(p.x(), 4));
+            });
+        if (!same)
+            showSeries(c, s, true, w.first);
+    }
+    // Every axis reaches the overlays' points too: the same range for the run pinned before an edit and the
+    // edit, so that both are seen whole.
+    std::map<QValueAxis*, std::pair<double, double>> reach;
+    for (const Wanted& w : wanted)
+        for (const QPointF& p : w.curve.points) {
+            for (const auto& [axis, v] : {std::pair{w.curve.x, p.x()}, std::pair{w.curve.y, p.y()}}) {
+                if (!std::isfinite(v))
+                    continue;
+                auto [it, added] = reach.try_emplace(axis, v, v);
+                if (!added)
+                    it->second = {std::min(it->second.first, v), std::max(it->second.second, v)};
+            }
+        }
+    for (const auto& [axis, range] : reach)
+        if (range.first < axis->min() || range.second > axis->max())
+            fitAxis(axis, std::min(range.first, axis->min()), std::max(range.second, axis->max()));
+}
+
+} // namespace ascent::ui
