@@ -54,6 +54,110 @@ private Q_SLOTS:
         QCOMPARE(doc.undoStack()->count(), 0);
     }
 
+    // Pin keeps the current solution as a run beside the document: not in the undo history (an undo changes
+    // the scenario, never what was pinned), but in the document's changes (Save is asked for).
+    void pinnedRunsStayOutOfTheUndoHistory()
+    {
+        ScenarioDocument doc;
+        QVERIFY(doc.openExample(QStringLiteral("4.2")));
+        QSignalSpy pinned(&doc, &ScenarioDocument::pinnedRunsChanged);
+        QVERIFY(doc.pin());
+        QCOMPARE(pinned.count(), 1);
+        QVERIFY(doc.isDirty());
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QCOMPARE(doc.pinnedRuns().size(), std::size_t(1));
+        const ui::PinnedRun& run = doc.pinnedRuns().front();
+        QCOMPARE(run.input.name, QStringLiteral("Run 1"));
+        QCOMPARE(run.input.scenario, example("4.2"));
+        QCOMPARE(*run.solution, model::solve(example("4.2")));
+        setPayload(doc, 300.0);
+        QVERIFY(doc.pin(QStringLiteral("  heavier payload ")));
+        QCOMPARE(doc.pinnedRuns().back().input.name, QStringLiteral("heavier payload"));
+        QCOMPARE(doc.pinnedRuns().back().solution->launchMass, 10100.0);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scenario(), example("4.2"));
+        QCOMPARE(doc.pinnedRuns().size(), std::size_t(2)); // undo leaves the runs
+        // A run made current is one undo step; it stays pinned.
+        doc.restorePinned(1);
+        QCOMPARE(doc.scenario().payloadMass, 300.0);
+        QCOMPARE(doc.pinnedRuns().size(), std::size_t(2));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scenario(), example("4.2"));
+        // A removed run's style is the next run's; the others keep theirs.
+        QCOMPARE(doc.pinnedRuns()[1].style, 1);
+        doc.removePinned(0);
+        QCOMPARE(doc.pinnedRuns().front().style, 1);
+        QVERIFY(doc.pin());
+        QCOMPARE(doc.pinnedRuns().back().style, 0);
+        QCOMPARE(doc.pinnedRuns().back().input.name, QStringLiteral("Run 1")); // the first name free again
+        // Renamed, hidden: an empty name is not taken.
+        doc.renamePinned(0, QStringLiteral("   "));
+        QCOMPARE(doc.pinnedRuns().front().input.name, QStringLiteral("heavier payload"));
+        doc.setPinnedVisible(0, false);
+        QVERIFY(!doc.pinnedRuns().front().input.visible);
+        // Another document: its own runs (none for an example).
+        QVERIFY(doc.openExample(QStringLiteral("4.1")));
+        QVERIFY(doc.pinnedRuns().empty());
+        QVERIFY(!doc.isDirty());
+    }
+
+    void pinRefusesAnErrorAndANinthRun()
+    {
+        ScenarioDocument doc;
+        QVERIFY(doc.openExample(QStringLiteral("4.1")));
+        for (int k = 0; k < ui::maxPinnedRuns; ++k)
+            QVERIFY(doc.pin());
+        QString error;
+        QVERIFY(!doc.pin({}, &error));
+        QVERIFY(error.contains(QStringLiteral("At most 8")));
+        doc.clearPinned();
+        doc.editField(
+            QStringLiteral("stages[0].structural_ratio"),
+            [](model::Scenario& s) {
+                s.stages[0].emptyMass.reset();
+                s.stages[0].propellantMass.reset();
+                s.stages[0].stageMass = 3900.0;
+                s.stages[0].structuralRatio = 1.2;
+            },
+            QStringLiteral("Edit ε"));
+        QVERIFY(!doc.solution().ok());
+        QVERIFY(!doc.pin({}, &error));
+        QVERIFY(error.contains(QStringLiteral("error")));
+        QVERIFY(doc.pinnedRuns().empty());
+    }
+
+    // The runs are saved with the scenario and read back, each solved again: the same runs, shown or hidden,
+    // and a clean document.
+    void pinnedRunsRoundTripThroughTheFile()
+    {
+        const QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("pinned.ascent.json"));
+        ScenarioDocument doc;
+        QVERIFY(doc.openExample(QStringLiteral("4.2")));
+        QVERIFY(doc.pin(QStringLiteral("two stages")));
+        setPayload(doc, 150.0);
+        QVERIFY(doc.pin(QStringLiteral("light payload")));
+        doc.setPinnedVisible(1, false);
+        QVERIFY(doc.saveAs(path));
+        QVERIFY(!doc.isDirty());
+        doc.renamePinned(0, QStringLiteral("renamed"));
+        QVERIFY(doc.isDirty()); // a rename is a change to save
+        QVERIFY(doc.save());
+        QVERIFY(!doc.isDirty());
+
+        ScenarioDocument other;
+        QVERIFY(other.open(path));
+        QVERIFY(!other.isDirty());
+        QCOMPARE(other.scenario(), doc.scenario());
+        QCOMPARE(other.pinnedScenarios(), doc.pinnedScenarios());
+        QCOMPARE(other.pinnedRuns()[0].input.name, QStringLiteral("renamed"));
+        QVERIFY(!other.pinnedRuns()[1].input.visible);
+        for (const ui::PinnedRun& run : other.pinnedRuns())
+            QCOMPARE(*run.solution, model::solve(run.input.scenario));
+        QCOMPARE(other.pinnedRuns()[1].solution->stages.size(), std::size_t(2));
+        QVERIFY(other.readWarnings().isEmpty());
+    }
+
     void editChangesSolution()
     {
         ScenarioDocument doc;

@@ -55,6 +55,20 @@ class ShippedFiles(unittest.TestCase):
         self.assertEqual(len(r["comparison"]), 3)
         self.assertEqual(errors(REPORT, r), [])
 
+    def test_a_scenario_with_pinned_runs_is_valid_and_read(self):
+        e41 = load(os.path.join(os.path.dirname(shipped_examples()[0]), "example-4.1.ascent.json"))
+        document = load(os.path.join(os.path.dirname(shipped_examples()[0]), "example-4.2.ascent.json"))
+        document["pinned_runs"] = [{"name": "one stage", "scenario": e41},
+                                   {"name": "hidden", "visible": False, "scenario": e41}]
+        self.assertEqual(errors(SCENARIO, document), [])
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "pinned.ascent.json")
+            with open(path, "w", encoding="utf-8") as f:
+                json.dump(document, f)
+            result = run("--scenario", path, "--report", "json", check=False)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(result.stderr, "")  # no warning: every key is known
+
     def test_a_sweep_report_is_valid(self):
         # The first values do not lift off: their results are errors.
         r = report("--example", "4.1", "--sweep", "stages[0].mass_flow=1:40:4")
@@ -193,6 +207,14 @@ def bad_inputs():
     s = without(e42, "thrust")
     s["stages"][0]["isp_vacuum"] = 0
     yield "isp in vacuum of 0", s
+    run = {"name": "Run 1", "scenario": example(e41)}
+    yield "nine pinned runs", with_top(e42, pinned_runs=[run] * 9)
+    yield "a pinned run without a name", with_top(e42, pinned_runs=[{"scenario": example(e41)}])
+    yield "a pinned run shown 'yes'", with_top(e42, pinned_runs=[dict(run, visible="yes")])
+    yield "a pinned run with runs of its own", with_top(
+        e42, pinned_runs=[{"name": "a", "scenario": with_top(e41, pinned_runs=[run])}])
+    yield "a pinned run with a string for a number", with_top(
+        e42, pinned_runs=[{"name": "a", "scenario": with_stage(e42, empty_mass="1568")}])
     yield "a pitch-over of no duration", with_top(e42, pitch_over={"time": 5, "flight_path_angle_deg": 80,
                                                                    "duration": 0})
 

@@ -2,6 +2,7 @@
 
 #include <ascent/document/messages.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ascent::ui {
@@ -54,6 +55,17 @@ QString Comparison::model(const Solution& solution)
     return solution.primaryModel == FlightModel::Numerical ? tr("numerical flight") : tr("closed form");
 }
 
+namespace {
+
+/// a − b, and 0 where they differ by rounding alone (two sums of the same terms in another order).
+double differenceOf(double a, double b)
+{
+    const double d = a - b;
+    return std::abs(d) <= 1e-12 * std::max(std::abs(a), std::abs(b)) ? 0.0 : d;
+}
+
+} // namespace
+
 DataTable Comparison::table(const std::vector<ComparedRun>& runs)
 {
     const std::vector<ComparisonQuantity> quantities = Comparison::quantities();
@@ -78,7 +90,8 @@ DataTable Comparison::table(const std::vector<ComparedRun>& runs)
                        tr("difference to %1: %2").arg(runs.empty() ? QString() : runs.front().name, header));
         for (const ComparedRun& run : runs) {
             values.numbers.push_back(valueOf(run, q));
-            difference.numbers.push_back(runs.empty() ? NAN : valueOf(run, q) - valueOf(runs.front(), q));
+            difference.numbers.push_back(
+                runs.empty() ? NAN : differenceOf(valueOf(run, q), valueOf(runs.front(), q)));
         }
         t.columns.push_back(values);
         t.columns.push_back(difference);
