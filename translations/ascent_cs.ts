@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
     <name>AtomicFile</name>
@@ -65,6 +66,10 @@
         <source>The orbit needs inverse-square gravity and a numerical flight that reaches its final burnout.</source>
         <translation>Oběžná dráha potřebuje gravitaci úměrnou 1/r² a numerický let, který dospěje k poslednímu dohoření.</translation>
     </message>
+    <message>
+        <source>The results of a sweep are drawn from the sweep&apos;s variants.</source>
+        <translation>Výsledky studie se kreslí z jejích variant.</translation>
+    </message>
 </context>
 <context>
     <name>CommandLine</name>
@@ -77,8 +82,8 @@
         <translation>Vypsat vestavěné příklady z učebnice.</translation>
     </message>
     <message>
-        <source>Use the textbook example ID (4.1, 4.2, 4.3; 'all' with --export-charts).</source>
-        <translation>Použít příklad z učebnice s označením ID (4.1, 4.2, 4.3; 'all' s --export-charts).</translation>
+        <source>Use the textbook example ID (4.1, 4.2, 4.3; &apos;all&apos; with --export-charts).</source>
+        <translation>Použít příklad z učebnice s označením ID (4.1, 4.2, 4.3; &apos;all&apos; s --export-charts).</translation>
     </message>
     <message>
         <source>ID</source>
@@ -129,8 +134,8 @@
         <translation>[soubor]</translation>
     </message>
     <message>
-        <source>--language: must be cs or en, not '%1'</source>
-        <translation>--language: musí být cs nebo en, ne '%1'</translation>
+        <source>--language: must be cs or en, not &apos;%1&apos;</source>
+        <translation>--language: musí být cs nebo en, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>only one scenario file can be given, not %1</source>
@@ -145,16 +150,16 @@
         <translation>--scenario a soubor zadaný jako poziční argument se navzájem vylučují</translation>
     </message>
     <message>
-        <source>--example: unknown example '%1'; the examples are 4.1, 4.2 and 4.3</source>
-        <translation>--example: neznámý příklad '%1'; k dispozici jsou příklady 4.1, 4.2 a 4.3</translation>
+        <source>--example: unknown example &apos;%1&apos;; the examples are 4.1, 4.2 and 4.3</source>
+        <translation>--example: neznámý příklad &apos;%1&apos;; k dispozici jsou příklady 4.1, 4.2 a 4.3</translation>
     </message>
     <message>
         <source>--example all goes only with --export-charts</source>
         <translation>--example all lze použít jen s --export-charts</translation>
     </message>
     <message>
-        <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not '%1'</source>
-        <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne '%1'</translation>
+        <source>--size: must be WIDTHxHEIGHT in pixels, each from 16 to 10000, not &apos;%1&apos;</source>
+        <translation>--size: musí mít tvar ŠÍŘKAxVÝŠKA v pixelech, každý rozměr od 16 do 10000, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--export-charts needs --example or --scenario</source>
@@ -177,7 +182,7 @@
         <translation>NÁZVY</translation>
     </message>
     <message>
-        <source>--charts: unknown chart '%1'; the charts are %2</source>
+        <source>--charts: unknown chart &apos;%1&apos;; the charts are %2</source>
         <translation>--charts: neznámý graf „%1“; grafy jsou %2</translation>
     </message>
     <message>
@@ -209,7 +214,7 @@
         <translation>--list-examples lze použít jen s --language, ne se souborem scénáře</translation>
     </message>
     <message>
-        <source>Write the worked solution into FILE, as HTML or PDF by its name's end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
+        <source>Write the worked solution into FILE, as HTML or PDF by its name&apos;s end (.html, .htm, .pdf), then exit; also with --report and --export-charts.</source>
         <translation>Zapsat postup řešení do souboru SOUBOR jako HTML nebo PDF podle konce jeho názvu (.html, .htm, .pdf) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
     <message>
@@ -217,8 +222,8 @@
         <translation>--worked-solution zapisuje postup řešení jednoho příkladu nebo scénáře, ne všech</translation>
     </message>
     <message>
-        <source>--worked-solution: the file's name must end in .html, .htm or .pdf, not '%1'</source>
-        <translation>--worked-solution: název souboru musí končit na .html, .htm nebo .pdf, ne '%1'</translation>
+        <source>--worked-solution: the file&apos;s name must end in .html, .htm or .pdf, not &apos;%1&apos;</source>
+        <translation>--worked-solution: název souboru musí končit na .html, .htm nebo .pdf, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--worked-solution needs --example or --scenario</source>
@@ -233,11 +238,11 @@
         <translation>Vypsat protokol jako json, text nebo csv (řádek hlavních výsledků) a skončit.</translation>
     </message>
     <message>
-        <source>Format of exported charts: png, svg, csv (the same in every language: '.' decimals, ',' between fields) or csv-local (a spreadsheet's in the language of --language); default png.</source>
-        <translation>Formát exportovaných grafů: png, svg, csv (v každém jazyce stejný: desetinná tečka, pole oddělená ',') nebo csv-local (pro tabulkový procesor v jazyce podle --language); výchozí png.</translation>
+        <source>Format of exported charts: png, svg, csv (the same in every language: &apos;.&apos; decimals, &apos;,&apos; between fields) or csv-local (a spreadsheet&apos;s in the language of --language); default png.</source>
+        <translation>Formát exportovaných grafů: png, svg, csv (v každém jazyce stejný: desetinná tečka, pole oddělená &apos;,&apos;) nebo csv-local (pro tabulkový procesor v jazyce podle --language); výchozí png.</translation>
     </message>
     <message>
-        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name's end (.csv, .json), then exit; also with --report and --export-charts.</source>
+        <source>Write every sampled curve of the flight into FILE, a row per sample, as CSV or JSON by its name&apos;s end (.csv, .json), then exit; also with --report and --export-charts.</source>
         <translation>Zapsat všechny vzorkované křivky letu do souboru SOUBOR, řádek na každý vzorek, jako CSV nebo JSON podle konce názvu (.csv, .json) a skončit; lze i spolu s --report a --export-charts.</translation>
     </message>
     <message>
@@ -257,16 +262,16 @@
         <translation>--sweep mění jeden příklad nebo scénář, ne všechny</translation>
     </message>
     <message>
-        <source>--format: must be png, svg, csv or csv-local, not '%1'</source>
-        <translation>--format: musí být png, svg, csv nebo csv-local, ne '%1'</translation>
+        <source>--format: must be png, svg, csv or csv-local, not &apos;%1&apos;</source>
+        <translation>--format: musí být png, svg, csv nebo csv-local, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--report: must be json, text or csv, not '%1'</source>
-        <translation>--report: musí být json, text nebo csv, ne '%1'</translation>
+        <source>--report: must be json, text or csv, not &apos;%1&apos;</source>
+        <translation>--report: musí být json, text nebo csv, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--export-data: the file's name must end in .csv or .json, not '%1'</source>
-        <translation>--export-data: název souboru musí končit na .csv nebo .json, ne '%1'</translation>
+        <source>--export-data: the file&apos;s name must end in .csv or .json, not &apos;%1&apos;</source>
+        <translation>--export-data: název souboru musí končit na .csv nebo .json, ne &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--sweep goes with --report json or --report csv</source>
@@ -289,7 +294,7 @@
         <translation>--compare vyžaduje scénář, s nímž se porovnává, jako --example nebo --scenario</translation>
     </message>
     <message>
-        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order, and --export-charts draws them over the input's charts.</source>
+        <source>Compare the input with these scenarios (example ids or files; the files may also follow as further arguments): the report (json or csv) gets one entry per scenario, in order, and --export-charts draws them over the input&apos;s charts.</source>
         <translation>Porovná vstup s těmito scénáři (čísla příkladů nebo soubory; soubory mohou následovat i jako další argumenty): zpráva (json nebo csv) dostane jeden záznam za každý scénář v pořadí a --export-charts je vykreslí přes grafy vstupu.</translation>
     </message>
     <message>
@@ -356,7 +361,7 @@
         <translation>ΔV při optimálním rozdělení hmotností stupňů</translation>
     </message>
     <message>
-        <source>stage 1's mass m_1 at the optimum split</source>
+        <source>stage 1&apos;s mass m_1 at the optimum split</source>
         <translation>hmotnost 1. stupně m_1 při optimálním rozdělení</translation>
     </message>
     <message>
@@ -581,7 +586,7 @@
         <translation>je v rozporu: zadejte poláru buď faktorem indukovaného odporu induced_drag_factor k, nebo součinitelem optimal_lift_coefficient C_L*, ne obojím (4.39)</translation>
     </message>
     <message>
-        <source>is needed with the stage's lift and polar keys</source>
+        <source>is needed with the stage&apos;s lift and polar keys</source>
         <translation>je potřeba k vztlakovým a polárovým klíčům stupně</translation>
     </message>
     <message>
@@ -713,7 +718,7 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>Earth's curvature</source>
+        <source>Earth&apos;s curvature</source>
         <translation>zakřivení Země</translation>
     </message>
     <message>
@@ -721,7 +726,7 @@
         <translation>místo startu</translation>
     </message>
     <message>
-        <source>launch site's latitude φ</source>
+        <source>launch site&apos;s latitude φ</source>
         <translation>zeměpisná šířka místa startu φ</translation>
     </message>
     <message>
@@ -795,11 +800,11 @@
         <translation>Pohyb tělesa s proměnlivou hmotností</translation>
     </message>
     <message>
-        <source>Meshchersky's equation</source>
+        <source>Meshchersky&apos;s equation</source>
         <translation>Meščerského rovnice</translation>
     </message>
     <message>
-        <source>Tsiolkovsky's equation, ideal velocity of one stage</source>
+        <source>Tsiolkovsky&apos;s equation, ideal velocity of one stage</source>
         <translation>Ciolkovského rovnice, ideální charakteristická rychlost jednoho stupně</translation>
     </message>
     <message>
@@ -1446,7 +1451,7 @@
         <translation>Chyba v učebnici: uvedeno %1 m s jednou chybnou číslicí; energetická metoda dává přesně %2 m jako (4.109).</translation>
     </message>
     <message>
-        <source>Erratum: the book's h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
+        <source>Erratum: the book&apos;s h₂(t) leaves out V_f1·(t − t_f1), the height the second stage gains from the velocity it starts with, and misplaces a bracket in step m); %1 m is what that flawed formula gives.</source>
         <translation>Chyba v učebnici: vztah pro h₂(t) vynechává člen V_f1·(t − t_f1), tj. výšku, kterou druhý stupeň získá díky své počáteční rychlosti, a v kroku m) má špatně umístěnou závorku; %1 m dává právě tento chybný vztah.</translation>
     </message>
     <message>
@@ -1490,7 +1495,7 @@
         <translation>nedosáhne oběžné dráhy: perigeum je pod %1 km</translation>
     </message>
     <message>
-        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth's rotation added)</source>
+        <source>Orbit at burnout (two bodies, GM = g0 R², the Earth&apos;s rotation added)</source>
         <translation>Dráha po dohoření (problém dvou těles, GM = g0 R², se započtením rotace Země)</translation>
     </message>
     <message>
@@ -1498,7 +1503,7 @@
         <translation>kruhová rychlost √(GM/r) ve výšce dohoření</translation>
     </message>
     <message>
-        <source>the numerical flight, over an Earth that does not turn, comes down at t = %1 s: the Earth's rotation added here is what keeps the vehicle up</source>
+        <source>the numerical flight, over an Earth that does not turn, comes down at t = %1 s: the Earth&apos;s rotation added here is what keeps the vehicle up</source>
         <translation>numerický let nad Zemí, která se neotáčí, dopadne v čase t = %1 s: na dráze ji udrží rotace Země, přičtená zde</translation>
     </message>
     <message>
@@ -1569,12 +1574,12 @@
         <translation>je %1, tedy novější, než umí číst tato verze programu Ascent (%2)</translation>
     </message>
     <message>
-        <source>must be "constant", "none" or "inverse_square", not "%1"</source>
-        <translation>musí být "constant", "none" nebo "inverse_square", ne "%1"</translation>
+        <source>must be &quot;constant&quot;, &quot;none&quot; or &quot;inverse_square&quot;, not &quot;%1&quot;</source>
+        <translation>musí být &quot;constant&quot;, &quot;none&quot; nebo &quot;inverse_square&quot;, ne &quot;%1&quot;</translation>
     </message>
     <message>
-        <source>must be "us1976" or "none", not "%1"</source>
-        <translation>musí být "us1976" nebo "none", ne "%1"</translation>
+        <source>must be &quot;us1976&quot; or &quot;none&quot;, not &quot;%1&quot;</source>
+        <translation>musí být &quot;us1976&quot; nebo &quot;none&quot;, ne &quot;%1&quot;</translation>
     </message>
     <message>
         <source>is missing</source>
@@ -1641,8 +1646,8 @@
         <translation>standardní vstup</translation>
     </message>
     <message>
-        <source>%1: is not a regular file (a pipe or a device); '-' reads standard input</source>
-        <translation>%1: není běžný soubor (je to roura nebo zařízení); '-' čte standardní vstup</translation>
+        <source>%1: is not a regular file (a pipe or a device); &apos;-&apos; reads standard input</source>
+        <translation>%1: není běžný soubor (je to roura nebo zařízení); &apos;-&apos; čte standardní vstup</translation>
     </message>
     <message>
         <source>must be true or false, not %1</source>
@@ -1832,7 +1837,7 @@
         <translation>k</translation>
     </message>
     <message>
-        <source>Induced-drag factor k of the stage's analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage's C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
+        <source>Induced-drag factor k of the stage&apos;s analytic polar C_D = C_D0 + k C_L², (4.35), 0 or more; the stage&apos;s C_D is then C_D0. Give k or C_L*, not both; empty for no polar.</source>
         <translation>Faktor indukovaného odporu k analytické poláry stupně C_D = C_D0 + k C_L², (4.35), 0 nebo více; C_D stupně je pak C_D0. Zadejte k nebo C_L*, ne obojí; prázdné pole: bez poláry.</translation>
     </message>
     <message>
@@ -1844,7 +1849,7 @@
         <translation>C_L*</translation>
     </message>
     <message>
-        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar's k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
+        <source>Lift coefficient C_L* of maximum lift-to-drag ratio, greater than 0: the polar&apos;s k = C_D0 / C_L*², (4.38, 4.39). Give C_L* or k, not both; empty for no polar.</source>
         <translation>Součinitel vztlaku C_L* při maximální aerodynamické jemnosti, větší než 0: k poláry = C_D0 / C_L*², (4.38, 4.39). Zadejte C_L* nebo k, ne obojí; prázdné pole: bez poláry.</translation>
     </message>
     <message>
@@ -1975,32 +1980,84 @@
         <translation>chyba</translation>
     </message>
     <message>
-        <source>--sweep: must be PATH=FROM:TO:N, not '%1'</source>
-        <translation>--sweep: musí mít tvar CESTA=OD:DO:N, ne '%1'</translation>
+        <source>--sweep: must be PATH=FROM:TO:N, not &apos;%1&apos;</source>
+        <translation>--sweep: musí mít tvar CESTA=OD:DO:N, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--sweep: FROM must be a number, not '%1'</source>
-        <translation>--sweep: OD musí být číslo, ne '%1'</translation>
+        <source>--sweep: FROM must be a number, not &apos;%1&apos;</source>
+        <translation>--sweep: OD musí být číslo, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--sweep: TO must be a number, not '%1'</source>
-        <translation>--sweep: DO musí být číslo, ne '%1'</translation>
+        <source>--sweep: TO must be a number, not &apos;%1&apos;</source>
+        <translation>--sweep: DO musí být číslo, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--sweep: N must be a whole number from %1 to %2, not '%3'</source>
-        <translation>--sweep: N musí být celé číslo od %1 do %2, ne '%3'</translation>
+        <source>--sweep: N must be a whole number from %1 to %2, not &apos;%3&apos;</source>
+        <translation>--sweep: N musí být celé číslo od %1 do %2, ne &apos;%3&apos;</translation>
     </message>
     <message>
         <source>--sweep: FROM and TO must differ (both are %1)</source>
         <translation>--sweep: OD a DO se musí lišit (obě jsou %1)</translation>
     </message>
     <message>
-        <source>%1 is not a number in this scenario's file</source>
+        <source>%1 is not a number in this scenario&apos;s file</source>
         <translation>%1 není v souboru tohoto scénáře číslo</translation>
     </message>
     <message>
-        <source>%1 is not a field of this scenario's file; its numbers are %2</source>
+        <source>%1 is not a field of this scenario&apos;s file; its numbers are %2</source>
         <translation>%1 není pole souboru tohoto scénáře; jeho čísla jsou %2</translation>
+    </message>
+    <message>
+        <source>payload mass</source>
+        <translation>hmotnost užitečného zatížení</translation>
+    </message>
+    <message>
+        <source>launch mass</source>
+        <translation>vzletová hmotnost</translation>
+    </message>
+    <message>
+        <source>standard gravity</source>
+        <translation>tíhové zrychlení</translation>
+    </message>
+    <message>
+        <source>Earth radius</source>
+        <translation>poloměr Země</translation>
+    </message>
+    <message>
+        <source>pitch-over time</source>
+        <translation>čas manévru náklonu</translation>
+    </message>
+    <message>
+        <source>flight-path angle after the pitch-over</source>
+        <translation>úhel dráhy po manévru náklonu</translation>
+    </message>
+    <message>
+        <source>duration of the pitch-over</source>
+        <translation>doba manévru náklonu</translation>
+    </message>
+    <message>
+        <source>angle of attack</source>
+        <translation>úhel náběhu</translation>
+    </message>
+    <message>
+        <source>latitude of the launch site</source>
+        <translation>zeměpisná šířka místa startu</translation>
+    </message>
+    <message>
+        <source>launch azimuth</source>
+        <translation>azimut startu</translation>
+    </message>
+    <message>
+        <source>%1 %2 [%3]</source>
+        <translation>%1 %2 [%3]</translation>
+    </message>
+    <message>
+        <source>stage %1: %2</source>
+        <translation>%1. stupeň: %2</translation>
+    </message>
+    <message>
+        <source>%1 (stage %2)</source>
+        <translation>%1 (%2. stupeň)</translation>
     </message>
 </context>
 <context>
@@ -2246,7 +2303,7 @@
         <translation>%1 při %2</translation>
     </message>
     <message>
-        <source>The steps below are the book's closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
+        <source>The steps below are the book&apos;s closed form: a vertical flight in constant gravity g&lt;sub&gt;0&lt;/sub&gt;, without air. This scenario has more (%1), which only the numerical trajectory (4.55, 4.56) takes into account; it gives %2. The report, the status bar and the charts of the flight show those.</source>
         <translation>Následující kroky jsou uzavřené řešení z knihy: svislý let v konstantním tíhovém zrychlení g&lt;sub&gt;0&lt;/sub&gt; bez atmosféry. Tento scénář obsahuje víc (%1), s čímž počítá jen numerická trajektorie (4.55, 4.56); ta dává %2. Tyto hodnoty ukazuje protokol, stavový řádek a grafy letu.</translation>
     </message>
     <message>
@@ -2382,7 +2439,7 @@
         <translation>Gravitační parametr</translation>
     </message>
     <message>
-        <source>Velocity in space: the Earth's rotation added</source>
+        <source>Velocity in space: the Earth&apos;s rotation added</source>
         <translation>Rychlost v prostoru: se započtením rotace Země</translation>
     </message>
     <message>
@@ -2414,11 +2471,11 @@
         <translation>Perigeum je pod %1 km: těleso nedosáhne oběžné dráhy; má %2 % kruhové rychlosti.</translation>
     </message>
     <message>
-        <source>From the numerical flight's final burnout, the vehicle would coast on a Kepler orbit about the Earth's centre in the inverse-square gravity of (4.57). Below, GM is the Earth's gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
+        <source>From the numerical flight&apos;s final burnout, the vehicle would coast on a Kepler orbit about the Earth&apos;s centre in the inverse-square gravity of (4.57). Below, GM is the Earth&apos;s gravitational parameter (μ is the mass ratio), E the specific energy (not the structural ratio ε) and H the angular momentum per unit mass.</source>
         <translation>Od posledního dohoření numerického letu by se těleso pohybovalo bez tahu po Keplerově dráze kolem středu Země v gravitaci úměrné 1/r² podle (4.57). Níže je GM gravitační parametr Země (μ je hmotnostní číslo), E měrná energie (nikoli konstrukční číslo ε) a H moment hybnosti na jednotku hmotnosti.</translation>
     </message>
     <message>
-        <source>The numerical flight is computed over an Earth that does not turn, and it comes down at t = %1: the Earth's rotation, added only here, is what keeps the vehicle in orbit.</source>
+        <source>The numerical flight is computed over an Earth that does not turn, and it comes down at t = %1: the Earth&apos;s rotation, added only here, is what keeps the vehicle in orbit.</source>
         <translation>Numerický let se počítá nad Zemí, která se neotáčí, a dopadne v čase t = %1: na oběžné dráze raketu udrží rotace Země, přičtená jen zde.</translation>
     </message>
     <message>
@@ -3207,7 +3264,7 @@
         <translation>O aplikaci Ascent</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky's equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, "Active motion of space bodies. Dynamics of rocket motion", and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;A calculator and plotter for the dynamics of rocket flight: mass budget, Tsiolkovsky&apos;s equation, vertical ascent, staging.&lt;/p&gt;&lt;p&gt;It accompanies chapter 4 of the Czech university textbook on space-flight mechanics, &quot;Active motion of space bodies. Dynamics of rocket motion&quot;, and uses its symbols and equation numbers.&lt;/p&gt;&lt;p&gt;License: GPL-3.0-or-later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Ascent %1&lt;/h3&gt;&lt;p&gt;Výpočty a grafy dynamiky letu rakety: hmotnostní struktura, Ciolkovského rovnice, vertikální vzlet, vícestupňové rakety.&lt;/p&gt;&lt;p&gt;Doprovází 4. kapitolu české vysokoškolské učebnice mechaniky kosmického letu „Aktivní pohyb kosmických těles. Dynamika pohybu rakety“ a používá její symboly a čísla rovnic.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;</translation>
     </message>
     <message>
@@ -3321,10 +3378,6 @@
         <translation>Srovnání</translation>
     </message>
     <message>
-        <source>The pinned runs and the current scenario side by side</source>
-        <translation>Připnuté běhy a aktuální scénář vedle sebe</translation>
-    </message>
-    <message>
         <source>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</source>
         <translation>Připnuto jako „%1“: grafy ho kreslí čárkovaně vedle scénáře; karta Srovnání ho uvádí</translation>
     </message>
@@ -3335,6 +3388,24 @@
     <message>
         <source>&amp;Copy Comparison</source>
         <translation>&amp;Kopírovat porovnání</translation>
+    </message>
+    <message>
+        <source>The pinned runs and the current scenario side by side, and sweeps of a number</source>
+        <translation>Připnuté běhy a aktuální scénář vedle sebe a studie jednoho čísla</translation>
+    </message>
+    <message>
+        <source>Pinned runs</source>
+        <comment>tab</comment>
+        <translation>Připnuté běhy</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <comment>tab</comment>
+        <translation>Studie</translation>
+    </message>
+    <message>
+        <source>One number of the scenario varied over a range: the results against it, and every variant on the charts</source>
+        <translation>Jedno číslo scénáře měněné v rozsahu: výsledky v závislosti na něm a každá varianta v grafech</translation>
     </message>
 </context>
 <context>
@@ -3431,7 +3502,7 @@
         <translation>Oběžná dráha stavu při dohoření, v měřítku: nedosažena, perigeum je pod %1 km</translation>
     </message>
     <message>
-        <source>x [km], from the Earth's centre</source>
+        <source>x [km], from the Earth&apos;s centre</source>
         <translation>x [km] od středu Země</translation>
     </message>
     <message>
@@ -3439,7 +3510,7 @@
         <translation>y [km] vzhůru přes rampu</translation>
     </message>
     <message>
-        <source>Earth's surface, R = %1 km</source>
+        <source>Earth&apos;s surface, R = %1 km</source>
         <translation>povrch Země, R = %1 km</translation>
     </message>
     <message>
@@ -3498,8 +3569,8 @@
         <translation>Největší poměr užitečného zatížení &amp;λ:</translation>
     </message>
     <message>
-        <source>ε: '%1' is not a number strictly between 0 and 1</source>
-        <translation>ε: '%1' není číslo ostře mezi 0 a 1</translation>
+        <source>ε: &apos;%1&apos; is not a number strictly between 0 and 1</source>
+        <translation>ε: &apos;%1&apos; není číslo ostře mezi 0 a 1</translation>
     </message>
     <message>
         <source>ε: give at least one structural ratio</source>
@@ -3553,7 +3624,7 @@
         <translation>obr. 4-11 učebnice</translation>
     </message>
     <message>
-        <source>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</source>
+        <source>the book&apos;s point: ΔV = %1 m/s at I_sp = %2 m/s</source>
         <translation>bod z učebnice: ΔV = %1 m/s při I_sp = %2 m/s</translation>
     </message>
     <message>
@@ -3603,11 +3674,11 @@
         <translation>dopravní číslo λ</translation>
     </message>
     <message>
-        <source>Change how stage %1's mass is given</source>
+        <source>Change how stage %1&apos;s mass is given</source>
         <translation>Změnit zadání hmotnosti %1. stupně</translation>
     </message>
     <message>
-        <source>Change how stage %1's propulsion is given</source>
+        <source>Change how stage %1&apos;s propulsion is given</source>
         <translation>Změnit zadání pohonu %1. stupně</translation>
     </message>
     <message>
@@ -3707,7 +3778,7 @@
         <translation>Model gravitace</translation>
     </message>
     <message>
-        <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book's vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
+        <source>Gravity model: none (ideal velocity only, as in Example 4.3), constant g = g_0 (the book&apos;s vertical ascent, 4.96), or inverse square g = g_0 (r_z / (r_z + h))²</source>
         <translation>Model gravitace: žádná (jen ideální charakteristická rychlost, jako v příkladu 4.3), konstantní g = g_0 (vertikální vzlet podle učebnice, 4.96), nebo úměrná 1/r²: g = g_0 (r_z / (r_z + h))²</translation>
     </message>
     <message>
@@ -3811,7 +3882,7 @@
         <translation>%1. stupeň: zadání hmotnosti</translation>
     </message>
     <message>
-        <source>How the stage's mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
+        <source>How the stage&apos;s mass is given: empty and propellant mass (m_E, m_P), stage mass and structural ratio (m_i, ε = m_E / m_i, 4.82), or stage mass and propellant mass</source>
         <translation>Jak je zadána hmotnost stupně: prázdnou hmotností a hmotností pohonných látek (m_E, m_P), hmotností stupně a konstrukčním číslem (m_i, ε = m_E / m_i, 4.82), nebo hmotností stupně a hmotností pohonných látek</translation>
     </message>
     <message>
@@ -3951,7 +4022,7 @@
         </translation>
     </message>
     <message>
-        <source>This stage's C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
+        <source>This stage&apos;s C_D is a table over the Mach number from the scenario file; it is kept as it is and edited in the file.</source>
         <translation>Součinitel C_D tohoto stupně je tabulka v závislosti na Machově čísle ze souboru scénáře; zůstává beze změny a upravuje se v souboru.</translation>
     </message>
     <message>
@@ -4127,7 +4198,7 @@
         <translation>Ponechá člen V² cos γ / (r_z + h) v (4.56) a měří dolet podél povrchu, takže rychlý let se stáčí kolem Země; ve výchozím stavu zapnuto s gravitací klesající se čtvercem vzdálenosti. Mění jen let, který není svislý.</translation>
     </message>
     <message>
-        <source>Launch site's &amp;latitude φ (°)</source>
+        <source>Launch site&apos;s &amp;latitude φ (°)</source>
         <translation>Zeměpisná šíř&amp;ka místa startu φ (°)</translation>
     </message>
     <message>
@@ -4135,7 +4206,7 @@
         <translation>Zeměpisná šířka místa startu ve stupních</translation>
     </message>
     <message>
-        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth's rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
+        <source>Latitude φ of the launch site in degrees, from −90 to 90 (empty: the equator). The Earth&apos;s rotation adds ω_E (r_z + h) cos φ eastward to the velocity of the orbit at burnout; with inverse-square gravity.</source>
         <translation>Zeměpisná šířka φ místa startu ve stupních, od −90 do 90 (prázdné: rovník). Rotace Země přidá k rychlosti dráhy po dohoření ω_E (r_z + h) cos φ směrem na východ; s gravitací klesající se čtvercem vzdálenosti.</translation>
     </message>
     <message>
@@ -4147,11 +4218,11 @@
         <translation>Azimut startu ve stupních od severu</translation>
     </message>
     <message>
-        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth's rotation lies in the flight's plane (sin A) and across it (cos A).</source>
+        <source>Azimuth A of the flight in degrees from north, clockwise, from 0 to 360 (empty: 90, due east): how much of the Earth&apos;s rotation lies in the flight&apos;s plane (sin A) and across it (cos A).</source>
         <translation>Azimut A letu ve stupních od severu po směru hodinových ručiček, od 0 do 360 (prázdné: 90, přímo na východ): jak velká část rotace Země leží v rovině letu (sin A) a napříč ní (cos A).</translation>
     </message>
     <message>
-        <source>How the stage's propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65). With a nozzle exit area these are the sea-level figures; the “vac” ones are the vacuum figures, F = F_vac − p_a S_e. A switch between the two keeps the engine: F_vac = F_0 + p_0 S_e.</source>
+        <source>How the stage&apos;s propulsion is given: specific impulse I_sp in m/s (= W_ef, 4.66), in seconds (I_sp / g_0), or thrust F, which needs the mass flow (I_sp = F / ṁ_P, 4.65). With a nozzle exit area these are the sea-level figures; the “vac” ones are the vacuum figures, F = F_vac − p_a S_e. A switch between the two keeps the engine: F_vac = F_0 + p_0 S_e.</source>
         <translation>Jak je zadán pohon stupně: měrný impulz I_sp v m/s (= W_ef, 4.66), v sekundách (I_sp / g_0), nebo tah F, který potřebuje hmotnostní průtok (I_sp = F / ṁ_P, 4.65). S výstupní plochou trysky jsou to hodnoty na hladině moře; hodnoty „vac“ jsou hodnoty ve vakuu, F = F_vac − p_a S_e. Přepnutí mezi nimi zachová motor: F_vac = F_0 + p_0 S_e.</translation>
     </message>
     <message>
@@ -4320,6 +4391,15 @@
         <comment>tab</comment>
         <translation>Průběh</translation>
     </message>
+    <message>
+        <source>Results against the swept value</source>
+        <translation>Výsledky v závislosti na měněné hodnotě</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <comment>tab</comment>
+        <translation>Studie</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
@@ -4390,6 +4470,136 @@
     <message>
         <source>ΔV, upper stages split optimally</source>
         <translation>ΔV, horní stupně rozděleny optimálně</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::SweepChart</name>
+    <message>
+        <source>at %1: %2 m/s</source>
+        <translation>při %1: %2 m/s</translation>
+    </message>
+    <message>
+        <source>at %1: %2 km</source>
+        <translation>při %1: %2 km</translation>
+    </message>
+    <message>
+        <source>at %1 no solution: %2</source>
+        <translation>při %1 bez řešení: %2</translation>
+    </message>
+    <message>
+        <source>Results against the swept value</source>
+        <translation>Výsledky v závislosti na měněné hodnotě</translation>
+    </message>
+    <message>
+        <source>Results against %1, %2 variants</source>
+        <translation>Výsledky v závislosti na: %1, %2 variant</translation>
+    </message>
+    <message>
+        <source>swept value</source>
+        <translation>měněná hodnota</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <source>velocity [m/s]</source>
+        <translation>rychlost [m/s]</translation>
+    </message>
+    <message>
+        <source>altitude [km]</source>
+        <translation>výška [km]</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (4.13)</source>
+        <translation>ideální rychlost ΔV (4.13)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>rychlost na konci hoření V_f</translation>
+    </message>
+    <message>
+        <source>gravity loss</source>
+        <translation>gravitační ztráta</translation>
+    </message>
+    <message>
+        <source>drag loss</source>
+        <translation>ztráta odporem</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f</source>
+        <translation>výška na konci hoření h_f</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>vrchol dráhy h_max</translation>
+    </message>
+    <message>
+        <source>no solution (the tooltip says why)</source>
+        <translation>bez řešení (důvod v bublinové nápovědě)</translation>
+    </message>
+    <message>
+        <source>the scenario&apos;s value</source>
+        <translation>hodnota scénáře</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::SweepView</name>
+    <message>
+        <source>The scenario has no number to sweep.</source>
+        <translation>Scénář nemá žádné číslo, které by šlo měnit.</translation>
+    </message>
+    <message>
+        <source>“From” must be a number.</source>
+        <translation>„Od“ musí být číslo.</translation>
+    </message>
+    <message>
+        <source>“To” must be a number.</source>
+        <translation>„Do“ musí být číslo.</translation>
+    </message>
+    <message>
+        <source>“From” and “To” must differ.</source>
+        <translation>„Od“ a „Do“ se musí lišit.</translation>
+    </message>
+    <message>
+        <source>Every variant has a solution.</source>
+        <translation>Každá varianta má řešení.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 variants have no solution, the first at %3: %4</source>
+        <translation>%1 z %2 variant nemá řešení, první při %3: %4</translation>
+    </message>
+    <message>
+        <source>&amp;Field:</source>
+        <translation>Č&amp;íslo:</translation>
+    </message>
+    <message>
+        <source>F&amp;rom:</source>
+        <translation>&amp;Od:</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;Do:</translation>
+    </message>
+    <message>
+        <source>&amp;Variants:</source>
+        <translation>&amp;Variant:</translation>
+    </message>
+    <message>
+        <source>&amp;Draw the variants on the charts</source>
+        <translation>&amp;Kreslit varianty do grafů</translation>
+    </message>
+    <message>
+        <source>Every variant with a solution on V(t), the trajectory and the other charts, coloured from the first value (dark) to the last (light)</source>
+        <translation>Každá varianta s řešením ve V(t), trajektorii a dalších grafech, barevně od první hodnoty (tmavá) po poslední (světlá)</translation>
+    </message>
+    <message>
+        <source>The number of the scenario to vary; each edit of the scenario solves every variant again</source>
+        <translation>Číslo scénáře, které se mění; každá úprava scénáře znovu vyřeší všechny varianty</translation>
+    </message>
+    <message>
+        <source>The colour of each variant on the charts: from the first value to the last</source>
+        <translation>Barva každé varianty v grafech: od první hodnoty po poslední</translation>
     </message>
 </context>
 <context>

@@ -66,6 +66,10 @@
         <source>The orbit needs inverse-square gravity and a numerical flight that reaches its final burnout.</source>
         <translation>The orbit needs inverse-square gravity and a numerical flight that reaches its final burnout.</translation>
     </message>
+    <message>
+        <source>The results of a sweep are drawn from the sweep's variants.</source>
+        <translation>The results of a sweep are drawn from the sweep's variants.</translation>
+    </message>
 </context>
 <context>
     <name>CommandLine</name>
@@ -2001,6 +2005,58 @@
         <source>%1 is not a field of this scenario's file; its numbers are %2</source>
         <translation>%1 is not a field of this scenario's file; its numbers are %2</translation>
     </message>
+    <message>
+        <source>payload mass</source>
+        <translation>payload mass</translation>
+    </message>
+    <message>
+        <source>launch mass</source>
+        <translation>launch mass</translation>
+    </message>
+    <message>
+        <source>standard gravity</source>
+        <translation>standard gravity</translation>
+    </message>
+    <message>
+        <source>Earth radius</source>
+        <translation>Earth radius</translation>
+    </message>
+    <message>
+        <source>pitch-over time</source>
+        <translation>pitch-over time</translation>
+    </message>
+    <message>
+        <source>flight-path angle after the pitch-over</source>
+        <translation>flight-path angle after the pitch-over</translation>
+    </message>
+    <message>
+        <source>duration of the pitch-over</source>
+        <translation>duration of the pitch-over</translation>
+    </message>
+    <message>
+        <source>angle of attack</source>
+        <translation>angle of attack</translation>
+    </message>
+    <message>
+        <source>latitude of the launch site</source>
+        <translation>latitude of the launch site</translation>
+    </message>
+    <message>
+        <source>launch azimuth</source>
+        <translation>launch azimuth</translation>
+    </message>
+    <message>
+        <source>%1 %2 [%3]</source>
+        <translation>%1 %2 [%3]</translation>
+    </message>
+    <message>
+        <source>stage %1: %2</source>
+        <translation>stage %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 (stage %2)</source>
+        <translation>%1 (stage %2)</translation>
+    </message>
 </context>
 <context>
     <name>WorkedSolution</name>
@@ -3314,10 +3370,6 @@
         <translation>Compare</translation>
     </message>
     <message>
-        <source>The pinned runs and the current scenario side by side</source>
-        <translation>The pinned runs and the current scenario side by side</translation>
-    </message>
-    <message>
         <source>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</source>
         <translation>Pinned as “%1”: the charts draw it dashed beside the scenario; the Compare tab lists it</translation>
     </message>
@@ -3328,6 +3380,24 @@
     <message>
         <source>&amp;Copy Comparison</source>
         <translation>&amp;Copy Comparison</translation>
+    </message>
+    <message>
+        <source>The pinned runs and the current scenario side by side, and sweeps of a number</source>
+        <translation>The pinned runs and the current scenario side by side, and sweeps of a number</translation>
+    </message>
+    <message>
+        <source>Pinned runs</source>
+        <comment>tab</comment>
+        <translation>Pinned runs</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <comment>tab</comment>
+        <translation>Sweep</translation>
+    </message>
+    <message>
+        <source>One number of the scenario varied over a range: the results against it, and every variant on the charts</source>
+        <translation>One number of the scenario varied over a range: the results against it, and every variant on the charts</translation>
     </message>
 </context>
 <context>
@@ -4312,6 +4382,15 @@
         <comment>tab</comment>
         <translation>History</translation>
     </message>
+    <message>
+        <source>Results against the swept value</source>
+        <translation>Results against the swept value</translation>
+    </message>
+    <message>
+        <source>Sweep</source>
+        <comment>tab</comment>
+        <translation>Sweep</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>
@@ -4382,6 +4461,136 @@
     <message>
         <source>ΔV, upper stages split optimally</source>
         <translation>ΔV, upper stages split optimally</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::SweepChart</name>
+    <message>
+        <source>at %1: %2 m/s</source>
+        <translation>at %1: %2 m/s</translation>
+    </message>
+    <message>
+        <source>at %1: %2 km</source>
+        <translation>at %1: %2 km</translation>
+    </message>
+    <message>
+        <source>at %1 no solution: %2</source>
+        <translation>at %1 no solution: %2</translation>
+    </message>
+    <message>
+        <source>Results against the swept value</source>
+        <translation>Results against the swept value</translation>
+    </message>
+    <message>
+        <source>Results against %1, %2 variants</source>
+        <translation>Results against %1, %2 variants</translation>
+    </message>
+    <message>
+        <source>swept value</source>
+        <translation>swept value</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>value</translation>
+    </message>
+    <message>
+        <source>velocity [m/s]</source>
+        <translation>velocity [m/s]</translation>
+    </message>
+    <message>
+        <source>altitude [km]</source>
+        <translation>altitude [km]</translation>
+    </message>
+    <message>
+        <source>ideal velocity ΔV (4.13)</source>
+        <translation>ideal velocity ΔV (4.13)</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f</source>
+        <translation>burnout velocity V_f</translation>
+    </message>
+    <message>
+        <source>gravity loss</source>
+        <translation>gravity loss</translation>
+    </message>
+    <message>
+        <source>drag loss</source>
+        <translation>drag loss</translation>
+    </message>
+    <message>
+        <source>burnout altitude h_f</source>
+        <translation>burnout altitude h_f</translation>
+    </message>
+    <message>
+        <source>apogee h_max</source>
+        <translation>apogee h_max</translation>
+    </message>
+    <message>
+        <source>no solution (the tooltip says why)</source>
+        <translation>no solution (the tooltip says why)</translation>
+    </message>
+    <message>
+        <source>the scenario's value</source>
+        <translation>the scenario's value</translation>
+    </message>
+</context>
+<context>
+    <name>ascent::ui::SweepView</name>
+    <message>
+        <source>The scenario has no number to sweep.</source>
+        <translation>The scenario has no number to sweep.</translation>
+    </message>
+    <message>
+        <source>“From” must be a number.</source>
+        <translation>“From” must be a number.</translation>
+    </message>
+    <message>
+        <source>“To” must be a number.</source>
+        <translation>“To” must be a number.</translation>
+    </message>
+    <message>
+        <source>“From” and “To” must differ.</source>
+        <translation>“From” and “To” must differ.</translation>
+    </message>
+    <message>
+        <source>Every variant has a solution.</source>
+        <translation>Every variant has a solution.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 variants have no solution, the first at %3: %4</source>
+        <translation>%1 of %2 variants have no solution, the first at %3: %4</translation>
+    </message>
+    <message>
+        <source>&amp;Field:</source>
+        <translation>&amp;Field:</translation>
+    </message>
+    <message>
+        <source>F&amp;rom:</source>
+        <translation>F&amp;rom:</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;To:</translation>
+    </message>
+    <message>
+        <source>&amp;Variants:</source>
+        <translation>&amp;Variants:</translation>
+    </message>
+    <message>
+        <source>&amp;Draw the variants on the charts</source>
+        <translation>&amp;Draw the variants on the charts</translation>
+    </message>
+    <message>
+        <source>Every variant with a solution on V(t), the trajectory and the other charts, coloured from the first value (dark) to the last (light)</source>
+        <translation>Every variant with a solution on V(t), the trajectory and the other charts, coloured from the first value (dark) to the last (light)</translation>
+    </message>
+    <message>
+        <source>The number of the scenario to vary; each edit of the scenario solves every variant again</source>
+        <translation>The number of the scenario to vary; each edit of the scenario solves every variant again</translation>
+    </message>
+    <message>
+        <source>The colour of each variant on the charts: from the first value to the last</source>
+        <translation>The colour of each variant on the charts: from the first value to the last</translation>
     </message>
 </context>
 <context>

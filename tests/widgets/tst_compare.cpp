@@ -5,22 +5,28 @@
 #include "window_test_support.hpp"
 
 #include <ascent/charts/solution_chart.hpp>
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/document/language.hpp>
 #include <ascent/document/number_format.hpp>
 #include <ascent/document/scenario_document.hpp>
 #include <ascent/widgets/compare_view.hpp>
 #include <ascent/widgets/main_window.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
+#include <ascent/widgets/sweep_view.hpp>
 
 #include <ascent/model/textbook.hpp>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QClipboard>
+#include <QComboBox>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -28,6 +34,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -72,6 +79,9 @@ private Q_SLOTS:
     void compareTabListsTheDifferences();
     void runsAreRenamedHiddenMadeCurrentAndRemoved();
     void runsSurviveLanguageUndoAndTheFile();
+    void sweepFollowsTheScenario();
+    void sweepMarksTheVariantsWithoutASolution();
+    void sweepDrawsItsVariantsOnTheCharts();
     void everyShortcutIsItsOwn();
 
 private:
@@ -105,7 +115,8 @@ void TestCompare::compareTabListsTheDifferences()
 {
     ui::MainWindow& w = *m_window;
     ui::CompareView* view = w.compareView();
-    w.tabs()->setCurrentWidget(view);
+    w.tabs()->setCurrentWidget(w.compareTabs());
+    w.compareTabs()->setCurrentWidget(view);
     QVERIFY(view->table()->isVisible());
     QVERIFY(view->findChild<QLabel*>()->isVisible()); // the hint, while nothing is pinned
     w.action("pin")->trigger();
@@ -137,7 +148,8 @@ void TestCompare::runsAreRenamedHiddenMadeCurrentAndRemoved()
     w.action("pin")->trigger();
     typeInto(w.editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("300"));
     w.action("pin")->trigger();
-    w.tabs()->setCurrentWidget(view);
+    w.tabs()->setCurrentWidget(w.compareTabs());
+    w.compareTabs()->setCurrentWidget(view);
     QListWidget* list = view->runList();
     QCOMPARE(list->count(), 2);
     // Renamed in the list, as a double-click and typing do: the charts' legends take the name.
@@ -146,14 +158,16 @@ void TestCompare::runsAreRenamedHiddenMadeCurrentAndRemoved()
     ui::SolutionChart* v = test::showChart(w, ui::ChartKind::VelocityAltitude);
     QCOMPARE(v->overlays().front().name, QStringLiteral("book's payload"));
     // Its box unticked: not drawn, still listed.
-    w.tabs()->setCurrentWidget(view);
+    w.tabs()->setCurrentWidget(w.compareTabs());
+    w.compareTabs()->setCurrentWidget(view);
     list->item(0)->setCheckState(Qt::Unchecked);
     QVERIFY(!w.document()->pinnedRuns().front().input.visible);
     test::showChart(w, ui::ChartKind::VelocityAltitude);
     QCOMPARE(v->overlays().size(), std::size_t(1));
     QCOMPARE(v->overlays().front().name, QStringLiteral("Run 2"));
     // Made current: the book's payload again, one undo step; it stays pinned.
-    w.tabs()->setCurrentWidget(view);
+    w.tabs()->setCurrentWidget(w.compareTabs());
+    w.compareTabs()->setCurrentWidget(view);
     list->setCurrentRow(0);
     QTest::mouseClick(button(*view, "restoreRun"), Qt::LeftButton);
     QCOMPARE(w.document()->scenario(), model::textbookExample("4.2")->scenario);
@@ -180,7 +194,7 @@ void TestCompare::runsSurviveLanguageUndoAndTheFile()
     QVERIFY(w.isWindowModified()); // a pinned run is a change to save
     w.action("languageCs")->trigger();
     QCoreApplication::processEvents();
-    w.tabs()->setCurrentWidget(w.compareView());
+    w.tabs()->setCurrentWidget(w.compareTabs());
     QCOMPARE(w.compareView()->table()->horizontalHeaderItem(1)->text(), QStringLiteral("aktuální scénář"));
     QCOMPARE(w.compareView()->runList()->item(0)->text(), QStringLiteral("Run 1")); // a name stays as given
     QCOMPARE(cell(*w.compareView(), QStringLiteral("ideální rychlost"), 0), ui::formatNumber(5937.16, 1));
@@ -196,6 +210,106 @@ void TestCompare::runsSurviveLanguageUndoAndTheFile()
     QCOMPARE(w.compareView()->runList()->count(), 1);
     QCOMPARE(test::velocityChart(w)->overlays().size(), std::size_t(1));
     QVERIFY(!w.isWindowModified());
+}
+
+namespace {
+ui::SweepView& showSweep(ui::MainWindow& w)
+{
+    w.tabs()->setCurrentWidget(w.compareTabs());
+    w.compareTabs()->setCurrentWidget(w.sweepView());
+    return *w.sweepView();
+}
+} // namespace
+
+// The Sweep page proposes the payload from half to one and a half times its value; each variant is the
+// scenario solved with that payload (checked against solves of its own); an edit of the scenario sweeps
+// again, its value marked.
+void TestCompare::sweepFollowsTheScenario()
+{
+    ui::MainWindow& w = *m_window;
+    ui::SweepView& sweep = showSweep(w);
+    QCOMPARE(sweep.fieldBox()->currentData().toString(), QStringLiteral("payload_mass"));
+    QCOMPARE(sweep.fieldBox()->currentText(), QStringLiteral("payload mass m_PL [kg]"));
+    QCOMPARE(sweep.fromEdit()->text(), QStringLiteral("100"));
+    QCOMPARE(sweep.toEdit()->text(), QStringLiteral("300"));
+    sweep.countBox()->setValue(5);
+    const ui::SweepResult& r = sweep.result();
+    QCOMPARE(r.variants.size(), std::size_t(5));
+    for (const ui::SweepVariant& v : r.variants) {
+        model::Scenario single = model::textbookExample("4.2")->scenario;
+        single.payloadMass = v.value;
+        QVERIFY(v.solution);
+        QCOMPARE(*v.solution, model::solve(single));
+    }
+    QCOMPARE(ui::sampledPoints(sweep.chart()->idealVelocity()).size(), 5);
+    QCOMPARE(ui::sampledPoints(sweep.chart()->currentValue()).front().x(), 200.0);
+    typeInto(w.editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("250"));
+    QCOMPARE(ui::sampledPoints(sweep.chart()->currentValue()).front().x(), 250.0);
+    QCOMPARE(sweep.result().variants.front().solution->launchMass, 10050.0 - 150.0); // the others as edited
+    // A range that is not one says so, and draws nothing.
+    typeInto(sweep.fromEdit(), QStringLiteral("abc"));
+    QVERIFY(sweep.result().variants.empty());
+    QVERIFY(sweep.findChild<QLabel*>(QString(), Qt::FindDirectChildrenOnly) != nullptr);
+    bool said = false;
+    for (const QLabel* l : sweep.findChildren<QLabel*>())
+        said |= l->text() == QStringLiteral("“From” must be a number.");
+    QVERIFY(said);
+    // In Czech, the field in Czech.
+    ui::Language::apply(QStringLiteral("cs"));
+    QCoreApplication::processEvents();
+    QCOMPARE(sweep.fieldBox()->currentText(), QStringLiteral("hmotnost užitečného zatížení m_PL [kg]"));
+}
+
+// A thrust too small to lift off: those variants have no solution, are marked at their value on the
+// results chart, and the page says how many and why; the others are solved.
+void TestCompare::sweepMarksTheVariantsWithoutASolution()
+{
+    ui::SweepView& sweep = showSweep(*m_window);
+    sweep.fieldBox()->setCurrentIndex(sweep.fieldBox()->findData(QStringLiteral("stages[0].thrust")));
+    QVERIFY(sweep.fieldBox()->currentText().startsWith(QStringLiteral("stage 1: thrust")));
+    typeInto(sweep.fromEdit(), QStringLiteral("20000"));
+    typeInto(sweep.toEdit(), QStringLiteral("600000"));
+    sweep.countBox()->setValue(20);
+    const auto& variants = sweep.result().variants;
+    const auto invalid =
+        std::count_if(variants.begin(), variants.end(), [](const auto& v) { return !v.solution; });
+    QVERIFY(invalid > 0 && invalid < 20);
+    QCOMPARE(ui::sampledPoints(sweep.chart()->invalid()).size(), invalid);
+    for (const auto& v : variants)
+        QCOMPARE(!v.solution, v.value < 10000.0 * 9.80665); // no lift-off below the weight of 10 t
+    bool said = false;
+    for (const QLabel* l : sweep.findChildren<QLabel*>())
+        said |= l->text().startsWith(QStringLiteral("%1 of 20 variants have no solution").arg(invalid));
+    QVERIFY(said);
+}
+
+// Ticked, every variant with a solution is drawn on the charts, the first and the last named in the legend;
+// unticked, none; the pinned runs stay.
+void TestCompare::sweepDrawsItsVariantsOnTheCharts()
+{
+    ui::MainWindow& w = *m_window;
+    w.action("pin")->trigger();
+    ui::SweepView& sweep = showSweep(w);
+    sweep.countBox()->setValue(4);
+    QTest::mouseClick(sweep.onChartsBox(), Qt::LeftButton, {}, QPoint(4, sweep.onChartsBox()->height() / 2));
+    QVERIFY(sweep.onChartsBox()->isChecked());
+    ui::SolutionChart* v = test::showChart(w, ui::ChartKind::VelocityAltitude);
+    QCOMPARE(v->overlays().size(), std::size_t(5)); // the pinned run and four variants
+    QCOMPARE(v->overlays()[1].name, QStringLiteral("m_PL = 100"));
+    QCOMPARE(v->overlays()[4].name, QStringLiteral("m_PL = 300"));
+    QVERIFY(v->overlays()[1].inLegend && !v->overlays()[2].inLegend && v->overlays()[4].inLegend);
+    QCOMPARE(v->overlays()[1].colour, ui::SweepView::colourAt(0.0));
+    QCOMPARE(v->overlays()[4].colour, ui::SweepView::colourAt(1.0));
+    QCOMPARE(v->overlaySeries().size(), std::size_t(10)); // V and h of each
+    // The sweep follows an edit on the charts too (the page hidden).
+    typeInto(w.editor()->fieldEdit(QStringLiteral("g0")), QStringLiteral("9"));
+    QCOMPARE(v->overlays()[1].name, QStringLiteral("m_PL = 100")); // the range as it was chosen
+    QCOMPARE(v->overlays()[1].solution->g0, 9.0);
+    QCOMPARE(v->overlays()[0].solution->g0, 9.80665); // the pinned run as it was pinned
+    showSweep(w);
+    sweep.onChartsBox()->click();
+    test::showChart(w, ui::ChartKind::VelocityAltitude);
+    QCOMPARE(v->overlays().size(), std::size_t(1));
 }
 
 // No two actions answer the same key (Export All and Show the Editor once shared Ctrl+Shift+E, and then

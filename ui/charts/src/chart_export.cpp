@@ -187,6 +187,8 @@ bool chartApplies(ChartKind kind, const model::Solution& s)
     case ChartKind::Aerodynamics:
         // The polar of a stage that gives one (k or C_L*); a drag coefficient alone is no polar.
         return std::any_of(s.vehicle.stages.begin(), s.vehicle.stages.end(), model::hasPolar);
+    case ChartKind::Sweep: // drawn from a sweep, not from one solution
+        return false;
     }
     return false;
 }
@@ -216,6 +218,8 @@ QString whyChartDoesNotApply(ChartKind kind, const model::Solution& s)
         return ChartExport::tr("The flow regime needs an atmosphere (US 1976) along the flight.");
     case ChartKind::Aerodynamics:
         return ChartExport::tr("No stage gives a polar (k or C_L*).");
+    case ChartKind::Sweep:
+        return ChartExport::tr("The results of a sweep are drawn from the sweep's variants.");
     case ChartKind::PayloadRatioMap:
     case ChartKind::MassBudget:
         break;

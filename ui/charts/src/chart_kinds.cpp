@@ -10,6 +10,7 @@
 #include <ascent/charts/orbit_chart.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 #include <ascent/charts/staging_chart.hpp>
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/charts/trajectory_chart.hpp>
 #include <ascent/charts/velocity_altitude_chart.hpp>
 
@@ -52,6 +53,8 @@ QString chartFileName(ChartKind kind)
         return QStringLiteral("flow-regime");
     case ChartKind::Aerodynamics:
         return QStringLiteral("aerodynamics");
+    case ChartKind::Sweep:
+        return QStringLiteral("sweep");
     }
     return {};
 }
@@ -81,6 +84,8 @@ QString chartTitle(ChartKind kind)
         return SolutionChart::tr("Flow regime");
     case ChartKind::Aerodynamics:
         return SolutionChart::tr("Aerodynamics");
+    case ChartKind::Sweep:
+        return SolutionChart::tr("Results against the swept value");
     }
     return {};
 }
@@ -110,6 +115,8 @@ QString chartTabTitle(ChartKind kind)
         return SolutionChart::tr("Flow", "tab");
     case ChartKind::Aerodynamics:
         return SolutionChart::tr("Polar", "tab");
+    case ChartKind::Sweep:
+        return SolutionChart::tr("Sweep", "tab");
     }
     return {};
 }
@@ -139,6 +146,8 @@ std::unique_ptr<SolutionChart> makeChart(ChartKind kind, QWidget* parent)
         return std::make_unique<FlowRegimeChart>(parent);
     case ChartKind::Aerodynamics:
         return std::make_unique<AerodynamicsChart>(parent);
+    case ChartKind::Sweep:
+        return std::make_unique<SweepChart>(parent);
     }
     return nullptr;
 }

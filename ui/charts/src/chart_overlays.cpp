@@ -105,14 +105,20 @@ void SolutionChart::drawOverlays()
     for (std::size_t k = 0; same && k < wanted.size(); ++k)
         same = all[all.size() - qsizetype(wanted.size()) + qsizetype(k)] == m_overlaySeries[k];
     for (std::size_t k = 0; same && k < wanted.size(); ++k)
-        same = fits(m_overlaySeries[k], wanted[k]) && m_overlayStyles[k] == wanted[k].run->style;
+        same = fits(m_overlaySeries[k], wanted[k]) && m_overlayStyles[k] == wanted[k].run->style &&
+               m_overlayLooks[k] == std::pair(wanted[k].run->colour, wanted[k].run->inLegend);
     if (!same) {
         for (QXYSeries* s : m_overlaySeries)
             c->removeSeries(s), delete s;
         m_overlaySeries.clear();
         m_overlayStyles.clear();
+        m_overlayLooks.clear();
         for (const Wanted& w : wanted) {
-            const QPen pen = overlayPen(w.run->style);
+            QPen pen = overlayPen(w.run->style);
+            if (w.run->colour.isValid()) { // a variant of a sweep: its colour on the sweep's scale
+                pen = QPen(w.run->colour);
+                pen.setWidthF(1.4);
+            }
             QXYSeries* s = nullptr;
             if (w.curve.markers) {
                 auto* marks = new QScatterSeries;
@@ -131,6 +137,7 @@ void SolutionChart::drawOverlays()
             s->attachAxis(w.curve.y);
             m_overlaySeries.push_back(s);
             m_overlayStyles.push_back(w.run->style);
+            m_overlayLooks.emplace_back(w.run->colour, w.run->inLegend);
         }
     }
     // Names, points and the legend: one entry a run, its first curve's.
@@ -151,7 +158,7 @@ void SolutionChart::drawOverlays()
                                  .arg(name, quantity, formatNumber(p.y(), 4), formatNumber(p.x(), 4));
             });
         if (!same)
-            showSeries(c, s, true, w.first);
+            showSeries(c, s, true, w.first && w.run->inLegend);
     }
     // Every axis reaches the overlays' points too: the same range for the run pinned before an edit and the
     // edit, so that both are seen whole.

@@ -2,6 +2,7 @@
 
 #include <ascent/document/messages.hpp>
 #include <ascent/document/scenario_file.hpp>
+#include <ascent/document/stage_fields.hpp>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -53,7 +54,7 @@ QJsonObject fileObject(const Scenario& scenario)
 }
 
 /// The value at the steps, or Undefined where the path leads nowhere.
-QJsonValue valueAt(const QJsonValue& root, const std::vector<Step>& path, std::size_t from = 0)
+QJsonValue valueAtSteps(const QJsonValue& root, const std::vector<Step>& path, std::size_t from = 0)
 {
     if (from == path.size())
         return root;
@@ -61,11 +62,11 @@ QJsonValue valueAt(const QJsonValue& root, const std::vector<Step>& path, std::s
     if (s.index >= 0) {
         if (!root.isArray() || s.index >= root.toArray().size())
             return QJsonValue::Undefined;
-        return valueAt(root.toArray().at(s.index), path, from + 1);
+        return valueAtSteps(root.toArray().at(s.index), path, from + 1);
     }
     if (!root.isObject() || !root.toObject().contains(s.key))
         return QJsonValue::Undefined;
-    return valueAt(root.toObject().value(s.key), path, from + 1);
+    return valueAtSteps(root.toObject().value(s.key), path, from + 1);
 }
 
 /// `root` with the value at the steps (which exist) replaced by `x`.
@@ -85,7 +86,7 @@ QJsonValue withValue(const QJsonValue& root, const std::vector<Step>& path, doub
 }
 
 /// The paths of every number in the file, in the file's order of keys: what a sweep can vary.
-void numberPaths(const QJsonValue& v, const QString& path, QStringList& out)
+void collectNumberPaths(const QJsonValue& v, const QString& path, QStringList& out)
 {
     if (v.isDouble()) {
         out << path;
@@ -93,11 +94,11 @@ void numberPaths(const QJsonValue& v, const QString& path, QStringList& out)
         const QJsonObject o = v.toObject();
         for (auto it = o.constBegin(); it != o.constEnd(); ++it)
             if (it.key() != u"format_version")
-                numberPaths(*it, path.isEmpty() ? it.key() : path + u'.' + it.key(), out);
+                collectNumberPaths(*it, path.isEmpty() ? it.key() : path + u'.' + it.key(), out);
     } else if (v.isArray() && !path.endsWith(QLatin1String("drag_coefficient"))) {
         const QJsonArray a = v.toArray();
         for (qsizetype k = 0; k < a.size(); ++k)
-            numberPaths(a.at(k), path + QStringLiteral("[%1]").arg(k), out);
+            collectNumberPaths(a.at(k), path + QStringLiteral("[%1]").arg(k), out);
     }
 }
 
@@ -204,10 +205,10 @@ std::optional<SweepRange> Sweep::parseRange(const QString& text, QString* error)
 bool Sweep::checkPath(const Scenario& scenario, const QString& path, QString* error)
 {
     const auto s = steps(path);
-    const QJsonValue v = s ? valueAt(fileObject(scenario), *s) : QJsonValue(QJsonValue::Undefined);
+    const QJsonValue v = s ? valueAtSteps(fileObject(scenario), *s) : QJsonValue(QJsonValue::Undefined);
     if (v.isUndefined()) {
         QStringList numbers;
-        numberPaths(fileObject(scenario), {}, numbers);
+        collectNumberPaths(fileObject(scenario), {}, numbers);
         if (error)
             *error = tr("%1 is not a field of this scenario's file; its numbers are %2")
                          .arg(path, numbers.join(QStringLiteral(", ")));
@@ -251,6 +252,80 @@ SweepResult Sweep::run(const Scenario& scenario, const QString& path, const std:
             out.variants[k].error = Messages::describe(solution.errors.front());
     });
     return out;
+}
+
+QStringList Sweep::numberPaths(const Scenario& scenario)
+{
+    QStringList paths;
+    collectNumberPaths(fileObject(scenario), {}, paths);
+    paths.removeAll(QStringLiteral("samples")); // the curves' resolution, not the rocket
+    return paths;
+}
+
+std::optional<double> Sweep::valueAt(const Scenario& scenario, const QString& path)
+{
+    const auto s = steps(path);
+    const QJsonValue v = s ? valueAtSteps(fileObject(scenario), *s) : QJsonValue(QJsonValue::Undefined);
+    return v.isDouble() ? std::optional(v.toDouble()) : std::nullopt;
+}
+
+namespace {
+
+struct TopLevelNumber {
+    const char* path;
+    const char* name;   ///< QT_TRANSLATE_NOOP("Sweep", …)
+    const char* symbol; ///< the book's, untranslated
+    const char* unit;
+};
+
+constexpr TopLevelNumber topLevelNumbers[] = {
+    {"payload_mass", QT_TRANSLATE_NOOP("Sweep", "payload mass"), "m_PL", "kg"},
+    {"launch_mass", QT_TRANSLATE_NOOP("Sweep", "launch mass"), "m_0", "kg"},
+    {"g0", QT_TRANSLATE_NOOP("Sweep", "standard gravity"), "g_0", "m/s²"},
+    {"earth_radius", QT_TRANSLATE_NOOP("Sweep", "Earth radius"), "r_z", "m"},
+    {"pitch_over.time", QT_TRANSLATE_NOOP("Sweep", "pitch-over time"), "t_po", "s"},
+    {"pitch_over.flight_path_angle_deg", QT_TRANSLATE_NOOP("Sweep", "flight-path angle after the pitch-over"),
+     "γ_po", "°"},
+    {"pitch_over.duration", QT_TRANSLATE_NOOP("Sweep", "duration of the pitch-over"), "Δt_po", "s"},
+    {"angle_of_attack_deg", QT_TRANSLATE_NOOP("Sweep", "angle of attack"), "α", "°"},
+    {"launch_site.latitude_deg", QT_TRANSLATE_NOOP("Sweep", "latitude of the launch site"), "φ", "°"},
+    {"launch_site.azimuth_deg", QT_TRANSLATE_NOOP("Sweep", "launch azimuth"), "A", "°"},
+};
+
+/// "stages[1].isp" → 1 and "isp"; -1 for a path outside the stages.
+std::pair<int, QString> stagePart(const QString& path)
+{
+    static const QRegularExpression stage(QStringLiteral(R"(^stages\[(\d+)\]\.([a-z_]+)$)"));
+    const QRegularExpressionMatch m = stage.match(path);
+    return m.hasMatch() ? std::pair{m.captured(1).toInt(), m.captured(2)} : std::pair{-1, QString()};
+}
+
+} // namespace
+
+QString Sweep::describePath(const QString& path)
+{
+    for (const TopLevelNumber& n : topLevelNumbers)
+        if (path == QLatin1String(n.path))
+            return tr("%1 %2 [%3]").arg(tr(n.name), QString::fromUtf8(n.symbol), QString::fromUtf8(n.unit));
+    const auto [stage, key] = stagePart(path);
+    if (const StageField* f = stage >= 0 ? stageField(key) : nullptr) {
+        const QString unit = QString::fromUtf8(f->unit);
+        return tr("stage %1: %2")
+            .arg(stage + 1)
+            .arg(unit.isEmpty() ? f->name() : QStringLiteral("%1 [%2]").arg(f->name(), unit));
+    }
+    return path;
+}
+
+QString Sweep::symbolOf(const QString& path)
+{
+    for (const TopLevelNumber& n : topLevelNumbers)
+        if (path == QLatin1String(n.path))
+            return QString::fromUtf8(n.symbol);
+    const auto [stage, key] = stagePart(path);
+    if (const StageField* f = stage >= 0 ? stageField(key) : nullptr)
+        return tr("%1 (stage %2)").arg(f->header()).arg(stage + 1);
+    return path;
 }
 
 QJsonObject Sweep::json(const SweepResult& sweep)

@@ -89,6 +89,7 @@ CompareView::CompareView(ScenarioDocument* document, QWidget* parent)
     bottom->addLayout(runs, 1);
     bottom->addLayout(actions, 0);
     auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_hint);
     layout->addWidget(m_table, 1);
     layout->addLayout(bottom, 0);

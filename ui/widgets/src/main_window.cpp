@@ -12,6 +12,7 @@
 #include <ascent/widgets/compare_view.hpp>
 #include <ascent/widgets/payload_ratio_family_dialog.hpp>
 #include <ascent/widgets/scenario_editor.hpp>
+#include <ascent/widgets/sweep_view.hpp>
 #include <ascent/widgets/worked_solution_view.hpp>
 
 #include <ascent/model/textbook.hpp>
@@ -74,7 +75,13 @@ MainWindow::MainWindow(QWidget* parent)
     m_worked = new WorkedSolutionView(m_document);
     m_tabs->addTab(m_worked, QString());
     m_compare = new CompareView(m_document);
-    m_tabs->addTab(m_compare, QString());
+    m_sweep = new SweepView(m_document);
+    m_compareTabs = new QTabWidget;
+    m_compareTabs->setObjectName(QStringLiteral("compareTabs"));
+    m_compareTabs->setDocumentMode(true);
+    m_compareTabs->addTab(m_compare, QString());
+    m_compareTabs->addTab(m_sweep, QString());
+    m_tabs->addTab(m_compareTabs, QString());
     m_splitter = new QSplitter;
     m_splitter->addWidget(m_editor);
     m_splitter->addWidget(m_tabs);
@@ -88,6 +95,11 @@ MainWindow::MainWindow(QWidget* parent)
     createMenus();
     m_compare->setPinAction(action("pin"));
     connect(m_document, &ScenarioDocument::pinnedRunsChanged, this, &MainWindow::updateOverlays);
+    connect(m_sweep, &SweepView::overlaysChanged, this, &MainWindow::updateOverlays);
+    // A new scenario's solution comes right after it: the sweep solved for it (before the window hears of
+    // the solution) hands its variants to the charts with the solution, not on its own before.
+    connect(m_document, &ScenarioDocument::scenarioChanged, this, [this] { m_solutionComing = true; });
+    connect(m_compareTabs, &QTabWidget::currentChanged, this, &MainWindow::updateExportText);
     connect(m_document, &ScenarioDocument::solutionChanged, this, &MainWindow::showSolution);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateExportText);
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
@@ -307,9 +319,14 @@ void MainWindow::retranslateUi()
     }
     m_tabs->setTabText(m_tabs->indexOf(m_worked), tr("Solution", "tab"));
     m_tabs->setTabToolTip(m_tabs->indexOf(m_worked), tr("Worked solution"));
-    m_tabs->setTabText(m_tabs->indexOf(m_compare), tr("Compare", "tab"));
-    m_tabs->setTabToolTip(m_tabs->indexOf(m_compare),
-                          tr("The pinned runs and the current scenario side by side"));
+    m_tabs->setTabText(m_tabs->indexOf(m_compareTabs), tr("Compare", "tab"));
+    m_tabs->setTabToolTip(
+        m_tabs->indexOf(m_compareTabs),
+        tr("The pinned runs and the current scenario side by side, and sweeps of a number"));
+    m_compareTabs->setTabText(0, tr("Pinned runs", "tab"));
+    m_compareTabs->setTabText(1, tr("Sweep", "tab"));
+    m_compareTabs->setTabToolTip(1, tr("One number of the scenario varied over a range: the results "
+                                       "against it, and every variant on the charts"));
     for (QAction* a : m_languageGroup->actions())
         a->setChecked(a->data().toString() == Language::current());
     updateRecentMenu();
@@ -343,6 +360,10 @@ void MainWindow::updateOverlays()
     for (const PinnedRun& run : m_document->pinnedRuns())
         if (run.input.visible)
             m_overlays.push_back({run.input.name, run.solution, run.style});
+    for (OverlayRun& variant : m_sweep->overlays())
+        m_overlays.push_back(std::move(variant));
+    if (m_solutionComing)
+        return; // showSolution draws them with the solution
     for (SolutionChart* c : m_charts) {
         if (c == currentChart())
             c->setOverlays(m_overlays);
@@ -366,6 +387,7 @@ void MainWindow::updateChart(SolutionChart* c)
 
 void MainWindow::showSolution()
 {
+    m_solutionComing = false;
     // Only the chart in view is redrawn at once; the others when their tab is shown (the live-edit budget
     // is one frame, and a hidden chart costs as much as a visible one).
     for (SolutionChart* c : m_charts) {

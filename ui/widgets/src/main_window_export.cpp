@@ -1,7 +1,9 @@
 // MainWindow: what leaves the window: export, copy, and the presentation on a projector.
 #include <ascent/widgets/main_window.hpp>
 
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/widgets/compare_view.hpp>
+#include <ascent/widgets/sweep_view.hpp>
 
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/payload_ratio_map_chart.hpp>
@@ -58,7 +60,8 @@ void MainWindow::updateExportText()
 {
     // Named for what they act on: the worked solution on its tab, else the chart.
     const bool worked = m_tabs->currentWidget() == m_worked;
-    const bool compare = m_tabs->currentWidget() == m_compare;
+    const bool compare =
+        m_tabs->currentWidget() == m_compareTabs && m_compareTabs->currentWidget() == m_compare;
     action("exportChart")
         ->setText(worked    ? tr("&Export Worked Solution…")
                   : compare ? tr("&Export Comparison…")
@@ -109,8 +112,11 @@ void MainWindow::copyShown()
             data->setHtml(m_worked->toHtml());
             data->setText(m_worked->toPlainText());
         }
-    } else if (m_tabs->currentWidget() == m_compare) {
+    } else if (m_tabs->currentWidget() == m_compareTabs && m_compareTabs->currentWidget() == m_compare) {
         data->setText(toTsv(m_compare->data()));
+    } else if (m_tabs->currentWidget() == m_compareTabs) { // the sweep: its chart and its table
+        data->setImageData(m_sweep->chart()->grab().toImage());
+        data->setText(chartTsv(*m_sweep->chart()));
     } else {
         delete data;
         return;
@@ -152,10 +158,12 @@ bool askSize(QWidget* parent, QSize& size)
 void MainWindow::exportChart()
 {
     SolutionChart* chart = currentChart();
-    if (m_tabs->currentWidget() == m_compare) {
+    if (m_tabs->currentWidget() == m_compareTabs && m_compareTabs->currentWidget() == m_compare) {
         m_compare->exportCsvAsked();
         return;
     }
+    if (m_tabs->currentWidget() == m_compareTabs)
+        chart = m_sweep->chart(); // exported as it is: it draws the sweep, not one solution
     if (!chart) {
         // The worked solution tab exports as HTML or PDF.
         const QString path = QFileDialog::getSaveFileName(this, tr("Export Worked Solution"), QString(),
@@ -196,6 +204,14 @@ void MainWindow::exportChart()
     if (!options.format.startsWith(u"csv") && !askSize(this, options.size))
         return;
     settings.setValue(QStringLiteral("export/size"), options.size);
+    if (chart->kind() == ChartKind::Sweep) {
+        QString error;
+        if (!ui::exportChart(*chart, path, options, &error))
+            QMessageBox::warning(this, tr("Export failed"), error);
+        else
+            statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
+        return;
+    }
     // Export from a fresh chart so that the window's zoom and size do not change the file.
     auto copy = makeChart(chart->kind());
     copy->copyViewSettings(*chart);

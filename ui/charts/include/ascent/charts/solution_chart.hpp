@@ -6,6 +6,7 @@
 
 #include <QAbstractAxis>
 #include <QChartView>
+#include <QColor>
 #include <QPen>
 #include <QPointer>
 #include <QSet>
@@ -33,6 +34,7 @@ enum class ChartKind {
     Losses,
     FlowRegime,
     Aerodynamics,
+    Sweep, ///< results against a swept value: not a tab of its own, not among allChartKinds()
 };
 
 /// All kinds, in the order of the window's tabs.
@@ -58,6 +60,10 @@ struct OverlayRun {
     QString name;
     std::shared_ptr<const model::Solution> solution;
     int style = 0; ///< overlayPen(style): the same run looks the same on every chart
+    /// A variant of a sweep: a thin solid line of this colour (along the sweep's colour scale) in place of
+    /// the style's pen; invalid for a pinned run.
+    QColor colour = {};
+    bool inLegend = true; ///< a sweep names only its first and last variant
     bool operator==(const OverlayRun&) const = default;
 };
 
@@ -187,7 +193,8 @@ private:
     std::shared_ptr<const model::Solution> m_shown; ///< shared with the document, never changed
     std::vector<OverlayRun> m_overlays;
     std::vector<QXYSeries*> m_overlaySeries;
-    std::vector<int> m_overlayStyles; ///< the style each of m_overlaySeries is drawn in
+    std::vector<int> m_overlayStyles;                    ///< the style each of m_overlaySeries is drawn in
+    std::vector<std::pair<QColor, bool>> m_overlayLooks; ///< and its run's colour and legend entry
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden

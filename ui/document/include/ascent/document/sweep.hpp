@@ -48,6 +48,16 @@ public:
     /// Whether `path` ("payload_mass", "stages[0].structural_ratio", "pitch_over.time") names a number in
     /// the scenario as its file holds it; a translated line naming the problem otherwise.
     static bool checkPath(const model::Scenario& scenario, const QString& path, QString* error);
+    /// The paths of every number in the scenario as its file holds it, in the file's order: what a sweep can
+    /// vary ("payload_mass", "stages[0].isp", "pitch_over.time"; not format_version or samples).
+    static QStringList numberPaths(const model::Scenario& scenario);
+    /// The number at the path, where it names one.
+    static std::optional<double> valueAt(const model::Scenario& scenario, const QString& path);
+    /// The path in words of the current language, with the book's symbol and unit and the stage's number
+    /// from 1: "stage 1: structural ratio ε", "payload mass m_PL [kg]"; the path itself where it has none.
+    static QString describePath(const QString& path);
+    /// The same shorter, for a legend: "ε (stage 1)", "m_PL".
+    static QString symbolOf(const QString& path);
     /// Every value in order, each variant read back through the scenario file's rules and solved (on the
     /// threads of the global pool; the result does not depend on the order they finish in). An invalid
     /// variant carries its message and does not stop the others. Call checkPath first.

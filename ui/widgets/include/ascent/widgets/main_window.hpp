@@ -19,6 +19,7 @@ class QToolBar;
 namespace ascent::ui {
 
 class CompareView;
+class SweepView;
 class ScenarioDocument;
 class ScenarioEditor;
 class PayloadRatioMapChart;
@@ -37,6 +38,9 @@ public:
     QTabWidget* tabs() const { return m_tabs; }
     WorkedSolutionView* workedSolution() const { return m_worked; }
     CompareView* compareView() const { return m_compare; }
+    SweepView* sweepView() const { return m_sweep; }
+    /// The Compare tab: its pages are compareView() and sweepView().
+    QTabWidget* compareTabs() const { return m_compareTabs; }
     /// Pins the current solution as a reference run (Pin): every chart overlays it; a message says why not
     /// where it cannot be pinned.
     void pinRun();
@@ -92,7 +96,8 @@ private:
     void addRecentFile(const QString& path);
     void showSolution();
     void updateChart(SolutionChart* chart);
-    /// The pinned runs shown, for the charts: after a pin, a rename, a run shown or hidden.
+    /// The pinned runs shown and the sweep's variants, for the charts: after a pin, a rename, a run shown or
+    /// hidden, a new sweep.
     void updateOverlays();
 
     bool maybeSave();
@@ -113,6 +118,9 @@ private:
     ScenarioEditor* m_editor;
     WorkedSolutionView* m_worked;
     CompareView* m_compare;
+    SweepView* m_sweep;
+    QTabWidget* m_compareTabs;
+    bool m_solutionComing = false; ///< the scenario changed and its solution is on its way to the views
     QToolBar* m_toolBar = nullptr;
     QSplitter* m_splitter;
     QTabWidget* m_tabs;

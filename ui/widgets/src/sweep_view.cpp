@@ -1,0 +1,278 @@
+#include <ascent/widgets/sweep_view.hpp>
+
+#include <ascent/charts/sweep_chart.hpp>
+#include <ascent/document/number_format.hpp>
+#include <ascent/document/scenario_document.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLinearGradient>
+#include <QPainter>
+#include <QPixmap>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace ascent::ui {
+
+namespace {
+
+/// A value as short as it reads exactly enough: "100", "0.05", "12,500".
+QString compact(double value)
+{
+    return std::abs(value) >= 1e6 ? formatNumber(value, 0) : QLocale().toString(value, 'g', 6);
+}
+
+} // namespace
+
+QColor SweepView::colourAt(double f)
+{
+    // Viridis at 0, 0.25, 0.5, 0.75 and 0.9 (its last tenth, yellow, is too pale on white).
+    static const std::array<QColor, 5> stops{QColor(0x44, 0x01, 0x54), QColor(0x3b, 0x52, 0x8b),
+                                             QColor(0x21, 0x91, 0x8c), QColor(0x5e, 0xc9, 0x62),
+                                             QColor(0xa8, 0xbf, 0x1e)};
+    f = std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0) * double(stops.size() - 1);
+    const std::size_t k = std::min(std::size_t(f), stops.size() - 2);
+    const double t = f - double(k);
+    const auto mix = [t](int a, int b) { return int(std::lround(a + (b - a) * t)); };
+    return QColor(mix(stops[k].red(), stops[k + 1].red()), mix(stops[k].green(), stops[k + 1].green()),
+                  mix(stops[k].blue(), stops[k + 1].blue()));
+}
+
+SweepView::SweepView(ScenarioDocument* document, QWidget* parent)
+    : QWidget(parent)
+    , m_document(document)
+{
+    setObjectName(QStringLiteral("sweep"));
+    m_field = new QComboBox;
+    m_field->setObjectName(QStringLiteral("sweepField"));
+    m_field->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_field->setMinimumContentsLength(16);
+    m_from = new QLineEdit;
+    m_from->setObjectName(QStringLiteral("sweepFrom"));
+    m_to = new QLineEdit;
+    m_to->setObjectName(QStringLiteral("sweepTo"));
+    for (QLineEdit* e : {m_from, m_to}) {
+        e->setAlignment(Qt::AlignRight);
+        e->setMaximumWidth(110);
+    }
+    m_count = new QSpinBox;
+    m_count->setObjectName(QStringLiteral("sweepCount"));
+    m_count->setRange(minSweepCount, maxSweepCount);
+    m_count->setValue(11);
+    m_onCharts = new QCheckBox;
+    m_onCharts->setObjectName(QStringLiteral("sweepOnCharts"));
+    m_fieldLabel = new QLabel;
+    m_fieldLabel->setBuddy(m_field);
+    m_fromLabel = new QLabel;
+    m_fromLabel->setBuddy(m_from);
+    m_toLabel = new QLabel;
+    m_toLabel->setBuddy(m_to);
+    m_countLabel = new QLabel;
+    m_countLabel->setBuddy(m_count);
+    m_scale = new QLabel;
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+    m_chart = new SweepChart;
+    m_chart->setObjectName(QStringLiteral("sweepChart"));
+
+    auto* field = new QHBoxLayout;
+    field->addWidget(m_fieldLabel);
+    field->addWidget(m_field, 1);
+    auto* range = new QHBoxLayout;
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{m_fromLabel, m_from, m_toLabel, m_to, m_countLabel, m_count})
+        range->addWidget(w);
+    range->addStretch(1);
+    auto* charts = new QHBoxLayout;
+    charts->addWidget(m_onCharts);
+    charts->addWidget(m_scale);
+    charts->addStretch(1);
+    auto* layout = new QVBoxLayout(this);
+    // In the Compare tab's page: no wider than a chart's tab beside the editor at 800 px.
+    layout->setContentsMargins(2, 2, 2, 2);
+    m_chart->setMinimumSize(280, 220);
+    layout->addLayout(field);
+    layout->addLayout(range);
+    layout->addLayout(charts);
+    layout->addWidget(m_status);
+    layout->addWidget(m_chart, 1);
+
+    connect(m_field, &QComboBox::currentIndexChanged, this, [this] {
+        if (m_filling)
+            return;
+        proposeRange();
+        rerun();
+    });
+    for (QLineEdit* e : {m_from, m_to})
+        connect(e, &QLineEdit::textEdited, this, &SweepView::rerun);
+    connect(m_count, &QSpinBox::valueChanged, this, &SweepView::rerun);
+    connect(m_onCharts, &QCheckBox::toggled, this, [this] {
+        rerun();
+        Q_EMIT overlaysChanged();
+    });
+    connect(m_document, &ScenarioDocument::scenarioChanged, this, &SweepView::refreshFields);
+    connect(m_document, &ScenarioDocument::solutionChanged, this, &SweepView::rerun);
+    retranslate();
+    refreshFields();
+}
+
+bool SweepView::wanted() const
+{
+    return isVisible() || m_onCharts->isChecked();
+}
+
+void SweepView::refreshFields()
+{
+    const QStringList paths = Sweep::numberPaths(m_document->scenario());
+    QStringList shown;
+    for (int k = 0; k < m_field->count(); ++k)
+        shown << m_field->itemData(k).toString();
+    if (shown == paths)
+        return;
+    const QString chosen = m_field->currentData().toString();
+    m_filling = true;
+    m_field->clear();
+    for (const QString& path : paths)
+        m_field->addItem(Sweep::describePath(path), path);
+    m_filling = false;
+    // The one chosen before, else the payload: what a student asks about first ("how much can it carry?").
+    const int again = m_field->findData(chosen);
+    const int payload = m_field->findData(QStringLiteral("payload_mass"));
+    m_field->setCurrentIndex(again >= 0 ? again : std::max(payload, 0));
+    if (again < 0) // another field: a range of its own
+        proposeRange();
+}
+
+void SweepView::proposeRange()
+{
+    const std::optional<double> v = Sweep::valueAt(m_document->scenario(), m_field->currentData().toString());
+    const double value = v.value_or(0.0);
+    const double from = value == 0.0 ? 0.0 : value * 0.5, to = value == 0.0 ? 1.0 : value * 1.5;
+    m_from->setText(compact(std::min(from, to)));
+    m_to->setText(compact(std::max(from, to)));
+}
+
+void SweepView::rerun()
+{
+    if (!wanted()) {
+        m_pending = true;
+        return;
+    }
+    m_pending = false;
+    const QString path = m_field->currentData().toString();
+    double from = 0.0, to = 0.0;
+    const bool fromOk = parseNumber(m_from->text(), from), toOk = parseNumber(m_to->text(), to);
+    QString problem;
+    if (path.isEmpty())
+        problem = tr("The scenario has no number to sweep.");
+    else if (!fromOk || !std::isfinite(from))
+        problem = tr("“From” must be a number.");
+    else if (!toOk || !std::isfinite(to))
+        problem = tr("“To” must be a number.");
+    else if (from == to)
+        problem = tr("“From” and “To” must differ.");
+    if (!problem.isEmpty()) {
+        m_status->setText(problem);
+        m_result = {};
+        m_variants.clear();
+        m_chart->setSweep({}, std::nullopt);
+        Q_EMIT overlaysChanged();
+        return;
+    }
+    SweepRange range{path, from, to, m_count->value()};
+    m_result = Sweep::run(m_document->scenario(), path, range.values());
+    const auto invalid = std::count_if(m_result.variants.begin(), m_result.variants.end(),
+                                       [](const SweepVariant& v) { return !v.solution; });
+    const auto first = std::find_if(m_result.variants.begin(), m_result.variants.end(),
+                                    [](const SweepVariant& v) { return !v.solution; });
+    m_status->setText(invalid == 0 ? tr("Every variant has a solution.")
+                                   : tr("%1 of %2 variants have no solution, the first at %3: %4")
+                                         .arg(invalid)
+                                         .arg(m_result.variants.size())
+                                         .arg(compact(first->value), first->error));
+    m_chart->setSweep(m_result, Sweep::valueAt(m_document->scenario(), path));
+    makeVariants();
+    if (m_onCharts->isChecked())
+        Q_EMIT overlaysChanged();
+}
+
+std::vector<OverlayRun> SweepView::overlays() const
+{
+    return m_onCharts->isChecked() ? m_variants : std::vector<OverlayRun>{};
+}
+
+void SweepView::makeVariants()
+{
+    m_variants.clear();
+    const std::size_t n = m_result.variants.size();
+    const QString symbol = Sweep::symbolOf(m_result.path);
+    // Named in the legend: the first and the last variant with a solution, the two ends of the scale.
+    std::size_t firstValid = n, lastValid = n;
+    for (std::size_t k = 0; k < n; ++k)
+        if (m_result.variants[k].solution) {
+            firstValid = std::min(firstValid, k);
+            lastValid = k;
+        }
+    for (std::size_t k = 0; k < n; ++k) {
+        const SweepVariant& v = m_result.variants[k];
+        if (!v.solution)
+            continue;
+        m_variants.push_back({QStringLiteral("%1 = %2").arg(symbol, compact(v.value)),
+                              std::make_shared<const model::Solution>(*v.solution), 100 + int(k),
+                              colourAt(n > 1 ? double(k) / double(n - 1) : 0.0),
+                              k == firstValid || k == lastValid});
+    }
+}
+
+void SweepView::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (m_pending)
+        rerun();
+}
+
+void SweepView::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        m_filling = true;
+        for (int k = 0; k < m_field->count(); ++k)
+            m_field->setItemText(k, Sweep::describePath(m_field->itemData(k).toString()));
+        m_filling = false;
+        rerun();
+    }
+    QWidget::changeEvent(event);
+}
+
+void SweepView::retranslate()
+{
+    m_fieldLabel->setText(tr("&Field:"));
+    m_fromLabel->setText(tr("F&rom:"));
+    m_toLabel->setText(tr("&To:"));
+    m_countLabel->setText(tr("&Variants:"));
+    m_onCharts->setText(tr("&Draw the variants on the charts"));
+    m_onCharts->setToolTip(tr("Every variant with a solution on V(t), the trajectory and the other charts, "
+                              "coloured from the first value (dark) to the last (light)"));
+    m_field->setToolTip(tr("The number of the scenario to vary; each edit of the scenario solves every "
+                           "variant again"));
+    QPixmap bar(120, 12);
+    QPainter painter(&bar);
+    for (int x = 0; x < bar.width(); ++x) {
+        painter.setPen(colourAt(double(x) / (bar.width() - 1)));
+        painter.drawLine(x, 0, x, bar.height());
+    }
+    painter.end();
+    m_scale->setPixmap(bar);
+    m_scale->setToolTip(tr("The colour of each variant on the charts: from the first value to the last"));
+}
+
+} // namespace ascent::ui
