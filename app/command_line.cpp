@@ -366,12 +366,9 @@ ParseOutcome CommandLine::parse(const QStringList& arguments)
             return out;
         }
         job.sweep = p.value(sweep);
-        if (job.reportFormat != u"json" && job.reportFormat != u"csv") {
-            out.error = tr("--sweep goes with --report json or --report csv");
-            return out;
-        }
-        if (p.isSet(exportCharts)) {
-            out.error = tr("--sweep: the charts of a sweep cannot be exported yet; use --report json or csv");
+        if (p.isSet(report) ? job.reportFormat != u"json" && job.reportFormat != u"csv"
+                            : !p.isSet(exportCharts)) {
+            out.error = tr("--sweep goes with --report json or --report csv, or with --export-charts");
             return out;
         }
     }

@@ -1,6 +1,7 @@
 #include "headless.hpp"
 
 #include <ascent/charts/chart_export.hpp>
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/document/atomic_file.hpp>
 #include <ascent/document/flight_data.hpp>
 #include <ascent/document/messages.hpp>
@@ -266,9 +267,23 @@ int runHeadless(const Job& job)
             for (std::size_t i = 1; i < inputs.size(); ++i)
                 compared.overlays.push_back(
                     {runName(job.compare[qsizetype(i - 1)]), solved[i].solution, int(i - 1)});
+            QJsonArray comparison;
             for (const ui::ReportInput& input : inputs)
-                compared.comparison.push_back(ui::Report::json(input));
+                comparison.append(ui::Report::json(input));
+            compared.reportKeys.insert(QLatin1String("comparison"), comparison);
             scenarios.push_back(std::move(compared));
+        }
+        if (sweep) {
+            // The input's charts with every variant drawn over them along the sweep's colours, the results
+            // against the value as the chart "sweep", and the sweep in report.json.
+            scenarios.front().overlays = ui::sweepOverlays(*sweep);
+            scenarios.front().reportKeys.insert(QLatin1String("sweep"), ui::Sweep::json(*sweep));
+            ui::SweepChart chart;
+            chart.setSweep(*sweep, ui::Sweep::valueAt(inputs.front().scenario, sweep->path));
+            const QString suffix = options.format == u"csv-local" ? QStringLiteral("csv") : options.format;
+            if (!ui::exportChart(chart, QDir(job.exportDir).filePath(QStringLiteral("sweep.") + suffix),
+                                 options, &error))
+                return Headless::fail(error);
         }
         ui::ChartBatch batch;
         batch.addAll(scenarios, options);

@@ -274,14 +274,6 @@
         <translation>--export-data: název souboru musí končit na .csv nebo .json, ne &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--sweep goes with --report json or --report csv</source>
-        <translation>--sweep se používá s --report json nebo --report csv</translation>
-    </message>
-    <message>
-        <source>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</source>
-        <translation>--sweep: grafy série výpočtů zatím nelze exportovat; použijte --report json nebo csv</translation>
-    </message>
-    <message>
         <source>--export-data needs --example or --scenario</source>
         <translation>--export-data vyžaduje --example nebo --scenario</translation>
     </message>
@@ -308,6 +300,10 @@
     <message>
         <source>--compare compares one scenario with others, not --example all</source>
         <translation>--compare porovnává jeden scénář s jinými, ne --example all</translation>
+    </message>
+    <message>
+        <source>--sweep goes with --report json or --report csv, or with --export-charts</source>
+        <translation>--sweep patří k --report json nebo --report csv, nebo k --export-charts</translation>
     </message>
 </context>
 <context>

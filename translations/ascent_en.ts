@@ -274,14 +274,6 @@
         <translation>--export-data: the file's name must end in .csv or .json, not '%1'</translation>
     </message>
     <message>
-        <source>--sweep goes with --report json or --report csv</source>
-        <translation>--sweep goes with --report json or --report csv</translation>
-    </message>
-    <message>
-        <source>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</source>
-        <translation>--sweep: the charts of a sweep cannot be exported yet; use --report json or csv</translation>
-    </message>
-    <message>
         <source>--export-data needs --example or --scenario</source>
         <translation>--export-data needs --example or --scenario</translation>
     </message>
@@ -308,6 +300,10 @@
     <message>
         <source>--compare compares one scenario with others, not --example all</source>
         <translation>--compare compares one scenario with others, not --example all</translation>
+    </message>
+    <message>
+        <source>--sweep goes with --report json or --report csv, or with --export-charts</source>
+        <translation>--sweep goes with --report json or --report csv, or with --export-charts</translation>
     </message>
 </context>
 <context>

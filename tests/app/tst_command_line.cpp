@@ -118,6 +118,7 @@ private Q_SLOTS:
     void screenshotIntoAFullDiskKeepsTheOldFile();
     void scenarioFromStandardInput();
     void sweepReport();
+    void sweepCharts();
     void sweepCsv();
     void reportCsvWithoutSweep();
     void badSweep_data();
@@ -780,6 +781,35 @@ void TestCommandLine::sweepReport()
     }
 }
 
+// --sweep with --export-charts: the input's charts with every variant over them along the sweep's colours
+// (its first one dark violet), the results against the value as sweep.png, and report.json with the sweep
+// as --report json prints it.
+void TestCommandLine::sweepCharts()
+{
+    const QString dir = m_dir.filePath(QStringLiteral("swept"));
+    const QStringList arguments{"--example",       "4.2", "--sweep", "payload_mass=100:400:4",
+                                "--export-charts", dir};
+    QCOMPARE(runAscent(arguments).exitCode, 0);
+    QVERIFY(QImage(QDir(dir).filePath(QStringLiteral("sweep.png"))).size() == QSize(1200, 800));
+    QFile file(QDir(dir).filePath(QStringLiteral("report.json")));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(file.readAll()).object().value("sweep"),
+             reportOf({"--example", "4.2", "--sweep", "payload_mass=100:400:4"}).value("sweep"));
+    const QImage staging(QDir(dir).filePath(QStringLiteral("staging.png")));
+    const QRgb first = qRgb(0x44, 0x01, 0x54), last = qRgb(0xa8, 0xbf, 0x1e); // the scale's ends
+    int firstPixels = 0, lastPixels = 0;
+    for (int y = 0; y < staging.height(); ++y)
+        for (int x = 0; x < staging.width(); ++x) {
+            firstPixels += staging.pixel(x, y) == first;
+            lastPixels += staging.pixel(x, y) == last;
+        }
+    QVERIFY(firstPixels > 20 && lastPixels > 20);
+    QCOMPARE(runAscent({"--example", "4.2", "--sweep", "payload_mass=100:400:4", "--export-charts", dir,
+                        "--report", "csv"})
+                 .out.count('\n'),
+             5); // a row per value below the header
+}
+
 void TestCommandLine::sweepCsv()
 {
     const Run r = runAscent(
@@ -825,7 +855,8 @@ void TestCommandLine::badSweep_data()
     QTest::addRow("text report") << QStringList{"--example", "4.2",     "--report",
                                                 "text",      "--sweep", "g0=9:10:3"}
                                  << "--report json or --report csv";
-    QTest::addRow("no report") << QStringList{"--example", "4.2", "--sweep", "g0=9:10:3"} << "--report json";
+    QTest::addRow("no report") << QStringList{"--example", "4.2", "--sweep", "g0=9:10:3"}
+                               << "--report json or --report csv, or with --export-charts";
     QTest::addRow("all examples") << QStringList{"--example",         "all",     "--export-charts",
                                                  m_dir.filePath("x"), "--sweep", "g0=9:10:3"}
                                   << "not all";

@@ -298,8 +298,8 @@ void TestCompare::sweepDrawsItsVariantsOnTheCharts()
     QCOMPARE(v->overlays()[1].name, QStringLiteral("m_PL = 100"));
     QCOMPARE(v->overlays()[4].name, QStringLiteral("m_PL = 300"));
     QVERIFY(v->overlays()[1].inLegend && !v->overlays()[2].inLegend && v->overlays()[4].inLegend);
-    QCOMPARE(v->overlays()[1].colour, ui::SweepView::colourAt(0.0));
-    QCOMPARE(v->overlays()[4].colour, ui::SweepView::colourAt(1.0));
+    QCOMPARE(v->overlays()[1].colour, ui::sweepColour(0.0));
+    QCOMPARE(v->overlays()[4].colour, ui::sweepColour(1.0));
     QCOMPARE(v->overlaySeries().size(), std::size_t(10)); // V and h of each
     // The sweep follows an edit on the charts too (the page hidden).
     typeInto(w.editor()->fieldEdit(QStringLiteral("g0")), QStringLiteral("9"));

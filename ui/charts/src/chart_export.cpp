@@ -311,24 +311,20 @@ bool ChartBatch::draw(ChartKind kind, const std::shared_ptr<const model::Solutio
 }
 
 void ChartBatch::writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
-                              const std::vector<QJsonObject>& comparison, const QDir& folder)
+                              const QJsonObject& reportKeys, const QDir& folder)
 {
     // Made and written by the pool beside the drawing, from copies of their own: Report, the translators
     // and QLocale are safe to use from another thread.
     m_writing.push_back(
         QtConcurrent::run(&m_encoders, [scenario = input.scenario, solution = std::move(solution),
-                                        exampleId = input.exampleId, warnings = input.warnings, comparison,
+                                        exampleId = input.exampleId, warnings = input.warnings, reportKeys,
                                         jsonPath = folder.filePath(QStringLiteral("report.json")),
                                         textPath = folder.filePath(QStringLiteral("report.txt"))] {
             const ReportInput own{scenario, *solution, exampleId, warnings};
             QString e;
             QJsonObject report = Report::json(own);
-            if (!comparison.empty()) {
-                QJsonArray compared;
-                for (const QJsonObject& other : comparison)
-                    compared.append(other);
-                report.insert(QLatin1String("comparison"), compared);
-            }
+            for (auto it = reportKeys.begin(); it != reportKeys.end(); ++it)
+                report.insert(it.key(), it.value());
             if (saveBytes(jsonPath, QJsonDocument(report).toJson(QJsonDocument::Indented), &e))
                 saveBytes(textPath, Report::text(own).toUtf8(), &e);
             return e;
@@ -359,7 +355,7 @@ bool ChartBatch::addAll(const std::vector<BatchScenario>& scenarios, const Expor
                                 ? s.solution
                                 : std::make_shared<const model::Solution>(s.input.solution));
     for (std::size_t i = 0; i < scenarios.size(); ++i)
-        writeReports(scenarios[i].input, solutions[i], scenarios[i].comparison, folders[i]);
+        writeReports(scenarios[i].input, solutions[i], scenarios[i].reportKeys, folders[i]);
     // Kind by kind, in the order of the window's tabs: one chart of a kind draws each scenario in turn.
     for (ChartKind kind : allChartKinds())
         for (std::size_t i = 0; i < scenarios.size(); ++i)

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -55,6 +56,20 @@ QPen overlayPen(int style)
 int overlayMarkerShape(int style)
 {
     return overlayShapes[wrap(style, overlayShapes.size())];
+}
+
+QColor sweepColour(double f)
+{
+    // Viridis at 0, 0.25, 0.5, 0.75 and 0.9.
+    static const std::array<QColor, 5> stops{QColor(0x44, 0x01, 0x54), QColor(0x3b, 0x52, 0x8b),
+                                             QColor(0x21, 0x91, 0x8c), QColor(0x5e, 0xc9, 0x62),
+                                             QColor(0xa8, 0xbf, 0x1e)};
+    f = std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0) * double(stops.size() - 1);
+    const std::size_t k = std::min(std::size_t(f), stops.size() - 2);
+    const double t = f - double(k);
+    const auto mix = [t](int a, int b) { return int(std::lround(a + (b - a) * t)); };
+    return QColor(mix(stops[k].red(), stops[k + 1].red()), mix(stops[k].green(), stops[k + 1].green()),
+                  mix(stops[k].blue(), stops[k + 1].blue()));
 }
 
 void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
@@ -122,8 +137,11 @@ void SolutionChart::drawOverlays()
             QXYSeries* s = nullptr;
             if (w.curve.markers) {
                 auto* marks = new QScatterSeries;
-                marks->setMarkerShape(QScatterSeries::MarkerShape(overlayMarkerShape(w.run->style)));
-                marks->setMarkerSize(10);
+                // A sweep's variants differ by their colour along the scale alone: one shape for all.
+                marks->setMarkerShape(w.run->colour.isValid()
+                                          ? QScatterSeries::MarkerShapeCircle
+                                          : QScatterSeries::MarkerShape(overlayMarkerShape(w.run->style)));
+                marks->setMarkerSize(w.run->colour.isValid() ? 8 : 10);
                 marks->setColor(pen.color());
                 marks->setBorderColor(Qt::black);
                 s = marks;

@@ -5,6 +5,7 @@
 
 #include <QChart>
 #include <QLegend>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +23,34 @@ const QColor altitudeColor(0xc8, 0x37, 0x1e);
 const QColor apogeeColor(0xe8, 0x8a, 0x1a);
 const QColor invalidColor(0xb0, 0x00, 0x20);
 } // namespace
+
+QString compactNumber(double value)
+{
+    return std::abs(value) >= 1e6 ? formatNumber(value, 0) : QLocale().toString(value, 'g', 6);
+}
+
+std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep)
+{
+    std::vector<OverlayRun> runs;
+    const std::size_t n = sweep.variants.size();
+    const QString symbol = Sweep::symbolOf(sweep.path);
+    std::size_t firstValid = n, lastValid = n;
+    for (std::size_t k = 0; k < n; ++k)
+        if (sweep.variants[k].solution) {
+            firstValid = std::min(firstValid, k);
+            lastValid = k;
+        }
+    for (std::size_t k = 0; k < n; ++k) {
+        const SweepVariant& v = sweep.variants[k];
+        if (!v.solution)
+            continue;
+        runs.push_back({QStringLiteral("%1 = %2").arg(symbol, compactNumber(v.value)),
+                        std::make_shared<const model::Solution>(*v.solution), 100 + int(k),
+                        sweepColour(n > 1 ? double(k) / double(n - 1) : 0.0),
+                        k == firstValid || k == lastValid});
+    }
+    return runs;
+}
 
 SweepChart::SweepChart(QWidget* parent)
     : SolutionChart(parent)

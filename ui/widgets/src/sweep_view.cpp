@@ -23,30 +23,6 @@
 
 namespace ascent::ui {
 
-namespace {
-
-/// A value as short as it reads exactly enough: "100", "0.05", "12,500".
-QString compact(double value)
-{
-    return std::abs(value) >= 1e6 ? formatNumber(value, 0) : QLocale().toString(value, 'g', 6);
-}
-
-} // namespace
-
-QColor SweepView::colourAt(double f)
-{
-    // Viridis at 0, 0.25, 0.5, 0.75 and 0.9 (its last tenth, yellow, is too pale on white).
-    static const std::array<QColor, 5> stops{QColor(0x44, 0x01, 0x54), QColor(0x3b, 0x52, 0x8b),
-                                             QColor(0x21, 0x91, 0x8c), QColor(0x5e, 0xc9, 0x62),
-                                             QColor(0xa8, 0xbf, 0x1e)};
-    f = std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0) * double(stops.size() - 1);
-    const std::size_t k = std::min(std::size_t(f), stops.size() - 2);
-    const double t = f - double(k);
-    const auto mix = [t](int a, int b) { return int(std::lround(a + (b - a) * t)); };
-    return QColor(mix(stops[k].red(), stops[k + 1].red()), mix(stops[k].green(), stops[k + 1].green()),
-                  mix(stops[k].blue(), stops[k + 1].blue()));
-}
-
 SweepView::SweepView(ScenarioDocument* document, QWidget* parent)
     : QWidget(parent)
     , m_document(document)
@@ -157,8 +133,8 @@ void SweepView::proposeRange()
     const std::optional<double> v = Sweep::valueAt(m_document->scenario(), m_field->currentData().toString());
     const double value = v.value_or(0.0);
     const double from = value == 0.0 ? 0.0 : value * 0.5, to = value == 0.0 ? 1.0 : value * 1.5;
-    m_from->setText(compact(std::min(from, to)));
-    m_to->setText(compact(std::max(from, to)));
+    m_from->setText(compactNumber(std::min(from, to)));
+    m_to->setText(compactNumber(std::max(from, to)));
 }
 
 void SweepView::rerun()
@@ -198,7 +174,7 @@ void SweepView::rerun()
                                    : tr("%1 of %2 variants have no solution, the first at %3: %4")
                                          .arg(invalid)
                                          .arg(m_result.variants.size())
-                                         .arg(compact(first->value), first->error));
+                                         .arg(compactNumber(first->value), first->error));
     m_chart->setSweep(m_result, Sweep::valueAt(m_document->scenario(), path));
     makeVariants();
     if (m_onCharts->isChecked())
@@ -212,25 +188,7 @@ std::vector<OverlayRun> SweepView::overlays() const
 
 void SweepView::makeVariants()
 {
-    m_variants.clear();
-    const std::size_t n = m_result.variants.size();
-    const QString symbol = Sweep::symbolOf(m_result.path);
-    // Named in the legend: the first and the last variant with a solution, the two ends of the scale.
-    std::size_t firstValid = n, lastValid = n;
-    for (std::size_t k = 0; k < n; ++k)
-        if (m_result.variants[k].solution) {
-            firstValid = std::min(firstValid, k);
-            lastValid = k;
-        }
-    for (std::size_t k = 0; k < n; ++k) {
-        const SweepVariant& v = m_result.variants[k];
-        if (!v.solution)
-            continue;
-        m_variants.push_back({QStringLiteral("%1 = %2").arg(symbol, compact(v.value)),
-                              std::make_shared<const model::Solution>(*v.solution), 100 + int(k),
-                              colourAt(n > 1 ? double(k) / double(n - 1) : 0.0),
-                              k == firstValid || k == lastValid});
-    }
+    m_variants = sweepOverlays(m_result);
 }
 
 void SweepView::showEvent(QShowEvent* event)
@@ -267,7 +225,7 @@ void SweepView::retranslate()
     QPixmap bar(120, 12);
     QPainter painter(&bar);
     for (int x = 0; x < bar.width(); ++x) {
-        painter.setPen(colourAt(double(x) / (bar.width() - 1)));
+        painter.setPen(sweepColour(double(x) / (bar.width() - 1)));
         painter.drawLine(x, 0, x, bar.height());
     }
     painter.end();

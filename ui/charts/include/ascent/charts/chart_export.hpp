@@ -68,8 +68,8 @@ struct BatchScenario {
     std::shared_ptr<const model::Solution> solution = {};
     /// Runs every chart draws beside this one (--compare, the window's pinned runs).
     std::vector<OverlayRun> overlays = {};
-    /// The reports of the scenarios compared (this one first): report.json carries them as "comparison".
-    std::vector<QJsonObject> comparison = {};
+    /// Keys report.json carries beside the report's own ("comparison" of --compare, "sweep" of --sweep).
+    QJsonObject reportKeys = {};
 };
 
 /// Exports of several scenarios (the headless --example all is one batch). Charts are drawn here, one after
@@ -99,7 +99,7 @@ private:
               const std::vector<OverlayRun>& overlays, const QDir& folder, const ExportOptions& options,
               const std::vector<const SolutionChart*>& viewSettingsFrom);
     void writeReports(const ReportInput& input, std::shared_ptr<const model::Solution> solution,
-                      const std::vector<QJsonObject>& comparison, const QDir& folder);
+                      const QJsonObject& reportKeys, const QDir& folder);
     /// Files written so far collected; whether the batch goes on (nothing has failed).
     bool goingOn();
     /// Waits for the file handed over longest ago; its error becomes the batch's unless it has one already.

@@ -72,6 +72,10 @@ struct OverlayRun {
 QPen overlayPen(int style);
 /// The marker shape of an overlaid run's points (design points, burnouts).
 int overlayMarkerShape(int style);
+/// The colour of a sweep's variant at `f` from 0 (its first value) to 1 (its last): viridis, a perceptually
+/// even scale from dark blue-violet through green to olive, short of its yellow end, which is too pale on
+/// white.
+QColor sweepColour(double f);
 
 class SolutionChart : public QChartView {
     Q_OBJECT

@@ -11,8 +11,17 @@
 #include <QValueAxis>
 
 #include <optional>
+#include <vector>
 
 namespace ascent::ui {
+
+/// The variants of a sweep that have a solution, as the charts draw them over the scenario: each in its
+/// colour along the range (sweepColour), named by its value ("m_PL = 150"), the first and the last in the
+/// legend.
+std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep);
+
+/// A value as short as it reads exactly enough: "100", "0.05", "12,500".
+QString compactNumber(double value);
 
 class SweepChart : public SolutionChart {
     Q_OBJECT
