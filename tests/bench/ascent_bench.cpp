@@ -9,8 +9,11 @@
 //                                     form only
 //   trajectory_ms=…                   the numerical trajectory of Example 4.2 with drag at 1e-10 relative
 //                                     tolerance
-//   sweep_ms median_ms=… p99_ms=…     a 25-value sweep of Example 4.2's stages[0].propellant_mass, every
-//                                     variant read and solved with its numerical flight (ui::Sweep)
+//   compare_ms median_ms=… p99_ms=…   live_edit of Example 4.2 with four pinned runs overlaid
+//   sweep_ms median_ms=… p99_ms=…     live_edit of Example 4.2 with a 25-value sweep of
+//                                     stages[0].propellant_mass drawn on the charts: every variant solved
+//                                     with its numerical flight, the visible chart and the window painted
+//   sweep_solve_ms median_ms=…        that sweep's solves alone (ui::Sweep, as --sweep runs it)
 // Medians of repeated runs; the machine is shared and noisy, so compare figures measured side by side.
 #include <ascent/document/language.hpp>
 #include <ascent/document/scenario_document.hpp>
@@ -20,16 +23,23 @@
 #include <ascent/model/trajectory.hpp>
 #include <ascent/widgets/app_style.hpp>
 #include <ascent/widgets/main_window.hpp>
+#include <ascent/widgets/sweep_view.hpp>
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImage>
+#include <QLineEdit>
 #include <QPainter>
 #include <QProcess>
+#include <QSpinBox>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
+#include <QUndoStack>
 
 #if defined(Q_OS_UNIX)
 #include <sys/resource.h>
@@ -38,6 +48,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <vector>
 
 using namespace ascent;
@@ -125,8 +136,10 @@ void paintCostByWidget(QWidget& window, QImage& frame)
                 double(filled) / (double(window.width()) * window.height()));
 }
 
-/// One figure of the live edit: `name` for the example `id` or the scenario file `path`.
-void liveEdit(int iterations, const char* name, const QString& id, const QString& path = {})
+/// One figure of the live edit: `name` for the example `id` or the scenario file `path`, the window set up
+/// by `setUp` once the scenario is open (runs pinned, a sweep drawn).
+void liveEdit(int iterations, const char* name, const QString& id, const QString& path = {},
+              const std::function<void(ui::MainWindow&)>& setUp = {})
 {
     if (!path.isEmpty() && !QFileInfo::exists(path)) {
         // openFile would ask in a message box, which nobody closes here.
@@ -141,6 +154,8 @@ void liveEdit(int iterations, const char* name, const QString& id, const QString
         std::printf("# cannot open %s\n", qPrintable(path.isEmpty() ? id : path));
         return;
     }
+    if (setUp)
+        setUp(window);
     QCoreApplication::processEvents();
     QImage frame(window.size(), QImage::Format_ARGB32_Premultiplied);
     ui::ScenarioDocument* doc = window.document();
@@ -222,10 +237,40 @@ void closedForm(int iterations)
         std::printf("# (unexpected zero)\n");
 }
 
+/// Four runs pinned, each with another payload, before the live edit of compare_ms.
+void pinFourRuns(ui::MainWindow& window)
+{
+    ui::ScenarioDocument* doc = window.document();
+    for (int k = 0; k < 4; ++k) {
+        const double payload = 150.0 + 50.0 * k;
+        doc->editField(
+            QStringLiteral("payload_mass"), [payload](model::Scenario& s) { s.payloadMass = payload; },
+            QStringLiteral("bench"));
+        window.pinRun();
+    }
+    doc->undoStack()->setIndex(0);
+}
+
+/// The Sweep page of sweep_ms: 25 values of the first stage's propellant, drawn on the charts.
+void sweepOnTheCharts(ui::MainWindow& window)
+{
+    // As a person sets it up: on the Sweep page, then back to V(t) to edit and watch.
+    window.tabs()->setCurrentWidget(window.compareTabs());
+    window.compareTabs()->setCurrentWidget(window.sweepView());
+    ui::SweepView* sweep = window.sweepView();
+    sweep->fieldBox()->setCurrentIndex(
+        sweep->fieldBox()->findData(QStringLiteral("stages[0].propellant_mass")));
+    sweep->fromEdit()->setText(QStringLiteral("4000"));
+    sweep->toEdit()->setText(QStringLiteral("9000"));
+    sweep->countBox()->setValue(25);
+    sweep->onChartsBox()->setChecked(true);
+    window.tabs()->setCurrentIndex(0);
+}
+
 /// A 25-value sweep of Example 4.2's first-stage propellant, each variant read back through the file's
 /// rules and solved with its numerical flight on the thread pool (ui::Sweep, as --sweep and the Python
-/// module run it); the window's drawing of the family of curves is not part of it.
-void sweep(int iterations)
+/// module run it); the window's drawing of the family of curves is not part of it (sweep_ms has it).
+void sweepSolve(int iterations)
 {
     const model::Scenario s = model::textbookExample("4.2")->scenario;
     std::vector<double> values;
@@ -240,7 +285,7 @@ void sweep(int iterations)
         ms.push_back(double(t.nsecsElapsed()) / 1e6);
         solved += r.variants.size();
     }
-    std::printf("sweep_ms median_ms=%.3f p99_ms=%.3f (%zu variants)\n", percentile(ms, 0.5),
+    std::printf("sweep_solve_ms median_ms=%.3f p99_ms=%.3f (%zu variants)\n", percentile(ms, 0.5),
                 percentile(ms, 0.99), solved / ms.size());
 }
 
@@ -308,7 +353,11 @@ int main(int argc, char** argv)
         closedForm(iterations);
     if (wanted("trajectory"))
         trajectory(iterations);
+    if (wanted("compare"))
+        liveEdit(iterations, "compare_ms", QStringLiteral("4.2"), {}, pinFourRuns);
     if (wanted("sweep"))
-        sweep(iterations);
+        liveEdit(std::max(10, iterations / 4), "sweep_ms", QStringLiteral("4.2"), {}, sweepOnTheCharts);
+    if (wanted("sweep_solve"))
+        sweepSolve(iterations);
     return 0;
 }

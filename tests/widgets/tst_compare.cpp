@@ -239,7 +239,15 @@ void TestCompare::sweepFollowsTheScenario()
         model::Scenario single = model::textbookExample("4.2")->scenario;
         single.payloadMass = v.value;
         QVERIFY(v.solution);
-        QCOMPARE(*v.solution, model::solve(single));
+        // The numbers of a solve of its own; the curves drawn with fewer samples (200 of 1000).
+        const model::Solution own = model::solve(single);
+        QCOMPARE(v.solution->idealVelocity, own.idealVelocity);
+        QCOMPARE(v.solution->burnoutVelocity, own.burnoutVelocity);
+        QCOMPARE(v.solution->burnoutAltitude, own.burnoutAltitude);
+        QCOMPARE(v.solution->apogeeAltitude, own.apogeeAltitude);
+        QCOMPARE(v.solution->apogeeTime, own.apogeeTime);
+        QCOMPARE(v.solution->losses, own.losses);
+        QVERIFY(v.solution->curves.time.size() < own.curves.time.size() / 4);
     }
     QCOMPARE(ui::sampledPoints(sweep.chart()->idealVelocity()).size(), 5);
     QCOMPARE(ui::sampledPoints(sweep.chart()->currentValue()).front().x(), 200.0);

@@ -39,6 +39,7 @@ constexpr const char* niceStepProperty = "ascentNiceStep";
 constexpr const char* widenedFromProperty = "ascentWidenedFrom"; // the nice step spaceTicks last spaced
 constexpr const char* widenedToProperty = "ascentWidenedTo";     // and the step it set for it
 constexpr const char* decimalsProperty = "ascentDecimals";
+constexpr const char* reachProperty = "ascentReach"; // setAxisReach: the overlaid runs' lowest and highest
 
 /// The nice step (1, 2 or 5 × 10^k) after a nice step.
 double nextNiceStep(double step)
@@ -61,11 +62,20 @@ double niceStepAtLeast(double rough)
     return 10.0 * power;
 }
 
+void setAxisReach(QValueAxis* axis, std::optional<QPointF> reach)
+{
+    axis->setProperty(reachProperty, reach ? QVariant(*reach) : QVariant());
+}
+
 QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero)
 {
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
         lo = 0;
         hi = 1;
+    }
+    if (const QVariant reach = axis->property(reachProperty); reach.isValid()) {
+        lo = std::min(lo, reach.toPointF().x());
+        hi = std::max(hi, reach.toPointF().y());
     }
     if (fromZero)
         lo = std::min(lo, 0.0);

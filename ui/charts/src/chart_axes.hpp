@@ -36,6 +36,10 @@ TimeVelocityAltitudeAxes addTimeVelocityAltitudeAxes(QChart* chart);
 /// bounds. While a FittedAxes exists the range is set by it, once, with room for the chart's marks.
 QPointF fitAxis(QValueAxis* axis, double lo, double hi, bool fromZero = false);
 
+/// What an axis must reach beyond what its chart fits it to: the overlaid runs' values (none: nothing).
+/// fitAxis takes it into the range it fits, so that the runs need no second range of their own.
+void setAxisReach(QValueAxis* axis, std::optional<QPointF> reach);
+
 /// The fitAxis of a chart's redraw, their ranges set together at apply() (or the end): each value axis is
 /// widened by a little (3.5 % of its range) past an edge of the plot that a marked point (of a visible
 /// scatter series) lies so near that a narrow plot would cut its marker (an impact on h = 0, the closed

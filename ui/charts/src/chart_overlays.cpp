@@ -28,10 +28,12 @@ const std::array<QColor, 8> overlayColors{
     QColor(0xd5, 0x5e, 0x00), QColor(0x00, 0x72, 0xb2), QColor(0xe6, 0x9f, 0x00), QColor(0x99, 0x99, 0x99)};
 
 /// Dash patterns in pen widths: each run its own, none solid (the chart's own lines are).
+/// Dash patterns in pen widths: each run its own, none solid (the chart's own lines are). Long dashes: the
+/// painter strokes each dash as a shape of its own, and a run is redrawn with every frame of a live edit.
 const std::array<QList<qreal>, 8> overlayDashes{
-    QList<qreal>{5, 2.5},      QList<qreal>{1.2, 1.8}, QList<qreal>{7, 2, 1.2, 2},
-    QList<qreal>{3, 3},        QList<qreal>{9, 2.5},   QList<qreal>{4, 1.5, 1.2, 1.5, 1.2, 1.5},
-    QList<qreal>{10, 2, 2, 2}, QList<qreal>{2, 4}};
+    QList<qreal>{8, 3},        QList<qreal>{1.5, 2.5}, QList<qreal>{10, 3, 2, 3},
+    QList<qreal>{4, 4},        QList<qreal>{14, 4},    QList<qreal>{6, 2.5, 1.5, 2.5, 1.5, 2.5},
+    QList<qreal>{16, 3, 3, 3}, QList<qreal>{3, 6}};
 
 const std::array<QScatterSeries::MarkerShape, 4> overlayShapes{
     QScatterSeries::MarkerShapeRectangle, QScatterSeries::MarkerShapeTriangle,
@@ -80,9 +82,41 @@ void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
     {
         const DeferredLines lines;
         const QScopedValueRollback spacing(m_spacing, true);
+        setOverlayReach();
+        // The solution drawn again within the axes' new reach (runs removed: back to its own).
+        if (m_shown && !m_stale)
+            showSolution(*m_shown);
         drawOverlays();
     }
     spaceTicks();
+}
+
+void SolutionChart::setOverlayReach()
+{
+    // The runs' extent on each axis, for the chart's own fit: one range for the solution and the runs.
+    std::map<QValueAxis*, QPointF> reach;
+    if (overlaysRuns())
+        for (const OverlayRun& run : m_overlays) {
+            if (!run.solution || !run.solution->ok())
+                continue;
+            for (const OverlayCurve& c : overlayCurves(*run.solution))
+                for (const QPointF& p : c.points)
+                    for (const auto& [axis, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
+                        if (!axis || !std::isfinite(v))
+                            continue;
+                        auto [it, added] = reach.try_emplace(axis, v, v);
+                        if (!added)
+                            it->second = {std::min(it->second.x(), v), std::max(it->second.y(), v)};
+                    }
+        }
+    for (QValueAxis* axis : m_reachedAxes)
+        if (axis && !reach.count(axis))
+            setAxisReach(axis, std::nullopt);
+    m_reachedAxes.clear();
+    for (const auto& [axis, r] : reach) {
+        setAxisReach(axis, r);
+        m_reachedAxes.push_back(axis);
+    }
 }
 
 void SolutionChart::drawOverlays()

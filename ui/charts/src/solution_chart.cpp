@@ -208,8 +208,11 @@ void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
         {
             const DeferredLines lines; // drawn once at the end, for the axes the solution gets
             const QScopedValueRollback spacing(m_spacing, true); // once, after every axis is fitted
+            const bool overlaid = !m_overlays.empty() || !m_overlaySeries.empty();
+            if (overlaid)
+                setOverlayReach();
             showSolution(solution);
-            if (!m_overlays.empty() || !m_overlaySeries.empty())
+            if (overlaid)
                 drawOverlays(); // over the solution's lines, on its axes
         }
         spaceTicks();

@@ -117,6 +117,21 @@ void AppStyle::drawPrimitive(PrimitiveElement element, const QStyleOption* optio
         QProxyStyle::drawPrimitive(element, option, painter, widget);
 }
 
+void AppStyle::drawControl(ControlElement element, const QStyleOption* option, QPainter* painter,
+                           const QWidget* widget) const
+{
+    if (element != CE_ToolBar || !replacesFusion()) {
+        QProxyStyle::drawControl(element, option, painter, widget);
+        return;
+    }
+    // Fusion's gradient from 4 % lighter than the window to the window as its middle, opaque, with its
+    // dark line below.
+    const QColor window = option->palette.color(QPalette::Window);
+    painter->fillRect(option->rect, window.lighter(102));
+    painter->setPen(window.darker(110));
+    painter->drawLine(option->rect.bottomLeft(), option->rect.bottomRight());
+}
+
 void AppStyle::drawComplexControl(ComplexControl control, const QStyleOptionComplex* option,
                                   QPainter* painter, const QWidget* widget) const
 {

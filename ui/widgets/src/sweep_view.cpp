@@ -92,6 +92,8 @@ SweepView::SweepView(ScenarioDocument* document, QWidget* parent)
         connect(e, &QLineEdit::textEdited, this, &SweepView::rerun);
     connect(m_count, &QSpinBox::valueChanged, this, &SweepView::rerun);
     connect(m_onCharts, &QCheckBox::toggled, this, [this] {
+        if (m_fieldsPending)
+            refreshFields();
         rerun();
         Q_EMIT overlaysChanged();
     });
@@ -108,6 +110,11 @@ bool SweepView::wanted() const
 
 void SweepView::refreshFields()
 {
+    if (!wanted()) { // a live edit does not list the fields of a page nobody sees
+        m_fieldsPending = true;
+        return;
+    }
+    m_fieldsPending = false;
     const QStringList paths = Sweep::numberPaths(m_document->scenario());
     QStringList shown;
     for (int k = 0; k < m_field->count(); ++k)
@@ -165,7 +172,12 @@ void SweepView::rerun()
         return;
     }
     SweepRange range{path, from, to, m_count->value()};
-    m_result = Sweep::run(m_document->scenario(), path, range.values());
+    // The variants' curves with a fifth of the scenario's samples at most: a family of thin lines reads the
+    // same, and a live edit solves and draws each of them with every frame. Their numbers (burnout,
+    // apogee, losses) do not depend on the samples.
+    model::Scenario scenario = m_document->scenario();
+    scenario.samples = std::clamp(scenario.samples / 5, 2, 200);
+    m_result = Sweep::run(scenario, path, range.values());
     const auto invalid = std::count_if(m_result.variants.begin(), m_result.variants.end(),
                                        [](const SweepVariant& v) { return !v.solution; });
     const auto first = std::find_if(m_result.variants.begin(), m_result.variants.end(),
@@ -175,7 +187,11 @@ void SweepView::rerun()
                                          .arg(invalid)
                                          .arg(m_result.variants.size())
                                          .arg(compactNumber(first->value), first->error));
-    m_chart->setSweep(m_result, Sweep::valueAt(m_document->scenario(), path));
+    // The results chart only where it is seen: the variants on the charts need no picture of it.
+    if (isVisible())
+        m_chart->setSweep(m_result, Sweep::valueAt(m_document->scenario(), path));
+    else
+        m_chartPending = true;
     makeVariants();
     if (m_onCharts->isChecked())
         Q_EMIT overlaysChanged();
@@ -194,8 +210,13 @@ void SweepView::makeVariants()
 void SweepView::showEvent(QShowEvent* event)
 {
     QWidget::showEvent(event);
+    if (m_fieldsPending)
+        refreshFields();
     if (m_pending)
         rerun();
+    else if (m_chartPending)
+        m_chart->setSweep(m_result, Sweep::valueAt(m_document->scenario(), m_result.path));
+    m_chartPending = false;
 }
 
 void SweepView::changeEvent(QEvent* event)

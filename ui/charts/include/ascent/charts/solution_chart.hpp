@@ -165,6 +165,8 @@ private:
     /// Draws the overlays' curves for the solution shown, each series kept while its run's curves keep
     /// their axes, and widens an axis that does not reach them.
     void drawOverlays();
+    /// Tells the axes what the overlays reach (setAxisReach), before the chart fits them for its solution.
+    void setOverlayReach();
     /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
     /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
     void spaceTicks();
@@ -199,6 +201,7 @@ private:
     std::vector<QXYSeries*> m_overlaySeries;
     std::vector<int> m_overlayStyles;                    ///< the style each of m_overlaySeries is drawn in
     std::vector<std::pair<QColor, bool>> m_overlayLooks; ///< and its run's colour and legend entry
+    std::vector<QPointer<QValueAxis>> m_reachedAxes;     ///< the axes setOverlayReach gave a reach
     bool m_stale = false;
     bool m_spacing = false;      ///< spaceTicks waits (within an update) or is at work
     bool m_layoutWaits = false;  ///< a layout request of the chart held back while the view is hidden

@@ -1,11 +1,14 @@
 #pragma once
-// The application's widget style: the platform's own, with Fusion's group box frame and scroll bar drawn
-// opaque in Fusion's shapes and colours where Fusion is the style (the default without a desktop theme).
+// The application's widget style: the platform's own, with Fusion's group box frame, scroll bar and tool
+// bar drawn opaque in Fusion's shapes and colours where Fusion is the style (the default without a desktop
+// theme).
 //
 // Why: Qt 6.4's raster engine hands every translucent or gradient fill taller than 96 scan lines to its
 // thread pool and waits for it, and Fusion draws group boxes through a translucent nine-patch pixmap and
 // scroll bars with gradients: on two cores the editor's group boxes and scroll bar were a third of a live
-// edit's frame (docs/performance.md). Its tabs are narrower than the base style's (pixelMetric).
+// edit's frame (docs/performance.md). Fusion's tool bar is a gradient across the window's width, which the
+// raster engine fills pixel by pixel: as long to paint as the V(t) chart. Its tabs are narrower than the base
+// style's (pixelMetric).
 #include <QProxyStyle>
 
 namespace ascent::ui {
@@ -18,6 +21,8 @@ public:
 
     void drawPrimitive(PrimitiveElement element, const QStyleOption* option, QPainter* painter,
                        const QWidget* widget = nullptr) const override;
+    void drawControl(ControlElement element, const QStyleOption* option, QPainter* painter,
+                     const QWidget* widget = nullptr) const override;
     void drawComplexControl(ComplexControl control, const QStyleOptionComplex* option, QPainter* painter,
                             const QWidget* widget = nullptr) const override;
 

@@ -76,6 +76,8 @@ private:
     std::vector<OverlayRun> m_variants;
     bool m_pending = false; ///< the variants are out of date while nothing shows them
     bool m_filling = false;
+    bool m_fieldsPending = false; ///< the list of fields is out of date while nothing uses it
+    bool m_chartPending = false;  ///< the results chart is out of date while the page is hidden
 };
 
 } // namespace ascent::ui
