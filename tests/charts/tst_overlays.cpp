@@ -9,6 +9,7 @@
 #include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/model/solution.hpp>
 
+#include <QBarCategoryAxis>
 #include <QChart>
 #include <QGraphicsTextItem>
 #include <QLegend>
@@ -149,7 +150,8 @@ void TestOverlays::everyChartThatOverlaysReachesItsRuns_data()
 }
 
 // Every chart kind: the ones that overlay draw the run where it has the chart's quantities, every point of
-// it inside the axes' ranges; the others (bars, the orbit, the polar) draw nothing for it.
+// it inside the axes' ranges (the bars' charts mark it on their bars); the others (the orbit, the flow
+// regime, the polar) draw nothing for it.
 void TestOverlays::everyChartThatOverlaysReachesItsRuns()
 {
     QFETCH(QString, current);
@@ -170,12 +172,21 @@ void TestOverlays::everyChartThatOverlaysReachesItsRuns()
         }
         drawn += int(!chart->overlaySeries().empty());
         for (QXYSeries* s : chart->overlaySeries()) {
-            const QValueAxis* x = axisOf(s, Qt::Horizontal);
-            const QValueAxis* y = axisOf(s, Qt::Vertical);
+            // Each point inside its axis: a value axis's range, or a bar chart's categories (their index).
+            const auto inside = [](QAbstractAxis* axis, double v) {
+                if (const auto* values = qobject_cast<QValueAxis*>(axis))
+                    return v >= values->min() && v <= values->max();
+                if (const auto* categories = qobject_cast<QBarCategoryAxis*>(axis))
+                    return v >= 0.0 && v <= categories->count() - 1.0;
+                return false;
+            };
+            QAbstractAxis *x = nullptr, *y = nullptr;
+            for (QAbstractAxis* axis : s->attachedAxes())
+                (axis->orientation() == Qt::Horizontal ? x : y) = axis;
             QVERIFY2(x && y, qPrintable(name));
             for (const QPointF& p : ui::sampledPoints(s)) {
-                QVERIFY2(p.x() >= x->min() && p.x() <= x->max(), qPrintable(name));
-                QVERIFY2(p.y() >= y->min() && p.y() <= y->max(), qPrintable(name));
+                QVERIFY2(inside(x, p.x()), qPrintable(name));
+                QVERIFY2(inside(y, p.y()), qPrintable(name));
             }
         }
         if (!chart->overlaySeries().empty())

@@ -101,7 +101,8 @@ void SolutionChart::setOverlayReach()
                 continue;
             for (const OverlayCurve& c : overlayCurves(*run.solution))
                 for (const QPointF& p : c.points)
-                    for (const auto& [axis, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
+                    for (const auto& [any, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
+                        auto* axis = qobject_cast<QValueAxis*>(any); // categories reach themselves
                         if (!axis || !std::isfinite(v))
                             continue;
                         auto [it, added] = reach.try_emplace(axis, v, v);
@@ -217,8 +218,9 @@ void SolutionChart::drawOverlays()
     std::map<QValueAxis*, std::pair<double, double>> reach;
     for (const Wanted& w : wanted)
         for (const QPointF& p : w.curve.points) {
-            for (const auto& [axis, v] : {std::pair{w.curve.x, p.x()}, std::pair{w.curve.y, p.y()}}) {
-                if (!std::isfinite(v))
+            for (const auto& [any, v] : {std::pair{w.curve.x, p.x()}, std::pair{w.curve.y, p.y()}}) {
+                auto* axis = qobject_cast<QValueAxis*>(any);
+                if (!axis || !std::isfinite(v))
                     continue;
                 auto [it, added] = reach.try_emplace(axis, v, v);
                 if (!added)

@@ -231,4 +231,16 @@ void LossesChart::retranslate()
         placeValueLabels(); // in the new language's digits
 }
 
+std::vector<SolutionChart::OverlayCurve> LossesChart::overlayCurves(const Solution& run) const
+{
+    // The primary model's bars of the run: the numerical flight's where it has one.
+    const auto bars = numericalBars(run) ? numericalBars(run) : closedFormBars(run);
+    if (!bars)
+        return {};
+    OverlayCurve marks{{}, m_velocityAxis, m_categories, true, QStringLiteral("m/s")};
+    for (int k = 0; k < barCount; ++k)
+        marks.points.append({(*bars)[std::size_t(k)], double(barIndex(Bar(k)))});
+    return {marks};
+}
+
 } // namespace ascent::ui

@@ -168,4 +168,13 @@ void MassBudgetChart::retranslate()
     placeSegmentLabels(); // in the locale's digits
 }
 
+std::vector<SolutionChart::OverlayCurve> MassBudgetChart::overlayCurves(const Solution& run) const
+{
+    // On the bars the chart has: a run's stage above the scenario's last has no bar to be marked on.
+    OverlayCurve tops{{}, m_categories, m_massAxis, true, QStringLiteral("m_0 [kg]")};
+    for (std::size_t i = 0; i < run.stages.size() && i < shown().stages.size(); ++i)
+        tops.points.append({double(i), run.stages[i].ratios.launchMass});
+    return {tops};
+}
+
 } // namespace ascent::ui

@@ -31,7 +31,11 @@ public:
     /// The velocities written at the bars' ends: the numerical set's five, then the closed form's.
     const std::vector<QGraphicsSimpleTextItem*>& valueLabels() const { return m_values; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    /// A run's five velocities as markers on their bars' rows.
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void changeEvent(QEvent* event) override;
     /// The categories' names give way to their symbols ("ΔV_D") where Qt Charts would shorten them (Czech at

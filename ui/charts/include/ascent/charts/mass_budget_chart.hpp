@@ -27,7 +27,11 @@ public:
     /// stage 2, ...); hidden where the segment is too small for its number.
     const std::vector<QGraphicsSimpleTextItem*>& segmentLabels() const { return m_labels; }
 
+    bool overlaysRuns() const override { return true; }
+
 protected:
+    /// A run's launch mass m_0 of each stage (the top of its bar), a marker on the stage's bar.
+    std::vector<OverlayCurve> overlayCurves(const model::Solution& run) const override;
     void showSolution(const model::Solution& solution) override;
     void changeEvent(QEvent* event) override; ///< a new palette: the numbers beside the bars take its colour
 

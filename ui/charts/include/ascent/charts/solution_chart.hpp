@@ -122,8 +122,8 @@ protected:
     /// a line.
     struct OverlayCurve {
         QList<QPointF> points;
-        QValueAxis* x = nullptr;
-        QValueAxis* y = nullptr;
+        QAbstractAxis* x = nullptr; ///< a value axis, or a bar chart's categories (x = the category's index)
+        QAbstractAxis* y = nullptr;
         bool markers = false;
         QString quantity; ///< what the curve is ("V", "h"), in its tooltip
     };
