@@ -234,6 +234,21 @@ void SolutionChart::applyPalette()
     c->setBackgroundPen(Qt::NoPen);
     c->setTitleBrush(text);
     c->legend()->setLabelColor(text);
+    // Each entry drawn as its series is: a short piece of a line in its pen (dashes and all), a marker in
+    // its shape; not one colour square for every kind. Bars keep their squares: Qt 6.4 crashes setting the
+    // tooltips of a bar set's marker drawn from its series.
+    const QList<QAbstractSeries*> all = c->series();
+    const bool bars = std::any_of(all.begin(), all.end(), [](const QAbstractSeries* s) {
+        return s->type() == QAbstractSeries::SeriesTypeBar ||
+               s->type() == QAbstractSeries::SeriesTypeStackedBar ||
+               s->type() == QAbstractSeries::SeriesTypeHorizontalBar ||
+               s->type() == QAbstractSeries::SeriesTypePercentBar ||
+               s->type() == QAbstractSeries::SeriesTypeHorizontalStackedBar ||
+               s->type() == QAbstractSeries::SeriesTypeHorizontalPercentBar;
+    });
+    const auto shape = bars ? QLegend::MarkerShapeDefault : QLegend::MarkerShapeFromSeries;
+    if (c->legend()->markerShape() != shape)
+        c->legend()->setMarkerShape(shape);
     // A legend too long for its row (nine entries on a 1024 × 768 screen) elides its names: whole on hover.
     c->legend()->setShowToolTips(true);
     c->setTitleFont(unshaped(c->titleFont())); // see unshaped(): no HarfBuzz for a chart's texts
