@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QIcon>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QTextStream>
 
 #include <cstring>
@@ -96,6 +97,14 @@ int main(int argc, char** argv)
     QGuiApplication::setDesktopFileName(QStringLiteral(ASCENT_APP_ID));
     QApplication::setWindowIcon(
         QIcon::fromTheme(QStringLiteral(ASCENT_APP_ID), QIcon(QStringLiteral(":/icons/ascent.svg"))));
+    // A screenshot is the window as it opens from its defaults, the same on every machine: not the tab,
+    // splitter or Fig. 4-11 curves that the person's window last had (settings of a folder of its own,
+    // empty). The language was chosen above.
+    QTemporaryDir noSettings;
+    if (job.kind == app::Job::Kind::Screenshot && noSettings.isValid()) {
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, noSettings.path());
+    }
     ui::MainWindow window;
     if (!job.scenarioPath.isEmpty())
         window.openFile(job.scenarioPath);
