@@ -310,7 +310,7 @@
     <name>Comparison</name>
     <message>
         <source>launch mass m_0</source>
-        <translation>startovní hmotnost m_0</translation>
+        <translation>vzletová hmotnost m_0</translation>
     </message>
     <message>
         <source>ideal velocity of the vehicle ΔV (4.13)</source>
@@ -2666,7 +2666,7 @@
     </message>
     <message>
         <source>Export CS&amp;V…</source>
-        <translation>Export CS&amp;V…</translation>
+        <translation>Exportovat CS&amp;V…</translation>
     </message>
     <message>
         <source>Pinned runs:</source>
@@ -2685,8 +2685,8 @@
         <translation>Porovnání výsledků</translation>
     </message>
     <message>
-        <source>quantity</source>
-        <translation>veličina</translation>
+        <source>quantity (in brackets: the run − the current scenario)</source>
+        <translation>veličina (v závorce: běh − aktuální scénář)</translation>
     </message>
 </context>
 <context>
@@ -3397,11 +3397,19 @@
     <message>
         <source>Sweep</source>
         <comment>tab</comment>
-        <translation>Studie</translation>
+        <translation>Parametrická studie</translation>
     </message>
     <message>
         <source>One number of the scenario varied over a range: the results against it, and every variant on the charts</source>
         <translation>Jedno číslo scénáře měněné v rozsahu: výsledky v závislosti na něm a každá varianta v grafech</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Zpět</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Znovu</translation>
     </message>
 </context>
 <context>
@@ -4567,7 +4575,7 @@
     </message>
     <message>
         <source>&amp;Field:</source>
-        <translation>Č&amp;íslo:</translation>
+        <translation>V&amp;eličina:</translation>
     </message>
     <message>
         <source>F&amp;rom:</source>

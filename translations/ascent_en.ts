@@ -2677,8 +2677,8 @@
         <translation>Comparison of the results</translation>
     </message>
     <message>
-        <source>quantity</source>
-        <translation>quantity</translation>
+        <source>quantity (in brackets: the run − the current scenario)</source>
+        <translation>quantity (in brackets: the run − the current scenario)</translation>
     </message>
 </context>
 <context>
@@ -3394,6 +3394,14 @@
     <message>
         <source>One number of the scenario varied over a range: the results against it, and every variant on the charts</source>
         <translation>One number of the scenario varied over a range: the results against it, and every variant on the charts</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Undo</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Redo</translation>
     </message>
 </context>
 <context>

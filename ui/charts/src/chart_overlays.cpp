@@ -48,7 +48,10 @@ std::size_t wrap(int style, std::size_t n)
 
 QPen overlayPen(int style)
 {
-    QPen pen(overlayColors[wrap(style, overlayColors.size())]);
+    // A little translucent: where a run runs along the scenario's own line, that line shows through.
+    QColor colour = overlayColors[wrap(style, overlayColors.size())];
+    colour.setAlpha(215);
+    QPen pen(colour);
     pen.setWidthF(2.0);
     pen.setCapStyle(Qt::FlatCap);
     pen.setDashPattern(overlayDashes[wrap(style, overlayDashes.size())]);
@@ -166,8 +169,10 @@ void SolutionChart::drawOverlays()
         for (const Wanted& w : wanted) {
             QPen pen = overlayPen(w.run->style);
             if (w.run->colour.isValid()) { // a variant of a sweep: its colour on the sweep's scale
-                pen = QPen(w.run->colour);
-                pen.setWidthF(1.4);
+                QColor colour = w.run->colour;
+                colour.setAlpha(170); // thin and translucent: the scenario's line in the family shows
+                pen = QPen(colour);
+                pen.setWidthF(1.2);
             }
             QXYSeries* s = nullptr;
             if (w.curve.markers) {
@@ -177,7 +182,9 @@ void SolutionChart::drawOverlays()
                                           ? QScatterSeries::MarkerShapeCircle
                                           : QScatterSeries::MarkerShape(overlayMarkerShape(w.run->style)));
                 marks->setMarkerSize(w.run->colour.isValid() ? 8 : 10);
-                marks->setColor(pen.color());
+                QColor fill = pen.color();
+                fill.setAlpha(255); // a marker is small: opaque
+                marks->setColor(fill);
                 marks->setBorderColor(Qt::black);
                 s = marks;
             } else {

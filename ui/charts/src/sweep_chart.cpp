@@ -17,7 +17,7 @@ using namespace ascent::model;
 namespace {
 const QColor idealColor(0x1f, 0x5f, 0xbf);
 const QColor burnoutColor(0x16, 0x9c, 0xd8);
-const QColor gravityColor(0x55, 0x55, 0x55);
+const QColor gravityColor(0x7a, 0x4f, 0x9a);
 const QColor dragColor(0x8a, 0x93, 0xa3);
 const QColor altitudeColor(0xc8, 0x37, 0x1e);
 const QColor apogeeColor(0xe8, 0x8a, 0x1a);
@@ -67,11 +67,12 @@ SweepChart::SweepChart(QWidget* parent)
     colourAxis(m_altitudeAxis, altitudeColor);
     m_ideal = addLine(c, m_valueAxis, m_velocityAxis, idealColor, 2.4);
     m_burnoutVelocity = addLine(c, m_valueAxis, m_velocityAxis, burnoutColor, 2.2, Qt::DashLine);
-    m_gravityLoss = addLine(c, m_valueAxis, m_velocityAxis, gravityColor, 1.8, Qt::DotLine);
+    m_gravityLoss = addLine(c, m_valueAxis, m_velocityAxis, gravityColor, 2.0, Qt::DotLine);
     m_dragLoss = addLine(c, m_valueAxis, m_velocityAxis, dragColor, 1.8, Qt::DashDotLine);
     m_burnoutAltitude = addLine(c, m_valueAxis, m_altitudeAxis, altitudeColor, 2.2, Qt::DashLine);
     m_apogee = addLine(c, m_valueAxis, m_altitudeAxis, apogeeColor, 2.4);
-    m_current = addLine(c, m_valueAxis, m_velocityAxis, QColor(0x33, 0x33, 0x33), 1.2, Qt::DashDotDotLine);
+    // The scenario's value: a solid black line, unlike any result's (each of which has a colour or a dash).
+    m_current = addLine(c, m_valueAxis, m_velocityAxis, Qt::black, 1.6);
     m_invalid = addMarkers(c, m_valueAxis, m_velocityAxis, QScatterSeries::MarkerShapeRotatedRectangle, 11,
                            invalidColor);
     for (QLineSeries* s : {m_ideal, m_burnoutVelocity, m_gravityLoss, m_dragLoss})

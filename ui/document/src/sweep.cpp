@@ -323,8 +323,13 @@ QString Sweep::symbolOf(const QString& path)
         if (path == QLatin1String(n.path))
             return QString::fromUtf8(n.symbol);
     const auto [stage, key] = stagePart(path);
-    if (const StageField* f = stage >= 0 ? stageField(key) : nullptr)
-        return tr("%1 (stage %2)").arg(f->header()).arg(stage + 1);
+    if (const StageField* f = stage >= 0 ? stageField(key) : nullptr) {
+        // The column's header without its unit: "m_P (kg)" → "m_P".
+        QString symbol = f->header();
+        if (const qsizetype unit = symbol.indexOf(QStringLiteral(" (")); unit > 0)
+            symbol.truncate(unit);
+        return tr("%1 (stage %2)").arg(symbol).arg(stage + 1);
+    }
     return path;
 }
 

@@ -216,7 +216,7 @@ void CompareView::refreshTable()
     const int rows = int(quantities.size()) + 1;
     m_table->setColumnCount(columns);
     m_table->setRowCount(rows);
-    QStringList headers{tr("quantity"), tr("current scenario")};
+    QStringList headers{tr("quantity (in brackets: the run − the current scenario)"), tr("current scenario")};
     for (const PinnedRun& run : pinned)
         headers << run.input.name;
     m_table->setHorizontalHeaderLabels(headers);
@@ -242,8 +242,12 @@ void CompareView::refreshTable()
         const QString error = ok || !s ? QString() : Messages::explain(s->errors.front());
         for (int r = 0; r < int(quantities.size()); ++r) {
             const ComparisonQuantity& q = quantities[std::size_t(r)];
-            const double v = ok ? q.value(*s).value_or(NAN) : NAN;
-            const double base = current.ok() ? q.value(current).value_or(NAN) : NAN;
+            // Altitudes in km, as the charts and the status bar give them (the CSV keeps metres).
+            const bool km = q.unit == u"m";
+            const double scale = km ? 1000.0 : 1.0;
+            const int decimals = km ? 2 : q.decimals;
+            const double v = ok ? q.value(*s).value_or(NAN) / scale : NAN;
+            const double base = current.ok() ? q.value(current).value_or(NAN) / scale : NAN;
             if (!ok) {
                 cell(r, c, r == 0 ? tr("error") : QString(), error);
                 continue;
@@ -252,12 +256,12 @@ void CompareView::refreshTable()
                 cell(r, c, QStringLiteral("—"), tr("does not apply to this run"));
                 continue;
             }
-            QString text = formatNumber(v, q.decimals);
+            QString text = formatNumber(v, decimals);
             // The difference to the current scenario, signed, where both have the number.
             if (c > 1 && std::isfinite(base)) {
                 const double d = v - base;
-                const QString shown = formatNumber(std::abs(d), q.decimals);
-                const bool zero = shown == formatNumber(0.0, q.decimals);
+                const QString shown = formatNumber(std::abs(d), decimals);
+                const bool zero = shown == formatNumber(0.0, decimals);
                 text += QStringLiteral("\n(%1%2)")
                             .arg(zero      ? QString()
                                  : d < 0.0 ? QStringLiteral("−")

@@ -285,6 +285,10 @@ void MainWindow::retranslateUi()
     m_toolBar->setWindowTitle(tr("Tool Bar"));
     action("undo")->setText(tr("&Undo"));
     action("redo")->setText(tr("&Redo"));
+    // The tool bar's buttons keep their one word: the stack names each step in the menu's text ("Undo Edit
+    // payload mass m_PL"), which would widen the button and move every button after it with each edit.
+    action("undo")->setIconText(tr("Undo"));
+    action("redo")->setIconText(tr("Redo"));
     for (const char* id : exampleIds)
         action(qPrintable(QStringLiteral("example%1").arg(QString::fromLatin1(id).remove(u'.'))))
             ->setText(Report::exampleTitle(id));

@@ -69,9 +69,15 @@ SweepView::SweepView(ScenarioDocument* document, QWidget* parent)
         range->addWidget(w);
     range->addStretch(1);
     auto* charts = new QHBoxLayout;
+    m_scaleFrom = new QLabel;
+    m_scaleTo = new QLabel;
     charts->addWidget(m_onCharts);
-    charts->addWidget(m_scale);
     charts->addStretch(1);
+    auto* scale = new QHBoxLayout; // a row of its own: narrow enough beside the editor in either language
+    scale->addWidget(m_scaleFrom);
+    scale->addWidget(m_scale);
+    scale->addWidget(m_scaleTo);
+    scale->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     // In the Compare tab's page: no wider than a chart's tab beside the editor at 800 px.
     layout->setContentsMargins(2, 2, 2, 2);
@@ -79,6 +85,7 @@ SweepView::SweepView(ScenarioDocument* document, QWidget* parent)
     layout->addLayout(field);
     layout->addLayout(range);
     layout->addLayout(charts);
+    layout->addLayout(scale);
     layout->addWidget(m_status);
     layout->addWidget(m_chart, 1);
 
@@ -193,6 +200,9 @@ void SweepView::rerun()
     else
         m_chartPending = true;
     makeVariants();
+    // The scale's two ends: the first value's colour at the left, the last's at the right.
+    m_scaleFrom->setText(compactNumber(from));
+    m_scaleTo->setText(compactNumber(to));
     if (m_onCharts->isChecked())
         Q_EMIT overlaysChanged();
 }

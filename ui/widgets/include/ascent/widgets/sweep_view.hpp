@@ -69,7 +69,9 @@ private:
     QLabel* m_countLabel;
     QSpinBox* m_count;
     QCheckBox* m_onCharts;
-    QLabel* m_scale; ///< the colour scale with its two ends
+    QLabel* m_scale;     ///< the colour scale
+    QLabel* m_scaleFrom; ///< its two ends' values
+    QLabel* m_scaleTo;
     QLabel* m_status;
     SweepChart* m_chart;
     SweepResult m_result;
