@@ -276,7 +276,8 @@ int runHeadless(const Job& job)
         if (sweep) {
             // The input's charts with every variant drawn over them along the sweep's colours, the results
             // against the value as the chart "sweep", and the sweep in report.json.
-            scenarios.front().overlays = ui::sweepOverlays(*sweep);
+            scenarios.front().overlays =
+                ui::sweepOverlays(*sweep, ui::Sweep::valueAt(inputs.front().scenario, sweep->path));
             scenarios.front().reportKeys.insert(QLatin1String("sweep"), ui::Sweep::json(*sweep));
             ui::SweepChart chart;
             chart.setSweep(*sweep, ui::Sweep::valueAt(inputs.front().scenario, sweep->path));

@@ -977,7 +977,7 @@ void TestCommandLine::compareCharts()
     QCOMPARE(comparison.at(0).toObject(), reportOf({"--example", "4.2"}));
     QCOMPARE(comparison.at(1).toObject(), reportOf({"--example", "4.1"}));
     QCOMPARE(QJsonDocument::fromJson(run.out).object().value("comparison").toArray(), comparison);
-    // The run's green, opaque (a marker) or as its translucent line (alpha 215) leaves it on white.
+    // The run's green.
     const auto greenPixels = [](const QString& path) {
         const QImage image(path);
         const auto near = [](QRgb p, int r, int g, int b) {
@@ -986,7 +986,7 @@ void TestCommandLine::compareCharts()
         int n = 0;
         for (int y = 0; y < image.height(); ++y)
             for (int x = 0; x < image.width(); ++x)
-                n += near(image.pixel(x, y), 0x00, 0x9e, 0x73) || near(image.pixel(x, y), 40, 173, 137);
+                n += near(image.pixel(x, y), 0x00, 0x9e, 0x73);
         return n;
     };
     for (const char* chart :

@@ -48,10 +48,9 @@ std::size_t wrap(int style, std::size_t n)
 
 QPen overlayPen(int style)
 {
-    // A little translucent: where a run runs along the scenario's own line, that line shows through.
-    QColor colour = overlayColors[wrap(style, overlayColors.size())];
-    colour.setAlpha(215);
-    QPen pen(colour);
+    // Opaque: a translucent antialiased stroke costs the raster engine several times as much, and a live
+    // edit draws every run again (compare_ms 9 → 15 ms with four runs).
+    QPen pen(overlayColors[wrap(style, overlayColors.size())]);
     pen.setWidthF(2.0);
     pen.setCapStyle(Qt::FlatCap);
     pen.setDashPattern(overlayDashes[wrap(style, overlayDashes.size())]);
@@ -169,9 +168,7 @@ void SolutionChart::drawOverlays()
         for (const Wanted& w : wanted) {
             QPen pen = overlayPen(w.run->style);
             if (w.run->colour.isValid()) { // a variant of a sweep: its colour on the sweep's scale
-                QColor colour = w.run->colour;
-                colour.setAlpha(170); // thin and translucent: the scenario's line in the family shows
-                pen = QPen(colour);
+                pen = QPen(w.run->colour); // thin: the scenario's own line stands out of the family
                 pen.setWidthF(1.2);
             }
             QXYSeries* s = nullptr;
@@ -182,9 +179,7 @@ void SolutionChart::drawOverlays()
                                           ? QScatterSeries::MarkerShapeCircle
                                           : QScatterSeries::MarkerShape(overlayMarkerShape(w.run->style)));
                 marks->setMarkerSize(w.run->colour.isValid() ? 8 : 10);
-                QColor fill = pen.color();
-                fill.setAlpha(255); // a marker is small: opaque
-                marks->setColor(fill);
+                marks->setColor(pen.color());
                 marks->setBorderColor(Qt::black);
                 s = marks;
             } else {

@@ -29,20 +29,23 @@ QString compactNumber(double value)
     return std::abs(value) >= 1e6 ? formatNumber(value, 0) : QLocale().toString(value, 'g', 6);
 }
 
-std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep)
+std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep, std::optional<double> current)
 {
+    const auto isCurrent = [&current](double value) {
+        return current && std::abs(value - *current) <= 1e-12 * std::max(1.0, std::abs(*current));
+    };
     std::vector<OverlayRun> runs;
     const std::size_t n = sweep.variants.size();
     const QString symbol = Sweep::symbolOf(sweep.path);
     std::size_t firstValid = n, lastValid = n;
     for (std::size_t k = 0; k < n; ++k)
-        if (sweep.variants[k].solution) {
+        if (sweep.variants[k].solution && !isCurrent(sweep.variants[k].value)) {
             firstValid = std::min(firstValid, k);
             lastValid = k;
         }
     for (std::size_t k = 0; k < n; ++k) {
         const SweepVariant& v = sweep.variants[k];
-        if (!v.solution)
+        if (!v.solution || isCurrent(v.value))
             continue;
         runs.push_back({QStringLiteral("%1 = %2").arg(symbol, compactNumber(v.value)),
                         std::make_shared<const model::Solution>(*v.solution), 100 + int(k),

@@ -214,7 +214,7 @@ std::vector<OverlayRun> SweepView::overlays() const
 
 void SweepView::makeVariants()
 {
-    m_variants = sweepOverlays(m_result);
+    m_variants = sweepOverlays(m_result, Sweep::valueAt(m_document->scenario(), m_result.path));
 }
 
 void SweepView::showEvent(QShowEvent* event)
