@@ -314,7 +314,14 @@ void TestCompare::sweepDrawsItsVariantsOnTheCharts()
     QCOMPARE(v->overlays()[1].name, QStringLiteral("m_PL = 100")); // the range as it was chosen
     QCOMPARE(v->overlays()[1].solution->g0, 9.0);
     QCOMPARE(v->overlays()[0].solution->g0, 9.80665); // the pinned run as it was pinned
+    // Five values from 100 to 300 kg: the one at the scenario's 200 kg is the scenario, not drawn again.
     showSweep(w);
+    typeInto(w.editor()->fieldEdit(QStringLiteral("g0")), QStringLiteral("9.80665"));
+    sweep.countBox()->setValue(5);
+    QCOMPARE(sweep.result().variants.size(), std::size_t(5));
+    QCOMPARE(sweep.overlays().size(), std::size_t(4));
+    for (const ui::OverlayRun& run : sweep.overlays())
+        QVERIFY(run.name != QStringLiteral("m_PL = 200"));
     sweep.onChartsBox()->click();
     test::showChart(w, ui::ChartKind::VelocityAltitude);
     QCOMPARE(v->overlays().size(), std::size_t(1));
