@@ -2886,6 +2886,10 @@
         <source>apogee, closed form</source>
         <translation>dostup, analyticky</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t): numerical (solid), closed form (light, dashed) and the runs drawn beside it (their colours, see the legend)</source>
+        <translation>Rychlost V(t) a výška h(t): numericky (plně), analyticky (světle, čárkovaně) a běhy vykreslené vedle (svými barvami, viz legenda)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlowRegimeChart</name>

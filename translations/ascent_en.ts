@@ -2878,6 +2878,10 @@
         <source>apogee, closed form</source>
         <translation>apogee, closed form</translation>
     </message>
+    <message>
+        <source>Velocity V(t) and altitude h(t): numerical (solid), closed form (light, dashed) and the runs drawn beside it (their colours, see the legend)</source>
+        <translation>Velocity V(t) and altitude h(t): numerical (solid), closed form (light, dashed) and the runs drawn beside it (their colours, see the legend)</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::FlowRegimeChart</name>

@@ -186,7 +186,12 @@ void FlightHistoryChart::setTexts()
                 ? tr("Velocity and altitude: %1").arg(noNumericalFlightReason(s))
                 : tr("Velocity V(t) and altitude h(t), closed form only: %1").arg(noNumericalFlightReason(s));
     else
-        title = tr("Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)");
+        // With runs drawn over it the dashes are not the closed form's alone: the legend tells them apart.
+        title =
+            overlays().empty()
+                ? tr("Velocity V(t) and altitude h(t): numerical (solid) and closed form (dashed)")
+                : tr("Velocity V(t) and altitude h(t): numerical (solid), closed form (light, dashed) and "
+                     "the runs drawn beside it (their colours, see the legend)");
     if (isStale())
         title += staleSuffix();
     setChartTitle(title);
