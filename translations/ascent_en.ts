@@ -2665,10 +2665,6 @@
         <translation>Pinned runs:</translation>
     </message>
     <message>
-        <source>Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
-        <translation>Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</translation>
-    </message>
-    <message>
         <source>Pinned runs</source>
         <translation>Pinned runs</translation>
     </message>
@@ -2679,6 +2675,10 @@
     <message>
         <source>quantity (in brackets: the run − the current scenario)</source>
         <translation>quantity (in brackets: the run − the current scenario)</translation>
+    </message>
+    <message>
+        <source>Pin the current scenario (Pin Run, %2) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
+        <translation>Pin the current scenario (Pin Run, %2) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</translation>
     </message>
 </context>
 <context>

@@ -76,6 +76,22 @@ QColor sweepColour(double f)
                   mix(stops[k].blue(), stops[k + 1].blue()));
 }
 
+std::map<QValueAxis*, QPointF> SolutionChart::reachOf(const std::vector<OverlayCurve>& curves)
+{
+    std::map<QValueAxis*, QPointF> reach;
+    for (const OverlayCurve& c : curves)
+        for (const QPointF& p : c.points)
+            for (const auto& [any, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
+                auto* axis = qobject_cast<QValueAxis*>(any);
+                if (!axis || !std::isfinite(v))
+                    continue;
+                auto [it, added] = reach.try_emplace(axis, v, v);
+                if (!added)
+                    it->second = {std::min(it->second.x(), v), std::max(it->second.y(), v)};
+            }
+    return reach;
+}
+
 void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
 {
     m_overlays = std::move(runs);
@@ -96,22 +112,13 @@ void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
 void SolutionChart::setOverlayReach()
 {
     // The runs' extent on each axis, for the chart's own fit: one range for the solution and the runs.
-    std::map<QValueAxis*, QPointF> reach;
+    std::vector<OverlayCurve> curves;
     if (overlaysRuns())
-        for (const OverlayRun& run : m_overlays) {
-            if (!run.solution || !run.solution->ok())
-                continue;
-            for (const OverlayCurve& c : overlayCurves(*run.solution))
-                for (const QPointF& p : c.points)
-                    for (const auto& [any, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
-                        auto* axis = qobject_cast<QValueAxis*>(any); // categories reach themselves
-                        if (!axis || !std::isfinite(v))
-                            continue;
-                        auto [it, added] = reach.try_emplace(axis, v, v);
-                        if (!added)
-                            it->second = {std::min(it->second.x(), v), std::max(it->second.y(), v)};
-                    }
-        }
+        for (const OverlayRun& run : m_overlays)
+            if (run.solution && run.solution->ok())
+                for (OverlayCurve& c : overlayCurves(*run.solution))
+                    curves.push_back(std::move(c));
+    const std::map<QValueAxis*, QPointF> reach = reachOf(curves);
     for (QValueAxis* axis : m_reachedAxes)
         if (axis && !reach.count(axis))
             setAxisReach(axis, std::nullopt);
@@ -215,23 +222,14 @@ void SolutionChart::drawOverlays()
         if (!same)
             showSeries(c, s, true, w.first && w.run->inLegend);
     }
-    // Every axis reaches the overlays' points too: the same range for the run pinned before an edit and the
-    // edit, so that both are seen whole.
-    std::map<QValueAxis*, std::pair<double, double>> reach;
+    // Every axis reaches the overlays' points (setOverlayReach told the chart's fit); where the chart's
+    // state moved a run's points since (another kind of flight), the axis is widened to them.
+    std::vector<OverlayCurve> curves;
     for (const Wanted& w : wanted)
-        for (const QPointF& p : w.curve.points) {
-            for (const auto& [any, v] : {std::pair{w.curve.x, p.x()}, std::pair{w.curve.y, p.y()}}) {
-                auto* axis = qobject_cast<QValueAxis*>(any);
-                if (!axis || !std::isfinite(v))
-                    continue;
-                auto [it, added] = reach.try_emplace(axis, v, v);
-                if (!added)
-                    it->second = {std::min(it->second.first, v), std::max(it->second.second, v)};
-            }
-        }
-    for (const auto& [axis, range] : reach)
-        if (range.first < axis->min() || range.second > axis->max())
-            fitAxis(axis, std::min(range.first, axis->min()), std::max(range.second, axis->max()));
+        curves.push_back(w.curve);
+    for (const auto& [axis, range] : reachOf(curves))
+        if (range.x() < axis->min() || range.y() > axis->max())
+            fitAxis(axis, std::min(range.x(), axis->min()), std::max(range.y(), axis->max()));
 }
 
 } // namespace ascent::ui

@@ -47,9 +47,8 @@ std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep, std::optional<do
         const SweepVariant& v = sweep.variants[k];
         if (!v.solution || isCurrent(v.value))
             continue;
-        runs.push_back({QStringLiteral("%1 = %2").arg(symbol, compactNumber(v.value)),
-                        std::make_shared<const model::Solution>(*v.solution), 100 + int(k),
-                        sweepColour(n > 1 ? double(k) / double(n - 1) : 0.0),
+        runs.push_back({QStringLiteral("%1 = %2").arg(symbol, compactNumber(v.value)), v.solution,
+                        100 + int(k), sweepColour(n > 1 ? double(k) / double(n - 1) : 0.0),
                         k == firstValid || k == lastValid});
     }
     return runs;

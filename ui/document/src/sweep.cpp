@@ -247,7 +247,7 @@ SweepResult Sweep::run(const Scenario& scenario, const QString& path, const std:
             return;
         Solution solution = solve(*scenarios[k]);
         if (solution.ok())
-            out.variants[k].solution = std::move(solution);
+            out.variants[k].solution = std::make_shared<const Solution>(std::move(solution));
         else
             out.variants[k].error = Messages::describe(solution.errors.front());
     });

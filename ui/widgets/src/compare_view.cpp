@@ -127,6 +127,7 @@ CompareView::CompareView(ScenarioDocument* document, QWidget* parent)
 void CompareView::setPinAction(QAction* pin)
 {
     m_pin->setDefaultAction(pin);
+    retranslate(); // the hint names its key
 }
 
 int CompareView::selectedRun() const
@@ -314,10 +315,13 @@ void CompareView::retranslate()
     m_removeAll->setText(tr("Remove A&ll"));
     m_export->setText(tr("Export CS&V…"));
     m_runsTitle->setText(tr("Pinned runs:"));
-    m_hint->setText(tr("Pin the current scenario (Pin, Ctrl+Shift+P) to keep it as a reference: change the "
+    // The key as the action has it, where the window has given its action.
+    const QAction* pin = m_pin->defaultAction();
+    m_hint->setText(tr("Pin the current scenario (Pin Run, %2) to keep it as a reference: change the "
                        "scenario, and every chart draws the pinned runs beside it, dashed, and this table "
                        "compares their results. Up to %1 runs; they are saved with the file.")
-                        .arg(maxPinnedRuns));
+                        .arg(maxPinnedRuns)
+                        .arg(pin ? pin->shortcut().toString(QKeySequence::NativeText) : QString()));
     m_runs->setAccessibleName(tr("Pinned runs"));
     m_table->setAccessibleName(tr("Comparison of the results"));
 }

@@ -16,6 +16,7 @@
 #include <QVector>
 #include <QXYSeries>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -167,6 +168,8 @@ private:
     void drawOverlays();
     /// Tells the axes what the overlays reach (setAxisReach), before the chart fits them for its solution.
     void setOverlayReach();
+    /// The lowest and highest value of the curves' points on each value axis (categories reach themselves).
+    static std::map<QValueAxis*, QPointF> reachOf(const std::vector<OverlayCurve>& curves);
     /// Widens the tick step of an axis whose labels would run into each other (a narrow chart): see
     /// spaceTicks in chart_support.hpp. Again when the plot area, an axis's range or its step changes.
     void spaceTicks();

@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -30,7 +31,8 @@ inline constexpr int maxSweepCount = 101;
 /// gives it) where it is invalid (ε out of range, no lift-off, …).
 struct SweepVariant {
     double value = 0.0;
-    std::optional<model::Solution> solution;
+    /// Shared, never changed: the window's results chart and the charts' overlays keep it as it is.
+    std::shared_ptr<const model::Solution> solution;
     QString error;
 };
 
