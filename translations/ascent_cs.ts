@@ -2681,12 +2681,12 @@
         <translation>Porovnání výsledků</translation>
     </message>
     <message>
-        <source>quantity (in brackets: the run − the current scenario)</source>
-        <translation>veličina (v závorce: běh − aktuální scénář)</translation>
-    </message>
-    <message>
         <source>Pin the current scenario (Pin Run, %2) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
         <translation>Připněte aktuální scénář (Připnout běh, %2) a ponechte si ho pro srovnání: když pak scénář změníte, každý graf vykreslí připnuté běhy čárkovaně vedle něj a tato tabulka porovná jejich výsledky. Nejvýše %1 běhů; ukládají se se souborem.</translation>
+    </message>
+    <message>
+        <source>quantity; (run − current)</source>
+        <translation>veličina; (běh − aktuální)</translation>
     </message>
 </context>
 <context>

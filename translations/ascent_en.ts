@@ -2673,12 +2673,12 @@
         <translation>Comparison of the results</translation>
     </message>
     <message>
-        <source>quantity (in brackets: the run − the current scenario)</source>
-        <translation>quantity (in brackets: the run − the current scenario)</translation>
-    </message>
-    <message>
         <source>Pin the current scenario (Pin Run, %2) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</source>
         <translation>Pin the current scenario (Pin Run, %2) to keep it as a reference: change the scenario, and every chart draws the pinned runs beside it, dashed, and this table compares their results. Up to %1 runs; they are saved with the file.</translation>
+    </message>
+    <message>
+        <source>quantity; (run − current)</source>
+        <translation>quantity; (run − current)</translation>
     </message>
 </context>
 <context>

@@ -131,6 +131,9 @@ void TestCompare::compareTabListsTheDifferences()
                                                                    ui::formatNumber(difference, 1) + u')');
     QCOMPARE(cell(*view, QStringLiteral("launch mass"), 1), QStringLiteral("10,000.0\n(−100.0)"));
     QCOMPARE(cell(*view, QStringLiteral("maximum dynamic pressure"), 1), QStringLiteral("—")); // no air
+    // Altitudes in km, as the charts give them.
+    QCOMPARE(cell(*view, QStringLiteral("apogee h_max [km]"), 0),
+             ui::formatNumber(*edited.apogeeAltitude / 1000.0, 2));
     QCOMPARE(view->table()->horizontalHeaderItem(2)->text(), QStringLiteral("Run 1"));
     w.action("copy")->trigger();
     const QString copied = QGuiApplication::clipboard()->mimeData()->text();

@@ -217,7 +217,7 @@ void CompareView::refreshTable()
     const int rows = int(quantities.size()) + 1;
     m_table->setColumnCount(columns);
     m_table->setRowCount(rows);
-    QStringList headers{tr("quantity (in brackets: the run − the current scenario)"), tr("current scenario")};
+    QStringList headers{tr("quantity; (run − current)"), tr("current scenario")};
     for (const PinnedRun& run : pinned)
         headers << run.input.name;
     m_table->setHorizontalHeaderLabels(headers);
@@ -232,10 +232,10 @@ void CompareView::refreshTable()
         item->setTextAlignment(column == 0 ? Qt::AlignLeft | Qt::AlignVCenter
                                            : Qt::AlignRight | Qt::AlignVCenter);
     };
-    for (int r = 0; r < int(quantities.size()); ++r)
-        cell(
-            r, 0,
-            QStringLiteral("%1 [%2]").arg(quantities[std::size_t(r)].label, quantities[std::size_t(r)].unit));
+    for (int r = 0; r < int(quantities.size()); ++r) {
+        const ComparisonQuantity& q = quantities[std::size_t(r)];
+        cell(r, 0, QStringLiteral("%1 [%2]").arg(q.label, q.unit == u"m" ? QStringLiteral("km") : q.unit));
+    }
     cell(rows - 1, 0, tr("numbers from"));
     for (int c = 1; c < columns; ++c) {
         const model::Solution* s = c == 1 ? &current : pinned[std::size_t(c - 2)].solution.get();
