@@ -1,7 +1,9 @@
 // ascent-bench: measures what the user feels. Prints one line per figure:
-//   live_edit median_ms=… p99_ms=…   value change → solve → every chart updated → whole window painted,
-//                                     for Example 4.2; live_edit_<example> likewise for the shipped
-//                                     numerical-flight examples (drag, gravity turn, lifting ascent)
+//   live_edit median_ms=… p99_ms=… rendered_ms=…
+//                                     value change → solve → every chart in view updated → the window
+//                                     repainted by the event loop, for Example 4.2 (see liveEdit);
+//                                     live_edit_<example> likewise for the shipped numerical-flight examples
+//                                     (drag, gravity turn, lifting ascent)
 //   startup_ms=…                      `ascent --screenshot x.bmp`, exec to exit: an upper bound of the time
 //                                     to the first painted window (it also writes the image and exits)
 //   peak_rss_mb=…                     peak resident memory of that window with Example 4.2
@@ -136,8 +138,29 @@ void paintCostByWidget(QWidget& window, QImage& frame)
                 double(filled) / (double(window.width()) * window.height()));
 }
 
+/// Counts the paint events the widgets get: whether the event loop's turn after an edit painted the window.
+class PaintCounter : public QObject {
+public:
+    int paints = 0;
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override
+    {
+        if (event->type() == QEvent::Paint && watched->isWidgetType())
+            ++paints;
+        return QObject::eventFilter(watched, event);
+    }
+};
+
 /// One figure of the live edit: `name` for the example `id` or the scenario file `path`, the window set up
 /// by `setUp` once the scenario is open (runs pinned, a sweep drawn).
+///
+/// A frame is what the running application does for one edit: the edit (solve, every chart in view updated,
+/// the editor's fields), then one turn of the event loop, which lays out what changed and repaints it (the
+/// UpdateRequest the widgets posted). Where a platform left the window unpainted in that turn, the frame
+/// paints it at once (`repaint`), so that no frame is counted without its paint. `rendered_ms` adds a
+/// render of the whole window on top of each frame: the figure this bench printed before it counted the
+/// paint the event loop does, kept for comparisons with older builds.
 void liveEdit(int iterations, const char* name, const QString& id, const QString& path = {},
               const std::function<void(ui::MainWindow&)>& setUp = {})
 {
@@ -157,30 +180,44 @@ void liveEdit(int iterations, const char* name, const QString& id, const QString
     if (setUp)
         setUp(window);
     QCoreApplication::processEvents();
+    PaintCounter counter;
+    qApp->installEventFilter(&counter);
     QImage frame(window.size(), QImage::Format_ARGB32_Premultiplied);
     ui::ScenarioDocument* doc = window.document();
-    std::vector<double> ms;
+    std::vector<double> ms, rendered;
     ms.reserve(std::size_t(iterations));
+    rendered.reserve(std::size_t(iterations));
+    int unpainted = 0;
     const double loaded = doc->scenario().payloadMass;
     for (int k = 0; k < iterations; ++k) {
         const double payload = loaded * (1.0 + 0.002 * (k % 50)); // a student dragging a spin box
+        const int paintsBefore = counter.paints;
         QElapsedTimer t;
         t.start();
         doc->editField(
             QStringLiteral("payload_mass"), [payload](model::Scenario& s) { s.payloadMass = payload; },
             QStringLiteral("bench"));
-        // What the running app does next: the events the edit posted (a chart's layout, when something
-        // asks for one).
-        QCoreApplication::processEvents();
         const double edited = double(t.nsecsElapsed()) / 1e6;
+        QCoreApplication::processEvents();
+        if (counter.paints == paintsBefore) {
+            ++unpainted;
+            window.repaint();
+        }
+        ms.push_back(double(t.nsecsElapsed()) / 1e6);
         QPainter painter(&frame);
         window.render(&painter);
         painter.end();
-        ms.push_back(double(t.nsecsElapsed()) / 1e6);
+        rendered.push_back(double(t.nsecsElapsed()) / 1e6);
         if (qEnvironmentVariableIsSet("ASCENT_BENCH_DETAIL"))
-            std::printf("# edit %.2f ms, paint %.2f ms\n", edited, ms.back() - edited);
+            std::printf("# edit %.2f ms, event loop and its paint %.2f ms, whole-window render %.2f ms\n",
+                        edited, ms.back() - edited, rendered.back() - ms.back());
     }
-    std::printf("%s median_ms=%.3f p99_ms=%.3f\n", name, percentile(ms, 0.5), percentile(ms, 0.99));
+    qApp->removeEventFilter(&counter);
+    std::printf("%s median_ms=%.3f p99_ms=%.3f rendered_ms=%.3f\n", name, percentile(ms, 0.5),
+                percentile(ms, 0.99), percentile(rendered, 0.5));
+    if (unpainted > 0)
+        std::printf("# %s: %d of %d frames were not painted by the event loop; painted with repaint()\n",
+                    name, unpainted, iterations);
     if (qEnvironmentVariableIsSet("ASCENT_BENCH_WIDGETS"))
         paintCostByWidget(window, frame);
 }

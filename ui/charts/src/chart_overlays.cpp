@@ -79,16 +79,24 @@ QColor sweepColour(double f)
 std::map<QValueAxis*, QPointF> SolutionChart::reachOf(const std::vector<OverlayCurve>& curves)
 {
     std::map<QValueAxis*, QPointF> reach;
-    for (const OverlayCurve& c : curves)
-        for (const QPointF& p : c.points)
-            for (const auto& [any, v] : {std::pair{c.x, p.x()}, std::pair{c.y, p.y()}}) {
-                auto* axis = qobject_cast<QValueAxis*>(any);
-                if (!axis || !std::isfinite(v))
-                    continue;
-                auto [it, added] = reach.try_emplace(axis, v, v);
-                if (!added)
-                    it->second = {std::min(it->second.x(), v), std::max(it->second.y(), v)};
-            }
+    const auto widen = [&reach](QAbstractAxis* any, const QList<QPointF>& points, auto coordinate) {
+        auto* axis = qobject_cast<QValueAxis*>(any);
+        if (!axis)
+            return;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const QPointF& p : points)
+            if (const double v = coordinate(p); std::isfinite(v))
+                lo = std::min(lo, v), hi = std::max(hi, v);
+        if (!(lo <= hi))
+            return;
+        auto [it, added] = reach.try_emplace(axis, lo, hi);
+        if (!added)
+            it->second = {std::min(it->second.x(), lo), std::max(it->second.y(), hi)};
+    };
+    for (const OverlayCurve& c : curves) {
+        widen(c.x, c.points, [](const QPointF& p) { return p.x(); });
+        widen(c.y, c.points, [](const QPointF& p) { return p.y(); });
+    }
     return reach;
 }
 

@@ -281,6 +281,8 @@ std::vector<SolutionChart::OverlayCurve> VelocityAltitudeChart::overlayCurves(co
     const FlightCurves& c = run.curves;
     OverlayCurve v{{}, m_timeAxis, m_velocityAxis, false, QStringLiteral("V [m/s]")};
     OverlayCurve h{{}, m_timeAxis, m_altitudeAxis, false, QStringLiteral("h [km]")};
+    v.points.reserve(qsizetype(c.time.size()));
+    h.points.reserve(qsizetype(c.time.size()));
     for (std::size_t k = 0; k < c.time.size(); ++k) {
         v.points.append({c.time[k], c.velocity[k]});
         h.points.append({c.time[k], c.altitude[k] / 1000.0});
