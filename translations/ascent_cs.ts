@@ -4408,6 +4408,10 @@
         <comment>tab</comment>
         <translation>Studie</translation>
     </message>
+    <message>
+        <source>Variants of %1:</source>
+        <translation>Varianty %1:</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>

@@ -4399,6 +4399,10 @@
         <comment>tab</comment>
         <translation>Sweep</translation>
     </message>
+    <message>
+        <source>Variants of %1:</source>
+        <translation>Variants of %1:</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::StagingChart</name>

@@ -6,3 +6,5 @@ foreach(src IN LISTS chart_tests)
 endforeach()
 # The chart export's PNG encoder is private to ascent_charts; its test reads it back with Qt's reader.
 target_include_directories(tst_chart_export PRIVATE ${PROJECT_SOURCE_DIR}/ui/charts/src)
+# The colour bar of a sweep is a chart's own item (src/colour_bar.hpp).
+target_include_directories(tst_overlays PRIVATE ${PROJECT_SOURCE_DIR}/ui/charts/src)

@@ -2,10 +2,12 @@
 // own solution's, on the chart's axes, which reach every point of them; one legend entry a run, in the
 // run's colour and dash; a live edit of the chart's own solution keeps the runs' series; a run with an
 // error, or none, leaves nothing.
+#include "colour_bar.hpp"
 #include "scenario_test_support.hpp"
 
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/solution_chart.hpp>
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/charts/velocity_altitude_chart.hpp>
 #include <ascent/model/solution.hpp>
 
@@ -71,6 +73,7 @@ private Q_SLOTS:
     void everyChartThatOverlaysReachesItsRuns_data();
     void everyChartThatOverlaysReachesItsRuns();
     void nothingForARunWithAnError();
+    void aSweepsVariantsHaveAColourBar();
 };
 
 // Example 4.1 with Example 4.2 over it: the run's V(t) and h(t) are 4.2's samples, on the velocity and
@@ -207,6 +210,66 @@ void TestOverlays::nothingForARunWithAnError()
         chart->setOverlays({{QStringLiteral("broken"), run, 0}, {QStringLiteral("none"), nullptr, 1}});
         QVERIFY(chart->overlaySeries().empty());
     }
+}
+
+// A sweep's variants drawn on V(t): out of the legend, named by a colour bar below it, which reads the
+// quantity and the two ends, is drawn in the sweep's colours (dark at the first value, light at the last),
+// stays clear of the legend's names and of the plot, and goes with the variants.
+void TestOverlays::aSweepsVariantsHaveAColourBar()
+{
+    ui::SweepResult sweep{QStringLiteral("payload_mass"), {}};
+    for (double payload : {100.0, 200.0, 300.0}) {
+        model::Scenario s = test::scenarioNamed(QStringLiteral("4.2"));
+        s.payloadMass = payload;
+        sweep.variants.push_back({payload, solved(s), {}});
+    }
+    ui::VelocityAltitudeChart chart;
+    chart.resize(1000, 700);
+    chart.setSolution(solved("4.2")); // 200 kg: that variant is the scenario itself
+    const std::vector<ui::OverlayRun> runs = ui::sweepOverlays(sweep, 200.0);
+    QCOMPARE(runs.size(), std::size_t(2));
+    std::vector<ui::OverlayRun> all = runs;
+    all.insert(all.begin(), {QStringLiteral("pinned"), solved("4.1"), 0});
+    chart.setOverlays(all);
+    const QStringList names = legendNames(chart); // drawn as an export draws it
+    QVERIFY(names.contains(QStringLiteral("pinned")));
+    for (const QString& name : names)
+        QVERIFY2(!name.startsWith(QStringLiteral("m_PL")), qPrintable(name));
+    const ui::ColourBar* bar = chart.colourBar();
+    QVERIFY(bar);
+    QCOMPARE(bar->text(), QStringLiteral("Variants of m_PL: 100 \u2013 300"));
+    const QRectF box = bar->sceneBoundingRect();
+    QVERIFY(chart.chart()->rect().contains(box));
+    QVERIFY(box.top() > chart.chart()->plotArea().bottom());
+    std::function<void(const QGraphicsItem*)> clear = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (child->isVisible() && dynamic_cast<const QGraphicsTextItem*>(child))
+                QVERIFY2(!child->sceneBoundingRect().intersects(box),
+                         qPrintable(static_cast<const QGraphicsTextItem*>(child)->toPlainText()));
+            clear(child);
+        }
+    };
+    clear(chart.chart()->legend());
+    const QImage image = ui::renderChart(chart, QSize(1000, 700));
+    const QRectF inner = bar->mapRectToScene(bar->barRect());
+    const auto near = [](QColor a, QColor b) {
+        return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) <
+               40;
+    };
+    const double y = inner.center().y();
+    QVERIFY(near(image.pixelColor(QPoint(int(inner.left() + 3), int(y))), ui::sweepColour(0.0)));
+    QVERIFY(near(image.pixelColor(QPoint(int(inner.right() - 3), int(y))), ui::sweepColour(1.0)));
+    // The pinned run alone: no bar, and its band of the margin given back.
+    const QRectF plot = chart.chart()->plotArea();
+    chart.setOverlays({all.front()});
+    (void)ui::renderChart(chart, QSize(1000, 700));
+    QVERIFY(!chart.colourBar());
+    QVERIFY(chart.chart()->plotArea().height() > plot.height());
+    // A chart that draws no runs shows no bar either.
+    auto orbit = ui::makeChart(ui::ChartKind::Orbit);
+    orbit->setSolution(solved("4.2"));
+    orbit->setOverlays(runs);
+    QVERIFY(!orbit->colourBar());
 }
 
 QTEST_MAIN(TestOverlays)

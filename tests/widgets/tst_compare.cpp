@@ -294,7 +294,7 @@ void TestCompare::sweepMarksTheVariantsWithoutASolution()
     QVERIFY(said);
 }
 
-// Ticked, every variant with a solution is drawn on the charts, the first and the last named in the legend;
+// Ticked, every variant with a solution is drawn on the charts, named by the colour bar below the legend;
 // unticked, none; the pinned runs stay.
 void TestCompare::sweepDrawsItsVariantsOnTheCharts()
 {
@@ -308,7 +308,9 @@ void TestCompare::sweepDrawsItsVariantsOnTheCharts()
     QCOMPARE(v->overlays().size(), std::size_t(5)); // the pinned run and four variants
     QCOMPARE(v->overlays()[1].name, QStringLiteral("m_PL = 100"));
     QCOMPARE(v->overlays()[4].name, QStringLiteral("m_PL = 300"));
-    QVERIFY(v->overlays()[1].inLegend && !v->overlays()[2].inLegend && v->overlays()[4].inLegend);
+    QVERIFY(v->overlays()[0].inLegend && !v->overlays()[1].inLegend && !v->overlays()[4].inLegend);
+    QVERIFY(v->colourBar()); // names the variants instead
+    QVERIFY(v->overlays()[1].scale == (ui::ColourScale{QStringLiteral("m_PL"), 100.0, 300.0}));
     QCOMPARE(v->overlays()[1].colour, ui::sweepColour(0.0));
     QCOMPARE(v->overlays()[4].colour, ui::sweepColour(1.0));
     QCOMPARE(v->overlaySeries().size(), std::size_t(10)); // V and h of each

@@ -3,6 +3,8 @@
 #include <ascent/charts/solution_chart.hpp>
 
 #include "chart_support.hpp"
+#include "colour_bar.hpp"
+#include <ascent/charts/sweep_chart.hpp>
 #include <ascent/document/number_format.hpp>
 
 #include <QChart>
@@ -115,6 +117,54 @@ void SolutionChart::setOverlays(std::vector<OverlayRun> runs)
         drawOverlays();
     }
     spaceTicks();
+    showColourBar();
+}
+
+const ColourBar* SolutionChart::colourBar() const
+{
+    return m_colourBar && m_colourBar->isVisible() ? m_colourBar : nullptr;
+}
+
+void SolutionChart::showColourBar()
+{
+    const auto swept = std::find_if(m_overlays.begin(), m_overlays.end(),
+                                    [](const OverlayRun& run) { return run.scale.has_value(); });
+    const bool shown = overlaysRuns() && swept != m_overlays.end();
+    if (!shown && !m_colourBar)
+        return;
+    QChart* c = chart();
+    if (!m_colourBar)
+        m_colourBar = new ColourBar(c);
+    m_colourBar->setVisible(shown);
+    if (shown) {
+        const ColourScale& scale = *swept->scale;
+        m_colourBar->setTexts(tr("Variants of %1:").arg(scale.quantity), compactNumber(scale.from),
+                              compactNumber(scale.to), c->legend()->font(), c->legend()->labelColor());
+        m_colourBar->setZValue(c->legend()->zValue());
+    }
+    const double band = shown ? std::ceil(m_colourBar->boundingRect().height()) + 4.0 : 0.0;
+    if (band != m_colourBarBand) {
+        QMargins margins = c->margins();
+        margins.setBottom(margins.bottom() - int(m_colourBarBand) + int(band));
+        m_colourBarBand = band;
+        c->setMargins(margins); // lays the chart out again, which places the bar (plotAreaChanged)
+    }
+    placeColourBar();
+}
+
+void SolutionChart::placeColourBar()
+{
+    if (!m_colourBar || !m_colourBar->isVisible())
+        return;
+    // The band is the colour bar's part of the bottom margin, between the legend's rows (or the legend
+    // Qt Charts lays out above the margin) and the chart's own margin below.
+    QChart* c = chart();
+    const double base = c->margins().bottom() - m_legendBand - m_colourBarBand;
+    const QRectF bar = m_colourBar->boundingRect();
+    const double top = c->rect().height() - base - m_colourBarBand + 2.0;
+    const double x = std::clamp(c->plotArea().center().x() - bar.width() / 2.0, 0.0,
+                                std::max(0.0, c->rect().width() - bar.width()));
+    m_colourBar->setPos(std::round(x), std::round(top));
 }
 
 void SolutionChart::setOverlayReach()

@@ -64,6 +64,7 @@ SolutionChart::SolutionChart(QWidget* parent)
     // chart out at passing widths (350 px, then 890), and a move there and back is two layouts more, each
     // shortening nine names letter by letter.
     connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeLegendLater);
+    connect(chart(), &QChart::plotAreaChanged, this, &SolutionChart::placeColourBar);
     // After every layout of the chart or its legend: Qt Charts lays a legend detached from the chart out
     // again its own way when a name changes (see layOutLegendRows), and a new axis title (another
     // language) may not fit where the plot area stays as it was.
@@ -264,6 +265,8 @@ void SolutionChart::applyPalette()
         axis->setLinePenColor(p.color(QPalette::Dark));
     }
     recolourLabels(c); // the point labels already placed
+    if (m_colourBar)
+        showColourBar(); // in the legend's colour and font
 }
 
 void SolutionChart::changeEvent(QEvent* event)
@@ -272,7 +275,8 @@ void SolutionChart::changeEvent(QEvent* event)
         applyPalette();
     if (event->type() == QEvent::LanguageChange) {
         retranslate();
-        spaceTicks(); // the labels' widths in the new language's numbers (a kept widened step included)
+        spaceTicks();    // the labels' widths in the new language's numbers (a kept widened step included)
+        showColourBar(); // its caption and numbers
     }
     QChartView::changeEvent(event);
 }

@@ -37,19 +37,16 @@ std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep, std::optional<do
     std::vector<OverlayRun> runs;
     const std::size_t n = sweep.variants.size();
     const QString symbol = Sweep::symbolOf(sweep.path);
-    std::size_t firstValid = n, lastValid = n;
-    for (std::size_t k = 0; k < n; ++k)
-        if (sweep.variants[k].solution && !isCurrent(sweep.variants[k].value)) {
-            firstValid = std::min(firstValid, k);
-            lastValid = k;
-        }
+    if (n == 0)
+        return runs;
+    const ColourScale scale{symbol, sweep.variants.front().value, sweep.variants.back().value};
     for (std::size_t k = 0; k < n; ++k) {
         const SweepVariant& v = sweep.variants[k];
         if (!v.solution || isCurrent(v.value))
             continue;
+        // Out of the legend: the colour bar below it names the quantity and the range.
         runs.push_back({QStringLiteral("%1 = %2").arg(symbol, compactNumber(v.value)), v.solution,
-                        100 + int(k), sweepColour(n > 1 ? double(k) / double(n - 1) : 0.0),
-                        k == firstValid || k == lastValid});
+                        100 + int(k), sweepColour(n > 1 ? double(k) / double(n - 1) : 0.0), false, scale});
     }
     return runs;
 }

@@ -23,6 +23,8 @@
 
 namespace ascent::ui {
 
+class ColourBar;
+
 enum class ChartKind {
     VelocityAltitude,
     PayloadRatioMap,
@@ -55,6 +57,15 @@ QList<QPointF> sampledPoints(const QXYSeries* series);
 /// points drawn), NaN where a value does not exist.
 using ChartTable = DataTable;
 
+/// The colour bar of a sweep's variants on the charts: the quantity swept (its symbol, translated) and the
+/// values at the two ends of sweepColour's range.
+struct ColourScale {
+    QString quantity;
+    double from = 0.0;
+    double to = 0.0;
+    bool operator==(const ColourScale&) const = default;
+};
+
 /// A run drawn beside the chart's own solution (a pinned run, or a scenario of --compare): its curves in a
 /// colour and dash of their own, named in the legend.
 struct OverlayRun {
@@ -64,7 +75,9 @@ struct OverlayRun {
     /// A variant of a sweep: a thin solid line of this colour (along the sweep's colour scale) in place of
     /// the style's pen; invalid for a pinned run.
     QColor colour = {};
-    bool inLegend = true; ///< a sweep names only its first and last variant
+    bool inLegend = true; ///< a sweep's variants are named by the colour bar instead
+    /// A variant of a sweep: the sweep's colour bar, which a chart shows below its legend.
+    std::optional<ColourScale> scale = {};
     bool operator==(const OverlayRun&) const = default;
 };
 
@@ -101,6 +114,8 @@ public:
     virtual bool overlaysRuns() const { return false; }
     /// The lines and markers drawn for the overlaid runs, for tests: each run's in order.
     const std::vector<QXYSeries*>& overlaySeries() const { return m_overlaySeries; }
+    /// The colour bar of the sweep's variants drawn on the chart (null while there is none), for tests.
+    const ColourBar* colourBar() const;
     /// The chart's title as the chart gives it, on one line (the one shown may be on several: fitChartTitle).
     QString wholeTitle() const;
     /// Resets zoom and pan to show all data.
@@ -183,6 +198,11 @@ private:
     void layOutLegendRows();
     /// Widens the chart's bottom margin by `band` pixels for the legend's rows (none: 0).
     void setLegendBand(double band);
+    /// The colour bar of the overlays' sweep, in a band of the bottom margin below the legend; none without
+    /// a sweep among the overlays, or where the chart draws no overlays.
+    void showColourBar();
+    /// Puts the colour bar in its band, centred below the plot: again when the plot area moves.
+    void placeColourBar();
     /// An axis title Qt Charts shortens to fit ("dopravní číslo λ = m_PL / (m_...", or "..." for a vertical
     /// one squeezed between four axes) gives way to its short one (setAxisTitle: "λ [1]"), and one shortened
     /// even so to none; whole again once the chart is larger than where it was shortened.
@@ -213,6 +233,8 @@ private:
     enum class LegendPlace { Home, Other, Rows };
     LegendPlace m_legendPlace = LegendPlace::Home; ///< where placeLegend put the legend
     double m_legendBand = 0.0;                     ///< the bottom margin's pixels for the legend's rows
+    ColourBar* m_colourBar = nullptr;              ///< owned by the chart
+    double m_colourBarBand = 0.0;       ///< the bottom margin's pixels for the colour bar, below the legend's
     double m_legendShortenedHome = 0.0; ///< the chart width at which the names there were shortened
     double m_legendMoveFailed = 0.0;    ///< the chart width at which a row below was no better
     int m_shortenedElsewhere = 0;       ///< texts outside the legend shortened before it moved

@@ -16,9 +16,10 @@
 namespace ascent::ui {
 
 /// The variants of a sweep that have a solution, as the charts draw them over the scenario: each in its
-/// colour along the range (sweepColour), named by its value ("m_PL = 150"), the first and the last in the
-/// legend. A variant at the scenario's own value (`current`) is left out: it is the scenario, drawn already,
-/// and drawn over it would hide it.
+/// colour along the range (sweepColour), named by its value ("m_PL = 150") in its tooltip, out of the legend:
+/// each carries the sweep's colour scale, which the charts draw as a bar below the legend. A variant at the
+/// scenario's own value (`current`) is left out: it is the scenario, drawn already, and drawn over it would
+/// hide it.
 std::vector<OverlayRun> sweepOverlays(const SweepResult& sweep, std::optional<double> current = {});
 
 /// A value as short as it reads exactly enough: "100", "0.05", "12,500".
