@@ -3415,6 +3415,18 @@
         <source>Redo</source>
         <translation>Znovu</translation>
     </message>
+    <message>
+        <source>Fields that are not numbers</source>
+        <translation>Pole, která nejsou čísla</translation>
+    </message>
+    <message>
+        <source>The file would keep the last number of these fields, not what they show:</source>
+        <translation>Soubor by u těchto polí uložil jejich poslední číslo, ne to, co ukazují:</translation>
+    </message>
+    <message>
+        <source>Save Anyway</source>
+        <translation>Přesto uložit</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

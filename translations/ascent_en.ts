@@ -3407,6 +3407,18 @@
         <source>Redo</source>
         <translation>Redo</translation>
     </message>
+    <message>
+        <source>Fields that are not numbers</source>
+        <translation>Fields that are not numbers</translation>
+    </message>
+    <message>
+        <source>The file would keep the last number of these fields, not what they show:</source>
+        <translation>The file would keep the last number of these fields, not what they show:</translation>
+    </message>
+    <message>
+        <source>Save Anyway</source>
+        <translation>Save Anyway</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::MassBudgetChart</name>

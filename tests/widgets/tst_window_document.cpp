@@ -22,12 +22,14 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <QXYSeries>
 
@@ -65,6 +67,7 @@ private Q_SLOTS:
     void shippedExampleOpensUntitled();
     void redoAnswersCtrlY();
     void saveAsKeepsTheExamplesTitles();
+    void saveWarnsOfFieldsThatAreNotNumbers();
     void tabsWithNothingToShowAreDisabled();
     void anInvalidFileShowsNoOtherRocket();
     void placeholdersFitTheirCells();
@@ -210,6 +213,55 @@ void TestWindowDocument::lastStageStays()
     QCOMPARE(m_window->document()->scenario().stages.size(), std::size_t(1));
     QVERIFY(!remove->isEnabled());
     QVERIFY(m_window->document()->solution().ok());
+}
+
+// A field whose text is not a number keeps its last number in the document: Save says so, naming the field
+// and what it shows, and writes nothing unless told to save anyway.
+void TestWindowDocument::saveWarnsOfFieldsThatAreNotNumbers()
+{
+    ui::MainWindow& w = *m_window;
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("rocket.ascent.json"));
+    QVERIFY(w.document()->saveAs(path));
+    const double payload = w.document()->scenario().payloadMass;
+    QVERIFY(payload != 250.0);
+    typeInto(w.editor()->fieldEdit(QStringLiteral("payload_mass")), QStringLiteral("250"));
+    typeInto(w.editor()->fieldEdit(QStringLiteral("g0")), QStringLiteral("9,8.1"));
+    QCOMPARE(w.document()->scenario().payloadMass, 250.0);
+    QString asked;
+    const auto answer = [&asked](QMessageBox::StandardButton button) {
+        QTimer::singleShot(0, [&asked, button] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            asked = box->text() + u'\n' + box->informativeText();
+            box->button(button)->click();
+        });
+    };
+    answer(QMessageBox::Cancel);
+    w.action("save")->trigger();
+    QVERIFY2(asked.contains(QStringLiteral("9,8.1")), qPrintable(asked));
+    QVERIFY2(asked.contains(QStringLiteral("g_0")), qPrintable(asked));
+    QVERIFY(w.document()->isDirty()); // nothing written
+    QCOMPARE(ui::ScenarioFile::read(path).scenario->payloadMass, payload);
+    asked.clear();
+    answer(QMessageBox::Save);
+    w.action("save")->trigger();
+    QVERIFY(!w.document()->isDirty());
+    QVERIFY(!asked.isEmpty());
+    const ui::ScenarioReadResult saved = ui::ScenarioFile::read(path);
+    QVERIFY(saved.scenario);
+    QCOMPARE(saved.scenario->payloadMass, 250.0);
+    QCOMPARE(saved.scenario->g0, w.document()->scenario().g0); // the last number, as the box said
+    QVERIFY(w.editor()->fieldEdit(QStringLiteral("g0"))->text() == QStringLiteral("9,8.1")); // still shown
+    // With every field a number, Save asks nothing.
+    typeInto(w.editor()->fieldEdit(QStringLiteral("g0")), QStringLiteral("9.81"));
+    asked.clear();
+    answer(QMessageBox::Cancel);
+    w.action("save")->trigger();
+    QVERIFY(asked.isEmpty());
+    QVERIFY(!w.document()->isDirty());
+    QCoreApplication::processEvents(); // the single shot, which finds no box
 }
 
 // Save As proposes a name made from the title, and a book example saved keeps what its shipped file has:

@@ -36,6 +36,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSpinBox>
@@ -258,10 +259,27 @@ bool MainWindow::openExample(const QString& id)
     return true;
 }
 
+bool MainWindow::confirmUnparsed()
+{
+    const QStringList unparsed = m_editor->unparsedFields();
+    if (unparsed.isEmpty())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Fields that are not numbers"),
+                    tr("The file would keep the last number of these fields, not what they show:"),
+                    QMessageBox::Save | QMessageBox::Cancel, this);
+    box.setInformativeText(unparsed.join(u'\n'));
+    box.button(QMessageBox::Save)->setText(tr("Save Anyway"));
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.setObjectName(QStringLiteral("unparsedFieldsBox"));
+    return box.exec() == QMessageBox::Save;
+}
+
 bool MainWindow::save()
 {
+    if (!confirmUnparsed())
+        return false;
     if (m_document->filePath().isEmpty())
-        return saveAs();
+        return saveAs(false);
     QString error;
     if (!m_document->save(&error)) {
         QMessageBox::warning(this, tr("Cannot save the scenario"), error);
@@ -291,8 +309,10 @@ QString MainWindow::suggestedFileName(const QString& title)
     return (name.isEmpty() ? QStringLiteral("scenario") : name) + QStringLiteral(".ascent.json");
 }
 
-bool MainWindow::saveAs()
+bool MainWindow::saveAs(bool confirm)
 {
+    if (confirm && !confirmUnparsed())
+        return false;
     // The document's own file, else a name made from its title in the folder saved to last (or Documents).
     QString proposed = m_document->filePath();
     if (proposed.isEmpty()) {

@@ -71,6 +71,17 @@ void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& 
     m_parseErrors.remove(edit);
 }
 
+QStringList ScenarioEditor::unparsedFields() const
+{
+    QStringList messages;
+    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
+        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
+        messages << Messages::notANumber(it.value(), edit ? edit->text() : QString());
+    }
+    messages.sort(); // QHash's order is no order
+    return messages;
+}
+
 bool ScenarioEditor::launchMassDefinesScenario(const Scenario& s)
 {
     // What the model accepts (Rule::LaunchMassNeedsSingleStage): one stage given by ε alone, whose stage

@@ -104,7 +104,11 @@ private:
     void newScenario();
     void open();
     bool save();
-    bool saveAs();
+    /// `confirm`: ask first where a field does not hold a number (save() has asked already).
+    bool saveAs(bool confirm = true);
+    /// Where a field's text is not a number, the file would keep the field's last value: says so and asks
+    /// whether to save anyway (Cancel by default). True where nothing is amiss or the person goes on.
+    bool confirmUnparsed();
     void exportChart();
     void exportFlightData();
     void exportAll();

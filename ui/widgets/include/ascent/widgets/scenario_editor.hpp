@@ -62,6 +62,9 @@ public:
     static bool isMarkedInvalid(const QWidget* widget);
     /// The messages shown under the form, one per line.
     QString messageText() const;
+    /// The fields whose text is not a number, each as its message says it ("… is not a number"): the
+    /// document keeps their last values, which a save writes.
+    QStringList unparsedFields() const;
     /// Moves the focus to the field of that path (and scrolls it into sight): a click on its problem.
     void focusField(const QString& field);
     /// The list of current problems under the form (rich text: each problem links to its field).
