@@ -422,6 +422,16 @@ private Q_SLOTS:
         QCOMPARE(editor->messageText(),
                  QStringLiteral("Payload mass m_PL must be a number; you entered “1x”"));
         QCOMPARE(doc->scenario().payloadMass, 1.0); // "1" was a number; "1x" changed nothing
+        // Typed on, still no number: the message quotes what the field shows, not the keystroke before.
+        QSignalSpy status(editor.get(), &ScenarioEditor::statusMessage);
+        QTest::keyClicks(payload, QStringLiteral("yz"));
+        QCOMPARE(editor->messageText(),
+                 QStringLiteral("Payload mass m_PL must be a number; you entered “1xyz”"));
+        QVERIFY(!status.isEmpty());
+        QCOMPARE(status.last().at(0).toString(), editor->messageText()); // the status bar's line
+        QTest::keyClick(payload, Qt::Key_Backspace);
+        QTest::keyClick(payload, Qt::Key_Backspace);
+        QCOMPARE(payload->text(), QStringLiteral("1x"));
         QTest::keyClick(payload, Qt::Key_Backspace);
         QVERIFY(!ScenarioEditor::isMarkedInvalid(payload));
         QVERIFY(editor->messageText().isEmpty());

@@ -52,7 +52,8 @@ void ScenarioEditor::setParseError(QWidget* widget, const QString& field, bool b
         m_parseErrors.insert(widget, field);
     else
         m_parseErrors.remove(widget);
-    if (had != bad)
+    // Again for each text that is still no number: the message quotes what the field shows.
+    if (had != bad || bad)
         updateMessages();
 }
 
