@@ -2,6 +2,7 @@
 // own solution's, on the chart's axes, which reach every point of them; one legend entry a run, in the
 // run's colour and dash; a live edit of the chart's own solution keeps the runs' series; a run with an
 // error, or none, leaves nothing.
+#include "chart_readout.hpp"
 #include "colour_bar.hpp"
 #include "scenario_test_support.hpp"
 
@@ -74,6 +75,8 @@ private Q_SLOTS:
     void everyChartThatOverlaysReachesItsRuns();
     void nothingForARunWithAnError();
     void aSweepsVariantsHaveAColourBar();
+    void aReadOutFollowsTheCursor();
+    void valueAlongAPolyline();
 };
 
 // Example 4.1 with Example 4.2 over it: the run's V(t) and h(t) are 4.2's samples, on the velocity and
@@ -270,6 +273,100 @@ void TestOverlays::aSweepsVariantsHaveAColourBar()
     orbit->setSolution(solved("4.2"));
     orbit->setOverlays(runs);
     QVERIFY(!orbit->colourBar());
+}
+
+namespace {
+void moveOver(ui::SolutionChart& chart, QPointF scene, Qt::MouseButtons buttons = Qt::NoButton)
+{
+    const QPointF at = chart.mapFromScene(scene);
+    QMouseEvent move(QEvent::MouseMove, at, chart.viewport()->mapToGlobal(at), Qt::NoButton, buttons,
+                     Qt::NoModifier);
+    QCoreApplication::sendEvent(chart.viewport(), &move);
+}
+
+/// The number after "name: " on its line of the read-out ("V, coasting: 3,423.3 m/s" → 3423.3).
+double readOut(const QString& text, const QString& name)
+{
+    for (const QString& line : text.split(u'\n'))
+        if (line.startsWith(name + QStringLiteral(": ")))
+            return QLocale(QLocale::English).toDouble(line.mid(name.size() + 2).section(u' ', 0, 0));
+    return NAN;
+}
+} // namespace
+
+// Over the plot, a guide at the cursor and the value of each line there: Example 4.2 coasts in vacuum under
+// constant g_0 after its second burnout, so V there is V_f2 − g_0 (t − t_f2) and h follows the parabola;
+// the read-out's numbers agree to their five digits. Off the plot, with a button held (a zoom) or after
+// the cursor left, none.
+void TestOverlays::aReadOutFollowsTheCursor()
+{
+    const auto solution = solved("4.2");
+    ui::VelocityAltitudeChart chart;
+    chart.resize(1000, 700);
+    chart.setSolution(solution);
+    chart.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&chart));
+    QCoreApplication::processEvents();
+    QLineSeries* anyLine = nullptr;
+    for (QAbstractSeries* s : chart.chart()->series())
+        if (auto* line = qobject_cast<QLineSeries*>(s); line && line->isVisible() && !anyLine)
+            anyLine = line;
+    QVERIFY(anyLine);
+    const QPointF position = chart.chart()->mapToPosition(QPointF(257.0, 100.0), anyLine);
+    moveOver(chart, chart.chart()->mapToScene(position));
+    const ui::CursorReadout* readout = chart.readout();
+    QVERIFY(readout && readout->isVisible());
+    // The read-out against the coasting flight of `run` after its last burnout.
+    const auto agrees = [&readout](const model::Solution& run) {
+        const QString text = readout->text();
+        if (!text.startsWith(QStringLiteral("t = ")))
+            return text;
+        const auto& last = run.numerical->stages.back().point; // Example 4.2's V(t): its numerical flight
+        const double t =
+            QLocale(QLocale::English).toDouble(text.section(u'\n', 0, 0).mid(4).section(u' ', 0, 0));
+        const double dt = t - last.time, g0 = run.g0;
+        const double v = readOut(text, QStringLiteral("V, coasting"));
+        const double h = readOut(text, QStringLiteral("h, coasting"));
+        const bool ok =
+            dt > 0.0 && std::abs(v - (last.velocity - g0 * dt)) < 0.2 &&
+            std::abs(h - (last.altitude + last.velocity * dt - g0 * dt * dt / 2.0) / 1000.0) < 0.2 &&
+            std::isnan(readOut(text, QStringLiteral("V, stage 1"))); // burnt out long before
+        return ok ? QString() : text;
+    };
+    QVERIFY(solution->numerical);
+    QCOMPARE(agrees(*solution), QString());
+    const QLineF guide = readout->guide();
+    QCOMPARE(guide.x1(), guide.x2());
+    QVERIFY(std::abs(guide.x1() - chart.chart()->mapToScene(position).x()) < 1.0);
+    QVERIFY(chart.chart()->plotArea().contains(readout->box().topLeft()));
+    // A new solution under the resting cursor: its numbers.
+    model::Scenario heavier = test::scenarioNamed(QStringLiteral("4.2"));
+    heavier.payloadMass = 300.0;
+    const auto second = solved(heavier);
+    chart.setSolution(second);
+    QVERIFY(readout->isVisible());
+    QCOMPARE(agrees(*second), QString());
+    moveOver(chart, chart.chart()->mapToScene(position), Qt::LeftButton);
+    QVERIFY(!readout->isVisible());
+    moveOver(chart, chart.chart()->mapToScene(position));
+    QVERIFY(readout->isVisible());
+    moveOver(chart, QPointF(2.0, 2.0)); // the chart's margin
+    QVERIFY(!readout->isVisible());
+    moveOver(chart, chart.chart()->mapToScene(position));
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(&chart, &leave);
+    QVERIFY(!readout->isVisible());
+}
+
+void TestOverlays::valueAlongAPolyline()
+{
+    const QList<QPointF> line{{0, 0}, {1, 10}, {3, 30}, {3, 40}, {2, 50}};
+    QCOMPARE(*ui::valueAlong(line, 0.5), 5.0);
+    QCOMPARE(*ui::valueAlong(line, 2.0), 20.0); // the first segment that spans it
+    QCOMPARE(*ui::valueAlong(line, 3.0), 30.0);
+    QVERIFY(!ui::valueAlong(line, -0.1));
+    QVERIFY(!ui::valueAlong(line, 3.5));
+    QVERIFY(!ui::valueAlong({}, 1.0));
 }
 
 QTEST_MAIN(TestOverlays)

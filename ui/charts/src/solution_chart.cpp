@@ -1,5 +1,6 @@
 #include <ascent/charts/solution_chart.hpp>
 
+#include "chart_readout.hpp"
 #include "chart_support.hpp"
 #include <ascent/document/colours.hpp>
 
@@ -49,6 +50,7 @@ SolutionChart::SolutionChart(QWidget* parent)
     setRubberBand(QChartView::RectangleRubberBand);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    setMouseTracking(true); // the read-out follows the cursor without a button held
     // The chart at the view's size from the start, as setChart() would make it: at its own empty size every
     // axis label of a layout before the first resize is shortened, one text measurement per letter (a hidden
     // tab is laid out so; the window's first start measured 2.5 times the texts).
@@ -217,6 +219,8 @@ void SolutionChart::setSolution(std::shared_ptr<const model::Solution> given)
                 drawOverlays(); // over the solution's lines, on its axes
         }
         spaceTicks();
+        if (m_readout)
+            m_readout->refresh(); // the new lines' values under a resting cursor
     }
     if (m_stale != wasStale)
         setTexts(); // the title says whether the picture is stale
@@ -326,6 +330,26 @@ void SolutionChart::mouseDoubleClickEvent(QMouseEvent* event)
 {
     resetZoom();
     QChartView::mouseDoubleClickEvent(event);
+}
+
+void SolutionChart::mouseMoveEvent(QMouseEvent* event)
+{
+    QChartView::mouseMoveEvent(event);
+    if (event->buttons() != Qt::NoButton) {
+        if (m_readout)
+            m_readout->hide();
+        return;
+    }
+    if (!m_readout)
+        m_readout = std::make_unique<CursorReadout>(chart());
+    m_readout->showAt(mapToScene(event->position().toPoint()));
+}
+
+void SolutionChart::leaveEvent(QEvent* event)
+{
+    if (m_readout)
+        m_readout->hide();
+    QChartView::leaveEvent(event);
 }
 
 } // namespace ascent::ui

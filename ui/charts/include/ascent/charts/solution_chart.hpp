@@ -24,6 +24,7 @@
 namespace ascent::ui {
 
 class ColourBar;
+class CursorReadout;
 
 enum class ChartKind {
     VelocityAltitude,
@@ -116,6 +117,8 @@ public:
     const std::vector<QXYSeries*>& overlaySeries() const { return m_overlaySeries; }
     /// The colour bar of the sweep's variants drawn on the chart (null while there is none), for tests.
     const ColourBar* colourBar() const;
+    /// The read-out that follows the cursor over the plot (null before the cursor first came), for tests.
+    const CursorReadout* readout() const { return m_readout.get(); }
     /// The chart's title as the chart gives it, on one line (the one shown may be on several: fitChartTitle).
     QString wholeTitle() const;
     /// Resets zoom and pan to show all data.
@@ -176,6 +179,9 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    /// The read-out follows the cursor over the plot (not while a button is held: a zoom's rubber band).
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
     /// Draws the overlays' curves for the solution shown, each series kept while its run's curves keep
@@ -233,6 +239,7 @@ private:
     enum class LegendPlace { Home, Other, Rows };
     LegendPlace m_legendPlace = LegendPlace::Home; ///< where placeLegend put the legend
     double m_legendBand = 0.0;                     ///< the bottom margin's pixels for the legend's rows
+    std::unique_ptr<CursorReadout> m_readout;      ///< its items owned by the chart
     ColourBar* m_colourBar = nullptr;              ///< owned by the chart
     double m_colourBarBand = 0.0;       ///< the bottom margin's pixels for the colour bar, below the legend's
     double m_legendShortenedHome = 0.0; ///< the chart width at which the names there were shortened

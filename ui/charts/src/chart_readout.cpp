@@ -1,0 +1,173 @@
+#include "chart_readout.hpp"
+
+#include "chart_axes.hpp"
+#include <ascent/charts/solution_chart.hpp>
+#include <ascent/document/number_format.hpp>
+
+#include <QBrush>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPen>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ascent::ui {
+
+namespace {
+
+/// Five significant digits, at most four decimals: "5,373.3", "130.79", "0.0123".
+QString readable(double value)
+{
+    const double magnitude = std::abs(value) > 0.0 ? std::floor(std::log10(std::abs(value))) : 0.0;
+    return formatNumber(value, int(std::clamp(4.0 - magnitude, 0.0, 4.0)));
+}
+
+/// The axis's symbol and unit from its short title ("V [m/s]"), or its whole title.
+std::pair<QString, QString> symbolAndUnit(const QAbstractAxis* axis)
+{
+    QString title = shortAxisTitle(axis);
+    if (title.isEmpty())
+        title = axis->titleText();
+    const qsizetype open = title.lastIndexOf(QStringLiteral(" ["));
+    if (open < 0 || !title.endsWith(u']'))
+        return {title, QString()};
+    QString unit = title.mid(open + 2, title.size() - open - 3);
+    return {title.left(open), unit == u"1" || unit == u"-" ? QString() : unit};
+}
+
+/// At most this many lines are read out; with more (a sweep's family), those named in the legend.
+constexpr int mostLines = 12;
+
+} // namespace
+
+std::optional<double> valueAlong(const QList<QPointF>& points, double x)
+{
+    for (qsizetype k = 1; k < points.size(); ++k) {
+        const QPointF a = points[k - 1], b = points[k];
+        if (!(std::min(a.x(), b.x()) <= x && x <= std::max(a.x(), b.x())))
+            continue;
+        const double y = a.x() == b.x() ? a.y() : a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y());
+        if (std::isfinite(y))
+            return y;
+    }
+    return std::nullopt;
+}
+
+CursorReadout::CursorReadout(QChart* chart)
+    : m_chart(chart)
+    , m_guide(new QGraphicsLineItem(chart))
+    , m_box(new QGraphicsRectItem(chart))
+    , m_text(new QGraphicsSimpleTextItem(m_box))
+{
+    QPen guide(QColor(0x70, 0x70, 0x70), 1.0, Qt::DashLine);
+    guide.setCosmetic(true);
+    m_guide->setPen(guide);
+    m_guide->setZValue(30); // over the lines and their labels
+    m_box->setZValue(31);
+    m_box->setPen(QPen(QColor(0x90, 0x90, 0x90), 1.0));
+    hide();
+}
+
+void CursorReadout::hide()
+{
+    m_guide->setVisible(false);
+    m_box->setVisible(false);
+}
+
+QLineF CursorReadout::guide() const
+{
+    return QLineF(m_guide->mapToScene(m_guide->line().p1()), m_guide->mapToScene(m_guide->line().p2()));
+}
+
+void CursorReadout::refresh()
+{
+    if (isVisible())
+        showAt(m_at);
+}
+
+void CursorReadout::showAt(QPointF scenePosition)
+{
+    m_at = scenePosition;
+    const QPointF at = m_chart->mapFromScene(scenePosition);
+    const QRectF plot = m_chart->plotArea();
+    QValueAxis* horizontal = nullptr;
+    for (QAbstractAxis* axis : m_chart->axes(Qt::Horizontal))
+        if (auto* v = qobject_cast<QValueAxis*>(axis); v && v->isVisible()) {
+            horizontal = v;
+            break;
+        }
+    if (!plot.contains(at) || !horizontal) {
+        hide();
+        return;
+    }
+    // The named lines on that axis, with their values at the cursor's abscissa.
+    struct Line {
+        QString text;
+        bool inLegend;
+    };
+    std::vector<Line> lines;
+    double x = 0.0;
+    bool haveX = false;
+    const QList<QLegendMarker*> markers = m_chart->legend()->markers();
+    for (QAbstractSeries* s : m_chart->series()) {
+        auto* series = qobject_cast<QLineSeries*>(s);
+        if (!series || !series->isVisible() || series->name().isEmpty() ||
+            !series->attachedAxes().contains(horizontal))
+            continue;
+        QAbstractAxis* vertical = nullptr;
+        for (QAbstractAxis* axis : series->attachedAxes())
+            if (axis->orientation() == Qt::Vertical)
+                vertical = axis;
+        if (!vertical)
+            continue;
+        if (!haveX) {
+            x = m_chart->mapToValue(at, series).x();
+            haveX = true;
+        }
+        const std::optional<double> y = valueAlong(sampledPoints(series), x);
+        if (!y)
+            continue;
+        const bool inLegend = std::any_of(markers.begin(), markers.end(), [series](QLegendMarker* m) {
+            return m->series() == series && m->isVisible();
+        });
+        const QString unit = symbolAndUnit(vertical).second;
+        lines.push_back({QStringLiteral("%1: %2%3")
+                             .arg(series->name(), readable(*y), unit.isEmpty() ? QString() : u' ' + unit),
+                         inLegend});
+    }
+    if (qsizetype(lines.size()) > mostLines)
+        lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Line& l) { return !l.inLegend; }),
+                    lines.end());
+    if (lines.empty()) {
+        hide();
+        return;
+    }
+    const auto [symbol, unit] = symbolAndUnit(horizontal);
+    QStringList text{
+        QStringLiteral("%1 = %2%3").arg(symbol, readable(x), unit.isEmpty() ? QString() : u' ' + unit)};
+    for (std::size_t k = 0; k < lines.size() && k < std::size_t(mostLines); ++k)
+        text << lines[k].text;
+    m_text->setText(text.join(u'\n'));
+    m_text->setFont(m_chart->legend()->font());
+    m_text->setBrush(m_chart->titleBrush());
+    m_text->setPos(6.0, 4.0);
+    const QRectF inner = m_text->boundingRect();
+    const QSizeF size(inner.width() + 12.0, inner.height() + 8.0);
+    QColor background = m_chart->backgroundBrush().color();
+    background.setAlpha(235);
+    m_box->setBrush(background);
+    m_box->setRect(QRectF(QPointF(0.0, 0.0), size));
+    // Beside the guide, on the side with room, at the plot's top.
+    double left = at.x() + 12.0;
+    if (left + size.width() > plot.right())
+        left = std::max(plot.left(), at.x() - 12.0 - size.width());
+    m_box->setPos(std::round(left), std::round(plot.top() + 6.0));
+    m_guide->setLine(QLineF(at.x(), plot.top(), at.x(), plot.bottom()));
+    m_guide->setVisible(true);
+    m_box->setVisible(true);
+}
+
+} // namespace ascent::ui
