@@ -162,6 +162,35 @@ private Q_SLOTS:
         }
     }
 
+    // Two value axes along one edge whose ranges hold zero put it at the same place: Flight history put
+    // h = 0 at V = -6 000 m/s (Example 4.2's fall). Measured on the plot, as drawn at the export size.
+    void zerosLevelled_data() { drawnWithinHalfAPixel_data(); }
+    void zerosLevelled()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, kind);
+        auto chart = solvedChart(name, kind);
+        QVERIFY(chart);
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        const QRectF plot = chart->chart()->plotArea();
+        for (const Qt::Orientation o : {Qt::Horizontal, Qt::Vertical}) {
+            QStringList at;
+            double first = NAN;
+            for (QAbstractAxis* a : chart->chart()->axes(o)) {
+                auto* axis = qobject_cast<QValueAxis*>(a);
+                if (!axis || !axis->isVisible() || axis->min() > 0.0 || axis->max() < 0.0)
+                    continue;
+                const double f = -axis->min() / (axis->max() - axis->min());
+                const double pixel =
+                    o == Qt::Horizontal ? plot.left() + f * plot.width() : plot.bottom() - f * plot.height();
+                at << QStringLiteral("%1 at %2 px").arg(axis->titleText()).arg(pixel);
+                if (std::isnan(first))
+                    first = pixel;
+                QVERIFY2(std::abs(pixel - first) < 0.5, qPrintable(at.join(QStringLiteral("; "))));
+            }
+        }
+    }
+
     // The numbers along an axis keep at least half a line apart, in the narrowest chart the window allows
     // (its minimum size) as at the export size, in English and in Czech (1 000,0: wider). Read from the
     // label items Qt Charts draws, grouped by their axis.

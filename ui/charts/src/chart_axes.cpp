@@ -174,6 +174,7 @@ void FittedAxes::apply()
             }
         }
     }
+    alignZeros();
     // Every axis along that edge gets the same share of room, so that two axes beside each other keep their
     // zeros level. The end not widened a hair past its tick: Qt Charts draws the grid line of a tick on the
     // plot's edge or not as rounding falls, which differs with what the chart drew before.
@@ -189,6 +190,52 @@ void FittedAxes::apply()
             axis->setRange(lo, hi);
     }
     m_ranges.clear();
+}
+
+void FittedAxes::alignZeros()
+{
+    // Per orientation, the axes whose range holds zero (their ticks are anchored there): the share of each
+    // below zero, f = -lo / (hi - lo). Levelled at one share f by widening, never narrowing: an axis with
+    // less below zero gets a lower end down, one with more an upper end up. The share chosen widens the
+    // axes least in all (each axis's growth as a fraction of its span): the plot loses as little as it can.
+    for (const Qt::Orientation o : {Qt::Horizontal, Qt::Vertical}) {
+        std::vector<std::pair<QPointF*, double>> holding; // the range and its share below zero
+        for (auto& [axis, range] : m_ranges)
+            if (axis && axis->orientation() == o && range.x() <= 0.0 && range.y() >= 0.0 &&
+                range.y() > range.x())
+                holding.emplace_back(&range, -range.x() / (range.y() - range.x()));
+        if (holding.size() < 2)
+            continue;
+        const auto [least, most] = std::minmax_element(
+            holding.begin(), holding.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+        const double low = least->second, high = most->second;
+        if (high - low < 1e-9)
+            continue;
+        const auto cost = [&holding](double f) {
+            double total = 0.0;
+            for (const auto& [range, share] : holding) {
+                const double span = range->y() - range->x();
+                if (share < f)
+                    total += f < 1.0 ? (range->y() / (1.0 - f) - span) / span : INFINITY;
+                else if (share > f)
+                    total += f > 0.0 ? (-range->x() / f - span) / span : INFINITY;
+            }
+            return total;
+        };
+        double best = low, bestCost = cost(low);
+        constexpr int steps = 64;
+        for (int k = 1; k <= steps; ++k)
+            if (const double f = low + (high - low) * k / steps, c = cost(f); c < bestCost)
+                best = f, bestCost = c;
+        if (!std::isfinite(bestCost))
+            continue; // one axis all above zero from it, another all below: no widening levels them
+        for (auto& [range, share] : holding) {
+            if (share < best)
+                range->setX(-best * range->y() / (1.0 - best));
+            else if (share > best)
+                range->setY(-range->x() * (1.0 - best) / best);
+        }
+    }
 }
 
 void spaceTicks(QChart* chart)

@@ -57,6 +57,9 @@ public:
     void apply();
 
 private:
+    /// Two axes along one edge whose ranges hold zero put it at the same height (or place along x): the
+    /// ranges fitted so far widened to the same share below zero.
+    void alignZeros();
     friend QPointF fitAxis(QValueAxis*, double, double, bool);
     static FittedAxes* s_current;
     FittedAxes* m_outer;
