@@ -777,6 +777,14 @@
         <source>%1 is too long: after a coast of %3 s the vehicle falls back to the ground %2 s after the stage below burns out, before this stage can lift it again; give a shorter coast</source>
         <translation>%1 je příliš dlouhý: po letu setrvačností %3 s raketa dopadne na zem %2 s po dohoření stupně pod ním, dříve než ji tento stupeň znovu zvedne; zadejte kratší let setrvačností</translation>
     </message>
+    <message>
+        <source>is not given, yet the stage&apos;s propulsion is a vacuum figure: without it the thrust stays the vacuum thrust at every altitude (F = F_vac − p_a S_e)</source>
+        <translation>není zadána, přestože pohon stupně je zadán vakuovou hodnotou: bez ní zůstává tah v každé výšce vakuový (F = F_vac − p_a S_e)</translation>
+    </message>
+    <message>
+        <source>%1 is not given, yet the stage&apos;s propulsion is a vacuum figure: its thrust stays the vacuum thrust at every altitude. Give S_e for the thrust to fall with the air&apos;s pressure (F = F_vac − p_a S_e).</source>
+        <translation>%1 není zadána, přestože pohon stupně je zadán vakuovou hodnotou: tah tak zůstává v každé výšce vakuový. Zadejte S_e, aby tah klesal s tlakem vzduchu (F = F_vac − p_a S_e).</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>

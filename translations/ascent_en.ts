@@ -775,6 +775,14 @@
         <source>%1 is too long: after a coast of %3 s the vehicle falls back to the ground %2 s after the stage below burns out, before this stage can lift it again; give a shorter coast</source>
         <translation>%1 is too long: after a coast of %3 s the vehicle falls back to the ground %2 s after the stage below burns out, before this stage can lift it again; give a shorter coast</translation>
     </message>
+    <message>
+        <source>is not given, yet the stage's propulsion is a vacuum figure: without it the thrust stays the vacuum thrust at every altitude (F = F_vac − p_a S_e)</source>
+        <translation>is not given, yet the stage's propulsion is a vacuum figure: without it the thrust stays the vacuum thrust at every altitude (F = F_vac − p_a S_e)</translation>
+    </message>
+    <message>
+        <source>%1 is not given, yet the stage's propulsion is a vacuum figure: its thrust stays the vacuum thrust at every altitude. Give S_e for the thrust to fall with the air's pressure (F = F_vac − p_a S_e).</source>
+        <translation>%1 is not given, yet the stage's propulsion is a vacuum figure: its thrust stays the vacuum thrust at every altitude. Give S_e for the thrust to fall with the air's pressure (F = F_vac − p_a S_e).</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>

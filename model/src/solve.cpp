@@ -1,5 +1,6 @@
 #include "ascent/model/solution.hpp"
 
+#include "ascent/model/atmosphere.hpp"
 #include "ascent/model/propulsion.hpp"
 #include "ascent/model/rocket_equation.hpp"
 #include "ascent/model/trajectory.hpp"
@@ -648,6 +649,23 @@ Solution solve(const Scenario& sc, const SolveOptions& options)
         s.orbit = orbitAtBurnout({b.velocity, b.flightPathAngleDeg, b.altitude}, sc.g0, sc.earthRadius,
                                  sc.launchSite.value_or(LaunchSite{}));
     }
+    // A vacuum figure means the thrust in air is smaller by p_a S_e; without S_e it is not, and a student who
+    // chose the vacuum figure for that sees nothing change. Said for a stage that ignites in air of at least
+    // a hundredth of the sea-level pressure (below about 31 km): higher up p_a S_e is no matter.
+    if (sc.atmosphere != AtmosphereModel::None)
+        for (std::size_t i = 0; i < sc.stages.size(); ++i) {
+            const StageInput& st = sc.stages[i];
+            const bool vacuum = st.vacuumThrust || st.ispVacuum || st.ispVacuumSeconds;
+            std::optional<double> ignition; // the altitude where the stage ignites, as far as it is known
+            if (i == 0)
+                ignition = 0.0;
+            else if (s.numerical && s.numerical->stages.size() >= i)
+                ignition = s.numerical->stages[i - 1].point.altitude; // its coast before, if any, ignored
+            const bool inAir = ignition && us1976(*ignition).pressure >= 0.01 * standardSeaLevelPressure;
+            if (vacuum && inAir && !(st.nozzleExitArea.value_or(0.0) > 0.0))
+                s.warnings.push_back({"stages[" + std::to_string(i) + "].nozzle_exit_area",
+                                      Rule::VacuumFigureWithoutNozzle, 0.0, 0.0});
+        }
     if (sc.pitchOver && s.numerical && !s.numerical->pitchOverTime)
         s.warnings.push_back({"pitch_over.time", Rule::PitchOverNotFlown, sc.pitchOver->time, 0.0});
     if (!allFinite(s)) // a safety net: extreme but valid inputs must still never show NaN or inf

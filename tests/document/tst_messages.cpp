@@ -52,6 +52,9 @@ void TestMessages::english_data()
     row("α without a turn", {"angle_of_attack_deg", Rule::NeedsPitchOver, 5, 0}, {"pitch_over"});
     row("pitch-over falling", {"pitch_over.time", Rule::PitchOverNotFlown, 250, 0},
         {"pitch_over.time", "250", "not climbing"});
+    row("vacuum figure without S_e", {"stages[0].nozzle_exit_area", Rule::VacuumFigureWithoutNozzle, 0, 0},
+        {"stages[0].nozzle_exit_area", "nozzle exit area S_e of stage 1", "vacuum figure",
+         "F = F_vac − p_a S_e"});
     row("Isp from thrust", {"stages[0].thrust", Rule::DerivedIspAtMost, 6e8, 1e5},
         {"thrust F of stage 1", "I_sp = F / ṁ_P", "600,000,000", "100,000"});
     row("thrust from Isp", {"stages[0].mass_flow", Rule::DerivedThrustAtMost, 1.2e11, 1e10},
@@ -75,7 +78,7 @@ void TestMessages::english()
 
 void TestMessages::everyRuleHasWords()
 {
-    for (int r = int(Rule::Finite); r <= int(Rule::DerivedThrustAtMost); ++r)
+    for (int r = int(Rule::Finite); r <= int(Rule::VacuumFigureWithoutNozzle); ++r) // the first to the last
         QVERIFY2(!ui::Messages::rule({"x", Rule(r), 1, 2}).isEmpty(), qPrintable(QString::number(r)));
 }
 

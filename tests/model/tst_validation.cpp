@@ -21,6 +21,7 @@ private Q_SLOTS:
     void liftScenariosThatAreValid();
     void examplesAreValid();
     void pitchOverThatCannotTurnWarns();
+    void vacuumFigureWithoutNozzleWarns();
     void randomScenariosStayFinite();
 };
 
@@ -177,6 +178,46 @@ void TestValidation::liftScenariosThatAreValid()
         const Solution solution = solve(s);
         QVERIFY2(solution.ok(), solution.errors.empty() ? "" : solution.errors.front().field.c_str());
     }
+}
+
+// A vacuum figure in air without a nozzle exit area: the thrust is the vacuum thrust all the way up (the
+// flight is that of the same figure given as a sea-level one), and a warning on the stage's S_e says so.
+// With S_e the flight differs (less thrust low down) and no warning; without air, or for a stage that
+// ignites above about 31 km (p_a < 1 % of p_0), no warning either.
+void TestValidation::vacuumFigureWithoutNozzleWarns()
+{
+    Scenario s = textbookExample("4.2")->scenario;
+    s.atmosphere = AtmosphereModel::Us1976;
+    Scenario seaLevel = s;
+    s.stages[0].vacuumThrust = s.stages[0].thrust;
+    s.stages[0].thrust.reset();
+    const Solution bare = solve(s);
+    QVERIFY(bare.ok());
+    QCOMPARE(bare.warnings.size(), std::size_t(1));
+    QCOMPARE(bare.warnings.front().field, std::string("stages[0].nozzle_exit_area"));
+    QCOMPARE(bare.warnings.front().rule, Rule::VacuumFigureWithoutNozzle);
+    const Solution same = solve(seaLevel);
+    QVERIFY(bare.numerical && same.numerical);
+    QCOMPARE(bare.numerical->stages.back().point.velocity,
+             same.numerical->stages.back().point.velocity); // nothing changed
+    s.stages[0].nozzleExitArea = 0.3;
+    const Solution withNozzle = solve(s);
+    QVERIFY(withNozzle.ok() && withNozzle.warnings.empty());
+    QVERIFY(withNozzle.numerical->stages.back().point.velocity <
+            same.numerical->stages.back().point.velocity);
+    s.stages[0].nozzleExitArea.reset();
+    s.atmosphere = AtmosphereModel::None;
+    QVERIFY(solve(s).warnings.empty());
+    // The second stage ignites at the first's burnout, 34 km up in vacuum's flight and higher in air: no
+    // matter there.
+    Scenario upper = seaLevel;
+    upper.stages[1].vacuumThrust = upper.stages[1].thrust;
+    upper.stages[1].thrust.reset();
+    const Solution high = solve(upper);
+    QVERIFY(high.ok());
+    QVERIFY(high.numerical && high.numerical->stages.size() == 2);
+    QVERIFY(high.numerical->stages[0].point.altitude > 31000.0);
+    QVERIFY(high.warnings.empty());
 }
 
 // A pitch-over after the rocket has fallen back (a vertical flight's apogee of Example 4.1 is at 185 s) turns

@@ -626,6 +626,24 @@ private Q_SLOTS:
             (600'000.0 + model::standardSeaLevelPressure * 0.5) / 200.0 / model::standardGravity, 1e-9);
         propulsion->setCurrentIndex(int(ScenarioEditor::Propulsion::Thrust)); // back to the sea-level figure
         ASCENT_COMPARE_NEAR(*doc->scenario().stages[0].thrust, 600'000.0, 1e-9);
+        // A vacuum figure with S_e emptied: nothing would change with altitude, and the list under the form
+        // and the status bar say so.
+        propulsion->setCurrentIndex(int(ScenarioEditor::Propulsion::VacuumThrust));
+        QSignalSpy status(editor.get(), &ScenarioEditor::statusMessage);
+        QLineEdit* exitArea = editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area"));
+        exitArea->setFocus();
+        exitArea->selectAll();
+        QTest::keyClick(exitArea, Qt::Key_Backspace);
+        QVERIFY(!doc->scenario().stages[0].nozzleExitArea);
+        const QString warning = QStringLiteral(
+            "Nozzle exit area S_e of stage 1 is not given, yet the stage's propulsion is a vacuum "
+            "figure");
+        QVERIFY2(editor->messageText().startsWith(warning), qPrintable(editor->messageText()));
+        QVERIFY(!status.isEmpty() && status.last().at(0).toString().startsWith(warning));
+        typeInto(editor->fieldEdit(QStringLiteral("stages[0].nozzle_exit_area")), QStringLiteral("0.5"));
+        QVERIFY(editor->messageText().isEmpty());
+        QVERIFY(status.last().at(0).toString().isEmpty());
+        propulsion->setCurrentIndex(int(ScenarioEditor::Propulsion::Thrust));
 
         // The coast: no cell to type into on the first stage, one on the second.
         QLineEdit* firstCoast = editor->fieldEdit(QStringLiteral("stages[0].coast_before"));

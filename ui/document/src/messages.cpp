@@ -149,6 +149,9 @@ QString Messages::rule(const model::Issue& i)
         return tr("has no effect: at t = %1 s the rocket is not climbing (it falls back or has landed), so "
                   "the flight stays vertical")
             .arg(number(i.value));
+    case Rule::VacuumFigureWithoutNozzle:
+        return tr("is not given, yet the stage's propulsion is a vacuum figure: without it the thrust stays "
+                  "the vacuum thrust at every altitude (F = F_vac − p_a S_e)");
     case Rule::CoastNeedsStageBelow:
         return tr("goes only with an upper stage: the first stage ignites on the pad (got %1 s)")
             .arg(number(i.value));
@@ -243,6 +246,12 @@ QString Messages::explainedRule(const model::Issue& i)
     case Rule::PitchOverNotFlown:
         return tr("%1 has no effect: at t = %2 s the rocket is not climbing, so the flight stays vertical")
             .arg(name, number(i.value));
+    case Rule::VacuumFigureWithoutNozzle:
+        return tr("%1 is not given, yet the stage's propulsion is a vacuum figure: its thrust stays the "
+                  "vacuum "
+                  "thrust at every altitude. Give S_e for the thrust to fall with the air's pressure "
+                  "(F = F_vac − p_a S_e).")
+            .arg(name);
     case Rule::CoastNeedsStageBelow:
         return tr("%1 can be given only for an upper stage: the first stage ignites on the pad; you entered "
                   "%2 s")

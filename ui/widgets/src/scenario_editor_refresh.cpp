@@ -496,7 +496,11 @@ void ScenarioEditor::updateMessages()
     m_messages->setText(shown.join(QStringLiteral("<br/>")));
     m_messages->setVisible(!lines.isEmpty() || !warnings.isEmpty());
     m_messages->setAccessibleName(tr("Messages about the input"));
-    Q_EMIT statusMessage(lines.isEmpty() ? QString() : lines.front());
+    // The first problem, else the first warning (a vacuum figure without S_e, a pitch-over never flown): in
+    // the status bar, where it is seen without scrolling to the list under the form.
+    Q_EMIT statusMessage(!lines.isEmpty()      ? lines.front()
+                         : !warnings.isEmpty() ? warnings.front()
+                                               : QString());
 }
 
 QString ScenarioEditor::messageText() const

@@ -40,6 +40,9 @@ enum class Rule {
     /// the steered pitch-over asks, even at an angle of attack of 90°; limit 1 where the turn ran into a
     /// coast (no thrust at all), 0 where the thrust is too weak
     TurnNotFeasible,
+    /// a warning on nozzle_exit_area: the stage's propulsion is a vacuum figure and the flight has air, but
+    /// without S_e the thrust stays the vacuum thrust at every altitude (F = F_vac − p_a S_e)
+    VacuumFigureWithoutNozzle,
 };
 
 /// One broken rule: the field path (JSON-style, e.g. "stages[1].structural_ratio"), the rule, the offending
