@@ -4289,6 +4289,18 @@
         <source>Drag, nozzle and coast of the stages</source>
         <translation>Odpor, tryska a let setrvačností stupňů</translation>
     </message>
+    <message>
+        <source>empty + propellant</source>
+        <translation>prázdná + pohonné látky</translation>
+    </message>
+    <message>
+        <source>stage mass + ε</source>
+        <translation>hmotnost stupně + ε</translation>
+    </message>
+    <message>
+        <source>stage mass + propellant</source>
+        <translation>hmotnost stupně + pohonné látky</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

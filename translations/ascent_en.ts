@@ -4280,6 +4280,18 @@
         <source>Drag, nozzle and coast of the stages</source>
         <translation>Drag, nozzle and coast of the stages</translation>
     </message>
+    <message>
+        <source>empty + propellant</source>
+        <translation>empty + propellant</translation>
+    </message>
+    <message>
+        <source>stage mass + ε</source>
+        <translation>stage mass + ε</translation>
+    </message>
+    <message>
+        <source>stage mass + propellant</source>
+        <translation>stage mass + propellant</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::SolutionChart</name>

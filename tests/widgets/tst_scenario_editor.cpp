@@ -556,6 +556,13 @@ private Q_SLOTS:
         const double before = *doc->solution().burnoutAltitude;
         QComboBox* form = editor->massFormBox(0);
         QCOMPARE(form->currentIndex(), int(ScenarioEditor::MassForm::EmptyAndPropellant));
+        // The forms read in words in the list that opens; the cell, too narrow for them, shows the symbols,
+        // which the item's tooltip pairs with the words.
+        QCOMPARE(form->itemText(0), QStringLiteral("empty + propellant"));
+        QCOMPARE(form->itemText(1), QStringLiteral("stage mass + ε"));
+        QCOMPARE(form->itemText(2), QStringLiteral("stage mass + propellant"));
+        QCOMPARE(form->itemData(1, Qt::ToolTipRole).toString(), QStringLiteral("stage mass + ε (m_i, ε)"));
+        QVERIFY(form->sizeHint().width() < form->fontMetrics().horizontalAdvance(form->itemText(2)));
         form->setCurrentIndex(int(ScenarioEditor::MassForm::StageMassAndRatio));
         const model::StageInput& in = doc->scenario().stages[0];
         QCOMPARE(in.stageMass, std::optional<double>(7840.0));

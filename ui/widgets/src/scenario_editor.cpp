@@ -1,5 +1,6 @@
 #include <ascent/widgets/scenario_editor.hpp>
 
+#include "compact_combo_box.hpp"
 #include "editor_support.hpp"
 
 #include <ascent/document/messages.hpp>
@@ -315,7 +316,7 @@ void ScenarioEditor::buildUi()
 void ScenarioEditor::createRow(int row)
 {
     StageRow r;
-    r.massForm = new QComboBox;
+    r.massForm = new CompactComboBox; // the forms in words in its list, their symbols in the cell
     r.massForm->addItems({QString(), QString(), QString()});
     r.firstMass = makeNumberEdit(nullptr, cellDigits);
     r.secondMass = makeNumberEdit(nullptr, cellDigits);

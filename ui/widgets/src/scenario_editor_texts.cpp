@@ -1,6 +1,7 @@
 // ScenarioEditor: the words of its headers, tooltips and accessible names, in the chosen language.
 #include <ascent/widgets/scenario_editor.hpp>
 
+#include "compact_combo_box.hpp"
 #include "editor_support.hpp"
 
 #include <ascent/document/stage_fields.hpp>
@@ -140,9 +141,11 @@ void ScenarioEditor::retranslateUi()
     for (int row = 0; row < int(m_rows.size()); ++row) {
         rowNames << QString::number(row + 1);
         const StageRow& r = m_rows[std::size_t(row)];
-        r.massForm->setItemText(int(MassForm::EmptyAndPropellant), tr("m_E, m_P"));
-        r.massForm->setItemText(int(MassForm::StageMassAndRatio), tr("m_i, ε"));
-        r.massForm->setItemText(int(MassForm::StageMassAndPropellant), tr("m_i, m_P"));
+        auto* form = static_cast<CompactComboBox*>(r.massForm);
+        form->setItemTexts(int(MassForm::EmptyAndPropellant), tr("empty + propellant"), tr("m_E, m_P"));
+        form->setItemTexts(int(MassForm::StageMassAndRatio), tr("stage mass + ε"), tr("m_i, ε"));
+        form->setItemTexts(int(MassForm::StageMassAndPropellant), tr("stage mass + propellant"),
+                           tr("m_i, m_P"));
         describe(r.massForm, tr("Stage %1: how the mass is given").arg(row + 1), massFormTip);
         r.propulsion->setItemText(int(Propulsion::IspMetresPerSecond), tr("I_sp (m/s)"));
         r.propulsion->setItemText(int(Propulsion::IspSeconds), tr("I_sp (s)"));
