@@ -14,6 +14,7 @@
 #include <ascent/model/textbook.hpp>
 
 #include <QAbstractAxis>
+#include <QAreaSeries>
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QDir>
@@ -163,7 +164,9 @@ private Q_SLOTS:
     }
 
     // Two value axes along one edge whose ranges hold zero put it at the same place: Flight history put
-    // h = 0 at V = -6 000 m/s (Example 4.2's fall). Measured on the plot, as drawn at the export size.
+    // h = 0 at V = -6 000 m/s (Example 4.2's fall). Measured on the plot, as drawn at the export size. The
+    // flight conditions' q and M, never negative, are not levelled with γ where that would number them
+    // below zero: their zero stays at the bottom of the plot, and γ and the lift are levelled alone.
     void zerosLevelled_data() { drawnWithinHalfAPixel_data(); }
     void zerosLevelled()
     {
@@ -180,6 +183,12 @@ private Q_SLOTS:
                 auto* axis = qobject_cast<QValueAxis*>(a);
                 if (!axis || !axis->isVisible() || axis->min() > 0.0 || axis->max() < 0.0)
                     continue;
+                if (ui::ChartKind(kind) == ui::ChartKind::FlightConditions &&
+                    (axis->titleText().contains(QStringLiteral("q [")) ||
+                     axis->titleText().contains(QStringLiteral("Mach")))) {
+                    QCOMPARE(axis->min(), 0.0);
+                    continue;
+                }
                 const double f = -axis->min() / (axis->max() - axis->min());
                 const double pixel =
                     o == Qt::Horizontal ? plot.left() + f * plot.width() : plot.bottom() - f * plot.height();
@@ -188,6 +197,43 @@ private Q_SLOTS:
                     first = pixel;
                 QVERIFY2(std::abs(pixel - first) < 0.5, qPrintable(at.join(QStringLiteral("; "))));
             }
+        }
+    }
+
+    // Every area named in the legend has its colour in the legend's swatch: the Flow tab's bands (Qt 6.4 drew
+    // an area's marker from its series as an empty box), in both languages.
+    void areaSwatchesInTheirColours_data() { scenarios({"gravity-turn", "sounding-rocket-drag"}); }
+    void areaSwatchesInTheirColours()
+    {
+        QFETCH(QString, name);
+        for (const char* language : {"en", "cs"}) {
+            auto chart = solvedChartIn(QString::fromLatin1(language), name, int(ui::ChartKind::FlowRegime));
+            QVERIFY(chart);
+            const QImage image = ui::renderChart(*chart, QSize(1200, 800));
+            const QRectF legend = chart->chart()->legend()->sceneBoundingRect();
+            int checked = 0;
+            for (QAbstractSeries* s : chart->chart()->series()) {
+                auto* area = qobject_cast<QAreaSeries*>(s);
+                if (!area || !area->isVisible())
+                    continue;
+                const QList<QLegendMarker*> markers = chart->chart()->legend()->markers(area);
+                if (markers.isEmpty() || !markers.front()->isVisible())
+                    continue;
+                const QColor want = area->brush().color();
+                int matching = 0;
+                for (int y = int(legend.top()); y < int(legend.bottom()); ++y)
+                    for (int x = int(legend.left()); x < int(legend.right()); ++x) {
+                        const QColor c = image.pixelColor(x, y);
+                        matching += std::abs(c.red() - want.red()) + std::abs(c.green() - want.green()) +
+                                        std::abs(c.blue() - want.blue()) <
+                                    12;
+                    }
+                QVERIFY2(matching >= 20, qPrintable(QStringLiteral("%1 (%2): %3 pixels of its colour")
+                                                        .arg(area->name(), QLatin1String(language))
+                                                        .arg(matching)));
+                ++checked;
+            }
+            QVERIFY(checked >= 2);
         }
     }
 

@@ -192,49 +192,73 @@ void FittedAxes::apply()
     m_ranges.clear();
 }
 
+namespace {
+
+/// An axis's fitted range that holds zero, and its share below zero, f = -lo / (hi - lo).
+struct Holding {
+    QPointF* range;
+    double share;
+    bool aboveZero; ///< FittedAxes::keepAboveZero: its lower end stays
+};
+
+/// Levels the axes' zeros at one share f by widening, never narrowing: an axis with less below zero gets a
+/// lower end down, one with more an upper end up. The share chosen widens the axes least in all (each
+/// axis's growth as a fraction of its span): the plot loses as little as it can. False where no share can
+/// be reached (an axis that must keep its lower end at zero beside one that has numbers below zero).
+bool level(const std::vector<Holding>& holding)
+{
+    if (holding.size() < 2)
+        return true;
+    const auto [least, most] = std::minmax_element(
+        holding.begin(), holding.end(), [](const Holding& a, const Holding& b) { return a.share < b.share; });
+    const double low = least->share, high = most->share;
+    if (high - low < 1e-9)
+        return true;
+    const auto cost = [&holding](double f) {
+        double total = 0.0;
+        for (const auto& [range, share, aboveZero] : holding) {
+            const double span = range->y() - range->x();
+            if (share < f)
+                total += f < 1.0 && !aboveZero ? (range->y() / (1.0 - f) - span) / span : INFINITY;
+            else if (share > f)
+                total += f > 0.0 ? (-range->x() / f - span) / span : INFINITY;
+        }
+        return total;
+    };
+    double best = low, bestCost = cost(low);
+    constexpr int steps = 64;
+    for (int k = 1; k <= steps; ++k)
+        if (const double f = low + (high - low) * k / steps, c = cost(f); c < bestCost)
+            best = f, bestCost = c;
+    if (!std::isfinite(bestCost))
+        return false;
+    for (const auto& [range, share, aboveZero] : holding) {
+        if (share < best)
+            range->setX(-best * range->y() / (1.0 - best));
+        else if (share > best)
+            range->setY(-range->x() * (1.0 - best) / best);
+    }
+    return true;
+}
+
+} // namespace
+
 void FittedAxes::alignZeros()
 {
-    // Per orientation, the axes whose range holds zero (their ticks are anchored there): the share of each
-    // below zero, f = -lo / (hi - lo). Levelled at one share f by widening, never narrowing: an axis with
-    // less below zero gets a lower end down, one with more an upper end up. The share chosen widens the
-    // axes least in all (each axis's growth as a fraction of its span): the plot loses as little as it can.
+    // Per orientation, the axes whose range holds zero (their ticks are anchored there). Where the axes kept
+    // above zero cannot be levelled with the others, the others are levelled among themselves.
     for (const Qt::Orientation o : {Qt::Horizontal, Qt::Vertical}) {
-        std::vector<std::pair<QPointF*, double>> holding; // the range and its share below zero
+        std::vector<Holding> holding;
         for (auto& [axis, range] : m_ranges)
             if (axis && axis->orientation() == o && range.x() <= 0.0 && range.y() >= 0.0 &&
                 range.y() > range.x())
-                holding.emplace_back(&range, -range.x() / (range.y() - range.x()));
-        if (holding.size() < 2)
+                holding.push_back(
+                    {&range, -range.x() / (range.y() - range.x()),
+                     std::find(m_aboveZero.begin(), m_aboveZero.end(), axis.data()) != m_aboveZero.end()});
+        if (level(holding))
             continue;
-        const auto [least, most] = std::minmax_element(
-            holding.begin(), holding.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-        const double low = least->second, high = most->second;
-        if (high - low < 1e-9)
-            continue;
-        const auto cost = [&holding](double f) {
-            double total = 0.0;
-            for (const auto& [range, share] : holding) {
-                const double span = range->y() - range->x();
-                if (share < f)
-                    total += f < 1.0 ? (range->y() / (1.0 - f) - span) / span : INFINITY;
-                else if (share > f)
-                    total += f > 0.0 ? (-range->x() / f - span) / span : INFINITY;
-            }
-            return total;
-        };
-        double best = low, bestCost = cost(low);
-        constexpr int steps = 64;
-        for (int k = 1; k <= steps; ++k)
-            if (const double f = low + (high - low) * k / steps, c = cost(f); c < bestCost)
-                best = f, bestCost = c;
-        if (!std::isfinite(bestCost))
-            continue; // one axis all above zero from it, another all below: no widening levels them
-        for (auto& [range, share] : holding) {
-            if (share < best)
-                range->setX(-best * range->y() / (1.0 - best));
-            else if (share > best)
-                range->setY(-range->x() * (1.0 - best) / best);
-        }
+        std::erase_if(holding, [](const Holding& h) { return h.aboveZero; });
+        level(holding); // else one axis all above zero from it, another all below: no widening levels them
     }
 }
 

@@ -55,6 +55,9 @@ public:
     ~FittedAxes();
     /// Sets the ranges fitted so far, the marks being set; later fitAxis calls set theirs at once.
     void apply();
+    /// The axis of a quantity that is never negative (q, M): its zero is levelled with another axis's only
+    /// where that needs no numbers below zero on it (a Mach number of −8 reads as a fault).
+    void keepAboveZero(QValueAxis* axis) { m_aboveZero.push_back(axis); }
 
 private:
     /// Two axes along one edge whose ranges hold zero put it at the same height (or place along x): the
@@ -65,6 +68,7 @@ private:
     FittedAxes* m_outer;
     QChart* m_chart;
     std::vector<std::pair<QPointer<QValueAxis>, QPointF>> m_ranges;
+    std::vector<QValueAxis*> m_aboveZero; ///< see keepAboveZero
     bool m_applied = false;
 };
 

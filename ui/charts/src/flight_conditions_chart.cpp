@@ -160,6 +160,8 @@ void FlightConditionsChart::redraw()
                 .arg(formatNumber(down.value / 1000.0, 2), formatNumber(down.altitude / 1000.0, 2)),
             Qt::AlignLeft);
     }
+    fitted.keepAboveZero(m_pressureAxis); // q and M are never negative; γ and the lift may be
+    fitted.keepAboveZero(m_machAxis);
     fitAxis(m_timeAxis, 0.0, tMax > 0.0 ? tMax : 1.0, true);
     fitAxis(m_pressureAxis, 0.0, qMax > 0.0 ? qMax * 1.08 : 1.0, true);
     fitAxis(m_machAxis, 0.0, machMax > 0.0 ? machMax * 1.04 : 1.0, true);

@@ -243,8 +243,10 @@ void SolutionChart::applyPalette()
     // its shape; not one colour square for every kind. Bars keep their squares: Qt 6.4 crashes setting the
     // tooltips of a bar set's marker drawn from its series.
     const QList<QAbstractSeries*> all = c->series();
+    // Areas too: Qt 6.4 draws an area's marker from its series as an empty box (the Flow tab's bands could
+    // not be told apart).
     const bool bars = std::any_of(all.begin(), all.end(), [](const QAbstractSeries* s) {
-        return s->type() == QAbstractSeries::SeriesTypeBar ||
+        return s->type() == QAbstractSeries::SeriesTypeArea || s->type() == QAbstractSeries::SeriesTypeBar ||
                s->type() == QAbstractSeries::SeriesTypeStackedBar ||
                s->type() == QAbstractSeries::SeriesTypeHorizontalBar ||
                s->type() == QAbstractSeries::SeriesTypePercentBar ||
