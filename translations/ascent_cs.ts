@@ -3652,12 +3652,20 @@
         <translation>obr. 4-11 učebnice</translation>
     </message>
     <message>
-        <source>the book&apos;s point: ΔV = %1 m/s at I_sp = %2 m/s</source>
-        <translation>bod z učebnice: ΔV = %1 m/s při I_sp = %2 m/s</translation>
-    </message>
-    <message>
         <source>%1λ = %2, ε = %3, ΔV = %4 m/s</source>
         <translation>%1λ = %2, ε = %3, ΔV = %4 m/s</translation>
+    </message>
+    <message>
+        <source>the book&apos;s point, λ = %1, ε = %2: ΔV = %3 m/s at I_sp = %4 m/s</source>
+        <translation>bod z učebnice, λ = %1, ε = %2: ΔV = %3 m/s při I_sp = %4 m/s</translation>
+    </message>
+    <message>
+        <source>one stage of the same masses: λ = %1, ΔV = %2 m/s</source>
+        <translation>jeden stupeň týchž hmotností: λ = %1, ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>one stage of the same masses</source>
+        <translation>jeden stupeň týchž hmotností</translation>
     </message>
 </context>
 <context>

@@ -3644,12 +3644,20 @@
         <translation>Fig. 4-11 of the book</translation>
     </message>
     <message>
-        <source>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</source>
-        <translation>the book's point: ΔV = %1 m/s at I_sp = %2 m/s</translation>
-    </message>
-    <message>
         <source>%1λ = %2, ε = %3, ΔV = %4 m/s</source>
         <translation>%1λ = %2, ε = %3, ΔV = %4 m/s</translation>
+    </message>
+    <message>
+        <source>the book's point, λ = %1, ε = %2: ΔV = %3 m/s at I_sp = %4 m/s</source>
+        <translation>the book's point, λ = %1, ε = %2: ΔV = %3 m/s at I_sp = %4 m/s</translation>
+    </message>
+    <message>
+        <source>one stage of the same masses: λ = %1, ΔV = %2 m/s</source>
+        <translation>one stage of the same masses: λ = %1, ΔV = %2 m/s</translation>
+    </message>
+    <message>
+        <source>one stage of the same masses</source>
+        <translation>one stage of the same masses</translation>
     </message>
 </context>
 <context>

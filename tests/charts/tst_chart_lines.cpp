@@ -2,6 +2,7 @@
 // drawn must be a subsequence of the samples that passes within half a pixel of every one of them, measured
 // here in the chart's own pixels, at the export size and after a zoom, for every chart of every example.
 #include "scenario_test_support.hpp"
+#include "tolerance.hpp"
 
 #include <ascent/charts/chart_export.hpp>
 #include <ascent/charts/losses_chart.hpp>
@@ -1018,6 +1019,44 @@ private Q_SLOTS:
         map->setFamily({0.05, 0.2}, 0.5);
         (void)ui::renderChart(*map, QSize(1200, 800));
         QVERIFY(!map->bookPoint()->isVisible());
+    }
+
+    // Fig. 4-11 marks Example 4.3's two stages as one of the same masses: at λ = m_PL / (m_0 − m_PL) on
+    // its ε curve, where I_sp ln((1 + λ) / (ε + λ)) is the solution's single-stage ΔV (the book's 4 597.4
+    // m/s), with a label; the book's own point names its λ and ε. Nothing for one stage, or for stages of
+    // different I_sp (Example 4.2).
+    void mapMarksTheSingleStageEquivalent()
+    {
+        const model::Solution solution = model::solve(test::scenarioNamed(QStringLiteral("4.3")));
+        QVERIFY(solution.ok() && solution.singleStageIdealVelocity);
+        ui::PayloadRatioMapChart chart;
+        chart.setSolution(solution);
+        (void)ui::renderChart(chart, QSize(1200, 800));
+        QScatterSeries* single = chart.singleStagePoint();
+        QVERIFY(single->isVisible());
+        QCOMPARE(single->points().size(), qsizetype(1));
+        const QPointF p = single->points().front();
+        const double lambda =
+            solution.vehicle.payloadMass / (solution.launchMass - solution.vehicle.payloadMass);
+        ASCENT_COMPARE_NEAR(p.x(), lambda, 1e-12);
+        const double isp = solution.vehicle.stages.front().isp;
+        const double eps = solution.stages.front().ratios.structuralRatio;
+        ASCENT_COMPARE_NEAR(isp * std::log((1.0 + p.x()) / (eps + p.x())), *solution.singleStageIdealVelocity,
+                            1e-9);
+        ASCENT_COMPARE_NEAR(*solution.singleStageIdealVelocity, 4597.4, 1e-5); // the book, to its 0.1 m/s
+        QStringList texts;
+        for (const QGraphicsItem* item : chart.scene()->items())
+            if (const auto* t = dynamic_cast<const QGraphicsSimpleTextItem*>(item); t && t->isVisible())
+                texts << t->text();
+        const QString joined = texts.join(u'|');
+        QVERIFY2(joined.contains(QStringLiteral("one stage of the same masses: λ = ")), qPrintable(joined));
+        QVERIFY2(joined.contains(QStringLiteral("ΔV = 4,597.4 m/s")), qPrintable(joined));
+        QVERIFY2(joined.contains(QStringLiteral("the book's point, λ = 0.05, ε = 0.1:")), qPrintable(joined));
+        for (const char* other : {"4.1", "4.2"}) {
+            ui::PayloadRatioMapChart map;
+            map.setSolution(model::solve(test::scenarioNamed(QString::fromLatin1(other))));
+            QVERIFY(!map.singleStagePoint()->isVisible());
+        }
     }
 
     // A design point near the end of the λ axis widens the axis past its last tick (room for its marker):

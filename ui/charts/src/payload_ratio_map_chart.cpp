@@ -1,5 +1,7 @@
 #include <ascent/charts/payload_ratio_map_chart.hpp>
 
+#include <ascent/model/staging.hpp>
+
 #include "chart_support.hpp"
 #include <ascent/document/number_format.hpp>
 
@@ -65,6 +67,11 @@ PayloadRatioMapChart::PayloadRatioMapChart(QWidget* parent)
     m_book->setMarkerSize(11);
     m_book->setBrush(Qt::white);
     m_book->setPen(QPen(QColor(0x50, 0x50, 0x50), 2.0));
+    m_single = new QScatterSeries;
+    m_single->setMarkerShape(QScatterSeries::MarkerShapeRotatedRectangle);
+    m_single->setMarkerSize(13);
+    m_single->setBrush(Qt::white);
+    m_single->setPen(QPen(QColor(0x7a, 0x4f, 0x9a), 2.0));
     m_annotations = new Annotations(c);
     c->legend()->setAlignment(Qt::AlignRight);
     rebuildFamily();
@@ -88,7 +95,7 @@ void PayloadRatioMapChart::rebuildFamily()
     for (QLineSeries* s : m_curves)
         chart()->removeSeries(s), delete s;
     m_curves.clear();
-    for (QScatterSeries* marks : {m_design, m_book})
+    for (QScatterSeries* marks : {m_design, m_book, m_single})
         if (chart()->series().contains(marks))
             chart()->removeSeries(marks);
     for (std::size_t k = 0; k < m_family.size(); ++k) {
@@ -109,7 +116,7 @@ void PayloadRatioMapChart::rebuildFamily()
         m_curves.push_back(s);
     }
     m_familyEnd = m_maxPayloadRatio;
-    for (QScatterSeries* marks : {m_book, m_design}) {
+    for (QScatterSeries* marks : {m_book, m_single, m_design}) {
         chart()->addSeries(marks);
         marks->attachAxis(m_lambdaAxis);
         marks->attachAxis(m_ratioAxis);
@@ -172,9 +179,29 @@ void PayloadRatioMapChart::redraw()
     m_book->setVisible(bookShown);
     if (bookShown)
         m_annotations->add(book.front(), m_book,
-                           tr("the book's point: ΔV = %1 m/s at I_sp = %2 m/s")
-                               .arg(formatNumber(bookIsp * book.front().y(), 2), formatNumber(bookIsp, 0)),
+                           tr("the book's point, λ = %1, ε = %2: ΔV = %3 m/s at I_sp = %4 m/s")
+                               .arg(formatNumber(bookLambda, 2), formatNumber(bookEps, 1),
+                                    formatNumber(bookIsp * book.front().y(), 2), formatNumber(bookIsp, 0)),
                            Qt::AlignRight | Qt::AlignBottom);
+    // Two or more stages that share I_sp and ε, as one stage of the same masses (Example 4.3's comparison):
+    // λ = m_PL / Σ m_i on the same ε curve, its ΔV the solution's (4.13 for one stage).
+    QList<QPointF> single;
+    std::optional<model::Vehicle> one;
+    if (s.stages.size() > 1 && s.singleStageIdealVelocity)
+        one = model::singleStageEquivalent(s.vehicle);
+    if (one) {
+        const model::Stage& st = one->stages.front();
+        const double stageMass = st.emptyMass + st.propellantMass;
+        const double lambda = one->payloadMass / stageMass, eps = st.emptyMass / stageMass;
+        single.append({lambda, finalVelocityPerIsp(lambda, eps)});
+        maxY = std::max(maxY, single.back().y());
+        m_annotations->add(single.front(), m_single,
+                           tr("one stage of the same masses: λ = %1, ΔV = %2 m/s")
+                               .arg(formatNumber(lambda, 4), formatNumber(*s.singleStageIdealVelocity, 1)),
+                           Qt::AlignLeft | Qt::AlignBottom);
+    }
+    m_single->replace(single);
+    m_single->setVisible(!single.isEmpty());
     for (std::size_t i = 0; i < s.stages.size(); ++i) {
         const StageResult& st = s.stages[i];
         const QString who = s.stages.size() > 1 ? tr("stage %1: ").arg(i + 1) : QString();
@@ -231,6 +258,7 @@ void PayloadRatioMapChart::retranslate()
         m_curves[k]->setName(tr("ε = %1").arg(formatNumber(m_family[k], 3)));
     m_design->setName(tr("design point"));
     m_book->setName(tr("Fig. 4-11 of the book"));
+    m_single->setName(tr("one stage of the same masses"));
     if (!shown().stages.empty() && !isStale())
         redraw();
 }

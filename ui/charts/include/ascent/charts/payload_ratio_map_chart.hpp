@@ -27,6 +27,8 @@ public:
     QScatterSeries* designPoints() const { return m_design; }
     /// The book's point of Fig. 4-11, shown while the family has ε = 0.1.
     QScatterSeries* bookPoint() const { return m_book; }
+    /// The vehicle's stages as one stage of the same masses (where they share I_sp and ε), for tests.
+    QScatterSeries* singleStagePoint() const { return m_single; }
 
     bool overlaysRuns() const override { return true; }
 
@@ -48,6 +50,7 @@ private:
     std::vector<QLineSeries*> m_stageCurves; ///< the curve through each design point
     QScatterSeries* m_design;
     QScatterSeries* m_book;
+    QScatterSeries* m_single;
     Annotations* m_annotations;
 };
 
