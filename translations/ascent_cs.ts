@@ -2990,16 +2990,16 @@
         <translation>nedefinováno</translation>
     </message>
     <message>
-        <source>events: burnout, pitch-over, apogee</source>
-        <translation>události: dohoření, manévr náklonu, dostup</translation>
-    </message>
-    <message>
         <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</source>
         <translation>rychlostní oblast (0 nestlačitelné, 1 podzvukové, 2 transsonické, 3 nadzvukové, 4 hypersonické)</translation>
     </message>
     <message>
         <source>flow regime (0 continuum, 1 slip, 2 molecular)</source>
         <translation>režim proudění (0 kontinuum, 1 skluzové, 2 molekulární)</translation>
+    </message>
+    <message>
+        <source>events: %1</source>
+        <translation>události: %1</translation>
     </message>
 </context>
 <context>

@@ -2982,16 +2982,16 @@
         <translation>not defined</translation>
     </message>
     <message>
-        <source>events: burnout, pitch-over, apogee</source>
-        <translation>events: burnout, pitch-over, apogee</translation>
-    </message>
-    <message>
         <source>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</source>
         <translation>speed band (0 incompressible, 1 subsonic, 2 transonic, 3 supersonic, 4 hypersonic)</translation>
     </message>
     <message>
         <source>flow regime (0 continuum, 1 slip, 2 molecular)</source>
         <translation>flow regime (0 continuum, 1 slip, 2 molecular)</translation>
+    </message>
+    <message>
+        <source>events: %1</source>
+        <translation>events: %1</translation>
     </message>
 </context>
 <context>

@@ -201,6 +201,47 @@ private Q_SLOTS:
         }
     }
 
+    // The Flow tab's events are upright lines only: between them the line runs below the plot, where it is
+    // clipped (along the bottom edge it read as a dashed axis); the legend names the kinds the flight has
+    // (no pitch-over for the vertical sounding rocket, one for the gravity turn).
+    void flowEventsUpright_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("legend");
+        QTest::addRow("sounding-rocket-drag")
+            << QStringLiteral("sounding-rocket-drag") << QStringLiteral("events: burnout, apogee");
+        QTest::addRow("gravity-turn")
+            << QStringLiteral("gravity-turn") << QStringLiteral("events: burnout, pitch-over, apogee");
+    }
+    void flowEventsUpright()
+    {
+        QFETCH(QString, name);
+        QFETCH(QString, legend);
+        auto chart = solvedChart(name, int(ui::ChartKind::FlowRegime));
+        QVERIFY(chart);
+        (void)ui::renderChart(*chart, QSize(1200, 800));
+        QLineSeries* events = nullptr;
+        for (QAbstractSeries* s : chart->chart()->series())
+            if (s->name().startsWith(QStringLiteral("events:")))
+                events = qobject_cast<QLineSeries*>(s);
+        QVERIFY(events);
+        QCOMPARE(events->name(), legend);
+        QValueAxis* strips = nullptr;
+        for (QAbstractAxis* a : events->attachedAxes())
+            if (a->orientation() == Qt::Vertical)
+                strips = qobject_cast<QValueAxis*>(a);
+        QVERIFY(strips);
+        const QList<QPointF> points = ui::sampledPoints(events);
+        QVERIFY(points.size() >= 6);
+        for (qsizetype k = 1; k < points.size(); ++k)
+            if (points[k].x() != points[k - 1].x())
+                QVERIFY2(points[k].y() < strips->min() && points[k - 1].y() < strips->min(),
+                         qPrintable(QStringLiteral("from t = %1 to %2 at %3")
+                                        .arg(points[k - 1].x())
+                                        .arg(points[k].x())
+                                        .arg(points[k].y())));
+    }
+
     // Every area named in the legend has its colour in the legend's swatch: the Flow tab's bands (Qt 6.4 drew
     // an area's marker from its series as an empty box), in both languages.
     void areaSwatchesInTheirColours_data() { scenarios({"gravity-turn", "sounding-rocket-drag"}); }

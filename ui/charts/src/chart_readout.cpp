@@ -5,6 +5,7 @@
 #include <ascent/document/number_format.hpp>
 
 #include <QBrush>
+#include <QCategoryAxis>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -121,8 +122,8 @@ void CursorReadout::showAt(QPointF scenePosition)
         for (QAbstractAxis* axis : series->attachedAxes())
             if (axis->orientation() == Qt::Vertical)
                 vertical = axis;
-        if (!vertical)
-            continue;
+        if (!vertical || qobject_cast<QCategoryAxis*>(vertical))
+            continue; // a line over named strips (the Flow tab's events) has no value to read
         if (!haveX) {
             x = m_chart->mapToValue(at, series).x();
             haveX = true;

@@ -167,18 +167,25 @@ void FlowRegimeChart::redraw()
     m_bands.clear();
     double tEnd = 1.0;
     QList<QPointF> events;
+    m_eventKinds = 0;
     if (s.numerical && !s.numerical->curves.time.empty()) {
         const NumericalCurves& c = s.numerical->curves;
         appendBands(Strip::SpeedBand, c.time, speedSamples(c), machLimits.data(), m_bands);
         appendBands(Strip::FlowRegime, c.time, flowSamples(c), knudsenLimits.data(), m_bands);
         tEnd = std::max(c.time.back(), 1e-9);
-        // The events as one line that drops back along the bottom edge between them.
+        // The events as one line that drops back below the plot between them, where the plot's clip hides it
+        // (along the bottom edge it read as a dashed axis).
+        constexpr double below = flowBottom - (speedTop - flowBottom);
         for (const TrajectoryEvent& e : s.numerical->events) {
-            if (e.kind != TrajectoryEventKind::Burnout && e.kind != TrajectoryEventKind::Apogee &&
-                e.kind != TrajectoryEventKind::PitchOver)
+            const int bit = e.kind == TrajectoryEventKind::Burnout     ? 1
+                            : e.kind == TrajectoryEventKind::PitchOver ? 2
+                            : e.kind == TrajectoryEventKind::Apogee    ? 4
+                                                                       : 0;
+            if (!bit)
                 continue;
-            events << QPointF(e.point.time, flowBottom) << QPointF(e.point.time, speedTop)
-                   << QPointF(e.point.time, flowBottom);
+            m_eventKinds |= bit;
+            events << QPointF(e.point.time, below) << QPointF(e.point.time, speedTop)
+                   << QPointF(e.point.time, below);
         }
     }
     for (const Area& a : m_areas) {
@@ -205,6 +212,7 @@ void FlowRegimeChart::redraw()
             m->setVisible(false);
     setPoints(m_events, events);
     showSeries(chart(), m_events, !events.isEmpty());
+    nameEvents();
 
     // Names in the stretches, where they fit (placeBandLabels); the events at the bottom edge.
     for (QGraphicsSimpleTextItem* item : m_bandLabels)
@@ -347,7 +355,21 @@ void FlowRegimeChart::setTexts()
         a.series->setName(categoryName(a.strip, a.category).toHtmlEscaped());
     area(Strip::SpeedBand, notDefined)->setName(tr("not defined"));
     area(Strip::FlowRegime, notDefined)->setName(tr("not defined"));
-    m_events->setName(tr("events: burnout, pitch-over, apogee"));
+    nameEvents();
+}
+
+void FlowRegimeChart::nameEvents()
+{
+    QStringList kinds;
+    if (m_eventKinds & 1)
+        kinds << tr("burnout");
+    if (m_eventKinds & 2)
+        kinds << tr("pitch-over");
+    if (m_eventKinds & 4)
+        kinds << tr("apogee");
+    const QString name = tr("events: %1").arg(kinds.join(QStringLiteral(", ")));
+    if (m_events->name() != name)
+        m_events->setName(name);
 }
 
 } // namespace ascent::ui

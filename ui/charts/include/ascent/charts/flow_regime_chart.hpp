@@ -63,6 +63,9 @@ private:
     QValueAxis* m_timeAxis;
     QCategoryAxis* m_stripAxis;
     QLineSeries* m_events;
+    /// The kinds of event the flight has (burnout, pitch-over, apogee), as bits 0–2: the legend names them.
+    int m_eventKinds = 0;
+    void nameEvents();
     Annotations* m_annotations;
     std::vector<QGraphicsSimpleTextItem*> m_bandLabels; ///< one per band, owned by the chart
 };
