@@ -196,6 +196,38 @@ private Q_SLOTS:
         QVERIFY(spans());
     }
 
+    // The Mach number is drawn only where the air has a speed of sound: the gravity turn leaves the model's
+    // atmosphere (1000 km) for most of its flight, and one line over that stretch read as a Mach number held
+    // there. Every drawn segment joins two samples with no undefined one between them, and every defined
+    // sample is drawn.
+    void machOnlyWhereDefined()
+    {
+        const model::Solution s = solved(QStringLiteral("gravity-turn"));
+        QVERIFY(s.numerical);
+        const model::NumericalCurves& c = s.numerical->curves;
+        ui::FlightConditionsChart chart;
+        chart.setSolution(s);
+        std::vector<QList<QPointF>> lines;
+        for (QAbstractSeries* series : chart.chart()->series())
+            if (auto* line = qobject_cast<QLineSeries*>(series);
+                line && line->isVisible() && line->name() == chart.machSeries()->name())
+                lines.push_back(ui::sampledPoints(line));
+        QVERIFY2(lines.size() >= 2, "the flight leaves the air and comes back");
+        std::size_t defined = 0;
+        for (std::size_t k = 0; k < c.time.size(); ++k)
+            defined += c.mach[k].has_value();
+        std::size_t drawn = 0;
+        for (const QList<QPointF>& points : lines) {
+            drawn += std::size_t(points.size());
+            for (qsizetype k = 1; k < points.size(); ++k)
+                for (std::size_t i = 0; i < c.time.size(); ++i)
+                    if (c.time[i] > points[k - 1].x() && c.time[i] < points[k].x())
+                        QVERIFY2(c.mach[i].has_value(),
+                                 qPrintable(QStringLiteral("t = %1 s").arg(c.time[i])));
+        }
+        QCOMPARE(drawn, defined);
+    }
+
     void maxDynamicPressureMarked_data() { addFlights(); }
     void maxDynamicPressureMarked()
     {

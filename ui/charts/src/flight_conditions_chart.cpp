@@ -85,7 +85,8 @@ void FlightConditionsChart::redraw()
     FittedAxes fitted(chart()); // the ranges set once, with room for the marks
     const Solution& s = shown();
     m_annotations->clear();
-    QList<QPointF> q, mach, angle, peaks, lift;
+    QList<QPointF> q, angle, peaks, lift;
+    std::vector<QList<QPointF>> machRuns; ///< the Mach number's stretches where it is defined
     double tMax = 0.0, qMax = 0.0, machMax = 0.0, angleMin = 0.0, angleMax = 90.0, liftMin = 0.0,
            liftMax = 0.0;
     m_air = false;
@@ -110,11 +111,15 @@ void FlightConditionsChart::redraw()
             liftMax = std::max(liftMax, lift.back().y());
             m_lifting |= c.lift[k] != 0.0;
             if (c.mach[k]) {
-                mach.append({c.time[k], *c.mach[k]});
+                if (!machRuns.empty() && k > 0 && !c.mach[k - 1])
+                    machRuns.emplace_back(); // after a stretch without air
+                if (machRuns.empty())
+                    machRuns.emplace_back();
+                machRuns.back().append({c.time[k], *c.mach[k]});
                 machMax = std::max(machMax, *c.mach[k]);
             }
         }
-        m_air = !mach.isEmpty();
+        m_air = !machRuns.empty();
         if (m_air) {
             const FlightPeak& up = s.numerical->maxDynamicPressure;
             const FlightPeak& down = s.numerical->descentMaxDynamicPressure;
@@ -130,7 +135,22 @@ void FlightConditionsChart::redraw()
     if (!m_lifting)
         lift.clear();
     setPoints(m_pressure, q);
+    const QList<QPointF> mach = machRuns.empty() ? QList<QPointF>{} : machRuns.front();
     setPoints(m_mach, mach);
+    for (std::size_t k = 1; k < machRuns.size(); ++k) {
+        if (m_machLater.size() < k) {
+            QLineSeries* later = addLine(chart(), m_timeAxis, m_machAxis, m_mach->pen().color(), 2.2);
+            later->setPen(m_mach->pen());
+            later->setName(m_mach->name());
+            attachTooltip(later, [](QPointF p) {
+                return tr("t = %1 s, M = %2").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
+            });
+            m_machLater.push_back(later);
+        }
+        setPoints(m_machLater[k - 1], machRuns[k]);
+    }
+    for (std::size_t k = 0; k < m_machLater.size(); ++k)
+        showSeries(chart(), m_machLater[k], k + 1 < machRuns.size(), false);
     setPoints(m_angle, angle);
     setPoints(m_lift, lift);
     setPoints(m_maxPressure, peaks);
@@ -235,6 +255,8 @@ void FlightConditionsChart::setTexts()
     m_lift->setName(tr("lift L (4.27)"));
     m_pressure->setName(tr("dynamic pressure q"));
     m_mach->setName(tr("Mach number M"));
+    for (QLineSeries* later : m_machLater)
+        later->setName(m_mach->name()); // read out as the Mach number where the cursor is
     m_angle->setName(tr("flight-path angle γ"));
     m_maxPressure->setName(tr("maximum dynamic pressure q_max"));
 }

@@ -51,7 +51,10 @@ private:
     QValueAxis* m_angleAxis;
     QValueAxis* m_liftAxis;
     QLineSeries* m_pressure;
-    QLineSeries* m_mach;
+    QLineSeries* m_mach; ///< the Mach number's first stretch of samples where the air has a speed of sound
+    /// Its later stretches, one series each (not in the legend): a line over a stretch without air (above
+    /// 1000 km) would read as a Mach number held there.
+    std::vector<QLineSeries*> m_machLater;
     QLineSeries* m_angle;
     QLineSeries* m_lift;
     QScatterSeries* m_maxPressure;
