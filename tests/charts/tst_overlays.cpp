@@ -339,6 +339,18 @@ void TestOverlays::aReadOutFollowsTheCursor()
     QCOMPARE(guide.x1(), guide.x2());
     QVERIFY(std::abs(guide.x1() - chart.chart()->mapToScene(position).x()) < 1.0);
     QVERIFY(chart.chart()->plotArea().contains(readout->box().topLeft()));
+    // It hides none of the chart's labels (the burnouts', the apogee's) where a place is free: beside the
+    // guide at the top, or at the bottom (at t = 40 s the top right is the second burnout's label).
+    for (const double t : {257.0, 40.0, 580.0}) {
+        moveOver(chart, chart.chart()->mapToScene(chart.chart()->mapToPosition(QPointF(t, 100.0), anyLine)));
+        QVERIFY(readout->isVisible());
+        for (const QGraphicsItem* item : chart.scene()->items())
+            if (const auto* label = dynamic_cast<const QGraphicsSimpleTextItem*>(item);
+                label && label->isVisible() && label->parentItem() == chart.chart())
+                QVERIFY2(!label->sceneBoundingRect().intersects(readout->box()),
+                         qPrintable(QStringLiteral("t = %1 s: %2").arg(t).arg(label->text())));
+    }
+    moveOver(chart, chart.chart()->mapToScene(position));
     // A new solution under the resting cursor: its numbers.
     model::Scenario heavier = test::scenarioNamed(QStringLiteral("4.2"));
     heavier.payloadMass = 300.0;

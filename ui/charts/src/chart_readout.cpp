@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace ascent::ui {
 
@@ -161,11 +163,44 @@ void CursorReadout::showAt(QPointF scenePosition)
     background.setAlpha(235);
     m_box->setBrush(background);
     m_box->setRect(QRectF(QPointF(0.0, 0.0), size));
-    // Beside the guide, on the side with room, at the plot's top.
-    double left = at.x() + 12.0;
-    if (left + size.width() > plot.right())
-        left = std::max(plot.left(), at.x() - 12.0 - size.width());
-    m_box->setPos(std::round(left), std::round(plot.top() + 6.0));
+    // Beside the guide, from the plot's top down: the first place inside the plot that hides no label of the
+    // chart's points, else the one that hides the least of them.
+    std::vector<QRectF> labels;
+    const std::function<void(const QGraphicsItem*)> collect = [&](const QGraphicsItem* item) {
+        for (const QGraphicsItem* child : item->childItems()) {
+            if (child == m_box || !child->isVisible())
+                continue;
+            if (dynamic_cast<const QGraphicsSimpleTextItem*>(child))
+                labels.push_back(m_chart->mapRectFromScene(child->sceneBoundingRect()));
+            collect(child);
+        }
+    };
+    collect(m_chart);
+    const double right = at.x() + 12.0, leftOfGuide = at.x() - 12.0 - size.width();
+    const double top = plot.top() + 6.0, bottom = plot.bottom() - 6.0 - size.height();
+    QPointF best;
+    double hidden = std::numeric_limits<double>::infinity();
+    std::vector<QPointF> places;
+    for (const double y : {top, top + (bottom - top) / 3.0, top + 2.0 * (bottom - top) / 3.0, bottom})
+        places.insert(places.end(), {QPointF(right, y), QPointF(leftOfGuide, y)});
+    for (const QPointF& p : places) {
+        const QRectF r(p, size);
+        if (r.left() < plot.left() || r.right() > plot.right() || r.top() < plot.top())
+            continue;
+        double area = 0.0;
+        for (const QRectF& l : labels)
+            if (const QRectF both = l & r; !both.isEmpty())
+                area += both.width() * both.height();
+        if (area < hidden) {
+            hidden = area;
+            best = p;
+        }
+        if (area == 0.0)
+            break;
+    }
+    if (!std::isfinite(hidden)) // no room beside the guide: at the plot's left, at its top
+        best = QPointF(plot.left(), top);
+    m_box->setPos(std::round(best.x()), std::round(best.y()));
     m_guide->setLine(QLineF(at.x(), plot.top(), at.x(), plot.bottom()));
     m_guide->setVisible(true);
     m_box->setVisible(true);
