@@ -317,10 +317,6 @@
         <translation>ideální rychlost rakety ΔV (4.13)</translation>
     </message>
     <message>
-        <source>burnout velocity V_f</source>
-        <translation>rychlost na konci hoření V_f</translation>
-    </message>
-    <message>
         <source>burnout altitude h_f</source>
         <translation>výška na konci hoření h_f</translation>
     </message>
@@ -383,6 +379,10 @@
     <message>
         <source>error</source>
         <translation>chyba</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f (4.100; with drag 4.70)</source>
+        <translation>rychlost na konci hoření V_f (4.100; s odporem 4.70)</translation>
     </message>
 </context>
 <context>

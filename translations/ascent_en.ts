@@ -317,10 +317,6 @@
         <translation>ideal velocity of the vehicle ΔV (4.13)</translation>
     </message>
     <message>
-        <source>burnout velocity V_f</source>
-        <translation>burnout velocity V_f</translation>
-    </message>
-    <message>
         <source>burnout altitude h_f</source>
         <translation>burnout altitude h_f</translation>
     </message>
@@ -383,6 +379,10 @@
     <message>
         <source>error</source>
         <translation>error</translation>
+    </message>
+    <message>
+        <source>burnout velocity V_f (4.100; with drag 4.70)</source>
+        <translation>burnout velocity V_f (4.100; with drag 4.70)</translation>
     </message>
 </context>
 <context>

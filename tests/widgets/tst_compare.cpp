@@ -130,10 +130,20 @@ void TestCompare::compareTabListsTheDifferences()
                                                                    QStringLiteral("\n(+") +
                                                                    ui::formatNumber(difference, 1) + u')');
     QCOMPARE(cell(*view, QStringLiteral("launch mass"), 1), QStringLiteral("10,000.0\n(−100.0)"));
-    QCOMPARE(cell(*view, QStringLiteral("maximum dynamic pressure"), 1), QStringLiteral("—")); // no air
+    QCOMPARE(cell(*view, QStringLiteral("maximum dynamic pressure q_max [kPa]"), 1),
+             QStringLiteral("—")); // no air
+    QVERIFY(!cell(*view, QStringLiteral("burnout velocity V_f (4.100; with drag 4.70) [m/s]"), 0)
+                 .startsWith(QStringLiteral("<no row")));
     // Altitudes in km, as the charts give them.
     QCOMPARE(cell(*view, QStringLiteral("apogee h_max [km]"), 0),
              ui::formatNumber(*edited.apogeeAltitude / 1000.0, 2));
+    // Pressures in kPa, as the q chart's labels give them (the CSV keeps pascals).
+    w.editor()->atmosphereBox()->setCurrentIndex(int(model::AtmosphereModel::Us1976));
+    const model::Solution inAir = w.document()->solution();
+    QVERIFY(inAir.numerical && inAir.numerical->maxDynamicPressure.value > 0.0);
+    QCOMPARE(cell(*view, QStringLiteral("maximum dynamic pressure q_max [kPa]"), 0),
+             ui::formatNumber(inAir.numerical->maxDynamicPressure.value / 1000.0, 2));
+    w.document()->undoStack()->undo();
     QCOMPARE(view->table()->horizontalHeaderItem(2)->text(), QStringLiteral("Run 1"));
     w.action("copy")->trigger();
     const QString copied = QGuiApplication::clipboard()->mimeData()->text();

@@ -17,7 +17,7 @@ std::vector<ComparisonQuantity> Comparison::quantities()
          [](const Solution& x) -> std::optional<double> { return x.launchMass; }},
         {"ideal_velocity_m_s", tr("ideal velocity of the vehicle ΔV (4.13)"), ms, 1,
          [](const Solution& x) -> std::optional<double> { return x.idealVelocity; }},
-        {"burnout_velocity_m_s", tr("burnout velocity V_f"), ms, 1,
+        {"burnout_velocity_m_s", tr("burnout velocity V_f (4.100; with drag 4.70)"), ms, 1,
          [](const Solution& x) { return x.burnoutVelocity; }},
         {"burnout_altitude_m", tr("burnout altitude h_f"), m, 0,
          [](const Solution& x) { return x.burnoutAltitude; }},

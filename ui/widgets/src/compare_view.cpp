@@ -234,7 +234,10 @@ void CompareView::refreshTable()
     };
     for (int r = 0; r < int(quantities.size()); ++r) {
         const ComparisonQuantity& q = quantities[std::size_t(r)];
-        cell(r, 0, QStringLiteral("%1 [%2]").arg(q.label, q.unit == u"m" ? QStringLiteral("km") : q.unit));
+        const QString unit = q.unit == u"m"    ? QStringLiteral("km")
+                             : q.unit == u"Pa" ? QStringLiteral("kPa")
+                                               : q.unit;
+        cell(r, 0, QStringLiteral("%1 [%2]").arg(q.label, unit));
     }
     cell(rows - 1, 0, tr("numbers from"));
     for (int c = 1; c < columns; ++c) {
@@ -243,10 +246,11 @@ void CompareView::refreshTable()
         const QString error = ok || !s ? QString() : Messages::explain(s->errors.front());
         for (int r = 0; r < int(quantities.size()); ++r) {
             const ComparisonQuantity& q = quantities[std::size_t(r)];
-            // Altitudes in km, as the charts and the status bar give them (the CSV keeps metres).
-            const bool km = q.unit == u"m";
-            const double scale = km ? 1000.0 : 1.0;
-            const int decimals = km ? 2 : q.decimals;
+            // Altitudes in km and pressures in kPa, as the charts and the status bar give them (the CSV keeps
+            // metres and pascals).
+            const bool thousands = q.unit == u"m" || q.unit == u"Pa";
+            const double scale = thousands ? 1000.0 : 1.0;
+            const int decimals = thousands ? 2 : q.decimals;
             const double v = ok ? q.value(*s).value_or(NAN) / scale : NAN;
             const double base = current.ok() ? q.value(current).value_or(NAN) / scale : NAN;
             if (!ok) {
