@@ -2613,6 +2613,10 @@
         <source>C_D hypersonic (4.44)</source>
         <translation>C_D hypersonický (4.44)</translation>
     </message>
+    <message>
+        <source>a demonstration: the scenario has no polar of its own</source>
+        <translation>ukázka: scénář nemá vlastní poláru</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::CompareView</name>

@@ -2605,6 +2605,10 @@
         <source>C_D hypersonic (4.44)</source>
         <translation>C_D hypersonic (4.44)</translation>
     </message>
+    <message>
+        <source>a demonstration: the scenario has no polar of its own</source>
+        <translation>a demonstration: the scenario has no polar of its own</translation>
+    </message>
 </context>
 <context>
     <name>ascent::ui::CompareView</name>

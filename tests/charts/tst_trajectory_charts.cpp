@@ -21,6 +21,7 @@
 
 #include <QAbstractSeries>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QSet>
@@ -376,6 +377,20 @@ private Q_SLOTS:
         const double machAtBoundary =
             m0 + (m1 - m0) * (first->begin - c.time[k - 1]) / (c.time[k] - c.time[k - 1]);
         ASCENT_COMPARE_NEAR(machAtBoundary, 1.2, 1e-9);
+    }
+
+    // The Polar tab says its polar is a demonstration where the scenario has none of its own (Example 4.2),
+    // and not where it draws a stage's polar (the lifting ascent).
+    void polarSaysWhenItIsADemonstration()
+    {
+        ui::AerodynamicsChart chart;
+        chart.resize(900, 600);
+        chart.setSolution(solved(QStringLiteral("4.2")));
+        QVERIFY(chart.demonstrationNote()->isVisibleTo(&chart));
+        QVERIFY(chart.demonstrationNote()->text().contains(QStringLiteral("demonstration")));
+        chart.setSolution(solved(QStringLiteral("lifting-ascent")));
+        QVERIFY(chart.wholeTitle().contains(QStringLiteral("the polar of stage 1")));
+        QVERIFY(!chart.demonstrationNote()->isVisibleTo(&chart));
     }
 
     void polarMarksItsOptimum()

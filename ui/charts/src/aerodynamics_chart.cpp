@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLegend>
 #include <QLineEdit>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -78,8 +79,11 @@ AerodynamicsChart::AerodynamicsChart(QWidget* parent)
 
     // The two parameters, in a strip above the title.
     m_panel = new QWidget(this);
-    auto* row = new QHBoxLayout(m_panel);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto* column = new QVBoxLayout(m_panel); // the fields, and the note below them (narrow tabs)
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(2);
+    auto* row = new QHBoxLayout;
+    column->addLayout(row);
     m_zeroLiftDragLabel = new QLabel(m_panel);
     m_zeroLiftDragEdit = new QLineEdit(m_panel);
     m_inducedDragLabel = new QLabel(m_panel);
@@ -96,6 +100,11 @@ AerodynamicsChart::AerodynamicsChart(QWidget* parent)
     row->addSpacing(12);
     row->addWidget(m_inducedDragLabel);
     row->addWidget(m_inducedDragEdit);
+    // Where the scenario has no polar: these numbers are the student's, not the rocket's.
+    m_demonstration = new QLabel(m_panel);
+    m_demonstration->setObjectName(QStringLiteral("demonstrationNote"));
+    row->addStretch(1);
+    column->addWidget(m_demonstration);
     m_zeroLiftDragEdit->setText(inputText(m_zeroLiftDrag));
     m_inducedDragEdit->setText(inputText(m_inducedDragFactor));
     retranslate();
@@ -286,6 +295,10 @@ void AerodynamicsChart::retranslate()
                         .arg(coefficient(m_zeroLiftDrag, 3), coefficient(m_inducedDragFactor, 3));
     if (m_sourceStage >= 0)
         title += tr(" — the polar of stage %1").arg(m_sourceStage + 1);
+    m_demonstration->setText(tr("a demonstration: the scenario has no polar of its own"));
+    m_demonstration->setVisible(m_sourceStage < 0);
+    if (m_panel->isVisible())
+        placePanel();
     if (!m_inputValid)
         title += tr(" — C_D0 and k must be numbers greater than zero");
     setChartTitle(title);

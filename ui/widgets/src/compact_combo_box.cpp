@@ -27,7 +27,7 @@ QString CompactComboBox::shownText() const
     return shortText.isEmpty() ? currentText() : shortText;
 }
 
-QSize CompactComboBox::sizeFor(bool minimum) const
+QSize CompactComboBox::sizeFor() const
 {
     // As QComboBox measures its widest text, over the short forms.
     QStyleOptionComboBox option;
@@ -38,20 +38,18 @@ QSize CompactComboBox::sizeFor(bool minimum) const
         const QString shortText = itemData(k, shortTextRole).toString();
         width = std::max(width, metrics.horizontalAdvance(shortText.isEmpty() ? itemText(k) : shortText));
     }
-    if (minimum)
-        width = std::min(width, metrics.horizontalAdvance(QLatin1Char('x')) * 6);
     const QSize contents(width, std::max(metrics.height(), 14));
     return style()->sizeFromContents(QStyle::CT_ComboBox, &option, contents, this);
 }
 
 QSize CompactComboBox::sizeHint() const
 {
-    return sizeFor(false);
+    return sizeFor();
 }
 
 QSize CompactComboBox::minimumSizeHint() const
 {
-    return sizeFor(true);
+    return sizeFor(); // the short forms whole: the cell is fitted to them
 }
 
 void CompactComboBox::showPopup()

@@ -22,7 +22,7 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
-    QSize sizeFor(bool minimum) const;
+    QSize sizeFor() const;
 };
 
 } // namespace ascent::ui

@@ -44,6 +44,8 @@ public:
     int sourceStage() const { return m_sourceStage; }
 
     QLineEdit* zeroLiftDragEdit() const { return m_zeroLiftDragEdit; }
+    /// The note that the polar shown is a demonstration (shown while the scenario has none), for tests.
+    QLabel* demonstrationNote() const { return m_demonstration; }
     QLineEdit* inducedDragFactorEdit() const { return m_inducedDragEdit; }
     QLineSeries* polarSeries() const { return m_polarSeries; }     ///< (C_D, C_L)
     QLineSeries* liftToDragSeries() const { return m_liftToDrag; } ///< (C_L/C_D, C_L)
@@ -73,6 +75,7 @@ private:
     QWidget* m_panel;
     QLabel* m_zeroLiftDragLabel;
     QLineEdit* m_zeroLiftDragEdit;
+    QLabel* m_demonstration; ///< beside the fields while the polar is not the scenario's
     QLabel* m_inducedDragLabel;
     QLineEdit* m_inducedDragEdit;
     QValueAxis* m_dragAxis;
