@@ -29,7 +29,6 @@ const std::array<QColor, 8> overlayColors{
     QColor(0x00, 0x9e, 0x73), QColor(0xcc, 0x79, 0xa7), QColor(0x44, 0x44, 0x44), QColor(0x56, 0xb4, 0xe9),
     QColor(0xd5, 0x5e, 0x00), QColor(0x00, 0x72, 0xb2), QColor(0xe6, 0x9f, 0x00), QColor(0x99, 0x99, 0x99)};
 
-/// Dash patterns in pen widths: each run its own, none solid (the chart's own lines are).
 /// Dash patterns in pen widths: each run its own, none solid (the chart's own lines are). Long dashes: the
 /// painter strokes each dash as a shape of its own, and a run is redrawn with every frame of a live edit.
 const std::array<QList<qreal>, 8> overlayDashes{

@@ -21,13 +21,6 @@ namespace ascent::ui {
 
 namespace {
 
-/// Five significant digits, at most four decimals: "5,373.3", "130.79", "0.0123".
-QString readable(double value)
-{
-    const double magnitude = std::abs(value) > 0.0 ? std::floor(std::log10(std::abs(value))) : 0.0;
-    return formatNumber(value, int(std::clamp(4.0 - magnitude, 0.0, 4.0)));
-}
-
 /// The axis's symbol and unit from its short title ("V [m/s]"), or its whole title.
 std::pair<QString, QString> symbolAndUnit(const QAbstractAxis* axis)
 {
@@ -137,9 +130,10 @@ void CursorReadout::showAt(QPointF scenePosition)
             return m->series() == series && m->isVisible();
         });
         const QString unit = symbolAndUnit(vertical).second;
-        lines.push_back({QStringLiteral("%1: %2%3")
-                             .arg(series->name(), readable(*y), unit.isEmpty() ? QString() : u' ' + unit),
-                         inLegend});
+        lines.push_back(
+            {QStringLiteral("%1: %2%3")
+                 .arg(series->name(), formatSignificant(*y, 5), unit.isEmpty() ? QString() : u' ' + unit),
+             inLegend});
     }
     if (qsizetype(lines.size()) > mostLines)
         lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Line& l) { return !l.inLegend; }),
@@ -149,8 +143,8 @@ void CursorReadout::showAt(QPointF scenePosition)
         return;
     }
     const auto [symbol, unit] = symbolAndUnit(horizontal);
-    QStringList text{
-        QStringLiteral("%1 = %2%3").arg(symbol, readable(x), unit.isEmpty() ? QString() : u' ' + unit)};
+    QStringList text{QStringLiteral("%1 = %2%3")
+                         .arg(symbol, formatSignificant(x, 5), unit.isEmpty() ? QString() : u' ' + unit)};
     for (std::size_t k = 0; k < lines.size() && k < std::size_t(mostLines); ++k)
         text << lines[k].text;
     m_text->setText(text.join(u'\n'));

@@ -28,6 +28,11 @@ const QColor angleColor(0xb8, 0x6a, 0x00);
 const QColor liftColor(0x1f, 0x5f, 0xbf);
 } // namespace
 
+QString FlightConditionsChart::machTooltip(QPointF p)
+{
+    return tr("t = %1 s, M = %2").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
+}
+
 FlightConditionsChart::FlightConditionsChart(QWidget* parent)
     : SolutionChart(parent)
 {
@@ -59,9 +64,7 @@ FlightConditionsChart::FlightConditionsChart(QWidget* parent)
         return tr("t = %1 s, q = %2 kPa")
             .arg(formatNumber(p.x(), 1), formatNumber(p.y() * m_pressureUnit / 1e3, 2));
     });
-    attachTooltip(m_mach, [](QPointF p) {
-        return tr("t = %1 s, M = %2").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
-    });
+    attachTooltip(m_mach, machTooltip);
     attachTooltip(m_lift, [](QPointF p) {
         return tr("t = %1 s, L = %2 kN").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
     });
@@ -111,10 +114,8 @@ void FlightConditionsChart::redraw()
             liftMax = std::max(liftMax, lift.back().y());
             m_lifting |= c.lift[k] != 0.0;
             if (c.mach[k]) {
-                if (!machRuns.empty() && k > 0 && !c.mach[k - 1])
-                    machRuns.emplace_back(); // after a stretch without air
-                if (machRuns.empty())
-                    machRuns.emplace_back();
+                if (machRuns.empty() || !c.mach[k - 1])
+                    machRuns.emplace_back(); // the first stretch, or one after a stretch without air
                 machRuns.back().append({c.time[k], *c.mach[k]});
                 machMax = std::max(machMax, *c.mach[k]);
             }
@@ -142,9 +143,7 @@ void FlightConditionsChart::redraw()
             QLineSeries* later = addLine(chart(), m_timeAxis, m_machAxis, m_mach->pen().color(), 2.2);
             later->setPen(m_mach->pen());
             later->setName(m_mach->name());
-            attachTooltip(later, [](QPointF p) {
-                return tr("t = %1 s, M = %2").arg(formatNumber(p.x(), 1), formatNumber(p.y(), 2));
-            });
+            attachTooltip(later, machTooltip);
             m_machLater.push_back(later);
         }
         setPoints(m_machLater[k - 1], machRuns[k]);

@@ -177,9 +177,9 @@ void FlowRegimeChart::redraw()
         // (along the bottom edge it read as a dashed axis).
         constexpr double below = flowBottom - (speedTop - flowBottom);
         for (const TrajectoryEvent& e : s.numerical->events) {
-            const int bit = e.kind == TrajectoryEventKind::Burnout     ? 1
-                            : e.kind == TrajectoryEventKind::PitchOver ? 2
-                            : e.kind == TrajectoryEventKind::Apogee    ? 4
+            const int bit = e.kind == TrajectoryEventKind::Burnout     ? BurnoutEvent
+                            : e.kind == TrajectoryEventKind::PitchOver ? PitchOverEvent
+                            : e.kind == TrajectoryEventKind::Apogee    ? ApogeeEvent
                                                                        : 0;
             if (!bit)
                 continue;
@@ -361,11 +361,11 @@ void FlowRegimeChart::setTexts()
 void FlowRegimeChart::nameEvents()
 {
     QStringList kinds;
-    if (m_eventKinds & 1)
+    if (m_eventKinds & BurnoutEvent)
         kinds << tr("burnout");
-    if (m_eventKinds & 2)
+    if (m_eventKinds & PitchOverEvent)
         kinds << tr("pitch-over");
-    if (m_eventKinds & 4)
+    if (m_eventKinds & ApogeeEvent)
         kinds << tr("apogee");
     const QString name = tr("events: %1").arg(kinds.join(QStringLiteral(", ")));
     if (m_events->name() != name)

@@ -240,12 +240,10 @@ void SolutionChart::applyPalette()
     c->setTitleBrush(text);
     c->legend()->setLabelColor(text);
     // Each entry drawn as its series is: a short piece of a line in its pen (dashes and all), a marker in
-    // its shape; not one colour square for every kind. Bars keep their squares: Qt 6.4 crashes setting the
-    // tooltips of a bar set's marker drawn from its series.
+    // its shape; not one colour square for every kind. Bars and areas keep their squares: Qt 6.4 crashes
+    // setting the tooltips of a bar set's marker drawn from its series, and draws an area's as an empty box.
     const QList<QAbstractSeries*> all = c->series();
-    // Areas too: Qt 6.4 draws an area's marker from its series as an empty box (the Flow tab's bands could
-    // not be told apart).
-    const bool bars = std::any_of(all.begin(), all.end(), [](const QAbstractSeries* s) {
+    const bool squares = std::any_of(all.begin(), all.end(), [](const QAbstractSeries* s) {
         return s->type() == QAbstractSeries::SeriesTypeArea || s->type() == QAbstractSeries::SeriesTypeBar ||
                s->type() == QAbstractSeries::SeriesTypeStackedBar ||
                s->type() == QAbstractSeries::SeriesTypeHorizontalBar ||
@@ -253,7 +251,7 @@ void SolutionChart::applyPalette()
                s->type() == QAbstractSeries::SeriesTypeHorizontalStackedBar ||
                s->type() == QAbstractSeries::SeriesTypeHorizontalPercentBar;
     });
-    const auto shape = bars ? QLegend::MarkerShapeDefault : QLegend::MarkerShapeFromSeries;
+    const auto shape = squares ? QLegend::MarkerShapeDefault : QLegend::MarkerShapeFromSeries;
     if (c->legend()->markerShape() != shape)
         c->legend()->setMarkerShape(shape);
     // A legend too long for its row (nine entries on a 1024 × 768 screen) elides its names: whole on hover.

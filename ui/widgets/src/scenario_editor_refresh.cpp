@@ -71,13 +71,17 @@ void ScenarioEditor::setFieldText(QLineEdit* edit, const std::optional<double>& 
     m_parseErrors.remove(edit);
 }
 
+QString ScenarioEditor::notANumber(const QWidget* widget, const QString& field)
+{
+    const auto* edit = qobject_cast<const QLineEdit*>(widget);
+    return Messages::notANumber(field, edit ? edit->text() : QString());
+}
+
 QStringList ScenarioEditor::unparsedFields() const
 {
     QStringList messages;
-    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
-        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
-        messages << Messages::notANumber(it.value(), edit ? edit->text() : QString());
-    }
+    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it)
+        messages << notANumber(it.key(), it.value());
     messages.sort(); // QHash's order is no order
     return messages;
 }
@@ -477,10 +481,8 @@ void ScenarioEditor::updateMessages()
                          : message.toHtmlEscaped());
         markInvalid(widget, message);
     };
-    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it) {
-        const auto* edit = qobject_cast<const QLineEdit*>(it.key());
-        add(it.value(), it.key(), Messages::notANumber(it.value(), edit ? edit->text() : QString()));
-    }
+    for (auto it = m_parseErrors.constBegin(); it != m_parseErrors.constEnd(); ++it)
+        add(it.value(), it.key(), notANumber(it.key(), it.value()));
     const model::Solution& s = m_document->solution();
     for (const model::Issue& issue : s.errors) {
         const QString field = QString::fromStdString(issue.field);

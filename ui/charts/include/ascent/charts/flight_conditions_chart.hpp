@@ -40,6 +40,8 @@ protected:
 
 private:
     void redraw();
+    /// The tooltip of every stretch of the Mach number's line.
+    static QString machTooltip(QPointF point);
 
     bool m_air = false;
     bool m_turn = false;

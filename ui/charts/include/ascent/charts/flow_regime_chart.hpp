@@ -63,7 +63,8 @@ private:
     QValueAxis* m_timeAxis;
     QCategoryAxis* m_stripAxis;
     QLineSeries* m_events;
-    /// The kinds of event the flight has (burnout, pitch-over, apogee), as bits 0–2: the legend names them.
+    /// The kinds of event the flight has, as bits: the legend names them.
+    enum EventKind { BurnoutEvent = 1, PitchOverEvent = 2, ApogeeEvent = 4 };
     int m_eventKinds = 0;
     void nameEvents();
     Annotations* m_annotations;

@@ -252,6 +252,8 @@ private:
     QString m_messagesPlain; ///< the messages as plain text, one a line
 
     QHash<QWidget*, QString> m_parseErrors; ///< the widget's text is not a number: field path
+    /// The message of a field in m_parseErrors: its name and what it shows.
+    static QString notANumber(const QWidget* widget, const QString& field);
     /// While another field's edit is shown: a field whose text is not a number keeps that text (the
     /// person's typing, still to be corrected) instead of the document's last value. An undo, a redo or an
     /// open replaces it.
